@@ -1,0 +1,82 @@
+cmake_minimum_required(VERSION 3.20)
+project(auvplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AUVPLAN_WERROR "Treat warnings as errors" OFF)
+option(AUVPLAN_BUILD_TESTS "Build the tests" ON)
+option(AUVPLAN_BUILD_APPS "Build the auvplan CLI" ON)
+option(AUVPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(AUVPLAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
+# Modules in dependency order. A developer may build a prefix of this list while
+# other modules are still in pieces; the default builds everything.
+set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward env nn rl eval viz io)
+set(AUVPLAN_MODULES "${AUVPLAN_ALL_MODULES}" CACHE STRING "Modules to build (developer option)")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AuvplanWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fcl 0.7 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(yaml-cpp REQUIRED)
+
+# ---- the library -----------------------------------------------------------
+set(AUVPLAN_SOURCES)
+foreach(m IN LISTS AUVPLAN_MODULES)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${m}/*.cpp)
+  list(APPEND AUVPLAN_SOURCES ${_src})
+endforeach()
+
+add_library(auvplan ${AUVPLAN_SOURCES})
+add_library(auvplan::auvplan ALIAS auvplan)
+target_include_directories(auvplan
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(auvplan
+  PUBLIC Eigen3::Eigen
+  PRIVATE fcl NLopt::nlopt ${OpenCV_LIBS} yaml-cpp)
+target_include_directories(auvplan SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+set_target_properties(auvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+auvplan_set_warnings(auvplan)
+auvplan_set_optimisation(auvplan)
+
+# ---- CLI, tests, benchmarks ------------------------------------------------
+list(LENGTH AUVPLAN_MODULES _nm)
+list(LENGTH AUVPLAN_ALL_MODULES _nall)
+if(AUVPLAN_BUILD_APPS AND _nm EQUAL _nall)
+  add_subdirectory(apps)
+endif()
+if(AUVPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUVPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+# ---- install and export ----------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS auvplan EXPORT auvplanTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/auvplan DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT auvplanTargets NAMESPACE auvplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+configure_package_config_file(cmake/auvplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)

@@ -1,0 +1,11 @@
+find_package(benchmark REQUIRED)
+# bench/bench_<m>.cpp is built when module <m> is.
+foreach(m IN LISTS AUVPLAN_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_${m}.cpp)
+    add_executable(bench_${m} bench_${m}.cpp)
+    target_link_libraries(bench_${m} PRIVATE auvplan benchmark::benchmark)
+    target_include_directories(bench_${m} PRIVATE ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/tests)
+    target_compile_definitions(bench_${m} PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    auvplan_set_warnings(bench_${m})
+  endif()
+endforeach()

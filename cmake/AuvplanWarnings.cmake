@@ -1,0 +1,20 @@
+function(auvplan_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  if(AUVPLAN_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# Optimisation and sanitizers are applied per target, never globally.
+function(auvplan_set_optimisation target)
+  if(AUVPLAN_NATIVE)
+    # PUBLIC: Eigen fixed-size types change alignment with the ISA, so every
+    # translation unit that sees our headers must be built for the same one.
+    target_compile_options(${target} PUBLIC -march=native)
+  endif()
+  if(AUVPLAN_SANITIZE)
+    string(REPLACE ";" "," _san "${AUVPLAN_SANITIZE}")
+    target_compile_options(${target} PUBLIC -fsanitize=${_san} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PUBLIC -fsanitize=${_san})
+  endif()
+endfunction()

@@ -1,0 +1,67 @@
+#pragma once
+// Errors and validation issues. Bad input at a boundary throws a subclass of
+// auvplan::Error; broken invariants abort through AUVPLAN_CHECK.
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace auvplan {
+
+/// Base of every exception auvplan throws on bad input.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A config, scenario or CLI value is missing, malformed or out of range.
+/// `what()` is one line: "file:line: key.path: problem; expected ...".
+class ConfigError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// A file could not be read or written, or its content is corrupt.
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
+/// One validation problem: the dotted key path and what is wrong with it,
+/// e.g. {"thrusters.f_max[2]", "must be > 0, got -5"}.
+struct Issue {
+  std::string path;
+  std::string message;
+};
+
+using Issues = std::vector<Issue>;
+
+/// Joins issues into one line each, "path: message".
+std::string format_issues(const Issues& issues);
+
+namespace detail {
+[[noreturn]] void check_failed(const char* file, int line, const char* cond, const std::string& msg);
+}  // namespace detail
+
+}  // namespace auvplan
+
+/// Always-on invariant check for programmer errors; aborts with file:line.
+#define AUVPLAN_CHECK(cond, msg)                                                     \
+  do {                                                                               \
+    if (!(cond)) {                                                                   \
+      std::ostringstream auvplan_check_os_;                                          \
+      auvplan_check_os_ << msg;                                                      \
+      ::auvplan::detail::check_failed(__FILE__, __LINE__, #cond, auvplan_check_os_.str()); \
+    }                                                                                \
+  } while (0)
+
+#ifdef NDEBUG
+#define AUVPLAN_DCHECK(cond, msg) \
+  do {                            \
+  } while (0)
+#else
+#define AUVPLAN_DCHECK(cond, msg) AUVPLAN_CHECK(cond, msg)
+#endif
