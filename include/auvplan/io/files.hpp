@@ -1,0 +1,54 @@
+#pragma once
+// File helpers for the boundary of the library: atomic writes and small CSV tables.
+// Only these functions (and the loaders) touch the file system, and only when called.
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace auvplan::io {
+
+/// Writes a file under a temporary name beside the target and renames it into
+/// place on commit(), so a reader never sees a half-written file. Destroying an
+/// uncommitted AtomicFile removes the temporary.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);  // throws IoError when the temporary cannot be created
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::ostream& stream() { return out_; }
+  /// Flushes, closes and renames; throws IoError on any failure.
+  void commit();
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+/// Writes `content` to `path` atomically.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+/// Creates a directory and its parents; throws IoError when that fails.
+void make_directories(const std::string& path);
+
+/// A numeric CSV table: a header row, then rows of numbers.
+struct CsvTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+
+  /// Index of a column, or -1.
+  int column(const std::string& name) const;
+};
+
+/// Reads a numeric CSV with a header. Every row must have the header's width and
+/// only finite numbers; errors name the file, line and column (ConfigError).
+CsvTable read_csv(const std::string& path);
+
+/// Path of `relative` interpreted against the folder holding `base_file`
+/// (absolute paths are returned unchanged).
+std::string resolve_relative(const std::string& base_file, const std::string& relative);
+
+}  // namespace auvplan::io

@@ -1,0 +1,124 @@
+#include "auvplan/io/files.hpp"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+
+#include "auvplan/core/error.hpp"
+
+namespace auvplan::io {
+
+namespace fs = std::filesystem;
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  // The pid keeps two processes writing the same target from sharing a temporary.
+  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw IoError(path_ + ": cannot create the file (" + std::strerror(errno) + ")");
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  const bool ok = static_cast<bool>(out_);
+  out_.close();
+  if (!ok || out_.fail()) {
+    std::remove(tmp_.c_str());
+    committed_ = true;
+    throw IoError(path_ + ": write failed (disk full or not writable?)");
+  }
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp_.c_str());
+    committed_ = true;
+    throw IoError(path_ + ": cannot move the finished file into place (" + why + ")");
+  }
+  committed_ = true;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  AtomicFile f(path);
+  f.stream() << content;
+  f.commit();
+}
+
+void make_directories(const std::string& path) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (ec) throw IoError(path + ": cannot create the directory (" + ec.message() + ")");
+}
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+namespace {
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r");
+    const auto e = cell.find_last_not_of(" \t\r");
+    out.push_back(b == std::string::npos ? std::string() : cell.substr(b, e - b + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+}  // namespace
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the file for reading; check the path");
+  CsvTable t;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (!line.empty() && line[0] == '#') continue;
+    auto cells = split_csv_line(line);
+    if (t.header.empty()) {
+      t.header = cells;
+      continue;
+    }
+    if (cells.size() != t.header.size())
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": row has " + std::to_string(cells.size()) +
+                        " values; expected " + std::to_string(t.header.size()) + " as in the header");
+    std::vector<double> row(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::string& s = cells[c];
+      double v = 0;
+      const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
+      if (res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
+        throw ConfigError(path + ":" + std::to_string(lineno) + ": column '" + t.header[c] + "': '" + s +
+                          "' is not a finite number");
+      row[c] = v;
+    }
+    t.rows.push_back(std::move(row));
+  }
+  if (t.header.empty()) throw ConfigError(path + ": the file is empty; expected a header row");
+  return t;
+}
+
+std::string resolve_relative(const std::string& base_file, const std::string& relative) {
+  const fs::path rel(relative);
+  if (rel.is_absolute()) return relative;
+  return (fs::path(base_file).parent_path() / rel).lexically_normal().string();
+}
+
+}  // namespace auvplan::io

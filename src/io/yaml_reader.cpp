@@ -1,0 +1,221 @@
+#include "io/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace auvplan::io::detail {
+
+namespace {
+std::string node_kind(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Map: return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Null: return "nothing (null)";
+    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
+    default: return "an undefined node";
+  }
+}
+}  // namespace
+
+YAML::Mark SourceMap::find(const std::string& path) const {
+  std::string p = path;
+  while (true) {
+    auto it = marks.find(p);
+    if (it != marks.end()) return it->second;
+    const auto cut = p.find_last_of(".[");
+    if (cut == std::string::npos || cut == 0) break;
+    p = p.substr(0, cut);
+  }
+  auto root = marks.find("");
+  return root != marks.end() ? root->second : YAML::Mark::null_mark();
+}
+
+std::string SourceMap::where(const YAML::Mark& mark) const {
+  if (mark.line < 0) return file;
+  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t sub = prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, sub});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+std::string nearest_key(const std::string& key, const std::vector<std::string>& valid) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  for (const auto& v : valid) {
+    const std::size_t d = edit_distance(key, v);
+    if (d < best_d) best_d = d, best = v;
+  }
+  // A typo changes a few characters; beyond a third of the word it is another word.
+  const std::size_t limit = std::max<std::size_t>(2, key.size() / 3);
+  return best_d <= limit ? best : std::string();
+}
+
+void throw_issues(const Issues& issues, const SourceMap& map) {
+  AUVPLAN_CHECK(!issues.empty(), "throw_issues needs at least one issue");
+  const Issue& first = issues.front();
+  std::string msg = map.where(map.find(first.path)) + ": " + first.path + ": " + first.message;
+  if (issues.size() > 1) msg += " (and " + std::to_string(issues.size() - 1) + " more problem(s); check-config lists them all)";
+  throw ConfigError(msg);
+}
+
+MapReader::MapReader(const YAML::Node& node, std::string path, SourceMap& map)
+    : node_(node), path_(std::move(path)), map_(map), present_(static_cast<bool>(node) && !node.IsNull()) {
+  if (present_ && !node_.IsMap()) fail_at(node_, path_.empty() ? "(top level)" : path_, "is " + node_kind(node_) + "; expected a mapping of keys");
+  if (present_) map_.marks.emplace(path_, node_.Mark());
+}
+
+bool MapReader::has(const std::string& key) const { return present_ && node_[key]; }
+
+YAML::Node MapReader::take(const std::string& key, bool required) {
+  used_.insert(key);
+  if (present_) {
+    YAML::Node n = node_[key];
+    if (n) {
+      map_.marks[join(key)] = n.Mark();
+      return n;
+    }
+  }
+  if (required) fail(key, "is missing; it is required here");
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+MapReader MapReader::child(const std::string& key, bool required) {
+  const YAML::Node n = take(key, required);
+  return MapReader(n, join(key), map_);
+}
+
+void MapReader::each(const std::string& key, bool required,
+                     const std::function<void(MapReader&, std::size_t)>& fn) {
+  const YAML::Node n = take(key, required);
+  if (!n || n.IsNull()) return;
+  if (!n.IsSequence()) fail_at(n, join(key), "is " + node_kind(n) + "; expected a list");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string p = join(key) + "[" + std::to_string(i) + "]";
+    MapReader r(n[i], p, map_);
+    if (!r.present_) fail_at(n[i], p, "is empty; expected a mapping of keys");
+    fn(r, i);
+    r.finish();
+  }
+}
+
+void MapReader::finish() {
+  if (!present_) return;
+  std::vector<std::string> valid(used_.begin(), used_.end());
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (used_.count(key)) continue;
+    std::string msg = "unknown key";
+    const std::string near = nearest_key(key, valid);
+    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    else {
+      msg += "; valid keys here are:";
+      for (const auto& v : valid) msg += " " + v;
+    }
+    fail_at(kv.first, join(key), msg);
+  }
+}
+
+void MapReader::fail(const std::string& key, const std::string& message) const {
+  const YAML::Mark mark = present_ ? node_.Mark() : map_.find(path_);
+  throw ConfigError(map_.where(mark) + ": " + join(key) + ": " + message);
+}
+
+void MapReader::fail_at(const YAML::Node& n, const std::string& path, const std::string& message) const {
+  const YAML::Mark mark = n ? n.Mark() : map_.find(path);
+  throw ConfigError(map_.where(mark) + ": " + path + ": " + message);
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, double& out) const {
+  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected a number");
+  double v;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail_at(n, path, "is " + node_kind(n) + "; expected a number");
+  }
+  if (!std::isfinite(v)) fail_at(n, path, "is " + node_kind(n) + "; expected a finite number");
+  out = v;
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, int& out) const {
+  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
+  try {
+    out = n.as<int>();
+  } catch (const YAML::Exception&) {
+    fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
+  }
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, std::uint64_t& out) const {
+  if (!n.IsScalar() || (!n.Scalar().empty() && n.Scalar()[0] == '-'))
+    fail_at(n, path, "is " + node_kind(n) + "; expected a non-negative whole number");
+  try {
+    out = n.as<std::uint64_t>();
+  } catch (const YAML::Exception&) {
+    fail_at(n, path, "is " + node_kind(n) + "; expected a non-negative whole number");
+  }
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, bool& out) const {
+  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected true or false");
+  try {
+    out = n.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail_at(n, path, "is " + node_kind(n) + "; expected true or false");
+  }
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, std::string& out) const {
+  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected a string");
+  out = n.Scalar();
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, std::vector<double>& out) const {
+  if (!n.IsSequence()) fail_at(n, path, "is " + node_kind(n) + "; expected a list of numbers");
+  out.resize(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) read_value(n[i], path + "[" + std::to_string(i) + "]", out[i]);
+}
+
+void MapReader::read_value(const YAML::Node& n, const std::string& path, std::vector<int>& out) const {
+  if (!n.IsSequence()) fail_at(n, path, "is " + node_kind(n) + "; expected a list of whole numbers");
+  out.resize(n.size());
+  for (std::size_t i = 0; i < n.size(); ++i) read_value(n[i], path + "[" + std::to_string(i) + "]", out[i]);
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root || root.IsNull()) throw ConfigError(file + ": the file is empty; expected a YAML mapping");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                      ": YAML syntax error: " + e.msg);
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open the file for reading; check the path");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": read error");
+  std::string text = ss.str();
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw ConfigError(path + ": the file is empty; expected a YAML mapping");
+  return text;
+}
+
+}  // namespace auvplan::io::detail
