@@ -1,5 +1,8 @@
 function(auvplan_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  # GCC 12 reports a false "maybe uninitialized" inside its own avx512fintrin.h
+  # when Eigen's AVX-512 kernels are inlined (GCC bug 105593); nothing of ours is involved.
+  target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
   if(AUVPLAN_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -1,0 +1,7 @@
+find_package(CLI11 REQUIRED)
+file(GLOB AUVPLAN_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(auvplan_cli ${AUVPLAN_CLI_SOURCES})
+set_target_properties(auvplan_cli PROPERTIES OUTPUT_NAME auvplan)
+target_link_libraries(auvplan_cli PRIVATE auvplan CLI11::CLI11)
+auvplan_set_warnings(auvplan_cli)
+install(TARGETS auvplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,28 @@
+#pragma once
+// The CLI's subcommands. Each lives in its own cmd_<name>.cpp, parses its flags
+// and calls the library; main.cpp maps exceptions to exit codes.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace auvplan::cli {
+
+/// Exit codes: 0 success, 1 a run that failed for a reason other than input
+/// (e.g. an episode that does not reproduce), 2 bad input (config, scenario,
+/// policy file, CLI flags), 130 interrupted.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+Command add_simulate(CLI::App& parent);
+Command add_check_config(CLI::App& parent);
+
+}  // namespace auvplan::cli
