@@ -1,0 +1,38 @@
+# The simulation scenario of the paper's Section IV-A (Fig. 9).
+# Frame: inertial, x and y horizontal, z up, water surface at z = 0; metres.
+# "paper" marks numbers printed in the paper; "ours" marks our choices where it is silent.
+name: paper_sim
+description: >
+  Section IV-A of the paper: start [0, 0, -3], three surface buoys, target
+  [10, 9.5, -1], spheres S1-S2 and columns C1-C5. Columns stand on the floor.
+
+start:
+  position: [0, 0, -3]          # paper: initial state [0, 0, -3, 0, 0, 0, 0, 0]
+  yaw: 0                        # paper
+  velocity: [0, 0, 0, 0]        # paper: [u, v, w, r]
+target:
+  position: [10, 9.5, -1]       # paper: X_target = [10, 9.5, -1, 0, ...]
+  tolerance: 0.5                # ours: reached within 0.5 m
+
+floor_z: -4                     # ours: the paper does not state the depth (docs/MODEL.md)
+surface_z: 0                    # paper: buoys float at z = 0
+bounds:                         # ours: the field of Fig. 9(b) with 1 m of margin
+  min: [-1, -1, -4]
+  max: [11, 11, 0]
+sensing_range: 5                # ours: obstacles within 5 m form Omega_k (Definition 1)
+
+buoys:                          # paper: P_B,1..3
+  - {name: B1, position: [5, 2, 0]}
+  - {name: B2, position: [4, 7.5, 0]}
+  - {name: B3, position: [10, 9.5, 0]}
+
+obstacles:
+  # Spheres [x, y, z, rho] (paper).
+  - {name: S1, type: sphere, center: [3, 7, -1.3], radius: 1}
+  - {name: S2, type: sphere, center: [8, 3, -0.3], radius: 1.2}
+  # Columns [x, y, rho, h] (paper), read as cylinders rising h from the floor (ours).
+  - {name: C1, type: column, position: [1, 3], radius: 1, height: 2}
+  - {name: C2, type: column, position: [3, 0.5], radius: 0.7, height: 2.7}
+  - {name: C3, type: column, position: [5, 5], radius: 1, height: 1.7}
+  - {name: C4, type: column, position: [8, 3], radius: 1.2, height: 1.5}
+  - {name: C5, type: column, position: [8.5, 6], radius: 1, height: 2.5}
