@@ -17,7 +17,7 @@ option(AUVPLAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.
-set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward env nn rl eval viz io)
+set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io)
 set(AUVPLAN_MODULES "${AUVPLAN_ALL_MODULES}" CACHE STRING "Modules to build (developer option)")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
@@ -50,9 +50,7 @@ auvplan_set_warnings(auvplan)
 auvplan_set_optimisation(auvplan)
 
 # ---- CLI, tests, benchmarks ------------------------------------------------
-list(LENGTH AUVPLAN_MODULES _nm)
-list(LENGTH AUVPLAN_ALL_MODULES _nall)
-if(AUVPLAN_BUILD_APPS AND _nm EQUAL _nall)
+if(AUVPLAN_BUILD_APPS AND "io" IN_LIST AUVPLAN_MODULES)
   add_subdirectory(apps)
 endif()
 if(AUVPLAN_BUILD_TESTS)

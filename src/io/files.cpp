@@ -60,12 +60,6 @@ void make_directories(const std::string& path) {
   if (ec) throw IoError(path + ": cannot create the directory (" + ec.message() + ")");
 }
 
-int CsvTable::column(const std::string& name) const {
-  for (std::size_t i = 0; i < header.size(); ++i)
-    if (header[i] == name) return static_cast<int>(i);
-  return -1;
-}
-
 namespace {
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;
@@ -81,7 +75,7 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 }  // namespace
 
-CsvTable read_csv(const std::string& path) {
+CsvTable read_csv(const std::string& path, bool allow_infinite) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file for reading; check the path");
   CsvTable t;
@@ -104,9 +98,10 @@ CsvTable read_csv(const std::string& path) {
       const std::string& s = cells[c];
       double v = 0;
       const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (res.ec != std::errc() || res.ptr != s.data() + s.size() || !std::isfinite(v))
+      const bool parsed = res.ec == std::errc() && res.ptr == s.data() + s.size();
+      if (!parsed || std::isnan(v) || (!allow_infinite && !std::isfinite(v)))
         throw ConfigError(path + ":" + std::to_string(lineno) + ": column '" + t.header[c] + "': '" + s +
-                          "' is not a finite number");
+                          "' is not a " + (allow_infinite ? "number" : "finite number"));
       row[c] = v;
     }
     t.rows.push_back(std::move(row));
@@ -119,6 +114,24 @@ std::string resolve_relative(const std::string& base_file, const std::string& re
   const fs::path rel(relative);
   if (rel.is_absolute()) return relative;
   return (fs::path(base_file).parent_path() / rel).lexically_normal().string();
+}
+
+void write_csv(const std::string& path, const Table& table) {
+  AtomicFile f(path);
+  std::ostream& os = f.stream();
+  for (std::size_t c = 0; c < table.header.size(); ++c) os << (c ? "," : "") << table.header[c];
+  os << '\n';
+  char buf[64];
+  for (const auto& row : table.rows) {
+    for (std::size_t c = 0; c < row.size(); ++c) {
+      // Shortest representation that reads back to the same double.
+      const auto res = std::to_chars(buf, buf + sizeof buf, row[c]);
+      if (c) os << ',';
+      os.write(buf, res.ptr - buf);
+    }
+    os << '\n';
+  }
+  f.commit();
 }
 
 }  // namespace auvplan::io

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/core/table.hpp"
+
 namespace auvplan::io {
 
 /// Writes a file under a temporary name beside the target and renames it into
@@ -35,20 +37,21 @@ void write_file_atomic(const std::string& path, const std::string& content);
 void make_directories(const std::string& path);
 
 /// A numeric CSV table: a header row, then rows of numbers.
-struct CsvTable {
-  std::vector<std::string> header;
-  std::vector<std::vector<double>> rows;
-
-  /// Index of a column, or -1.
-  int column(const std::string& name) const;
-};
+using CsvTable = Table;
 
 /// Reads a numeric CSV with a header. Every row must have the header's width and
-/// only finite numbers; errors name the file, line and column (ConfigError).
-CsvTable read_csv(const std::string& path);
+/// only numbers, finite unless `allow_infinite` ("inf", "-inf"; never NaN);
+/// errors name the file, line and column (ConfigError).
+CsvTable read_csv(const std::string& path, bool allow_infinite = false);
 
 /// Path of `relative` interpreted against the folder holding `base_file`
 /// (absolute paths are returned unchanged).
 std::string resolve_relative(const std::string& base_file, const std::string& relative);
 
+}  // namespace auvplan::io
+
+namespace auvplan::io {
+/// Writes a table as CSV (header row, then one row per entry, shortest
+/// round-trip formatting) atomically.
+void write_csv(const std::string& path, const Table& table);
 }  // namespace auvplan::io

@@ -1,0 +1,64 @@
+// auvplan simulate: roll the vehicle forward from a scenario's start under a CSV
+// of commanded wrenches and write one row per step.
+
+#include <iostream>
+
+#include "auvplan/env/rollout.hpp"
+#include "auvplan/io/config.hpp"
+#include "auvplan/io/files.hpp"
+#include "command.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct SimulateArgs {
+  std::string scenario, actions, out, config;
+  bool through_contact = false;
+};
+
+std::vector<Vec4> read_actions(const std::string& path) {
+  const io::CsvTable t = io::read_csv(path);
+  const std::vector<std::string> need = {"tau_u", "tau_v", "tau_w", "tau_r"};
+  if (t.header != need) {
+    std::string got;
+    for (const auto& h : t.header) got += (got.empty() ? "" : ",") + h;
+    throw ConfigError(path + ":1: header is '" + got + "'; expected exactly tau_u,tau_v,tau_w,tau_r");
+  }
+  if (t.rows.empty()) throw ConfigError(path + ": no action rows after the header; expected at least one");
+  std::vector<Vec4> actions;
+  actions.reserve(t.rows.size());
+  for (const auto& r : t.rows) actions.emplace_back(r[0], r[1], r[2], r[3]);
+  return actions;
+}
+
+int run_simulate(const SimulateArgs& a) {
+  // Load and check everything before writing anything.
+  const io::ScenarioFile scenario = io::load_scenario(a.scenario);
+  io::RunConfig config;
+  if (!a.config.empty()) config = io::load_config(a.config);
+  const std::vector<Vec4> actions = read_actions(a.actions);
+
+  env::Simulator sim(config.vehicle, scenario.scenario);
+  const env::RolloutResult r = env::rollout(sim, actions, !a.through_contact);
+  io::write_csv(a.out, r.log);
+  std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << to_string(r.end)
+            << "; wrote " << r.log.rows.size() << " rows to " << a.out << '\n';
+  return r.end == env::RolloutEnd::non_finite ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+Command add_simulate(CLI::App& parent) {
+  auto* app = parent.add_subcommand("simulate", "Roll the vehicle forward under a CSV of commanded wrenches");
+  auto a = std::make_shared<SimulateArgs>();
+  app->add_option("--scenario", a->scenario, "Scenario YAML file")->required();
+  app->add_option("--actions", a->actions, "CSV with header tau_u,tau_v,tau_w,tau_r, one row per step")->required();
+  app->add_option("--out", a->out, "Output CSV (one row per step)")->required();
+  app->add_option("--config", a->config, "Config YAML for the vehicle (default: Table II values)");
+  app->add_flag("--through-contact", a->through_contact,
+                "Keep going after a collision or leaving the bounds (default: stop there)");
+  return {app, [a]() { return run_simulate(*a); }};
+}
+
+}  // namespace auvplan::cli

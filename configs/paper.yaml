@@ -1,0 +1,38 @@
+# The paper's vehicle and reward (Table II, Section IV-A) on its simulation scenario.
+# Every key is optional except where noted; absent keys take the documented defaults
+# (auvplan check-config configs/paper.yaml prints them all). SI units, radians.
+scenario: scenarios/paper_sim.yaml   # relative to this file
+seed: 1
+
+vehicle:                 # Table II (paper)
+  m_u: 11.5
+  m_v: 19.6
+  m_w: 19.6
+  i_r: 35.3
+  k_u: 16.0
+  k_v: 17.8
+  k_w: 25.6
+  k_r: 25.4
+  k_uu: 29.4
+  k_vv: 28.3
+  k_ww: 26.8
+  k_rr: 21.6
+  net_buoyancy: 0        # ours: neutrally buoyant
+  dt: 0.1                # ours: the paper does not print delta (docs/MODEL.md)
+  integrator: euler      # eq. (6)
+  hull:
+    size: [0.46, 0.34, 0.25]   # ours: BlueROV2-sized box, length x width x height
+
+thrusters:               # ours: BlueROV2-style vectored frame, T200 thrusters at 16 V
+  alpha: [0.785398163, 0.785398163, 0.785398163, 0.785398163]   # pi/4
+  f_min: [-40, -40, -40, -40, -40, -40]
+  f_max: [50, 50, 50, 50, 50, 50]
+  weights: [1, 1, 1, 1]
+  effort_penalty: 1.0e-4
+  solver: active_set
+
+reward:                  # eq. (20); Fig. 12 case 2 weights
+  k1: 0.7
+  k2: 0.01
+  k3: 10
+  snr_threshold_db: 25   # ours: the paper does not print SNR_th (docs/MODEL.md)

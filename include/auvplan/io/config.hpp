@@ -1,0 +1,55 @@
+#pragma once
+// Config and scenario files: YAML -> validated parameter structs, and back.
+//
+// A *scenario file* describes the water: start, target, buoys, obstacles, floor,
+// surface, bounds, sensing range and the acoustic channel (README, "Scenario
+// files"). A *config file* describes the vehicle and the run: vehicle dynamics,
+// hull, thrusters, sensors, reward, and which scenario to use (README, "Config
+// files"). Every problem throws ConfigError with one line
+// "file:line:col: key.path: what is wrong; expected ...".
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "auvplan/channel/channel_params.hpp"
+#include "auvplan/env/simulator.hpp"
+#include "auvplan/reward/reward.hpp"
+#include "auvplan/world/scenario.hpp"
+#include "auvplan/world/surface_grid.hpp"
+
+namespace auvplan::io {
+
+/// The content of a scenario file.
+struct ScenarioFile {
+  std::string path;                     // where it was read from ("" when parsed from text)
+  world::ScenarioParams scenario;
+  std::vector<std::string> buoy_names;  // one per scenario.buoys entry, may be empty strings
+  channel::ChannelParams channel;       // the simulated channel of eq. (2)
+};
+
+/// The content of a config file.
+struct RunConfig {
+  std::string path;
+  std::string scenario;        // scenario file as written in the config ("" when none)
+  std::string scenario_path;   // the same, resolved against the config file's folder
+  std::uint64_t seed = 1;      // master seed of the run
+  env::VehicleConfig vehicle;  // `vehicle` (with `vehicle.hull`) and `thrusters`
+  world::SurfaceGridParams surface;
+  reward::RewardParams reward;
+};
+
+/// What kind of file a YAML document is: a scenario has a `start` key.
+enum class FileKind { config, scenario };
+
+ScenarioFile load_scenario(const std::string& path);
+ScenarioFile parse_scenario(const std::string& yaml, const std::string& name);
+RunConfig load_config(const std::string& path);
+RunConfig parse_config(const std::string& yaml, const std::string& name);
+FileKind detect_file_kind(const std::string& path);
+
+/// The resolved values as YAML (what check-config prints and runs save).
+std::string to_yaml(const ScenarioFile& file);
+std::string to_yaml(const RunConfig& config);
+
+}  // namespace auvplan::io

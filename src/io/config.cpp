@@ -1,0 +1,97 @@
+#include "auvplan/io/config.hpp"
+
+#include "auvplan/io/files.hpp"
+#include "io/describe.hpp"
+#include "io/yaml_visitors.hpp"
+
+namespace auvplan::io {
+
+using detail::Need;
+using detail::Visitor;
+
+namespace {
+
+void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
+
+Issues prefixed(const Issues& in, const std::string& prefix) {
+  Issues out;
+  for (const Issue& i : in) out.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
+  return out;
+}
+
+void describe_scenario_file(Visitor& v, ScenarioFile& f) {
+  detail::describe(v, f.scenario, f.buoy_names);
+  v.section("channel", [&](Visitor& cv) { detail::describe(cv, f.channel); });
+}
+
+void describe_config(Visitor& v, RunConfig& c) {
+  v.text("scenario", c.scenario);
+  v.u64("seed", c.seed);
+  v.section("vehicle", [&](Visitor& vv) {
+    detail::describe(vv, c.vehicle.dynamics);
+    vv.section("hull", [&](Visitor& hv) { detail::describe(hv, c.vehicle.hull); });
+  });
+  v.section("thrusters", [&](Visitor& tv) { detail::describe(tv, c.vehicle.thrusters); });
+  v.section("surface_grid", [&](Visitor& sv) { detail::describe(sv, c.surface); });
+  v.section("reward", [&](Visitor& rv) { detail::describe(rv, c.reward); });
+}
+
+Issues validate_config(const RunConfig& c) {
+  Issues issues = env::validate(c.vehicle);
+  append(issues, prefixed(world::validate(c.surface), "surface_grid"));
+  append(issues, reward::validate(c.reward));
+  return issues;
+}
+
+Issues validate_scenario_file(const ScenarioFile& f) {
+  Issues issues = world::validate(f.scenario);
+  append(issues, channel::validate(f.channel));
+  return issues;
+}
+
+}  // namespace
+
+ScenarioFile parse_scenario(const std::string& yaml, const std::string& name) {
+  detail::SourceMap map{name, {}};
+  const YAML::Node root = detail::parse_yaml(yaml, name);
+  ScenarioFile f;
+  f.path = name;
+  detail::read_with(root, map, [&](Visitor& v) { describe_scenario_file(v, f); });
+  const Issues issues = validate_scenario_file(f);
+  if (!issues.empty()) detail::throw_issues(issues, map);
+  return f;
+}
+
+ScenarioFile load_scenario(const std::string& path) { return parse_scenario(detail::read_text_file(path), path); }
+
+RunConfig parse_config(const std::string& yaml, const std::string& name) {
+  detail::SourceMap map{name, {}};
+  const YAML::Node root = detail::parse_yaml(yaml, name);
+  RunConfig c;
+  c.path = name;
+  detail::read_with(root, map, [&](Visitor& v) { describe_config(v, c); });
+  if (!c.scenario.empty()) c.scenario_path = resolve_relative(name, c.scenario);
+  const Issues issues = validate_config(c);
+  if (!issues.empty()) detail::throw_issues(issues, map);
+  return c;
+}
+
+RunConfig load_config(const std::string& path) { return parse_config(detail::read_text_file(path), path); }
+
+FileKind detect_file_kind(const std::string& path) {
+  const YAML::Node root = detail::parse_yaml(detail::read_text_file(path), path);
+  if (!root.IsMap()) throw ConfigError(path + ": expected a YAML mapping at the top level");
+  return root["start"] ? FileKind::scenario : FileKind::config;
+}
+
+std::string to_yaml(const ScenarioFile& file) {
+  ScenarioFile copy = file;
+  return detail::write_with([&](Visitor& v) { describe_scenario_file(v, copy); });
+}
+
+std::string to_yaml(const RunConfig& config) {
+  RunConfig copy = config;
+  return detail::write_with([&](Visitor& v) { describe_config(v, copy); });
+}
+
+}  // namespace auvplan::io

@@ -1,0 +1,32 @@
+#pragma once
+// describe(Visitor&, T&) for every parameter struct the YAML files hold.
+
+#include <string>
+#include <vector>
+
+#include "auvplan/dynamics/vehicle_params.hpp"
+#include "auvplan/reward/reward.hpp"
+#include "auvplan/world/hull.hpp"
+#include "auvplan/world/scenario.hpp"
+#include "auvplan/world/scenario_generator.hpp"
+#include "auvplan/world/surface_grid.hpp"
+#include "io/visitor.hpp"
+
+namespace auvplan::io::detail {
+
+void describe(Visitor& v, dynamics::VehicleParams& p);
+void describe(Visitor& v, world::HullParams& p);
+void describe(Visitor& v, world::SurfaceGridParams& p);
+void describe(Visitor& v, world::ScenarioParams& s, std::vector<std::string>& buoy_names);
+void describe(Visitor& v, world::GeneratorParams& g);
+void describe(Visitor& v, reward::RewardParams& p);
+
+}  // namespace auvplan::io::detail
+
+#include "auvplan/channel/channel_params.hpp"
+#include "auvplan/thrusters/thruster_layout.hpp"
+
+namespace auvplan::io::detail {
+void describe(Visitor& v, channel::ChannelParams& p);
+void describe(Visitor& v, thrusters::ThrusterLayout& p);
+}  // namespace auvplan::io::detail
