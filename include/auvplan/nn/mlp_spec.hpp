@@ -1,0 +1,32 @@
+#pragma once
+// The shape of a multilayer perceptron: layer widths, activations, final-layer init range.
+
+#include <vector>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/nn/activation.hpp"
+
+namespace auvplan::nn {
+
+/// Inclusive upper bound on any layer width; keeps parameter counts and workspace sizes
+/// far from integer overflow.
+inline constexpr int kMaxLayerWidth = 1 << 20;
+
+/// Architecture of an MLP: input -> hidden[0] -> ... -> hidden[n-1] -> output.
+/// Every hidden layer uses `hidden_act`, the last layer `output_act`. With no hidden
+/// layers the network is the single layer input -> output.
+struct MlpSpec {
+  int input = 1;                            // input width, [1, kMaxLayerWidth]
+  std::vector<int> hidden;                  // hidden widths, each [1, kMaxLayerWidth]; may be empty
+  int output = 1;                           // output width, [1, kMaxLayerWidth]
+  Activation hidden_act = Activation::relu;     // activation of every hidden layer
+  Activation output_act = Activation::linear;   // activation of the last layer
+  double final_layer_init = 3e-3;           // last layer W, b ~ U(-v, v) (Lillicrap 2016), (0, 1]
+
+  bool operator==(const MlpSpec&) const = default;
+};
+
+/// Collects every problem of `spec`, with key paths such as "hidden[1]".
+Issues validate(const MlpSpec& spec);
+
+}  // namespace auvplan::nn

@@ -1,0 +1,122 @@
+// Images, PNG bytes and the atomic PNG writer.
+
+#include "auvplan/viz/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/core/rng.hpp"
+
+namespace auvplan::viz {
+namespace {
+
+namespace fs = std::filesystem;
+
+Image random_image(int w, int h, std::uint64_t seed) {
+  Rng rng(seed);
+  Image img;
+  img.width = w;
+  img.height = h;
+  img.bgr.resize(3 * static_cast<std::size_t>(w * h));
+  for (auto& b : img.bgr) b = static_cast<std::uint8_t>(rng.below(256));
+  return img;
+}
+
+// A fresh, empty directory for one test.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::path(AUVPLAN_TEST_TMP) / "viz" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+bool has_temporary(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) return true;
+  return false;
+}
+
+std::vector<std::uint8_t> read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(Image, AtReadsBgrBytesAsRgb) {
+  Image img;
+  img.width = 2;
+  img.height = 1;
+  img.bgr = {1, 2, 3, 30, 20, 10};
+  EXPECT_EQ(img.at(0, 0), (Color{3, 2, 1}));
+  EXPECT_EQ(img.at(1, 0), (Color{10, 20, 30}));
+  EXPECT_TRUE(img.well_formed());
+  img.bgr.pop_back();
+  EXPECT_FALSE(img.well_formed());
+}
+
+TEST(Png, RoundTripIsLosslessAndKeepsTheSize) {
+  const Image img = random_image(37, 23, 5);
+  const std::vector<std::uint8_t> png = encode_png(img);
+  ASSERT_GT(png.size(), 8u);
+  EXPECT_EQ(png[1], 'P');  // "\x89PNG" signature
+  EXPECT_EQ(png[2], 'N');
+  const Image back = decode_png(png);
+  EXPECT_EQ(back.width, 37);
+  EXPECT_EQ(back.height, 23);
+  EXPECT_EQ(back.bgr, img.bgr);
+}
+
+TEST(Png, MalformedInputIsReported) {
+  Image bad;
+  bad.width = 4;
+  bad.height = 4;
+  bad.bgr.resize(10);
+  EXPECT_THROW(encode_png(bad), ConfigError);
+  EXPECT_THROW(encode_png(Image{}), ConfigError);
+  EXPECT_THROW(decode_png({1, 2, 3, 4, 5}), IoError);
+  EXPECT_THROW(decode_png({}), IoError);
+}
+
+TEST(WritePng, WritesTheFileAndLeavesNoTemporary) {
+  const fs::path dir = scratch("write_ok");
+  const Image img = random_image(16, 9, 6);
+  const fs::path target = dir / "figure.png";
+  write_png(target.string(), img);
+  ASSERT_TRUE(fs::exists(target));
+  EXPECT_EQ(decode_png(read_bytes(target)).bgr, img.bgr);
+  EXPECT_FALSE(has_temporary(dir));
+  // Overwriting replaces the content.
+  const Image other = random_image(16, 9, 7);
+  write_png(target.string(), other);
+  EXPECT_EQ(decode_png(read_bytes(target)).bgr, other.bgr);
+  EXPECT_FALSE(has_temporary(dir));
+}
+
+TEST(WritePng, MissingDirectoryIsAnIoErrorNamingThePath) {
+  const fs::path dir = scratch("write_missing");
+  const std::string target = (dir / "no_such_dir" / "figure.png").string();
+  try {
+    write_png(target, random_image(4, 4, 1));
+    FAIL() << "expected IoError";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(target), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(has_temporary(dir));
+}
+
+TEST(WritePng, FailedRenameRemovesTheTemporary) {
+  // The target is a non-empty directory: the temporary is written beside it,
+  // then the rename fails and the temporary must go.
+  const fs::path dir = scratch("write_rename");
+  const fs::path target = dir / "figure.png";
+  fs::create_directories(target / "occupied");
+  EXPECT_THROW(write_png(target.string(), random_image(4, 4, 2)), IoError);
+  EXPECT_FALSE(has_temporary(dir));
+  EXPECT_TRUE(fs::is_directory(target));
+}
+
+}  // namespace
+}  // namespace auvplan::viz
