@@ -46,6 +46,9 @@ target_link_libraries(auvplan
   PRIVATE fcl NLopt::nlopt ${OpenCV_LIBS} yaml-cpp)
 target_include_directories(auvplan SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(auvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# OpenCV drags in ~240 shared libraries; a program that uses no OpenCV-backed
+# part of the library should not pay their load time (about 1 s per process).
+target_link_options(auvplan INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:LINKER:--as-needed>)
 auvplan_set_warnings(auvplan)
 auvplan_set_optimisation(auvplan)
 

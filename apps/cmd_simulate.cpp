@@ -1,9 +1,10 @@
 // auvplan simulate: roll the vehicle forward from a scenario's start under a CSV
 // of commanded wrenches and write one row per step.
 
+#include <algorithm>
 #include <iostream>
 
-#include "auvplan/env/rollout.hpp"
+#include "auvplan/env/episode_log.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/files.hpp"
 #include "command.hpp"
@@ -15,6 +16,7 @@ namespace {
 struct SimulateArgs {
   std::string scenario, actions, out, config;
   bool through_contact = false;
+  std::uint64_t seed = 1;
 };
 
 std::vector<Vec4> read_actions(const std::string& path) {
@@ -39,12 +41,16 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.config.empty()) config = io::load_config(a.config);
   const std::vector<Vec4> actions = read_actions(a.actions);
 
-  env::Simulator sim(config.vehicle, scenario.scenario);
-  const env::RolloutResult r = env::rollout(sim, actions, !a.through_contact);
+  env::EnvParams params = config.env;
+  // An open-loop run is not bound by a training episode's step limit.
+  params.max_steps = std::max<int>(params.max_steps, static_cast<int>(actions.size()));
+  env::AuvEnv environment(config.vehicle, scenario.scenario, scenario.channel, params);
+  const env::RolloutResult r = env::rollout(environment, a.seed, actions, scenario.buoy_names, a.through_contact);
   io::write_csv(a.out, r.log);
-  std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << to_string(r.end)
-            << "; wrote " << r.log.rows.size() << " rows to " << a.out << '\n';
-  return r.end == env::RolloutEnd::non_finite ? kExitFailure : kExitOk;
+  const std::string why = r.end == env::EpisodeEnd::running ? "the last action" : to_string(r.end);
+  std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << why << "; wrote "
+            << r.log.rows.size() << " rows to " << a.out << '\n';
+  return r.end == env::EpisodeEnd::non_finite ? kExitFailure : kExitOk;
 }
 
 }  // namespace
@@ -56,6 +62,7 @@ Command add_simulate(CLI::App& parent) {
   app->add_option("--actions", a->actions, "CSV with header tau_u,tau_v,tau_w,tau_r, one row per step")->required();
   app->add_option("--out", a->out, "Output CSV (one row per step)")->required();
   app->add_option("--config", a->config, "Config YAML for the vehicle (default: Table II values)");
+  app->add_option("--seed", a->seed, "Seed of the channel's shadowing and the survey (default 1)");
   app->add_flag("--through-contact", a->through_contact,
                 "Keep going after a collision or leaving the bounds (default: stop there)");
   return {app, [a]() { return run_simulate(*a); }};

@@ -11,19 +11,24 @@
 // does the same products with plain Eigen expressions, for reference.
 // Counters: FLOP/s counts 2 m n k per product (matrix products only).
 
+// gemm.hpp first: it brings in Eigen with a diagnostic guard (see there).
+// clang-format off
+#include "nn/gemm.hpp"
+// clang-format on
+
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <ctime>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "auvplan/nn/adam.hpp"
 #include "auvplan/nn/loss.hpp"
 #include "auvplan/nn/mlp.hpp"
 #include "auvplan/nn/soft_update.hpp"
-#include "nn/gemm.hpp"
 
 namespace {
 
@@ -68,13 +73,15 @@ MatrixXf random(Rng& rng, Index r, Index c) {
 // Multiply-adds x 2 of a forward pass of `net` on `batch` columns.
 double forward_flops(const Mlp& net, Index batch) {
   double f = 0;
-  for (int l = 0; l < net.num_layers(); ++l) f += 2.0 * net.layer_inputs(l) * net.layer_outputs(l) * batch;
+  for (int l = 0; l < net.num_layers(); ++l)
+    f += 2.0 * net.layer_inputs(l) * net.layer_outputs(l) * batch;
   return f;
 }
 
 void set_flops(benchmark::State& state, double flops_per_iteration) {
   state.counters["FLOP/s"] =
-      benchmark::Counter(flops_per_iteration, benchmark::Counter::kIsIterationInvariantRate, benchmark::Counter::kIs1000);
+      benchmark::Counter(flops_per_iteration, benchmark::Counter::kIsIterationInvariantRate,
+                         benchmark::Counter::kIs1000);
 }
 
 // ---- forward + backward of one network -------------------------------------------------
@@ -209,8 +216,8 @@ struct Ddpg {
     mse_loss(wc.output(), y, &dq);
     critic.backward(dq, wc, &g_critic, nullptr);
     if (fused) {
-      critic_opt.step_and_soft_update(critic.mutable_parameters(), g_critic, critic_target.mutable_parameters(),
-                                      0.005);
+      critic_opt.step_and_soft_update(critic.mutable_parameters(), g_critic,
+                                      critic_target.mutable_parameters(), 0.005);
     } else {
       critic_opt.step(critic.mutable_parameters(), g_critic);
       soft_update(critic_target, critic, 0.005);
@@ -224,7 +231,8 @@ struct Ddpg {
     critic.backward_input_rows(dq_actor, wc, kObs, kAct, &da, nullptr);
     actor.backward(da, wa, &g_actor, nullptr);
     if (fused) {
-      actor_opt.step_and_soft_update(actor.mutable_parameters(), g_actor, actor_target.mutable_parameters(), 0.005);
+      actor_opt.step_and_soft_update(actor.mutable_parameters(), g_actor,
+                                     actor_target.mutable_parameters(), 0.005);
     } else {
       actor_opt.step(actor.mutable_parameters(), g_actor);
       soft_update(actor_target, actor, 0.005);
@@ -257,7 +265,8 @@ class DdpgProducts {
 
   double flops() const {
     double f = 0;
-    for (const Call& c : calls_) f += 2.0 * double(c.a.op_rows()) * double(c.b.op_cols()) * double(c.a.op_cols());
+    for (const Call& c : calls_)
+      f += 2.0 * double(c.a.op_rows()) * double(c.b.op_cols()) * double(c.a.op_cols());
     return f;
   }
   std::size_t count() const { return calls_.size(); }
@@ -275,7 +284,8 @@ class DdpgProducts {
   void forward(const Mlp& net, MlpWorkspace& ws) {
     for (int l = 0; l < net.num_layers(); ++l) {
       const Index in = net.layer_inputs(l), out = net.layer_outputs(l);
-      calls_.push_back({{net.W(l).data(), out, in, out}, {act(ws, l), in, kBatch, in}, act(ws, l + 1), out});
+      calls_.push_back(
+          {{net.W(l).data(), out, in, out}, {act(ws, l), in, kBatch, in}, act(ws, l + 1), out});
     }
   }
 
@@ -289,15 +299,19 @@ class DdpgProducts {
       const Index in = net.layer_inputs(l), out = net.layer_outputs(l);
       const Op dZ{dz, out, kBatch, out};
       if (grad != nullptr)
-        calls_.push_back({dZ, {act(ws, l), in, kBatch, in, true}, grad->data() + net.weight_offset(l), out});
+        calls_.push_back(
+            {dZ, {act(ws, l), in, kBatch, in, true}, grad->data() + net.weight_offset(l), out});
       if (l > 0) {
         const int next = cur == 0 ? 1 : 0;
-        float* g = scratch_[static_cast<std::size_t>(scratch_set)][static_cast<std::size_t>(next)].data();
+        float* g =
+            scratch_[static_cast<std::size_t>(scratch_set)][static_cast<std::size_t>(next)].data();
         calls_.push_back({{net.W(l).data(), out, in, out, true}, dZ, g, in});
         dz = g;
         cur = next;
       } else if (slice_rows > 0) {
-        calls_.push_back({{net.W(l).data() + slice_begin * out, out, slice_rows, out, true}, dZ, slice_.data(),
+        calls_.push_back({{net.W(l).data() + slice_begin * out, out, slice_rows, out, true},
+                          dZ,
+                          slice_.data(),
                           slice_rows});
       }
     }
@@ -338,6 +352,37 @@ void BM_DdpgStepGemmOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_DdpgStepGemmOnly);
 
+// Robust ratio on a shared machine: alternate one DDPG step and its products alone, time
+// each with the thread's CPU clock and compare the fastest of each kind. The minimum of
+// many runs is what the code costs when no other process disturbs caches or the core.
+double thread_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+void BM_DdpgStepOverGemmRatio(benchmark::State& state) {
+  Ddpg d;
+  d.step(true);
+  DdpgProducts products(d);
+  products.run();
+  double best_step = 1e30, best_gemm = 1e30;
+  for (auto _ : state) {
+    const double t0 = thread_seconds();
+    d.step(true);
+    const double t1 = thread_seconds();
+    products.run();
+    const double t2 = thread_seconds();
+    benchmark::ClobberMemory();
+    best_step = std::min(best_step, t1 - t0);
+    best_gemm = std::min(best_gemm, t2 - t1);
+  }
+  state.counters["step_min_us"] = best_step * 1e6;
+  state.counters["gemm_min_us"] = best_gemm * 1e6;
+  state.counters["ratio"] = best_step / best_gemm;
+}
+BENCHMARK(BM_DdpgStepOverGemmRatio)->MinTime(5.0);
+
 // The same shapes with plain Eigen products on private operands (no memory reuse), for
 // reference: what `C.noalias() = A * B` achieves without the arena.
 void BM_DdpgStepEigenProducts(benchmark::State& state) {
@@ -361,13 +406,20 @@ void BM_DdpgStepEigenProducts(benchmark::State& state) {
   fwd(S, A);
   fwd(C, 1);
   fwd(C, 1);
-  shapes.insert(shapes.end(), {{1, H, B, false, true}, {H, B, 1, true, false}, {H, H, B, false, true},
-                               {H, B, H, true, false}, {H, C, B, false, true}});
+  shapes.insert(shapes.end(), {{1, H, B, false, true},
+                               {H, B, 1, true, false},
+                               {H, H, B, false, true},
+                               {H, B, H, true, false},
+                               {H, C, B, false, true}});
   fwd(S, A);
   fwd(C, 1);
-  shapes.insert(shapes.end(), {{H, B, 1, true, false}, {H, B, H, true, false}, {A, B, H, true, false}});
-  shapes.insert(shapes.end(), {{A, H, B, false, true}, {H, B, A, true, false}, {H, H, B, false, true},
-                               {H, B, H, true, false}, {H, S, B, false, true}});
+  shapes.insert(shapes.end(),
+                {{H, B, 1, true, false}, {H, B, H, true, false}, {A, B, H, true, false}});
+  shapes.insert(shapes.end(), {{A, H, B, false, true},
+                               {H, B, A, true, false},
+                               {H, H, B, false, true},
+                               {H, B, H, true, false},
+                               {H, S, B, false, true}});
   double flops = 0;
   for (const Shape& p : shapes) {
     as.push_back(p.ta ? random(rng, p.k, p.m) : random(rng, p.m, p.k));

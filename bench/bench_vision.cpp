@@ -24,8 +24,10 @@ std::vector<ObstacleShape> paper_obstacles() {
   std::vector<ObstacleShape> o;
   o.push_back(ObstacleShape::sphere(Vec3(3, 7, -1.3), 1.0));
   o.push_back(ObstacleShape::sphere(Vec3(8, 3, -0.3), 1.2));
-  const double columns[5][4] = {{1, 3, 1, 2}, {3, 0.5, 0.7, 2.7}, {5, 5, 1, 1.7}, {8, 3, 1.2, 1.5}, {8.5, 6, 1, 2.5}};
-  for (const auto& c : columns) o.push_back(ObstacleShape::column(Vec3(c[0], c[1], -4.0), c[2], c[3]));
+  const double columns[5][4] = {
+      {1, 3, 1, 2}, {3, 0.5, 0.7, 2.7}, {5, 5, 1, 1.7}, {8, 3, 1.2, 1.5}, {8.5, 6, 1, 2.5}};
+  for (const auto& c : columns)
+    o.push_back(ObstacleShape::column(Vec3(c[0], c[1], -4.0), c[2], c[3]));
   return o;
 }
 
@@ -42,7 +44,8 @@ void BM_ParallaxPaperScenario(benchmark::State& state) {
   vision::ParallaxWorkspace ws;
   std::vector<vision::ObstacleParallax> out(points.size());
   for (auto _ : state) {
-    for (std::size_t i = 0; i < points.size(); ++i) vision::compute_parallax(rig, kPose, points[i], ws, out[i]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      vision::compute_parallax(rig, kPose, points[i], ws, out[i]);
     benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
@@ -62,7 +65,8 @@ BENCHMARK(BM_ParallaxPaperScenario);
 Eigen::Matrix3Xd random_points(Eigen::Index n) {
   auvplan::Rng rng(7);
   Eigen::Matrix3Xd p(3, n);
-  for (Eigen::Index j = 0; j < n; ++j) p.col(j) = Vec3(rng.uniform(0.3, 6.0), rng.uniform(-3, 3), rng.uniform(-2, 2));
+  for (Eigen::Index j = 0; j < n; ++j)
+    p.col(j) = Vec3(rng.uniform(0.3, 6.0), rng.uniform(-3, 3), rng.uniform(-2, 2));
   return p;
 }
 
@@ -75,8 +79,9 @@ void BM_ParallaxRandomPoints(benchmark::State& state) {
     vision::compute_parallax(rig, Vec4(0, 0, 0, 0), p, ws, out);
     benchmark::DoNotOptimize(out);
   }
-  state.counters["ns_per_point"] = benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
-                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ParallaxRandomPoints)->Arg(256)->Arg(2000)->Arg(20000);
 
@@ -93,8 +98,9 @@ void BM_ParallaxDistorted(benchmark::State& state) {
     vision::compute_parallax(rig, Vec4(0, 0, 0, 0), p, ws, out);
     benchmark::DoNotOptimize(out);
   }
-  state.counters["ns_per_point"] = benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
-                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ParallaxDistorted);
 
@@ -108,8 +114,9 @@ void BM_ParallaxReferencePerPoint(benchmark::State& state) {
       best = std::max(best, vision::point_parallax(rig, Vec4(0, 0, 0, 0), p.col(j)).theta_h);
     benchmark::DoNotOptimize(best);
   }
-  state.counters["ns_per_point"] = benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
-                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ParallaxReferencePerPoint);
 
@@ -117,12 +124,15 @@ BENCHMARK(BM_ParallaxReferencePerPoint);
 // with Eigen array expressions, for comparison with the library's loop.
 struct EigenArrayScratch {
   Eigen::ArrayXd x, y, z, inv, xa, xb, yh, key, t1, t2;
-  explicit EigenArrayScratch(Eigen::Index n) : x(n), y(n), z(n), inv(n), xa(n), xb(n), yh(n), key(n), t1(n), t2(n) {}
+  explicit EigenArrayScratch(Eigen::Index n)
+      : x(n), y(n), z(n), inv(n), xa(n), xb(n), yh(n), key(n), t1(n), t2(n) {}
 };
 
-double eigen_array_theta_h(const vision::StereoRig& rig, const Eigen::Matrix3Xd& p, EigenArrayScratch& s) {
+double eigen_array_theta_h(const vision::StereoRig& rig, const Eigen::Matrix3Xd& p,
+                           EigenArrayScratch& s) {
   const auto& k = rig.intrinsics();
-  const double hb = 0.5 * rig.params().baseline_h, b2 = rig.params().baseline_h * rig.params().baseline_h;
+  const double hb = 0.5 * rig.params().baseline_h,
+               b2 = rig.params().baseline_h * rig.params().baseline_h;
   const double u2 = rig.params().max_visible_distance * rig.params().max_visible_distance;
   const double inf = std::numeric_limits<double>::infinity();
   s.x = p.row(0).transpose().array() - rig.params().mount_x;
@@ -138,8 +148,9 @@ double eigen_array_theta_h(const vision::StereoRig& rig, const Eigen::Matrix3Xd&
   // Masking needs select, which Eigen 3.4 does not vectorise.
   s.t1 = k.cx + k.f_px * s.xa;
   s.t2 = k.cx + k.f_px * s.xb;
-  s.key = ((s.x > 0) && (s.x.square() + s.y.square() + s.z.square() <= u2) && (s.t1 >= 0) && (s.t1 < k.width) &&
-           (s.t2 >= 0) && (s.t2 < k.width) && (k.cy + k.f_px * s.yh >= 0) && (k.cy + k.f_px * s.yh < k.height))
+  s.key = ((s.x > 0) && (s.x.square() + s.y.square() + s.z.square() <= u2) && (s.t1 >= 0) &&
+           (s.t1 < k.width) && (s.t2 >= 0) && (s.t2 < k.width) && (k.cy + k.f_px * s.yh >= 0) &&
+           (k.cy + k.f_px * s.yh < k.height))
               .select(s.key, inf);
   const double best = s.key.minCoeff();
   return best < inf ? std::atan2(1.0, std::copysign(std::sqrt(std::abs(best)), best)) : 0.0;
@@ -156,8 +167,9 @@ void BM_ParallaxEigenArrays(benchmark::State& state) {
   no_window.window = vision::ParallaxWindow::none;
   vision::compute_parallax(vision::StereoRig(no_window), Vec4(0, 0, 0, 0), p, ws, out);
   state.counters["abs_diff_vs_library"] = std::abs(eigen_array_theta_h(rig, p, s) - out.theta_h);
-  state.counters["ns_per_point"] = benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
-                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_point"] =
+      benchmark::Counter(static_cast<double>(p.cols()) * state.iterations(),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ParallaxEigenArrays);
 
@@ -173,7 +185,7 @@ BENCHMARK(BM_SonarPaperScenario);
 
 // One column whose nearest in-cone point is on the cone surface (the slow path).
 void BM_SonarColumnConeBoundary(benchmark::State& state) {
-  const ObstacleShape c = ObstacleShape::column(Vec3(5.0, 2.0, -3.0), 1.0, 2.0);
+  const ObstacleShape c = ObstacleShape::column(Vec3(5.0, 2.0, -2.5), 1.0, 2.0);
   for (auto _ : state)
     benchmark::DoNotOptimize(vision::cone_range(c, Vec3(0, 0, 0), 0.0, auvplan::deg_to_rad(15.0)));
   state.counters["range_m"] = vision::cone_range(c, Vec3(0, 0, 0), 0.0, auvplan::deg_to_rad(15.0));

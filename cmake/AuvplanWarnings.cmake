@@ -3,6 +3,8 @@ function(auvplan_set_warnings target)
   # GCC 12 reports a false "maybe uninitialized" inside its own avx512fintrin.h
   # when Eigen's AVX-512 kernels are inlined (GCC bug 105593); nothing of ours is involved.
   target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  # Likewise a false -Wrestrict on std::string concatenation at -O3 (GCC bug 105329).
+  target_compile_options(${target} PRIVATE -Wno-restrict)
   if(AUVPLAN_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -1,25 +1,31 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per module: tests/<m>/*_test.cpp are quick (label unit);
-# tests/<m>/*_slow_test.cpp are long-running (label slow) and stay out of the quick suite.
+# One test executable per module and kind: tests/<m>/*_test.cpp are quick (label
+# unit); *_slow_test.cpp are long-running (label slow); *_learning_test.cpp train a
+# policy to a stated return (label learning). Only `unit` is the quick suite.
 file(GLOB AUVPLAN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 foreach(m IN LISTS AUVPLAN_MODULES)
   file(GLOB _all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_test.cpp)
   file(GLOB _slow CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_slow_test.cpp)
+  file(GLOB _learning CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_learning_test.cpp)
   set(_quick ${_all})
-  if(_slow)
-    list(REMOVE_ITEM _quick ${_slow})
-  endif()
-  foreach(kind quick slow)
+  foreach(_f IN LISTS _slow _learning)
+    list(REMOVE_ITEM _quick ${_f})
+  endforeach()
+  foreach(kind quick slow learning)
     if(kind STREQUAL "quick")
       set(_files ${_quick})
       set(_label unit)
       set(_exe auvplan_${m}_tests)
-    else()
+    elseif(kind STREQUAL "slow")
       set(_files ${_slow})
       set(_label slow)
       set(_exe auvplan_${m}_slow_tests)
+    else()
+      set(_files ${_learning})
+      set(_label learning)
+      set(_exe auvplan_${m}_learning_tests)
     endif()
     if(NOT _files)
       continue()
@@ -30,7 +36,7 @@ foreach(m IN LISTS AUVPLAN_MODULES)
     target_compile_definitions(${_exe} PRIVATE
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVPLAN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     auvplan_set_warnings(${_exe})
-    gtest_discover_tests(${_exe} PROPERTIES LABELS "${_label};${m}" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
 

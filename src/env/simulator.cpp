@@ -51,6 +51,11 @@ void Simulator::reset(const dynamics::VehicleState& state) {
   update_contacts();
 }
 
+void Simulator::restore(const dynamics::VehicleState& state, int steps) {
+  reset(state);
+  steps_ = steps;
+}
+
 bool Simulator::in_bounds(const Vec3& p) const noexcept {
   return (p.array() >= scenario_.bounds.min.array()).all() && (p.array() <= scenario_.bounds.max.array()).all();
 }

@@ -13,12 +13,6 @@ namespace {
 
 void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
 
-Issues prefixed(const Issues& in, const std::string& prefix) {
-  Issues out;
-  for (const Issue& i : in) out.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
-  return out;
-}
-
 void describe_scenario_file(Visitor& v, ScenarioFile& f) {
   detail::describe(v, f.scenario, f.buoy_names);
   v.section("channel", [&](Visitor& cv) { detail::describe(cv, f.channel); });
@@ -32,14 +26,12 @@ void describe_config(Visitor& v, RunConfig& c) {
     vv.section("hull", [&](Visitor& hv) { detail::describe(hv, c.vehicle.hull); });
   });
   v.section("thrusters", [&](Visitor& tv) { detail::describe(tv, c.vehicle.thrusters); });
-  v.section("surface_grid", [&](Visitor& sv) { detail::describe(sv, c.surface); });
-  v.section("reward", [&](Visitor& rv) { detail::describe(rv, c.reward); });
+  detail::describe(v, c.env);
 }
 
 Issues validate_config(const RunConfig& c) {
   Issues issues = env::validate(c.vehicle);
-  append(issues, prefixed(world::validate(c.surface), "surface_grid"));
-  append(issues, reward::validate(c.reward));
+  append(issues, env::validate(c.env));
   return issues;
 }
 

@@ -133,6 +133,12 @@ void MapReader::fail(const std::string& key, const std::string& message) const {
   throw ConfigError(map_.where(mark) + ": " + join(key) + ": " + message);
 }
 
+void MapReader::fail_value(const std::string& key, const std::string& message) const {
+  const auto it = map_.marks.find(join(key));
+  if (it == map_.marks.end()) fail(key, message);
+  throw ConfigError(map_.where(it->second) + ": " + join(key) + ": " + message);
+}
+
 void MapReader::fail_at(const YAML::Node& n, const std::string& path, const std::string& message) const {
   const YAML::Mark mark = n ? n.Mark() : map_.find(path);
   throw ConfigError(map_.where(mark) + ": " + path + ": " + message);

@@ -80,6 +80,8 @@ class MapReader {
   void finish();
 
   [[noreturn]] void fail(const std::string& key, const std::string& message) const;
+  /// Like fail(), but placed at the key's value when it was read.
+  [[noreturn]] void fail_value(const std::string& key, const std::string& message) const;
   const std::string& path() const { return path_; }
   SourceMap& source() { return map_; }
   std::string join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

@@ -8,7 +8,7 @@ void ReadVisitor::vec(const std::string& k, double* data, int n, Need need) {
   std::vector<double> v(data, data + n);
   get(k, v, need);
   if (static_cast<int>(v.size()) != n)
-    r_.fail(k, "has " + std::to_string(v.size()) + " numbers; expected a list of " + std::to_string(n));
+    r_.fail_value(k, "has " + std::to_string(v.size()) + " numbers; expected a list of " + std::to_string(n));
   std::copy(v.begin(), v.end(), data);
 }
 
@@ -24,7 +24,7 @@ void ReadVisitor::choice(const std::string& k, std::string& token, const std::ve
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
     const std::string near = nearest_key(s, choices);
-    r_.fail(k, "unknown value '" + s + "'; expected one of " + list + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    r_.fail_value(k, "unknown value '" + s + "'; expected one of " + list + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
   token = s;
 }

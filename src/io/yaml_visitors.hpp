@@ -24,7 +24,7 @@ class ReadVisitor final : public Visitor {
   void items(const std::string& k, std::size_t& count, const std::function<void(Visitor&, std::size_t)>& fn,
              Need n) override;
   bool has(const std::string& k) const override { return r_.has(k); }
-  [[noreturn]] void fail(const std::string& k, const std::string& message) override { r_.fail(k, message); }
+  [[noreturn]] void fail(const std::string& k, const std::string& message) override { r_.fail_value(k, message); }
 
  private:
   template <class T>

@@ -13,8 +13,6 @@ namespace {
 // Elements per block: the four streams of a block (p, g, m, v) stay in L1 while the
 // three passes over it run, so the update costs one trip through memory, not three.
 constexpr Eigen::Index kBlock = 1024;
-template <class T>
-constexpr Eigen::Index kFloatsPerLine = 64 / sizeof(T);
 
 }  // namespace
 
@@ -27,7 +25,8 @@ Issues validate(const AdamParams& params) {
     sink.add("beta1", "must be in [0, 1), got " + IssueSink::num(params.beta1));
   if (!(params.beta2 >= 0.0 && params.beta2 < 1.0))
     sink.add("beta2", "must be in [0, 1), got " + IssueSink::num(params.beta2));
-  if (!(params.eps > 0.0 && params.eps < 1.0)) sink.add("eps", "must be in (0, 1), got " + IssueSink::num(params.eps));
+  if (!(params.eps > 0.0 && params.eps < 1.0))
+    sink.add("eps", "must be in (0, 1), got " + IssueSink::num(params.eps));
   sink.non_negative("max_grad_norm", params.max_grad_norm);
   return issues;
 }
@@ -52,21 +51,24 @@ AdamStepResult AdamT<T>::step(Eigen::Ref<Vec> params, const Eigen::Ref<const Vec
 }
 
 template <class T>
-AdamStepResult AdamT<T>::step_and_soft_update(Eigen::Ref<Vec> params, const Eigen::Ref<const Vec>& grad,
+AdamStepResult AdamT<T>::step_and_soft_update(Eigen::Ref<Vec> params,
+                                              const Eigen::Ref<const Vec>& grad,
                                               Eigen::Ref<Vec> target, double rho) noexcept {
-  AUVPLAN_CHECK(target.size() == m_.size(),
-                "AdamT::step_and_soft_update: target has " << target.size() << " entries, expected " << m_.size());
-  AUVPLAN_CHECK(rho >= 0.0 && rho <= 1.0, "AdamT::step_and_soft_update: rho must be in [0, 1], got " << rho);
+  AUVPLAN_CHECK(target.size() == m_.size(), "AdamT::step_and_soft_update: target has "
+                                                << target.size() << " entries, expected "
+                                                << m_.size());
+  AUVPLAN_CHECK(rho >= 0.0 && rho <= 1.0,
+                "AdamT::step_and_soft_update: rho must be in [0, 1], got " << rho);
   return step_impl(params, grad, target.data(), rho);
 }
 
 template <class T>
-AdamStepResult AdamT<T>::step_impl(Eigen::Ref<Vec> params, const Eigen::Ref<const Vec>& grad, T* target,
-                                   double rho) noexcept {
+AdamStepResult AdamT<T>::step_impl(Eigen::Ref<Vec> params, const Eigen::Ref<const Vec>& grad,
+                                   T* target, double rho) noexcept {
   const Eigen::Index n = m_.size();
   AUVPLAN_CHECK(params.size() == n && grad.size() == n,
-                "AdamT::step: expected " << n << " parameters and gradients, got " << params.size() << " and "
-                                         << grad.size());
+                "AdamT::step: expected " << n << " parameters and gradients, got " << params.size()
+                                         << " and " << grad.size());
   AdamStepResult result;
 
   // Global-norm clipping as torch.nn.utils.clip_grad_norm_: scale by max / (||g|| + 1e-6)
@@ -98,18 +100,6 @@ AdamStepResult AdamT<T>::step_impl(Eigen::Ref<Vec> params, const Eigen::Ref<cons
 
   for (Eigen::Index i = 0; i < n; i += kBlock) {
     const Eigen::Index len = std::min(kBlock, n - i);
-    // The hardware prefetchers stop at 4 KiB pages, which is one block per stream; ask for
-    // the next block of every stream while this one is computed.
-    if (i + kBlock < n) {
-      const Eigen::Index next = i + kBlock, len_next = std::min(kBlock, n - next);
-      for (Eigen::Index k = 0; k < len_next; k += kFloatsPerLine<T>) {
-        __builtin_prefetch(m_.data() + next + k, 1);
-        __builtin_prefetch(v_.data() + next + k, 1);
-        __builtin_prefetch(params.data() + next + k, 1);
-        __builtin_prefetch(grad.data() + next + k, 0);
-        if (target != nullptr) __builtin_prefetch(target + next + k, 1);
-      }
-    }
     auto m = m_.segment(i, len).array();
     auto v = v_.segment(i, len).array();
     auto p = params.segment(i, len).array();
@@ -137,15 +127,17 @@ void AdamT<T>::reset() noexcept {
 
 template <class T>
 void AdamT<T>::set_learning_rate(double lr) {
-  AUVPLAN_CHECK(std::isfinite(lr) && lr > 0.0, "AdamT::set_learning_rate: lr must be > 0, got " << lr);
+  AUVPLAN_CHECK(std::isfinite(lr) && lr > 0.0,
+                "AdamT::set_learning_rate: lr must be > 0, got " << lr);
   params_.lr = lr;
 }
 
 template <class T>
-void AdamT<T>::set_state(const Eigen::Ref<const Vec>& m, const Eigen::Ref<const Vec>& v, std::int64_t t) {
+void AdamT<T>::set_state(const Eigen::Ref<const Vec>& m, const Eigen::Ref<const Vec>& v,
+                         std::int64_t t) {
   AUVPLAN_CHECK(m.size() == m_.size() && v.size() == v_.size(),
-                "AdamT::set_state: expected moments of " << m_.size() << " entries, got " << m.size() << " and "
-                                                         << v.size());
+                "AdamT::set_state: expected moments of " << m_.size() << " entries, got "
+                                                         << m.size() << " and " << v.size());
   AUVPLAN_CHECK(t >= 0, "AdamT::set_state: negative step count " << t);
   m_ = m;
   v_ = v;

@@ -13,7 +13,24 @@
 
 #include <algorithm>
 
+// GCC 12 with -fsanitize=address reports the _mm512_undefined_ps() inside its own AVX-512
+// header as -Wuninitialized once Eigen's packing transposes are inlined here. GCC keys
+// diagnostics to the header's location, so this silences only that header, and only when
+// this file is the first to bring in Eigen (mlp.cpp includes it first for that reason).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wuninitialized"
 #include <Eigen/Core>
+#pragma GCC diagnostic pop
+#else
+#include <Eigen/Core>
+#endif
+
+// The internal entry points below have this signature in Eigen 3.4 only; a newer Eigen
+// must be checked (and this assertion moved) before the build may proceed.
+static_assert(
+    EIGEN_WORLD_VERSION == 3 && EIGEN_MAJOR_VERSION == 4,
+    "nn/gemm.hpp calls Eigen 3.4 internals (general_matrix_matrix_product, level3_blocking)");
 
 namespace auvplan::nn::detail {
 
@@ -49,7 +66,8 @@ class ArenaBlocking : public Eigen::internal::level3_blocking<T, T> {
     this->m_mc = m;
     this->m_nc = n;
     this->m_kc = k;
-    Eigen::internal::computeProductBlockingSizes<T, T, 1>(this->m_kc, this->m_mc, this->m_nc, Eigen::Index(1));
+    Eigen::internal::computeProductBlockingSizes<T, T, 1>(this->m_kc, this->m_mc, this->m_nc,
+                                                          Eigen::Index(1));
     // Sizes as general_matrix_matrix_product::run computes them (kc*mc, kc*nc).
     const Eigen::Index size_a = this->m_kc * std::min(m, this->m_mc);
     const Eigen::Index size_b = this->m_kc * std::min(n, this->m_nc);
@@ -61,27 +79,34 @@ class ArenaBlocking : public Eigen::internal::level3_blocking<T, T> {
 };
 
 template <class T, int OrderA, int OrderB>
-inline void gebp_run(Eigen::Index m, Eigen::Index n, Eigen::Index k, const T* a, Eigen::Index lda, const T* b,
-                     Eigen::Index ldb, T* c, Eigen::Index ldc, T alpha, GemmArena<T>& arena) {
+inline void gebp_run(Eigen::Index m, Eigen::Index n, Eigen::Index k, const T* a, Eigen::Index lda,
+                     const T* b, Eigen::Index ldb, T* c, Eigen::Index ldc, T alpha,
+                     GemmArena<T>& arena) {
   ArenaBlocking<T> blocking(m, n, k, arena);
-  Eigen::internal::general_matrix_matrix_product<Eigen::Index, T, OrderA, false, T, OrderB, false, Eigen::ColMajor,
-                                                 1>::run(m, n, k, a, lda, b, ldb, c, 1, ldc, alpha, blocking);
+  Eigen::internal::general_matrix_matrix_product<Eigen::Index, T, OrderA, false, T, OrderB, false,
+                                                 Eigen::ColMajor, 1>::run(m, n, k, a, lda, b, ldb,
+                                                                          c, 1, ldc, alpha,
+                                                                          blocking);
 }
 
 /// C += alpha op(A) op(B) through the blocked kernel; C is m x n column-major with ldc.
 template <class T>
-inline void gebp_acc(const GemmOperand<T>& A, const GemmOperand<T>& B, T* c, Eigen::Index ldc, T alpha,
-                     GemmArena<T>& arena) {
+inline void gebp_acc(const GemmOperand<T>& A, const GemmOperand<T>& B, T* c, Eigen::Index ldc,
+                     T alpha, GemmArena<T>& arena) {
   const Eigen::Index m = A.op_rows(), n = B.op_cols(), k = A.op_cols();
   // A stored column-major and read transposed is a row-major m x k operand with the same ld.
   if (!A.trans && !B.trans)
-    gebp_run<T, Eigen::ColMajor, Eigen::ColMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc, alpha, arena);
+    gebp_run<T, Eigen::ColMajor, Eigen::ColMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc,
+                                                  alpha, arena);
   else if (!A.trans && B.trans)
-    gebp_run<T, Eigen::ColMajor, Eigen::RowMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc, alpha, arena);
+    gebp_run<T, Eigen::ColMajor, Eigen::RowMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc,
+                                                  alpha, arena);
   else if (A.trans && !B.trans)
-    gebp_run<T, Eigen::RowMajor, Eigen::ColMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc, alpha, arena);
+    gebp_run<T, Eigen::RowMajor, Eigen::ColMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc,
+                                                  alpha, arena);
   else
-    gebp_run<T, Eigen::RowMajor, Eigen::RowMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc, alpha, arena);
+    gebp_run<T, Eigen::RowMajor, Eigen::RowMajor>(m, n, k, A.data, A.ld, B.data, B.ld, c, ldc,
+                                                  alpha, arena);
 }
 
 /// Results with at most this many rows (and more columns) are computed transposed.
@@ -91,8 +116,8 @@ inline constexpr Eigen::Index kThinResultRows = 16;
 /// C is m x n column-major with leading dimension ldc; op(A) is m x k, op(B) is k x n.
 /// No heap allocation once the arena has seen the shape.
 template <class T>
-void gemm(const GemmOperand<T>& A, const GemmOperand<T>& B, T* c, Eigen::Index ldc, T alpha, bool accumulate,
-          GemmArena<T>& arena) {
+void gemm(const GemmOperand<T>& A, const GemmOperand<T>& B, T* c, Eigen::Index ldc, T alpha,
+          bool accumulate, GemmArena<T>& arena) {
   using Mat = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic>;
   using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;
   using Strided = Eigen::Map<const Mat, 0, Eigen::OuterStride<>>;

@@ -10,8 +10,8 @@ template <class M>
 double mse_impl(const Eigen::Ref<const M>& pred, const Eigen::Ref<const M>& target, M* grad) {
   using T = typename M::Scalar;
   AUVPLAN_CHECK(pred.rows() == target.rows() && pred.cols() == target.cols(),
-                "mse_loss: pred is " << pred.rows() << " x " << pred.cols() << ", target " << target.rows() << " x "
-                                     << target.cols());
+                "mse_loss: pred is " << pred.rows() << " x " << pred.cols() << ", target "
+                                     << target.rows() << " x " << target.cols());
   const double n = static_cast<double>(pred.size());
   AUVPLAN_CHECK(n > 0, "mse_loss: empty batch");
   double sum = 0.0;
@@ -27,13 +27,13 @@ double mse_impl(const Eigen::Ref<const M>& pred, const Eigen::Ref<const M>& targ
 
 }  // namespace
 
-double mse_loss(const Eigen::Ref<const Eigen::MatrixXf>& pred, const Eigen::Ref<const Eigen::MatrixXf>& target,
-                Eigen::MatrixXf* grad) {
+double mse_loss(const Eigen::Ref<const Eigen::MatrixXf>& pred,
+                const Eigen::Ref<const Eigen::MatrixXf>& target, Eigen::MatrixXf* grad) {
   return mse_impl<Eigen::MatrixXf>(pred, target, grad);
 }
 
-double mse_loss(const Eigen::Ref<const Eigen::MatrixXd>& pred, const Eigen::Ref<const Eigen::MatrixXd>& target,
-                Eigen::MatrixXd* grad) {
+double mse_loss(const Eigen::Ref<const Eigen::MatrixXd>& pred,
+                const Eigen::Ref<const Eigen::MatrixXd>& target, Eigen::MatrixXd* grad) {
   return mse_impl<Eigen::MatrixXd>(pred, target, grad);
 }
 

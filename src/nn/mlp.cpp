@@ -1,11 +1,14 @@
+// gemm.hpp first: it brings in Eigen with a diagnostic guard (see there).
+// clang-format off
+#include "nn/gemm.hpp"
 #include "auvplan/nn/mlp.hpp"
+// clang-format on
 
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "auvplan/core/error.hpp"
-#include "nn/gemm.hpp"
 
 namespace auvplan::nn {
 
@@ -59,7 +62,8 @@ void backprop_activation(Activation act, const T* a, T* g, Index rows, Index col
 template <class T>
 void add_row_sums(const T* dz, Index rows, Index cols, Index ld, T* db) noexcept {
   Eigen::Map<Eigen::Matrix<T, Eigen::Dynamic, 1>> acc(db, rows);
-  for (Index j = 0; j < cols; ++j) acc += Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>(dz + j * ld, rows);
+  for (Index j = 0; j < cols; ++j)
+    acc += Eigen::Map<const Eigen::Matrix<T, Eigen::Dynamic, 1>>(dz + j * ld, rows);
 }
 
 std::string join_issues(const Issues& issues) {
@@ -151,8 +155,10 @@ void MlpT<T>::initialize(Rng& rng) {
     const bool last = l + 1 == layers_.size();
     // Fan-in scaling keeps hidden pre-activations O(1); the small final range keeps the
     // initial policy and Q outputs near zero (Lillicrap et al. 2016, Sec. 7).
-    const double bound = last ? spec_.final_layer_init : 1.0 / std::sqrt(static_cast<double>(layer.in));
-    for (Index i = layer.w_off; i < layer.b_off + layer.out; ++i) params_[i] = static_cast<T>(rng.uniform(-bound, bound));
+    const double bound =
+        last ? spec_.final_layer_init : 1.0 / std::sqrt(static_cast<double>(layer.in));
+    for (Index i = layer.w_off; i < layer.b_off + layer.out; ++i)
+      params_[i] = static_cast<T>(rng.uniform(-bound, bound));
   }
 }
 
@@ -202,13 +208,15 @@ void MlpT<T>::forward(const Eigen::Ref<const Mat>& X, Workspace& ws) const {
 template <class T>
 void MlpT<T>::forward(Workspace& ws) const {
   AUVPLAN_CHECK(!layers_.empty(), "MlpT::forward: the network is empty");
-  AUVPLAN_CHECK(ws.width_.size() == layers_.size() + 1 && ws.width_[0] == spec_.input && ws.batch_ >= 1,
-                "MlpT::forward: workspace not prepared for this network (call ws.prepare(net, batch))");
+  AUVPLAN_CHECK(
+      ws.width_.size() == layers_.size() + 1 && ws.width_[0] == spec_.input && ws.batch_ >= 1,
+      "MlpT::forward: workspace not prepared for this network (call ws.prepare(net, batch))");
   const Index B = ws.batch_;
   detail::GemmArena<T> arena{ws.pack_a_, ws.pack_b_, ws.pack_t_};
   for (std::size_t l = 0; l < layers_.size(); ++l) {
     const detail::MlpLayer& layer = layers_[l];
-    AUVPLAN_CHECK(ws.width_[l + 1] == layer.out, "MlpT::forward: workspace shaped for another network");
+    AUVPLAN_CHECK(ws.width_[l + 1] == layer.out,
+                  "MlpT::forward: workspace shaped for another network");
     const T* a_prev = ws.act_[l].data();
     T* z = ws.act_[l + 1].data();
     // Z_l = b_l 1^T + W_l A_{l-1}: seed every column with the bias, then let the GEMM
@@ -227,33 +235,39 @@ void MlpT<T>::forward(Workspace& ws) const {
 // ---- backward --------------------------------------------------------------------------
 
 template <class T>
-void MlpT<T>::backward(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad* param_grad, Mat* input_grad,
-                       GradMode mode) const {
+void MlpT<T>::backward(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad* param_grad,
+                       Mat* input_grad, GradMode mode) const {
   backward_impl(dY, ws, param_grad, mode, input_grad, 0, spec_.input);
 }
 
 template <class T>
-void MlpT<T>::backward_input_rows(const Eigen::Ref<const Mat>& dY, Workspace& ws, Index row_begin, Index row_count,
-                                  Mat* input_rows_grad, Grad* param_grad, GradMode mode) const {
-  AUVPLAN_CHECK(input_rows_grad != nullptr, "MlpT::backward_input_rows: input_rows_grad is required");
+void MlpT<T>::backward_input_rows(const Eigen::Ref<const Mat>& dY, Workspace& ws, Index row_begin,
+                                  Index row_count, Mat* input_rows_grad, Grad* param_grad,
+                                  GradMode mode) const {
+  AUVPLAN_CHECK(input_rows_grad != nullptr,
+                "MlpT::backward_input_rows: input_rows_grad is required");
   AUVPLAN_CHECK(row_begin >= 0 && row_count >= 1 && row_begin + row_count <= spec_.input,
                 "MlpT::backward_input_rows: rows [" << row_begin << ", " << row_begin + row_count
-                                                    << ") outside the input [0, " << spec_.input << ")");
+                                                    << ") outside the input [0, " << spec_.input
+                                                    << ")");
   backward_impl(dY, ws, param_grad, mode, input_rows_grad, row_begin, row_count);
 }
 
 template <class T>
-void MlpT<T>::backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad* param_grad, GradMode mode,
-                            Mat* input_grad, Index row_begin, Index row_count) const {
-  AUVPLAN_CHECK(ws.has_forward_ && ws.width_.size() == layers_.size() + 1 && ws.width_[0] == spec_.input,
-                "MlpT::backward: workspace holds no forward pass of this network");
+void MlpT<T>::backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad* param_grad,
+                            GradMode mode, Mat* input_grad, Index row_begin,
+                            Index row_count) const {
+  AUVPLAN_CHECK(
+      ws.has_forward_ && ws.width_.size() == layers_.size() + 1 && ws.width_[0] == spec_.input,
+      "MlpT::backward: workspace holds no forward pass of this network");
   const Index B = ws.batch_;
   AUVPLAN_CHECK(dY.rows() == spec_.output && dY.cols() == B,
-                "MlpT::backward: dY must be " << spec_.output << " x " << B << ", got " << dY.rows() << " x "
-                                              << dY.cols());
+                "MlpT::backward: dY must be " << spec_.output << " x " << B << ", got " << dY.rows()
+                                              << " x " << dY.cols());
   if (param_grad != nullptr)
-    AUVPLAN_CHECK(param_grad->size() == params_.size(),
-                  "MlpT::backward: param_grad must have " << params_.size() << " entries, got " << param_grad->size());
+    AUVPLAN_CHECK(param_grad->size() == params_.size(), "MlpT::backward: param_grad must have "
+                                                            << params_.size() << " entries, got "
+                                                            << param_grad->size());
   const bool accumulate = mode == GradMode::accumulate;
   detail::GemmArena<T> arena{ws.pack_a_, ws.pack_b_, ws.pack_t_};
 
@@ -275,7 +289,8 @@ void MlpT<T>::backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad
   if (top.act != Activation::linear) {
     T* g = ws.grad_[0].data();
     for (Index j = 0; j < B; ++j) VecMap(g + j * top.out, top.out) = dY.col(j);
-    backprop_activation(top.act, ws.act_[static_cast<std::size_t>(L)].data(), g, top.out, B, bias_grad(top));
+    backprop_activation(top.act, ws.act_[static_cast<std::size_t>(L)].data(), g, top.out, B,
+                        bias_grad(top));
     dz = g;
     ld_dz = top.out;
     cur = 0;
@@ -290,9 +305,11 @@ void MlpT<T>::backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad
     if (param_grad != nullptr) {
       // dW_l = dZ_l A_{l-1}^T   (n_l x B)(B x n_{l-1})
       const detail::GemmOperand<T> At_op{a_prev, layer.in, B, layer.in, true};
-      detail::gemm(dZ_op, At_op, param_grad->data() + layer.w_off, layer.out, T(1), accumulate, arena);
+      detail::gemm(dZ_op, At_op, param_grad->data() + layer.w_off, layer.out, T(1), accumulate,
+                   arena);
     }
-    const detail::GemmOperand<T> Wt_op{params_.data() + layer.w_off, layer.out, layer.in, layer.out, true};
+    const detail::GemmOperand<T> Wt_op{params_.data() + layer.w_off, layer.out, layer.in, layer.out,
+                                       true};
     if (l > 0) {
       // G_{l-1} = W_l^T dZ_l    (n_{l-1} x n_l)(n_l x B), into the buffer dz does not use
       const int next = cur == 0 ? 1 : 0;
@@ -308,8 +325,8 @@ void MlpT<T>::backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad
       // dX[r0:r0+n] = W_1[:, r0:r0+n]^T dZ_1   (n x n_1)(n_1 x B); the slice is contiguous
       // columns of W_1, so only the requested rows are computed.
       input_grad->resize(row_count, B);
-      const detail::GemmOperand<T> Ws_op{params_.data() + layer.w_off + row_begin * layer.out, layer.out, row_count,
-                                         layer.out, true};
+      const detail::GemmOperand<T> Ws_op{params_.data() + layer.w_off + row_begin * layer.out,
+                                         layer.out, row_count, layer.out, true};
       detail::gemm(Ws_op, dZ_op, input_grad->data(), row_count, T(1), false, arena);
     }
   }
@@ -321,8 +338,8 @@ template <class T>
 void MlpT<T>::infer(const Eigen::Ref<const Vec>& x, Eigen::Ref<Vec> y, Workspace& ws) const {
   AUVPLAN_CHECK(!layers_.empty(), "MlpT::infer: the network is empty");
   AUVPLAN_CHECK(x.size() == spec_.input && y.size() == spec_.output,
-                "MlpT::infer: expected x of " << spec_.input << " and y of " << spec_.output << ", got "
-                                              << x.size() << " and " << y.size());
+                "MlpT::infer: expected x of " << spec_.input << " and y of " << spec_.output
+                                              << ", got " << x.size() << " and " << y.size());
   Index max_out = 1;
   for (const detail::MlpLayer& layer : layers_) max_out = std::max<Index>(max_out, layer.out);
   if (ws.infer_[0].size() < max_out) {
@@ -336,7 +353,8 @@ void MlpT<T>::infer(const Eigen::Ref<const Vec>& x, Eigen::Ref<Vec> y, Workspace
     // h_l = f_l(W_l h_{l-1} + b_l), a matrix-vector product per layer
     VecMap h(out, layer.out);
     h = ConstVecMap(params_.data() + layer.b_off, layer.out);
-    h.noalias() += ConstMatMap(params_.data() + layer.w_off, layer.out, layer.in) * ConstVecMap(in, layer.in);
+    h.noalias() +=
+        ConstMatMap(params_.data() + layer.w_off, layer.out, layer.in) * ConstVecMap(in, layer.in);
     activate(layer.act, out, layer.out);
     in = out;
   }

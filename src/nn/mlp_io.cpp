@@ -63,8 +63,10 @@ U get(std::istream& is, const char* what) {
 template <class U>
 void read_values(std::istream& is, std::uint64_t count, std::vector<U>& out) {
   out.resize(static_cast<std::size_t>(count));
-  if (!is.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(count * sizeof(U))))
-    throw IoError("MLP blob truncated in the parameters: expected " + std::to_string(count) + " values");
+  if (!is.read(reinterpret_cast<char*>(out.data()),
+               static_cast<std::streamsize>(count * sizeof(U))))
+    throw IoError("MLP blob truncated in the parameters: expected " + std::to_string(count) +
+                  " values");
   if constexpr (std::endian::native == std::endian::big)
     for (U& v : out) v = to_little(v);
 }
@@ -91,7 +93,8 @@ void MlpT<T>::save(std::ostream& os) const {
   put<double>(os, spec_.final_layer_init);
   put<std::uint64_t>(os, static_cast<std::uint64_t>(params_.size()));
   if constexpr (std::endian::native == std::endian::little) {
-    os.write(reinterpret_cast<const char*>(params_.data()), static_cast<std::streamsize>(params_.size() * sizeof(T)));
+    os.write(reinterpret_cast<const char*>(params_.data()),
+             static_cast<std::streamsize>(params_.size() * sizeof(T)));
   } else {
     for (Eigen::Index i = 0; i < params_.size(); ++i) put<T>(os, params_[i]);
   }
@@ -102,14 +105,16 @@ template <class T>
 MlpT<T> MlpT<T>::load(std::istream& is) {
   std::array<char, 8> magic{};
   if (!is.read(magic.data(), magic.size()) || magic != kMagic)
-    throw IoError("MLP blob: bad magic, expected \"AUVNNMLP\" (not an auvplan network, or truncated)");
+    throw IoError(
+        "MLP blob: bad magic, expected \"AUVNNMLP\" (not an auvplan network, or truncated)");
   const auto version = get<std::uint32_t>(is, "the version");
   if (version != kVersion)
     throw IoError("MLP blob: unsupported version " + std::to_string(version) + ", expected " +
                   std::to_string(kVersion));
   const auto scalar_bytes = get<std::uint32_t>(is, "the scalar size");
   if (scalar_bytes != 4 && scalar_bytes != 8)
-    throw IoError("MLP blob: bytes per parameter must be 4 or 8, got " + std::to_string(scalar_bytes));
+    throw IoError("MLP blob: bytes per parameter must be 4 or 8, got " +
+                  std::to_string(scalar_bytes));
 
   MlpSpec spec;
   spec.input = get<std::int32_t>(is, "the input width");
@@ -122,7 +127,8 @@ MlpT<T> MlpT<T>::load(std::istream& is) {
   for (auto& w : spec.hidden) w = get<std::int32_t>(is, "a hidden width");
   const auto hidden_code = get<std::uint8_t>(is, "the hidden activation");
   const auto output_code = get<std::uint8_t>(is, "the output activation");
-  if (!activation_from_code(hidden_code, spec.hidden_act) || !activation_from_code(output_code, spec.output_act))
+  if (!activation_from_code(hidden_code, spec.hidden_act) ||
+      !activation_from_code(output_code, spec.output_act))
     throw IoError("MLP blob: activation codes must be 0 (relu), 1 (tanh) or 2 (linear), got " +
                   std::to_string(hidden_code) + " and " + std::to_string(output_code));
   spec.final_layer_init = get<double>(is, "final_layer_init");
@@ -135,21 +141,25 @@ MlpT<T> MlpT<T>::load(std::istream& is) {
   }
   const auto count = get<std::uint64_t>(is, "the parameter count");
   if (count != static_cast<std::uint64_t>(net.params_.size()))
-    throw IoError("MLP blob: the spec needs " + std::to_string(net.params_.size()) + " parameters, the blob has " +
-                  std::to_string(count));
+    throw IoError("MLP blob: the spec needs " + std::to_string(net.params_.size()) +
+                  " parameters, the blob has " + std::to_string(count));
 
   // Same scalar type: read straight into the flat buffer so the round trip is bit-exact.
   if (scalar_bytes == sizeof(T) && std::endian::native == std::endian::little) {
-    if (!is.read(reinterpret_cast<char*>(net.params_.data()), static_cast<std::streamsize>(count * sizeof(T))))
-      throw IoError("MLP blob truncated in the parameters: expected " + std::to_string(count) + " values");
+    if (!is.read(reinterpret_cast<char*>(net.params_.data()),
+                 static_cast<std::streamsize>(count * sizeof(T))))
+      throw IoError("MLP blob truncated in the parameters: expected " + std::to_string(count) +
+                    " values");
   } else if (scalar_bytes == 4) {
     std::vector<float> values;
     read_values(is, count, values);
-    for (std::size_t i = 0; i < values.size(); ++i) net.params_[static_cast<Eigen::Index>(i)] = static_cast<T>(values[i]);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      net.params_[static_cast<Eigen::Index>(i)] = static_cast<T>(values[i]);
   } else {
     std::vector<double> values;
     read_values(is, count, values);
-    for (std::size_t i = 0; i < values.size(); ++i) net.params_[static_cast<Eigen::Index>(i)] = static_cast<T>(values[i]);
+    for (std::size_t i = 0; i < values.size(); ++i)
+      net.params_[static_cast<Eigen::Index>(i)] = static_cast<T>(values[i]);
   }
   return net;
 }

@@ -10,12 +10,14 @@ namespace {
 
 void check_width(const IssueSink& sink, const std::string& key, int w) {
   if (w < 1 || w > kMaxLayerWidth)
-    sink.add(key, "must be an integer in [1, " + std::to_string(kMaxLayerWidth) + "], got " + std::to_string(w));
+    sink.add(key, "must be an integer in [1, " + std::to_string(kMaxLayerWidth) + "], got " +
+                      std::to_string(w));
 }
 
 void check_activation(const IssueSink& sink, const std::string& key, Activation a) {
   if (a != Activation::relu && a != Activation::tanh && a != Activation::linear)
-    sink.add(key, "must be one of relu, tanh, linear, got enum value " + std::to_string(static_cast<int>(a)));
+    sink.add(key, "must be one of relu, tanh, linear, got enum value " +
+                      std::to_string(static_cast<int>(a)));
 }
 
 }  // namespace

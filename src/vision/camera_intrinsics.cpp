@@ -16,9 +16,11 @@ Issues validate(const CameraIntrinsics& k) {
   // The principal point must be strictly inside the image: every formula of
   // Corollary 2 divides by its distance to an image edge.
   if (!(std::isfinite(k.cx) && k.cx > 0.0 && k.cx < k.width))
-    sink.add("cx", "must be inside the image, in (0, " + std::to_string(k.width) + "), got " + IssueSink::num(k.cx));
+    sink.add("cx", "must be inside the image, in (0, " + std::to_string(k.width) + "), got " +
+                       IssueSink::num(k.cx));
   if (!(std::isfinite(k.cy) && k.cy > 0.0 && k.cy < k.height))
-    sink.add("cy", "must be inside the image, in (0, " + std::to_string(k.height) + "), got " + IssueSink::num(k.cy));
+    sink.add("cy", "must be inside the image, in (0, " + std::to_string(k.height) + "), got " +
+                       IssueSink::num(k.cy));
   sink.finite("k1", k.k1);
   sink.finite("k2", k.k2);
   sink.finite("p1", k.p1);

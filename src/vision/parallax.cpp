@@ -31,11 +31,11 @@ inline double angle_from_key(double key) {
 
 // Constants of one compute_parallax call.
 struct Kernel {
-  double c, s, tx, ty, tz, mount_x;  // pose: yaw cos/sin, position, rig offset
-  double hb, vb, bh2, bv2;           // half baselines, squared baselines
-  double f, cx, cy, width, height;   // intrinsics
-  double k1, k2, p1, p2, r2_fold;    // distortion
-  double u2, lateral_weight;         // visible distance: x^2 + w (y^2 + z^2) <= u2
+  double c, s, tx, ty, tz, mount_x;               // pose: yaw cos/sin, position, rig offset
+  double hb, vb, bh2, bv2;                        // half baselines, squared baselines
+  double f, cx, cy, width, height;                // intrinsics
+  double k1, k2, p1, p2, r2_fold;                 // distortion
+  double u2, lateral_weight;                      // visible distance: x^2 + w (y^2 + z^2) <= u2
   double key_lo_h, key_hi_h, key_lo_v, key_hi_v;  // eq. (17) window as keys
 };
 
@@ -54,8 +54,9 @@ inline bool distorted_in_image(const Kernel& q, double x, double y) {
 // it contributes to eq. (17), else +inf. Written as one branch-free loop so
 // that the compiler vectorises it; the maxima are then vectorised reductions.
 template <bool kDistort>
-void block_keys(const Kernel& q, const double* pts, Eigen::Index stride, Eigen::Index m, double* key_left,
-                double* key_right, double* key_up, double* key_down, int& count_h, int& count_v) {
+void block_keys(const Kernel& q, const double* pts, Eigen::Index stride, Eigen::Index m,
+                double* key_left, double* key_right, double* key_up, double* key_down, int& count_h,
+                int& count_v) {
   int n_h = 0, n_v = 0;
   for (Eigen::Index i = 0; i < m; ++i) {
     // World -> rig frame (body axes at the mount point).
@@ -78,8 +79,10 @@ void block_keys(const Kernel& q, const double* pts, Eigen::Index stride, Eigen::
     } else {
       const double ua = q.cx + q.f * xa, ub = q.cx + q.f * xb, vh = q.cy + q.f * yh;
       const double uv = q.cx + q.f * xv, vc = q.cy + q.f * yc, vd = q.cy + q.f * yd;
-      in_h = (ua >= 0.0) & (ua < q.width) & (ub >= 0.0) & (ub < q.width) & (vh >= 0.0) & (vh < q.height);
-      in_v = (uv >= 0.0) & (uv < q.width) & (vc >= 0.0) & (vc < q.height) & (vd >= 0.0) & (vd < q.height);
+      in_h = (ua >= 0.0) & (ua < q.width) & (ub >= 0.0) & (ub < q.width) & (vh >= 0.0) &
+             (vh < q.height);
+      in_v = (uv >= 0.0) & (uv < q.width) & (vc >= 0.0) & (vc < q.height) & (vd >= 0.0) &
+             (vd < q.height);
     }
     // Vergence angle gamma = pi - theta_A - theta_B. With theta_A = atan2(s, xa),
     // theta_B = atan2(s, -xb), s = sqrt(1 + yh^2) (eqs. (13)-(14) divided by f):
@@ -108,17 +111,20 @@ void block_keys(const Kernel& q, const double* pts, Eigen::Index stride, Eigen::
 
 }  // namespace
 
-PairAngles horizontal_angles(const CameraIntrinsics& k, const Vec2& px_a, const Vec2& px_b) noexcept {
+PairAngles horizontal_angles(const CameraIntrinsics& k, const Vec2& px_a,
+                             const Vec2& px_b) noexcept {
   // Undistorted pixel offsets from the principal point (X_o, Y_o), eq. (10) signed.
   const Vec2 a = k.f_px * pixel_to_normalized(k, px_a), b = k.f_px * pixel_to_normalized(k, px_b);
   const double f2 = k.f_px * k.f_px;
-  return {std::atan2(std::sqrt(f2 + a.y() * a.y()), a.x()), std::atan2(std::sqrt(f2 + b.y() * b.y()), -b.x())};
+  return {std::atan2(std::sqrt(f2 + a.y() * a.y()), a.x()),
+          std::atan2(std::sqrt(f2 + b.y() * b.y()), -b.x())};
 }
 
 PairAngles vertical_angles(const CameraIntrinsics& k, const Vec2& px_c, const Vec2& px_d) noexcept {
   const Vec2 c = k.f_px * pixel_to_normalized(k, px_c), d = k.f_px * pixel_to_normalized(k, px_d);
   const double f2 = k.f_px * k.f_px;
-  return {std::atan2(std::sqrt(f2 + c.x() * c.x()), c.y()), std::atan2(std::sqrt(f2 + d.x() * d.x()), -d.y())};
+  return {std::atan2(std::sqrt(f2 + c.x() * c.x()), c.y()),
+          std::atan2(std::sqrt(f2 + d.x() * d.x()), -d.y())};
 }
 
 double windowed_parallax(const PairAngles& angles, const PairBounds& bounds) noexcept {
@@ -161,39 +167,40 @@ PointParallax point_parallax(const StereoRig& rig, const Vec4& eta, const Vec3& 
 
 ParallaxWorkspace::ParallaxWorkspace() { keys_.setConstant(kInf); }
 
-void compute_parallax(const StereoRig& rig, const Vec4& eta, const Eigen::Ref<const Eigen::Matrix3Xd>& points_world,
-                      ParallaxWorkspace& ws, ObstacleParallax& out) noexcept {
+void compute_parallax(const StereoRig& rig, const Vec4& eta,
+                      const Eigen::Ref<const Eigen::Matrix3Xd>& points_world, ParallaxWorkspace& ws,
+                      ObstacleParallax& out) noexcept {
   const StereoRigParams& p = rig.params();
   const CameraIntrinsics& k = p.intrinsics;
   const PairBounds& wh = rig.window(StereoPair::horizontal);
   const PairBounds& wv = rig.window(StereoPair::vertical);
   const double u = p.max_visible_distance;
-  const Kernel q{std::cos(eta(3)),
-                 std::sin(eta(3)),
-                 eta(0),
-                 eta(1),
-                 eta(2),
-                 p.mount_x,
-                 0.5 * p.baseline_h,
-                 0.5 * p.baseline_v,
-                 p.baseline_h * p.baseline_h,
-                 p.baseline_v * p.baseline_v,
-                 k.f_px,
-                 k.cx,
-                 k.cy,
-                 static_cast<double>(k.width),
-                 static_cast<double>(k.height),
-                 k.k1,
-                 k.k2,
-                 k.p1,
-                 k.p2,
-                 rig.monotone_radius_sq(),
-                 u * u,
-                 p.visible_distance == VisibleDistance::range ? 1.0 : 0.0,
-                 key_of_p(wh.p_min),
-                 key_of_p(wh.p_max),
-                 key_of_p(wv.p_min),
-                 key_of_p(wv.p_max)};
+  const Kernel q{.c = std::cos(eta(3)),
+                 .s = std::sin(eta(3)),
+                 .tx = eta(0),
+                 .ty = eta(1),
+                 .tz = eta(2),
+                 .mount_x = p.mount_x,
+                 .hb = 0.5 * p.baseline_h,
+                 .vb = 0.5 * p.baseline_v,
+                 .bh2 = p.baseline_h * p.baseline_h,
+                 .bv2 = p.baseline_v * p.baseline_v,
+                 .f = k.f_px,
+                 .cx = k.cx,
+                 .cy = k.cy,
+                 .width = static_cast<double>(k.width),
+                 .height = static_cast<double>(k.height),
+                 .k1 = k.k1,
+                 .k2 = k.k2,
+                 .p1 = k.p1,
+                 .p2 = k.p2,
+                 .r2_fold = rig.monotone_radius_sq(),
+                 .u2 = u * u,
+                 .lateral_weight = p.visible_distance == VisibleDistance::range ? 1.0 : 0.0,
+                 .key_lo_h = key_of_p(wh.p_min),
+                 .key_hi_h = key_of_p(wh.p_max),
+                 .key_lo_v = key_of_p(wv.p_min),
+                 .key_hi_v = key_of_p(wv.p_max)};
   const bool distort = k.has_distortion();
 
   // Smallest key (largest vergence angle) per sector over all blocks.
@@ -206,9 +213,11 @@ void compute_parallax(const StereoRig& rig, const Vec4& eta, const Eigen::Ref<co
     double* keys = ws.keys_.data();
     constexpr Eigen::Index kB = ParallaxWorkspace::kBlock;
     if (distort)
-      block_keys<true>(q, pts, stride, m, keys, keys + kB, keys + 2 * kB, keys + 3 * kB, count_h, count_v);
+      block_keys<true>(q, pts, stride, m, keys, keys + kB, keys + 2 * kB, keys + 3 * kB, count_h,
+                       count_v);
     else
-      block_keys<false>(q, pts, stride, m, keys, keys + kB, keys + 2 * kB, keys + 3 * kB, count_h, count_v);
+      block_keys<false>(q, pts, stride, m, keys, keys + kB, keys + 2 * kB, keys + 3 * kB, count_h,
+                        count_v);
     for (int s = 0; s < 4; ++s) best[s] = std::min(best[s], ws.keys_.col(s).head(m).minCoeff());
   }
 

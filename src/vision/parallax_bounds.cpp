@@ -26,9 +26,12 @@ PairExtents extents(const CameraIntrinsics& k, StereoPair pair) {
 std::string to_string(VisibleDistance v) { return v == VisibleDistance::range ? "range" : "depth"; }
 
 bool parse_visible_distance(const std::string& text, VisibleDistance& out) {
-  if (text == "range") out = VisibleDistance::range;
-  else if (text == "depth") out = VisibleDistance::depth;
-  else return false;
+  if (text == "range")
+    out = VisibleDistance::range;
+  else if (text == "depth")
+    out = VisibleDistance::depth;
+  else
+    return false;
   return true;
 }
 
@@ -40,8 +43,8 @@ PairBounds paper_bounds(const CameraIntrinsics& k, StereoPair pair, double basel
           0.5 * kPi + std::atan(f / o) + std::atan((o * upsilon - f * baseline) / (f * upsilon))};
 }
 
-PairBounds exact_bounds(const CameraIntrinsics& k, StereoPair pair, double baseline,
-                        double upsilon, VisibleDistance mode) noexcept {
+PairBounds exact_bounds(const CameraIntrinsics& k, StereoPair pair, double baseline, double upsilon,
+                        VisibleDistance mode) noexcept {
   const PairExtents e = extents(k, pair);
   const double b = baseline, u = upsilon;
   // Infimum at the apex, where both cameras see the point on their inner image edge.

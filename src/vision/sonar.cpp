@@ -11,7 +11,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-double sphere_cone_range(const Vec3& centre, double rho, const Vec3& apex, const Vec3& axis, double beta) {
+double sphere_cone_range(const Vec3& centre, double rho, const Vec3& apex, const Vec3& axis,
+                         double beta) {
   const Vec3 w = centre - apex;
   const double d = w.norm();
   if (d <= rho) return 0.0;
@@ -110,12 +111,15 @@ Issues validate(const SonarParams& p) {
   return issues;
 }
 
-double cone_range(const ObstacleShape& shape, const Vec3& apex, double psi, double half_angle) noexcept {
+double cone_range(const ObstacleShape& shape, const Vec3& apex, double psi,
+                  double half_angle) noexcept {
   const double c = std::cos(psi), s = std::sin(psi);
-  if (shape.kind == ShapeKind::sphere) return sphere_cone_range(shape.center, shape.radius, apex, Vec3(c, s, 0.0), half_angle);
+  if (shape.kind == ShapeKind::sphere)
+    return sphere_cone_range(shape.center, shape.radius, apex, Vec3(c, s, 0.0), half_angle);
   const double dx = shape.center.x() - apex.x(), dy = shape.center.y() - apex.y();
   const double z0 = shape.center.z() - apex.z();
-  return column_cone_range(c * dx + s * dy, -s * dx + c * dy, shape.radius, z0, z0 + shape.height, half_angle);
+  return column_cone_range(c * dx + s * dy, -s * dx + c * dy, shape.radius, z0, z0 + shape.height,
+                           half_angle);
 }
 
 Sonar::Sonar(const SonarParams& params) : params_(params) {
@@ -123,7 +127,8 @@ Sonar::Sonar(const SonarParams& params) : params_(params) {
   if (!issues.empty()) throw ConfigError("invalid sonar parameters:\n" + format_issues(issues));
 }
 
-SonarReading Sonar::measure(const Vec4& eta, std::span<const ObstacleShape> obstacles) const noexcept {
+SonarReading Sonar::measure(const Vec4& eta,
+                            std::span<const ObstacleShape> obstacles) const noexcept {
   const double c = std::cos(eta(3)), s = std::sin(eta(3));
   const Vec3 apex(eta(0) + c * params_.mount_x, eta(1) + s * params_.mount_x, eta(2));
   SonarReading reading{params_.max_range, false, -1};

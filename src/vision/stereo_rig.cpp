@@ -26,7 +26,8 @@ PairBounds select_window(const StereoRigParams& p, StereoPair pair) {
       return paper_bounds(p.intrinsics, pair, b, p.max_visible_distance);
     case ParallaxWindow::exact:
       if (!p.intrinsics.has_distortion()) {
-        PairBounds w = exact_bounds(p.intrinsics, pair, b, p.max_visible_distance, p.visible_distance);
+        PairBounds w =
+            exact_bounds(p.intrinsics, pair, b, p.max_visible_distance, p.visible_distance);
         // The bounds are an infimum and a supremum of the visible set; widen them
         // by far more than rounding so that no visible point is ever rejected.
         w.p_min -= 1e-9;
@@ -44,28 +45,39 @@ PairBounds select_window(const StereoRigParams& p, StereoPair pair) {
 
 std::string to_string(Camera cam) {
   switch (cam) {
-    case Camera::a: return "A";
-    case Camera::b: return "B";
-    case Camera::c: return "C";
-    case Camera::d: return "D";
+    case Camera::a:
+      return "A";
+    case Camera::b:
+      return "B";
+    case Camera::c:
+      return "C";
+    case Camera::d:
+      return "D";
   }
   return "?";
 }
 
 std::string to_string(ParallaxWindow w) {
   switch (w) {
-    case ParallaxWindow::exact: return "exact";
-    case ParallaxWindow::paper: return "paper";
-    case ParallaxWindow::none: return "none";
+    case ParallaxWindow::exact:
+      return "exact";
+    case ParallaxWindow::paper:
+      return "paper";
+    case ParallaxWindow::none:
+      return "none";
   }
   return "?";
 }
 
 bool parse_parallax_window(const std::string& text, ParallaxWindow& out) {
-  if (text == "exact") out = ParallaxWindow::exact;
-  else if (text == "paper") out = ParallaxWindow::paper;
-  else if (text == "none") out = ParallaxWindow::none;
-  else return false;
+  if (text == "exact")
+    out = ParallaxWindow::exact;
+  else if (text == "paper")
+    out = ParallaxWindow::paper;
+  else if (text == "none")
+    out = ParallaxWindow::none;
+  else
+    return false;
   return true;
 }
 
@@ -90,8 +102,9 @@ Issues validate(const StereoRigParams& p) {
     const double near = common_fov_near_limit(p.intrinsics, q.pair, q.baseline, p.visible_distance);
     if (!(p.max_visible_distance > near))
       sink.add("max_visible_distance",
-               std::string("must exceed the nearest point both cameras of the ") + q.name + " pair see (" +
-                   IssueSink::num(near) + " m, measured as " + to_string(p.visible_distance) + "), got " +
+               std::string("must exceed the nearest point both cameras of the ") + q.name +
+                   " pair see (" + IssueSink::num(near) + " m, measured as " +
+                   to_string(p.visible_distance) + "), got " +
                    IssueSink::num(p.max_visible_distance));
   }
   return issues;
@@ -99,7 +112,8 @@ Issues validate(const StereoRigParams& p) {
 
 StereoRig::StereoRig(const StereoRigParams& params) : params_(params) {
   const Issues issues = validate(params);
-  if (!issues.empty()) throw ConfigError("invalid stereo rig parameters:\n" + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("invalid stereo rig parameters:\n" + format_issues(issues));
   window_h_ = select_window(params_, StereoPair::horizontal);
   window_v_ = select_window(params_, StereoPair::vertical);
   r2_fold_ = vision::monotone_radius_sq(params_.intrinsics);
@@ -108,10 +122,14 @@ StereoRig::StereoRig(const StereoRigParams& params) : params_(params) {
 Vec3 StereoRig::camera_position_body(Camera cam) const noexcept {
   const double hb = 0.5 * params_.baseline_h, vb = 0.5 * params_.baseline_v;
   switch (cam) {
-    case Camera::a: return {params_.mount_x, hb, 0.0};
-    case Camera::b: return {params_.mount_x, -hb, 0.0};
-    case Camera::c: return {params_.mount_x, 0.0, vb};
-    case Camera::d: return {params_.mount_x, 0.0, -vb};
+    case Camera::a:
+      return {params_.mount_x, hb, 0.0};
+    case Camera::b:
+      return {params_.mount_x, -hb, 0.0};
+    case Camera::c:
+      return {params_.mount_x, 0.0, vb};
+    case Camera::d:
+      return {params_.mount_x, 0.0, -vb};
   }
   return {params_.mount_x, 0.0, 0.0};
 }
@@ -141,10 +159,12 @@ bool StereoRig::within_visible_distance(const Vec3& p_rig) const noexcept {
   return p_rig.squaredNorm() <= u * u;
 }
 
-void StereoRig::project(const Vec4& eta, Camera cam, const Eigen::Ref<const Eigen::Matrix3Xd>& points_world,
+void StereoRig::project(const Vec4& eta, Camera cam,
+                        const Eigen::Ref<const Eigen::Matrix3Xd>& points_world,
                         Eigen::Ref<Eigen::Matrix3Xd> out) const noexcept {
-  AUVPLAN_CHECK(out.cols() == points_world.cols(),
-                "project: output has " << out.cols() << " columns, expected " << points_world.cols());
+  AUVPLAN_CHECK(out.cols() == points_world.cols(), "project: output has " << out.cols()
+                                                                          << " columns, expected "
+                                                                          << points_world.cols());
   const CameraPose pose = camera_pose(eta, cam);
   const CameraIntrinsics& k = params_.intrinsics;
   // Rigid transform of all points at once, then the lens per point.

@@ -33,7 +33,8 @@ std::vector<double> moving_average(const std::vector<double>& y, int window) {
   return out;
 }
 
-Figure render_learning_curve(const std::vector<Series>& series, const LearningCurveOptions& options) {
+Figure render_learning_curve(const std::vector<Series>& series,
+                             const LearningCurveOptions& options) {
   const std::string what = "render_learning_curve";
   Issues issues;
   Range xr, yr;
@@ -42,13 +43,15 @@ Figure render_learning_curve(const std::vector<Series>& series, const LearningCu
     const Series& c = series[s];
     const std::string key = "series[" + std::to_string(s) + "]";
     if (c.y.size() != c.x.size())
-      issues.push_back({key + ".y", "must have as many points as x (" + std::to_string(c.x.size()) + "), got " +
-                                        std::to_string(c.y.size())});
+      issues.push_back({key + ".y", "must have as many points as x (" + std::to_string(c.x.size()) +
+                                        "), got " + std::to_string(c.y.size())});
     const bool band = !c.band_lo.empty() || !c.band_hi.empty();
     if (band && (c.band_lo.size() != c.x.size() || c.band_hi.size() != c.x.size()))
-      issues.push_back({key + ".band_lo", "band_lo and band_hi must both be empty or have one entry per point (" +
-                                              std::to_string(c.x.size()) + "), got " + std::to_string(c.band_lo.size()) +
-                                              " and " + std::to_string(c.band_hi.size())});
+      issues.push_back({key + ".band_lo",
+                        "band_lo and band_hi must both be empty or have one entry per point (" +
+                            std::to_string(c.x.size()) + "), got " +
+                            std::to_string(c.band_lo.size()) + " and " +
+                            std::to_string(c.band_hi.size())});
     xr.add(c.x);
     yr.add(c.y);
     if (band) {
@@ -59,9 +62,11 @@ Figure render_learning_curve(const std::vector<Series>& series, const LearningCu
   }
   if (points == 0) issues.push_back({"series", "nothing to draw: no series has any point"});
   if (options.moving_average < 0)
-    issues.push_back({"options.moving_average", "must be >= 0, got " + std::to_string(options.moving_average)});
+    issues.push_back(
+        {"options.moving_average", "must be >= 0, got " + std::to_string(options.moving_average)});
   if (!(options.band_alpha >= 0.0 && options.band_alpha <= 1.0))
-    issues.push_back({"options.band_alpha", "must be in [0, 1], got " + std::to_string(options.band_alpha)});
+    issues.push_back(
+        {"options.band_alpha", "must be in [0, 1], got " + std::to_string(options.band_alpha)});
   detail::throw_if(issues, what);
   detail::check_size(what, "options.width", options.width, 300, 8000);
   detail::check_size(what, "options.height", options.height, 300, 8000);
@@ -130,14 +135,16 @@ Figure render_bars(const std::string& title, const std::vector<std::string>& cat
     const BarSeries& b = series[s];
     const std::string key = "series[" + std::to_string(s) + "]";
     if (b.values.size() != nc)
-      issues.push_back({key + ".values", "must have one value per category (" + std::to_string(nc) + "), got " +
-                                             std::to_string(b.values.size())});
+      issues.push_back({key + ".values", "must have one value per category (" + std::to_string(nc) +
+                                             "), got " + std::to_string(b.values.size())});
     if (!b.errors.empty() && b.errors.size() != nc)
-      issues.push_back({key + ".errors", "must be empty or one per category (" + std::to_string(nc) + "), got " +
+      issues.push_back({key + ".errors", "must be empty or one per category (" +
+                                             std::to_string(nc) + "), got " +
                                              std::to_string(b.errors.size())});
     for (std::size_t k = 0; k < b.errors.size(); ++k)
       if (!(b.errors[k] >= 0.0) && !std::isnan(b.errors[k]))
-        issues.push_back({key + ".errors[" + std::to_string(k) + "]", "must be >= 0, got " + std::to_string(b.errors[k])});
+        issues.push_back({key + ".errors[" + std::to_string(k) + "]",
+                          "must be >= 0, got " + std::to_string(b.errors[k])});
     for (std::size_t k = 0; k < b.values.size(); ++k) {
       const double e = k < b.errors.size() && std::isfinite(b.errors[k]) ? b.errors[k] : 0.0;
       yr.add(b.values[k] + e);
@@ -196,10 +203,13 @@ Figure render_bars(const std::string& title, const std::vector<std::string>& cat
         top = v >= 0 ? v + e : v - e;
       }
       if (options.value_labels) {
-        const std::string label = format_tick(v, std::pow(10.0, std::floor(std::log10(std::max(std::abs(v), 1e-12)))) / 100.0);
+        const std::string label = format_tick(
+            v, std::pow(10.0, std::floor(std::log10(std::max(std::abs(v), 1e-12)))) / 100.0);
         const double bar_px = 0.92 * bw * L.px_per_unit_x();
         if (detail::text_size(label, 0.38, 1).width <= bar_px + 8)
-          p.text(xc, top, label, TextStyle{Color{25, 25, 25}, 0.38, 1, HAlign::center, v >= 0 ? VAlign::bottom : VAlign::top},
+          p.text(xc, top, label,
+                 TextStyle{Color{25, 25, 25}, 0.38, 1, HAlign::center,
+                           v >= 0 ? VAlign::bottom : VAlign::top},
                  0, v >= 0 ? -7 : 7);
       }
     }

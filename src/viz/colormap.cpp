@@ -55,9 +55,12 @@ std::uint8_t mix(std::uint8_t a, std::uint8_t b, double w) noexcept {
 std::string to_string(Colormap map) { return map == Colormap::viridis ? "viridis" : "magma"; }
 
 bool parse_colormap(const std::string& text, Colormap& out) {
-  if (text == "viridis") out = Colormap::viridis;
-  else if (text == "magma") out = Colormap::magma;
-  else return false;
+  if (text == "viridis")
+    out = Colormap::viridis;
+  else if (text == "magma")
+    out = Colormap::magma;
+  else
+    return false;
   return true;
 }
 

@@ -8,7 +8,8 @@ namespace auvplan::viz::detail {
 namespace {
 
 std::vector<std::string> names_for(const std::vector<std::string>& given, Eigen::Index columns,
-                                   const std::vector<std::string>& scene_labels, const std::string& prefix) {
+                                   const std::vector<std::string>& scene_labels,
+                                   const std::string& prefix) {
   if (!given.empty()) return given;
   if (static_cast<Eigen::Index>(scene_labels.size()) == columns) return scene_labels;
   std::vector<std::string> out;

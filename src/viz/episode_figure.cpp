@@ -43,7 +43,8 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
   if (heat)
     for (Issue& i : validate(*heat)) issues.push_back({"heat." + i.path, i.message});
   if (!(options.heat_lighten >= 0.0 && options.heat_lighten <= 1.0))
-    issues.push_back({"options.heat_lighten", "must be in [0, 1], got " + std::to_string(options.heat_lighten)});
+    issues.push_back(
+        {"options.heat_lighten", "must be in [0, 1], got " + std::to_string(options.heat_lighten)});
   detail::throw_if(issues, what);
   detail::check_size(what, "options.width", options.width, 800, 8000);
   detail::check_size(what, "options.height", options.height, 600, 8000);
@@ -56,12 +57,15 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
   const int wa = static_cast<int>(std::lround(W * 0.47));
   const int w3 = W / 3;
   Canvas canvas(W, H);
-  canvas.title(options.title.empty() ? (ep.name.empty() ? "Episode" : "Episode - " + ep.name) : options.title);
+  canvas.title(options.title.empty() ? (ep.name.empty() ? "Episode" : "Episode - " + ep.name)
+                                     : options.title);
 
   // (a) Top view over the SNR map, path coloured by SNR_max.
   const bool coloured = !d.snr_max.empty();
-  Panel top = canvas.add_panel(detail::top_view_spec(scene, PixelRect{0, band, wa, row_a}, "top",
-                                                     heat ? "(a) top view over the predicted SNR" : "(a) top view", (heat ? 1 : 0) + (coloured ? 1 : 0)));
+  Panel top = canvas.add_panel(
+      detail::top_view_spec(scene, PixelRect{0, band, wa, row_a}, "top",
+                            heat ? "(a) top view over the predicted SNR" : "(a) top view",
+                            (heat ? 1 : 0) + (coloured ? 1 : 0)));
   int slot = 0;
   if (heat) {
     double lo = 0, hi = 1;
@@ -69,8 +73,10 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     top.heatmap(heat->x0, heat->x1, heat->y0, heat->y1, heat->values, options.heat_map, lo, hi,
                 1.0 - options.heat_lighten);
     if (std::isfinite(ep.snr_threshold_db))
-      top.contour(heat->x0, heat->x1, heat->y0, heat->y1, heat->values, ep.snr_threshold_db, LineStyle{kWhite, 2});
-    canvas.colorbar(top.colorbar_slot(slot++), options.heat_map, lo, hi, heat->label, options.heat_lighten);
+      top.contour(heat->x0, heat->x1, heat->y0, heat->y1, heat->values, ep.snr_threshold_db,
+                  LineStyle{kWhite, 2});
+    canvas.colorbar(top.colorbar_slot(slot++), options.heat_map, lo, hi, heat->label,
+                    options.heat_lighten);
   }
   detail::Labels labels;
   detail::reserve_start_target_top(top, scene, labels);
@@ -81,27 +87,32 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
   if (coloured) {
     Range r;
     r.add(d.snr_max);
-    top.colored_polyline(ep.x, ep.y, d.snr_max, options.value_map, r.low(0.0), r.high(1.0), 3, true);
-    canvas.colorbar(top.colorbar_slot(slot++), options.value_map, r.low(0.0), r.high(1.0), "SNR_max [dB]");
-    top_legend.push_back(LegendEntry{path_name + " (colour: SNR_max)", Color{40, 40, 40}, LegendKind::line,
-                                     LineDash::solid, Marker::circle, 3, 1.0});
+    top.colored_polyline(ep.x, ep.y, d.snr_max, options.value_map, r.low(0.0), r.high(1.0), 3,
+                         true);
+    canvas.colorbar(top.colorbar_slot(slot++), options.value_map, r.low(0.0), r.high(1.0),
+                    "SNR_max [dB]");
+    top_legend.push_back(LegendEntry{path_name + " (colour: SNR_max)", Color{40, 40, 40},
+                                     LegendKind::line, LineDash::solid, Marker::circle, 3, 1.0});
   } else {
     top.polyline(ep.x, ep.y, LineStyle{detail::kPathColor, 2});
-    top_legend.push_back(LegendEntry{path_name, detail::kPathColor, LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
+    top_legend.push_back(LegendEntry{path_name, detail::kPathColor, LegendKind::line,
+                                     LineDash::solid, Marker::circle, 2, 1.0});
   }
   detail::draw_start_target_top(top, scene);
   if (d.last >= 0)
-    detail::draw_vehicle_top(top, ep.x[d.last_u()], ep.y[d.last_u()], ep.psi[d.last_u()], 18, detail::kVehicleColor);
+    detail::draw_vehicle_top(top, ep.x[d.last_u()], ep.y[d.last_u()], ep.psi[d.last_u()], 18,
+                             detail::kVehicleColor);
   for (const LegendEntry& e : detail::start_target_legend()) top_legend.push_back(e);
   top.legend(top_legend, Corner::best);
 
   // (b) Side view.
-  Panel side = canvas.add_panel(
-      detail::side_view_spec(scene, PixelRect{wa, band, W - wa, row_a / 2}, "side", "(b) side view (x-z)"));
+  Panel side = canvas.add_panel(detail::side_view_spec(
+      scene, PixelRect{wa, band, W - wa, row_a / 2}, "side", "(b) side view (x-z)"));
   detail::draw_scene_side(side, scene);
   side.polyline(ep.x, ep.z, LineStyle{detail::kPathColor, 2});
   if (d.last >= 0)
-    detail::draw_vehicle_side(side, ep.x[d.last_u()], ep.z[d.last_u()], ep.psi[d.last_u()], 16, detail::kVehicleColor);
+    detail::draw_vehicle_side(side, ep.x[d.last_u()], ep.z[d.last_u()], ep.psi[d.last_u()], 16,
+                              detail::kVehicleColor);
 
   // (c) Pose against time.
   {
@@ -110,16 +121,17 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     r.add(ep.y);
     r.add(ep.z);
     r.add(ep.psi);
-    Panel p = canvas.add_panel(series_spec("state", "(c) position and yaw",
-                                           PixelRect{wa, band + row_a / 2, W - wa, row_a - row_a / 2}, ep.t,
-                                           options.time_title, r, "x, y, z [m]; psi [rad]"));
+    Panel p = canvas.add_panel(series_spec(
+        "state", "(c) position and yaw", PixelRect{wa, band + row_a / 2, W - wa, row_a - row_a / 2},
+        ep.t, options.time_title, r, "x, y, z [m]; psi [rad]"));
     const char* names[4] = {"x", "y", "z", "psi"};
     const std::vector<double>* series[4] = {&ep.x, &ep.y, &ep.z, &ep.psi};
     std::vector<LegendEntry> legend;
     for (int k = 0; k < 4; ++k) {
       const LineStyle style{categorical(k), 2, k == 3 ? LineDash::dashed : LineDash::solid};
       p.polyline(ep.t, *series[k], style);
-      legend.push_back(LegendEntry{names[k], style.color, LegendKind::line, style.dash, Marker::circle, 2, 1.0});
+      legend.push_back(
+          LegendEntry{names[k], style.color, LegendKind::line, style.dash, Marker::circle, 2, 1.0});
     }
     p.legend(legend, Corner::best);
   }
@@ -130,19 +142,20 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     for (Eigen::Index j = 0; j < ep.snr_db.cols(); ++j) r.add(column(ep.snr_db, j));
     const bool logged = r.valid();
     r.add(ep.snr_threshold_db);
-    Panel p = canvas.add_panel(series_spec("snr", "(d) SNR per buoy", PixelRect{0, band + row_a, w3, row_b}, ep.t,
+    Panel p = canvas.add_panel(series_spec("snr", "(d) SNR per buoy",
+                                           PixelRect{0, band + row_a, w3, row_b}, ep.t,
                                            options.time_title, r, "SNR [dB]"));
     std::vector<LegendEntry> legend;
     for (Eigen::Index j = 0; j < ep.snr_db.cols(); ++j) {
       const Color c = categorical(static_cast<int>(j));
       p.polyline(ep.t, column(ep.snr_db, j), LineStyle{c, 2});
-      legend.push_back(LegendEntry{d.buoy_names[static_cast<std::size_t>(j)], c, LegendKind::line, LineDash::solid,
-                                   Marker::circle, 2, 1.0});
+      legend.push_back(LegendEntry{d.buoy_names[static_cast<std::size_t>(j)], c, LegendKind::line,
+                                   LineDash::solid, Marker::circle, 2, 1.0});
     }
     if (std::isfinite(ep.snr_threshold_db)) {
       p.hline(ep.snr_threshold_db, LineStyle{detail::kThresholdColor, 2, LineDash::dashed});
-      legend.push_back(LegendEntry{"SNR_th", detail::kThresholdColor, LegendKind::line, LineDash::dashed,
-                                   Marker::circle, 2, 1.0});
+      legend.push_back(LegendEntry{"SNR_th", detail::kThresholdColor, LegendKind::line,
+                                   LineDash::dashed, Marker::circle, 2, 1.0});
     }
     if (!logged) p.note(ep.snr_db.size() == 0 ? "not logged" : "no finite values");
     p.legend(legend, Corner::best);
@@ -156,8 +169,9 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     // Zero (contact) a little above the bottom so its line shows.
     r.add(0.0);
     const double pad = 0.04 * (r.high(1.0) - r.low(0.0));
-    PanelSpec spec = series_spec("clearance", "(e) clearance to obstacles", PixelRect{w3, band + row_a, w3, row_b},
-                                 ep.t, options.time_title, r, "distance [m]");
+    PanelSpec spec = series_spec("clearance", "(e) clearance to obstacles",
+                                 PixelRect{w3, band + row_a, w3, row_b}, ep.t, options.time_title,
+                                 r, "distance [m]");
     spec.y.lo -= pad;
     spec.y.hi += pad;
     spec.y.nice = false;
@@ -167,8 +181,8 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     for (Eigen::Index k = 0; k < ep.clearance.cols(); ++k) {
       const Color c = categorical(static_cast<int>(k));
       p.polyline(ep.t, column(ep.clearance, k), LineStyle{c, 2});
-      legend.push_back(LegendEntry{d.obstacle_names[static_cast<std::size_t>(k)], c, LegendKind::line,
-                                   LineDash::solid, Marker::circle, 2, 1.0});
+      legend.push_back(LegendEntry{d.obstacle_names[static_cast<std::size_t>(k)], c,
+                                   LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
     }
     if (!any) p.note(ep.clearance.size() == 0 ? "not logged" : "no obstacle in range");
     p.legend(legend, Corner::best);
@@ -179,14 +193,16 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     Range r;
     for (Eigen::Index k = 0; k < ep.tau.cols(); ++k) r.add(column(ep.tau, k));
     const bool any = r.valid();
-    Panel p = canvas.add_panel(series_spec("tau", "(f) control input", PixelRect{2 * w3, band + row_a, W - 2 * w3, row_b},
-                                           ep.t, options.time_title, r, "tau [N], tau_r [N m]"));
+    Panel p = canvas.add_panel(series_spec("tau", "(f) control input",
+                                           PixelRect{2 * w3, band + row_a, W - 2 * w3, row_b}, ep.t,
+                                           options.time_title, r, "tau [N], tau_r [N m]"));
     const char* names[4] = {"tau_u", "tau_v", "tau_w", "tau_r"};
     std::vector<LegendEntry> legend;
     for (Eigen::Index k = 0; k < ep.tau.cols(); ++k) {
       const Color c = categorical(static_cast<int>(k));
       p.polyline(ep.t, column(ep.tau, k), LineStyle{c, 2});
-      legend.push_back(LegendEntry{names[k], c, LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
+      legend.push_back(
+          LegendEntry{names[k], c, LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
     }
     if (!any) p.note(ep.tau.size() == 0 ? "not logged" : "no finite values");
     p.legend(legend, Corner::best);

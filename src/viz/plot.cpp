@@ -33,7 +33,8 @@ constexpr int kTickLen = 4;
 std::string tick_label(const AxisSpec& a, double v, double step) {
   if (a.categories.empty()) return format_tick(v, step);
   const long i = std::lround(v);
-  if (std::abs(v - static_cast<double>(i)) > 1e-9 || i < 0 || i >= static_cast<long>(a.categories.size()))
+  if (std::abs(v - static_cast<double>(i)) > 1e-9 || i < 0 ||
+      i >= static_cast<long>(a.categories.size()))
     return {};
   return a.categories[static_cast<std::size_t>(i)];
 }
@@ -59,8 +60,10 @@ bool clip_segment(Vector2d& a, Vector2d& b, double xmin, double ymin, double xma
       continue;
     }
     const double r = q[i] / p[i];
-    if (p[i] < 0.0) t0 = std::max(t0, r);
-    else t1 = std::min(t1, r);
+    if (p[i] < 0.0)
+      t0 = std::max(t0, r);
+    else
+      t1 = std::min(t1, r);
     if (t0 > t1) return false;
   }
   const Vector2d a0 = a;
@@ -141,15 +144,20 @@ cv::Rect bounding_box(const std::vector<Vector2d>& pts) {
     ymin = std::min(ymin, p.y());
     ymax = std::max(ymax, p.y());
   }
-  const auto lo = [](double v) { return static_cast<int>(std::floor(std::clamp(v, -1e6, 1e6))) - 2; };
-  const auto hi = [](double v) { return static_cast<int>(std::ceil(std::clamp(v, -1e6, 1e6))) + 2; };
+  const auto lo = [](double v) {
+    return static_cast<int>(std::floor(std::clamp(v, -1e6, 1e6))) - 2;
+  };
+  const auto hi = [](double v) {
+    return static_cast<int>(std::ceil(std::clamp(v, -1e6, 1e6))) + 2;
+  };
   return cv::Rect(cv::Point(lo(xmin), lo(ymin)), cv::Point(hi(xmax), hi(ymax)));
 }
 
 std::vector<cv::Point> to_fixed(const std::vector<Vector2d>& pts, const Vector2d& offset) {
   std::vector<cv::Point> out;
   out.reserve(pts.size());
-  for (const Vector2d& p : pts) out.push_back(detail::fixed(p.x() - offset.x(), p.y() - offset.y()));
+  for (const Vector2d& p : pts)
+    out.push_back(detail::fixed(p.x() - offset.x(), p.y() - offset.y()));
   return out;
 }
 
@@ -161,10 +169,11 @@ void draw_polygon(cv::Mat& roi, const std::vector<Vector2d>& pts, const FillStyl
     const std::vector<std::vector<cv::Point>> poly{to_fixed(pts, Vector2d::Zero())};
     cv::fillPoly(roi, poly, detail::to_scalar(fill.color), cv::LINE_AA, detail::kShift);
   } else if (fill.alpha > 0.0) {
-    fill_alpha(roi, bounding_box(pts), fill.color, fill.alpha, [&](cv::Mat& mask, const Vector2d& off) {
-      const std::vector<std::vector<cv::Point>> poly{to_fixed(pts, off)};
-      cv::fillPoly(mask, poly, cv::Scalar(255), cv::LINE_AA, detail::kShift);
-    });
+    fill_alpha(roi, bounding_box(pts), fill.color, fill.alpha,
+               [&](cv::Mat& mask, const Vector2d& off) {
+                 const std::vector<std::vector<cv::Point>> poly{to_fixed(pts, off)};
+                 cv::fillPoly(mask, poly, cv::Scalar(255), cv::LINE_AA, detail::kShift);
+               });
   }
   if (edge.width > 0) {
     std::vector<Vector2d> closed = pts;
@@ -205,9 +214,11 @@ std::vector<Vector2d> marker_shape(Marker marker, const Vector2d& p, double r) {
   return pts;
 }
 
-void draw_marker(cv::Mat& roi, const Vector2d& p, Marker marker, double size, Color fill, Color edge) {
+void draw_marker(cv::Mat& roi, const Vector2d& p, Marker marker, double size, Color fill,
+                 Color edge) {
   const double r = 0.5 * size;
-  if (!(r > 0.0) || p.x() < -2 * r || p.y() < -2 * r || p.x() > roi.cols + 2 * r || p.y() > roi.rows + 2 * r)
+  if (!(r > 0.0) || p.x() < -2 * r || p.y() < -2 * r || p.x() > roi.cols + 2 * r ||
+      p.y() > roi.rows + 2 * r)
     return;
   const cv::Point c = detail::fixed(p.x(), p.y());
   switch (marker) {
@@ -323,12 +334,17 @@ void put_text(cv::Mat& img, double px, double py, const std::string& text, const
   if (text.empty() || !finite2(px, py)) return;
   const cv::Size sz = text_size(text, style.scale, style.thickness);
   double ox = px, oy = py;
-  if (style.h == HAlign::center) ox -= 0.5 * sz.width;
-  else if (style.h == HAlign::right) ox -= sz.width;
-  if (style.v == VAlign::top) oy += sz.height;
-  else if (style.v == VAlign::middle) oy += 0.5 * sz.height;
+  if (style.h == HAlign::center)
+    ox -= 0.5 * sz.width;
+  else if (style.h == HAlign::right)
+    ox -= sz.width;
+  if (style.v == VAlign::top)
+    oy += sz.height;
+  else if (style.v == VAlign::middle)
+    oy += 0.5 * sz.height;
   if (std::abs(ox) > 1e6 || std::abs(oy) > 1e6) return;
-  cv::putText(img, text, cv::Point(static_cast<int>(std::lround(ox)), static_cast<int>(std::lround(oy))),
+  cv::putText(img, text,
+              cv::Point(static_cast<int>(std::lround(ox)), static_cast<int>(std::lround(oy))),
               kFont, style.scale, to_scalar(style.color), style.thickness, cv::LINE_AA);
 }
 
@@ -350,6 +366,7 @@ Canvas::Canvas(const Canvas& other) : impl_(std::make_unique<Impl>()) {
 
 Canvas& Canvas::operator=(const Canvas& other) {
   if (this != &other) {
+    if (!impl_) impl_ = std::make_unique<Impl>();
     impl_->img = other.impl_->img.clone();
     impl_->panels = other.impl_->panels;
   }
@@ -413,11 +430,13 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
   int ytick_w = 0;
   if (spec.y.tick_labels)
     for (double v : st.yticks.values)
-      ytick_w = std::max(ytick_w, detail::text_size(tick_label(spec.y, v, st.yticks.step), kTickScale, 1).width);
+      ytick_w = std::max(
+          ytick_w, detail::text_size(tick_label(spec.y, v, st.yticks.step), kTickScale, 1).width);
   int last_xtick_w = 0;
   if (spec.x.tick_labels && !st.xticks.values.empty())
-    last_xtick_w =
-        detail::text_size(tick_label(spec.x, st.xticks.values.back(), st.xticks.step), kTickScale, 1).width;
+    last_xtick_w = detail::text_size(tick_label(spec.x, st.xticks.values.back(), st.xticks.step),
+                                     kTickScale, 1)
+                       .width;
   const int ytitle_w = spec.y.title.empty() ? 0 : 22;
   const int left = 6 + ytitle_w + ytick_w + kTickLen + 5;
   const int bottom = kTickLen + (spec.x.tick_labels ? 18 : 0) + (spec.x.title.empty() ? 0 : 22) + 6;
@@ -432,7 +451,8 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
 
   // Equal aspect: shrink the longer side and centre the plot in its room.
   if (spec.equal_aspect) {
-    const double ppu = std::min((plot.width - 1) / (L.x1 - L.x0), (plot.height - 1) / (L.y1 - L.y0));
+    const double ppu =
+        std::min((plot.width - 1) / (L.x1 - L.x0), (plot.height - 1) / (L.y1 - L.y0));
     const int w = static_cast<int>(std::lround(ppu * (L.x1 - L.x0))) + 1;
     const int h = static_cast<int>(std::lround(ppu * (L.y1 - L.y0))) + 1;
     plot.x += (plot.width - w) / 2;
@@ -442,9 +462,9 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
   }
   L.plot = plot;
   const cv::Rect clip(0, 0, img.cols, img.rows);
-  AUVPLAN_CHECK((cv::Rect(plot.x, plot.y, plot.width, plot.height) & clip).area() ==
-                    plot.width * plot.height,
-                who << ": the plot area lies outside the canvas; check the cell");
+  AUVPLAN_CHECK(
+      (cv::Rect(plot.x, plot.y, plot.width, plot.height) & clip).area() == plot.width * plot.height,
+      who << ": the plot area lies outside the canvas; check the cell");
 
   // Grid at the interior ticks.
   const int xr = plot.x + plot.width - 1, yb = plot.y + plot.height - 1;
@@ -459,18 +479,22 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
   if (spec.y.grid)
     for (double v : st.yticks.values) {
       const int r = row(v);
-      if (r > plot.y && r < yb) cv::line(img, {plot.x, r}, {xr, r}, detail::to_scalar(kGrid), 1, cv::LINE_8);
+      if (r > plot.y && r < yb)
+        cv::line(img, {plot.x, r}, {xr, r}, detail::to_scalar(kGrid), 1, cv::LINE_8);
     }
-  cv::rectangle(img, {plot.x - 1, plot.y - 1}, {xr + 1, yb + 1}, detail::to_scalar(kFrame), 1, cv::LINE_8);
+  cv::rectangle(img, {plot.x - 1, plot.y - 1}, {xr + 1, yb + 1}, detail::to_scalar(kFrame), 1,
+                cv::LINE_8);
 
   // Ticks and tick labels; labels thin out when they would touch.
   const TextStyle tick_text{kText, kTickScale, 1, HAlign::center, VAlign::top};
   if (!st.xticks.values.empty()) {
     int widest = 0;
     for (double v : st.xticks.values)
-      widest = std::max(widest, detail::text_size(tick_label(spec.x, v, st.xticks.step), kTickScale, 1).width);
+      widest = std::max(
+          widest, detail::text_size(tick_label(spec.x, v, st.xticks.step), kTickScale, 1).width);
     const double spacing = st.xticks.step * L.px_per_unit_x();
-    const int every = std::max(1, static_cast<int>(std::ceil((widest + 10) / std::max(spacing, 1.0))));
+    const int every =
+        std::max(1, static_cast<int>(std::ceil((widest + 10) / std::max(spacing, 1.0))));
     for (std::size_t i = 0; i < st.xticks.values.size(); ++i) {
       const double v = st.xticks.values[i];
       const int c = col(v);
@@ -478,7 +502,8 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
       // Labels on multiples of `every` steps so that 0 keeps its label.
       const long k = std::lround(v / st.xticks.step);
       if (spec.x.tick_labels && k % every == 0)
-        detail::put_text(img, c, yb + kTickLen + 5, tick_label(spec.x, v, st.xticks.step), tick_text);
+        detail::put_text(img, c, yb + kTickLen + 5, tick_label(spec.x, v, st.xticks.step),
+                         tick_text);
     }
   }
   {
@@ -489,7 +514,8 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
     ys.v = VAlign::middle;
     for (double v : st.yticks.values) {
       const int r = row(v);
-      cv::line(img, {plot.x - 1 - kTickLen, r}, {plot.x - 1, r}, detail::to_scalar(kFrame), 1, cv::LINE_8);
+      cv::line(img, {plot.x - 1 - kTickLen, r}, {plot.x - 1, r}, detail::to_scalar(kFrame), 1,
+               cv::LINE_8);
       const long k = std::lround(v / st.yticks.step);
       if (spec.y.tick_labels && k % every == 0)
         detail::put_text(img, plot.x - kTickLen - 5, r, tick_label(spec.y, v, st.yticks.step), ys);
@@ -552,7 +578,8 @@ void Canvas::colorbar(const PixelRect& area, Colormap map, double lo, double hi,
     hi = 1.0;
   }
   widen(lo, hi);
-  const cv::Rect bar = cv::Rect(area.x + 6, area.y, 14, area.height) & cv::Rect(0, 0, img.cols, img.rows);
+  const cv::Rect bar =
+      cv::Rect(area.x + 6, area.y, 14, area.height) & cv::Rect(0, 0, img.cols, img.rows);
   if (bar.height < 8 || bar.width < 4) return;
   // Gradient, high values on top.
   for (int r = 0; r < bar.height; ++r) {
@@ -609,7 +636,8 @@ Local local(Canvas::Impl* impl, int index) {
 // Splits the points into gap-free runs (in local pixels) at non-finite entries.
 std::vector<std::vector<Vector2d>> runs(const Local& lc, std::span<const double> x,
                                         std::span<const double> y) {
-  AUVPLAN_CHECK(x.size() == y.size(), "x and y differ in length: " << x.size() << " vs " << y.size());
+  AUVPLAN_CHECK(x.size() == y.size(),
+                "x and y differ in length: " << x.size() << " vs " << y.size());
   std::vector<std::vector<Vector2d>> out(1);
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (finite2(x[i], y[i])) {
@@ -624,7 +652,9 @@ std::vector<std::vector<Vector2d>> runs(const Local& lc, std::span<const double>
 
 }  // namespace
 
-const PanelLayout& Panel::layout() const { return impl_->panels[static_cast<std::size_t>(index_)].layout; }
+const PanelLayout& Panel::layout() const {
+  return impl_->panels[static_cast<std::size_t>(index_)].layout;
+}
 
 void Panel::polyline(std::span<const double> x, std::span<const double> y, const LineStyle& style) {
   Local lc = local(impl_, index_);
@@ -634,11 +664,12 @@ void Panel::polyline(std::span<const double> x, std::span<const double> y, const
 void Panel::colored_polyline(std::span<const double> x, std::span<const double> y,
                              std::span<const double> v, Colormap map, double lo, double hi,
                              int width, bool outline) {
-  AUVPLAN_CHECK(v.size() == x.size(), "values differ in length from the points: " << v.size()
-                                                                                  << " vs " << x.size());
+  AUVPLAN_CHECK(v.size() == x.size(),
+                "values differ in length from the points: " << v.size() << " vs " << x.size());
   Local lc = local(impl_, index_);
   if (outline)
-    for (const auto& run : runs(lc, x, y)) draw_run(lc.roi, run, LineStyle{Color{40, 40, 40}, width + 2});
+    for (const auto& run : runs(lc, x, y))
+      draw_run(lc.roi, run, LineStyle{Color{40, 40, 40}, width + 2});
   for (std::size_t i = 0; i + 1 < x.size(); ++i) {
     if (!finite2(x[i], y[i]) || !finite2(x[i + 1], y[i + 1])) continue;
     const double mid = 0.5 * (v[i] + v[i + 1]);
@@ -649,7 +680,8 @@ void Panel::colored_polyline(std::span<const double> x, std::span<const double> 
 
 void Panel::scatter(std::span<const double> x, std::span<const double> y, Marker m, double size,
                     Color fill, Color edge) {
-  AUVPLAN_CHECK(x.size() == y.size(), "x and y differ in length: " << x.size() << " vs " << y.size());
+  AUVPLAN_CHECK(x.size() == y.size(),
+                "x and y differ in length: " << x.size() << " vs " << y.size());
   Local lc = local(impl_, index_);
   for (std::size_t i = 0; i < x.size(); ++i)
     if (finite2(x[i], y[i])) draw_marker(lc.roi, lc.px(x[i], y[i]), m, size, fill, edge);
@@ -666,7 +698,8 @@ void Panel::circle(double cx, double cy, double r, const FillStyle& fill, const 
   Local lc = local(impl_, index_);
   const double rx = r * lc.L.px_per_unit_x(), ry = r * lc.L.px_per_unit_y();
   // A polygon fine enough that its chords stay under a quarter pixel off the ellipse.
-  const int n = std::clamp(static_cast<int>(std::ceil(kPi * std::sqrt(std::max(rx, ry) / 0.5))) * 4, 24, 720);
+  const int n =
+      std::clamp(static_cast<int>(std::ceil(kPi * std::sqrt(std::max(rx, ry) / 0.5))) * 4, 24, 720);
   const Vector2d c = lc.px(cx, cy);
   std::vector<Vector2d> pts;
   pts.reserve(static_cast<std::size_t>(n));
@@ -686,7 +719,8 @@ void Panel::rect(double x0, double y0, double x1, double y1, const FillStyle& fi
 
 void Panel::polygon(std::span<const double> x, std::span<const double> y, const FillStyle& fill,
                     const LineStyle& edge) {
-  AUVPLAN_CHECK(x.size() == y.size(), "x and y differ in length: " << x.size() << " vs " << y.size());
+  AUVPLAN_CHECK(x.size() == y.size(),
+                "x and y differ in length: " << x.size() << " vs " << y.size());
   Local lc = local(impl_, index_);
   std::vector<Vector2d> pts;
   for (std::size_t i = 0; i < x.size(); ++i)
@@ -697,7 +731,8 @@ void Panel::polygon(std::span<const double> x, std::span<const double> y, const 
 void Panel::band(std::span<const double> x, std::span<const double> lo, std::span<const double> hi,
                  const FillStyle& fill) {
   AUVPLAN_CHECK(lo.size() == x.size() && hi.size() == x.size(),
-                "band bounds differ in length from x: " << lo.size() << ", " << hi.size() << " vs " << x.size());
+                "band bounds differ in length from x: " << lo.size() << ", " << hi.size() << " vs "
+                                                        << x.size());
   Local lc = local(impl_, index_);
   // One polygon per gap-free run: along the upper edge, back along the lower.
   std::size_t i = 0;
@@ -727,7 +762,8 @@ void Panel::vline(double x, const LineStyle& style) {
   draw_run(lc.roi, {lc.px(x, lc.L.y0), lc.px(x, lc.L.y1)}, style);
 }
 
-void Panel::text(double x, double y, const std::string& s, const TextStyle& style, double dx, double dy) {
+void Panel::text(double x, double y, const std::string& s, const TextStyle& style, double dx,
+                 double dy) {
   if (!finite2(x, y)) return;
   const Vector2d p = layout().to_pixel(x, y);
   detail::put_text(impl_->img, p.x() + dx, p.y() + dy, s, style);
@@ -743,7 +779,8 @@ void Panel::heatmap(double x0, double x1, double y0, double y1, const Eigen::Mat
   widen(lo, hi);
   const double a = std::min(alpha, 1.0);
   std::array<cv::Vec3b, 256> lut;
-  for (int i = 0; i < 256; ++i) lut[static_cast<std::size_t>(i)] = detail::to_vec3b(colormap(map, i / 255.0));
+  for (int i = 0; i < 256; ++i)
+    lut[static_cast<std::size_t>(i)] = detail::to_vec3b(colormap(map, i / 255.0));
   const cv::Vec3b nodata = detail::to_vec3b(kNoData);
   const Eigen::Index nx = values.cols(), ny = values.rows();
   // Per pixel: data point, fractional node index, bilinear value, colour.
@@ -783,7 +820,8 @@ void Panel::contour(double x0, double x1, double y0, double y1, const Eigen::Mat
   if (!std::isfinite(level) || style.width <= 0) return;
   Local lc = local(impl_, index_);
   const Eigen::Index nx = values.cols(), ny = values.rows();
-  const double dx = (x1 - x0) / static_cast<double>(nx - 1), dy = (y1 - y0) / static_cast<double>(ny - 1);
+  const double dx = (x1 - x0) / static_cast<double>(nx - 1),
+               dy = (y1 - y0) / static_cast<double>(ny - 1);
   // Crossing on the edge between nodes (xa, ya, va) and (xb, yb, vb).
   const auto cross = [&](double xa, double ya, double va, double xb, double yb, double vb) {
     const double s = (level - va) / (vb - va);
@@ -791,8 +829,10 @@ void Panel::contour(double x0, double x1, double y0, double y1, const Eigen::Mat
   };
   for (Eigen::Index i = 0; i + 1 < ny; ++i) {
     for (Eigen::Index j = 0; j + 1 < nx; ++j) {
-      const double v00 = values(i, j), v10 = values(i, j + 1), v01 = values(i + 1, j), v11 = values(i + 1, j + 1);
-      if (!(std::isfinite(v00) && std::isfinite(v10) && std::isfinite(v01) && std::isfinite(v11))) continue;
+      const double v00 = values(i, j), v10 = values(i, j + 1), v01 = values(i + 1, j),
+                   v11 = values(i + 1, j + 1);
+      if (!(std::isfinite(v00) && std::isfinite(v10) && std::isfinite(v01) && std::isfinite(v11)))
+        continue;
       const bool a00 = v00 >= level, a10 = v10 >= level, a01 = v01 >= level, a11 = v11 >= level;
       if (a00 == a10 && a10 == a01 && a01 == a11) continue;
       const double xa = x0 + j * dx, xb = xa + dx, ya = y0 + i * dy, yb = ya + dy;
@@ -808,7 +848,8 @@ void Panel::contour(double x0, double x1, double y0, double y1, const Eigen::Mat
         int k0 = -1, k1 = -1;
         for (int k = 0; k < 4; ++k)
           if (has[static_cast<std::size_t>(k)]) (k0 < 0 ? k0 : k1) = k;
-        draw_segment(lc.roi, e[static_cast<std::size_t>(k0)], e[static_cast<std::size_t>(k1)], style.color, style.width);
+        draw_segment(lc.roi, e[static_cast<std::size_t>(k0)], e[static_cast<std::size_t>(k1)],
+                     style.color, style.width);
       } else if (count == 4) {
         // Saddle: cut off the corners lying on the other side from the cell mean.
         const bool centre = 0.25 * (v00 + v10 + v01 + v11) >= level;
@@ -832,19 +873,22 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
   Local lc = local(impl_, index_);
   constexpr int kRow = 18, kPad = 6, kSample = 26, kInset = 6;
   int widest = 0;
-  for (const LegendEntry& e : entries) widest = std::max(widest, detail::text_size(e.label, kTickScale, 1).width);
+  for (const LegendEntry& e : entries)
+    widest = std::max(widest, detail::text_size(e.label, kTickScale, 1).width);
   const int w = kPad + kSample + 6 + widest + kPad + 2;
   const int h = kPad + kRow * static_cast<int>(entries.size()) + 2;
   const auto place = [&](Corner c) {
     const bool right = c == Corner::top_right || c == Corner::bottom_right;
     const bool bottom = c == Corner::bottom_left || c == Corner::bottom_right;
-    return cv::Rect(right ? lc.roi.cols - kInset - w : kInset, bottom ? lc.roi.rows - kInset - h : kInset, w, h);
+    return cv::Rect(right ? lc.roi.cols - kInset - w : kInset,
+                    bottom ? lc.roi.rows - kInset - h : kInset, w, h);
   };
   // `best`: the corner whose box hides the fewest pixels drawn since the panel's base.
   if (corner == Corner::best) {
     const cv::Mat& base = impl_->panels[static_cast<std::size_t>(index_)].base;
     long best_ink = std::numeric_limits<long>::max();
-    for (Corner c : {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
+    for (Corner c :
+         {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
       const cv::Rect box = place(c) & cv::Rect(0, 0, lc.roi.cols, lc.roi.rows);
       long ink = 0;
       for (int r = box.y; r < box.y + box.height; ++r)
@@ -868,13 +912,18 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
     const double sx = box.x + kPad;
     switch (e.kind) {
       case LegendKind::line:
-        draw_run(lc.roi, {{sx, cy}, {sx + kSample, cy}}, LineStyle{e.color, std::max(1, e.width), e.dash});
+        draw_run(lc.roi, {{sx, cy}, {sx + kSample, cy}},
+                 LineStyle{e.color, std::max(1, e.width), e.dash});
         break;
       case LegendKind::marker:
         draw_marker(lc.roi, {sx + 0.5 * kSample, cy}, e.marker, 10, e.color, Color{40, 40, 40});
         break;
       case LegendKind::patch:
-        draw_polygon(lc.roi, {{sx + 3, cy - 5}, {sx + kSample - 3, cy - 5}, {sx + kSample - 3, cy + 5}, {sx + 3, cy + 5}},
+        draw_polygon(lc.roi,
+                     {{sx + 3, cy - 5},
+                      {sx + kSample - 3, cy - 5},
+                      {sx + kSample - 3, cy + 5},
+                      {sx + 3, cy + 5}},
                      FillStyle{e.color, e.alpha}, LineStyle{e.color, 1});
         break;
     }
@@ -885,8 +934,8 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
 
 PixelRect Panel::colorbar_slot(int index) const {
   const PanelLayout& L = layout();
-  return PixelRect{L.plot.x + L.plot.width + 12 + index * kColorbarSlot, L.plot.y, kColorbarSlot - 12,
-                   L.plot.height};
+  return PixelRect{L.plot.x + L.plot.width + 12 + index * kColorbarSlot, L.plot.y,
+                   kColorbarSlot - 12, L.plot.height};
 }
 
 }  // namespace auvplan::viz

@@ -1,11 +1,11 @@
 #include "viz/scene_draw.hpp"
 
 #include <cmath>
+#include <opencv2/core.hpp>
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/error.hpp"
 #include "viz/plot_impl.hpp"
-#include <opencv2/core.hpp>
 
 namespace auvplan::viz::detail {
 
@@ -22,8 +22,8 @@ bool overlaps(const PixelRect& a, const PixelRect& b) {
 }
 
 // A name centred on an obstacle when it fits inside, else just above it.
-void obstacle_name(Panel& panel, Labels& labels, double x, double y, double r_px, const std::string& name,
-                   Color inside, Color outside) {
+void obstacle_name(Panel& panel, Labels& labels, double x, double y, double r_px,
+                   const std::string& name, Color inside, Color outside) {
   if (name.empty()) return;
   const double scale = 0.42;
   const PanelLayout& L = panel.layout();
@@ -40,25 +40,30 @@ void Labels::reserve_around(const Panel& panel, double x, double y, double half_
   if (!std::isfinite(x) || !std::isfinite(y)) return;
   const Eigen::Vector2d p = panel.layout().to_pixel(x, y);
   const int h = static_cast<int>(std::ceil(half_px));
-  reserve(PixelRect{static_cast<int>(std::lround(p.x())) - h, static_cast<int>(std::lround(p.y())) - h, 2 * h + 1,
-                    2 * h + 1});
+  reserve(PixelRect{static_cast<int>(std::lround(p.x())) - h,
+                    static_cast<int>(std::lround(p.y())) - h, 2 * h + 1, 2 * h + 1});
 }
 
-void Labels::put(Panel& panel, double x, double y, const std::string& text, const TextStyle& style, double dx,
-                 double dy) {
+void Labels::put(Panel& panel, double x, double y, const std::string& text, const TextStyle& style,
+                 double dx, double dy) {
   if (text.empty() || !std::isfinite(x) || !std::isfinite(y)) return;
   int base = 0;
   const cv::Size sz = text_size(text, style.scale, style.thickness, &base);
   const Eigen::Vector2d p = panel.layout().to_pixel(x, y) + Eigen::Vector2d(dx, dy);
   // The box put_text would fill, from the anchor and the alignment.
   double left = p.x(), baseline = p.y();
-  if (style.h == HAlign::center) left -= 0.5 * sz.width;
-  else if (style.h == HAlign::right) left -= sz.width;
-  if (style.v == VAlign::top) baseline += sz.height;
-  else if (style.v == VAlign::middle) baseline += 0.5 * sz.height;
+  if (style.h == HAlign::center)
+    left -= 0.5 * sz.width;
+  else if (style.h == HAlign::right)
+    left -= sz.width;
+  if (style.v == VAlign::top)
+    baseline += sz.height;
+  else if (style.v == VAlign::middle)
+    baseline += 0.5 * sz.height;
   const int line = sz.height + base + 2;
-  PixelRect box{static_cast<int>(std::lround(left)) - 1, static_cast<int>(std::lround(baseline)) - sz.height - 1,
-                sz.width + 2, sz.height + base + 2};
+  PixelRect box{static_cast<int>(std::lround(left)) - 1,
+                static_cast<int>(std::lround(baseline)) - sz.height - 1, sz.width + 2,
+                sz.height + base + 2};
   // First free slot of: in place, one line down, one up, two down, two up.
   double shift = 0.0;
   for (int k : {0, 1, -1, 2, -2}) {
@@ -85,8 +90,8 @@ void throw_if(const Issues& issues, const std::string& what) {
 
 void check_size(const std::string& what, const char* key, int v, int lo, int hi) {
   if (v < lo || v > hi)
-    throw ConfigError(what + ": " + key + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                      "] px, got " + std::to_string(v));
+    throw ConfigError(what + ": " + key + " must be in [" + std::to_string(lo) + ", " +
+                      std::to_string(hi) + "] px, got " + std::to_string(v));
 }
 
 void heat_range(const HeatMap& heat, double& lo, double& hi) {
@@ -135,17 +140,22 @@ void draw_obstacles_top(Panel& panel, const SceneView& scene, bool on_dark, Labe
   // Columns first: spheres are often above them and stay see-through.
   for (std::size_t i = 0; i < scene.columns.size(); ++i) {
     const ColumnView& c = scene.columns[i];
-    if (on_dark) panel.circle(c.x, c.y, c.r, FillStyle{kColumnFill, 0.55}, LineStyle{kEdgeLight, 1});
-    else panel.circle(c.x, c.y, c.r, FillStyle{kColumnFill, 1.0}, LineStyle{kColumnEdge, 1});
-    obstacle_name(panel, labels, c.x, c.y, c.r * L.px_per_unit_x(), names[scene.spheres.size() + i], kLabelLight,
-                  on_dark ? kLabelLight : kLabelDark);
+    if (on_dark)
+      panel.circle(c.x, c.y, c.r, FillStyle{kColumnFill, 0.55}, LineStyle{kEdgeLight, 1});
+    else
+      panel.circle(c.x, c.y, c.r, FillStyle{kColumnFill, 1.0}, LineStyle{kColumnEdge, 1});
+    obstacle_name(panel, labels, c.x, c.y, c.r * L.px_per_unit_x(), names[scene.spheres.size() + i],
+                  kLabelLight, on_dark ? kLabelLight : kLabelDark);
   }
   for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
     const SphereView& s = scene.spheres[i];
-    if (on_dark) panel.circle(s.x, s.y, s.r, FillStyle{kSphereFill, 0.0}, LineStyle{kEdgeLight, 2, LineDash::solid});
-    else panel.circle(s.x, s.y, s.r, FillStyle{kSphereFill, kSphereAlpha}, LineStyle{kSphereEdge, 2});
-    obstacle_name(panel, labels, s.x, s.y, s.r * L.px_per_unit_x(), names[i], on_dark ? kLabelLight : kLabelDark,
-                  on_dark ? kLabelLight : kLabelDark);
+    if (on_dark)
+      panel.circle(s.x, s.y, s.r, FillStyle{kSphereFill, 0.0},
+                   LineStyle{kEdgeLight, 2, LineDash::solid});
+    else
+      panel.circle(s.x, s.y, s.r, FillStyle{kSphereFill, kSphereAlpha}, LineStyle{kSphereEdge, 2});
+    obstacle_name(panel, labels, s.x, s.y, s.r * L.px_per_unit_x(), names[i],
+                  on_dark ? kLabelLight : kLabelDark, on_dark ? kLabelLight : kLabelDark);
   }
 }
 
@@ -154,8 +164,10 @@ void draw_buoys_top(Panel& panel, const SceneView& scene, bool on_dark, Labels& 
   for (const BuoyView& b : scene.buoys) labels.reserve_around(panel, b.x, b.y, 9);
   for (std::size_t j = 0; j < scene.buoys.size(); ++j) {
     const BuoyView& b = scene.buoys[j];
-    panel.marker(b.x, b.y, Marker::triangle, 15, categorical(static_cast<int>(j)), on_dark ? kWhite : kBlack);
-    labels.put(panel, b.x, b.y, names[j], TextStyle{on_dark ? kLabelLight : kLabelDark, 0.42, 1, HAlign::left, VAlign::bottom},
+    panel.marker(b.x, b.y, Marker::triangle, 15, categorical(static_cast<int>(j)),
+                 on_dark ? kWhite : kBlack);
+    labels.put(panel, b.x, b.y, names[j],
+               TextStyle{on_dark ? kLabelLight : kLabelDark, 0.42, 1, HAlign::left, VAlign::bottom},
                11, -5);
   }
 }
@@ -167,8 +179,8 @@ void reserve_start_target_top(const Panel& panel, const SceneView& scene, Labels
 
 void draw_start_target_top(Panel& panel, const SceneView& scene) {
   if (scene.target_tolerance > 0)
-    panel.circle(scene.target.x(), scene.target.y(), scene.target_tolerance, FillStyle{kTargetColor, 0.0},
-                 LineStyle{kTargetColor, 1, LineDash::dashed});
+    panel.circle(scene.target.x(), scene.target.y(), scene.target_tolerance,
+                 FillStyle{kTargetColor, 0.0}, LineStyle{kTargetColor, 1, LineDash::dashed});
   panel.marker(scene.start.x(), scene.start.y(), Marker::circle, 12, kWhite, kStartColor);
   panel.marker(scene.start.x(), scene.start.y(), Marker::circle, 5, kStartColor, kStartColor);
   panel.marker(scene.target.x(), scene.target.y(), Marker::star, 16, kTargetColor, kBlack);
@@ -176,22 +188,26 @@ void draw_start_target_top(Panel& panel, const SceneView& scene) {
 
 std::vector<LegendEntry> start_target_legend() {
   return {LegendEntry{"start", kWhite, LegendKind::marker, LineDash::solid, Marker::circle, 2, 1.0},
-          LegendEntry{"target", kTargetColor, LegendKind::marker, LineDash::solid, Marker::star, 2, 1.0}};
+          LegendEntry{"target", kTargetColor, LegendKind::marker, LineDash::solid, Marker::star, 2,
+                      1.0}};
 }
 
 void draw_scene_side(Panel& panel, const SceneView& scene) {
   const PanelLayout& L = panel.layout();
   // Water: surface and floor lines, the ground below the floor shaded.
-  panel.rect(L.x0, L.y0, L.x1, scene.floor_z, FillStyle{lighten(kFloorColor, 0.7), 1.0}, LineStyle{kBlack, 0});
+  panel.rect(L.x0, L.y0, L.x1, scene.floor_z, FillStyle{lighten(kFloorColor, 0.7), 1.0},
+             LineStyle{kBlack, 0});
   panel.hline(scene.floor_z, LineStyle{kFloorColor, 2});
   panel.hline(scene.surface_z, LineStyle{kSurfaceColor, 1, LineDash::dashed});
-  panel.text(L.x1, scene.surface_z, "surface", TextStyle{kSurfaceColor, 0.38, 1, HAlign::right, VAlign::bottom}, -4,
-             -3);
-  panel.text(L.x1, scene.floor_z, "floor", TextStyle{kFloorColor, 0.38, 1, HAlign::right, VAlign::top}, -4, 4);
+  panel.text(L.x1, scene.surface_z, "surface",
+             TextStyle{kSurfaceColor, 0.38, 1, HAlign::right, VAlign::bottom}, -4, -3);
+  panel.text(L.x1, scene.floor_z, "floor",
+             TextStyle{kFloorColor, 0.38, 1, HAlign::right, VAlign::top}, -4, 4);
   const std::vector<std::string> names = obstacle_labels(scene);
   for (std::size_t i = 0; i < scene.columns.size(); ++i) {
     const ColumnView& c = scene.columns[i];
-    panel.rect(c.x - c.r, c.base_z, c.x + c.r, c.base_z + c.h, FillStyle{kColumnFill, 0.85}, LineStyle{kColumnEdge, 1});
+    panel.rect(c.x - c.r, c.base_z, c.x + c.r, c.base_z + c.h, FillStyle{kColumnFill, 0.85},
+               LineStyle{kColumnEdge, 1});
   }
   // Names after all shapes so none is hidden; columns' at their foot, where
   // the floor keeps them apart from the spheres.
@@ -207,13 +223,15 @@ void draw_scene_side(Panel& panel, const SceneView& scene) {
   }
   for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
     const SphereView& s = scene.spheres[i];
-    obstacle_name(panel, labels, s.x, s.z, s.r * L.px_per_unit_x(), names[i], kLabelDark, kLabelDark);
+    obstacle_name(panel, labels, s.x, s.z, s.r * L.px_per_unit_x(), names[i], kLabelDark,
+                  kLabelDark);
   }
   for (std::size_t j = 0; j < scene.buoys.size(); ++j)
-    panel.marker(scene.buoys[j].x, scene.buoys[j].z, Marker::triangle, 13, categorical(static_cast<int>(j)), kBlack);
+    panel.marker(scene.buoys[j].x, scene.buoys[j].z, Marker::triangle, 13,
+                 categorical(static_cast<int>(j)), kBlack);
   if (scene.target_tolerance > 0)
-    panel.circle(scene.target.x(), scene.target.z(), scene.target_tolerance, FillStyle{kTargetColor, 0.0},
-                 LineStyle{kTargetColor, 1, LineDash::dashed});
+    panel.circle(scene.target.x(), scene.target.z(), scene.target_tolerance,
+                 FillStyle{kTargetColor, 0.0}, LineStyle{kTargetColor, 1, LineDash::dashed});
   panel.marker(scene.start.x(), scene.start.z(), Marker::circle, 12, kWhite, kStartColor);
   panel.marker(scene.start.x(), scene.start.z(), Marker::circle, 5, kStartColor, kStartColor);
   panel.marker(scene.target.x(), scene.target.z(), Marker::star, 16, kTargetColor, kBlack);
@@ -227,8 +245,10 @@ void draw_vehicle_top(Panel& panel, double x, double y, double psi, double lengt
   const double ux = 1.0 / L.px_per_unit_x(), uy = 1.0 / L.px_per_unit_y();
   const double c = std::cos(h), s = std::sin(h);
   const double nose = 0.62 * length, tail = 0.38 * length, half = 0.32 * length;
-  const double xs[3] = {x + nose * c * ux, x + (-tail * c - half * s) * ux, x + (-tail * c + half * s) * ux};
-  const double ys[3] = {y + nose * s * uy, y + (-tail * s + half * c) * uy, y + (-tail * s - half * c) * uy};
+  const double xs[3] = {x + nose * c * ux, x + (-tail * c - half * s) * ux,
+                        x + (-tail * c + half * s) * ux};
+  const double ys[3] = {y + nose * s * uy, y + (-tail * s + half * c) * uy,
+                        y + (-tail * s - half * c) * uy};
   panel.polygon(xs, ys, FillStyle{fill, 1.0}, LineStyle{kBlack, 1});
 }
 

@@ -16,8 +16,8 @@ const PanelLayout& Figure::panel(std::string_view id) const {
   throw Error("figure has no panel '" + std::string(id) + "'");
 }
 
-Figure render_scene_top(const SceneView& scene, const HeatMap* heat, const std::vector<PathView>& paths,
-                        const SceneTopOptions& options) {
+Figure render_scene_top(const SceneView& scene, const HeatMap* heat,
+                        const std::vector<PathView>& paths, const SceneTopOptions& options) {
   const std::string what = "render_scene_top";
   // Inputs.
   Issues issues = validate(scene);
@@ -28,15 +28,18 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat, const std::
     const PathView& path = paths[p];
     const std::string key = "paths[" + std::to_string(p) + "]";
     if (path.x.size() != path.y.size())
-      issues.push_back({key + ".y", "must have as many points as x (" + std::to_string(path.x.size()) + "), got " +
+      issues.push_back({key + ".y", "must have as many points as x (" +
+                                        std::to_string(path.x.size()) + "), got " +
                                         std::to_string(path.y.size())});
     if (!path.values.empty() && path.values.size() != path.x.size())
-      issues.push_back({key + ".values", "must be empty or one per point (" + std::to_string(path.x.size()) +
-                                             "), got " + std::to_string(path.values.size())});
+      issues.push_back({key + ".values", "must be empty or one per point (" +
+                                             std::to_string(path.x.size()) + "), got " +
+                                             std::to_string(path.values.size())});
     values.add(path.values);
   }
   if (!(options.heat_lighten >= 0.0 && options.heat_lighten <= 1.0))
-    issues.push_back({"options.heat_lighten", "must be in [0, 1], got " + std::to_string(options.heat_lighten)});
+    issues.push_back(
+        {"options.heat_lighten", "must be in [0, 1], got " + std::to_string(options.heat_lighten)});
   detail::throw_if(issues, what);
   detail::check_size(what, "options.width", options.width, 300, 8000);
   detail::check_size(what, "options.height", options.height, 300, 8000);
@@ -49,14 +52,16 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat, const std::
   Canvas canvas(options.width, options.height);
   canvas.title(options.title);
   Panel top = canvas.add_panel(detail::top_view_spec(
-      scene, PixelRect{0, detail::kTitleBand, options.width, options.height - detail::kTitleBand}, "top", "", bars));
+      scene, PixelRect{0, detail::kTitleBand, options.width, options.height - detail::kTitleBand},
+      "top", "", bars));
   int slot = 0;
   if (heat) {
     double lo = 0, hi = 1;
     detail::heat_range(*heat, lo, hi);
     top.heatmap(heat->x0, heat->x1, heat->y0, heat->y1, heat->values, options.heat_map, lo, hi,
                 1.0 - options.heat_lighten);
-    canvas.colorbar(top.colorbar_slot(slot++), options.heat_map, lo, hi, heat->label, options.heat_lighten);
+    canvas.colorbar(top.colorbar_slot(slot++), options.heat_map, lo, hi, heat->label,
+                    options.heat_lighten);
   }
   detail::Labels labels;
   detail::reserve_start_target_top(top, scene, labels);
@@ -68,16 +73,20 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat, const std::
   for (const PathView& path : paths) {
     const Color c = categorical(path.color_index);
     if (!path.values.empty()) {
-      top.colored_polyline(path.x, path.y, path.values, options.value_map, values.low(0.0), values.high(1.0), 3, true);
-      legend.push_back(LegendEntry{path.name, Color{40, 40, 40}, LegendKind::line, LineDash::solid, Marker::circle, 3, 1.0});
+      top.colored_polyline(path.x, path.y, path.values, options.value_map, values.low(0.0),
+                           values.high(1.0), 3, true);
+      legend.push_back(LegendEntry{path.name, Color{40, 40, 40}, LegendKind::line, LineDash::solid,
+                                   Marker::circle, 3, 1.0});
     } else {
       top.polyline(path.x, path.y, LineStyle{c, 2});
-      legend.push_back(LegendEntry{path.name, c, LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
+      legend.push_back(
+          LegendEntry{path.name, c, LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
     }
     // End point, where the episode stopped.
     for (std::size_t k = path.x.size(); k-- > 0;)
       if (std::isfinite(path.x[k]) && std::isfinite(path.y[k])) {
-        top.marker(path.x[k], path.y[k], Marker::square, 7, path.values.empty() ? c : Color{40, 40, 40}, kBlack);
+        top.marker(path.x[k], path.y[k], Marker::square, 7,
+                   path.values.empty() ? c : Color{40, 40, 40}, kBlack);
         break;
       }
   }
@@ -103,7 +112,8 @@ Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapO
   Canvas canvas(options.width, options.height);
   canvas.title(options.title);
   Panel map = canvas.add_panel(detail::top_view_spec(
-      scene, PixelRect{0, detail::kTitleBand, options.width, options.height - detail::kTitleBand}, "map", "", 1));
+      scene, PixelRect{0, detail::kTitleBand, options.width, options.height - detail::kTitleBand},
+      "map", "", 1));
   double lo = 0, hi = 1;
   detail::heat_range(heat, lo, hi);
   map.heatmap(heat.x0, heat.x1, heat.y0, heat.y1, heat.values, options.map, lo, hi, 1.0);
@@ -111,10 +121,13 @@ Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapO
   std::vector<LegendEntry> legend;
   if (std::isfinite(options.threshold_db)) {
     // White under black reads on both ends of the scale.
-    map.contour(heat.x0, heat.x1, heat.y0, heat.y1, heat.values, options.threshold_db, LineStyle{kWhite, 3});
-    map.contour(heat.x0, heat.x1, heat.y0, heat.y1, heat.values, options.threshold_db, LineStyle{Color{30, 30, 30}, 1});
-    legend.push_back(LegendEntry{"SNR_th = " + format_tick(options.threshold_db, 0.1) + " dB", Color{30, 30, 30},
-                                 LegendKind::line, LineDash::solid, Marker::circle, 2, 1.0});
+    map.contour(heat.x0, heat.x1, heat.y0, heat.y1, heat.values, options.threshold_db,
+                LineStyle{kWhite, 3});
+    map.contour(heat.x0, heat.x1, heat.y0, heat.y1, heat.values, options.threshold_db,
+                LineStyle{Color{30, 30, 30}, 1});
+    legend.push_back(LegendEntry{"SNR_th = " + format_tick(options.threshold_db, 0.1) + " dB",
+                                 Color{30, 30, 30}, LegendKind::line, LineDash::solid,
+                                 Marker::circle, 2, 1.0});
   }
   detail::Labels labels;
   detail::reserve_start_target_top(map, scene, labels);
@@ -122,7 +135,8 @@ Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapO
   detail::draw_buoys_top(map, scene, true, labels);
   detail::draw_start_target_top(map, scene);
   for (const LegendEntry& e : detail::start_target_legend()) legend.push_back(e);
-  legend.push_back(LegendEntry{"buoy", categorical(0), LegendKind::marker, LineDash::solid, Marker::triangle, 2, 1.0});
+  legend.push_back(LegendEntry{"buoy", categorical(0), LegendKind::marker, LineDash::solid,
+                               Marker::triangle, 2, 1.0});
   map.legend(legend, Corner::top_left);
   return Figure{canvas.image(), canvas.layouts()};
 }

@@ -24,7 +24,8 @@ namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -54,7 +55,9 @@ std::string format_value(double v, int decimals) {
   return buf;
 }
 
-std::span<const double> head(const std::vector<double>& v, std::size_t count) { return {v.data(), count}; }
+std::span<const double> head(const std::vector<double>& v, std::size_t count) {
+  return {v.data(), count};
+}
 
 }  // namespace
 
@@ -64,8 +67,9 @@ int video_frame_count(int steps, int stride) noexcept {
   return (steps - 1) / s + 1 + ((steps - 1) % s != 0 ? 1 : 0);
 }
 
-VideoResult write_episode_video(const std::string& path, const SceneView& scene, const EpisodeView& ep,
-                                const HeatMap* heat, const VideoOptions& options) {
+VideoResult write_episode_video(const std::string& path, const SceneView& scene,
+                                const EpisodeView& ep, const HeatMap* heat,
+                                const VideoOptions& options) {
   const std::string what = "write_episode_video(" + path + ")";
   // Inputs.
   Issues issues;
@@ -75,10 +79,12 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
     for (Issue& i : validate(*heat)) issues.push_back({"heat." + i.path, i.message});
   if (!(options.fps > 0.0 && options.fps <= 240.0))
     issues.push_back({"options.fps", "must be in (0, 240], got " + std::to_string(options.fps)});
-  if (options.stride < 1) issues.push_back({"options.stride", "must be >= 1, got " + std::to_string(options.stride)});
+  if (options.stride < 1)
+    issues.push_back({"options.stride", "must be >= 1, got " + std::to_string(options.stride)});
   if (options.width % 2 != 0 || options.height % 2 != 0)
     issues.push_back({"options.width", "width and height must be even for the codecs, got " +
-                                           std::to_string(options.width) + " x " + std::to_string(options.height)});
+                                           std::to_string(options.width) + " x " +
+                                           std::to_string(options.height)});
   const std::string ext = lower_extension(path);
   if (ext != ".mp4" && ext != ".avi")
     issues.push_back({"path", "must end in .mp4 or .avi, got '" + path + "'"});
@@ -90,14 +96,16 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
 
   // Background: title band, top view left, side view and SNR (or pose) panel right.
   const int W = options.width, H = options.height, band = 40;
-  const int wl = std::min(W - 300, static_cast<int>(std::lround((H - band) * 1.0 + (heat ? Panel::kColorbarSlot : 0))));
+  const int wl = std::min(
+      W - 300, static_cast<int>(std::lround((H - band) * 1.0 + (heat ? Panel::kColorbarSlot : 0))));
   Canvas background(W, H);
-  Panel top = background.add_panel(
-      detail::top_view_spec(scene, PixelRect{0, band, wl, H - band}, "top", "top view", heat ? 1 : 0));
+  Panel top = background.add_panel(detail::top_view_spec(scene, PixelRect{0, band, wl, H - band},
+                                                         "top", "top view", heat ? 1 : 0));
   if (heat) {
     double lo = 0, hi = 1;
     detail::heat_range(*heat, lo, hi);
-    top.heatmap(heat->x0, heat->x1, heat->y0, heat->y1, heat->values, Colormap::viridis, lo, hi, 0.65);
+    top.heatmap(heat->x0, heat->x1, heat->y0, heat->y1, heat->values, Colormap::viridis, lo, hi,
+                0.65);
     background.colorbar(top.colorbar_slot(0), Colormap::viridis, lo, hi, heat->label, 0.35);
   }
   detail::Labels labels;
@@ -147,13 +155,17 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
     faint.color = lighten(categorical(static_cast<int>(j)), 0.7);
     series.polyline(ep.t, cols.back(), faint);
     LegendEntry e;
-    e.label = snr ? d.buoy_names[static_cast<std::size_t>(j)] : std::string(j == 0 ? "x" : j == 1 ? "y" : "z");
+    e.label = snr ? d.buoy_names[static_cast<std::size_t>(j)]
+                  : std::string(j == 0   ? "x"
+                                : j == 1 ? "y"
+                                         : "z");
     e.color = categorical(static_cast<int>(j));
     legend.push_back(e);
   }
   if (snr && std::isfinite(ep.snr_threshold_db)) {
     series.hline(ep.snr_threshold_db, LineStyle{detail::kThresholdColor, 1, LineDash::dashed});
-    legend.push_back(LegendEntry{"SNR_th", detail::kThresholdColor, LegendKind::line, LineDash::dashed, Marker::circle, 1, 1.0});
+    legend.push_back(LegendEntry{"SNR_th", detail::kThresholdColor, LegendKind::line,
+                                 LineDash::dashed, Marker::circle, 1, 1.0});
   }
   series.legend(legend, Corner::best);
   const std::string title = options.title.empty() ? ep.name : options.title;
@@ -174,7 +186,8 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
     const std::string tmp = detail::temporary_path(a.target, lower_extension(a.target));
     bool ok = false;
     try {
-      ok = writer.open(tmp, a.api, cv::VideoWriter::fourcc(a.fourcc[0], a.fourcc[1], a.fourcc[2], a.fourcc[3]),
+      ok = writer.open(tmp, a.api,
+                       cv::VideoWriter::fourcc(a.fourcc[0], a.fourcc[1], a.fourcc[2], a.fourcc[3]),
                        options.fps, cv::Size(W, H), true);
     } catch (const cv::Exception&) {
       ok = false;
@@ -189,7 +202,8 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
   }
   if (!used)
     throw IoError(path + ": cannot open a video writer there (tried " +
-                  std::string(ext == ".mp4" ? "mp4v in .mp4 through FFmpeg and MJPG in .avi" : "MJPG in .avi") +
+                  std::string(ext == ".mp4" ? "mp4v in .mp4 through FFmpeg and MJPG in .avi"
+                                            : "MJPG in .avi") +
                   "); check that the directory exists and is writable");
 
   // Frames: steps 0, stride, 2 stride, ... and the last step.
@@ -222,10 +236,11 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
     for (Eigen::Index j = 0; j < ep.clearance.cols(); ++j)
       if (std::isfinite(ep.clearance(static_cast<Eigen::Index>(k), j)))
         cmin = std::min(cmin, ep.clearance(static_cast<Eigen::Index>(k), j));
-    std::string info = (title.empty() ? "" : title + "   ") + "t = " + format_value(ep.t[k], 2) + " s   step " +
-                       std::to_string(k + 1) + "/" + std::to_string(n) + "   SNR_max = " + format_value(smax, 1) +
-                       " dB   min clearance = " + format_value(cmin, 2) + " m   psi = " +
-                       format_value(std::isfinite(ep.psi[k]) ? rad_to_deg(ep.psi[k]) : ep.psi[k], 0) + " deg";
+    std::string info =
+        (title.empty() ? "" : title + "   ") + "t = " + format_value(ep.t[k], 2) + " s   step " +
+        std::to_string(k + 1) + "/" + std::to_string(n) + "   SNR_max = " + format_value(smax, 1) +
+        " dB   min clearance = " + format_value(cmin, 2) + " m   psi = " +
+        format_value(std::isfinite(ep.psi[k]) ? rad_to_deg(ep.psi[k]) : ep.psi[k], 0) + " deg";
     frame.text(14, 26, info, TextStyle{Color{30, 30, 30}, 0.55, 1, HAlign::left, VAlign::bottom});
     writer.write(detail::CanvasAccess::mat(frame));
   }

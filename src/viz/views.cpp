@@ -8,7 +8,9 @@ namespace auvplan::viz {
 
 namespace {
 
-std::string idx(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+std::string idx(const std::string& key, std::size_t i) {
+  return key + "[" + std::to_string(i) + "]";
+}
 
 std::string shape(Eigen::Index rows, Eigen::Index cols) {
   return std::to_string(rows) + " x " + std::to_string(cols);
@@ -19,13 +21,15 @@ void finite3(const IssueSink& s, const std::string& key, const Vec3& v) {
 }
 
 // A logged matrix is either absent (0 x 0) or has one row per step.
-void logged_matrix(const IssueSink& s, const std::string& key, const Eigen::MatrixXd& m, std::size_t n,
-                   Eigen::Index cols_required) {
+void logged_matrix(const IssueSink& s, const std::string& key, const Eigen::MatrixXd& m,
+                   std::size_t n, Eigen::Index cols_required) {
   if (m.size() == 0) return;
   if (static_cast<std::size_t>(m.rows()) != n)
-    s.add(key, "must have one row per step (" + std::to_string(n) + "), got " + shape(m.rows(), m.cols()));
+    s.add(key, "must have one row per step (" + std::to_string(n) + "), got " +
+                   shape(m.rows(), m.cols()));
   if (cols_required >= 0 && m.cols() != cols_required)
-    s.add(key, "must have " + std::to_string(cols_required) + " columns, got " + shape(m.rows(), m.cols()));
+    s.add(key, "must have " + std::to_string(cols_required) + " columns, got " +
+                   shape(m.rows(), m.cols()));
 }
 
 // "<prefix><i + 1>" unless a name is given. Appending (not operator+ on a
@@ -41,14 +45,17 @@ std::string label(const std::string& name, char prefix, std::size_t i) {
 
 std::vector<std::string> obstacle_labels(const SceneView& scene) {
   std::vector<std::string> out;
-  for (std::size_t i = 0; i < scene.spheres.size(); ++i) out.push_back(label(scene.spheres[i].name, 'S', i));
-  for (std::size_t i = 0; i < scene.columns.size(); ++i) out.push_back(label(scene.columns[i].name, 'C', i));
+  for (std::size_t i = 0; i < scene.spheres.size(); ++i)
+    out.push_back(label(scene.spheres[i].name, 'S', i));
+  for (std::size_t i = 0; i < scene.columns.size(); ++i)
+    out.push_back(label(scene.columns[i].name, 'C', i));
   return out;
 }
 
 std::vector<std::string> buoy_labels(const SceneView& scene) {
   std::vector<std::string> out;
-  for (std::size_t j = 0; j < scene.buoys.size(); ++j) out.push_back(label(scene.buoys[j].name, 'B', j));
+  for (std::size_t j = 0; j < scene.buoys.size(); ++j)
+    out.push_back(label(scene.buoys[j].name, 'B', j));
   return out;
 }
 
@@ -87,11 +94,13 @@ Issues validate(const SceneView& scene) {
     if (std::isfinite(scene.bounds_min(k)) && std::isfinite(scene.bounds_max(k)) &&
         !(scene.bounds_min(k) < scene.bounds_max(k)))
       s.add("bounds_max[" + std::to_string(k) + "]",
-            "must be > bounds_min[" + std::to_string(k) + "] = " + IssueSink::num(scene.bounds_min(k)) +
-                ", got " + IssueSink::num(scene.bounds_max(k)));
+            "must be > bounds_min[" + std::to_string(k) +
+                "] = " + IssueSink::num(scene.bounds_min(k)) + ", got " +
+                IssueSink::num(scene.bounds_max(k)));
   s.finite("floor_z", scene.floor_z);
   s.finite("surface_z", scene.surface_z);
-  if (std::isfinite(scene.floor_z) && std::isfinite(scene.surface_z) && !(scene.floor_z < scene.surface_z))
+  if (std::isfinite(scene.floor_z) && std::isfinite(scene.surface_z) &&
+      !(scene.floor_z < scene.surface_z))
     s.add("floor_z", "must be < surface_z = " + IssueSink::num(scene.surface_z) + ", got " +
                          IssueSink::num(scene.floor_z));
   return out;
@@ -109,7 +118,8 @@ Issues validate(const HeatMap& map) {
   if (std::isfinite(map.y0) && std::isfinite(map.y1) && !(map.y0 < map.y1))
     s.add("y1", "must be > y0 = " + IssueSink::num(map.y0) + ", got " + IssueSink::num(map.y1));
   if (map.values.rows() < 2 || map.values.cols() < 2)
-    s.add("values", "must have at least 2 x 2 nodes (ny x nx), got " + shape(map.values.rows(), map.values.cols()));
+    s.add("values", "must have at least 2 x 2 nodes (ny x nx), got " +
+                        shape(map.values.rows(), map.values.cols()));
   for (Eigen::Index k = 0; k < map.values.size(); ++k)
     if (std::isinf(map.values(k))) {
       s.add("values", "must not contain infinities (use NaN for no data)");
@@ -118,7 +128,8 @@ Issues validate(const HeatMap& map) {
   const bool lo_set = !std::isnan(map.lo), hi_set = !std::isnan(map.hi);
   if (lo_set) s.finite("lo", map.lo);
   if (hi_set) s.finite("hi", map.hi);
-  if (lo_set != hi_set) s.add(lo_set ? "hi" : "lo", "must be set together with " + std::string(lo_set ? "lo" : "hi"));
+  if (lo_set != hi_set)
+    s.add(lo_set ? "hi" : "lo", "must be set together with " + std::string(lo_set ? "lo" : "hi"));
   if (lo_set && hi_set && std::isfinite(map.lo) && std::isfinite(map.hi) && !(map.lo < map.hi))
     s.add("hi", "must be > lo = " + IssueSink::num(map.lo) + ", got " + IssueSink::num(map.hi));
   return out;
@@ -138,12 +149,15 @@ Issues validate(const EpisodeView& ep) {
       break;
     }
     if (k > 0 && ep.t[k] < ep.t[k - 1]) {
-      s.add(idx("t", k), "must not decrease, got " + IssueSink::num(ep.t[k]) + " after " + IssueSink::num(ep.t[k - 1]));
+      s.add(idx("t", k), "must not decrease, got " + IssueSink::num(ep.t[k]) + " after " +
+                             IssueSink::num(ep.t[k - 1]));
       break;
     }
   }
   const auto same_length = [&](const char* key, std::size_t size) {
-    if (size != n) s.add(key, "must have one entry per step (" + std::to_string(n) + "), got " + std::to_string(size));
+    if (size != n)
+      s.add(key, "must have one entry per step (" + std::to_string(n) + "), got " +
+                     std::to_string(size));
   };
   same_length("x", ep.x.size());
   same_length("y", ep.y.size());
@@ -151,7 +165,8 @@ Issues validate(const EpisodeView& ep) {
   same_length("psi", ep.psi.size());
   logged_matrix(s, "snr_db", ep.snr_db, n, -1);
   if (!ep.buoy_names.empty() && static_cast<Eigen::Index>(ep.buoy_names.size()) != ep.snr_db.cols())
-    s.add("buoy_names", "must have one name per snr_db column (" + std::to_string(ep.snr_db.cols()) + "), got " +
+    s.add("buoy_names", "must have one name per snr_db column (" +
+                            std::to_string(ep.snr_db.cols()) + "), got " +
                             std::to_string(ep.buoy_names.size()));
   logged_matrix(s, "clearance", ep.clearance, n, -1);
   for (Eigen::Index k = 0; k < ep.clearance.size(); ++k)
@@ -159,9 +174,11 @@ Issues validate(const EpisodeView& ep) {
       s.add("clearance", "must not contain -inf (+inf means out of range)");
       break;
     }
-  if (!ep.obstacle_names.empty() && static_cast<Eigen::Index>(ep.obstacle_names.size()) != ep.clearance.cols())
-    s.add("obstacle_names", "must have one name per clearance column (" + std::to_string(ep.clearance.cols()) +
-                                "), got " + std::to_string(ep.obstacle_names.size()));
+  if (!ep.obstacle_names.empty() &&
+      static_cast<Eigen::Index>(ep.obstacle_names.size()) != ep.clearance.cols())
+    s.add("obstacle_names", "must have one name per clearance column (" +
+                                std::to_string(ep.clearance.cols()) + "), got " +
+                                std::to_string(ep.obstacle_names.size()));
   logged_matrix(s, "tau", ep.tau, n, 4);
   if (ep.snr_max_db.size() != 0 && static_cast<std::size_t>(ep.snr_max_db.size()) != n)
     s.add("snr_max_db", "must have one entry per step (" + std::to_string(n) + ") or none, got " +

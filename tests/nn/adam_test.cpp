@@ -1,10 +1,11 @@
 // Adam against hand-computed steps, clipping, state restore and validation.
 
+#include "auvplan/nn/adam.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "auvplan/nn/adam.hpp"
 #include "auvplan/nn/soft_update.hpp"
 #include "nn/nn_test_util.hpp"
 #include "support/numeric.hpp"
@@ -69,7 +70,8 @@ TEST(Adam, FirstStepMovesEveryParameterByLrAgainstItsGradientSign) {
   VectorXd p = VectorXd::Zero(3000);
   AdamD adam(hp, 3000);
   adam.step(p, g);
-  for (Eigen::Index i = 0; i < g.size(); ++i) ASSERT_NEAR(p[i], -0.01 * (g[i] > 0 ? 1 : -1), 1e-10) << i;
+  for (Eigen::Index i = 0; i < g.size(); ++i)
+    ASSERT_NEAR(p[i], -0.01 * (g[i] > 0 ? 1 : -1), 1e-10) << i;
 }
 
 TEST(Adam, ClippingScalesTheGradientToTheMaximumNorm) {
@@ -121,8 +123,10 @@ TEST(Adam, RestoredStateContinuesIdentically) {
 TEST(Adam, FusedSoftUpdateEqualsStepThenSoftUpdate) {
   Rng rng(3);
   const Eigen::Index n = 2500;  // not a multiple of the internal block
-  const VectorXf p0 = test::random_matrix<float>(rng, n, 1), t0 = test::random_matrix<float>(rng, n, 1);
-  const VectorXf g1 = test::random_matrix<float>(rng, n, 1), g2 = test::random_matrix<float>(rng, n, 1);
+  const VectorXf p0 = test::random_matrix<float>(rng, n, 1),
+                 t0 = test::random_matrix<float>(rng, n, 1);
+  const VectorXf g1 = test::random_matrix<float>(rng, n, 1),
+                 g2 = test::random_matrix<float>(rng, n, 1);
   AdamParams hp;
   hp.max_grad_norm = 5.0;  // clipping active: the norm of g is about 29
   Adam sequential(hp, n), fused(hp, n);

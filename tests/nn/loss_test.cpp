@@ -1,8 +1,9 @@
 // Mean squared error and its gradient.
 
+#include "auvplan/nn/loss.hpp"
+
 #include <gtest/gtest.h>
 
-#include "auvplan/nn/loss.hpp"
 #include "nn/nn_test_util.hpp"
 #include "support/numeric.hpp"
 
@@ -29,7 +30,8 @@ TEST(MseLoss, GradientMatchesCentralDifferences) {
   Eigen::MatrixXd grad;
   mse_loss(pred, target, &grad);
   const Eigen::VectorXd fd = auvplan::test::central_gradient(
-      [&](const Eigen::VectorXd& p) { return mse_loss(p.reshaped(3, 5), target, nullptr); }, pred.reshaped());
+      [&](const Eigen::VectorXd& p) { return mse_loss(p.reshaped(3, 5), target, nullptr); },
+      pred.reshaped());
   EXPECT_LT(auvplan::test::rel_error(grad.reshaped(), fd), 1e-8);
 }
 

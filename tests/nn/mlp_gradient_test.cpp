@@ -19,10 +19,10 @@ void PrintTo(Activation act, std::ostream* os) { *os << to_string(act); }
 
 namespace {
 
-using Eigen::MatrixXd;
-using Eigen::VectorXd;
 using auvplan::test::central_gradient;
 using auvplan::test::rel_error;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
 using test::normwise_rel_error;
 using test::random_matrix;
 
@@ -49,9 +49,9 @@ MlpSpec make_spec(int in, std::vector<int> hidden, int out, Activation hid, Acti
 
 // Checks dL/dtheta and dL/dX of the probe loss against central differences.
 void check_gradients(const MlpSpec& spec, int batch, std::uint64_t seed) {
-  SCOPED_TRACE("in " + std::to_string(spec.input) + " out " + std::to_string(spec.output) + " hidden_act " +
-               to_string(spec.hidden_act) + " output_act " + to_string(spec.output_act) + " batch " +
-               std::to_string(batch));
+  SCOPED_TRACE("in " + std::to_string(spec.input) + " out " + std::to_string(spec.output) +
+               " hidden_act " + to_string(spec.hidden_act) + " output_act " +
+               to_string(spec.output_act) + " batch " + std::to_string(batch));
   Rng rng(seed);
   const MlpD net(spec, rng);
   const MatrixXd X = random_matrix(rng, spec.input, batch, -1.5, 1.5);
@@ -74,28 +74,30 @@ void check_gradients(const MlpSpec& spec, int batch, std::uint64_t seed) {
   EXPECT_LT(normwise_rel_error(grad, fd_params), kTol);
 
   const VectorXd fd_input = central_gradient(
-      [&](const VectorXd& x) { return probe_loss(net, x.reshaped(spec.input, batch), R); }, X.reshaped());
+      [&](const VectorXd& x) { return probe_loss(net, x.reshaped(spec.input, batch), R); },
+      X.reshaped());
   ASSERT_EQ(dX.rows(), spec.input);
   ASSERT_EQ(dX.cols(), batch);
   EXPECT_LT(rel_error(dX.reshaped(), fd_input), kTol);
   EXPECT_LT(normwise_rel_error(dX.reshaped(), fd_input), kTol);
 }
 
-class ActivationPairGradient : public ::testing::TestWithParam<std::tuple<Activation, Activation>> {};
+class ActivationPairGradient : public ::testing::TestWithParam<std::tuple<Activation, Activation>> {
+};
 
 TEST_P(ActivationPairGradient, MatchesCentralDifferences) {
   const auto [hid, out] = GetParam();
   check_gradients(make_spec(3, {5, 4}, 2, hid, out), 6, 11);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKinds, ActivationPairGradient,
-                         ::testing::Combine(::testing::Values(Activation::relu, Activation::tanh, Activation::linear),
-                                            ::testing::Values(Activation::relu, Activation::tanh,
-                                                              Activation::linear)),
-                         [](const auto& param_info) {
-                           return to_string(std::get<0>(param_info.param)) + "_" +
-                                  to_string(std::get<1>(param_info.param));
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    AllKinds, ActivationPairGradient,
+    ::testing::Combine(::testing::Values(Activation::relu, Activation::tanh, Activation::linear),
+                       ::testing::Values(Activation::relu, Activation::tanh, Activation::linear)),
+    [](const auto& param_info) {
+      return to_string(std::get<0>(param_info.param)) + "_" +
+             to_string(std::get<1>(param_info.param));
+    });
 
 TEST(MlpGradient, SingleLayerOfEachKind) {
   for (Activation act : {Activation::relu, Activation::tanh, Activation::linear})
@@ -126,16 +128,19 @@ TEST(MlpGradient, InputRowSliceEqualsRowsOfTheFullInputGradient) {
   net.forward(X, ws);
   MatrixXd dX_full;
   net.backward(R, ws, nullptr, &dX_full);
-  const VectorXd fd = central_gradient([&](const VectorXd& x) { return probe_loss(net, x.reshaped(9, 7), R); },
-                                       X.reshaped());
+  const VectorXd fd = central_gradient(
+      [&](const VectorXd& x) { return probe_loss(net, x.reshaped(9, 7), R); }, X.reshaped());
   const MatrixXd fd_mat = fd.reshaped(9, 7);
-  for (const auto& [begin, count] : std::vector<std::pair<int, int>>{{0, 3}, {5, 4}, {8, 1}, {0, 9}}) {
+  for (const auto& [begin, count] :
+       std::vector<std::pair<int, int>>{{0, 3}, {5, 4}, {8, 1}, {0, 9}}) {
     MatrixXd slice;
     net.backward_input_rows(R, ws, begin, count, &slice);
     ASSERT_EQ(slice.rows(), count);
     ASSERT_EQ(slice.cols(), 7);
-    EXPECT_LT(rel_error(slice, dX_full.middleRows(begin, count)), 1e-14) << "rows " << begin << "+" << count;
-    EXPECT_LT(rel_error(slice, fd_mat.middleRows(begin, count)), kTol) << "rows " << begin << "+" << count;
+    EXPECT_LT(rel_error(slice, dX_full.middleRows(begin, count)), 1e-14)
+        << "rows " << begin << "+" << count;
+    EXPECT_LT(rel_error(slice, fd_mat.middleRows(begin, count)), kTol)
+        << "rows " << begin << "+" << count;
   }
 }
 

@@ -23,8 +23,10 @@ MlpSpec sample_spec() {
 }
 
 template <class T>
-bool bit_equal(const Eigen::Matrix<T, Eigen::Dynamic, 1>& a, const Eigen::Matrix<T, Eigen::Dynamic, 1>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(T) * static_cast<std::size_t>(a.size())) == 0;
+bool bit_equal(const Eigen::Matrix<T, Eigen::Dynamic, 1>& a,
+               const Eigen::Matrix<T, Eigen::Dynamic, 1>& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(T) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 template <class T>
@@ -62,7 +64,8 @@ TEST(MlpIo, LayoutMatchesTheDocumentedHeader) {
   EXPECT_EQ(blob.substr(0, 8), "AUVNNMLP");
   auto u32_at = [&](std::size_t off) {
     std::uint32_t v = 0;
-    for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(blob[off + static_cast<std::size_t>(i)]);
+    for (int i = 3; i >= 0; --i)
+      v = (v << 8) | static_cast<unsigned char>(blob[off + static_cast<std::size_t>(i)]);
     return v;
   };
   EXPECT_EQ(u32_at(8), 1u);    // version
@@ -124,7 +127,8 @@ TEST(MlpIo, CorruptBlobsAreRejectedWithAReason) {
   expect_io_error(bad_input, "input: must be an integer in [1, 1048576], got 0");
   std::string bad_act = good;
   bad_act[36] = 7;
-  expect_io_error(bad_act, "activation codes must be 0 (relu), 1 (tanh) or 2 (linear), got 7 and 1");
+  expect_io_error(bad_act,
+                  "activation codes must be 0 (relu), 1 (tanh) or 2 (linear), got 7 and 1");
   std::string bad_count = good;
   bad_count[46] = static_cast<char>(bad_count[46] + 1);
   expect_io_error(bad_count, "the blob has");

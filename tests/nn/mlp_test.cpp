@@ -1,21 +1,22 @@
 // MlpT forward pass, layout, initialisation, float/double agreement and workspace reuse.
 
+#include "auvplan/nn/mlp.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "auvplan/nn/mlp.hpp"
 #include "nn/nn_test_util.hpp"
 #include "support/numeric.hpp"
 
 namespace auvplan::nn {
 namespace {
 
+using auvplan::test::rel_error;
 using Eigen::MatrixXd;
 using Eigen::MatrixXf;
 using Eigen::VectorXd;
 using Eigen::VectorXf;
-using auvplan::test::rel_error;
 using test::normwise_rel_error;
 using test::random_matrix;
 
@@ -57,7 +58,7 @@ MatrixXd naive_forward(const MlpSpec& spec, const VectorXd& p, const MatrixXd& X
     MatrixXd z(out, a.cols());
     for (Eigen::Index j = 0; j < a.cols(); ++j)
       for (int i = 0; i < out; ++i) {
-        double s = p[off + Eigen::Index(in) * out + i];  // b_i
+        double s = p[off + Eigen::Index(in) * out + i];                                  // b_i
         for (int k = 0; k < in; ++k) s += p[off + Eigen::Index(k) * out + i] * a(k, j);  // W(i, k)
         z(i, j) = apply(act, s);
       }
@@ -107,7 +108,8 @@ TEST(Mlp, InvalidSpecThrowsConfigErrorNamingTheKey) {
     Mlp net(bad, 1);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("hidden[1]: must be an integer in [1, 1048576], got 0"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("hidden[1]: must be an integer in [1, 1048576], got 0"),
+              std::string::npos)
         << e.what();
   }
 }
@@ -168,7 +170,8 @@ TEST(Mlp, SeededInitIsDeterministicAndWithinTheStatedBounds) {
     // Uniform on (-v, v): the extremes come close to v and the mean is near 0.
     EXPECT_GT(w_max, 0.95f * bound) << "layer " << l;
     const double n = static_cast<double>(a.W(l).size());
-    EXPECT_LT(std::abs(a.W(l).cast<double>().mean()), 4.0 * bounds[l] / std::sqrt(3.0 * n)) << "layer " << l;
+    EXPECT_LT(std::abs(a.W(l).cast<double>().mean()), 4.0 * bounds[l] / std::sqrt(3.0 * n))
+        << "layer " << l;
   }
   // Re-initialising from an equal generator reproduces the parameters.
   Mlp e(spec, 5);
@@ -179,7 +182,8 @@ TEST(Mlp, SeededInitIsDeterministicAndWithinTheStatedBounds) {
 
 TEST(Mlp, FloatAgreesWithDoubleOnTheSameParameters) {
   for (Activation out : {Activation::linear, Activation::tanh}) {
-    const MlpSpec spec = spec_of(12, {256, 256}, out == Activation::tanh ? 4 : 1, Activation::relu, out, 0.3);
+    const MlpSpec spec =
+        spec_of(12, {256, 256}, out == Activation::tanh ? 4 : 1, Activation::relu, out, 0.3);
     const Mlp f(spec, 5);
     const MlpD d = f.cast<double>();  // identical parameter values
     Rng rng(6);
@@ -198,7 +202,8 @@ TEST(Mlp, FloatAgreesWithDoubleOnTheSameParameters) {
     d.backward(R, wd, &gd, &dXd);
     EXPECT_LT(normwise_rel_error(gf, gd), 1e-5);
     EXPECT_LT(normwise_rel_error(dXf, dXd), 1e-5);
-    for (int l = 0; l < 3; ++l) EXPECT_LT(normwise_rel_error(f.weight_view(gf, l), d.weight_view(gd, l)), 1e-5);
+    for (int l = 0; l < 3; ++l)
+      EXPECT_LT(normwise_rel_error(f.weight_view(gf, l), d.weight_view(gd, l)), 1e-5);
   }
 }
 

@@ -11,8 +11,9 @@ namespace auvplan::nn::test {
 
 /// rows x cols with entries ~ U(lo, hi) from `rng`, in column-major order.
 template <class T = double>
-Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> random_matrix(Rng& rng, Eigen::Index rows, Eigen::Index cols,
-                                                               double lo = -1.0, double hi = 1.0) {
+Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> random_matrix(Rng& rng, Eigen::Index rows,
+                                                               Eigen::Index cols, double lo = -1.0,
+                                                               double hi = 1.0) {
   Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> m(rows, cols);
   for (Eigen::Index i = 0; i < m.size(); ++i) m(i) = static_cast<T>(rng.uniform(lo, hi));
   return m;
@@ -23,7 +24,8 @@ Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> random_matrix(Rng& rng, Eigen::
 template <class A, class B>
 double normwise_rel_error(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
   const double num = (a.template cast<double>() - b.template cast<double>()).norm();
-  const double den = std::max({a.template cast<double>().norm(), b.template cast<double>().norm(), 1e-300});
+  const double den =
+      std::max({a.template cast<double>().norm(), b.template cast<double>().norm(), 1e-300});
   return num / den;
 }
 

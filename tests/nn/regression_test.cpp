@@ -60,7 +60,8 @@ TEST(MlpRegression, FitsSinTimesCosWithAdam) {
     net.backward(dY, ws, &grad, nullptr);
     adam.step(net.mutable_parameters(), grad);
   }
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double final_mse = test_mse();
   RecordProperty("final_mse", std::to_string(final_mse));
   RecordProperty("train_seconds", std::to_string(seconds));

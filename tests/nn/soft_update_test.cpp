@@ -1,8 +1,8 @@
 // Polyak target update, eqs. (32)-(33).
 
-#include <gtest/gtest.h>
-
 #include "auvplan/nn/soft_update.hpp"
+
+#include <gtest/gtest.h>
 
 namespace auvplan::nn {
 namespace {
@@ -28,7 +28,8 @@ TEST(SoftUpdate, EndpointsAreExactAndTheMixIsAffine) {
   // Repeated updates converge geometrically: the gap shrinks by (1 - rho) each time.
   const float gap0 = (original.parameters() - source.parameters()).norm();
   for (int i = 0; i < 9; ++i) soft_update(target, source, 0.25);
-  EXPECT_NEAR((target.parameters() - source.parameters()).norm(), gap0 * std::pow(0.75f, 10), 1e-5f * gap0);
+  EXPECT_NEAR((target.parameters() - source.parameters()).norm(), gap0 * std::pow(0.75f, 10),
+              1e-5f * gap0);
 }
 
 TEST(SoftUpdate, HandValuesOnFlatBuffers) {

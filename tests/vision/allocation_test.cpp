@@ -22,6 +22,9 @@
 namespace {
 std::atomic<long> g_new_calls{0};
 std::atomic<long> g_malloc_calls{0};
+// Out of line so that GCC's -Wmismatched-new-delete does not see free() paired
+// with operator new once everything is inlined.
+[[gnu::noinline]] void release(void* p) noexcept { std::free(p); }
 }  // namespace
 
 void* operator new(std::size_t n) {
@@ -41,14 +44,14 @@ void* operator new(std::size_t n, std::align_val_t a) {
   throw std::bad_alloc();
 }
 void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { release(p); }
+void operator delete[](void* p) noexcept { release(p); }
+void operator delete(void* p, std::size_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t) noexcept { release(p); }
+void operator delete(void* p, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
 
 #if AUVPLAN_COUNT_MALLOC
 extern "C" {
@@ -105,7 +108,7 @@ TEST(Allocation, CountersSeeAllocations) {
   }
 }
 
-TEST(Allocation, ParallaxAndSonarHotPathsDoNotAllocate) {
+TEST(Allocation, ParallaxProjectionAndSonarDoNotAllocate) {
   const StereoRig rig;
   StereoRigParams dp;
   dp.intrinsics.k1 = -0.1;
@@ -120,18 +123,22 @@ TEST(Allocation, ParallaxAndSonarHotPathsDoNotAllocate) {
   Eigen::Matrix3Xd big = Eigen::Matrix3Xd::Random(3, 1500) * 4.0;  // several blocks
   ParallaxWorkspace ws;
   std::vector<ObstacleParallax> out(points.size() + 1);
+  Eigen::Matrix3Xd pixels(3, big.cols());
   const Vec4 eta(4.0, 4.0, -2.0, 0.7);
   compute_parallax(rig, eta, points[0], ws, out[0]);  // warm-up
 
   const long n0 = g_new_calls.load(), m0 = g_malloc_calls.load();
   double sink = 0.0;
   for (int rep = 0; rep < 50; ++rep) {
-    for (std::size_t i = 0; i < points.size(); ++i) compute_parallax(rig, eta, points[i], ws, out[i]);
+    for (std::size_t i = 0; i < points.size(); ++i)
+      compute_parallax(rig, eta, points[i], ws, out[i]);
     compute_parallax(distorted, eta, big, ws, out.back());
     compute_parallax(rig, eta, big.middleCols(100, 700), ws, out.back());
     sink += parallax_sum(out);
     sink += sonar.measure(eta, world).range;
     sink += point_parallax(rig, eta, big.col(rep)).theta_h;
+    rig.project(eta, Camera::c, big, pixels);
+    distorted.project(eta, Camera::b, big, pixels);
   }
   const long new_calls = g_new_calls.load() - n0, malloc_calls = g_malloc_calls.load() - m0;
   EXPECT_EQ(new_calls, 0);

@@ -35,8 +35,8 @@ inline std::vector<double> grid_with(double lo, double hi, int n, double extra) 
 
 /// `plane_only`: only the pair's own plane (row cy for the horizontal pair,
 /// column cx for the vertical pair).
-inline PairExtremes brute_force_extremes(const vision::StereoRig& rig, vision::StereoPair pair, int nu, int nv,
-                                         int ns, bool plane_only = false) {
+inline PairExtremes brute_force_extremes(const vision::StereoRig& rig, vision::StereoPair pair,
+                                         int nu, int nv, int ns, bool plane_only = false) {
   using vision::Camera;
   const vision::CameraIntrinsics& k = rig.intrinsics();
   const vision::StereoRigParams& p = rig.params();
@@ -46,12 +46,15 @@ inline PairExtremes brute_force_extremes(const vision::StereoRig& rig, vision::S
   // Pixel grid with the image borders (0 <= u < width) approached to 1e-9 px,
   // well above the rounding of a projected pixel.
   constexpr double kEdge = 1e-9;
-  std::vector<double> us = plane_only && !horizontal ? std::vector<double>{k.cx}
-                                                     : grid_with(kEdge, k.width - kEdge, std::max(nu, 2), k.cx);
-  std::vector<double> vs = plane_only && horizontal ? std::vector<double>{k.cy}
-                                                    : grid_with(kEdge, k.height - kEdge, std::max(nv, 2), k.cy);
+  std::vector<double> us = plane_only && !horizontal
+                               ? std::vector<double>{k.cx}
+                               : grid_with(kEdge, k.width - kEdge, std::max(nu, 2), k.cx);
+  std::vector<double> vs = plane_only && horizontal
+                               ? std::vector<double>{k.cy}
+                               : grid_with(kEdge, k.height - kEdge, std::max(nv, 2), k.cy);
   PairExtremes ex;
-  for (const Camera cam : horizontal ? std::vector<Camera>{Camera::a, Camera::b} : std::vector<Camera>{Camera::c, Camera::d}) {
+  for (const Camera cam : horizontal ? std::vector<Camera>{Camera::a, Camera::b}
+                                     : std::vector<Camera>{Camera::c, Camera::d}) {
     // Camera centre in the rig frame, and whether it is the first of its pair.
     const Vec3 c = rig.camera_position_body(cam) - Vec3(p.mount_x, 0, 0);
     const bool first = cam == Camera::a || cam == Camera::c;

@@ -83,7 +83,8 @@ TEST(CameraIntrinsics, UndistortMatchesOpenCv) {
   const CameraIntrinsics k = distorted();
   Rng rng(5);
   Eigen::Matrix2Xd px(2, 500);
-  for (Eigen::Index j = 0; j < px.cols(); ++j) px.col(j) = Vec2(rng.uniform(0, 640), rng.uniform(0, 480));
+  for (Eigen::Index j = 0; j < px.cols(); ++j)
+    px.col(j) = Vec2(rng.uniform(0, 640), rng.uniform(0, 480));
   const Eigen::Matrix2Xd cv_norm = detail::undistort_pixels_opencv(k, px);
   double worst = 0.0;
   for (Eigen::Index j = 0; j < px.cols(); ++j)

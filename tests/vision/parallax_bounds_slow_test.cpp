@@ -34,7 +34,8 @@ TEST(ParallaxBoundsSlow, RandomPointsStayInsideExactBounds) {
     p.visible_distance = mode;
     p.window = ParallaxWindow::none;
     const StereoRig rig(p);
-    const PairBounds bh = exact_bounds(p.intrinsics, StereoPair::horizontal, p.baseline_h, 5.0, mode);
+    const PairBounds bh =
+        exact_bounds(p.intrinsics, StereoPair::horizontal, p.baseline_h, 5.0, mode);
     const PairBounds bv = exact_bounds(p.intrinsics, StereoPair::vertical, p.baseline_v, 5.0, mode);
     Rng rng(12345);
     long seen = 0;

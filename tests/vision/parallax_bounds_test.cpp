@@ -12,7 +12,8 @@
 namespace auvplan::vision {
 namespace {
 
-StereoRigParams rig_params(double cx, double cy, VisibleDistance mode, ParallaxWindow window = ParallaxWindow::exact) {
+StereoRigParams rig_params(double cx, double cy, VisibleDistance mode,
+                           ParallaxWindow window = ParallaxWindow::exact) {
   StereoRigParams p;
   p.intrinsics.cx = cx;
   p.intrinsics.cy = cy;
@@ -35,8 +36,8 @@ TEST(ParallaxBounds, ExactBoundsAreTheBruteForceExtremes) {
       const StereoRigParams p = rig_params(c[0], c[1], mode);
       const StereoRig rig(p);
       for (const StereoPair pair : {StereoPair::horizontal, StereoPair::vertical}) {
-        SCOPED_TRACE(testing::Message() << "cx " << c[0] << " cy " << c[1] << " " << to_string(mode) << " "
-                                        << (pair == StereoPair::horizontal ? "H" : "V"));
+        SCOPED_TRACE(testing::Message() << "cx " << c[0] << " cy " << c[1] << " " << to_string(mode)
+                                        << " " << (pair == StereoPair::horizontal ? "H" : "V"));
         const PairBounds exact = exact_bounds(p.intrinsics, pair, baseline(p, pair), 5.0, mode);
         const test::PairExtremes brute = test::brute_force_extremes(rig, pair, 41, 31, 10);
         ASSERT_GT(brute.visible, 1000);
@@ -56,7 +57,8 @@ TEST(ParallaxBounds, PaperBoundsHoldOnThePairPlaneWithUpsilonAsDepth) {
   const StereoRig rig(p);
   for (const StereoPair pair : {StereoPair::horizontal, StereoPair::vertical}) {
     const PairBounds paper = paper_bounds(p.intrinsics, pair, baseline(p, pair), 5.0);
-    const test::PairExtremes plane = test::brute_force_extremes(rig, pair, 81, 81, 12, /*plane_only=*/true);
+    const test::PairExtremes plane =
+        test::brute_force_extremes(rig, pair, 81, 81, 12, /*plane_only=*/true);
     EXPECT_NEAR(plane.p_min, paper.p_min, 1e-7);
     EXPECT_NEAR(plane.p_max, paper.p_max, 1e-7);
   }
@@ -68,12 +70,14 @@ TEST(ParallaxBounds, PaperBoundsHoldOnThePairPlaneWithUpsilonAsDepth) {
 TEST(ParallaxBounds, PaperVersusExactNumbers) {
   const CameraIntrinsics k;
   const PairBounds paper = paper_bounds(k, StereoPair::horizontal, 0.3, 5.0);
-  const PairBounds range = exact_bounds(k, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range);
-  const PairBounds depth = exact_bounds(k, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::depth);
+  const PairBounds range =
+      exact_bounds(k, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range);
+  const PairBounds depth =
+      exact_bounds(k, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::depth);
   EXPECT_NEAR(paper.p_min, 2.011982834703188, 1e-12);
   EXPECT_NEAR(range.p_min, 2.011982834703188, 1e-12);  // centred principal point: same
   EXPECT_NEAR(paper.p_max, 3.0976169280893133, 1e-12);
-  EXPECT_NEAR(range.p_max, 3.090112678032519, 1e-12);  // paper too loose by 7.5e-3 rad
+  EXPECT_NEAR(range.p_max, 3.090112678032519, 1e-12);   // paper too loose by 7.5e-3 rad
   EXPECT_NEAR(depth.p_max, 3.0998198051468564, 1e-12);  // paper too tight by 2.2e-3 rad (corners)
   // Off-centre principal point (cx = 250): the paper's P_min is 0.198 rad too
   // high, so it zeroes the largest parallaxes (those above 52.7 deg); its P_max
@@ -81,7 +85,8 @@ TEST(ParallaxBounds, PaperVersusExactNumbers) {
   CameraIntrinsics off;
   off.cx = 250.0;
   const PairBounds paper_off = paper_bounds(off, StereoPair::horizontal, 0.3, 5.0);
-  const PairBounds range_off = exact_bounds(off, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range);
+  const PairBounds range_off =
+      exact_bounds(off, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range);
   EXPECT_NEAR(paper_off.p_min, 2.2222339018662476, 1e-12);
   EXPECT_NEAR(range_off.p_min, 2.024306521467321, 1e-12);
   EXPECT_NEAR(paper_off.p_max, 3.0922650607794986, 1e-12);

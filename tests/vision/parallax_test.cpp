@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -109,18 +108,24 @@ TEST(PointParallax, EqualsTheVergenceAngleFromGeometry) {
     Rng rng(distort ? 2 : 1);
     int n_h = 0, n_v = 0;
     for (int i = 0; i < 4000; ++i) {
-      const Vec4 eta(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-5, 0), rng.uniform(-kPi, kPi));
-      const Vec3 p = from_rig(rig, eta, Vec3(rng.uniform(0.2, 5.0), rng.uniform(-3, 3), rng.uniform(-2.5, 2.5)));
+      const Vec4 eta(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-5, 0),
+                     rng.uniform(-kPi, kPi));
+      const Vec3 p = from_rig(
+          rig, eta, Vec3(rng.uniform(0.2, 5.0), rng.uniform(-3, 3), rng.uniform(-2.5, 2.5)));
       const PointParallax pp = point_parallax(rig, eta, p);
       if (pp.visible_h) {
         ++n_h;
-        EXPECT_NEAR(pp.theta_h, vergence(p, camera_world(rig, eta, Camera::a), camera_world(rig, eta, Camera::b)),
-                    1e-9);
+        EXPECT_NEAR(
+            pp.theta_h,
+            vergence(p, camera_world(rig, eta, Camera::a), camera_world(rig, eta, Camera::b)),
+            1e-9);
       }
       if (pp.visible_v) {
         ++n_v;
-        EXPECT_NEAR(pp.theta_v, vergence(p, camera_world(rig, eta, Camera::c), camera_world(rig, eta, Camera::d)),
-                    1e-9);
+        EXPECT_NEAR(
+            pp.theta_v,
+            vergence(p, camera_world(rig, eta, Camera::c), camera_world(rig, eta, Camera::d)),
+            1e-9);
       }
     }
     EXPECT_GT(n_h, 1000);
@@ -150,7 +155,8 @@ TEST(PointParallax, FallsWithDistanceAndTendsToBaselineOverRange) {
   // The same along an off-axis ray: monotone decrease with range.
   last = kPi;
   for (double r = 1.0; r <= 40.0; r *= 1.2) {
-    const PointParallax pp = point_parallax(rig, eta, from_rig(rig, eta, r * Vec3(0.9, 0.3, -0.2).normalized()));
+    const PointParallax pp =
+        point_parallax(rig, eta, from_rig(rig, eta, r * Vec3(0.9, 0.3, -0.2).normalized()));
     ASSERT_TRUE(pp.visible_h) << r;
     EXPECT_LT(pp.theta_h, last);
     last = pp.theta_h;
@@ -160,13 +166,18 @@ TEST(PointParallax, FallsWithDistanceAndTendsToBaselineOverRange) {
 TEST(PointParallax, IsBoundedByTheWindow) {
   // 0 <= theta <= pi - P_min for every point, visible or not.
   const StereoRig rig;
-  const double cap_h = kPi - exact_bounds(rig.intrinsics(), StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range).p_min;
-  const double cap_v = kPi - exact_bounds(rig.intrinsics(), StereoPair::vertical, 0.2, 5.0, VisibleDistance::range).p_min;
+  const double cap_h =
+      kPi - exact_bounds(rig.intrinsics(), StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range)
+                .p_min;
+  const double cap_v =
+      kPi -
+      exact_bounds(rig.intrinsics(), StereoPair::vertical, 0.2, 5.0, VisibleDistance::range).p_min;
   Rng rng(8);
   const Vec4 eta(0, 0, -2, 0.2);
   double max_h = 0.0;
   for (int i = 0; i < 20000; ++i) {
-    const Vec3 p = from_rig(rig, eta, Vec3(rng.uniform(-1, 6), rng.uniform(-4, 4), rng.uniform(-4, 4)));
+    const Vec3 p =
+        from_rig(rig, eta, Vec3(rng.uniform(-1, 6), rng.uniform(-4, 4), rng.uniform(-4, 4)));
     const PointParallax pp = point_parallax(rig, eta, p);
     EXPECT_GE(pp.theta_h, 0.0);
     EXPECT_LE(pp.theta_h, cap_h);
@@ -190,7 +201,8 @@ TEST(PointParallax, WiderBaselineGivesLargerParallax) {
   int compared = 0;
   for (int i = 0; i < 5000; ++i) {
     const Vec4 eta(rng.uniform(-3, 3), rng.uniform(-3, 3), -2.0, rng.uniform(-kPi, kPi));
-    const Vec3 p = from_rig(rn, eta, Vec3(rng.uniform(1.5, 5.0), rng.uniform(-2, 2), rng.uniform(-1.5, 1.5)));
+    const Vec3 p =
+        from_rig(rn, eta, Vec3(rng.uniform(1.5, 5.0), rng.uniform(-2, 2), rng.uniform(-1.5, 1.5)));
     const PointParallax a = point_parallax(rn, eta, p), b = point_parallax(rw, eta, p);
     if (!a.visible_h || !b.visible_h) continue;
     ++compared;
@@ -204,7 +216,9 @@ TEST(PointParallax, WiderBaselineGivesLargerParallax) {
 TEST(PointParallax, VisibilityRules) {
   const StereoRig rig;  // Upsilon = 5 m measured as range from the rig centre
   const Vec4 eta(2.0, 1.0, -1.0, 0.8);
-  auto at = [&](double x, double y, double z) { return point_parallax(rig, eta, from_rig(rig, eta, Vec3(x, y, z))); };
+  auto at = [&](double x, double y, double z) {
+    return point_parallax(rig, eta, from_rig(rig, eta, Vec3(x, y, z)));
+  };
   // Straight ahead at 4 m: seen by both pairs.
   EXPECT_TRUE(at(4.0, 0.0, 0.0).visible_h);
   EXPECT_TRUE(at(4.0, 0.0, 0.0).visible_v);
@@ -223,7 +237,8 @@ TEST(PointParallax, VisibilityRules) {
   // At depth 1 m, B's edge is at lateral -0.15 + 0.634 = 0.484, A's at 0.784.
   const PointParallax only_a = at(1.0, 0.6, 0.0);
   EXPECT_FALSE(only_a.visible_h);
-  EXPECT_TRUE(in_image(rig.intrinsics(), pixel(rig, eta, Camera::a, from_rig(rig, eta, Vec3(1.0, 0.6, 0.0)))));
+  EXPECT_TRUE(in_image(rig.intrinsics(),
+                       pixel(rig, eta, Camera::a, from_rig(rig, eta, Vec3(1.0, 0.6, 0.0)))));
   // Nearer than the apex of the common view (0.237 m): no camera pair sees it.
   EXPECT_FALSE(at(0.2, 0.0, 0.0).visible_h);
 }
@@ -243,7 +258,8 @@ TEST(PointParallax, RangeAndDepthReadingsOfUpsilon) {
 // ---- obstacles: batch path --------------------------------------------------
 
 // Reference: maxima of point_parallax over the points, per sector, and counts.
-ObstacleParallax reference_parallax(const StereoRig& rig, const Vec4& eta, const Eigen::Matrix3Xd& pts) {
+ObstacleParallax reference_parallax(const StereoRig& rig, const Vec4& eta,
+                                    const Eigen::Matrix3Xd& pts) {
   ObstacleParallax r;
   for (Eigen::Index j = 0; j < pts.cols(); ++j) {
     const PointParallax pp = point_parallax(rig, eta, pts.col(j));
@@ -255,7 +271,8 @@ ObstacleParallax reference_parallax(const StereoRig& rig, const Vec4& eta, const
     }
     if (pp.theta_v > 0.0) {
       ++r.count_v;
-      (q.z() >= 0.0 ? r.theta_v_up : r.theta_v_down) = std::max(q.z() >= 0.0 ? r.theta_v_up : r.theta_v_down, pp.theta_v);
+      (q.z() >= 0.0 ? r.theta_v_up : r.theta_v_down) =
+          std::max(q.z() >= 0.0 ? r.theta_v_up : r.theta_v_down, pp.theta_v);
     }
   }
   r.theta_h = std::max(r.theta_h_left, r.theta_h_right);
@@ -297,12 +314,15 @@ TEST(ComputeParallax, MatchesPerPointReference) {
     }
     const StereoRig rig(p);
     for (int trial = 0; trial < 8; ++trial) {
-      const Vec4 eta(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-4, 0), rng.uniform(-kPi, kPi));
+      const Vec4 eta(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-4, 0),
+                     rng.uniform(-kPi, kPi));
       const Eigen::Index n = 50 + static_cast<Eigen::Index>(rng.below(900));
       Eigen::Matrix3Xd pts(3, n);
       for (Eigen::Index j = 0; j < n; ++j)
-        pts.col(j) = from_rig(rig, eta, Vec3(rng.uniform(-1, 6), rng.uniform(-3.5, 3.5), rng.uniform(-3, 3)));
-      const ObstacleParallax got = parallax_of(rig, eta, pts), want = reference_parallax(rig, eta, pts);
+        pts.col(j) = from_rig(rig, eta,
+                              Vec3(rng.uniform(-1, 6), rng.uniform(-3.5, 3.5), rng.uniform(-3, 3)));
+      const ObstacleParallax got = parallax_of(rig, eta, pts),
+                             want = reference_parallax(rig, eta, pts);
       expect_same(got, want, 1e-12);
       EXPECT_GT(got.count_h, 0);
     }
@@ -341,16 +361,19 @@ TEST(ComputeParallax, EmptyAndInvisibleObstaclesGiveZero) {
 
 TEST(ComputeParallax, SectorsFollowTheSideOfTheRig) {
   const StereoRig rig;
-  const Vec4 eta(1.0, 1.0, -2.0, 0.0);  // yaw 0: the sample grid is mirror symmetric in the rig frame
+  const Vec4 eta(1.0, 1.0, -2.0,
+                 0.0);  // yaw 0: the sample grid is mirror symmetric in the rig frame
   // A small sphere ahead, to port and above: only the left and up sectors.
-  const ObstacleParallax o = parallax_of(rig, eta, test::sphere_surface_points(from_rig(rig, eta, Vec3(3.0, 0.8, 0.6)), 0.3));
+  const ObstacleParallax o = parallax_of(
+      rig, eta, test::sphere_surface_points(from_rig(rig, eta, Vec3(3.0, 0.8, 0.6)), 0.3));
   EXPECT_GT(o.theta_h_left, 0.0);
   EXPECT_EQ(o.theta_h_right, 0.0);
   EXPECT_GT(o.theta_v_up, 0.0);
   EXPECT_EQ(o.theta_v_down, 0.0);
   EXPECT_EQ(o.theta_h, o.theta_h_left);
   // Mirrored to starboard and below.
-  const ObstacleParallax m = parallax_of(rig, eta, test::sphere_surface_points(from_rig(rig, eta, Vec3(3.0, -0.8, -0.6)), 0.3));
+  const ObstacleParallax m = parallax_of(
+      rig, eta, test::sphere_surface_points(from_rig(rig, eta, Vec3(3.0, -0.8, -0.6)), 0.3));
   EXPECT_EQ(m.theta_h_left, 0.0);
   EXPECT_NEAR(m.theta_h_right, o.theta_h_left, 1e-12);
   EXPECT_NEAR(m.theta_v_down, o.theta_v_up, 1e-12);
@@ -398,13 +421,15 @@ TEST(Corollary1, RowsAreAffineInVehicleDepthColumnsDoNotMove) {
   const Vec3 p(5.0, 1.3, -2.4);
   const double x = 5.0 - 0.23;
   const Vec4 eta0(0.0, 1.0, -2.0, 0.0);
-  const Vec2 c0 = pixel(rig, eta0, Camera::c, p), a0 = pixel(rig, eta0, Camera::a, p), b0 = pixel(rig, eta0, Camera::b, p);
+  const Vec2 c0 = pixel(rig, eta0, Camera::c, p), a0 = pixel(rig, eta0, Camera::a, p),
+             b0 = pixel(rig, eta0, Camera::b, p);
   for (double dz = -1.0; dz <= 1.0; dz += 0.25) {
     const Vec4 eta(0.0, 1.0, -2.0 + dz, 0.0);
     EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y() - c0.y(), 505.0 * dz / x, 1e-9);
     EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y() - c0.y(), 505.0 * (dz - 0.2) / x, 1e-9);
     EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x(), a0.x(), 1e-9);
-    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x() - pixel(rig, eta, Camera::b, p).x(), a0.x() - b0.x(), 1e-9);
+    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x() - pixel(rig, eta, Camera::b, p).x(),
+                a0.x() - b0.x(), 1e-9);
   }
 }
 

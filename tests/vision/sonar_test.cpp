@@ -32,7 +32,8 @@ double ray_hit(const ObstacleShape& s, const Vec3& o, const Vec3& d) {
   const double z0 = s.center.z(), z1 = z0 + s.height;
   // Lateral surface.
   const double ox = o.x() - s.center.x(), oy = o.y() - s.center.y();
-  const double a = d.x() * d.x() + d.y() * d.y(), b = ox * d.x() + oy * d.y(), c = ox * ox + oy * oy - s.radius * s.radius;
+  const double a = d.x() * d.x() + d.y() * d.y(), b = ox * d.x() + oy * d.y(),
+               c = ox * ox + oy * oy - s.radius * s.radius;
   if (a > 0.0 && b * b - a * c >= 0.0) {
     const double t = (-b - std::sqrt(b * b - a * c)) / a;
     const double z = o.z() + t * d.z();
@@ -43,7 +44,8 @@ double ray_hit(const ObstacleShape& s, const Vec3& o, const Vec3& d) {
     if (d.z() == 0.0) continue;
     const double t = (zc - o.z()) / d.z();
     const Vec3 q = o + t * d;
-    if (t >= 0.0 && std::hypot(q.x() - s.center.x(), q.y() - s.center.y()) <= s.radius) best = std::min(best, t);
+    if (t >= 0.0 && std::hypot(q.x() - s.center.x(), q.y() - s.center.y()) <= s.radius)
+      best = std::min(best, t);
   }
   return best;
 }
@@ -52,7 +54,8 @@ double ray_hit(const ObstacleShape& s, const Vec3& o, const Vec3& d) {
 // (interior rings and a fine ring on the boundary), refined by a random search,
 // the polar angle clamped to the cone.
 double brute_cone_range(const ObstacleShape& s, const Vec3& apex, double psi, double beta) {
-  const Vec3 u(std::cos(psi), std::sin(psi), 0.0), v(-std::sin(psi), std::cos(psi), 0.0), w(0, 0, 1);
+  const Vec3 u(std::cos(psi), std::sin(psi), 0.0), v(-std::sin(psi), std::cos(psi), 0.0),
+      w(0, 0, 1);
   const auto hit = [&](double polar, double az) {
     const Vec3 d = std::cos(polar) * u + std::sin(polar) * (std::cos(az) * v + std::sin(az) * w);
     return ray_hit(s, apex, d);
@@ -80,7 +83,8 @@ double brute_cone_range(const ObstacleShape& s, const Vec3& apex, double psi, do
   for (int round = 0; round < 40; ++round) {
     const double p0 = best_polar, a0 = best_az;
     for (int k = 0; k < 200; ++k)
-      consider(std::clamp(p0 + rng.uniform(-half_polar, half_polar), 0.0, beta), a0 + rng.uniform(-half_az, half_az));
+      consider(std::clamp(p0 + rng.uniform(-half_polar, half_polar), 0.0, beta),
+               a0 + rng.uniform(-half_az, half_az));
     half_polar *= 0.7;
     half_az *= 0.7;
   }
@@ -108,8 +112,8 @@ TEST(Sonar, SphereStraightAheadAtDMinusRho) {
   const Sonar sonar;
   for (const double psi : {0.0, 0.7, -2.5}) {
     const Vec4 eta(1.0, -2.0, -3.0, psi);
-    const std::vector<ObstacleShape> world{
-        ObstacleShape::sphere(Vec3(1.0 + 6.0 * std::cos(psi), -2.0 + 6.0 * std::sin(psi), -3.0), 1.5)};
+    const std::vector<ObstacleShape> world{ObstacleShape::sphere(
+        Vec3(1.0 + 6.0 * std::cos(psi), -2.0 + 6.0 * std::sin(psi), -3.0), 1.5)};
     const SonarReading r = sonar.measure(eta, world);
     ASSERT_TRUE(r.hit);
     EXPECT_EQ(r.obstacle, 0);
@@ -122,7 +126,8 @@ TEST(Sonar, NothingOutsideTheConeBehindOrBeyondRange) {
   const Vec4 eta(0, 0, -2, 0);
   // 40 deg off the axis, clear of the cone (its edge passes 2.1 m from the centre).
   const double off = deg_to_rad(40.0);
-  const std::vector<ObstacleShape> side{ObstacleShape::sphere(Vec3(5 * std::cos(off), 5 * std::sin(off), -2), 1.0)};
+  const std::vector<ObstacleShape> side{
+      ObstacleShape::sphere(Vec3(5 * std::cos(off), 5 * std::sin(off), -2), 1.0)};
   const SonarReading r = sonar.measure(eta, side);
   EXPECT_FALSE(r.hit);
   EXPECT_EQ(r.range, 10.0);
@@ -139,8 +144,10 @@ TEST(Sonar, SphereClippedByTheConeIsSeenOnTheConeEdge) {
   // Centre 20 deg off the axis at 5 m, radius 1: the nearest point in the cone
   // is on the 15 deg ray, at 5 cos(5 deg) - sqrt(1 - 25 sin^2(5 deg)).
   const double d = 5.0, off = deg_to_rad(20.0), delta = deg_to_rad(5.0);
-  const ObstacleShape s = ObstacleShape::sphere(Vec3(d * std::cos(off), d * std::sin(off), 0.0), 1.0);
-  const double expect = d * std::cos(delta) - std::sqrt(1.0 - d * d * std::sin(delta) * std::sin(delta));
+  const ObstacleShape s =
+      ObstacleShape::sphere(Vec3(d * std::cos(off), d * std::sin(off), 0.0), 1.0);
+  const double expect =
+      d * std::cos(delta) - std::sqrt(1.0 - d * d * std::sin(delta) * std::sin(delta));
   EXPECT_NEAR(cone_range(s, Vec3::Zero(), 0.0, deg_to_rad(15.0)), expect, 1e-12);
   EXPECT_GT(expect, d - 1.0);
 }
@@ -148,18 +155,25 @@ TEST(Sonar, SphereClippedByTheConeIsSeenOnTheConeEdge) {
 TEST(Sonar, ColumnCases) {
   const double beta = deg_to_rad(15.0);
   // Straight ahead, spanning the sonar's depth: d - rho.
-  EXPECT_NEAR(cone_range(ObstacleShape::column(Vec3(6, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta), 5.0, 1e-12);
+  EXPECT_NEAR(
+      cone_range(ObstacleShape::column(Vec3(6, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta), 5.0,
+      1e-12);
   // Apex inside: 0.
-  EXPECT_EQ(cone_range(ObstacleShape::column(Vec3(0.2, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta), 0.0);
+  EXPECT_EQ(
+      cone_range(ObstacleShape::column(Vec3(0.2, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta),
+      0.0);
   // Below the cone axis, its top 1 m under the sonar, straight ahead: the cone
   // ray at -15 deg meets the top disc at depth 1: forward 1 / tan(15 deg) = 3.73,
   // which is inside the disc spanning [3, 5], at range 1 / sin(15 deg).
-  EXPECT_NEAR(cone_range(ObstacleShape::column(Vec3(4, 0, -5), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta),
-              1.0 / std::sin(beta), 1e-10);
+  EXPECT_NEAR(
+      cone_range(ObstacleShape::column(Vec3(4, 0, -5), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta),
+      1.0 / std::sin(beta), 1e-10);
   // Entirely beside the cone.
-  EXPECT_EQ(cone_range(ObstacleShape::column(Vec3(2, 4, -3), 0.5, 2.0), Vec3(0, 0, -2), 0.0, beta), kInf);
+  EXPECT_EQ(cone_range(ObstacleShape::column(Vec3(2, 4, -3), 0.5, 2.0), Vec3(0, 0, -2), 0.0, beta),
+            kInf);
   // Behind.
-  EXPECT_EQ(cone_range(ObstacleShape::column(Vec3(-3, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta), kInf);
+  EXPECT_EQ(cone_range(ObstacleShape::column(Vec3(-3, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta),
+            kInf);
 }
 
 TEST(Sonar, ExactRangeMatchesBruteForceRayCasting) {
@@ -171,11 +185,13 @@ TEST(Sonar, ExactRangeMatchesBruteForceRayCasting) {
     const double psi = rng.uniform(-kPi, kPi), beta = deg_to_rad(rng.uniform(5.0, 40.0));
     const Vec3 apex(rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-3, -1));
     const double along = rng.uniform(1.0, 8.0), side = rng.uniform(-3.0, 3.0);
-    const Vec3 c = apex + along * Vec3(std::cos(psi), std::sin(psi), 0) + side * Vec3(-std::sin(psi), std::cos(psi), 0);
+    const Vec3 c = apex + along * Vec3(std::cos(psi), std::sin(psi), 0) +
+                   side * Vec3(-std::sin(psi), std::cos(psi), 0);
     const bool sphere = i % 2 == 0;
-    const ObstacleShape s = sphere ? ObstacleShape::sphere(c + Vec3(0, 0, rng.uniform(-2, 2)), rng.uniform(0.3, 1.5))
-                                   : ObstacleShape::column(Vec3(c.x(), c.y(), apex.z() - rng.uniform(-1.0, 3.0)),
-                                                           rng.uniform(0.3, 1.5), rng.uniform(0.5, 3.0));
+    const ObstacleShape s =
+        sphere ? ObstacleShape::sphere(c + Vec3(0, 0, rng.uniform(-2, 2)), rng.uniform(0.3, 1.5))
+               : ObstacleShape::column(Vec3(c.x(), c.y(), apex.z() - rng.uniform(-1.0, 3.0)),
+                                       rng.uniform(0.3, 1.5), rng.uniform(0.5, 3.0));
     const double exact = cone_range(s, apex, psi, beta);
     const double brute = brute_cone_range(s, apex, psi, beta);
     if (std::isinf(brute)) {

@@ -42,7 +42,8 @@ TEST(StereoRigParams, ValidateCollectsEveryProblemWithItsPath) {
   p.mount_x = std::nan("");
   const Issues issues = validate(p);
   EXPECT_EQ(issues.size(), 6u) << format_issues(issues);
-  for (const char* path : {"intrinsics.f_px", "intrinsics.cy", "baseline_h", "baseline_v", "max_visible_distance", "mount_x"})
+  for (const char* path : {"intrinsics.f_px", "intrinsics.cy", "baseline_h", "baseline_v",
+                           "max_visible_distance", "mount_x"})
     EXPECT_TRUE(has_issue(issues, path)) << path;
 }
 
@@ -52,8 +53,9 @@ TEST(StereoRigParams, UpsilonMustReachTheCommonFieldOfView) {
   p.baseline_h = 2.0;
   p.visible_distance = VisibleDistance::depth;
   p.max_visible_distance = 1.5;
-  EXPECT_NEAR(common_fov_near_limit(p.intrinsics, StereoPair::horizontal, 2.0, VisibleDistance::depth),
-              505.0 * 2.0 / 640.0, 1e-12);
+  EXPECT_NEAR(
+      common_fov_near_limit(p.intrinsics, StereoPair::horizontal, 2.0, VisibleDistance::depth),
+      505.0 * 2.0 / 640.0, 1e-12);
   EXPECT_TRUE(has_issue(validate(p), "max_visible_distance"));
   p.max_visible_distance = 1.6;
   EXPECT_TRUE(validate(p).empty());
@@ -146,10 +148,12 @@ void expect_agrees_with_opencv(const StereoRigParams& params, double tol_px) {
   const StereoRig rig(params);
   Rng rng(17);
   for (int trial = 0; trial < 6; ++trial) {
-    const Vec4 eta(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-4, 0), rng.uniform(-kPi, kPi));
+    const Vec4 eta(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-4, 0),
+                   rng.uniform(-kPi, kPi));
     Eigen::Matrix3Xd pts(3, 300);
     for (Eigen::Index j = 0; j < pts.cols(); ++j)
-      pts.col(j) = from_rig(rig, eta, Vec3(rng.uniform(0.5, 8.0), rng.uniform(-4, 4), rng.uniform(-3, 3)));
+      pts.col(j) =
+          from_rig(rig, eta, Vec3(rng.uniform(0.5, 8.0), rng.uniform(-4, 4), rng.uniform(-3, 3)));
     for (const Camera cam : {Camera::a, Camera::b, Camera::c, Camera::d}) {
       Eigen::Matrix3Xd own(3, pts.cols());
       rig.project(eta, cam, pts, own);
@@ -166,7 +170,9 @@ void expect_agrees_with_opencv(const StereoRigParams& params, double tol_px) {
   }
 }
 
-TEST(StereoRig, ProjectionAgreesWithOpenCvPinhole) { expect_agrees_with_opencv(StereoRigParams{}, 1e-6); }
+TEST(StereoRig, ProjectionAgreesWithOpenCvPinhole) {
+  expect_agrees_with_opencv(StereoRigParams{}, 1e-6);
+}
 
 TEST(StereoRig, ProjectionAgreesWithOpenCvWithDistortion) {
   StereoRigParams p;
@@ -180,7 +186,8 @@ TEST(StereoRig, ProjectionAgreesWithOpenCvWithDistortion) {
 }
 
 TEST(StereoRig, EnumStringsRoundTrip) {
-  for (const ParallaxWindow w : {ParallaxWindow::exact, ParallaxWindow::paper, ParallaxWindow::none}) {
+  for (const ParallaxWindow w :
+       {ParallaxWindow::exact, ParallaxWindow::paper, ParallaxWindow::none}) {
     ParallaxWindow back = ParallaxWindow::none;
     ASSERT_TRUE(parse_parallax_window(to_string(w), back));
     EXPECT_EQ(back, w);

@@ -14,21 +14,23 @@
 
 namespace auvplan::test {
 
-inline Eigen::Matrix3Xd sphere_surface_points(const Vec3& centre, double rho, int n_lat = 12, int n_lon = 24) {
+inline Eigen::Matrix3Xd sphere_surface_points(const Vec3& centre, double rho, int n_lat = 12,
+                                              int n_lon = 24) {
   Eigen::Matrix3Xd p(3, n_lat * n_lon);
   int j = 0;
   for (int i = 0; i < n_lat; ++i) {
     const double polar = (i + 0.5) * std::numbers::pi / n_lat;
     for (int k = 0; k < n_lon; ++k, ++j) {
       const double az = 2.0 * std::numbers::pi * k / n_lon;
-      p.col(j) = centre + rho * Vec3(std::sin(polar) * std::cos(az), std::sin(polar) * std::sin(az), std::cos(polar));
+      p.col(j) = centre + rho * Vec3(std::sin(polar) * std::cos(az), std::sin(polar) * std::sin(az),
+                                     std::cos(polar));
     }
   }
   return p;
 }
 
-inline Eigen::Matrix3Xd column_surface_points(const Vec3& base, double rho, double h, int n_around = 24,
-                                              int n_high = 8, int n_cap = 2) {
+inline Eigen::Matrix3Xd column_surface_points(const Vec3& base, double rho, double h,
+                                              int n_around = 24, int n_high = 8, int n_cap = 2) {
   Eigen::Matrix3Xd p(3, n_around * (n_high + n_cap) + 1);
   int j = 0;
   for (int i = 0; i < n_high; ++i) {

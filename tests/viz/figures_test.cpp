@@ -41,7 +41,9 @@ int column_hits(const Image& img, const PanelLayout& L, double x, Color c) {
 }
 
 Color blend_over_white(Color c, double alpha) {
-  const auto ch = [&](std::uint8_t v) { return static_cast<std::uint8_t>(std::lround(255 + (v - 255) * alpha)); };
+  const auto ch = [&](std::uint8_t v) {
+    return static_cast<std::uint8_t>(std::lround(255 + (v - 255) * alpha));
+  };
   return Color{ch(c.r), ch(c.g), ch(c.b)};
 }
 
@@ -70,7 +72,9 @@ TEST(SceneTop, ImageSizeAndObjectsWhereTheMappingPutsThem) {
   // The column's centre has the column colour (it is unnamed, so no label covers it).
   EXPECT_EQ(pixel(f.image, L.to_pixel(2, 2)), kColumnFill);
   // The sphere's inside is its translucent fill over white (off the centre, where its name is).
-  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(8.5, 7.6)), blend_over_white(kSphereFill, kSphereAlpha)), 1);
+  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(8.5, 7.6)),
+                             blend_over_white(kSphereFill, kSphereAlpha)),
+            1);
   // The buoy triangle in buoy 0's colour, the path in categorical(2).
   EXPECT_EQ(pixel(f.image, L.to_pixel(8, 2)), categorical(0));
   EXPECT_EQ(pixel(f.image, L.to_pixel(5, 5)), categorical(2));
@@ -87,7 +91,8 @@ TEST(SceneTop, PathsWithValuesUseTheValueScaleAndAColourBar) {
   const Figure f = render_scene_top(s, nullptr, {path});
   const PanelLayout& L = f.panel("top");
   // The segment 0 -> 5 has the mean value 15: a quarter of the way up [10, 30].
-  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(2.5, 5)), colormap(Colormap::magma, 0.25)), 1);
+  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(2.5, 5)), colormap(Colormap::magma, 0.25)),
+            1);
   // A colour bar right of the plot: the scale's top colour appears there.
   bool top_colour = false;
   for (int y = L.plot.y; y < L.plot.y + 4; ++y)
@@ -123,7 +128,8 @@ TEST(SnrMap, HeatColoursColourBarAndBuoys) {
   // At the node nearest (9.8, 0.2) (open water, no contour) the colour is the node value's.
   const int i = 6, j = 54;
   const double x = h.x0 + j * 0.2, y = h.y0 + i * 0.2;
-  const Color want = colormap(Colormap::viridis, h.values(i, j), h.values.minCoeff(), h.values.maxCoeff());
+  const Color want =
+      colormap(Colormap::viridis, h.values(i, j), h.values.minCoeff(), h.values.maxCoeff());
   EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(x, y)), want), 3);
   // Buoy B2 at (4, 7.5) in categorical(1).
   EXPECT_EQ(pixel(f.image, L.to_pixel(4, 7.5)), categorical(1));
@@ -148,8 +154,9 @@ TEST(Episode, SixPanelsOfTheStatedSizeAllWithInk) {
     EXPECT_LE(L.plot.y + L.plot.height, 1200);
     for (const PanelLayout& M : f.panels)
       if (M.id != L.id) {
-        const bool apart = L.plot.x + L.plot.width <= M.plot.x || M.plot.x + M.plot.width <= L.plot.x ||
-                           L.plot.y + L.plot.height <= M.plot.y || M.plot.y + M.plot.height <= L.plot.y;
+        const bool apart =
+            L.plot.x + L.plot.width <= M.plot.x || M.plot.x + M.plot.width <= L.plot.x ||
+            L.plot.y + L.plot.height <= M.plot.y || M.plot.y + M.plot.height <= L.plot.y;
         EXPECT_TRUE(apart) << id << " overlaps " << M.id;
       }
   }
@@ -163,7 +170,9 @@ TEST(Episode, SideViewDrawsColumnsFromTheirBase) {
   const Figure f = render_episode(s, e, nullptr);
   const PanelLayout& L = f.panel("side");
   // Column at x = 2 spans z in [-4, -2]: its middle is column fill over white, above it water.
-  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(2.5, -3.0)), blend_over_white(kColumnFill, 0.85)), 1);
+  EXPECT_LE(
+      channel_distance(pixel(f.image, L.to_pixel(2.5, -3.0)), blend_over_white(kColumnFill, 0.85)),
+      1);
   EXPECT_EQ(pixel(f.image, L.to_pixel(2.5, -1.7)), kWhite);
   // The clearance panel says it was not logged and has no data lines.
   EXPECT_EQ(column_hits(f.image, f.panel("clearance"), 5.0, categorical(0)), 0);
@@ -216,7 +225,8 @@ TEST(Episode, EmptyEpisodeIsAClearConfigError) {
     render_episode(s, e, nullptr);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& err) {
-    EXPECT_NE(std::string(err.what()).find("episode.t: the episode is empty"), std::string::npos) << err.what();
+    EXPECT_NE(std::string(err.what()).find("episode.t: the episode is empty"), std::string::npos)
+        << err.what();
   }
 }
 
@@ -231,7 +241,8 @@ TEST(Episode, MismatchedSizesNameEveryField) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& err) {
     const std::string what = err.what();
-    EXPECT_NE(what.find("episode.x: must have one entry per step (30), got 29"), std::string::npos) << what;
+    EXPECT_NE(what.find("episode.x: must have one entry per step (30), got 29"), std::string::npos)
+        << what;
     EXPECT_NE(what.find("episode.tau: must have 4 columns"), std::string::npos) << what;
     EXPECT_NE(what.find("episode.buoy_names"), std::string::npos) << what;
   }
@@ -281,7 +292,9 @@ TEST(LearningCurve, BandsLinesAndSize) {
   const PanelLayout& L = f.panel("curve");
   // On the line: the series colour; inside the band off the line: 20 % of it over white.
   EXPECT_EQ(pixel(f.image, L.to_pixel(50, -50)), categorical(0));
-  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(50, -44)), blend_over_white(categorical(0), 0.2)), 1);
+  EXPECT_LE(
+      channel_distance(pixel(f.image, L.to_pixel(50, -44)), blend_over_white(categorical(0), 0.2)),
+      1);
   EXPECT_EQ(pixel(f.image, L.to_pixel(50, -20)), kWhite);
 }
 

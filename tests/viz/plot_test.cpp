@@ -88,7 +88,8 @@ TEST(NiceTicks, PropertiesOverRandomRanges) {
     EXPECT_GE(t.step, (hi - lo) / n * (1 - 1e-9));
     // Consecutive ticks are one step apart (up to rounding at the ticks' magnitude).
     for (std::size_t i = 1; i < t.values.size(); ++i)
-      EXPECT_NEAR(t.values[i] - t.values[i - 1], t.step, 1e-6 * t.step + 1e-14 * std::abs(t.values[i]));
+      EXPECT_NEAR(t.values[i] - t.values[i - 1], t.step,
+                  1e-6 * t.step + 1e-14 * std::abs(t.values[i]));
   }
 }
 
@@ -187,9 +188,12 @@ TEST(Canvas, AxesDrawTickLabelsOutsideThePlot) {
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x) {
       if (img.at(x, y) == kWhite) continue;
-      if (y > L.plot.y + L.plot.height + 1) ++below;
-      else if (x < L.plot.x - 1) ++left;
-      else if (L.plot.contains(x, y)) ++inside;
+      if (y > L.plot.y + L.plot.height + 1)
+        ++below;
+      else if (x < L.plot.x - 1)
+        ++left;
+      else if (L.plot.contains(x, y))
+        ++inside;
     }
   EXPECT_GT(below, 100);
   EXPECT_GT(left, 100);
@@ -261,14 +265,16 @@ TEST(Panel, DashedLineAlternatesInkAndGaps) {
 TEST(Panel, ClipsToThePlotArea) {
   OnePanel p;
   p.panel.circle(0, 0, 3.0, FillStyle{Color{0, 0, 255}, 1.0}, LineStyle{kBlack, 0});
-  p.panel.polyline(std::vector<double>{-100, 100}, std::vector<double>{-1e9, 1e9}, LineStyle{kBlack, 3});
+  p.panel.polyline(std::vector<double>{-100, 100}, std::vector<double>{-1e9, 1e9},
+                   LineStyle{kBlack, 3});
   const Image img = p.canvas.image();
   const PanelLayout& L = p.panel.layout();
   for (int y = 0; y < img.height; ++y)
     for (int x = 0; x < img.width; ++x)
       if (!(x >= L.plot.x - 1 && x <= L.plot.x + L.plot.width && y >= L.plot.y - 1 &&
             y <= L.plot.y + L.plot.height)) {
-        ASSERT_NE(img.at(x, y), (Color{0, 0, 255})) << "blue outside the plot at " << x << ", " << y;
+        ASSERT_NE(img.at(x, y), (Color{0, 0, 255}))
+            << "blue outside the plot at " << x << ", " << y;
       }
 }
 
@@ -284,7 +290,8 @@ TEST(Panel, HeatMapShowsTheColourOfTheInterpolatedValue) {
   for (double x : {0.0, 2.5, 5.0, 7.3, 10.0}) {
     const Eigen::Vector2d px = L.to_pixel(x, 2.0);
     const double xs = L.to_data(std::lround(px.x()), 0).x();  // the data x of that pixel's centre
-    EXPECT_LE(channel_distance(pixel(img, px), colormap(Colormap::viridis, xs / 10.0)), 2) << "x = " << x;
+    EXPECT_LE(channel_distance(pixel(img, px), colormap(Colormap::viridis, xs / 10.0)), 2)
+        << "x = " << x;
   }
 }
 
@@ -306,7 +313,8 @@ TEST(Panel, ContourOfALinearFieldIsAVerticalLineAtTheLevel) {
   const int col = static_cast<int>(std::lround(L.to_pixel(3.5, 0).x()));
   for (double y : {0.5, 2.5, 4.5}) {
     const int row = static_cast<int>(std::lround(L.to_pixel(0, y).y()));
-    const int darkest = std::min({img.at(col - 1, row).r, img.at(col, row).r, img.at(col + 1, row).r});
+    const int darkest =
+        std::min({img.at(col - 1, row).r, img.at(col, row).r, img.at(col + 1, row).r});
     EXPECT_LT(darkest, 100) << "contour missing at y = " << y;
     EXPECT_EQ(img.at(col + 4, row), kWhite);
     EXPECT_EQ(img.at(col - 4, row), kWhite);
@@ -336,7 +344,8 @@ TEST(Panel, BestLegendCornerAvoidsDrawnData) {
 TEST(Panel, MarkersAndSkippedNonFinitePoints) {
   OnePanel p(true);
   const Color c{20, 160, 20};
-  p.panel.scatter(std::vector<double>{2, kNaN, 8}, std::vector<double>{1, 1, std::numeric_limits<double>::infinity()},
+  p.panel.scatter(std::vector<double>{2, kNaN, 8},
+                  std::vector<double>{1, 1, std::numeric_limits<double>::infinity()},
                   Marker::square, 10, c, c);
   const Image img = p.canvas.image();
   EXPECT_EQ(pixel(img, p.panel.layout().to_pixel(2, 1)), c);

@@ -18,8 +18,11 @@ inline SceneView paper_scene() {
   SceneView s;
   s.buoys = {{5, 2, 0, "B1"}, {4, 7.5, 0, "B2"}, {10, 9.5, 0, "B3"}};
   s.spheres = {{3, 7, -1.3, 1.0, "S1"}, {8, 3, -0.3, 1.2, "S2"}};
-  s.columns = {{1, 3, -4, 1.0, 2.0, "C1"},   {3, 0.5, -4, 0.7, 2.7, "C2"}, {5, 5, -4, 1.0, 1.7, "C3"},
-               {8, 3, -4, 1.2, 1.5, "C4"},   {8.5, 6, -4, 1.0, 2.5, "C5"}};
+  s.columns = {{1, 3, -4, 1.0, 2.0, "C1"},
+               {3, 0.5, -4, 0.7, 2.7, "C2"},
+               {5, 5, -4, 1.0, 1.7, "C3"},
+               {8, 3, -4, 1.2, 1.5, "C4"},
+               {8.5, 6, -4, 1.0, 2.5, "C5"}};
   s.start = Vec3(0, 0, -3);
   s.target = Vec3(10, 9.5, -1);
   s.target_tolerance = 0.5;
@@ -33,7 +36,8 @@ inline SceneView paper_scene() {
 /// A made-up SNR (dB) to buoy b from point p: spherical spreading plus a linear
 /// absorption term, the shape of eq. (2) without the noise terms.
 inline double synthetic_snr(const BuoyView& b, double x, double y, double z) {
-  const double d = std::max(0.3, std::sqrt((x - b.x) * (x - b.x) + (y - b.y) * (y - b.y) + (z - b.z) * (z - b.z)));
+  const double d = std::max(
+      0.3, std::sqrt((x - b.x) * (x - b.x) + (y - b.y) * (y - b.y) + (z - b.z) * (z - b.z)));
   return 52.0 - 20.0 * std::log10(d) - 0.9 * d;
 }
 
@@ -58,11 +62,15 @@ inline HeatMap synthetic_heat(const SceneView& s, int nx = 61, int ny = 61, doub
 
 /// Distance from p to the surface of every obstacle (spheres first), +inf when
 /// farther than `range` (out of sensing range).
-inline std::vector<double> clearances(const SceneView& s, double x, double y, double z, double range) {
+inline std::vector<double> clearances(const SceneView& s, double x, double y, double z,
+                                      double range) {
   std::vector<double> out;
-  const auto gate = [&](double d) { return d > range ? std::numeric_limits<double>::infinity() : d; };
+  const auto gate = [&](double d) {
+    return d > range ? std::numeric_limits<double>::infinity() : d;
+  };
   for (const SphereView& o : s.spheres)
-    out.push_back(gate(std::sqrt((x - o.x) * (x - o.x) + (y - o.y) * (y - o.y) + (z - o.z) * (z - o.z)) - o.r));
+    out.push_back(gate(
+        std::sqrt((x - o.x) * (x - o.x) + (y - o.y) * (y - o.y) + (z - o.z) * (z - o.z)) - o.r));
   for (const ColumnView& c : s.columns) {
     const double radial = std::hypot(x - c.x, y - c.y) - c.r;
     const double axial = std::max(c.base_z - z, z - (c.base_z + c.h));
@@ -112,8 +120,9 @@ inline EpisodeView synthetic_episode(const SceneView& s, int n = 300, double ran
   // Heading along the path.
   for (int k = 0; k < n; ++k) {
     const int a = std::max(0, k - 1), b = std::min(n - 1, k + 1);
-    e.psi.push_back(std::atan2(e.y[static_cast<std::size_t>(b)] - e.y[static_cast<std::size_t>(a)],
-                               e.x[static_cast<std::size_t>(b)] - e.x[static_cast<std::size_t>(a)]));
+    e.psi.push_back(
+        std::atan2(e.y[static_cast<std::size_t>(b)] - e.y[static_cast<std::size_t>(a)],
+                   e.x[static_cast<std::size_t>(b)] - e.x[static_cast<std::size_t>(a)]));
   }
   return e;
 }

@@ -40,9 +40,9 @@ TEST(VideoFrameCount, StrideAndTheLastStep) {
   EXPECT_EQ(video_frame_count(0, 1), 0);
   EXPECT_EQ(video_frame_count(1, 5), 1);
   EXPECT_EQ(video_frame_count(10, 1), 10);
-  EXPECT_EQ(video_frame_count(10, 3), 4);   // 0 3 6 9
-  EXPECT_EQ(video_frame_count(11, 3), 5);   // 0 3 6 9 10
-  EXPECT_EQ(video_frame_count(23, 5), 6);   // 0 5 10 15 20 22
+  EXPECT_EQ(video_frame_count(10, 3), 4);  // 0 3 6 9
+  EXPECT_EQ(video_frame_count(11, 3), 5);  // 0 3 6 9 10
+  EXPECT_EQ(video_frame_count(23, 5), 6);  // 0 5 10 15 20 22
 }
 
 TEST(Video, MjpegAviHasTheRightFramesAndSize) {
@@ -70,8 +70,10 @@ TEST(Video, Mp4UsesMp4vOrFallsBackToAvi) {
   const std::string path = (dir / "episode.mp4").string();
   const VideoResult r = write_episode_video(path, s, e, nullptr, small(1));
   // Debian's OpenCV 4.6 with FFmpeg writes mp4v; elsewhere the MJPG fallback is taken.
-  if (r.codec == "mp4v") EXPECT_EQ(r.path, path);
-  else EXPECT_EQ(r.path, (dir / "episode.avi").string());
+  if (r.codec == "mp4v")
+    EXPECT_EQ(r.path, path);
+  else
+    EXPECT_EQ(r.path, (dir / "episode.avi").string());
   const VideoInfo info = probe_video(r.path);
   EXPECT_EQ(info.frames, 12);
   EXPECT_EQ(info.width, 640);
@@ -97,7 +99,8 @@ TEST(Video, BadInputsAreConfigErrors) {
   const SceneView s = test::paper_scene();
   const EpisodeView e = test::synthetic_episode(s, 5);
   EXPECT_THROW(write_episode_video((dir / "a.gif").string(), s, e, nullptr, small(1)), ConfigError);
-  EXPECT_THROW(write_episode_video((dir / "a.avi").string(), s, EpisodeView{}, nullptr, small(1)), ConfigError);
+  EXPECT_THROW(write_episode_video((dir / "a.avi").string(), s, EpisodeView{}, nullptr, small(1)),
+               ConfigError);
   EXPECT_THROW(write_episode_video((dir / "a.avi").string(), s, e, nullptr, small(0)), ConfigError);
   VideoOptions odd = small(1);
   odd.width = 641;

@@ -47,6 +47,8 @@ class Simulator {
   void reset();
   /// To an arbitrary state (the scenario stays).
   void reset(const dynamics::VehicleState& state);
+  /// To a state reached after `steps` steps (resuming a saved episode).
+  void restore(const dynamics::VehicleState& state, int steps);
 
   /// Allocates tau_cmd to the thrusters, applies the achieved wrench for one
   /// step dt, then checks collision and bounds at the new pose. Does not allocate.

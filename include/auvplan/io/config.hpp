@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "auvplan/channel/channel_params.hpp"
+#include "auvplan/env/auv_env.hpp"
 #include "auvplan/env/simulator.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/world/scenario.hpp"
@@ -35,8 +36,7 @@ struct RunConfig {
   std::string scenario_path;   // the same, resolved against the config file's folder
   std::uint64_t seed = 1;      // master seed of the run
   env::VehicleConfig vehicle;  // `vehicle` (with `vehicle.hull`) and `thrusters`
-  world::SurfaceGridParams surface;
-  reward::RewardParams reward;
+  env::EnvParams env;          // `env`, `cameras`, `sonar`, `surface_grid`, `predictor`, `survey`, `reward`
 };
 
 /// What kind of file a YAML document is: a scenario has a `start` key.

@@ -1,10 +1,9 @@
 #pragma once
 // Adam optimiser (Kingma & Ba 2015) over a flat parameter buffer.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <type_traits>
-
-#include <Eigen/Core>
 
 #include "auvplan/core/error.hpp"
 
@@ -38,7 +37,8 @@ struct AdamStepResult {
 /// T = float or double.
 template <class T>
 class AdamT {
-  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "AdamT<float> or AdamT<double>");
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                "AdamT<float> or AdamT<double>");
 
  public:
   using Vec = Eigen::Matrix<T, Eigen::Dynamic, 1>;

@@ -2,12 +2,11 @@
 // A dense multilayer perceptron with hand-written backpropagation, batched as columns so
 // every layer is one GEMM. Parameters live in one flat buffer.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <iosfwd>
 #include <type_traits>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/nn/mlp_spec.hpp"
@@ -44,7 +43,8 @@ struct MlpLayer {
 /// share between threads, each with its own MlpWorkspaceT.
 template <class T>
 class MlpT {
-  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>, "MlpT<float> or MlpT<double>");
+  static_assert(std::is_same_v<T, float> || std::is_same_v<T, double>,
+                "MlpT<float> or MlpT<double>");
 
  public:
   using Scalar = T;
@@ -85,7 +85,9 @@ class MlpT {
   int layer_inputs(int l) const noexcept { return layers_[static_cast<std::size_t>(l)].in; }
   int layer_outputs(int l) const noexcept { return layers_[static_cast<std::size_t>(l)].out; }
   /// Activation of layer l.
-  Activation layer_activation(int l) const noexcept { return layers_[static_cast<std::size_t>(l)].act; }
+  Activation layer_activation(int l) const noexcept {
+    return layers_[static_cast<std::size_t>(l)].act;
+  }
   /// Total number of weights and biases, sum over layers of n_l (n_{l-1} + 1).
   Eigen::Index num_parameters() const noexcept { return params_.size(); }
 
@@ -111,8 +113,12 @@ class MlpT {
   VecMap bias_view(Vec& flat, int l) const noexcept;
   ConstVecMap bias_view(const Vec& flat, int l) const noexcept;
   /// Offsets of W_l and b_l in the flat buffer.
-  Eigen::Index weight_offset(int l) const noexcept { return layers_[static_cast<std::size_t>(l)].w_off; }
-  Eigen::Index bias_offset(int l) const noexcept { return layers_[static_cast<std::size_t>(l)].b_off; }
+  Eigen::Index weight_offset(int l) const noexcept {
+    return layers_[static_cast<std::size_t>(l)].w_off;
+  }
+  Eigen::Index bias_offset(int l) const noexcept {
+    return layers_[static_cast<std::size_t>(l)].b_off;
+  }
 
   /// The same network in another scalar type (parameters rounded or widened).
   template <class U>
@@ -176,8 +182,9 @@ class MlpT {
   friend class MlpT;
 
   void build(const MlpSpec& spec);
-  void backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad* param_grad, GradMode mode,
-                     Mat* input_grad, Eigen::Index row_begin, Eigen::Index row_count) const;
+  void backward_impl(const Eigen::Ref<const Mat>& dY, Workspace& ws, Grad* param_grad,
+                     GradMode mode, Mat* input_grad, Eigen::Index row_begin,
+                     Eigen::Index row_count) const;
 
   MlpSpec spec_;
   std::vector<detail::MlpLayer> layers_;

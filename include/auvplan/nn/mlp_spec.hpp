@@ -16,12 +16,12 @@ inline constexpr int kMaxLayerWidth = 1 << 20;
 /// Every hidden layer uses `hidden_act`, the last layer `output_act`. With no hidden
 /// layers the network is the single layer input -> output.
 struct MlpSpec {
-  int input = 1;                            // input width, [1, kMaxLayerWidth]
-  std::vector<int> hidden;                  // hidden widths, each [1, kMaxLayerWidth]; may be empty
-  int output = 1;                           // output width, [1, kMaxLayerWidth]
-  Activation hidden_act = Activation::relu;     // activation of every hidden layer
-  Activation output_act = Activation::linear;   // activation of the last layer
-  double final_layer_init = 3e-3;           // last layer W, b ~ U(-v, v) (Lillicrap 2016), (0, 1]
+  int input = 1;            // input width, [1, kMaxLayerWidth]
+  std::vector<int> hidden;  // hidden widths, each [1, kMaxLayerWidth]; may be empty
+  int output = 1;           // output width, [1, kMaxLayerWidth]
+  Activation hidden_act = Activation::relu;    // activation of every hidden layer
+  Activation output_act = Activation::linear;  // activation of the last layer
+  double final_layer_init = 3e-3;  // last layer W, b ~ U(-v, v) (Lillicrap 2016), (0, 1]
 
   bool operator==(const MlpSpec&) const = default;
 };

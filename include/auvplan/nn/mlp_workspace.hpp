@@ -1,9 +1,8 @@
 #pragma once
 // Preallocated scratch for MlpT::forward / backward / infer.
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace auvplan::nn {
 
@@ -53,7 +52,8 @@ class MlpWorkspaceT {
 
   /// Cached post-activation A_l (width_l x batch); l = 0 is the input, l = L the output.
   ConstMatMap activation(int l) const noexcept {
-    return ConstMatMap(act_[static_cast<std::size_t>(l)].data(), width_[static_cast<std::size_t>(l)], batch_);
+    return ConstMatMap(act_[static_cast<std::size_t>(l)].data(),
+                       width_[static_cast<std::size_t>(l)], batch_);
   }
 
   /// True after a forward pass on the current batch (backward requires it).
@@ -63,7 +63,8 @@ class MlpWorkspaceT {
   friend class MlpT<T>;
 
   MatMap layer_map(int l) noexcept {
-    return MatMap(act_[static_cast<std::size_t>(l)].data(), width_[static_cast<std::size_t>(l)], batch_);
+    return MatMap(act_[static_cast<std::size_t>(l)].data(), width_[static_cast<std::size_t>(l)],
+                  batch_);
   }
 
   std::vector<Eigen::Index> width_;  // width_[l] of A_l, l = 0..L

@@ -12,9 +12,11 @@
 //   theta_D = atan2(sqrt(f^2 + dx_D^2), -dy_D)   (at D, towards C = -y_cam)
 // Each is an interior angle of the triangle (camera 1, camera 2, point), so
 // pi - theta_A - theta_B is exactly the vergence angle the baseline subtends at the
-// point. These agree with (13)-(16) whenever the point lies between the two
-// optical axes and exceed pi/2 outside; the paper's own experiment (Sec. IV-B,
-// theta_A = 94.7 deg) can only come from the signed form.
+// point. They agree with (13)-(16) when the point lies between the two optical
+// axes; outside, the angle at the camera on the far side exceeds pi/2 and
+// (13)-(16) return its supplement, so pi - P is no longer the vergence angle.
+// The paper's own experiment (Sec. IV-B, theta_A = 94.7 deg) can only come from
+// the signed form.
 
 #include <span>
 
@@ -32,7 +34,8 @@ struct PairAngles {
 
 /// Signed eqs. (13)-(14) from the pixels of one point in A and B, as measured
 /// (distorted when the intrinsics have distortion: they are undistorted first).
-PairAngles horizontal_angles(const CameraIntrinsics& k, const Vec2& px_a, const Vec2& px_b) noexcept;
+PairAngles horizontal_angles(const CameraIntrinsics& k, const Vec2& px_a,
+                             const Vec2& px_b) noexcept;
 
 /// Signed eqs. (15)-(16) from the pixels of one point in C and D (see above).
 PairAngles vertical_angles(const CameraIntrinsics& k, const Vec2& px_c, const Vec2& px_d) noexcept;
@@ -77,12 +80,14 @@ struct ObstacleParallax {
 /// allocates. Not shared between threads.
 class ParallaxWorkspace {
  public:
-  static constexpr Eigen::Index kBlock = 256;
+  static constexpr Eigen::Index kBlock = 256;  // points per block (8 KB of keys)
+  /// Builds the scratch (fixed size, no heap). Build once, reuse every step.
   ParallaxWorkspace();
 
  private:
-  friend void compute_parallax(const StereoRig&, const Vec4&, const Eigen::Ref<const Eigen::Matrix3Xd>&,
-                               ParallaxWorkspace&, ObstacleParallax&) noexcept;
+  friend void compute_parallax(const StereoRig&, const Vec4&,
+                               const Eigen::Ref<const Eigen::Matrix3Xd>&, ParallaxWorkspace&,
+                               ObstacleParallax&) noexcept;
   // Per sector, a monotone key of the vergence angle of each point of a block
   // (+inf where the point does not contribute): left, right, up, down.
   Eigen::Array<double, kBlock, 4> keys_;

@@ -48,6 +48,7 @@ enum class StereoPair { horizontal, vertical };
 /// reading under which the paper's Corollary 2 was derived.
 enum class VisibleDistance { range, depth };
 
+/// "range" or "depth".
 std::string to_string(VisibleDistance v);
 /// Parses "range" or "depth"; returns false on anything else.
 bool parse_visible_distance(const std::string& text, VisibleDistance& out);
@@ -79,8 +80,8 @@ PairBounds paper_bounds(const CameraIntrinsics& k, StereoPair pair, double basel
 ///     plane (s = 1) or at an image corner (s^2 = 1 + tp^2),
 ///     gamma = atan2(B s, Upsilon (s^2 + t^2) - B t), t = t1, t2.
 ///   p_max = pi - (smallest gamma).
-PairBounds exact_bounds(const CameraIntrinsics& k, StereoPair pair, double baseline,
-                        double upsilon, VisibleDistance mode) noexcept;
+PairBounds exact_bounds(const CameraIntrinsics& k, StereoPair pair, double baseline, double upsilon,
+                        VisibleDistance mode) noexcept;
 
 /// Distance (measured as `mode` says) from the pair centre to the apex of the
 /// pair's common field of view, the nearest point both cameras can see. Upsilon

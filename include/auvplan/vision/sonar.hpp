@@ -51,7 +51,8 @@ struct SonarReading {
 /// a / cos(beta) with a the coordinate along the axis, and the smallest feasible a
 /// is the first root of a convex function of a (golden-section search, then
 /// bisection, to ~1e-12 m; derivation in sonar.cpp).
-double cone_range(const ObstacleShape& shape, const Vec3& apex, double psi, double half_angle) noexcept;
+double cone_range(const ObstacleShape& shape, const Vec3& apex, double psi,
+                  double half_angle) noexcept;
 
 /// Immutable sonar model.
 class Sonar {
@@ -59,6 +60,7 @@ class Sonar {
   /// Validates `params`; throws ConfigError listing every issue.
   explicit Sonar(const SonarParams& params = {});
 
+  /// The validated parameters.
   const SonarParams& params() const noexcept { return params_; }
 
   /// Reading at pose eta = (x, y, z, psi) among `obstacles` (inertial frame).

@@ -25,8 +25,11 @@
 
 namespace auvplan::vision {
 
+/// The four cameras (see the file comment): A left, B right (horizontal pair),
+/// C upper, D lower (vertical pair).
 enum class Camera { a, b, c, d };
 
+/// "A", "B", "C" or "D".
 std::string to_string(Camera cam);
 
 /// Which bounds eq. (17) applies. `exact`: exact_bounds() for the rig's
@@ -37,6 +40,7 @@ std::string to_string(Camera cam);
 /// `none`: no window.
 enum class ParallaxWindow { exact, paper, none };
 
+/// "exact", "paper" or "none".
 std::string to_string(ParallaxWindow w);
 /// Parses "exact", "paper" or "none"; returns false on anything else.
 bool parse_parallax_window(const std::string& text, ParallaxWindow& out);
@@ -73,7 +77,9 @@ class StereoRig {
   /// Validates `params`; throws ConfigError listing every issue.
   explicit StereoRig(const StereoRigParams& params = {});
 
+  /// The validated parameters the rig was built from.
   const StereoRigParams& params() const noexcept { return params_; }
+  /// The intrinsics shared by the four cameras.
   const CameraIntrinsics& intrinsics() const noexcept { return params_.intrinsics; }
 
   /// Position of a camera's optical centre in the body frame (m).

@@ -35,20 +35,20 @@ inline constexpr Color kColumnEdge{60, 66, 78};
 inline constexpr Color kSphereFill{150, 160, 175};  // spheres: translucent discs, dark outline
 inline constexpr double kSphereAlpha = 0.45;
 inline constexpr Color kSphereEdge{60, 66, 78};
-inline constexpr Color kStartColor{30, 30, 30};     // start: black-edged white circle
-inline constexpr Color kTargetColor{214, 39, 40};   // target: red star and tolerance circle
-inline constexpr Color kFloorColor{140, 110, 80};   // sea floor line in side views
-inline constexpr Color kSurfaceColor{40, 120, 200}; // water surface line in side views
+inline constexpr Color kStartColor{30, 30, 30};      // start: black-edged white circle
+inline constexpr Color kTargetColor{214, 39, 40};    // target: red star and tolerance circle
+inline constexpr Color kFloorColor{140, 110, 80};    // sea floor line in side views
+inline constexpr Color kSurfaceColor{40, 120, 200};  // water surface line in side views
 
 /// Options of render_scene_top.
 struct SceneTopOptions {
-  int width = 900;                     // px, in [300, 8000]
-  int height = 820;                    // px, in [300, 8000]
-  std::string title = "Top view";      // figure title
+  int width = 900;                           // px, in [300, 8000]
+  int height = 820;                          // px, in [300, 8000]
+  std::string title = "Top view";            // figure title
   std::string value_label = "SNR_max [dB]";  // colour-bar label for paths with values
   Colormap value_map = Colormap::magma;      // scale for path values
   Colormap heat_map = Colormap::viridis;     // scale for the heat map
-  double heat_lighten = 0.35;          // in [0, 1]: mix the heat map with white so paths stand out
+  double heat_lighten = 0.35;  // in [0, 1]: mix the heat map with white so paths stand out
 };
 
 /// Top view (x right, y up, equal aspect) of the scene: the optional heat map
@@ -62,8 +62,8 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat,
 
 /// Options of render_snr_map.
 struct SnrMapOptions {
-  int width = 900;                     // px, in [300, 8000]
-  int height = 820;                    // px
+  int width = 900;   // px, in [300, 8000]
+  int height = 820;  // px
   std::string title = "Predicted SNR over the region (eq. (3))";
   Colormap map = Colormap::viridis;
   double threshold_db = std::numeric_limits<double>::quiet_NaN();  // dB; finite = draw the
@@ -72,13 +72,14 @@ struct SnrMapOptions {
 
 /// Fig. 9(a): the heat map of `heat` over the region with a colour bar in dB,
 /// the buoys marked and labelled, obstacles outlined for orientation. Panel id "map".
-Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapOptions& options = {});
+Figure render_snr_map(const SceneView& scene, const HeatMap& heat,
+                      const SnrMapOptions& options = {});
 
 /// Options of render_episode.
 struct EpisodeOptions {
-  int width = 1600;    // px, in [800, 8000]
-  int height = 1200;   // px, in [600, 8000]
-  std::string title;   // empty = "Episode" + " - " + episode.name when named
+  int width = 1600;   // px, in [800, 8000]
+  int height = 1200;  // px, in [600, 8000]
+  std::string title;  // empty = "Episode" + " - " + episode.name when named
   Colormap heat_map = Colormap::viridis;
   Colormap value_map = Colormap::magma;  // path colour by SNR_max
   double heat_lighten = 0.35;            // in [0, 1]
@@ -97,8 +98,8 @@ Figure render_episode(const SceneView& scene, const EpisodeView& episode, const 
 
 /// Options of render_learning_curve.
 struct LearningCurveOptions {
-  int width = 900;                        // px, in [300, 8000]
-  int height = 560;                       // px
+  int width = 900;   // px, in [300, 8000]
+  int height = 560;  // px
   std::string title = "Learning curve";
   std::string x_title = "episode";
   std::string y_title = "episode return";
@@ -114,10 +115,10 @@ Figure render_learning_curve(const std::vector<Series>& series,
 
 /// Options of render_bars.
 struct BarOptions {
-  int width = 900;            // px, in [300, 8000]
-  int height = 560;           // px
-  std::string y_title;        // value axis title with unit
-  bool value_labels = true;   // print each value above its bar when it fits
+  int width = 900;           // px, in [300, 8000]
+  int height = 560;          // px
+  std::string y_title;       // value axis title with unit
+  bool value_labels = true;  // print each value above its bar when it fits
 };
 
 /// Grouped bars: one group per category, one bar per series in its

@@ -8,12 +8,11 @@
 // Pixel frame: x to the right, y down, origin at the top-left pixel centre.
 // Data frame: x to the right, y up (the panel flips it).
 
+#include <Eigen/Core>
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "auvplan/viz/colormap.hpp"
 #include "auvplan/viz/image.hpp"
@@ -59,8 +58,8 @@ struct PixelRect {
 /// maps to column plot.x and x1 to column plot.x + plot.width - 1; y1 maps to
 /// the top row and y0 to the bottom row.
 struct PanelLayout {
-  std::string id;  // key given in PanelSpec::id
-  PixelRect plot;  // the plot area (inside the axes), px
+  std::string id;             // key given in PanelSpec::id
+  PixelRect plot;             // the plot area (inside the axes), px
   double x0 = 0.0, x1 = 1.0;  // data range on the horizontal axis, x0 < x1
   double y0 = 0.0, y1 = 1.0;  // data range on the vertical axis, y0 < y1
 
@@ -75,49 +74,57 @@ struct PanelLayout {
 
 /// One axis of a panel.
 struct AxisSpec {
-  std::string title;          // axis title with unit, e.g. "x [m]"; empty = none
-  double lo = 0.0;            // lower end of the data shown, finite
-  double hi = 1.0;            // upper end, finite; lo == hi is widened
-  bool nice = true;           // widen [lo, hi] to the enclosing ticks
-  int target_intervals = 5;   // about this many tick intervals, in [1, 50]
-  bool tick_labels = true;    // print the tick values
-  bool grid = true;           // light grid lines across the plot at the interior ticks
-  std::vector<std::string> categories = {};  // non-empty: a categorical axis, the tick at
-                                        // integer i is labelled categories[i]
+  std::string title;         // axis title with unit, e.g. "x [m]"; empty = none
+  double lo = 0.0;           // lower end of the data shown, finite
+  double hi = 1.0;           // upper end, finite; lo == hi is widened
+  bool nice = true;          // widen [lo, hi] to the enclosing ticks
+  int target_intervals = 5;  // about this many tick intervals, in [1, 50]
+  bool tick_labels = true;   // print the tick values
+  bool grid = true;          // light grid lines across the plot at the interior ticks
+  // Non-empty: a categorical axis, the tick at integer i is labelled categories[i].
+  // (The "= {}" keeps GCC's -Wmissing-field-initializers quiet for brace-built specs.)
+  std::vector<std::string> categories = {};
 };
 
 /// A panel to add to a canvas.
 struct PanelSpec {
-  std::string id;              // name for look-ups in the returned layouts
-  std::string title;           // drawn above the plot area; empty = none
-  PixelRect cell;              // the part of the canvas the panel may use, px; margins are inside it
-  AxisSpec x;                  // horizontal axis
-  AxisSpec y;                  // vertical axis
-  bool equal_aspect = false;   // equal px per unit on both axes (maps, side views); the plot
-                               // area shrinks and centres in the cell to keep it
-  int reserve_right = 0;       // px kept free right of the plot area (colour bars), >= 0
+  std::string id;             // name for look-ups in the returned layouts
+  std::string title;          // drawn above the plot area; empty = none
+  PixelRect cell;             // the part of the canvas the panel may use, px; margins are inside it
+  AxisSpec x;                 // horizontal axis
+  AxisSpec y;                 // vertical axis
+  bool equal_aspect = false;  // equal px per unit on both axes (maps, side views); the plot
+                              // area shrinks and centres in the cell to keep it
+  int reserve_right = 0;      // px kept free right of the plot area (colour bars), >= 0
 };
 
 // ---- styles --------------------------------------------------------------
 
+/// Dash pattern of a line: dashes 8 and gaps 5 px long (dotted: 1.5 and 3.5), scaled
+/// with the width; the pattern runs on across the vertices of a polyline.
 enum class LineDash { solid, dashed, dotted };
 
+/// How a line or an outline is stroked (anti-aliased).
 struct LineStyle {
   Color color = kBlack;
-  int width = 1;                    // px, >= 1; 0 draws nothing
+  int width = 1;  // px, >= 1; 0 draws nothing
   LineDash dash = LineDash::solid;
 };
 
+/// How a shape is filled; translucent fills blend over what is already drawn.
 struct FillStyle {
   Color color = kBlack;
   double alpha = 1.0;  // opacity in [0, 1]; 0 draws nothing
 };
 
+/// Marker shapes, sized by their diameter in px; the triangle points up.
 enum class Marker { circle, square, triangle, diamond, cross, star };
 
+/// Text alignment relative to its anchor point.
 enum class HAlign { left, center, right };
 enum class VAlign { top, middle, bottom };
 
+/// Font, colour and alignment of text (OpenCV's Hershey simplex font, anti-aliased).
 struct TextStyle {
   Color color = kBlack;
   double scale = 0.45;        // cv::FONT_HERSHEY_SIMPLEX scale; 0.45 is ~10 px cap height
@@ -126,8 +133,10 @@ struct TextStyle {
   VAlign v = VAlign::bottom;  // top, middle or baseline
 };
 
+/// What a legend entry shows as its sample.
 enum class LegendKind { line, marker, patch };
 
+/// One row of a legend: a sample and its label.
 struct LegendEntry {
   std::string label;
   Color color = kBlack;
@@ -151,7 +160,8 @@ struct CanvasAccess;  // src/viz: the raster behind a canvas, for the video writ
 }  // namespace detail
 
 /// A white raster of width x height px to draw figures on. Copying copies the
-/// pixels (video frames start from a copy of a drawn background).
+/// pixels (video frames start from a copy of a drawn background). A moved-from
+/// canvas may only be assigned to or destroyed.
 class Canvas {
  public:
   /// Throws ConfigError unless 16 <= width, height <= 16384.
@@ -174,8 +184,8 @@ class Canvas {
   int panel_count() const noexcept;
   std::vector<PanelLayout> layouts() const;
 
-  /// The figure title, centred at the top (the top 36 px are kept for it by
-  /// the figure functions).
+  /// The figure title, centred, its baseline 26 px from the top (the figure
+  /// functions keep the top 44 px for it).
   void title(const std::string& text);
   /// Text anchored at pixel (px, py).
   void text(double px, double py, const std::string& text, const TextStyle& style);
@@ -185,8 +195,8 @@ class Canvas {
   /// with ticks, tick labels and a vertical label to its right. `lighten` in
   /// [0, 1] mixes the colours with white as a heat map drawn with alpha
   /// 1 - lighten over white shows them.
-  void colorbar(const PixelRect& area, Colormap map, double lo, double hi,
-                const std::string& label, double lighten = 0.0);
+  void colorbar(const PixelRect& area, Colormap map, double lo, double hi, const std::string& label,
+                double lighten = 0.0);
   /// Filled rectangle in pixels (e.g. a video's info box).
   void fill_rect(const PixelRect& rect, const FillStyle& fill, const LineStyle& edge);
 
@@ -247,7 +257,8 @@ class Panel {
   void heatmap(double x0, double x1, double y0, double y1, const Eigen::MatrixXd& values,
                Colormap map, double lo, double hi, double alpha);
   /// The level set {value == level} of the same node grid, traced by
-  /// marching squares (linear along cell edges; saddles split by the cell mean).
+  /// marching squares (linear along cell edges; saddles split by the cell mean)
+  /// and drawn solid in style.color and style.width; cells with a NaN node are skipped.
   void contour(double x0, double x1, double y0, double y1, const Eigen::MatrixXd& values,
                double level, const LineStyle& style);
   /// A centred grey note such as "no data".

@@ -10,21 +10,21 @@ namespace auvplan::viz {
 
 /// Options of write_episode_video.
 struct VideoOptions {
-  double fps = 20.0;   // frames per second of the file, in (0, 240]
-  int stride = 1;      // one frame per `stride` steps (the last step always gets one), >= 1
-  int width = 1280;    // px, frame width, even, in [320, 4096]
-  int height = 720;    // px, frame height, even, in [240, 4096]
-  std::string title;   // shown above the views; empty = episode.name
+  double fps = 20.0;  // frames per second of the file, in (0, 240]
+  int stride = 1;     // one frame per `stride` steps (the last step always gets one), >= 1
+  int width = 1280;   // px, frame width, even, in [320, 4096]
+  int height = 720;   // px, frame height, even, in [240, 4096]
+  std::string title;  // shown above the views; empty = episode.name
 };
 
 /// What was written.
 struct VideoResult {
-  std::string path;    // the file written: the requested path, or for ".mp4" with the
-                       // fallback codec the same path with ".avi"
-  std::string codec;   // FourCC used, "mp4v" or "MJPG"
-  int frames = 0;      // frames written
-  int width = 0;       // px
-  int height = 0;      // px
+  std::string path;   // the file written: the requested path, or for ".mp4" with the
+                      // fallback codec the same path with ".avi"
+  std::string codec;  // FourCC used, "mp4v" or "MJPG"
+  int frames = 0;     // frames written
+  int width = 0;      // px
+  int height = 0;     // px
 };
 
 /// Writes the episode as a video. The extension of `path` picks the container:
@@ -42,10 +42,10 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
 
 /// What a video file holds, as read back by OpenCV.
 struct VideoInfo {
-  int frames = 0;     // frames decoded (counted by reading them all)
-  int width = 0;      // px
-  int height = 0;     // px
-  double fps = 0.0;   // as stored in the container
+  int frames = 0;    // frames decoded (counted by reading them all)
+  int width = 0;     // px
+  int height = 0;    // px
+  double fps = 0.0;  // as stored in the container
 };
 
 /// Opens (through FFmpeg, else OpenCV's own MJPEG reader) and decodes a video

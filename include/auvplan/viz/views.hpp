@@ -4,11 +4,10 @@
 // Frame: the paper's inertial frame, z up, water surface at surface_z (0);
 // lengths in m, angles in rad, SNR in dB.
 
+#include <Eigen/Core>
 #include <limits>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/types.hpp"
@@ -43,13 +42,13 @@ struct SceneView {
   std::vector<SphereView> spheres;
   std::vector<ColumnView> columns;
   std::vector<BuoyView> buoys;
-  Vec3 start = Vec3(0.0, 0.0, -3.0);    // m, initial position; finite
-  Vec3 target = Vec3(10.0, 9.5, -1.0);  // m, destination; finite
-  double target_tolerance = 0.5;        // m, radius of the arrival circle, >= 0
+  Vec3 start = Vec3(0.0, 0.0, -3.0);         // m, initial position; finite
+  Vec3 target = Vec3(10.0, 9.5, -1.0);       // m, destination; finite
+  double target_tolerance = 0.5;             // m, radius of the arrival circle, >= 0
   Vec3 bounds_min = Vec3(-1.0, -1.0, -4.0);  // m, region drawn; < bounds_max per axis
   Vec3 bounds_max = Vec3(11.0, 11.0, 0.0);   // m
-  double floor_z = -4.0;    // m, sea floor drawn in side views, < surface_z
-  double surface_z = 0.0;   // m, water surface drawn in side views
+  double floor_z = -4.0;                     // m, sea floor drawn in side views, < surface_z
+  double surface_z = 0.0;                    // m, water surface drawn in side views
 };
 
 /// Order in which obstacles are numbered for colours and the clearance columns
@@ -67,7 +66,7 @@ struct HeatMap {
   double x0 = 0.0, x1 = 1.0;  // m, x of the first and last node column, x0 < x1
   double y0 = 0.0, y1 = 1.0;  // m, y of the first and last node row, y0 < y1
   Eigen::MatrixXd values;     // ny x nx, ny >= 2, nx >= 2; NaN = no data, no infinities
-  std::string label = "predicted SNR [dB]";  // colour-bar label with unit
+  std::string label = "predicted SNR [dB]";              // colour-bar label with unit
   double lo = std::numeric_limits<double>::quiet_NaN();  // colour-scale ends; NaN = the finite
   double hi = std::numeric_limits<double>::quiet_NaN();  // minimum / maximum of values
 };
@@ -75,19 +74,19 @@ struct HeatMap {
 /// One episode, one row per step k. Non-finite entries are drawn as gaps
 /// (a clearance of +inf means the obstacle is out of sensing range).
 struct EpisodeView {
-  std::vector<double> t;                 // s (or step index), n >= 1 entries, finite, non-decreasing
-  std::vector<double> x, y, z, psi;      // m, m, m, rad; n entries each
-  Eigen::MatrixXd snr_db;                // n x buoys, SNR to each buoy (dB); 0 x 0 = not logged
-  std::vector<std::string> buoy_names;   // one per snr_db column; empty = "B1", "B2", ...
-  double snr_threshold_db = 25.0;        // dB, SNR_th drawn as a dashed line; NaN = none
-  Eigen::MatrixXd clearance;             // n x obstacles, distance to each obstacle's surface (m),
-                                         // +inf = out of range; 0 x 0 = not logged
+  std::vector<double> t;                // s (or step index), n >= 1 entries, finite, non-decreasing
+  std::vector<double> x, y, z, psi;     // m, m, m, rad; n entries each
+  Eigen::MatrixXd snr_db;               // n x buoys, SNR to each buoy (dB); 0 x 0 = not logged
+  std::vector<std::string> buoy_names;  // one per snr_db column; empty = "B1", "B2", ...
+  double snr_threshold_db = 25.0;       // dB, SNR_th drawn as a dashed line; NaN = none
+  Eigen::MatrixXd clearance;            // n x obstacles, distance to each obstacle's surface (m),
+                                        // +inf = out of range; 0 x 0 = not logged
   std::vector<std::string> obstacle_names;  // one per clearance column; empty = "O1", ...
-  Eigen::MatrixXd tau;                   // n x 4, [tau_u, tau_v, tau_w, tau_r] (N, N, N, N m),
-                                         // eq. (1); 0 x 0 = not logged
-  Eigen::VectorXd snr_max_db;            // n, SNR_max of eq. (3) (dB); size 0 = row maximum
-                                         // of snr_db when that is logged
-  std::string name;                      // e.g. the method, shown in the figure title
+  Eigen::MatrixXd tau;                      // n x 4, [tau_u, tau_v, tau_w, tau_r] (N, N, N, N m),
+                                            // eq. (1); 0 x 0 = not logged
+  Eigen::VectorXd snr_max_db;               // n, SNR_max of eq. (3) (dB); size 0 = row maximum
+                                            // of snr_db when that is logged
+  std::string name;                         // e.g. the method, shown in the figure title
 };
 
 /// A path drawn over a top view (one per method or seed).
@@ -102,8 +101,8 @@ struct PathView {
 /// or +-1 std over seeds).
 struct Series {
   std::string name;
-  std::vector<double> x, y;               // equal lengths
-  std::vector<double> band_lo, band_hi;   // both empty, or both of x's length
+  std::vector<double> x, y;              // equal lengths
+  std::vector<double> band_lo, band_hi;  // both empty, or both of x's length
 };
 
 /// One group member of a bar chart: a value per category.

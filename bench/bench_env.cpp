@@ -1,0 +1,43 @@
+// One environment step on the paper scenario: allocation, dynamics, collision
+// and clearance, parallax of the obstacles in range, sonar, SNR prediction for
+// three buoys (with a measurement every sample_every steps) and the reward.
+#include <benchmark/benchmark.h>
+
+#include "auvplan/env/auv_env.hpp"
+#include "auvplan/world/scenario.hpp"
+#include "auvplan/world/surface_grid.hpp"
+
+namespace {
+
+using namespace auvplan;
+
+void BM_EnvStep(benchmark::State& state) {
+  env::EnvParams params;
+  params.max_steps = 1 << 30;  // never truncate inside the timing loop
+  params.terminate_on_collision = params.terminate_out_of_bounds = false;
+  env::AuvEnv e(env::VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, params);
+  Eigen::VectorXf obs(e.observation_size()), action(4);
+  e.reset(1, obs);
+  long points = 0;
+  for (std::size_t i = 0; i < world::paper_scenario().obstacles.size(); ++i) points += e.surface(i).cols();
+  // A slow circle through the middle of the field keeps obstacles in view
+  // without drifting away; reset every 2000 steps so the predictor stays small.
+  action << 25.0f, 0.0f, 0.0f, 4.0f;
+  int k = 0;
+  for (auto _ : state) {
+    if (++k % 2000 == 0) {
+      state.PauseTiming();
+      e.reset(1, obs);
+      state.ResumeTiming();
+    }
+    e.step(action, obs);
+    benchmark::DoNotOptimize(obs.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+  state.counters["surface_points"] = static_cast<double>(points);
+}
+BENCHMARK(BM_EnvStep)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

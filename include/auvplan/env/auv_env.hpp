@@ -1,0 +1,139 @@
+#pragma once
+// The environment of the paper: the simulator plus what the vehicle perceives
+// (binocular parallax (8)-(18), a forward sonar, the SNR predictor (3)-(5) fed
+// by measurements of the true channel (2)) and the reward (20). Implements
+// rl::Env, so any trainer in rl can learn on it.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "auvplan/channel/channel.hpp"
+#include "auvplan/channel/multi_buoy_predictor.hpp"
+#include "auvplan/channel/predictor_params.hpp"
+#include "auvplan/env/simulator.hpp"
+#include "auvplan/reward/reward.hpp"
+#include "auvplan/rl/env.hpp"
+#include "auvplan/vision/parallax.hpp"
+#include "auvplan/vision/sonar.hpp"
+#include "auvplan/vision/stereo_rig.hpp"
+#include "auvplan/world/surface_grid.hpp"
+
+namespace auvplan::env {
+
+/// What the policy sees. `paper`: s(k) = {X(k), theta_H, theta_V, SNR_max} of
+/// Section III-B (11 entries), tied to one scenario's frame. `general`: body-frame
+/// quantities that transfer between scenarios (13 entries).
+enum class ObservationPreset { paper, general };
+std::string to_string(ObservationPreset p);
+bool parse_observation_preset(const std::string& s, ObservationPreset& out);
+
+/// Why an episode ended (or `running`).
+enum class EpisodeEnd { running, reached_target, collision, out_of_bounds, step_limit, non_finite };
+std::string to_string(EpisodeEnd e);
+
+/// How the vehicle learns the channel during an episode.
+struct SurveyParams {
+  int points_per_buoy = 20;    // measurements per buoy at reset, >= 2 (theta needs 2 ranges)
+  double radius = 2.0;         // m, > 0: survey points uniform in a disc this wide around the start
+  int sample_every = 10;       // steps between measurements along the path, >= 1
+  bool fit_hyperparameters = false;  // ML-fit (s, L, m) on the survey at reset (slower reset)
+};
+
+/// Everything of a config file that the environment needs besides the vehicle and scenario.
+struct EnvParams {
+  int max_steps = 800;  // k_m of Algorithm 1, >= 1
+  ObservationPreset observation = ObservationPreset::paper;
+  Vec4 tau_max = Vec4(80.0, 80.0, 80.0, 40.0);  // N, N, N, N m: actions are tau in [-tau_max, tau_max], > 0
+  bool terminate_on_collision = true;
+  bool terminate_out_of_bounds = true;
+  vision::StereoRigParams cameras;
+  vision::SonarParams sonar;
+  world::SurfaceGridParams surface;
+  channel::PredictorParams predictor;
+  SurveyParams survey;
+  reward::RewardParams reward;
+};
+
+Issues validate(const EnvParams& p);
+
+/// Everything the environment measured at the current step, for logs and metrics.
+struct StepInfo {
+  int step = 0;
+  reward::RewardBreakdown reward;
+  EpisodeEnd end = EpisodeEnd::running;
+  double snr_max_db = 0.0;            // predicted SNR_max, eq. (3) maximised over buoys
+  int snr_max_buoy = -1;
+  std::vector<double> snr_pred_db;    // per buoy, predicted (eq. (3))
+  std::vector<double> snr_true_db;    // per buoy, the true channel's mean (eq. (2) without multipath)
+  std::vector<vision::ObstacleParallax> parallax;  // per obstacle (zeros when out of range)
+  double parallax_h_sum = 0.0;        // sum over obstacles in range, eq. (18)
+  double parallax_v_sum = 0.0;
+  vision::SonarReading sonar;
+  double distance_to_target = 0.0;    // m
+  double nearest_buoy_distance = 0.0; // m
+};
+
+class AuvEnv final : public rl::Env {
+ public:
+  /// Builds every model; throws ConfigError naming each invalid field.
+  /// `channel` describes the true channel of eq. (2) for this scenario.
+  AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenario,
+         const channel::ChannelParams& channel, const EnvParams& params);
+  ~AuvEnv() override;
+
+  // rl::Env
+  int observation_size() const noexcept override;
+  int action_size() const noexcept override { return 4; }
+  Eigen::VectorXd action_low() const override { return -params_.tau_max; }
+  Eigen::VectorXd action_high() const override { return params_.tau_max; }
+  std::vector<std::string> observation_names() const override;
+  /// New episode: channel shadowing drawn from `seed`, vehicle at the scenario start,
+  /// survey measured and the predictor fitted.
+  void reset(std::uint64_t seed, Eigen::Ref<Eigen::VectorXf> obs) override;
+  rl::StepOutcome step(const Eigen::Ref<const Eigen::VectorXf>& action,
+                       Eigen::Ref<Eigen::VectorXf> next_obs) noexcept override;
+  bool supports_state_io() const noexcept override { return true; }
+  void save_state(std::ostream& os) const override;
+  void load_state(std::istream& is) override;
+
+  /// The same step with a double-precision wrench (open-loop simulation).
+  rl::StepOutcome step_tau(const Vec4& tau, Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;
+
+  const StepInfo& info() const noexcept { return info_; }
+  const Simulator& simulator() const noexcept { return sim_; }
+  const channel::Channel& channel() const noexcept { return *channel_; }
+  const channel::MultiBuoyPredictor& predictor() const noexcept { return *predictor_; }
+  const EnvParams& params() const noexcept { return params_; }
+  const vision::StereoRig& rig() const noexcept { return rig_; }
+  /// Surface points of obstacle i (3 x N), the cameras' view of it.
+  const Eigen::Matrix3Xd& surface(std::size_t i) const { return surfaces_[i]; }
+  std::uint64_t episode_seed() const noexcept { return seed_; }
+
+ private:
+  void sense() noexcept;
+  void measure_along_path() noexcept;
+  void write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept;
+  rl::StepOutcome finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;
+  void rebuild_predictor(std::uint64_t seed);
+
+  EnvParams params_;
+  channel::ChannelParams channel_params_;
+  Simulator sim_;
+  vision::StereoRig rig_;
+  vision::Sonar sonar_;
+  std::vector<Eigen::Matrix3Xd> surfaces_;
+  std::vector<ObstacleShape> shapes_;
+  std::unique_ptr<channel::Channel> channel_;
+  std::unique_ptr<channel::MultiBuoyPredictor> predictor_;
+  std::vector<channel::SnrMeasurement> measurements_;  // survey then path samples, in order
+  int survey_size_ = 0;
+  vision::ParallaxWorkspace parallax_ws_;
+  std::vector<std::size_t> in_range_;
+  Rng multipath_rng_;
+  std::uint64_t seed_ = 0;
+  StepInfo info_;
+};
+
+}  // namespace auvplan::env

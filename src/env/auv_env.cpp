@@ -1,0 +1,342 @@
+#include "auvplan/env/auv_env.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "auvplan/core/angles.hpp"
+#include "auvplan/core/validate.hpp"
+#include "rl/binary_stream.hpp"
+
+namespace auvplan::env {
+
+namespace bin = rl::detail;
+
+std::string to_string(ObservationPreset p) { return p == ObservationPreset::paper ? "paper" : "general"; }
+
+bool parse_observation_preset(const std::string& s, ObservationPreset& out) {
+  if (s == "paper") out = ObservationPreset::paper;
+  else if (s == "general") out = ObservationPreset::general;
+  else return false;
+  return true;
+}
+
+std::string to_string(EpisodeEnd e) {
+  switch (e) {
+    case EpisodeEnd::running: return "running";
+    case EpisodeEnd::reached_target: return "reached_target";
+    case EpisodeEnd::collision: return "collision";
+    case EpisodeEnd::out_of_bounds: return "out_of_bounds";
+    case EpisodeEnd::step_limit: return "step_limit";
+    case EpisodeEnd::non_finite: return "non_finite";
+  }
+  return "?";
+}
+
+namespace {
+
+void append_prefixed(Issues& to, const Issues& from, const std::string& prefix) {
+  for (const Issue& i : from)
+    to.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
+}
+
+// Scales that bring each observation entry to order one before the trainer's
+// own running normalisation takes over.
+constexpr double kParallaxScale = 1.0;   // rad
+constexpr double kSnrOffsetScale = 10.0;  // dB
+
+template <int N>
+void write_vec(std::ostream& os, const Eigen::Matrix<double, N, 1>& v) {
+  bin::write_bytes(os, v.data(), sizeof(double) * N);
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> read_vec(std::istream& is, const char* field) {
+  Eigen::Matrix<double, N, 1> v;
+  bin::read_bytes(is, v.data(), sizeof(double) * N, "env state", field);
+  return v;
+}
+
+}  // namespace
+
+Issues validate(const EnvParams& p) {
+  Issues issues;
+  IssueSink s(issues, "env");
+  if (p.max_steps < 1) s.add("max_steps", "must be >= 1, got " + std::to_string(p.max_steps));
+  for (int i = 0; i < 4; ++i) s.positive("tau_max[" + std::to_string(i) + "]", p.tau_max(i));
+  IssueSink sv(issues, "survey");
+  if (p.survey.points_per_buoy < 2)
+    sv.add("points_per_buoy", "must be >= 2 (theta needs two ranges), got " + std::to_string(p.survey.points_per_buoy));
+  sv.positive("radius", p.survey.radius);
+  if (p.survey.sample_every < 1) sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
+  append_prefixed(issues, vision::validate(p.cameras), "cameras");
+  append_prefixed(issues, vision::validate(p.sonar), "sonar");
+  append_prefixed(issues, world::validate(p.surface), "surface_grid");
+  append_prefixed(issues, channel::validate(p.predictor, "predictor"), "predictor");
+  append_prefixed(issues, reward::validate(p.reward), "reward");
+  return issues;
+}
+
+AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenario,
+               const channel::ChannelParams& channel, const EnvParams& params)
+    : params_(params),
+      channel_params_(channel),
+      sim_(vehicle, scenario),
+      rig_(params.cameras),
+      sonar_(params.sonar) {
+  const Issues issues = validate(params);
+  if (!issues.empty()) throw ConfigError(format_issues(issues));
+  const Issues ci = channel::validate(channel);
+  if (!ci.empty()) throw ConfigError(format_issues(ci));
+  const auto& obstacles = sim_.scenario().obstacles;
+  for (const auto& o : obstacles) {
+    surfaces_.push_back(world::surface_points(o.shape, params.surface));
+    shapes_.push_back(o.shape);
+  }
+  in_range_.resize(obstacles.size());
+  const std::size_t nb = sim_.scenario().buoys.size();
+  info_.snr_pred_db.assign(nb, 0.0);
+  info_.snr_true_db.assign(nb, 0.0);
+  info_.parallax.assign(obstacles.size(), vision::ObstacleParallax{});
+  Eigen::VectorXf obs(observation_size());
+  reset(0, obs);
+}
+
+AuvEnv::~AuvEnv() = default;
+
+int AuvEnv::observation_size() const noexcept { return params_.observation == ObservationPreset::paper ? 11 : 13; }
+
+std::vector<std::string> AuvEnv::observation_names() const {
+  if (params_.observation == ObservationPreset::paper)
+    return {"x",  "y",  "z",  "psi", "u", "v", "w", "r",
+            "theta_h_sum", "theta_v_sum", "snr_max_rel"};
+  return {"target_dx_body", "target_dy_body", "target_dz", "u", "v", "w", "r",
+          "theta_h_left", "theta_h_right", "theta_v_up", "theta_v_down", "sonar_range_rel", "snr_max_rel"};
+}
+
+void AuvEnv::rebuild_predictor(std::uint64_t seed) {
+  const auto& s = sim_.scenario();
+  channel_ = std::make_unique<channel::Channel>(channel_params_, s.buoys, Rng::derived(seed, 1).next_u64());
+  const int path_samples = params_.max_steps / params_.survey.sample_every + 2;
+  predictor_ = std::make_unique<channel::MultiBuoyPredictor>(params_.predictor, s.buoys,
+                                                             params_.survey.points_per_buoy + path_samples);
+  measurements_.clear();
+  measurements_.reserve(static_cast<std::size_t>((params_.survey.points_per_buoy + path_samples) * s.buoys.size()));
+}
+
+void AuvEnv::reset(std::uint64_t seed, Eigen::Ref<Eigen::VectorXf> obs) {
+  seed_ = seed;
+  multipath_rng_ = Rng::derived(seed, 2);
+  rebuild_predictor(seed);
+  sim_.reset();
+  // The survey: measurements around the start before the episode begins.
+  Rng survey_rng = Rng::derived(seed, 3);
+  const Vec3 start = sim_.state().eta.head<3>();
+  const int nb = static_cast<int>(sim_.scenario().buoys.size());
+  for (int k = 0; k < params_.survey.points_per_buoy; ++k) {
+    const double r = params_.survey.radius * std::sqrt(survey_rng.uniform());
+    const double a = survey_rng.uniform(-kPi, kPi);
+    const Vec3 p = start + Vec3(r * std::cos(a), r * std::sin(a), 0.0);
+    for (int j = 0; j < nb; ++j) measurements_.push_back({j, p, channel_->true_snr_db(p, j, &multipath_rng_)});
+  }
+  survey_size_ = static_cast<int>(measurements_.size());
+  predictor_->fit(measurements_);
+  if (params_.survey.fit_hyperparameters) predictor_->fit_hyperparameters();
+  info_.end = EpisodeEnd::running;
+  sense();
+  info_.reward = {};
+  write_observation(obs);
+}
+
+void AuvEnv::measure_along_path() noexcept {
+  if (sim_.steps() % params_.survey.sample_every != 0) return;
+  const Vec3 p = sim_.state().eta.head<3>();
+  const int nb = static_cast<int>(sim_.scenario().buoys.size());
+  for (int j = 0; j < nb; ++j) {
+    const channel::SnrMeasurement m{j, p, channel_->true_snr_db(p, j, &multipath_rng_)};
+    predictor_->add_measurement(m);
+    measurements_.push_back(m);
+  }
+}
+
+void AuvEnv::sense() noexcept {
+  const auto& st = sim_.state();
+  const Vec3 p = st.eta.head<3>();
+  const auto& scen = sim_.scenario();
+  info_.step = sim_.steps();
+  // Cameras: parallax of each obstacle within sensing range (Definition 1's Omega_k).
+  for (auto& px : info_.parallax) px = vision::ObstacleParallax{};
+  const std::size_t n_in = sim_.world().in_range(p, in_range_);
+  info_.parallax_h_sum = info_.parallax_v_sum = 0.0;
+  for (std::size_t k = 0; k < n_in; ++k) {
+    const std::size_t i = in_range_[k];
+    vision::compute_parallax(rig_, st.eta, surfaces_[i], parallax_ws_, info_.parallax[i]);
+    info_.parallax_h_sum += info_.parallax[i].theta_h;
+    info_.parallax_v_sum += info_.parallax[i].theta_v;
+  }
+  info_.sonar = sonar_.measure(st.eta, shapes_);
+  // Communication: predicted SNR per buoy (what the vehicle believes) and the truth.
+  predictor_->predict_all(p, info_.snr_pred_db);
+  info_.snr_max_db = -std::numeric_limits<double>::infinity();
+  info_.nearest_buoy_distance = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < scen.buoys.size(); ++j) {
+    info_.snr_true_db[j] = channel_->mean_snr_db(p, static_cast<int>(j));
+    if (info_.snr_pred_db[j] > info_.snr_max_db) {
+      info_.snr_max_db = info_.snr_pred_db[j];
+      info_.snr_max_buoy = static_cast<int>(j);
+    }
+    info_.nearest_buoy_distance = std::min(info_.nearest_buoy_distance, (p - scen.buoys[j]).norm());
+  }
+  info_.distance_to_target = (p - scen.target.position).norm();
+}
+
+void AuvEnv::write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept {
+  const auto& st = sim_.state();
+  const double snr_rel = (info_.snr_max_db - params_.reward.snr_threshold_db) / kSnrOffsetScale;
+  if (params_.observation == ObservationPreset::paper) {
+    for (int i = 0; i < 4; ++i) obs(i) = static_cast<float>(st.eta(i));
+    for (int i = 0; i < 4; ++i) obs(4 + i) = static_cast<float>(st.nu(i));
+    obs(8) = static_cast<float>(info_.parallax_h_sum / kParallaxScale);
+    obs(9) = static_cast<float>(info_.parallax_v_sum / kParallaxScale);
+    obs(10) = static_cast<float>(snr_rel);
+    return;
+  }
+  // General preset: the target in the body frame, so the policy is translation
+  // and yaw invariant, and per-sector parallax so it knows which side is blocked.
+  const Vec3 d = sim_.scenario().target.position - st.eta.head<3>();
+  const double c = std::cos(st.eta(3)), s = std::sin(st.eta(3));
+  obs(0) = static_cast<float>(c * d.x() + s * d.y());
+  obs(1) = static_cast<float>(-s * d.x() + c * d.y());
+  obs(2) = static_cast<float>(d.z());
+  for (int i = 0; i < 4; ++i) obs(3 + i) = static_cast<float>(st.nu(i));
+  double hl = 0, hr = 0, vu = 0, vd = 0;
+  for (const auto& px : info_.parallax) {
+    hl = std::max(hl, px.theta_h_left);
+    hr = std::max(hr, px.theta_h_right);
+    vu = std::max(vu, px.theta_v_up);
+    vd = std::max(vd, px.theta_v_down);
+  }
+  obs(7) = static_cast<float>(hl / kParallaxScale);
+  obs(8) = static_cast<float>(hr / kParallaxScale);
+  obs(9) = static_cast<float>(vu / kParallaxScale);
+  obs(10) = static_cast<float>(vd / kParallaxScale);
+  obs(11) = static_cast<float>(info_.sonar.range / params_.sonar.max_range);
+  obs(12) = static_cast<float>(snr_rel);
+}
+
+rl::StepOutcome AuvEnv::step(const Eigen::Ref<const Eigen::VectorXf>& action,
+                             Eigen::Ref<Eigen::VectorXf> next_obs) noexcept {
+  return step_tau(action.cast<double>().head<4>(), next_obs);
+}
+
+rl::StepOutcome AuvEnv::step_tau(const Vec4& tau, Eigen::Ref<Eigen::VectorXf> next_obs) noexcept {
+  // Clamp to the action box: a policy's output is bounded, a CSV's need not be.
+  const Vec4 clamped = tau.cwiseMax(-params_.tau_max).cwiseMin(params_.tau_max);
+  const SimStep& s = sim_.step(clamped.allFinite() ? clamped : Vec4::Zero());
+  if (!s.non_finite) measure_along_path();
+  return finish_step(next_obs);
+}
+
+rl::StepOutcome AuvEnv::finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexcept {
+  const SimStep& s = sim_.last_step();
+  rl::StepOutcome out;
+  if (s.non_finite) {
+    info_.end = EpisodeEnd::non_finite;
+    out.non_finite = out.terminated = true;
+    next_obs.setZero();
+    return out;
+  }
+  sense();
+  const auto& scen = sim_.scenario();
+  const bool reached = info_.distance_to_target <= scen.target.tolerance;
+  const bool collided = s.collision && params_.terminate_on_collision;
+  const bool left = s.out_of_bounds && params_.terminate_out_of_bounds;
+  // Reward (20) on the state after the step, plus the terminal term.
+  reward::RewardInputs in;
+  const auto& st = sim_.state();
+  in.state_error << st.eta.head<3>() - scen.target.position, wrap_angle(st.eta(3)), st.nu;
+  in.parallax_h_sum = info_.parallax_h_sum;
+  in.parallax_v_sum = info_.parallax_v_sum;
+  in.sonar_range = info_.sonar.hit ? info_.sonar.range : std::numeric_limits<double>::infinity();
+  in.snr_max_db = info_.snr_max_db;
+  in.nearest_buoy_distance = info_.nearest_buoy_distance;
+  in.collided = s.collision;
+  in.left_bounds = s.out_of_bounds;
+  in.reached_target = reached;
+  info_.reward = reward::compute_reward(params_.reward, in);
+  out.reward = info_.reward.total;
+  if (collided) info_.end = EpisodeEnd::collision;
+  else if (left) info_.end = EpisodeEnd::out_of_bounds;
+  else if (reached) info_.end = EpisodeEnd::reached_target;
+  else if (sim_.steps() >= params_.max_steps) info_.end = EpisodeEnd::step_limit;
+  out.terminated = collided || left || reached;
+  out.truncated = !out.terminated && info_.end == EpisodeEnd::step_limit;
+  write_observation(next_obs);
+  if (!next_obs.allFinite() || !std::isfinite(out.reward)) {
+    info_.end = EpisodeEnd::non_finite;
+    out.non_finite = out.terminated = true;
+    out.truncated = false;
+    next_obs.setZero();
+    out.reward = 0.0;
+  }
+  return out;
+}
+
+void AuvEnv::save_state(std::ostream& os) const {
+  bin::write_tag(os, "AUVENV01");
+  bin::write_pod(os, seed_);
+  const auto& st = sim_.state();
+  write_vec(os, st.eta);
+  write_vec(os, st.nu);
+  bin::write_pod(os, sim_.steps());
+  bin::write_pod(os, survey_size_);
+  bin::write_pod(os, static_cast<std::uint64_t>(measurements_.size()));
+  for (const auto& m : measurements_) {
+    bin::write_pod(os, m.buoy);
+    write_vec(os, m.pos);
+    bin::write_pod(os, m.snr_db);
+  }
+  bin::write_pod(os, multipath_rng_.snapshot());
+  bin::write_pod(os, info_.end);
+  bin::check_written(os, "env state");
+}
+
+void AuvEnv::load_state(std::istream& is) {
+  const char* who = "env state";
+  bin::expect_tag(is, "AUVENV01", who);
+  const auto seed = bin::read_pod<std::uint64_t>(is, who, "seed");
+  dynamics::VehicleState st;
+  st.eta = read_vec<4>(is, "eta");
+  st.nu = read_vec<4>(is, "nu");
+  const int steps = bin::read_pod<int>(is, who, "steps");
+  const int survey = bin::read_pod<int>(is, who, "survey size");
+  const auto n = bin::read_pod<std::uint64_t>(is, who, "measurement count");
+  std::vector<channel::SnrMeasurement> ms(n);
+  for (auto& m : ms) {
+    m.buoy = bin::read_pod<int>(is, who, "buoy");
+    m.pos = read_vec<3>(is, "position");
+    m.snr_db = bin::read_pod<double>(is, who, "snr");
+  }
+  const auto snap = bin::read_pod<Rng::Snapshot>(is, who, "rng");
+  const auto end = bin::read_pod<EpisodeEnd>(is, who, "end");
+  if (survey < 0 || static_cast<std::uint64_t>(survey) > n || steps < 0)
+    throw IoError("env state: inconsistent survey size or step count");
+  // Replay the predictor's history in the order it happened, so its factorisation
+  // is bit-identical to the one the saved run had.
+  seed_ = seed;
+  rebuild_predictor(seed);
+  measurements_.assign(ms.begin(), ms.begin() + survey);
+  survey_size_ = survey;
+  predictor_->fit(measurements_);
+  if (params_.survey.fit_hyperparameters) predictor_->fit_hyperparameters();
+  for (std::size_t i = static_cast<std::size_t>(survey); i < ms.size(); ++i) {
+    predictor_->add_measurement(ms[i]);
+    measurements_.push_back(ms[i]);
+  }
+  multipath_rng_.restore(snap);
+  sim_.restore(st, steps);
+  sense();
+  info_.end = end;
+}
+
+}  // namespace auvplan::env

@@ -1,0 +1,77 @@
+// YAML descriptions of the environment's sensing and learning-the-channel structs.
+
+#include "io/describe.hpp"
+
+namespace auvplan::io::detail {
+
+void describe(Visitor& v, vision::StereoRigParams& p) {
+  using namespace vision;
+  v.section("intrinsics", [&](Visitor& k) {
+    k.num("f_px", p.intrinsics.f_px);
+    k.num("cx", p.intrinsics.cx);
+    k.num("cy", p.intrinsics.cy);
+    k.integer("width", p.intrinsics.width);
+    k.integer("height", p.intrinsics.height);
+    k.num("k1", p.intrinsics.k1);
+    k.num("k2", p.intrinsics.k2);
+    k.num("p1", p.intrinsics.p1);
+    k.num("p2", p.intrinsics.p2);
+  });
+  v.num("baseline_h", p.baseline_h);
+  v.num("baseline_v", p.baseline_v);
+  v.num("max_visible_distance", p.max_visible_distance);
+  v.num("mount_x", p.mount_x);
+  v.enumeration("visible_distance", p.visible_distance, {VisibleDistance::range, VisibleDistance::depth},
+                vision::to_string);
+  v.enumeration("window", p.window, {ParallaxWindow::exact, ParallaxWindow::paper, ParallaxWindow::none},
+                vision::to_string);
+}
+
+void describe(Visitor& v, vision::SonarParams& p) {
+  v.num("half_angle", p.half_angle);
+  v.num("max_range", p.max_range);
+  v.num("mount_x", p.mount_x);
+}
+
+void describe(Visitor& v, channel::PredictorParams& p) {
+  using namespace channel;
+  v.num("epsilon_db", p.epsilon_db);
+  v.enumeration("trend", p.trend, {TrendMode::gls, TrendMode::ols, TrendMode::fixed}, channel::to_string);
+  v.vec("theta_fixed", p.theta_fixed);
+  v.section("hyper", [&](Visitor& h) {
+    h.num("sigma_sh_db", p.hyper.sigma_sh_db);
+    h.num("correlation_length", p.hyper.correlation_length);
+    h.num("sigma_mp_db", p.hyper.sigma_mp_db);
+  });
+  v.num("min_range", p.min_range);
+  v.boolean("share_theta", p.share_theta);
+  v.num("jitter_floor_rel", p.jitter_floor_rel);
+  v.num("pivot_tol_rel", p.pivot_tol_rel);
+  v.num("jitter_max_rel", p.jitter_max_rel);
+}
+
+void describe(Visitor& v, env::SurveyParams& p) {
+  v.integer("points_per_buoy", p.points_per_buoy);
+  v.num("radius", p.radius);
+  v.integer("sample_every", p.sample_every);
+  v.boolean("fit_hyperparameters", p.fit_hyperparameters);
+}
+
+void describe(Visitor& v, env::EnvParams& p) {
+  v.section("env", [&](Visitor& e) {
+    e.integer("max_steps", p.max_steps);
+    e.enumeration("observation", p.observation, {env::ObservationPreset::paper, env::ObservationPreset::general},
+                  env::to_string);
+    e.vec("tau_max", p.tau_max);
+    e.boolean("terminate_on_collision", p.terminate_on_collision);
+    e.boolean("terminate_out_of_bounds", p.terminate_out_of_bounds);
+  });
+  v.section("cameras", [&](Visitor& c) { describe(c, p.cameras); });
+  v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });
+  v.section("surface_grid", [&](Visitor& s) { describe(s, p.surface); });
+  v.section("predictor", [&](Visitor& s) { describe(s, p.predictor); });
+  v.section("survey", [&](Visitor& s) { describe(s, p.survey); });
+  v.section("reward", [&](Visitor& r) { describe(r, p.reward); });
+}
+
+}  // namespace auvplan::io::detail

@@ -1,0 +1,200 @@
+#include "auvplan/env/auv_env.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "auvplan/core/angles.hpp"
+#include "auvplan/env/episode_log.hpp"
+#include "auvplan/world/scenario.hpp"
+
+namespace auvplan::env {
+namespace {
+
+AuvEnv make_env(EnvParams params = {}) {
+  return AuvEnv(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, params);
+}
+
+/// A PD autopilot: climb to the target depth (above every column, clear of both
+/// spheres on the straight line), turn towards the target, then cruise there.
+Vec4 autopilot(const AuvEnv& env) {
+  const auto& x = env.simulator().state();
+  const Vec3 target = env.simulator().scenario().target.position;
+  const Vec3 d = target - x.eta.head<3>();
+  const double heading = std::atan2(d.y(), d.x());
+  const double e_psi = wrap_angle(heading - x.eta(3));
+  const bool climbing = x.eta(2) < target.z() - 0.3;
+  const double speed = (climbing || std::abs(e_psi) > 0.3) ? 0.0 : std::clamp(0.4 * d.head<2>().norm(), 0.0, 0.5);
+  Vec4 tau;
+  tau(0) = std::clamp(80.0 * (speed - x.nu(0)) + (16.0 + 29.4 * speed) * speed, -40.0, 60.0);
+  tau(1) = std::clamp(-60.0 * x.nu(1), -20.0, 20.0);
+  tau(2) = std::clamp(60.0 * d.z() - 50.0 * x.nu(2), -40.0, 40.0);
+  tau(3) = std::clamp(30.0 * e_psi - 40.0 * x.nu(3), -15.0, 15.0);
+  return tau;
+}
+
+TEST(AuvEnv, ScriptedPolicyReachesTheTargetOnThePaperScenario) {
+  AuvEnv env = make_env();
+  Eigen::VectorXf obs(env.observation_size());
+  env.reset(7, obs);
+  rl::StepOutcome o;
+  double min_clearance = 1e9;
+  int k = 0;
+  for (; k < 800 && !o.terminated && !o.truncated; ++k) {
+    o = env.step_tau(autopilot(env), obs);
+    min_clearance = std::min(min_clearance, env.simulator().clearance().min_clearance);
+  }
+  EXPECT_EQ(env.info().end, EpisodeEnd::reached_target);
+  EXPECT_TRUE(o.terminated);
+  EXPECT_FALSE(o.truncated);
+  EXPECT_GT(min_clearance, 0.0);
+  EXPECT_LE(env.info().distance_to_target, 0.5);
+  // Under buoy 3 the link is far above SNR_th (the predictor learned the channel on the way).
+  EXPECT_GT(env.info().snr_max_db, env.params().reward.snr_threshold_db);
+  EXPECT_LT(k, 500);
+}
+
+TEST(AuvEnv, PaperObservationEntriesMeanWhatTheyAreNamed) {
+  AuvEnv env = make_env();
+  ASSERT_EQ(env.observation_size(), 11);
+  const auto names = env.observation_names();
+  ASSERT_EQ(names.size(), 11u);
+  EXPECT_EQ(names[0], "x");
+  EXPECT_EQ(names[8], "theta_h_sum");
+  Eigen::VectorXf obs(11);
+  env.reset(1, obs);
+  Vec4 tau(20, 0, 10, 3);
+  for (int k = 0; k < 30; ++k) env.step_tau(tau, obs);
+  const auto& x = env.simulator().state();
+  for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(obs(i), static_cast<float>(x.eta(i)));
+  for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(obs(4 + i), static_cast<float>(x.nu(i)));
+  EXPECT_FLOAT_EQ(obs(8), static_cast<float>(env.info().parallax_h_sum));
+  EXPECT_FLOAT_EQ(obs(9), static_cast<float>(env.info().parallax_v_sum));
+  EXPECT_FLOAT_EQ(obs(10), static_cast<float>((env.info().snr_max_db - 25.0) / 10.0));
+  // SNR_max is the max over buoys of the prediction.
+  double best = -1e9;
+  for (double v : env.info().snr_pred_db) best = std::max(best, v);
+  EXPECT_DOUBLE_EQ(env.info().snr_max_db, best);
+}
+
+TEST(AuvEnv, GeneralObservationPutsTheTargetInTheBodyFrame) {
+  EnvParams p;
+  p.observation = ObservationPreset::general;
+  world::ScenarioParams s = world::paper_scenario();
+  s.start.eta(3) = kPi / 2;  // facing +y
+  AuvEnv env(VehicleConfig{}, s, channel::ChannelParams{}, p);
+  ASSERT_EQ(env.observation_size(), 13);
+  Eigen::VectorXf obs(13);
+  env.reset(1, obs);
+  // Target (10, 9.5, -1) from (0, 0, -3) facing +y: 9.5 ahead, 10 to starboard (-y body), 2 up.
+  EXPECT_NEAR(obs(0), 9.5f, 1e-5f);
+  EXPECT_NEAR(obs(1), -10.0f, 1e-5f);
+  EXPECT_NEAR(obs(2), 2.0f, 1e-5f);
+  EXPECT_NEAR(obs(11), static_cast<float>(env.info().sonar.range / p.sonar.max_range), 1e-6f);
+}
+
+TEST(AuvEnv, EpisodesEndForTheStatedReasons) {
+  Eigen::VectorXf obs(11);
+  {  // Straight ahead at the start depth runs into C2 = [3, 0.5, 0.7, 2.7] (top at -1.3).
+    AuvEnv env = make_env();
+    env.reset(1, obs);
+    rl::StepOutcome o;
+    for (int k = 0; k < 800 && !o.terminated; ++k) o = env.step_tau(Vec4(40, 0, 0, 0), obs);
+    EXPECT_EQ(env.info().end, EpisodeEnd::collision);
+    EXPECT_TRUE(o.terminated);
+    EXPECT_LT(env.info().reward.terminal, 0.0);
+  }
+  {  // Backwards out of the workspace (bounds start at x = -1).
+    AuvEnv env = make_env();
+    env.reset(1, obs);
+    rl::StepOutcome o;
+    for (int k = 0; k < 800 && !o.terminated; ++k) o = env.step_tau(Vec4(-40, 0, 0, 0), obs);
+    EXPECT_EQ(env.info().end, EpisodeEnd::out_of_bounds);
+  }
+  {  // Holding still until the step limit k_m truncates (not terminates) the episode.
+    EnvParams p;
+    p.max_steps = 25;
+    AuvEnv env = make_env(p);
+    env.reset(1, obs);
+    rl::StepOutcome o;
+    int k = 0;
+    while (!o.terminated && !o.truncated) o = env.step_tau(Vec4::Zero(), obs), ++k;
+    EXPECT_EQ(k, 25);
+    EXPECT_TRUE(o.truncated);
+    EXPECT_FALSE(o.terminated);
+    EXPECT_EQ(env.info().end, EpisodeEnd::step_limit);
+  }
+}
+
+TEST(AuvEnv, RewardBreakdownMatchesEquation20) {
+  AuvEnv env = make_env();
+  Eigen::VectorXf obs(11);
+  env.reset(2, obs);
+  const rl::StepOutcome o = env.step_tau(Vec4(10, 0, 5, 1), obs);
+  const auto& r = env.info().reward;
+  EXPECT_DOUBLE_EQ(o.reward, r.total);
+  EXPECT_DOUBLE_EQ(r.total, r.track + r.avoid + r.comm + r.terminal);
+  const auto& x = env.simulator().state();
+  Vec8 e;
+  e << x.eta(0) - 10.0, x.eta(1) - 9.5, x.eta(2) + 1.0, x.eta(3), x.nu(0), x.nu(1), x.nu(2), x.nu(3);
+  EXPECT_NEAR(r.track, -0.7 * e.norm(), 1e-12);
+  EXPECT_NEAR(r.avoid, -0.01 * (env.info().parallax_h_sum + env.info().parallax_v_sum), 1e-12);
+  // At the start SNR_max (about 18.8 dB) is below SNR_th = 25 dB: eq. (19) applies.
+  ASSERT_LT(env.info().snr_max_db, 25.0);
+  EXPECT_NEAR(r.comm, -10.0 * std::pow(10.0, -env.info().snr_max_db / 10.0), 1e-12);
+}
+
+TEST(AuvEnv, ResetIsDeterministicAndSaveLoadResumesExactly) {
+  AuvEnv a = make_env(), b = make_env();
+  Eigen::VectorXf oa(11), ob(11);
+  a.reset(5, oa);
+  for (int k = 0; k < 37; ++k) a.step_tau(autopilot(a), oa);
+  std::stringstream ss;
+  a.save_state(ss);
+  b.reset(99, ob);
+  b.load_state(ss);
+  for (int k = 0; k < 40; ++k) {
+    const Vec4 tau = autopilot(a);
+    const rl::StepOutcome ra = a.step_tau(tau, oa);
+    const rl::StepOutcome rb = b.step_tau(tau, ob);
+    ASSERT_EQ(ra.reward, rb.reward) << k;
+    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
+  }
+  // Same seed, same episode.
+  AuvEnv c = make_env();
+  Eigen::VectorXf oc(11);
+  c.reset(5, oc);
+  a.reset(5, oa);
+  EXPECT_TRUE((oa.array() == oc.array()).all());
+}
+
+TEST(AuvEnv, BadParametersAreRejectedWithPaths) {
+  EnvParams p;
+  p.cameras.intrinsics.f_px = -1;
+  p.survey.points_per_buoy = 1;
+  p.max_steps = 0;
+  const Issues issues = validate(p);
+  std::string all = format_issues(issues);
+  EXPECT_NE(all.find("cameras.intrinsics.f_px"), std::string::npos) << all;
+  EXPECT_NE(all.find("survey.points_per_buoy"), std::string::npos) << all;
+  EXPECT_NE(all.find("env.max_steps"), std::string::npos) << all;
+  EXPECT_THROW(make_env(p), ConfigError);
+}
+
+TEST(EpisodeLog, RowsFollowTheDocumentedLayout) {
+  AuvEnv env = make_env();
+  const RolloutResult r = rollout(env, 1, std::vector<Vec4>(5, Vec4(20, 0, 0, 0)), {"B1", "B2", "B3"});
+  ASSERT_EQ(r.log.rows.size(), 6u);
+  const Table& t = r.log;
+  EXPECT_EQ(t.column("snr_true_B2"), t.column("snr_true_B1") + 1);
+  ASSERT_GE(t.column("theta_h_C5"), 0);
+  ASSERT_GE(t.column("clearance_S1"), 0);
+  EXPECT_EQ(t.rows[0][t.column("tau_cmd_u")], 0.0);
+  EXPECT_EQ(t.rows[3][t.column("tau_cmd_u")], 20.0);
+  EXPECT_EQ(t.rows[5][t.column("k")], 5.0);
+  for (const auto& row : t.rows) ASSERT_EQ(row.size(), t.header.size());
+}
+
+}  // namespace
+}  // namespace auvplan::env

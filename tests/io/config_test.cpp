@@ -1,0 +1,170 @@
+#include "auvplan/io/config.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "auvplan/io/files.hpp"
+
+namespace auvplan::io {
+namespace {
+
+using ::testing::HasSubstr;
+namespace fs = std::filesystem;
+
+const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string paper_scenario_text() { return read_file(kConfigs + "/scenarios/paper_sim.yaml"); }
+
+/// Replaces the first occurrence of `from` in the paper scenario and returns the error line.
+std::string scenario_error(const std::string& from, const std::string& to) {
+  std::string text = paper_scenario_text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  text.replace(at, from.size(), to);
+  try {
+    parse_scenario(text, "s.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string config_error(const std::string& text) {
+  try {
+    parse_config(text, "c.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(PaperScenario, LoadsThePapersNumbers) {
+  const ScenarioFile f = load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
+  const auto& s = f.scenario;
+  EXPECT_EQ(s.start.eta, Vec4(0, 0, -3, 0));
+  EXPECT_EQ(s.target.position, Vec3(10, 9.5, -1));
+  ASSERT_EQ(s.buoys.size(), 3u);
+  EXPECT_EQ(s.buoys[1], Vec3(4, 7.5, 0));
+  EXPECT_EQ(f.buoy_names[2], "B3");
+  ASSERT_EQ(s.obstacles.size(), 7u);
+  EXPECT_EQ(s.obstacles[1].name, "S2");
+  EXPECT_EQ(s.obstacles[1].shape.center, Vec3(8, 3, -0.3));
+  EXPECT_DOUBLE_EQ(s.obstacles[1].shape.radius, 1.2);
+  // Columns stand on the floor: C2 = [3, 0.5, 0.7, 2.7].
+  const auto& c2 = s.obstacles[3].shape;
+  EXPECT_EQ(c2.kind, ShapeKind::column);
+  EXPECT_EQ(c2.center, Vec3(3, 0.5, -4));
+  EXPECT_DOUBLE_EQ(c2.radius, 0.7);
+  EXPECT_DOUBLE_EQ(c2.height, 2.7);
+  // It agrees with the library's own copy of the paper scenario.
+  const world::ScenarioParams ref = world::paper_scenario();
+  ASSERT_EQ(ref.obstacles.size(), s.obstacles.size());
+  for (std::size_t i = 0; i < ref.obstacles.size(); ++i) {
+    EXPECT_EQ(ref.obstacles[i].shape.center, s.obstacles[i].shape.center) << i;
+    EXPECT_EQ(ref.obstacles[i].shape.radius, s.obstacles[i].shape.radius) << i;
+    EXPECT_EQ(ref.obstacles[i].shape.height, s.obstacles[i].shape.height) << i;
+  }
+}
+
+TEST(ScenarioErrors, EachClassNamesFileLineKeyAndExpectation) {
+  EXPECT_EQ(scenario_error("tolerance: 0.5", "tolerence: 0.5"),
+            "s.yaml:15:3: target.tolerence: unknown key; did you mean 'tolerance'?");
+  EXPECT_EQ(scenario_error("radius: 1.2}", "radius: -1.2}"),
+            "s.yaml:32:60: obstacles[1].radius: must be > 0, got -1.2");
+  EXPECT_THAT(scenario_error("position: [10, 9.5, -1]", "position: [10, 9.5]"),
+              HasSubstr("s.yaml:14:13: target.position: has 2 numbers; expected a list of 3"));
+  EXPECT_THAT(scenario_error("position: [10, 9.5, -1]", "position: [20, 9.5, -1]"),
+              HasSubstr("target.position"));
+  EXPECT_THAT(scenario_error("position: [10, 9.5, -1]", "position: [20, 9.5, -1]"), HasSubstr("bounds"));
+  EXPECT_THAT(scenario_error("center: [3, 7, -1.3], radius: 1}", "center: [0, 0, -3], radius: 1}"),
+              HasSubstr("contains the start"));
+  EXPECT_EQ(scenario_error("type: sphere, center: [3", "type: sphear, center: [3"),
+            "s.yaml:31:22: obstacles[0].type: unknown value 'sphear'; expected one of sphere, column (did you mean 'sphere'?)");
+  EXPECT_EQ(scenario_error("floor_z: -4 ", "floor_z: deep "), "s.yaml:17:10: floor_z: is 'deep'; expected a number");
+  EXPECT_EQ(scenario_error("sensing_range: 5 ", "sensing_range: .nan "),
+            "s.yaml:22:16: sensing_range: is '.nan'; expected a finite number");
+  EXPECT_EQ(scenario_error("target:\n  position: [10, 9.5, -1]", "goal:\n  position: [10, 9.5, -1]"),
+            "s.yaml:4:1: target: is missing; it is required here");
+}
+
+TEST(ConfigErrors, EachClass) {
+  EXPECT_EQ(config_error("vehicle:\n  dt: 0\n"), "c.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");
+  EXPECT_THAT(config_error("vehicle:\n  m_u: -3\n"), HasSubstr("c.yaml:2:8: vehicle.m_u: must be > 0"));
+  EXPECT_EQ(config_error("vehicle:\n  integrator: rk5\n"),
+            "c.yaml:2:15: vehicle.integrator: unknown value 'rk5'; expected one of euler, rk4 (did you mean 'rk4'?)");
+  EXPECT_EQ(config_error("vehicel:\n  dt: 0.1\n"), "c.yaml:1:1: vehicel: unknown key; did you mean 'vehicle'?");
+  EXPECT_EQ(config_error("seed: -1\n"), "c.yaml:1:7: seed: is '-1'; expected a non-negative whole number");
+  EXPECT_THAT(config_error("thrusters:\n  f_max: [50, 50, 50, 50, 50]\n"),
+              HasSubstr("c.yaml:2:10: thrusters.f_max: has 5 numbers; expected a list of 6"));
+  EXPECT_THAT(config_error("thrusters:\n  alpha: [0, 0, 0, 0]\n"), HasSubstr("thrusters.alpha"));
+  EXPECT_THAT(config_error("reward:\n  k1: -1\n"), HasSubstr("c.yaml:2:7: reward.k1: must be >= 0, got -1"));
+  EXPECT_THAT(config_error("vehicle:\n  hull:\n    size: [0.4, 0, 0.2]\n"), HasSubstr("c.yaml:3:11: vehicle.hull.size"));
+}
+
+TEST(Files, UnreadableAndEmpty) {
+  EXPECT_THROW(load_scenario("/no/such/file.yaml"), ConfigError);
+  const std::string dir = std::string(AUVPLAN_TEST_TMP) + "/config_test";
+  make_directories(dir);
+  write_file_atomic(dir + "/empty.yaml", "\n  \n");
+  try {
+    load_config(dir + "/empty.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + "/empty.yaml: the file is empty; expected a YAML mapping");
+  }
+}
+
+TEST(RoundTrip, ResolvedYamlReadsBackToTheSameValues) {
+  const ScenarioFile s = load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
+  const ScenarioFile s2 = parse_scenario(to_yaml(s), "again.yaml");
+  EXPECT_EQ(to_yaml(s), to_yaml(s2));
+  EXPECT_EQ(s2.scenario.obstacles[4].shape.center, s.scenario.obstacles[4].shape.center);
+  const RunConfig c = load_config(kConfigs + "/paper.yaml");
+  EXPECT_EQ(c.scenario_path, fs::path(kConfigs + "/scenarios/paper_sim.yaml").lexically_normal().string());
+  const RunConfig c2 = parse_config(to_yaml(c), "again.yaml");
+  EXPECT_EQ(to_yaml(c), to_yaml(c2));
+}
+
+// Every shipped YAML file loads and validates.
+class ShippedFile : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedFile, LoadsAndValidates) {
+  const std::string path = GetParam();
+  if (detect_file_kind(path) == FileKind::scenario) {
+    EXPECT_NO_THROW(load_scenario(path));
+  } else {
+    const RunConfig c = load_config(path);
+    if (!c.scenario_path.empty()) {
+      EXPECT_NO_THROW(load_scenario(c.scenario_path));
+    }
+  }
+}
+
+std::vector<std::string> shipped_files() {
+  std::vector<std::string> out;
+  for (const auto& e : fs::recursive_directory_iterator(kConfigs))
+    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Configs, ShippedFile, ::testing::ValuesIn(shipped_files()),
+                         [](const auto& p) {
+                           std::string n = fs::relative(p.param, kConfigs).string();
+                           for (char& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace auvplan::io
