@@ -24,5 +24,6 @@ struct Command {
 
 Command add_simulate(CLI::App& parent);
 Command add_check_config(CLI::App& parent);
+Command add_snr_map(CLI::App& parent);
 
 }  // namespace auvplan::cli

@@ -117,7 +117,9 @@ std::vector<std::string> AuvEnv::observation_names() const {
 void AuvEnv::rebuild_predictor(std::uint64_t seed) {
   const auto& s = sim_.scenario();
   channel_ = std::make_unique<channel::Channel>(channel_params_, s.buoys, Rng::derived(seed, 1).next_u64());
-  const int path_samples = params_.max_steps / params_.survey.sample_every + 2;
+  // Room for every path sample of an episode up to a cap; a longer episode grows
+  // the predictor's storage (one allocation per doubling) instead of reserving gigabytes.
+  const int path_samples = std::min(params_.max_steps / params_.survey.sample_every + 2, 2048);
   predictor_ = std::make_unique<channel::MultiBuoyPredictor>(params_.predictor, s.buoys,
                                                              params_.survey.points_per_buoy + path_samples);
   measurements_.clear();
