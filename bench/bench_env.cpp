@@ -4,12 +4,26 @@
 #include <benchmark/benchmark.h>
 
 #include "auvplan/env/auv_env.hpp"
+#include "auvplan/env/simulator.hpp"
 #include "auvplan/world/scenario.hpp"
 #include "auvplan/world/surface_grid.hpp"
 
 namespace {
 
 using namespace auvplan;
+
+// The physical half alone (issue 2's step): allocation, dynamics, collision and clearance.
+void BM_SimulatorStep(benchmark::State& state) {
+  env::Simulator sim(env::VehicleConfig{}, world::paper_scenario());
+  const Vec4 tau(25.0, 0.0, 0.0, 4.0);
+  int k = 0;
+  for (auto _ : state) {
+    if (++k % 2000 == 0) sim.reset();
+    benchmark::DoNotOptimize(sim.step(tau).thrust.data());
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SimulatorStep)->Unit(benchmark::kMicrosecond);
 
 void BM_EnvStep(benchmark::State& state) {
   env::EnvParams params;
