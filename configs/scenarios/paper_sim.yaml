@@ -36,3 +36,15 @@ obstacles:
   - {name: C3, type: column, position: [5, 5], radius: 1, height: 1.7}
   - {name: C4, type: column, position: [8, 3], radius: 1.2, height: 1.5}
   - {name: C5, type: column, position: [8.5, 6], radius: 1, height: 2.5}
+
+channel:                        # the true channel of eq. (2)
+  acoustic:
+    source_level_db: -50        # paper: theta* = [K_dB, k#] = [-50, 3.95]
+    spreading_exponent: 3.95    # paper
+    frequency_khz: 25           # ours: a common acoustic-modem carrier
+    noise_mode: constant
+    noise_db: -100              # paper: epsilon = -100 dBm (absorption over < 20 m is ~0.1 dB)
+  shadowing:
+    sigma_db: 3.3419            # paper: sigma_SH, read as a standard deviation in dB
+    correlation_length: 2       # ours
+  multipath_sigma_db: 1         # ours
