@@ -63,7 +63,6 @@ Issues validate(const ChannelParams& p, const std::string& prefix) {
   issues.insert(issues.end(), sh.begin(), sh.end());
   const IssueSink s(issues, prefix);
   in_range_unit(s, "multipath_sigma_db", p.multipath_sigma_db, 0.0, 50.0, "dB");
-  s.finite("snr_threshold_db", p.snr_threshold_db);
   return issues;
 }
 

@@ -50,14 +50,13 @@ TEST(ChannelParams, CollectsEveryProblem) {
   p.shadowing.correlation_length = 0.0;
   p.shadowing.num_features = 4;
   p.multipath_sigma_db = -1.0;
-  p.snr_threshold_db = std::numeric_limits<double>::quiet_NaN();
   const Issues issues = validate(p);
-  EXPECT_EQ(issues.size(), 11u) << format_issues(issues);
+  EXPECT_EQ(issues.size(), 10u) << format_issues(issues);
   for (const char* path : {"channel.acoustic.frequency_khz", "channel.acoustic.source_level_db",
                            "channel.acoustic.shipping_activity", "channel.acoustic.wind_speed",
                            "channel.acoustic.noise_bandwidth_hz", "channel.acoustic.min_range",
                            "channel.shadowing.sigma_db", "channel.shadowing.correlation_length",
-                           "channel.shadowing.num_features", "channel.multipath_sigma_db", "channel.snr_threshold_db"})
+                           "channel.shadowing.num_features", "channel.multipath_sigma_db"})
     EXPECT_TRUE(has_path(issues, path)) << path;
 }
 

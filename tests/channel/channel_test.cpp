@@ -32,11 +32,11 @@ TEST(Channel, PaperScenarioWithoutFadingMatchesHandValues) {
   EXPECT_EQ(start.buoy, 0);
   // SNR_th = 25 dB: disconnected at the start (Fig. 9(f), k = 1), connected at the target
   // (1 m under buoy 3: 50 dB minus 0.006 dB of absorption).
-  EXPECT_LT(start.snr_db, ch.snr_threshold_db());
+  EXPECT_LT(start.snr_db, 25.0);  // SNR_th (reward.snr_threshold_db)
   const SnrMax target = ch.max_mean_snr(kTarget);
   EXPECT_EQ(target.buoy, 2);
   EXPECT_NEAR(target.snr_db, 50.0 - a * 1.0, 1e-9);
-  EXPECT_GT(target.snr_db, ch.snr_threshold_db());
+  EXPECT_GT(target.snr_db, 25.0);
   // 25 dB is reached at 10^(25 / 39.5) = 4.2945 m (minus ~0.026 dB of absorption there).
   EXPECT_NEAR(ch.mean_snr_db(Vec3(10, 9.5, -4.294488), 2), 25.0 - a * 4.294488, 1e-5);
 }

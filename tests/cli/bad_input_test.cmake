@@ -69,6 +69,5 @@ file(WRITE ${WORK_DIR}/bad_principal.yaml "cameras:\n  intrinsics:\n    cx: 700\
 expect_bad(bad_principal_point "cameras.intrinsics.cx" ${CLI} check-config ${WORK_DIR}/bad_principal.yaml)
 file(WRITE ${WORK_DIR}/bad_upsilon.yaml "cameras:\n  max_visible_distance: -1\n")
 expect_bad(bad_upsilon "cameras.max_visible_distance" ${CLI} check-config ${WORK_DIR}/bad_upsilon.yaml)
-string(APPEND paper "channel:\n  acoustic:\n    frequency_khz: 5000\n")
-file(WRITE ${WORK_DIR}/bad_frequency.yaml "${paper}")
+variant(bad_frequency "frequency_khz: 25 " "frequency_khz: 5000 ")
 expect_bad(bad_frequency "channel.acoustic.frequency_khz: must be in [0.1, 1000] kHz, got 5000" ${CLI} check-config ${WORK_DIR}/bad_frequency.yaml)

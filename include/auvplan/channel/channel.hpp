@@ -45,7 +45,6 @@ class Channel {
 
   /// N0_dB in use (constant or ambient-model value), dB.
   double noise_db() const noexcept { return noise_db_; }
-  double snr_threshold_db() const noexcept { return params_.snr_threshold_db; }
   int num_buoys() const noexcept { return static_cast<int>(buoys_.size()); }
   const std::vector<Vec3>& buoys() const noexcept { return buoys_; }
   const ChannelParams& params() const noexcept { return params_; }

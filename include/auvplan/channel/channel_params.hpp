@@ -59,7 +59,6 @@ struct ChannelParams {
   AcousticParams acoustic;
   ShadowingParams shadowing;
   double multipath_sigma_db = 1.0;   // std of mu_MP per measurement, dB; [0, 50]
-  double snr_threshold_db = 25.0;    // SNR_th of eq. (19), dB; finite (connected within ~4.3 m)
 };
 
 /// Collects every problem in `params`; paths are `prefix.field`, e.g.
