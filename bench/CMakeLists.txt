@@ -1,6 +1,11 @@
 find_package(benchmark REQUIRED)
-# bench/bench_<m>.cpp is built when module <m> is.
-foreach(m IN LISTS AUVPLAN_MODULES)
+# bench/bench_<name>.cpp is built when the module it measures is; bench_ddpg
+# measures the rl module's DDPG.
+set(_bench_names ${AUVPLAN_MODULES})
+if("rl" IN_LIST AUVPLAN_MODULES)
+  list(APPEND _bench_names ddpg)
+endif()
+foreach(m IN LISTS _bench_names)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_${m}.cpp)
     add_executable(bench_${m} bench_${m}.cpp)
     target_link_libraries(bench_${m} PRIVATE auvplan benchmark::benchmark)

@@ -1,0 +1,222 @@
+#include "auvplan/rl/policy_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/rl/ddpg_agent.hpp"
+#include "auvplan/rl/pendulum.hpp"
+#include "rl/ddpg_test_util.hpp"
+
+namespace auvplan::rl {
+namespace {
+
+namespace fs = std::filesystem;
+using test::same_bits;
+using test::small_params;
+
+constexpr int kObs = 4;
+
+std::string tmp_path(const std::string& name) {
+  const fs::path dir = fs::path(AUVPLAN_TEST_TMP) / "policy_file";
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+DdpgPolicy trained_policy() {
+  DdpgAgent agent(small_params(), kObs, Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(3.0, 1.0));
+  Rng rng(1);
+  Eigen::VectorXf o(kObs);
+  for (int k = 0; k < 40; ++k) {
+    for (int i = 0; i < kObs; ++i) o[i] = static_cast<float>(rng.normal(i, 2.0));
+    agent.observe(o);
+  }
+  for (int k = 0; k < 5; ++k)
+    agent.update(
+        test::random_batch(kObs, Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(3.0, 1.0), 8, rng));
+  return agent.policy();
+}
+
+std::string encoded_policy(const DdpgPolicy& policy, RlFileKind kind = RlFileKind::policy) {
+  std::ostringstream payload;
+  policy.actor().save(payload);
+  return encode_rl_file(make_header(kind, policy, "test_preset", 0x1234), payload.str());
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+}
+
+// Expects an IoError whose message starts with the file name and contains `needle`.
+template <class F>
+void expect_refusal(F&& f, const std::string& source, const std::string& needle) {
+  try {
+    f();
+    ADD_FAILURE() << "expected IoError containing '" << needle << "'";
+  } catch (const IoError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind(source + ": ", 0), 0u) << what;
+    EXPECT_NE(what.find(needle), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << "one line: " << what;
+  }
+}
+
+TEST(PolicyFile, Fnv1a64GoldenValues) {
+  // The published FNV-1a 64 test vectors.
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
+}
+
+TEST(PolicyFile, HeaderLayoutIsTheDocumentedOne) {
+  const DdpgPolicy policy = trained_policy();
+  const std::string bytes = encoded_policy(policy);
+  EXPECT_EQ(std::memcmp(bytes.data(), "AUVRL\r\n\x1a", 8), 0);
+  std::uint32_t version = 0, kind = 0, preset_len = 0;
+  std::uint64_t size = 0, hash = 0, checksum = 0;
+  std::memcpy(&version, bytes.data() + 8, 4);
+  std::memcpy(&kind, bytes.data() + 12, 4);
+  std::memcpy(&size, bytes.data() + 16, 8);
+  std::memcpy(&hash, bytes.data() + 24, 8);
+  std::memcpy(&preset_len, bytes.data() + 32, 4);
+  std::memcpy(&checksum, bytes.data() + bytes.size() - 8, 8);
+  EXPECT_EQ(version, 1u);
+  EXPECT_EQ(kind, 1u);
+  EXPECT_EQ(size, bytes.size());
+  EXPECT_EQ(hash, 0x1234u);
+  EXPECT_EQ(preset_len, 11u);
+  EXPECT_EQ(bytes.substr(36, 11), "test_preset");
+  std::int32_t obs = 0, act = 0;
+  std::memcpy(&obs, bytes.data() + 47, 4);
+  std::memcpy(&act, bytes.data() + 51, 4);
+  EXPECT_EQ(obs, kObs);
+  EXPECT_EQ(act, 2);
+  double low0 = 0, high1 = 0;
+  std::memcpy(&low0, bytes.data() + 55, 8);
+  std::memcpy(&high1, bytes.data() + 55 + 24, 8);
+  EXPECT_EQ(low0, -1.0);
+  EXPECT_EQ(high1, 1.0);
+  EXPECT_EQ(checksum, fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8)));
+}
+
+TEST(PolicyFile, SavedPolicyActsBitForBitAfterLoading) {
+  DdpgPolicy policy = trained_policy();
+  const std::string path = tmp_path("roundtrip.policy");
+  save_policy_file(path, policy, "test_preset", 99);
+  // Atomic write: no temporary is left behind.
+  for (const fs::directory_entry& e : fs::directory_iterator(fs::path(path).parent_path()))
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  DdpgPolicy loaded = load_policy_file(path, "test_preset", kObs, 2);
+  EXPECT_TRUE(same_bits(loaded.actor().parameters(), policy.actor().parameters()));
+  EXPECT_TRUE(loaded.normalizer().frozen());
+  Rng rng(2);
+  Eigen::VectorXf obs(kObs), a(2), b(2);
+  for (int k = 0; k < 50; ++k) {
+    for (int i = 0; i < kObs; ++i) obs[i] = static_cast<float>(rng.uniform(-6.0, 6.0));
+    policy.act(obs, a);
+    loaded.act(obs, b);
+    ASSERT_TRUE(same_bits(a, b)) << a.transpose() << " vs " << b.transpose();
+  }
+  const RlFile file = read_rl_file(path, RlFileKind::policy);
+  EXPECT_EQ(file.header.config_hash, 99u);
+  EXPECT_EQ(file.header.obs_preset, "test_preset");
+  EXPECT_TRUE(file.header.has_normalizer);
+  EXPECT_FALSE(file.header.critic.has_value());
+}
+
+TEST(PolicyFile, RefusesDamagedFilesWithOneLineNamingTheFile) {
+  const std::string good = encoded_policy(trained_policy());
+  const std::string path = tmp_path("damaged.policy");
+  auto load = [&](const std::string& bytes) {
+    write_bytes(path, bytes);
+    return [&path] { load_policy_file(path, "test_preset", kObs, 2); };
+  };
+  expect_refusal(load(good.substr(0, good.size() - 100)), path, "truncated");
+  expect_refusal(load(good.substr(0, 10)), path, "shorter than any policy");
+  std::string bad = good;
+  bad[0] = 'X';
+  expect_refusal(load(bad), path, "bad magic");
+  bad = good;
+  bad[8] = 2;  // version 2
+  expect_refusal(load(bad), path, "format version 2 is not supported");
+  bad = good;
+  bad[good.size() / 2] ^= 0x01;  // a payload bit
+  expect_refusal(load(bad), path, "checksum mismatch");
+  expect_refusal(load(good + "xyz"), path, "trailing data");
+  expect_refusal([&] { load_policy_file(tmp_path("missing.policy"), "test_preset", kObs, 2); },
+                 tmp_path("missing.policy"), "cannot open");
+}
+
+TEST(PolicyFile, EverySingleByteFlipIsRefused) {
+  const std::string good = encoded_policy(trained_policy());
+  for (std::size_t i = 0; i < good.size(); ++i) {
+    std::string bad = good;
+    bad[i] = static_cast<char>(bad[i] ^ 0x20);
+    EXPECT_THROW(decode_rl_file(bad, "mem", RlFileKind::policy), IoError) << "byte " << i;
+  }
+  EXPECT_NO_THROW(decode_rl_file(good, "mem", RlFileKind::policy));
+}
+
+TEST(PolicyFile, RefusesAnotherKindAndAnotherEnvironment) {
+  const DdpgPolicy policy = trained_policy();
+  const std::string path = tmp_path("kinds.policy");
+  write_bytes(path, encoded_policy(policy, RlFileKind::checkpoint));
+  expect_refusal([&] { load_policy_file(path, "test_preset", kObs, 2); }, path,
+                 "holds a checkpoint, expected a policy file");
+  save_policy_file(path, policy, "test_preset", 0);
+  expect_refusal(
+      [&] { load_policy_file(path, "other_preset", kObs, 2); }, path,
+      "observation preset 'test_preset' (4 entries), which does not match this environment's "
+      "'other_preset' (4 entries)");
+  expect_refusal([&] { load_policy_file(path, "test_preset", kObs + 1, 2); }, path, "(5 entries)");
+  expect_refusal([&] { load_policy_file(path, "test_preset", kObs, 3); }, path,
+                 "made for 2 action dimensions, which does not match this environment's 3");
+}
+
+TEST(PolicyFile, CheckpointFileResumesTrainingExactly) {
+  DdpgParams p = small_params(5);
+  p.batch_size = 16;
+  TrainerParams t;
+  t.max_env_steps = 450;
+  Pendulum env_a, env_b, env_c;
+  Trainer straight(p, t, env_a);
+  straight.run();
+  const std::string path = tmp_path("run.checkpoint");
+  {
+    Trainer first(p, t, env_b);
+    first.advance(250);
+    save_checkpoint_file(path, first, "pendulum", 77);
+  }
+  Trainer resumed(p, t, env_c);
+  load_checkpoint_file(path, resumed, "pendulum", 77);
+  resumed.run();
+  EXPECT_TRUE(
+      same_bits(straight.agent().actor().parameters(), resumed.agent().actor().parameters()));
+  EXPECT_TRUE(
+      same_bits(straight.agent().critic().parameters(), resumed.agent().critic().parameters()));
+  EXPECT_TRUE(same_bits(straight.agent().actor_target().parameters(),
+                        resumed.agent().actor_target().parameters()));
+  EXPECT_TRUE(same_bits(straight.agent().critic_target().parameters(),
+                        resumed.agent().critic_target().parameters()));
+  // The header describes the run; a changed config or other network sizes are refused.
+  const RlFile file = read_rl_file(path, RlFileKind::checkpoint);
+  ASSERT_TRUE(file.header.critic.has_value());
+  EXPECT_EQ(file.header.critic->input, 4);
+  Pendulum env_d;
+  Trainer again(p, t, env_d);
+  expect_refusal([&] { load_checkpoint_file(path, again, "pendulum", 78); }, path,
+                 "written with another config");
+  DdpgParams q = p;
+  q.critic_hidden = {16, 16};
+  Trainer other(q, t, env_d);
+  expect_refusal([&] { load_checkpoint_file(path, other, "pendulum"); }, path, "other sizes");
+  expect_refusal([&] { load_policy_file(path, "pendulum", 3, 1); }, path, "holds a checkpoint");
+}
+
+}  // namespace
+}  // namespace auvplan::rl
