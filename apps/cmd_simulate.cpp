@@ -46,6 +46,7 @@ int run_simulate(const SimulateArgs& a) {
   params.max_steps = std::max<int>(params.max_steps, static_cast<int>(actions.size()));
   env::AuvEnv environment(config.vehicle, scenario.scenario, scenario.channel, params);
   const env::RolloutResult r = env::rollout(environment, a.seed, actions, scenario.buoy_names, a.through_contact);
+  io::make_parent_directories(a.out);
   io::write_csv(a.out, r.log);
   const std::string why = r.end == env::EpisodeEnd::running ? "the last action" : to_string(r.end);
   std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << why << "; wrote "

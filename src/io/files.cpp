@@ -60,6 +60,11 @@ void make_directories(const std::string& path) {
   if (ec) throw IoError(path + ": cannot create the directory (" + ec.message() + ")");
 }
 
+void make_parent_directories(const std::string& file_path) {
+  const fs::path parent = fs::path(file_path).parent_path();
+  if (!parent.empty()) make_directories(parent.string());
+}
+
 namespace {
 std::vector<std::string> split_csv_line(const std::string& line) {
   std::vector<std::string> out;

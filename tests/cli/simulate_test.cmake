@@ -2,7 +2,8 @@
 # The demo reaches the target with no collision; the log has one row per step.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
-set(OUT ${WORK_DIR}/paper_sim.csv)
+# A folder that does not exist yet, as on a fresh clone.
+set(OUT ${WORK_DIR}/new/folder/paper_sim.csv)
 execute_process(COMMAND ${CLI} simulate --config ${SOURCE_DIR}/configs/paper.yaml
   --scenario ${SOURCE_DIR}/configs/scenarios/paper_sim.yaml
   --actions ${SOURCE_DIR}/configs/actions/paper_sim_demo.csv --out ${OUT}

@@ -36,6 +36,9 @@ void write_file_atomic(const std::string& path, const std::string& content);
 /// Creates a directory and its parents; throws IoError when that fails.
 void make_directories(const std::string& path);
 
+/// Creates the folder that will hold `file_path` (nothing when it has none).
+void make_parent_directories(const std::string& file_path);
+
 /// A numeric CSV table: a header row, then rows of numbers.
 using CsvTable = Table;
 
