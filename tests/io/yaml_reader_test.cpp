@@ -113,7 +113,9 @@ TEST(EditDistance, Basics) {
 class FilesTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::path(AUVPLAN_TEST_TMP) / "files_test";
+    // One folder per test: ctest -j runs the tests of this fixture in parallel processes.
+    dir_ = std::filesystem::path(AUVPLAN_TEST_TMP) / "files_test" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     std::filesystem::remove_all(dir_);
     make_directories(dir_.string());
   }

@@ -22,7 +22,9 @@ using test::small_params;
 constexpr int kObs = 4;
 
 std::string tmp_path(const std::string& name) {
-  const fs::path dir = fs::path(AUVPLAN_TEST_TMP) / "policy_file";
+  // One folder per test: ctest -j runs tests of this file in parallel processes.
+  const fs::path dir =
+      fs::path(AUVPLAN_TEST_TMP) / "policy_file" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   return (dir / name).string();
 }
