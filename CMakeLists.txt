@@ -17,8 +17,13 @@ option(AUVPLAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.
-set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io)
-set(AUVPLAN_MODULES "${AUVPLAN_ALL_MODULES}" CACHE STRING "Modules to build (developer option)")
+set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io runs)
+set(AUVPLAN_ONLY_MODULES "" CACHE STRING "Build only these modules, a prefix of the list above (developer option; empty = all)")
+if(AUVPLAN_ONLY_MODULES)
+  set(AUVPLAN_MODULES ${AUVPLAN_ONLY_MODULES})
+else()
+  set(AUVPLAN_MODULES ${AUVPLAN_ALL_MODULES})
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(AuvplanWarnings)
@@ -28,6 +33,7 @@ find_package(fcl 0.7 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 # ---- the library -----------------------------------------------------------
 set(AUVPLAN_SOURCES)
@@ -43,7 +49,7 @@ target_include_directories(auvplan
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(auvplan
   PUBLIC Eigen3::Eigen
-  PRIVATE fcl NLopt::nlopt ${OpenCV_LIBS} yaml-cpp)
+  PRIVATE fcl NLopt::nlopt ${OpenCV_LIBS} yaml-cpp nlohmann_json::nlohmann_json)
 target_include_directories(auvplan SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 set_target_properties(auvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # OpenCV drags in ~240 shared libraries; a program that uses no OpenCV-backed
@@ -53,7 +59,7 @@ auvplan_set_warnings(auvplan)
 auvplan_set_optimisation(auvplan)
 
 # ---- CLI, tests, benchmarks ------------------------------------------------
-if(AUVPLAN_BUILD_APPS AND "io" IN_LIST AUVPLAN_MODULES)
+if(AUVPLAN_BUILD_APPS AND "runs" IN_LIST AUVPLAN_MODULES)
   add_subdirectory(apps)
 endif()
 if(AUVPLAN_BUILD_TESTS)

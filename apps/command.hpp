@@ -16,6 +16,7 @@ namespace auvplan::cli {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;
 
 struct Command {
   CLI::App* app = nullptr;
@@ -25,5 +26,8 @@ struct Command {
 Command add_simulate(CLI::App& parent);
 Command add_check_config(CLI::App& parent);
 Command add_snr_map(CLI::App& parent);
+Command add_train(CLI::App& parent);
+Command add_evaluate(CLI::App& parent);
+Command add_replay(CLI::App& parent);
 
 }  // namespace auvplan::cli

@@ -36,3 +36,33 @@ reward:                  # eq. (20); Fig. 12 case 2 weights
   k2: 0.01
   k3: 10
   snr_threshold_db: 25   # ours: the paper does not print SNR_th (docs/MODEL.md)
+  # ours: a crash must cost more than any continuation can (|r| <= ~12 per step,
+  # 1 / (1 - gamma) = 100 steps), or ending the episode on an obstacle is the
+  # cheapest way out of the tracking cost (docs/MODEL.md, "Terminal penalties").
+  collision_penalty: 1000
+  bounds_penalty: 1000
+
+ddpg:                    # Algorithm 1 with Table II's preset
+  actor_hidden: [256, 256]   # ours: the paper prints no sizes
+  critic_hidden: [256, 256]
+  batch_size: 128        # N
+  gamma: 0.99            # gamma
+  tau: 0.005             # rho
+  actor_lr: 1.0e-3       # gamma_2
+  critic_lr: 1.0e-3      # gamma_1
+  replay_capacity: 1000000
+  warmup_episodes: 10    # T_e (ours: not printed)
+  update_every: 50       # N_p: every 50 env steps ...
+  gradient_steps: 50     # ... run 50 gradient steps (docs/MODEL.md)
+  noise:                 # eq. (23): OU, decaying over episodes
+    kind: ornstein_uhlenbeck
+    theta: 0.15
+    sigma: 0.2
+    schedule: exponential
+    decay: 0.998
+    sigma_min: 0.05
+
+train:
+  max_episodes: 1500     # T_m
+  max_episode_steps: 800 # k_m
+  checkpoint_every_episodes: 50

@@ -17,7 +17,7 @@
 #                next to the repository, i.e. /work/shared/bench/...); the argument wins
 #   BENCH_DDPG   bench_ddpg binary (default: build/bench/bench_ddpg in the repository).
 #                bench/CMakeLists.txt builds bench_<m>.cpp per module <m>; until it builds
-#                bench_ddpg with `rl`, configure with -DAUVPLAN_MODULES="core;nn;rl;ddpg"
+#                bench_ddpg with `rl`, configure with -DAUVPLAN_ONLY_MODULES="core;nn;rl;ddpg"
 #   OPENBLAS_DIR directory holding OpenBLAS's libblas.so.3 (default: the openblas-pthread one)
 #   REPS         repetitions of the C++ benchmark (default 5); UPDATES torch updates (2000)
 set -euo pipefail

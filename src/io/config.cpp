@@ -27,11 +27,32 @@ void describe_config(Visitor& v, RunConfig& c) {
   });
   v.section("thrusters", [&](Visitor& tv) { detail::describe(tv, c.vehicle.thrusters); });
   detail::describe(v, c.env);
+  v.section("ddpg", [&](Visitor& dv) { detail::describe(dv, c.ddpg); });
+  v.section("train", [&](Visitor& tv) { detail::describe(tv, c.train); });
+  if (v.reading() ? v.has("generator") : c.generator.has_value()) {
+    if (!c.generator) c.generator.emplace();
+    v.section("generator", [&](Visitor& gv) {
+      detail::describe(gv, c.generator->params);
+      gv.section("channel", [&](Visitor& cv) { detail::describe(cv, c.generator->channel); });
+    });
+  }
+}
+
+Issues prefixed(const Issues& issues, const std::string& prefix) {
+  Issues out;
+  for (const Issue& i : issues) out.push_back({prefix + "." + i.path, i.message});
+  return out;
 }
 
 Issues validate_config(const RunConfig& c) {
   Issues issues = env::validate(c.vehicle);
   append(issues, env::validate(c.env));
+  append(issues, rl::validate(c.ddpg, "ddpg"));
+  append(issues, rl::validate(c.train, "train"));
+  if (c.generator) {
+    append(issues, prefixed(world::validate(c.generator->params), "generator"));
+    append(issues, channel::validate(c.generator->channel, "generator.channel"));
+  }
   return issues;
 }
 
@@ -63,6 +84,8 @@ RunConfig parse_config(const std::string& yaml, const std::string& name) {
   c.path = name;
   detail::read_with(root, map, [&](Visitor& v) { describe_config(v, c); });
   if (!c.scenario.empty()) c.scenario_path = resolve_relative(name, c.scenario);
+  // Drawn scenarios are collision-checked against the vehicle this config describes.
+  if (c.generator) c.generator->params.hull = c.vehicle.hull;
   const Issues issues = validate_config(c);
   if (!issues.empty()) detail::throw_issues(issues, map);
   return c;

@@ -41,3 +41,12 @@ void describe(Visitor& v, env::SurveyParams& p);
 /// The environment's top-level sections: env, cameras, sonar, surface_grid, predictor, survey, reward.
 void describe(Visitor& v, env::EnvParams& p);
 }  // namespace auvplan::io::detail
+
+#include "auvplan/rl/ddpg_params.hpp"
+#include "auvplan/rl/trainer.hpp"
+
+namespace auvplan::io::detail {
+void describe(Visitor& v, rl::NoiseParams& p);
+void describe(Visitor& v, rl::DdpgParams& p);
+void describe(Visitor& v, rl::TrainerParams& p);
+}  // namespace auvplan::io::detail

@@ -23,6 +23,9 @@ class Visitor {
   virtual void num(const std::string& key, double& v, Need need = Need::optional) = 0;
   virtual void integer(const std::string& key, int& v, Need need = Need::optional) = 0;
   virtual void u64(const std::string& key, std::uint64_t& v, Need need = Need::optional) = 0;
+  virtual void i64(const std::string& key, std::int64_t& v, Need need = Need::optional) = 0;
+  /// A list of whole numbers of any length (e.g. hidden-layer widths).
+  virtual void integers(const std::string& key, std::vector<int>& v, Need need = Need::optional) = 0;
   virtual void boolean(const std::string& key, bool& v, Need need = Need::optional) = 0;
   virtual void text(const std::string& key, std::string& v, Need need = Need::optional) = 0;
   /// A fixed-length list of numbers.

@@ -175,6 +175,15 @@ void MapReader::read_value(const YAML::Node& n, const std::string& path, std::ui
   }
 }
 
+void MapReader::read_value(const YAML::Node& n, const std::string& path, std::int64_t& out) const {
+  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
+  try {
+    out = n.as<std::int64_t>();
+  } catch (const YAML::Exception&) {
+    fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
+  }
+}
+
 void MapReader::read_value(const YAML::Node& n, const std::string& path, bool& out) const {
   if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected true or false");
   try {

@@ -93,6 +93,7 @@ class MapReader {
   void read_value(const YAML::Node& n, const std::string& path, double& out) const;
   void read_value(const YAML::Node& n, const std::string& path, int& out) const;
   void read_value(const YAML::Node& n, const std::string& path, std::uint64_t& out) const;
+  void read_value(const YAML::Node& n, const std::string& path, std::int64_t& out) const;
   void read_value(const YAML::Node& n, const std::string& path, bool& out) const;
   void read_value(const YAML::Node& n, const std::string& path, std::string& out) const;
   void read_value(const YAML::Node& n, const std::string& path, std::vector<double>& out) const;

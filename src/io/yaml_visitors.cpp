@@ -56,6 +56,12 @@ void WriteVisitor::numbers(const std::string& k, std::vector<double>& v, Need) {
   out_ << YAML::EndSeq;
 }
 
+void WriteVisitor::integers(const std::string& k, std::vector<int>& v, Need) {
+  out_ << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int x : v) out_ << x;
+  out_ << YAML::EndSeq;
+}
+
 void WriteVisitor::vec(const std::string& k, double* data, int n, Need) {
   out_ << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (int i = 0; i < n; ++i) out_ << data[i];

@@ -15,6 +15,8 @@ class ReadVisitor final : public Visitor {
   void num(const std::string& k, double& v, Need n) override { get(k, v, n); }
   void integer(const std::string& k, int& v, Need n) override { get(k, v, n); }
   void u64(const std::string& k, std::uint64_t& v, Need n) override { get(k, v, n); }
+  void i64(const std::string& k, std::int64_t& v, Need n) override { get(k, v, n); }
+  void integers(const std::string& k, std::vector<int>& v, Need n) override { get(k, v, n); }
   void boolean(const std::string& k, bool& v, Need n) override { get(k, v, n); }
   void text(const std::string& k, std::string& v, Need n) override { get(k, v, n); }
   void numbers(const std::string& k, std::vector<double>& v, Need n) override { get(k, v, n); }
@@ -42,6 +44,8 @@ class WriteVisitor final : public Visitor {
   void num(const std::string& k, double& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
   void integer(const std::string& k, int& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
   void u64(const std::string& k, std::uint64_t& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
+  void i64(const std::string& k, std::int64_t& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
+  void integers(const std::string& k, std::vector<int>& v, Need) override;
   void boolean(const std::string& k, bool& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
   void text(const std::string& k, std::string& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
   void numbers(const std::string& k, std::vector<double>& v, Need) override;

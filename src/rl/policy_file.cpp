@@ -23,6 +23,7 @@ constexpr std::size_t kFixedHeader = 8 + 4 + 4 + 8 + 8;
 constexpr std::size_t kChecksumBytes = 8;
 // Upper bounds that reject garbage sizes before anything is allocated.
 constexpr std::uint32_t kMaxPresetBytes = 4096;
+constexpr std::uint32_t kMaxConfigBytes = 16u << 20;
 constexpr std::int32_t kMaxDim = 1 << 20;
 constexpr std::uint32_t kMaxHidden = 64;
 
@@ -90,9 +91,9 @@ class Reader {
     pos_ += sizeof(T);
     return v;
   }
-  std::string str(const char* field) {
+  std::string str(const char* field, std::uint32_t max_bytes = kMaxPresetBytes) {
     const auto n = pod<std::uint32_t>(field);
-    if (n > kMaxPresetBytes)
+    if (n > max_bytes)
       fail(std::string(field) + " is " + std::to_string(n) + " bytes long; corrupt file");
     need(n, field);
     std::string s(bytes_.data() + pos_, n);
@@ -180,6 +181,7 @@ std::string encode_rl_file(const RlFileHeader& h, std::string_view payload) {
       "encode_rl_file: normaliser statistics must have " << h.obs_size << " entries");
   AUVPLAN_CHECK(h.obs_preset.size() <= kMaxPresetBytes,
                 "encode_rl_file: observation preset name too long");
+  AUVPLAN_CHECK(h.config_text.size() <= kMaxConfigBytes, "encode_rl_file: config text too long");
   Writer w;
   // Fixed header; the file size is patched in once known.
   w.raw(kMagic, sizeof kMagic);
@@ -205,6 +207,7 @@ std::string encode_rl_file(const RlFileHeader& h, std::string_view payload) {
   w.spec(h.actor);
   w.pod<std::uint8_t>(h.critic ? 1 : 0);
   if (h.critic) w.spec(*h.critic);
+  w.str(h.config_text);
   w.pod<std::uint64_t>(payload.size());
   w.raw(payload.data(), payload.size());
   std::string& bytes = w.bytes();
@@ -283,6 +286,7 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
            " but the file declares " + std::to_string(h.obs_size) + " observations and " +
            std::to_string(h.action_size) + " actions; corrupt file");
   if (r.pod<std::uint8_t>("critic flag") != 0) h.critic = r.spec("critic");
+  h.config_text = r.str("config text", kMaxConfigBytes);
   const auto payload = r.pod<std::uint64_t>("payload size");
   if (payload != bytes.size() - kChecksumBytes - r.pos())
     r.fail("payload size " + std::to_string(payload) + " does not match the " +
@@ -349,10 +353,11 @@ void check_compatible(const RlFileHeader& h, const std::string& source,
 // ---- policies and checkpoints --------------------------------------------------------
 
 RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::string& obs_preset,
-                         std::uint64_t config_hash) {
+                         std::uint64_t config_hash, const std::string& config_text) {
   RlFileHeader h;
   h.kind = kind;
   h.config_hash = config_hash;
+  h.config_text = config_text;
   h.obs_preset = obs_preset;
   h.obs_size = policy.observation_size();
   h.action_size = policy.action_size();
@@ -372,12 +377,13 @@ RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::s
 }
 
 void save_policy_file(const std::string& path, const DdpgPolicy& policy,
-                      const std::string& obs_preset, std::uint64_t config_hash) {
+                      const std::string& obs_preset, std::uint64_t config_hash,
+                      const std::string& config_text) {
   std::ostringstream payload;
   policy.actor().save(payload);
   if (!payload) throw IoError(path + ": serialising the actor failed");
   write_file_atomic(path,
-                    encode_rl_file(make_header(RlFileKind::policy, policy, obs_preset, config_hash),
+                    encode_rl_file(make_header(RlFileKind::policy, policy, obs_preset, config_hash, config_text),
                                    std::move(payload).str()));
 }
 
@@ -405,11 +411,12 @@ DdpgPolicy load_policy_file(const std::string& path, const std::string& obs_pres
 }
 
 void save_checkpoint_file(const std::string& path, const Trainer& trainer,
-                          const std::string& obs_preset, std::uint64_t config_hash) {
+                          const std::string& obs_preset, std::uint64_t config_hash,
+                          const std::string& config_text) {
   std::ostringstream payload;
   trainer.save_checkpoint(payload);
   RlFileHeader h =
-      make_header(RlFileKind::checkpoint, trainer.agent().policy(), obs_preset, config_hash);
+      make_header(RlFileKind::checkpoint, trainer.agent().policy(), obs_preset, config_hash, config_text);
   h.critic = trainer.agent().critic().spec();
   write_file_atomic(path, encode_rl_file(h, std::move(payload).str()));
 }

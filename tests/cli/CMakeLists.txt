@@ -15,3 +15,8 @@ add_test(NAME cli.simulate_paper_demo
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.cmake)
 set_tests_properties(cli.simulate_paper_demo PROPERTIES LABELS unit TIMEOUT 300)
+
+add_test(NAME cli.replay
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.cmake)
+set_tests_properties(cli.replay PROPERTIES LABELS unit TIMEOUT 300)

@@ -87,7 +87,7 @@ TEST(PolicyFile, HeaderLayoutIsTheDocumentedOne) {
   std::memcpy(&hash, bytes.data() + 24, 8);
   std::memcpy(&preset_len, bytes.data() + 32, 4);
   std::memcpy(&checksum, bytes.data() + bytes.size() - 8, 8);
-  EXPECT_EQ(version, 1u);
+  EXPECT_EQ(version, 2u);
   EXPECT_EQ(kind, 1u);
   EXPECT_EQ(size, bytes.size());
   EXPECT_EQ(hash, 0x1234u);
@@ -109,7 +109,7 @@ TEST(PolicyFile, HeaderLayoutIsTheDocumentedOne) {
 TEST(PolicyFile, SavedPolicyActsBitForBitAfterLoading) {
   DdpgPolicy policy = trained_policy();
   const std::string path = tmp_path("roundtrip.policy");
-  save_policy_file(path, policy, "test_preset", 99);
+  save_policy_file(path, policy, "test_preset", 99, "seed: 7\nreward: {k1: 0.7}\n");
   // Atomic write: no temporary is left behind.
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(path).parent_path()))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
@@ -126,6 +126,7 @@ TEST(PolicyFile, SavedPolicyActsBitForBitAfterLoading) {
   }
   const RlFile file = read_rl_file(path, RlFileKind::policy);
   EXPECT_EQ(file.header.config_hash, 99u);
+  EXPECT_EQ(file.header.config_text, "seed: 7\nreward: {k1: 0.7}\n");
   EXPECT_EQ(file.header.obs_preset, "test_preset");
   EXPECT_TRUE(file.header.has_normalizer);
   EXPECT_FALSE(file.header.critic.has_value());
@@ -144,8 +145,8 @@ TEST(PolicyFile, RefusesDamagedFilesWithOneLineNamingTheFile) {
   bad[0] = 'X';
   expect_refusal(load(bad), path, "bad magic");
   bad = good;
-  bad[8] = 2;  // version 2
-  expect_refusal(load(bad), path, "format version 2 is not supported");
+  bad[8] = 1;  // version 1, the format before the config text
+  expect_refusal(load(bad), path, "format version 1 is not supported");
   bad = good;
   bad[good.size() / 2] ^= 0x01;  // a payload bit
   expect_refusal(load(bad), path, "checksum mismatch");

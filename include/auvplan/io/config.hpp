@@ -9,6 +9,7 @@
 // "file:line:col: key.path: what is wrong; expected ...".
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,10 @@
 #include "auvplan/env/auv_env.hpp"
 #include "auvplan/env/simulator.hpp"
 #include "auvplan/reward/reward.hpp"
+#include "auvplan/rl/ddpg_params.hpp"
+#include "auvplan/rl/trainer.hpp"
 #include "auvplan/world/scenario.hpp"
+#include "auvplan/world/scenario_generator.hpp"
 #include "auvplan/world/surface_grid.hpp"
 
 namespace auvplan::io {
@@ -29,14 +33,24 @@ struct ScenarioFile {
   channel::ChannelParams channel;       // the simulated channel of eq. (2)
 };
 
+/// A distribution of random scenarios (the `generator` section): each training
+/// episode, or each evaluation episode, draws its own water from it.
+struct GeneratedScenarios {
+  world::GeneratorParams params;   // obstacles, start/target boxes, buoys
+  channel::ChannelParams channel;  // `generator.channel`: the true channel of every drawn scenario
+};
+
 /// The content of a config file.
 struct RunConfig {
   std::string path;
   std::string scenario;        // scenario file as written in the config ("" when none)
   std::string scenario_path;   // the same, resolved against the config file's folder
-  std::uint64_t seed = 1;      // master seed of the run
+  std::uint64_t seed = 1;      // master seed of the run (initialisation, noise, episodes)
   env::VehicleConfig vehicle;  // `vehicle` (with `vehicle.hull`) and `thrusters`
   env::EnvParams env;          // `env`, `cameras`, `sonar`, `surface_grid`, `predictor`, `survey`, `reward`
+  rl::DdpgParams ddpg;         // `ddpg`: networks, optimiser, schedule, noise (seed comes from `seed`)
+  rl::TrainerParams train;     // `train`: episode budget and checkpoint cadence
+  std::optional<GeneratedScenarios> generator;  // `generator`, when present: train on random scenarios
 };
 
 /// What kind of file a YAML document is: a scenario has a `start` key.

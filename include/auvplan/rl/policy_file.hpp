@@ -3,7 +3,7 @@
 // trained policy (what `evaluate` and `replay` load) and for a full training
 // checkpoint (what `train --resume` loads).
 //
-// Layout, format version 1. All integers little-endian, f64 IEEE-754 binary64, no
+// Layout, format version 2. All integers little-endian, f64 IEEE-754 binary64, no
 // padding; a "str" is a u32 byte count followed by that many bytes (no terminator);
 // a "spec" is an MLP architecture:
 //   i32 input, i32 output, u32 n_hidden, i32 hidden[n_hidden], u8 hidden_act,
@@ -27,6 +27,8 @@
 //             f64[S]      mean, f64[S] variance  (frozen: n = clip((s - mean) / sqrt(var + eps)))
 //           spec        actor
 //           u8          critic present (0/1); if 1: spec critic
+//           str         config text (the caller's resolved config, e.g. YAML; may be
+//                       empty): what `evaluate` rebuilds the environment from
 //           u64         payload size P
 //           u8[P]       payload
 //   size-8  u64         checksum: FNV-1a 64 of bytes [0, size - 8)
@@ -53,7 +55,7 @@
 namespace auvplan::rl {
 
 /// The format version this build writes and the only one it reads.
-inline constexpr std::uint32_t kPolicyFileVersion = 1;
+inline constexpr std::uint32_t kPolicyFileVersion = 2;
 
 /// What a file holds.
 enum class RlFileKind : std::uint32_t { policy = 1, checkpoint = 2 };
@@ -79,6 +81,7 @@ struct RlFileHeader {
   Eigen::VectorXd norm_var;   // S
   nn::MlpSpec actor;
   std::optional<nn::MlpSpec> critic;
+  std::string config_text;  // the resolved config the policy was trained with ("" = none)
 };
 
 /// A decoded file: its header and payload bytes.
@@ -120,11 +123,12 @@ void check_compatible(const RlFileHeader& header, const std::string& source,
 /// The header a policy or checkpoint of `policy` gets (kind, sizes, bounds, normaliser,
 /// actor spec); the critic spec is left empty.
 RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::string& obs_preset,
-                         std::uint64_t config_hash);
+                         std::uint64_t config_hash, const std::string& config_text = {});
 
 /// Saves `policy` as a policy file at `path` (atomic). Throws auvplan::IoError.
 void save_policy_file(const std::string& path, const DdpgPolicy& policy,
-                      const std::string& obs_preset, std::uint64_t config_hash);
+                      const std::string& obs_preset, std::uint64_t config_hash,
+                      const std::string& config_text = {});
 
 /// Loads a policy file and checks it against the caller's environment
 /// (check_compatible). Throws auvplan::IoError naming the file.
@@ -134,7 +138,8 @@ DdpgPolicy load_policy_file(const std::string& path, const std::string& obs_pres
 /// Saves the trainer's complete state as a checkpoint file at `path` (atomic). Throws
 /// auvplan::IoError (also mid-episode with an env that cannot snapshot its state).
 void save_checkpoint_file(const std::string& path, const Trainer& trainer,
-                          const std::string& obs_preset, std::uint64_t config_hash);
+                          const std::string& obs_preset, std::uint64_t config_hash,
+                          const std::string& config_text = {});
 
 /// Loads a checkpoint file into `trainer` (built from the checkpoint's config). Checks
 /// the kind, the environment (check_compatible against trainer.env()), the network

@@ -1,0 +1,103 @@
+// auvplan evaluate: run a saved policy without exploration noise and measure it.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "auvplan/eval/metrics_json.hpp"
+#include "auvplan/io/episode_meta.hpp"
+#include "auvplan/io/files.hpp"
+#include "auvplan/runs/evaluation.hpp"
+#include "auvplan/runs/training_run.hpp"
+#include "command.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct EvaluateArgs {
+  std::string policy, scenario, generator, out = "out/evaluate";
+  int episodes = 1;
+  int keep = 10;
+  std::uint64_t seed = 1;
+};
+
+std::string episode_stem(int i) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "episode_%03d", i);
+  return buf;
+}
+
+void write_episode(const std::string& dir, int i, const runs::EvaluatedEpisode& ep, const runs::LoadedPolicy& p,
+                   const channel::ChannelParams& channel) {
+  const std::string csv = (std::filesystem::path(dir) / (episode_stem(i) + ".csv")).string();
+  io::write_csv(csv, ep.log);
+  io::EpisodeMeta meta;
+  meta.source = "evaluate";
+  meta.seed = ep.seed;
+  meta.max_steps = p.config.env.max_steps;
+  meta.through_contact = false;
+  meta.policy = p.path;
+  meta.config_yaml = p.config_text;
+  io::ScenarioFile scenario{"", ep.scenario, ep.buoy_names, channel};
+  meta.scenario_yaml = io::to_yaml(scenario);
+  io::write_episode_meta(io::episode_meta_path(csv), meta);
+}
+
+int run_evaluate(const EvaluateArgs& a) {
+  if (a.scenario.empty() == a.generator.empty())
+    throw ConfigError("evaluate: give exactly one of --scenario FILE and --generator CONFIG");
+  runs::LoadedPolicy policy = runs::load_policy(a.policy);
+  env::ScenarioSource source;
+  if (!a.scenario.empty()) {
+    source = runs::fixed_source(io::load_scenario(a.scenario));
+  } else {
+    io::RunConfig config = io::load_config(a.generator);
+    if (!config.generator)
+      throw ConfigError(a.generator + ": generator: missing; expected a config with a generator section");
+    config.generator->params.hull = policy.config.vehicle.hull;
+    source = runs::generated_source(*config.generator);
+  }
+  const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
+
+  const std::string episodes_dir = (std::filesystem::path(a.out) / "episodes").string();
+  io::make_directories(episodes_dir);
+  std::vector<eval::EpisodeMetrics> metrics;
+  for (std::size_t i = 0; i < ev.episodes.size(); ++i) {
+    metrics.push_back(ev.episodes[i].metrics);
+    if (!ev.episodes[i].log.rows.empty())
+      write_episode(episodes_dir, static_cast<int>(i), ev.episodes[i], policy, source.channel);
+  }
+  const std::vector<std::pair<std::string, std::string>> context = {
+      {"policy", a.policy},
+      {a.scenario.empty() ? "generator" : "scenario", a.scenario.empty() ? a.generator : a.scenario},
+      {"seed", std::to_string(a.seed)},
+      {"episodes", std::to_string(a.episodes)},
+      {"snr_threshold_db", std::to_string(policy.config.env.reward.snr_threshold_db)},
+      {"episode_logs", "episodes/episode_NNN.csv for the first " + std::to_string(std::min(a.keep, a.episodes))}};
+  const std::string json_path = (std::filesystem::path(a.out) / "metrics.json").string();
+  io::write_file_atomic(json_path, eval::metrics_json(metrics, ev.aggregate, context));
+  std::cout << eval::format_table(metrics, ev.aggregate);
+  std::cout << "evaluate: wrote " << json_path << " and " << std::min(a.keep, a.episodes) << " episode logs in "
+            << episodes_dir << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_evaluate(CLI::App& parent) {
+  auto* app = parent.add_subcommand("evaluate", "Run a saved policy without exploration noise and measure it");
+  auto a = std::make_shared<EvaluateArgs>();
+  app->add_option("--policy", a->policy, "Policy file written by `auvplan train`")->required();
+  app->add_option("--scenario", a->scenario, "Scenario YAML to evaluate on");
+  app->add_option("--generator", a->generator,
+                  "Config YAML whose `generator` section draws a new scenario per episode (instead of --scenario)");
+  app->add_option("--episodes", a->episodes, "Episodes to run (default 1)")->check(CLI::PositiveNumber);
+  app->add_option("--seed", a->seed, "Master seed of the episodes' channels and scenarios (default 1)");
+  app->add_option("--out", a->out, "Output folder for metrics.json and episode logs (default out/evaluate)");
+  app->add_option("--keep-episodes", a->keep, "Write the step logs of this many episodes (default 10)")
+      ->check(CLI::NonNegativeNumber);
+  return {app, [a]() { return run_evaluate(*a); }};
+}
+
+}  // namespace auvplan::cli

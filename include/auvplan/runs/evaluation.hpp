@@ -1,0 +1,55 @@
+#pragma once
+// Evaluation of a saved policy as `auvplan evaluate` does it: the deterministic
+// policy (eq. (34), no exploration noise) for N episodes on a scenario or on N
+// generated scenarios, each logged step by step and measured (eval::EpisodeMetrics).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "auvplan/core/table.hpp"
+#include "auvplan/env/training_env.hpp"
+#include "auvplan/eval/metrics.hpp"
+#include "auvplan/io/config.hpp"
+#include "auvplan/rl/ddpg_policy.hpp"
+
+namespace auvplan::runs {
+
+/// A policy file with the config it was trained with.
+struct LoadedPolicy {
+  std::string path;
+  rl::DdpgPolicy policy;
+  io::RunConfig config;  // parsed from the config text inside the file
+  std::string config_text;
+};
+
+/// Reads `path` (rl::read_rl_file), parses its config text and loads the actor for
+/// the environment that config describes. Throws IoError / ConfigError naming the file.
+LoadedPolicy load_policy(const std::string& path);
+
+/// One evaluated episode.
+struct EvaluatedEpisode {
+  std::uint64_t seed = 0;  // the env reset seed
+  eval::EpisodeMetrics metrics;
+  Table log;  // env::EpisodeLog rows plus the actor's outputs u_1..u_4 in [-1, 1]; empty past keep_logs
+  world::ScenarioParams scenario;     // the water of this episode
+  std::vector<std::string> buoy_names;
+};
+
+struct Evaluation {
+  std::vector<EvaluatedEpisode> episodes;
+  eval::AggregateMetrics aggregate;
+};
+
+/// The reset seed of evaluation episode i under master seed `seed`.
+std::uint64_t evaluation_seed(std::uint64_t seed, int episode) noexcept;
+
+/// Runs `episodes` (>= 1) deterministic episodes of `policy` on `source` with the
+/// policy's own vehicle and environment settings. Each episode is capped by the
+/// config's env.max_steps. The step logs of the first `keep_logs` episodes are kept
+/// (a 200-scenario sweep would otherwise hold ~100 MB). Throws ConfigError for
+/// invalid arguments.
+Evaluation evaluate_policy(LoadedPolicy& policy, const env::ScenarioSource& source, int episodes,
+                           std::uint64_t seed, int keep_logs);
+
+}  // namespace auvplan::runs

@@ -1,0 +1,55 @@
+// YAML descriptions of the learning structs: the `ddpg` and `train` sections.
+
+#include "io/describe.hpp"
+
+namespace auvplan::io::detail {
+
+void describe(Visitor& v, rl::NoiseParams& p) {
+  using namespace rl;
+  v.enumeration("kind", p.kind, {NoiseKind::ornstein_uhlenbeck, NoiseKind::gaussian}, rl::to_string);
+  v.num("theta", p.theta);
+  v.num("sigma", p.sigma);
+  v.num("mu", p.mu);
+  v.num("dt", p.dt);
+  v.enumeration("schedule", p.schedule, {NoiseSchedule::constant, NoiseSchedule::exponential, NoiseSchedule::linear},
+                rl::to_string);
+  v.num("sigma_min", p.sigma_min);
+  v.num("decay", p.decay);
+  v.integer("decay_episodes", p.decay_episodes);
+}
+
+void describe(Visitor& v, rl::DdpgParams& p) {
+  using nn::Activation;
+  v.integers("actor_hidden", p.actor_hidden);
+  v.integers("critic_hidden", p.critic_hidden);
+  // A hidden layer's activation; linear would collapse the network to one layer.
+  v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh}, nn::to_string);
+  v.num("final_layer_init", p.final_layer_init);
+  v.integer("batch_size", p.batch_size);
+  v.num("gamma", p.gamma);
+  v.num("tau", p.tau);
+  v.num("actor_lr", p.actor_lr);
+  v.num("critic_lr", p.critic_lr);
+  v.num("max_grad_norm", p.max_grad_norm);
+  v.i64("replay_capacity", p.replay_capacity);
+  v.integer("warmup_episodes", p.warmup_episodes);
+  v.i64("warmup_steps", p.warmup_steps);
+  v.enumeration("warmup_action", p.warmup_action, {rl::WarmupAction::policy, rl::WarmupAction::uniform},
+                rl::to_string);
+  v.integer("update_every", p.update_every);
+  v.integer("gradient_steps", p.gradient_steps);
+  v.section("noise", [&](Visitor& n) { describe(n, p.noise); });
+  v.boolean("normalize_observations", p.normalize_observations);
+  v.num("obs_clip", p.obs_clip);
+  v.num("obs_eps", p.obs_eps);
+}
+
+void describe(Visitor& v, rl::TrainerParams& p) {
+  v.i64("max_episodes", p.max_episodes);
+  v.integer("max_episode_steps", p.max_episode_steps);
+  v.i64("max_env_steps", p.max_env_steps);
+  v.i64("checkpoint_every_steps", p.checkpoint_every_steps);
+  v.i64("checkpoint_every_episodes", p.checkpoint_every_episodes);
+}
+
+}  // namespace auvplan::io::detail

@@ -1,0 +1,75 @@
+#include "auvplan/runs/evaluation.hpp"
+
+#include "auvplan/core/rng.hpp"
+#include "auvplan/env/episode_log.hpp"
+#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/runs/training_run.hpp"
+
+namespace auvplan::runs {
+
+namespace {
+constexpr std::uint64_t kEvaluationStream = 0xE7A1;
+const std::vector<std::string> kActorColumns = {"actor_u", "actor_v", "actor_w", "actor_r"};
+}  // namespace
+
+LoadedPolicy load_policy(const std::string& path) {
+  const rl::RlFile file = rl::read_rl_file(path, rl::RlFileKind::policy);
+  if (file.header.config_text.empty())
+    throw IoError(path + ": holds no config text, so its environment is unknown; retrain with this version");
+  LoadedPolicy p{path, {}, io::parse_config(file.header.config_text, path + " (embedded config)"),
+                 file.header.config_text};
+  const int obs_size = p.config.env.observation == env::ObservationPreset::paper ? 11 : 13;
+  p.policy = rl::load_policy_file(path, policy_preset_name(p.config.env.observation), obs_size, 4);
+  return p;
+}
+
+std::uint64_t evaluation_seed(std::uint64_t seed, int episode) noexcept {
+  const std::uint64_t base = Rng::derived(seed, kEvaluationStream).next_u64();
+  return Rng::derived(base, static_cast<std::uint64_t>(episode)).next_u64();
+}
+
+namespace {
+
+EvaluatedEpisode run_one(rl::DdpgPolicy& policy, env::TrainingEnv& env, std::uint64_t seed) {
+  EvaluatedEpisode ep;
+  ep.seed = seed;
+  Eigen::VectorXf obs(env.observation_size()), next(env.observation_size()), action(env.action_size());
+  env.reset(seed, obs);
+  ep.scenario = env.scenario();
+  ep.buoy_names = env.buoy_names();
+  env::EpisodeLog log(env.current(), ep.buoy_names, kActorColumns);
+  std::vector<double> actor(4, 0.0);
+  log.record(env.current(), actor);
+  const rl::ActionMap& map = policy.actions();
+  for (;;) {
+    policy.act(obs, action);
+    for (int i = 0; i < 4; ++i) actor[static_cast<std::size_t>(i)] = (action[i] - map.center[i]) * map.inv_half_range[i];
+    const rl::StepOutcome out = env.step(action, next);
+    log.record(env.current(), actor);
+    if (out.done()) break;
+    obs.swap(next);
+  }
+  ep.log = std::move(log.table());
+  ep.metrics = eval::compute_metrics(ep.log, env.current().params().reward.snr_threshold_db,
+                                     ep.scenario.target.position);
+  return ep;
+}
+
+}  // namespace
+
+Evaluation evaluate_policy(LoadedPolicy& policy, const env::ScenarioSource& source, int episodes,
+                           std::uint64_t seed, int keep_logs) {
+  if (episodes < 1) throw ConfigError("episodes: must be >= 1, got " + std::to_string(episodes));
+  env::TrainingEnv env(policy.config.vehicle, policy.config.env, source);
+  Evaluation result;
+  std::vector<eval::EpisodeMetrics> metrics;
+  for (int i = 0; i < episodes; ++i) {
+    result.episodes.push_back(run_one(policy.policy, env, evaluation_seed(seed, i)));
+    metrics.push_back(result.episodes.back().metrics);
+    if (i >= keep_logs) result.episodes.back().log = Table{};
+  }
+  result.aggregate = eval::aggregate(metrics);
+  return result;
+}
+
+}  // namespace auvplan::runs

@@ -1,0 +1,194 @@
+#include "auvplan/runs/training_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include "auvplan/io/files.hpp"
+#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/viz/figures.hpp"
+#include "auvplan/viz/image.hpp"
+
+namespace auvplan::runs {
+
+namespace {
+
+constexpr int kSuccessWindow = 50;
+
+double nan_to(double v, double fallback) { return std::isnan(v) ? fallback : v; }
+
+}  // namespace
+
+std::string policy_preset_name(env::ObservationPreset preset) { return "auv_" + env::to_string(preset); }
+
+env::ScenarioSource fixed_source(const io::ScenarioFile& scenario) {
+  env::ScenarioSource src;
+  src.fixed = scenario.scenario;
+  src.channel = scenario.channel;
+  src.buoy_names = scenario.buoy_names;
+  return src;
+}
+
+env::ScenarioSource generated_source(const io::GeneratedScenarios& generator) {
+  env::ScenarioSource src;
+  src.generator = generator.params;
+  src.channel = generator.channel;
+  return src;
+}
+
+env::ScenarioSource scenario_source(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario) {
+  if (config.generator) return generated_source(*config.generator);
+  if (!scenario)
+    throw ConfigError(config.path + ": scenario: no scenario file and no generator section; expected one of them");
+  return fixed_source(*scenario);
+}
+
+std::string resolved_config_text(const io::RunConfig& config, bool has_scenario) {
+  io::RunConfig copy = config;
+  copy.scenario = has_scenario ? "scenario.yaml" : "";
+  return io::to_yaml(copy);
+}
+
+std::vector<std::string> train_log_header() {
+  return {"episode",        "return",     "reward_track", "reward_avoid", "reward_comm",
+          "reward_terminal", "steps",     "end",          "success",      "min_clearance",
+          "snr_mean",       "snr_final",  "final_distance", "critic_loss", "actor_loss",
+          "mean_q",         "noise_sigma", "env_steps",   "updates",      "wall_s"};
+}
+
+TrainPaths train_paths(const std::string& out_dir) {
+  const std::filesystem::path d(out_dir);
+  return {out_dir,
+          (d / "config.yaml").string(),
+          (d / "scenario.yaml").string(),
+          (d / "train_log.csv").string(),
+          (d / "checkpoint.ckpt").string(),
+          (d / "policy.auvpol").string(),
+          (d / "learning_curve.png").string()};
+}
+
+TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> scenario, std::string out_dir)
+    : config_(std::move(config)), scenario_(std::move(scenario)), paths_(train_paths(out_dir)) {
+  config_.ddpg.seed = config_.seed;
+  const bool has_scenario = !config_.generator.has_value();
+  config_text_ = resolved_config_text(config_, has_scenario);
+  if (has_scenario && scenario_) scenario_text_ = io::to_yaml(*scenario_);
+  config_hash_ = rl::fnv1a64(config_text_ + "\n---\n" + scenario_text_);
+  env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
+  trainer_ = std::make_unique<rl::Trainer>(config_.ddpg, config_.train, *env_);
+  trainer_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
+  trainer_->set_checkpoint_callback([this](const rl::Trainer&) { write_checkpoint(); });
+  log_.header = train_log_header();
+}
+
+TrainingRun::~TrainingRun() = default;
+
+void TrainingRun::on_episode(const rl::EpisodeStats& s) {
+  const env::EpisodeSummary& e = env_->summary();
+  const bool success = e.end == env::EpisodeEnd::reached_target;
+  log_.rows.push_back({static_cast<double>(s.episode), s.episode_return, e.reward_sum.track, e.reward_sum.avoid,
+                       e.reward_sum.comm, e.reward_sum.terminal, static_cast<double>(s.length),
+                       static_cast<double>(static_cast<int>(e.end)), success ? 1.0 : 0.0, e.min_clearance,
+                       e.snr_mean_db(), e.snr_final_db, e.final_distance, s.mean_critic_loss, s.mean_actor_loss,
+                       s.mean_q, s.noise_sigma, static_cast<double>(s.env_steps), static_cast<double>(s.updates),
+                       s.wall_seconds});
+  if (log_every_ > 0 && (s.episode + 1) % log_every_ == 0) write_log();
+  if (!on_progress_) return;
+  TrainProgress p;
+  p.stats = s;
+  p.episode = e;
+  p.max_episodes = config_.train.max_episodes;
+  p.success_window = kSuccessWindow;
+  const std::size_t n = std::min<std::size_t>(log_.rows.size(), kSuccessWindow);
+  double wins = 0;
+  for (std::size_t i = log_.rows.size() - n; i < log_.rows.size(); ++i) wins += log_.rows[i][8];
+  p.success_rate = n > 0 ? wins / static_cast<double>(n) : 0.0;
+  const double wall = s.wall_seconds - start_wall_;
+  if (wall > 0) {
+    p.env_steps_per_s = static_cast<double>(s.env_steps - start_env_steps_) / wall;
+    p.updates_per_s = static_cast<double>(s.updates - start_updates_) / wall;
+    const double done = static_cast<double>(s.episode + 1 - start_episodes_);
+    p.eta_s = done > 0 ? wall / done * static_cast<double>(p.max_episodes - s.episode - 1) : 0.0;
+  }
+  on_progress_(p);
+}
+
+void TrainingRun::write_log() const { io::write_csv(paths_.log, log_); }
+
+void TrainingRun::write_checkpoint() {
+  // The log first: a checkpoint never refers to episodes its log lacks.
+  write_log();
+  rl::save_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation), config_hash_,
+                           config_text_);
+}
+
+void TrainingRun::write_curve() const {
+  viz::Series returns;
+  returns.name = "return";
+  for (const auto& r : log_.rows) {
+    returns.x.push_back(r[0]);
+    returns.y.push_back(r[1]);
+  }
+  if (returns.x.empty()) return;
+  viz::LearningCurveOptions opt;
+  opt.title = "Learning curve (" + std::to_string(log_.rows.size()) + " episodes)";
+  opt.moving_average = kSuccessWindow;
+  viz::write_png(paths_.curve, viz::render_learning_curve({returns}, opt).image);
+}
+
+void TrainingRun::restore_log() {
+  const Table old = io::read_csv(paths_.log, /*allow_infinite=*/true);
+  if (old.header != log_.header)
+    throw IoError(paths_.log + ": its columns are not those of a train log; cannot resume");
+  const auto episodes = static_cast<std::size_t>(trainer_->episodes());
+  if (old.rows.size() < episodes)
+    throw IoError(paths_.log + ": has " + std::to_string(old.rows.size()) + " episodes, the checkpoint " +
+                  std::to_string(episodes) + "; cannot resume");
+  log_.rows.assign(old.rows.begin(), old.rows.begin() + static_cast<std::ptrdiff_t>(episodes));
+}
+
+TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
+  namespace fs = std::filesystem;
+  if (resume) {
+    if (!fs::exists(paths_.checkpoint))
+      throw IoError(paths_.checkpoint + ": no checkpoint to resume from; train without --resume first");
+    rl::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation),
+                             config_hash_);
+    restore_log();
+  } else {
+    if (fs::exists(paths_.checkpoint) || fs::exists(paths_.policy))
+      throw ConfigError(paths_.dir + ": holds a training run already; resume it with --resume or choose another --out");
+    io::make_directories(paths_.dir);
+    io::write_file_atomic(paths_.config, config_text_);
+    if (!scenario_text_.empty()) io::write_file_atomic(paths_.scenario, scenario_text_);
+  }
+  start_env_steps_ = trainer_->env_steps();
+  start_updates_ = trainer_->updates();
+  start_episodes_ = trainer_->episodes();
+  start_wall_ = log_.rows.empty() ? 0.0 : nan_to(log_.rows.back()[19], 0.0);
+
+  TrainOutcome out;
+  out.paths = paths_;
+  out.result = trainer_->run(stop);
+  write_log();
+  switch (out.result.status) {
+    case rl::TrainStatus::non_finite:
+      break;  // keep the last good checkpoint untouched
+    case rl::TrainStatus::stopped:
+      write_checkpoint();
+      out.checkpoint_written = true;
+      break;
+    case rl::TrainStatus::budget_reached:
+      write_checkpoint();
+      out.checkpoint_written = true;
+      rl::save_policy_file(paths_.policy, trainer_->agent().policy(), policy_preset_name(config_.env.observation),
+                           config_hash_, config_text_);
+      out.policy_written = true;
+      break;
+  }
+  write_curve();
+  return out;
+}
+
+}  // namespace auvplan::runs
