@@ -37,7 +37,8 @@ std::string num(double v) {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
 
@@ -47,23 +48,28 @@ std::string divergence(const env::ReplayResult& r, std::size_t recorded_rows, do
     return "the replay has " + std::to_string(r.log.rows.size()) + " rows (ended by " +
            (r.end == env::EpisodeEnd::running ? std::string("the last action") : to_string(r.end)) +
            "), the recording " + std::to_string(recorded_rows);
-  if (r.max_deviation <= tolerance) return "the episodes end differently (column end of the last row)";
-  std::string s = "largest deviation " + num(r.max_deviation) + " in " + r.worst_column + " at row " +
-                  std::to_string(r.worst_row) + " (tolerance " + num(tolerance) + ")";
-  if (r.first_row_over >= 0 && (r.first_row_over != r.worst_row || r.first_column_over != r.worst_column))
-    s += "; it first exceeds the tolerance in " + r.first_column_over + " at row " + std::to_string(r.first_row_over);
+  if (r.max_deviation <= tolerance)
+    return "the episodes end differently (column end of the last row)";
+  std::string s = "largest deviation " + num(r.max_deviation) + " in " + r.worst_column +
+                  " at row " + std::to_string(r.worst_row) + " (tolerance " + num(tolerance) + ")";
+  if (r.first_row_over >= 0 &&
+      (r.first_row_over != r.worst_row || r.first_column_over != r.worst_column))
+    s += "; it first exceeds the tolerance in " + r.first_column_over + " at row " +
+         std::to_string(r.first_row_over);
   return s;
 }
 
 int run_replay(const ReplayArgs& a) {
   // Check the flags and load everything before running or writing anything.
-  if (!(a.tolerance >= 0.0)) throw ConfigError("--tolerance: must be >= 0, got " + num(a.tolerance));
+  if (!(a.tolerance >= 0.0))
+    throw ConfigError("--tolerance: must be >= 0, got " + num(a.tolerance));
   if (!a.video.empty() && lower_extension(a.video) != ".mp4" && lower_extension(a.video) != ".avi")
     throw ConfigError("--video: '" + a.video + "' has extension '" + lower_extension(a.video) +
                       "'; expected .mp4 or .avi");
   const std::string meta_path = a.meta.empty() ? io::episode_meta_path(a.episode) : a.meta;
   if (!fs::exists(meta_path))
-    throw ConfigError(meta_path + ": no such file; replay needs the metadata that simulate and evaluate write "
+    throw ConfigError(meta_path +
+                      ": no such file; replay needs the metadata that simulate and evaluate write "
                       "beside the episode CSV (or name it with --meta)");
   const io::EpisodeMeta meta = io::load_episode_meta(meta_path);
   const io::RunConfig config = io::parse_config(meta.config_yaml, meta_path + ":config");
@@ -76,12 +82,14 @@ int run_replay(const ReplayArgs& a) {
   env::AuvEnv environment(config.vehicle, scenario.scenario, scenario.channel, params);
   env::ReplayResult r;
   try {
-    r = env::replay_episode(environment, recorded, meta.seed, scenario.buoy_names, meta.through_contact, a.tolerance);
+    r = env::replay_episode(environment, recorded, meta.seed, scenario.buoy_names,
+                            meta.through_contact, a.tolerance);
   } catch (const ConfigError& e) {
     throw ConfigError(a.episode + ": " + e.what());
   }
   if (!r.reproduces) {
-    std::cerr << "auvplan replay: " << a.episode << ": does not reproduce: " << divergence(r, recorded.rows.size(), a.tolerance)
+    std::cerr << "auvplan replay: " << a.episode
+              << ": does not reproduce: " << divergence(r, recorded.rows.size(), a.tolerance)
               << '\n';
     return kExitFailure;
   }
@@ -101,7 +109,7 @@ int run_replay(const ReplayArgs& a) {
     grid.resolution = 0.1;
     const viz::HeatMap heat = viz::heat_map(grid.x_min, grid.y_min, grid.resolution,
                                             channel::snr_map(grid, environment.predictor()),
-                                            "predicted SNR_max at z = " + num(grid.z) + " m, end of episode [dB]");
+                                            "predicted SNR_max at z = " + num(grid.z) + " m [dB]");
     if (!a.png.empty()) {
       io::make_parent_directories(a.png);
       viz::write_png(a.png, viz::render_episode(scene, episode, &heat).image);
@@ -115,7 +123,8 @@ int run_replay(const ReplayArgs& a) {
   }
 
   const std::string why = r.end == env::EpisodeEnd::running ? "the last action" : to_string(r.end);
-  std::cout << "replay: " << r.steps << " steps, ended by " << why << "; largest deviation " << num(r.max_deviation);
+  std::cout << "replay: " << r.steps << " steps, ended by " << why << "; largest deviation "
+            << num(r.max_deviation);
   if (r.worst_row >= 0) std::cout << " (" << r.worst_column << ", row " << r.worst_row << ")";
   std::cout << "; reproduces" << wrote << '\n';
   return kExitOk;
@@ -124,13 +133,19 @@ int run_replay(const ReplayArgs& a) {
 }  // namespace
 
 Command add_replay(CLI::App& parent) {
-  auto* app = parent.add_subcommand("replay", "Re-run a recorded episode, check that it reproduces, and draw it");
+  auto* app = parent.add_subcommand(
+      "replay", "Re-run a recorded episode, check that it reproduces, and draw it");
   auto a = std::make_shared<ReplayArgs>();
-  app->add_option("--episode", a->episode, "Episode CSV written by simulate or evaluate")->required();
-  app->add_option("--meta", a->meta, "Its metadata (default: the CSV's name with .meta.yaml for .csv)");
-  app->add_option("--png", a->png, "Write the Fig. 9 panels of the episode to this PNG (when it reproduces)");
-  app->add_option("--video", a->video, "Write a video of the episode, .mp4 or .avi (when it reproduces)");
-  app->add_option("--tolerance", a->tolerance, "Largest deviation allowed in any logged value (default 1e-9)");
+  app->add_option("--episode", a->episode, "Episode CSV written by simulate or evaluate")
+      ->required();
+  app->add_option("--meta", a->meta,
+                  "Its metadata (default: the CSV's name with .meta.yaml for .csv)");
+  app->add_option("--png", a->png,
+                  "Write the Fig. 9 panels of the episode to this PNG (when it reproduces)");
+  app->add_option("--video", a->video,
+                  "Write a video of the episode, .mp4 or .avi (when it reproduces)");
+  app->add_option("--tolerance", a->tolerance,
+                  "Largest deviation allowed in any logged value (default 1e-9)");
   return {app, [a]() { return run_replay(*a); }};
 }
 

@@ -31,7 +31,7 @@ foreach(m IN LISTS AUVPLAN_MODULES)
       continue()
     endif()
     add_executable(${_exe} ${_files} ${AUVPLAN_TEST_SUPPORT})
-    target_link_libraries(${_exe} PRIVATE auvplan GTest::gtest GTest::gmock GTest::gtest_main)
+    target_link_libraries(${_exe} PRIVATE auvplan GTest::gtest GTest::gmock GTest::gtest_main nlohmann_json::nlohmann_json)
     target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
     target_compile_definitions(${_exe} PRIVATE
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVPLAN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -16,9 +16,9 @@ target:
 
 floor_z: -4                     # ours: the paper does not state the depth (docs/MODEL.md)
 surface_z: 0                    # paper: buoys float at z = 0
-bounds:                         # ours: the field of Fig. 9(b) with 1 m of margin
-  min: [-1, -1, -4]
-  max: [11, 11, 0]
+bounds:                         # ours: the field of Fig. 9(b) with 3 m of margin
+  min: [-3, -3, -4]
+  max: [13, 13, 0]
 sensing_range: 5                # ours: obstacles within 5 m form Omega_k (Definition 1)
 
 buoys:                          # paper: P_B,1..3

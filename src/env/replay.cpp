@@ -30,28 +30,32 @@ std::vector<Vec4> recorded_actions(const Table& recorded) {
   const char* names[4] = {"tau_cmd_u", "tau_cmd_v", "tau_cmd_w", "tau_cmd_r"};
   int col[4];
   for (int i = 0; i < 4; ++i)
-    col[i] = require_column(recorded, names[i], "the commanded wrench tau_cmd_u..tau_cmd_r of an episode log");
+    col[i] = require_column(recorded, names[i],
+                            "the commanded wrench tau_cmd_u..tau_cmd_r of an episode log");
   std::vector<Vec4> actions;
   actions.reserve(recorded.rows.empty() ? 0 : recorded.rows.size() - 1);
   for (std::size_t k = 1; k < recorded.rows.size(); ++k) {
     const auto& row = recorded.rows[k];
-    actions.emplace_back(row[static_cast<std::size_t>(col[0])], row[static_cast<std::size_t>(col[1])],
-                         row[static_cast<std::size_t>(col[2])], row[static_cast<std::size_t>(col[3])]);
+    actions.emplace_back(
+        row[static_cast<std::size_t>(col[0])], row[static_cast<std::size_t>(col[1])],
+        row[static_cast<std::size_t>(col[2])], row[static_cast<std::size_t>(col[3])]);
   }
   return actions;
 }
 
 ReplayResult replay_episode(AuvEnv& env, const Table& recorded, std::uint64_t seed,
-                            const std::vector<std::string>& buoy_names, bool through_contact, double tolerance) {
+                            const std::vector<std::string>& buoy_names, bool through_contact,
+                            double tolerance) {
   // Check the inputs before running anything.
   if (!(tolerance >= 0.0))
     throw ConfigError("tolerance: must be >= 0, got " + std::to_string(tolerance));
   const std::vector<Vec4> actions = recorded_actions(recorded);
-  if (recorded.rows.empty()) throw ConfigError("the episode has no rows; expected at least row 0 (the start)");
+  if (recorded.rows.empty())
+    throw ConfigError("the episode has no rows; expected at least row 0 (the start)");
   for (const auto& row : recorded.rows)
-    AUVPLAN_CHECK(row.size() == recorded.header.size(), "replay_episode: a row of " << row.size()
-                                                                                   << " values under a header of "
-                                                                                   << recorded.header.size());
+    AUVPLAN_CHECK(row.size() == recorded.header.size(),
+                  "replay_episode: a row of " << row.size() << " values under a header of "
+                                              << recorded.header.size());
 
   // Re-run the actions from the same reset.
   RolloutResult run = rollout(env, seed, actions, buoy_names, through_contact);
@@ -64,8 +68,9 @@ ReplayResult replay_episode(AuvEnv& env, const Table& recorded, std::uint64_t se
   const Table& replayed = r.log;
   std::vector<std::size_t> rec_col(replayed.header.size());
   for (std::size_t c = 0; c < replayed.header.size(); ++c)
-    rec_col[c] = static_cast<std::size_t>(require_column(
-        recorded, replayed.header[c], "every env signal of the episode log (recorded with another scenario?)"));
+    rec_col[c] = static_cast<std::size_t>(
+        require_column(recorded, replayed.header[c],
+                       "every env signal of the episode log (recorded with another scenario?)"));
 
   // Cell by cell, row-major, so "first" means the earliest step.
   const std::size_t rows = std::min(recorded.rows.size(), replayed.rows.size());

@@ -30,6 +30,7 @@ void describe(Visitor& v, rl::DdpgParams& p) {
   v.num("tau", p.tau);
   v.num("actor_lr", p.actor_lr);
   v.num("critic_lr", p.critic_lr);
+  v.num("reward_scale", p.reward_scale);
   v.num("max_grad_norm", p.max_grad_norm);
   v.i64("replay_capacity", p.replay_capacity);
   v.integer("warmup_episodes", p.warmup_episodes);

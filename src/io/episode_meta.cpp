@@ -27,8 +27,9 @@ void describe_meta(Visitor& v, EpisodeMeta& m) {
   v.text("format", format, Need::required);
   // A wrong format line means another kind of file; say so before anything else.
   if (format != kEpisodeMetaFormat)
-    v.fail("format", "is '" + format + "'; expected " + kEpisodeMetaFormat +
-                         " (the metadata auvplan simulate or evaluate writes beside an episode CSV)");
+    v.fail("format",
+           "is '" + format + "'; expected " + kEpisodeMetaFormat +
+               " (the metadata auvplan simulate or evaluate writes beside an episode CSV)");
   v.choice("source", m.source, kSources, Need::required);
   v.u64("seed", m.seed, Need::required);
   v.integer("max_steps", m.max_steps, Need::required);
@@ -36,9 +37,11 @@ void describe_meta(Visitor& v, EpisodeMeta& m) {
   v.boolean("through_contact", m.through_contact, Need::required);
   v.text("policy", m.policy);
   v.text("config", m.config_yaml, Need::required);
-  if (m.config_yaml.empty()) v.fail("config", "is empty; expected the resolved config as YAML text");
+  if (m.config_yaml.empty())
+    v.fail("config", "is empty; expected the resolved config as YAML text");
   v.text("scenario", m.scenario_yaml, Need::required);
-  if (m.scenario_yaml.empty()) v.fail("scenario", "is empty; expected the resolved scenario as YAML text");
+  if (m.scenario_yaml.empty())
+    v.fail("scenario", "is empty; expected the resolved scenario as YAML text");
 }
 
 /// A YAML double-quoted scalar: every byte below 0x20, '"', '\\' and DEL escaped.
@@ -96,7 +99,11 @@ void write_block(std::ostream& os, const std::string& key, const std::string& te
     leading_space = text[at] == ' ';
     break;
   }
-  os << key << ": |" << (leading_space ? "2" : "") << (trailing == 0 ? "-" : trailing > 1 ? "+" : "") << '\n';
+  os << key << ": |" << (leading_space ? "2" : "")
+     << (trailing == 0  ? "-"
+         : trailing > 1 ? "+"
+                        : "")
+     << '\n';
   // One output line per input line; empty lines stay empty (no trailing blanks).
   std::size_t begin = 0;
   while (begin < text.size()) {
@@ -113,7 +120,8 @@ void write_block(std::ostream& os, const std::string& key, const std::string& te
 
 std::string episode_meta_path(const std::string& csv_path) {
   const std::string ext = ".csv";
-  const bool has_ext = csv_path.size() > ext.size() && csv_path.compare(csv_path.size() - ext.size(), ext.size(), ext) == 0 &&
+  const bool has_ext = csv_path.size() > ext.size() &&
+                       csv_path.compare(csv_path.size() - ext.size(), ext.size(), ext) == 0 &&
                        csv_path[csv_path.size() - ext.size() - 1] != '/';
   return (has_ext ? csv_path.substr(0, csv_path.size() - ext.size()) : csv_path) + ".meta.yaml";
 }
@@ -121,14 +129,17 @@ std::string episode_meta_path(const std::string& csv_path) {
 std::string to_yaml(const EpisodeMeta& m) {
   // Refuse what the reader would refuse, so every written file loads.
   if (m.source != "simulate" && m.source != "evaluate")
-    throw ConfigError("episode metadata: source is '" + m.source + "'; expected simulate or evaluate");
+    throw ConfigError("episode metadata: source is '" + m.source +
+                      "'; expected simulate or evaluate");
   if (m.max_steps < 1)
-    throw ConfigError("episode metadata: max_steps must be >= 1, got " + std::to_string(m.max_steps));
+    throw ConfigError("episode metadata: max_steps must be >= 1, got " +
+                      std::to_string(m.max_steps));
   if (m.config_yaml.empty() || m.scenario_yaml.empty())
     throw ConfigError("episode metadata: the embedded config and scenario must not be empty");
 
   std::ostringstream os;
-  os << "# Written by auvplan " << m.source << ": what `auvplan replay` needs to re-run the episode\n"
+  os << "# Written by auvplan " << m.source
+     << ": what `auvplan replay` needs to re-run the episode\n"
      << "# in the CSV beside this file. config and scenario are the resolved files, verbatim.\n";
   os << "format: " << kEpisodeMetaFormat << '\n';
   os << "source: " << m.source << '\n';
@@ -141,7 +152,9 @@ std::string to_yaml(const EpisodeMeta& m) {
   return os.str();
 }
 
-void write_episode_meta(const std::string& path, const EpisodeMeta& m) { write_file_atomic(path, to_yaml(m)); }
+void write_episode_meta(const std::string& path, const EpisodeMeta& m) {
+  write_file_atomic(path, to_yaml(m));
+}
 
 EpisodeMeta parse_episode_meta(const std::string& yaml, const std::string& name) {
   detail::SourceMap map{name, {}};

@@ -80,7 +80,7 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }
 }  // namespace
 
-CsvTable read_csv(const std::string& path, bool allow_infinite) {
+CsvTable read_csv(const std::string& path, bool allow_infinite, bool allow_nan) {
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the file for reading; check the path");
   CsvTable t;
@@ -104,7 +104,7 @@ CsvTable read_csv(const std::string& path, bool allow_infinite) {
       double v = 0;
       const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
       const bool parsed = res.ec == std::errc() && res.ptr == s.data() + s.size();
-      if (!parsed || std::isnan(v) || (!allow_infinite && !std::isfinite(v)))
+      if (!parsed || (std::isnan(v) && !allow_nan) || (!allow_infinite && std::isinf(v)))
         throw ConfigError(path + ":" + std::to_string(lineno) + ": column '" + t.header[c] + "': '" + s +
                           "' is not a " + (allow_infinite ? "number" : "finite number"));
       row[c] = v;

@@ -59,6 +59,7 @@ Issues validate(const DdpgParams& p, const std::string& prefix) {
     s.add("actor_lr", "must be in (0, 1], got " + IssueSink::num(p.actor_lr));
   if (!(std::isfinite(p.critic_lr) && p.critic_lr > 0 && p.critic_lr <= 1))
     s.add("critic_lr", "must be in (0, 1], got " + IssueSink::num(p.critic_lr));
+  s.positive("reward_scale", p.reward_scale);
   s.non_negative("max_grad_norm", p.max_grad_norm);
   at_least(s, "replay_capacity", p.replay_capacity, 1);
   at_least(s, "warmup_episodes", p.warmup_episodes, 0);

@@ -195,7 +195,7 @@ Trainer::StepOutcomeKind Trainer::step_once(std::string& message) {
   const bool truncated =
       o.truncated || (train_.max_episode_steps > 0 && episode_step_ >= train_.max_episode_steps);
   if (!o.non_finite) {
-    replay_.add(obs_, action_, o.reward, next_obs_, o.terminated);
+    replay_.add(obs_, action_, ddpg_.reward_scale * o.reward, next_obs_, o.terminated);
     agent_.observe(next_obs_);
   }
   // 3. A block of gradient steps every update_every env steps (Algorithm 1 line 10).

@@ -138,7 +138,7 @@ void TrainingRun::write_curve() const {
 }
 
 void TrainingRun::restore_log() {
-  const Table old = io::read_csv(paths_.log, /*allow_infinite=*/true);
+  const Table old = io::read_csv(paths_.log, /*allow_infinite=*/true, /*allow_nan=*/true);
   if (old.header != log_.header)
     throw IoError(paths_.log + ": its columns are not those of a train log; cannot resume");
   const auto episodes = static_cast<std::size_t>(trainer_->episodes());

@@ -33,7 +33,8 @@ std::vector<double> column(const Table& log, std::size_t c) {
 
 Eigen::MatrixXd matrix(const Table& log, const std::vector<std::size_t>& columns) {
   if (columns.empty()) return {};
-  Eigen::MatrixXd m(static_cast<Eigen::Index>(log.rows.size()), static_cast<Eigen::Index>(columns.size()));
+  Eigen::MatrixXd m(static_cast<Eigen::Index>(log.rows.size()),
+                    static_cast<Eigen::Index>(columns.size()));
   for (std::size_t k = 0; k < log.rows.size(); ++k)
     for (std::size_t j = 0; j < columns.size(); ++j)
       m(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(j)) = log.rows[k][columns[j]];
@@ -45,11 +46,14 @@ Eigen::MatrixXd matrix(const Table& log, const std::vector<std::size_t>& columns
 EpisodeView episode_view(const Table& log, const EpisodeViewOptions& options) {
   for (std::size_t k = 0; k < log.rows.size(); ++k)
     if (log.rows[k].size() != log.header.size())
-      throw ConfigError("episode log: row " + std::to_string(k) + " has " + std::to_string(log.rows[k].size()) +
-                        " values; expected " + std::to_string(log.header.size()) + " as in the header");
+      throw ConfigError("episode log: row " + std::to_string(k) + " has " +
+                        std::to_string(log.rows[k].size()) + " values; expected " +
+                        std::to_string(log.header.size()) + " as in the header");
   const auto required = [&](const char* name) {
     const int c = log.column(name);
-    if (c < 0) throw ConfigError(std::string("episode log: column '") + name + "' is missing; expected t, x, y, z, psi");
+    if (c < 0)
+      throw ConfigError(std::string("episode log: column '") + name +
+                        "' is missing; expected t, x, y, z, psi");
     return column(log, static_cast<std::size_t>(c));
   };
 
@@ -64,7 +68,8 @@ EpisodeView episode_view(const Table& log, const EpisodeViewOptions& options) {
   v.snr_threshold_db = options.snr_threshold_db;
 
   // SNR per buoy and SNR_max.
-  const Group snr = columns_with_prefix(log, options.snr == EpisodeSnr::predicted ? "snr_pred_" : "snr_true_");
+  const Group snr =
+      columns_with_prefix(log, options.snr == EpisodeSnr::predicted ? "snr_pred_" : "snr_true_");
   v.snr_db = matrix(log, snr.columns);
   v.buoy_names = snr.names;
   if (const int c = log.column("snr_max"); c >= 0) {

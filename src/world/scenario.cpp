@@ -169,8 +169,8 @@ ScenarioParams paper_scenario() {
   s.buoys = {Vec3(5.0, 2.0, 0.0), Vec3(4.0, 7.5, 0.0), Vec3(10.0, 9.5, 0.0)};
   s.floor_z = -4.0;
   s.surface_z = 0.0;
-  s.bounds.min = Vec3(-1.0, -1.0, -4.0);
-  s.bounds.max = Vec3(11.0, 11.0, 0.0);
+  s.bounds.min = Vec3(-3.0, -3.0, -4.0);
+  s.bounds.max = Vec3(13.0, 13.0, 0.0);
   s.sensing_range = 5.0;
   // Columns are [x, y, rho, h] in the paper, read as standing on the floor.
   const auto column = [&](const char* name, double x, double y, double rho, double h) {

@@ -20,3 +20,8 @@ add_test(NAME cli.replay
   COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.cmake)
 set_tests_properties(cli.replay PROPERTIES LABELS unit TIMEOUT 300)
+
+add_test(NAME cli.train_evaluate
+  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/train_evaluate -P ${CMAKE_CURRENT_SOURCE_DIR}/train_evaluate_test.cmake)
+set_tests_properties(cli.train_evaluate PROPERTIES LABELS unit TIMEOUT 600)

@@ -6,17 +6,22 @@ file(MAKE_DIRECTORY ${WORK_DIR})
 set(EP ${WORK_DIR}/episodes/paper_sim.csv)
 set(META ${WORK_DIR}/episodes/paper_sim.meta.yaml)
 
-# Runs the CLI; checks the exit code and that `stream` (o or e) contains `expected`.
-function(expect name code stream expected)
-  execute_process(COMMAND ${CLI} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc EQUAL ${code})
-    message(FATAL_ERROR "${name}: exit code ${rc}, expected ${code}\n${o}\n${e}")
+# expect(name CODE c STREAM o|e EXPECT substrings... COMMAND args...): runs the CLI,
+# checks the exit code, that the stream contains every substring and, on failure,
+# that stderr is one line.
+function(expect name)
+  cmake_parse_arguments(PARSE_ARGV 1 A "" "CODE;STREAM" "EXPECT;COMMAND")
+  execute_process(COMMAND ${CLI} ${A_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL ${A_CODE})
+    message(FATAL_ERROR "${name}: exit code ${rc}, expected ${A_CODE}\n${o}\n${e}")
   endif()
-  string(FIND "${${stream}}" "${expected}" at)
-  if(at EQUAL -1)
-    message(FATAL_ERROR "${name}: the output does not mention '${expected}':\nstdout: ${o}\nstderr: ${e}")
-  endif()
-  if(NOT code EQUAL 0)
+  foreach(want IN LISTS A_EXPECT)
+    string(FIND "${${A_STREAM}}" "${want}" at)
+    if(at EQUAL -1)
+      message(FATAL_ERROR "${name}: the output does not mention '${want}':\nstdout: ${o}\nstderr: ${e}")
+    endif()
+  endforeach()
+  if(NOT A_CODE EQUAL 0)
     string(STRIP "${e}" e1)
     string(FIND "${e1}" "\n" nl)
     if(NOT nl EQUAL -1)
@@ -27,7 +32,7 @@ function(expect name code stream expected)
 endfunction()
 
 # Simulate writes the metadata beside the CSV.
-expect(simulate 0 o "paper_sim.meta.yaml" simulate --config ${SOURCE_DIR}/configs/paper.yaml
+expect(simulate CODE 0 STREAM o EXPECT "paper_sim.meta.yaml" COMMAND simulate --config ${SOURCE_DIR}/configs/paper.yaml
   --scenario ${SOURCE_DIR}/configs/scenarios/paper_sim.yaml
   --actions ${SOURCE_DIR}/configs/actions/paper_sim_demo.csv --out ${EP})
 if(NOT EXISTS ${META})
@@ -36,8 +41,8 @@ endif()
 
 # It replays exactly, and draws the Fig. 9 page into a folder that does not exist yet.
 set(PNG ${WORK_DIR}/figures/new/paper_sim.png)
-expect(replay 0 o "ended by reached_target; largest deviation 0; reproduces; wrote ${PNG}"
-  replay --episode ${EP} --png ${PNG})
+expect(replay CODE 0 STREAM o EXPECT "ended by reached_target; largest deviation 0; reproduces; wrote ${PNG}"
+  COMMAND replay --episode ${EP} --png ${PNG})
 file(SIZE ${PNG} png_size)
 file(READ ${PNG} magic LIMIT 8 HEX)
 if(png_size LESS 10000 OR NOT magic STREQUAL "89504e470d0a1a0a")
@@ -50,8 +55,9 @@ list(SUBLIST lines 0 22 head)
 list(JOIN head "\n" text)
 file(WRITE ${WORK_DIR}/prefix.csv "${text}\n")
 configure_file(${META} ${WORK_DIR}/prefix.meta.yaml COPYONLY)
-expect(prefix_video 0 o "replay: 20 steps, ended by the last action; largest deviation 0; reproduces; wrote"
-  replay --episode ${WORK_DIR}/prefix.csv --video ${WORK_DIR}/video/prefix.avi)
+expect(prefix_video CODE 0 STREAM o
+  EXPECT "replay: 20 steps, ended by the last action; largest deviation 0; reproduces; wrote"
+  COMMAND replay --episode ${WORK_DIR}/prefix.csv --video ${WORK_DIR}/video/prefix.avi)
 if(NOT EXISTS ${WORK_DIR}/video/prefix.avi)
   message(FATAL_ERROR "no video written")
 endif()
@@ -72,21 +78,22 @@ list(INSERT lines 6 "${row5}")
 list(JOIN lines "\n" text)
 file(WRITE ${WORK_DIR}/tampered.csv "${text}\n")
 configure_file(${META} ${WORK_DIR}/tampered.meta.yaml COPYONLY)
-expect(tampered 1 e "does not reproduce: largest deviation" replay --episode ${WORK_DIR}/tampered.csv)
-expect(tampered_where 1 e "in x at row 5 (tolerance 1e-09)" replay --episode ${WORK_DIR}/tampered.csv)
+expect(tampered CODE 1 STREAM e EXPECT "tampered.csv: does not reproduce: largest deviation "
+  "in x at row 5 (tolerance 1e-09)" COMMAND replay --episode ${WORK_DIR}/tampered.csv)
 
 # No metadata beside the CSV: bad input, naming the file it looked for.
 configure_file(${EP} ${WORK_DIR}/lonely.csv COPYONLY)
-expect(missing_meta 2 e "lonely.meta.yaml: no such file" replay --episode ${WORK_DIR}/lonely.csv)
+expect(missing_meta CODE 2 STREAM e EXPECT "lonely.meta.yaml: no such file" COMMAND replay --episode ${WORK_DIR}/lonely.csv)
 
 # A broken format line: bad input at its file:line:col.
 file(READ ${META} meta)
 string(REPLACE "format: auvplan-episode/1" "format: auvplan-episode/x" meta "${meta}")
 file(WRITE ${WORK_DIR}/broken.meta.yaml "${meta}")
-expect(broken_meta 2 e "broken.meta.yaml:3:9: format: is 'auvplan-episode/x'; expected auvplan-episode/1"
-  replay --episode ${EP} --meta ${WORK_DIR}/broken.meta.yaml)
+expect(broken_meta CODE 2 STREAM e
+  EXPECT "broken.meta.yaml:3:9: format: is 'auvplan-episode/x'; expected auvplan-episode/1"
+  COMMAND replay --episode ${EP} --meta ${WORK_DIR}/broken.meta.yaml)
 
 # Bad flags.
-expect(bad_tolerance 2 e "--tolerance: must be >= 0" replay --episode ${EP} --tolerance -1)
-expect(bad_video 2 e "expected .mp4 or .avi" replay --episode ${EP} --video ${WORK_DIR}/v.gif)
-expect(missing_csv 2 e "no/such.csv" replay --episode ${WORK_DIR}/no/such.csv --meta ${META})
+expect(bad_tolerance CODE 2 STREAM e EXPECT "--tolerance: must be >= 0" COMMAND replay --episode ${EP} --tolerance -1)
+expect(bad_video CODE 2 STREAM e EXPECT "expected .mp4 or .avi" COMMAND replay --episode ${EP} --video ${WORK_DIR}/v.gif)
+expect(missing_csv CODE 2 STREAM e EXPECT "no/such.csv" COMMAND replay --episode ${WORK_DIR}/no/such.csv --meta ${META})

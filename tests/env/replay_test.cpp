@@ -21,13 +21,16 @@ constexpr double kTolerance = 1e-9;
 constexpr std::uint64_t kSeed = 5;
 const std::vector<std::string> kBuoys = {"B1", "B2", "B3"};
 
-AuvEnv make_env() { return AuvEnv(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, EnvParams{}); }
+AuvEnv make_env() {
+  return AuvEnv(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, EnvParams{});
+}
 
 /// Climb, turn and surge: 60 steps that pass near obstacles (finite and
 /// infinite clearances both appear) without touching one.
 std::vector<Vec4> actions() {
   std::vector<Vec4> a;
-  for (int k = 0; k < 60; ++k) a.emplace_back(k < 20 ? 0.0 : 30.0, 0.0, k < 30 ? 40.0 : 0.0, k < 20 ? 8.0 : 0.0);
+  for (int k = 0; k < 60; ++k)
+    a.emplace_back(k < 20 ? 0.0 : 30.0, 0.0, k < 30 ? 40.0 : 0.0, k < 20 ? 8.0 : 0.0);
   return a;
 }
 
@@ -38,7 +41,8 @@ std::vector<Vec4> into_c2() { return std::vector<Vec4>(100, Vec4(40.0, 0.0, 0.0,
 class Replay : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(AUVPLAN_TEST_TMP) / "replay" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::path(AUVPLAN_TEST_TMP) / "replay" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     io::make_directories(dir_.string());
   }
@@ -108,7 +112,8 @@ TEST_F(Replay, APerturbedValueIsFoundAtItsRowAndColumn) {
 
 TEST_F(Replay, ANanCellIsAnInfiniteDeviation) {
   Table t = recorded(actions());
-  t.rows[7][static_cast<std::size_t>(t.column("reward"))] = std::numeric_limits<double>::quiet_NaN();
+  t.rows[7][static_cast<std::size_t>(t.column("reward"))] =
+      std::numeric_limits<double>::quiet_NaN();
   const ReplayResult r = replay(t);
   EXPECT_EQ(r.max_deviation, kInf);
   EXPECT_EQ(r.worst_column, "reward");

@@ -22,7 +22,8 @@ const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
 class EpisodeMetaFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(AUVPLAN_TEST_TMP) / "episode_meta" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    dir_ = fs::path(AUVPLAN_TEST_TMP) / "episode_meta" /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir_);
     make_directories(dir_.string());
   }
@@ -96,7 +97,8 @@ TEST_F(EpisodeMetaFiles, ResolvedConfigAndScenarioSurviveTheRoundTrip) {
   std::stringstream text;
   text << in.rdbuf();
   EXPECT_THAT(text.str(), HasSubstr("\nformat: auvplan-episode/1\n"));
-  EXPECT_THAT(text.str(), HasSubstr("\nconfig: |\n  scenario: \"\"\n  seed: 1\n  vehicle:\n    m_u: 11.5\n"));
+  EXPECT_THAT(text.str(),
+              HasSubstr("\nconfig: |\n  scenario: \"\"\n  seed: 1\n  vehicle:\n    m_u: 11.5\n"));
   EXPECT_THAT(text.str(), HasSubstr("\nscenario: |\n  name: paper_sim\n"));
   // Nothing is left beside it.
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), {}), 1);
@@ -115,7 +117,8 @@ TEST(EpisodeMeta, EveryShippedFileAndTheDefaultsRoundTrip) {
     EXPECT_EQ(back.policy, m.policy) << name;
     EXPECT_EQ(back.source, "evaluate") << name;
     EXPECT_FALSE(back.through_contact) << name;
-    EXPECT_EQ(to_yaml(parse_scenario(back.scenario_yaml, "m.yaml:scenario")), m.scenario_yaml) << name;
+    EXPECT_EQ(to_yaml(parse_scenario(back.scenario_yaml, "m.yaml:scenario")), m.scenario_yaml)
+        << name;
     EXPECT_EQ(to_yaml(parse_config(back.config_yaml, "m.yaml:config")), m.config_yaml) << name;
   }
 }
@@ -123,10 +126,20 @@ TEST(EpisodeMeta, EveryShippedFileAndTheDefaultsRoundTrip) {
 TEST(EpisodeMeta, EmbeddedTextsReadBackByteForByte) {
   // Trailing newlines (none, one, several), leading blanks and indentation,
   // tabs, trailing spaces, quotes, and control characters (quoted fallback).
-  const std::vector<std::string> texts = {
-      "a: 1",          "a: 1\n",           "a: 1\n\n\n",           "  a: 1\n  b: 2\n", "\n\n  a: 1\n",
-      "a:\tb\n",       "a: 1   \nb: 2\n",  "a: \"q\" \\ 'x'\n",    "a: 1\r\nb: 2\r\n", "a: |\n  x\n\n  y\n",
-      "# comment\n",   "a: 1\n   \nb: 2\n", " \n x: 1\n",           "\xc3\xa9t\xc3\xa9: 1\n"};
+  const std::vector<std::string> texts = {"a: 1",
+                                          "a: 1\n",
+                                          "a: 1\n\n\n",
+                                          "  a: 1\n  b: 2\n",
+                                          "\n\n  a: 1\n",
+                                          "a:\tb\n",
+                                          "a: 1   \nb: 2\n",
+                                          "a: \"q\" \\ 'x'\n",
+                                          "a: 1\r\nb: 2\r\n",
+                                          "a: |\n  x\n\n  y\n",
+                                          "# comment\n",
+                                          "a: 1\n   \nb: 2\n",
+                                          " \n x: 1\n",
+                                          "\xc3\xa9t\xc3\xa9: 1\n"};
   for (const std::string& t : texts) {
     EpisodeMeta m = paper_meta();
     m.config_yaml = t;
@@ -141,20 +154,28 @@ TEST(EpisodeMeta, EmbeddedTextsReadBackByteForByte) {
 
 TEST(EpisodeMeta, BadFilesNameFileLineKeyAndExpectation) {
   EXPECT_EQ(meta_error(variant("format: auvplan-episode/1", "format: auvplan-episode/2")),
-            "m.yaml:3:9: format: is 'auvplan-episode/2'; expected auvplan-episode/1 (the metadata auvplan "
+            "m.yaml:3:9: format: is 'auvplan-episode/2'; expected auvplan-episode/1 (the metadata "
+            "auvplan "
             "simulate or evaluate writes beside an episode CSV)");
-  EXPECT_THAT(meta_error(variant("format: auvplan-episode/1\n", "")), HasSubstr("m.yaml:1:1: format: is missing"));
+  // Missing keys are placed at the mapping that lacks them (line 3, after the comments).
+  EXPECT_THAT(meta_error(variant("format: auvplan-episode/1\n", "")),
+              HasSubstr("m.yaml:3:1: format: is missing"));
   EXPECT_THAT(meta_error(variant("seed: 42\n", "")), HasSubstr("seed: is missing"));
-  EXPECT_THAT(meta_error(variant("seed: 42", "seed: -3")), HasSubstr("m.yaml:5:7: seed: is '-3'; expected a non-negative"));
+  EXPECT_THAT(meta_error(variant("seed: 42", "seed: -3")),
+              HasSubstr("m.yaml:5:7: seed: is '-3'; expected a non-negative"));
   EXPECT_THAT(meta_error(variant("max_steps: 340", "max_steps: many")),
               HasSubstr("m.yaml:6:12: max_steps: is 'many'; expected a whole number"));
-  EXPECT_THAT(meta_error(variant("max_steps: 340", "max_steps: 0")), HasSubstr("m.yaml:6:12: max_steps: must be >= 1, got 0"));
-  EXPECT_THAT(meta_error(variant("source: simulate", "source: train")),
-              HasSubstr("m.yaml:4:9: source: unknown value 'train'; expected one of simulate, evaluate"));
+  EXPECT_THAT(meta_error(variant("max_steps: 340", "max_steps: 0")),
+              HasSubstr("m.yaml:6:12: max_steps: must be >= 1, got 0"));
+  EXPECT_THAT(
+      meta_error(variant("source: simulate", "source: train")),
+      HasSubstr("m.yaml:4:9: source: unknown value 'train'; expected one of simulate, evaluate"));
   EXPECT_THAT(meta_error(variant("through_contact: true", "through_contact: maybe")),
               HasSubstr("through_contact: is 'maybe'; expected true or false"));
-  EXPECT_THAT(meta_error(variant("policy:", "polcy:")), HasSubstr("polcy: unknown key; did you mean 'policy'?"));
-  EXPECT_THAT(meta_error(variant("config: |", "config: \"\"\nold_config: |")), HasSubstr("config: is empty"));
+  EXPECT_THAT(meta_error(variant("policy:", "polcy:")),
+              HasSubstr("polcy: unknown key; did you mean 'policy'?"));
+  EXPECT_THAT(meta_error(variant("config: |", "config: \"\"\nold_config: |")),
+              HasSubstr("config: is empty"));
   EXPECT_THAT(meta_error("seed: [1\n"), HasSubstr("m.yaml:2:1: YAML syntax error"));
   EXPECT_THAT(meta_error("- a\n- b\n"), HasSubstr("expected a mapping"));
   // A config file passed as metadata.

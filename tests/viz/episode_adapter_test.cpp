@@ -20,17 +20,21 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// obstacles (plus a policy output), in its column order.
 Table sample_log(int n = 40) {
   Table t;
-  t.header = {"k",         "t",           "x",           "y",           "z",           "psi",
-              "u",         "tau_cmd_u",   "tau_u",       "tau_v",       "tau_w",       "tau_r",
-              "min_clearance", "snr_true_B1", "snr_true_B2", "snr_pred_B1", "snr_pred_B2", "snr_max",
-              "theta_h_S1", "clearance_S1", "clearance_C1", "reward",      "end",         "policy_raw_0"};
+  // clang-format off
+  t.header = {"k", "t", "x", "y", "z", "psi", "u", "tau_cmd_u", "tau_u", "tau_v", "tau_w", "tau_r",
+              "min_clearance", "snr_true_B1", "snr_true_B2", "snr_pred_B1", "snr_pred_B2",
+              "snr_max", "theta_h_S1", "clearance_S1", "clearance_C1", "reward", "end",
+              "policy_raw_0"};
   for (int k = 0; k < n; ++k) {
     const double s = 0.1 * k;
     const double c1 = k < n / 2 ? kInf : 3.0 - 0.05 * k;
-    t.rows.push_back({static_cast<double>(k), s,       s,         0.5 * s,   -3 + 0.05 * s, 0.01 * k, 0.2,       1.0 * k,
-                      10 + s,    -s,      2.0,       0.1,       1.5,           30 - s,   28 - s,    31 - s,
-                      27 - s,    31 - s,  0.0,       2.0 - 0.01 * k, c1,       -0.1,     0.0,       0.5});
+    t.rows.push_back({static_cast<double>(k), s, s, 0.5 * s, -3 + 0.05 * s, 0.01 * k, 0.2, 1.0 * k,
+                      10 + s, -s, 2.0, 0.1,
+                      1.5, 30 - s, 28 - s, 31 - s, 27 - s,
+                      31 - s, 0.0, 2.0 - 0.01 * k, c1, -0.1, 0.0,
+                      0.5});
   }
+  // clang-format on
   return t;
 }
 

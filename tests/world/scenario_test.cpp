@@ -82,7 +82,7 @@ TEST(ValidateScenario, EachClassOfErrorHasItsPath) {
       {"empty bounds", [](ScenarioParams& s) { s.bounds.min.x() = 20.0; }, "bounds.min[0]"},
       {"bounds below floor", [](ScenarioParams& s) { s.bounds.min.z() = -5.0; }, "bounds.min[2]"},
       {"bounds above surface", [](ScenarioParams& s) { s.bounds.max.z() = 1.0; }, "bounds.max[2]"},
-      {"start out of bounds", [](ScenarioParams& s) { s.start.eta.x() = -3.0; }, "start.eta"},
+      {"start out of bounds", [](ScenarioParams& s) { s.start.eta.x() = -5.0; }, "start.eta"},
       {"target out of bounds", [](ScenarioParams& s) { s.target.position.y() = 12.0; },
        "target.position"},
       {"start non-finite", [](ScenarioParams& s) { s.start.nu[2] = std::nan(""); }, "start.nu[2]"},

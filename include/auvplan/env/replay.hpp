@@ -47,7 +47,8 @@ struct ReplayResult {
 /// or any column of the replayed log (e.g. a recording of another scenario), when
 /// it has no rows, or when `tolerance` is negative or NaN.
 ReplayResult replay_episode(AuvEnv& env, const Table& recorded, std::uint64_t seed,
-                            const std::vector<std::string>& buoy_names, bool through_contact, double tolerance);
+                            const std::vector<std::string>& buoy_names, bool through_contact,
+                            double tolerance);
 
 /// The commanded wrenches of rows 1..n-1 of an episode log, in order (n-1 entries).
 /// Throws ConfigError naming a missing tau_cmd_* column.

@@ -27,14 +27,14 @@ namespace auvplan::io {
 
 /// What an episode CSV needs to be re-run step for step.
 struct EpisodeMeta {
-  std::string source;         // "simulate" | "evaluate": the command that wrote the episode
-  std::uint64_t seed = 1;     // env reset seed of the episode
-  int max_steps = 800;        // env step limit in force (EnvParams::max_steps), >= 1
+  std::string source;            // "simulate" | "evaluate": the command that wrote the episode
+  std::uint64_t seed = 1;        // env reset seed of the episode
+  int max_steps = 800;           // env step limit in force (EnvParams::max_steps), >= 1
   bool through_contact = false;  // the rollout ignored collisions and bounds (simulate's flag)
-  std::string policy;         // informational: policy file the actions came from ("" for simulate)
-  std::string config_yaml;    // the resolved config, io::to_yaml(RunConfig), complete text;
-                              // its `scenario:` key is not used (scenario_yaml is the scenario)
-  std::string scenario_yaml;  // the resolved scenario, io::to_yaml(ScenarioFile), complete text
+  std::string policy;            // informational: policy file of the actions ("" for simulate)
+  std::string config_yaml;       // the resolved config, io::to_yaml(RunConfig), complete text;
+                                 // its `scenario:` key is not used (scenario_yaml is the scenario)
+  std::string scenario_yaml;     // the resolved scenario, io::to_yaml(ScenarioFile), complete text
 };
 
 /// The version tag of the format above.

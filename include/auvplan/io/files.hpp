@@ -43,9 +43,10 @@ void make_parent_directories(const std::string& file_path);
 using CsvTable = Table;
 
 /// Reads a numeric CSV with a header. Every row must have the header's width and
-/// only numbers, finite unless `allow_infinite` ("inf", "-inf"; never NaN);
-/// errors name the file, line and column (ConfigError).
-CsvTable read_csv(const std::string& path, bool allow_infinite = false);
+/// only numbers, finite unless `allow_infinite` ("inf", "-inf") and not NaN unless
+/// `allow_nan` ("nan": a train log's loss before the first update); errors name the
+/// file, line and column (ConfigError).
+CsvTable read_csv(const std::string& path, bool allow_infinite = false, bool allow_nan = false);
 
 /// Path of `relative` interpreted against the folder holding `base_file`
 /// (absolute paths are returned unchanged).

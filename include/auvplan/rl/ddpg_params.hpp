@@ -52,6 +52,10 @@ struct DdpgParams {
   double tau = 0.005;       // rho of (32)-(33), soft-update rate, in [0, 1] (0 freezes the targets)
   double actor_lr = 1e-3;   // gamma_2 of (31), Adam step size, in (0, 1]
   double critic_lr = 1e-3;  // gamma_1 of (28), Adam step size, in (0, 1]
+  // The memory pool stores reward_scale * r. Scaling every reward by one positive
+  // constant leaves the optimal policy unchanged and keeps Q in a range where Adam's
+  // default step sizes work (the AUV's returns run to -10^3). Logs show unscaled returns.
+  double reward_scale = 1.0;  // > 0
   double max_grad_norm = 0;  // clip each network's gradient to this global L2 norm, >= 0; 0 = off
   std::int64_t replay_capacity = 1'000'000;  // memory-pool size in transitions, >= 1
 

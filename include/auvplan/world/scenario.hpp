@@ -67,7 +67,7 @@ Issues validate(const ScenarioParams& scenario);
 /// The simulation scenario of Section IV: start [0, 0, -3], target [10, 9.5, -1],
 /// buoys [5, 2, 0], [4, 7.5, 0], [10, 9.5, 0], spheres S1, S2 and columns C1..C5
 /// (given as [x, y, rho, h], standing on floor_z = -4), sensing range 5 m, default
-/// hull, bounds [-1, 11] x [-1, 11] x [-4, 0]. The bounds and floor are our
+/// hull, bounds [-3, 13] x [-3, 13] x [-4, 0]. The bounds and floor are our
 /// choice; the paper does not state them.
 ScenarioParams paper_scenario();
 
