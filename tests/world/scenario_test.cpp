@@ -83,7 +83,7 @@ TEST(ValidateScenario, EachClassOfErrorHasItsPath) {
       {"bounds below floor", [](ScenarioParams& s) { s.bounds.min.z() = -5.0; }, "bounds.min[2]"},
       {"bounds above surface", [](ScenarioParams& s) { s.bounds.max.z() = 1.0; }, "bounds.max[2]"},
       {"start out of bounds", [](ScenarioParams& s) { s.start.eta.x() = -5.0; }, "start.eta"},
-      {"target out of bounds", [](ScenarioParams& s) { s.target.position.y() = 12.0; },
+      {"target out of bounds", [](ScenarioParams& s) { s.target.position.y() = 14.0; },
        "target.position"},
       {"start non-finite", [](ScenarioParams& s) { s.start.nu[2] = std::nan(""); }, "start.nu[2]"},
       {"target tolerance", [](ScenarioParams& s) { s.target.tolerance = 0.0; }, "target.tolerance"},

@@ -43,6 +43,8 @@ struct ReplayResult {
 /// sat*, clearances, snr_*, parallaxes, sonar_range, reward*, end. Extra recorded
 /// columns (e.g. a policy's raw outputs) are not env signals and are skipped.
 ///
+/// A prefix of an episode (its first rows) reproduces too: its actions simply run out there.
+///
 /// Throws ConfigError naming the column when `recorded` lacks a tau_cmd_* column
 /// or any column of the replayed log (e.g. a recording of another scenario), when
 /// it has no rows, or when `tolerance` is negative or NaN.
