@@ -25,6 +25,8 @@ void describe(Visitor& v, rl::DdpgParams& p) {
   // A hidden layer's activation; linear would collapse the network to one layer.
   v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh}, nn::to_string);
   v.num("final_layer_init", p.final_layer_init);
+  v.boolean("twin_critics", p.twin_critics);
+  v.integer("policy_delay", p.policy_delay);
   v.integer("batch_size", p.batch_size);
   v.num("gamma", p.gamma);
   v.num("tau", p.tau);

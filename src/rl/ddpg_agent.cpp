@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <type_traits>
 
@@ -24,6 +25,7 @@ constexpr const char* kEndTag = "AUVDGEND";
 constexpr std::uint64_t kActorInitStream = 1;
 constexpr std::uint64_t kCriticInitStream = 2;
 constexpr std::uint64_t kNoiseStream = 3;
+constexpr std::uint64_t kCritic2InitStream = 4;
 
 nn::MlpSpec make_spec(int input, const std::vector<int>& hidden, int output,
                       nn::Activation hidden_act, nn::Activation output_act, double final_init) {
@@ -130,6 +132,13 @@ DdpgAgentT<T>::DdpgAgentT(const DdpgParams& params, int observation_size,
       nn::AdamT<T>(adam_params(params_.actor_lr, params_.max_grad_norm), actor_.num_parameters());
   critic_opt_ =
       nn::AdamT<T>(adam_params(params_.critic_lr, params_.max_grad_norm), critic_.num_parameters());
+  if (params_.twin_critics) {
+    Rng critic2_rng = Rng::derived(params_.seed, kCritic2InitStream);
+    critic2_ = Net(critic_spec, critic2_rng);
+    critic2_target_ = critic2_;
+    critic2_opt_ = nn::AdamT<T>(adam_params(params_.critic_lr, params_.max_grad_norm),
+                                critic2_.num_parameters());
+  }
   // Noise lives in actor units, where the box is [-1, 1] in every dimension.
   noise_ = make_exploration_noise(params_.noise, Eigen::VectorXd::Ones(act_dim_),
                                   Rng::derived(params_.seed, kNoiseStream).next_u64());
@@ -150,6 +159,7 @@ template <class T>
 void DdpgAgentT<T>::ensure_batch(Index b) {
   if (b == batch_) return;
   y_.resize(1, b);
+  q_next_.resize(1, b);
   dq_.resize(1, b);
   da_.resize(act_dim_, b);
   // dL_pi/dQ_j = -1/B for every column: the gradient of -mean Q.
@@ -245,33 +255,43 @@ void DdpgAgentT<T>::targets_pass() noexcept {
   wa_.prepare(actor_target_, B);
   normalizer_.normalize(Eigen::Map<const Mat>(s2_, obs_dim_, B), wa_.input());
   actor_target_.forward(wa_);
-  // q' = Q'([n(s'); a']): n(s') is copied from the actor's input, not recomputed.
-  wc_.prepare(critic_target_, B);
-  typename Net::MatMap in = wc_.input();
-  in.topRows(obs_dim_) = wa_.input();
-  in.bottomRows(act_dim_) = wa_.output();
-  critic_target_.forward(wc_);
+  // q' = Q'([n(s'); a']), with twin critics the smaller of the two targets' values.
+  target_q(critic_target_);
+  q_next_ = wc_.output();
+  if (params_.twin_critics) {
+    target_q(critic2_target_);
+    q_next_ = q_next_.cwiseMin(wc_.output());
+  }
   // y = r + gamma (1 - d) q'   (26); d = 1 only for terminated transitions.
   const T gamma = static_cast<T>(params_.gamma);
-  const typename Net::ConstMatMap q2 = wc_.output();
-  for (Index j = 0; j < B; ++j) y_(0, j) = r_[j] + gamma * (T(1) - d_[j]) * q2(0, j);
+  for (Index j = 0; j < B; ++j) y_(0, j) = r_[j] + gamma * (T(1) - d_[j]) * q_next_(0, j);
 }
 
 template <class T>
-double DdpgAgentT<T>::critic_pass(Vec* grad) noexcept {
+void DdpgAgentT<T>::target_q(const Net& critic_target) noexcept {
+  // n(s') is copied from the actor workspace's input, not recomputed.
+  wc_.prepare(critic_target, batch_);
+  typename Net::MatMap in = wc_.input();
+  in.topRows(obs_dim_) = wa_.input();
+  in.bottomRows(act_dim_) = wa_.output();
+  critic_target.forward(wc_);
+}
+
+template <class T>
+double DdpgAgentT<T>::critic_pass(const Net& critic, Vec* grad) noexcept {
   const Index B = batch_;
   // Q(n(s), u) with u = (a - c) ./ h, the stored env-unit action in actor units.
-  wc_.prepare(critic_, B);
+  wc_.prepare(critic, B);
   typename Net::MatMap in = wc_.input();
   normalizer_.normalize(Eigen::Map<const Mat>(s_, obs_dim_, B), in.topRows(obs_dim_));
   for (Index j = 0; j < B; ++j)
     for (Index i = 0; i < act_dim_; ++i)
       in(obs_dim_ + i, j) = (a_[j * act_dim_ + i] - center_t_[i]) * inv_half_t_[i];
-  critic_.forward(wc_);
+  critic.forward(wc_);
   q_mean_ = static_cast<double>(wc_.output().sum()) / static_cast<double>(B);
   // L_Q = mean (Q - y)^2 and dL_Q/dQ = 2 (Q - y) / B   (25), (27).
   const double loss = nn::mse_loss(wc_.output(), y_, &dq_);
-  if (grad != nullptr) critic_.backward(dq_, wc_, grad, nullptr);
+  if (grad != nullptr) critic.backward(dq_, wc_, grad, nullptr);
   return loss;
 }
 
@@ -305,14 +325,34 @@ DdpgUpdateResult DdpgAgentT<T>::update(const Batch& batch) noexcept {
   const double rho = params_.tau;
   // Critic: targets (26), loss and gradient (25)-(27), Adam (28) fused with (32).
   targets_pass();
-  result.critic_loss = critic_pass(&g_critic_);
+  result.critic_loss = critic_pass(critic_, &g_critic_);
   result.q_mean = q_mean_;
   if (!std::isfinite(result.critic_loss) || !std::isfinite(result.q_mean)) {
     result.status = UpdateStatus::non_finite;
     return result;
   }
-  const nn::AdamStepResult cs = critic_opt_.step_and_soft_update(
-      critic_.mutable_parameters(), g_critic_, critic_target_.mutable_parameters(), rho);
+  if (params_.twin_critics) {
+    // The second critic regresses to the same y; its gradient reuses g_critic_ after
+    // the first critic's step has consumed it.
+    const nn::AdamStepResult cs1 = critic_opt_.step_and_soft_update(
+        critic_.mutable_parameters(), g_critic_, critic_target_.mutable_parameters(), rho);
+    const double loss2 = critic_pass(critic2_, &g_critic_);
+    if (!std::isfinite(loss2) || !std::isfinite(cs1.grad_norm)) {
+      result.status = UpdateStatus::non_finite;
+      return result;
+    }
+  }
+  nn::AdamT<T>& last_opt = params_.twin_critics ? critic2_opt_ : critic_opt_;
+  Net& last_critic = params_.twin_critics ? critic2_ : critic_;
+  Net& last_target = params_.twin_critics ? critic2_target_ : critic_target_;
+  const nn::AdamStepResult cs = last_opt.step_and_soft_update(
+      last_critic.mutable_parameters(), g_critic_, last_target.mutable_parameters(), rho);
+  ++gradient_steps_;
+  if (gradient_steps_ % params_.policy_delay != 0) {
+    if (!std::isfinite(cs.grad_norm)) result.status = UpdateStatus::non_finite;
+    result.actor_loss = std::numeric_limits<double>::quiet_NaN();
+    return result;
+  }
   // Actor: loss and gradient (29)-(30) on the updated critic, Adam (31) fused with (33).
   result.actor_loss = actor_pass(&g_actor_);
   if (!std::isfinite(result.actor_loss) || !std::isfinite(cs.grad_norm)) {
@@ -339,7 +379,7 @@ template <class T>
 double DdpgAgentT<T>::critic_loss_and_gradient(const Batch& batch, Vec* grad) noexcept {
   bind_batch(batch);
   targets_pass();
-  return critic_pass(grad);
+  return critic_pass(critic_, grad);
 }
 
 template <class T>
@@ -353,7 +393,8 @@ double DdpgAgentT<T>::actor_loss_and_gradient(const Batch& batch, Vec* grad) noe
 template <class T>
 bool DdpgAgentT<T>::parameters_finite() const noexcept {
   return actor_.parameters().allFinite() && critic_.parameters().allFinite() &&
-         actor_target_.parameters().allFinite() && critic_target_.parameters().allFinite();
+         actor_target_.parameters().allFinite() && critic_target_.parameters().allFinite() &&
+         critic2_.parameters().allFinite() && critic2_target_.parameters().allFinite();
 }
 
 template <class T>
@@ -379,6 +420,12 @@ void DdpgAgentT<T>::save(std::ostream& out) const {
   critic_target_.save(out);
   save_adam(out, actor_opt_);
   save_adam(out, critic_opt_);
+  if (params_.twin_critics) {
+    critic2_.save(out);
+    critic2_target_.save(out);
+    save_adam(out, critic2_opt_);
+  }
+  detail::write_pod<std::int64_t>(out, gradient_steps_);
   normalizer_.save(out);
   noise_->save(out);
   detail::write_tag(out, kEndTag);
@@ -403,6 +450,12 @@ void DdpgAgentT<T>::load(std::istream& in) {
   load_net(in, critic_target_, "target critic");
   load_adam(in, actor_opt_, "actor");
   load_adam(in, critic_opt_, "critic");
+  if (params_.twin_critics) {
+    load_net(in, critic2_, "second critic");
+    load_net(in, critic2_target_, "second target critic");
+    load_adam(in, critic2_opt_, "second critic");
+  }
+  gradient_steps_ = detail::read_pod<std::int64_t>(in, kOwner, "gradient step count");
   normalizer_.load(in);
   noise_->load(in);
   detail::expect_tag(in, kEndTag, kOwner);

@@ -174,6 +174,7 @@ void Trainer::begin_episode() {
   episode_return_ = 0.0;
   episode_updates_ = 0;
   sum_critic_ = sum_actor_ = sum_q_ = 0.0;
+  episode_actor_updates_ = 0;
 }
 
 Trainer::StepOutcomeKind Trainer::step_once(std::string& message) {
@@ -216,7 +217,11 @@ Trainer::StepOutcomeKind Trainer::step_once(std::string& message) {
         return StepOutcomeKind::non_finite;
       }
       sum_critic_ += r.critic_loss;
-      sum_actor_ += r.actor_loss;
+      // With ddpg.policy_delay > 1 some steps run no actor step (actor loss NaN).
+      if (!std::isnan(r.actor_loss)) {
+        sum_actor_ += r.actor_loss;
+        ++episode_actor_updates_;
+      }
       sum_q_ += r.q_mean;
     }
   }
@@ -238,7 +243,8 @@ void Trainer::end_episode(bool terminated, bool truncated, bool non_finite) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double n = static_cast<double>(episode_updates_);
   st.mean_critic_loss = episode_updates_ > 0 ? sum_critic_ / n : nan;
-  st.mean_actor_loss = episode_updates_ > 0 ? sum_actor_ / n : nan;
+  st.mean_actor_loss =
+      episode_actor_updates_ > 0 ? sum_actor_ / static_cast<double>(episode_actor_updates_) : nan;
   st.mean_q = episode_updates_ > 0 ? sum_q_ / n : nan;
   st.noise_sigma = agent_.noise().sigma();
   st.env_steps = env_steps_;
@@ -284,6 +290,7 @@ void Trainer::save_checkpoint(std::ostream& out) const {
   detail::write_pod<double>(out, sum_critic_);
   detail::write_pod<double>(out, sum_actor_);
   detail::write_pod<double>(out, sum_q_);
+  detail::write_pod<std::int64_t>(out, episode_actor_updates_);
   detail::write_pod<std::uint8_t>(out, checkpoint_pending_ ? 1 : 0);
   detail::write_pod<double>(out, wall_seconds());
   // Random streams and the current observation.
@@ -327,6 +334,7 @@ void Trainer::load_checkpoint(std::istream& in) {
   sum_critic_ = detail::read_pod<double>(in, kOwner, "loss sums");
   sum_actor_ = detail::read_pod<double>(in, kOwner, "loss sums");
   sum_q_ = detail::read_pod<double>(in, kOwner, "loss sums");
+  episode_actor_updates_ = detail::read_pod<std::int64_t>(in, kOwner, "episode actor updates");
   checkpoint_pending_ = detail::read_pod<std::uint8_t>(in, kOwner, "checkpoint flag") != 0;
   wall_before_ = detail::read_pod<double>(in, kOwner, "wall time");
   wall_start_ns_ = now_ns();

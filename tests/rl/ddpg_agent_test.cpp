@@ -374,5 +374,62 @@ TEST(DdpgAgent, SaveLoadResumesBitForBit) {
   EXPECT_THROW(c.load(again), IoError);
 }
 
+TEST(DdpgAgent, TwinCriticTargetsTakeTheSmallerTargetValue) {
+  DdpgParams p = small_params();
+  p.gamma = 0.9;
+  p.twin_critics = true;
+  DdpgAgentD agent(p, kObs, low(), high());
+  Rng rng(7);
+  warm_normalizer(agent, rng);
+  // Two independently initialised critics disagree, so the min is a real choice.
+  EXPECT_FALSE(same_bits(agent.critic().parameters(), agent.critic2().parameters()));
+  Batch batch = random_batch(kObs, low(), high(), 8, rng, 0.0);
+  Eigen::MatrixXd y(1, 8);
+  agent.compute_targets(batch, y);
+  Eigen::MatrixXd s2 = batch.next_obs.cast<double>(), n2(kObs, 8);
+  agent.normalizer().normalize(s2, n2);
+  int first_smaller = 0;
+  for (int j = 0; j < 8; ++j) {
+    Eigen::VectorXd in(kObs + 3);
+    in.head(kObs) = n2.col(j);
+    in.tail(3) = agent.actor_target().infer(n2.col(j));
+    const double q1 = agent.critic_target().infer(in)[0], q2 = agent.critic2_target().infer(in)[0];
+    EXPECT_NEAR(y(0, j), batch.reward(0, j) + 0.9 * std::min(q1, q2), 1e-12);
+    first_smaller += q1 < q2 ? 1 : 0;
+  }
+  // Which one is smaller depends on the draw; the min must hold either way.
+  SUCCEED() << "critic 1 smaller in " << first_smaller << " of 8 columns";
+}
+
+TEST(DdpgAgent, PolicyDelaySkipsActorStepsAndTwinAgentsResumeBitForBit) {
+  DdpgParams p = small_params();
+  p.twin_critics = true;
+  p.policy_delay = 2;
+  DdpgAgent a(p, kObs, low(), high());
+  Rng rng(21);
+  warm_normalizer(a, rng);
+  const Eigen::VectorXf before = a.actor().parameters();
+  const DdpgUpdateResult first = a.update(random_batch(kObs, low(), high(), 8, rng));
+  EXPECT_TRUE(std::isnan(first.actor_loss));
+  EXPECT_TRUE(same_bits(a.actor().parameters(), before)) << "step 1 of 2 leaves the actor alone";
+  const DdpgUpdateResult second = a.update(random_batch(kObs, low(), high(), 8, rng));
+  EXPECT_TRUE(std::isfinite(second.actor_loss));
+  EXPECT_FALSE(same_bits(a.actor().parameters(), before));
+  a.update(random_batch(kObs, low(), high(), 8, rng));  // odd count: the next step is an actor step
+  std::stringstream ss;
+  a.save(ss);
+  DdpgAgent b(p, kObs, low(), high());
+  b.load(ss);
+  Rng r1 = rng, r2 = rng;
+  for (int k = 0; k < 4; ++k) {
+    const DdpgUpdateResult x = a.update(random_batch(kObs, low(), high(), 8, r1));
+    const DdpgUpdateResult y = b.update(random_batch(kObs, low(), high(), 8, r2));
+    EXPECT_EQ(std::isnan(x.actor_loss), std::isnan(y.actor_loss)) << k;
+  }
+  EXPECT_TRUE(same_bits(a.actor().parameters(), b.actor().parameters()));
+  EXPECT_TRUE(same_bits(a.critic2().parameters(), b.critic2().parameters()));
+  EXPECT_TRUE(same_bits(a.critic2_target().parameters(), b.critic2_target().parameters()));
+}
+
 }  // namespace
 }  // namespace auvplan::rl

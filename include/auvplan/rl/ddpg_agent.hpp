@@ -124,6 +124,9 @@ class DdpgAgentT {
   const Net& critic() const noexcept { return critic_; }
   const Net& actor_target() const noexcept { return actor_target_; }
   const Net& critic_target() const noexcept { return critic_target_; }
+  /// The second critic and its target (twin_critics); empty networks otherwise.
+  const Net& critic2() const noexcept { return critic2_; }
+  const Net& critic2_target() const noexcept { return critic2_target_; }
   /// Writable networks, for tests and for loading weights; shapes are fixed.
   Net& mutable_actor() noexcept { return actor_; }
   Net& mutable_critic() noexcept { return critic_; }
@@ -155,7 +158,8 @@ class DdpgAgentT {
  private:
   void bind_batch(const Batch& batch) noexcept;
   void ensure_batch(Eigen::Index b);
-  double critic_pass(Vec* grad) noexcept;
+  double critic_pass(const Net& critic, Vec* grad) noexcept;
+  void target_q(const Net& critic_target) noexcept;
   double actor_pass(Vec* grad) noexcept;
   void targets_pass() noexcept;
 
@@ -167,14 +171,16 @@ class DdpgAgentT {
   std::unique_ptr<ExplorationNoise> noise_;
 
   Net actor_, critic_, actor_target_, critic_target_;
-  nn::AdamT<T> actor_opt_, critic_opt_;
+  Net critic2_, critic2_target_;  // twin_critics only
+  nn::AdamT<T> actor_opt_, critic_opt_, critic2_opt_;
+  std::int64_t gradient_steps_ = 0;  // for policy_delay (checkpointed)
 
   // Scratch for update(): one workspace per network shape (the target and online
   // networks of a kind share one, their passes never overlap), the gradients and the
   // per-batch matrices, all sized on the first update.
   nn::MlpWorkspaceT<T> wa_, wc_;
   Vec g_actor_, g_critic_;
-  Mat y_, dq_, da_, dq_actor_;
+  Mat y_, q_next_, dq_, da_, dq_actor_;
   // Converted batch for T = double (float batches are read in place).
   Mat s_d_, a_d_, r_d_, s2_d_, d_d_;
   const T* s_ = nullptr;

@@ -46,6 +46,12 @@ struct DdpgParams {
   nn::Activation hidden_activation = nn::Activation::relu;  // activation of every hidden layer
   double final_layer_init = 3e-3;  // last-layer weights ~ U(-v, v) (Lillicrap Sec. 7), in (0, 1]
 
+  // ---- against overestimation (TD3, Fujimoto et al. 2018; off = the paper's DDPG) ----
+  // twin_critics: a second critic and its target; both regress to
+  // y = r + gamma (1 - d) min(Q1', Q2')(s', pi'(s')), the actor ascends Q1.
+  bool twin_critics = false;
+  int policy_delay = 1;  // >= 1: the actor step and its soft update run every policy_delay-th gradient step
+
   // ---- optimisation (Table II) ----
   int batch_size = 128;     // N, transitions per gradient step, >= 1
   double gamma = 0.99;      // discount gamma in (21) and (26), in [0, 1]

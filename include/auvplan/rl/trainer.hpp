@@ -172,6 +172,7 @@ class Trainer {
   int episode_step_ = 0;
   double episode_return_ = 0.0;
   std::int64_t episode_updates_ = 0;
+  std::int64_t episode_actor_updates_ = 0;
   double sum_critic_ = 0.0, sum_actor_ = 0.0, sum_q_ = 0.0;
   bool checkpoint_pending_ = false;
   double wall_before_ = 0.0;        // wall seconds of earlier (resumed) parts of the run
