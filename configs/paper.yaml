@@ -31,6 +31,9 @@ thrusters:               # ours: BlueROV2-style vectored frame, T200 thrusters a
   effort_penalty: 1.0e-4
   solver: active_set
 
+env:
+  observation: general   # body-frame target and sectored parallax (docs/MODEL.md); `paper` is s(k) as printed
+
 reward:                  # eq. (20); Fig. 12 case 2 weights
   k1: 0.7
   k2: 0.01
@@ -42,22 +45,27 @@ reward:                  # eq. (20); Fig. 12 case 2 weights
   collision_penalty: 1000
   bounds_penalty: 1000
 
-ddpg:                    # Algorithm 1 with Table II's preset
-  actor_hidden: [256, 256]   # ours: the paper prints no sizes
-  critic_hidden: [256, 256]
+ddpg:                    # Algorithm 1 with Table II's preset where it prints one
+  actor_hidden: [128, 128]   # ours: the paper prints no sizes; 128-128 learns the task
+  critic_hidden: [128, 128]
   batch_size: 128        # N
   gamma: 0.99            # gamma
   tau: 0.005             # rho
-  actor_lr: 1.0e-3       # gamma_2
+  actor_lr: 1.0e-4       # gamma_2 (ours: Table II's 1e-3 makes the actor outrun its critic)
   critic_lr: 1.0e-3      # gamma_1
+  reward_scale: 0.01     # ours: Q in a range Adam's step sizes suit (docs/MODEL.md)
+  twin_critics: true     # ours: plain DDPG's Q diverges on this task (docs/MODEL.md)
+  policy_delay: 2
+  normalize_observations: false
   replay_capacity: 1000000
   warmup_episodes: 10    # T_e (ours: not printed)
   update_every: 50       # N_p: every 50 env steps ...
   gradient_steps: 50     # ... run 50 gradient steps (docs/MODEL.md)
-  noise:                 # eq. (23): OU, decaying over episodes
+  noise:                 # eq. (23): OU in actor units, decaying over episodes
     kind: ornstein_uhlenbeck
     theta: 0.15
     sigma: 0.2
+    dt: 1.0              # Lillicrap's per-step process: it explores within a short episode
     schedule: exponential
     decay: 0.998
     sigma_min: 0.05

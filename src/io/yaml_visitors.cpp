@@ -1,8 +1,22 @@
 #include "io/yaml_visitors.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 
 namespace auvplan::io::detail {
+
+std::string shortest_text(double v) {
+  // YAML's spellings for the values to_chars writes as "inf" and "nan".
+  if (std::isnan(v)) return ".nan";
+  if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  std::string text(buf, res.ptr);
+  // "1e-05" or "3" are numbers to YAML too; "3" would read back as a whole number,
+  // which is fine for a double field.
+  return text;
+}
 
 void ReadVisitor::vec(const std::string& k, double* data, int n, Need need) {
   std::vector<double> v(data, data + n);
@@ -52,7 +66,7 @@ void ReadVisitor::items(const std::string& k, std::size_t& count, const std::fun
 
 void WriteVisitor::numbers(const std::string& k, std::vector<double>& v, Need) {
   out_ << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (double x : v) out_ << x;
+  for (double x : v) out_ << shortest_text(x);
   out_ << YAML::EndSeq;
 }
 
@@ -64,7 +78,7 @@ void WriteVisitor::integers(const std::string& k, std::vector<int>& v, Need) {
 
 void WriteVisitor::vec(const std::string& k, double* data, int n, Need) {
   out_ << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq;
-  for (int i = 0; i < n; ++i) out_ << data[i];
+  for (int i = 0; i < n; ++i) out_ << shortest_text(data[i]);
   out_ << YAML::EndSeq;
 }
 
@@ -98,7 +112,6 @@ void read_with(const YAML::Node& root, SourceMap& map, const std::function<void(
 
 std::string write_with(const std::function<void(Visitor&)>& describe) {
   YAML::Emitter out;
-  out.SetDoublePrecision(10);
   out << YAML::BeginMap;
   WriteVisitor v(out);
   describe(v);

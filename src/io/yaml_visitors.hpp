@@ -37,11 +37,17 @@ class ReadVisitor final : public Visitor {
   MapReader& r_;
 };
 
+/// The shortest decimal text that reads back as exactly `v` (std::to_chars), so a
+/// resolved config written and read again is the same config bit for bit.
+std::string shortest_text(double v);
+
 class WriteVisitor final : public Visitor {
  public:
   explicit WriteVisitor(YAML::Emitter& out) : out_(out) {}
   bool reading() const override { return false; }
-  void num(const std::string& k, double& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
+  void num(const std::string& k, double& v, Need) override {
+    out_ << YAML::Key << k << YAML::Value << shortest_text(v);
+  }
   void integer(const std::string& k, int& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
   void u64(const std::string& k, std::uint64_t& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }
   void i64(const std::string& k, std::int64_t& v, Need) override { out_ << YAML::Key << k << YAML::Value << v; }

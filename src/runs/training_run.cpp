@@ -1,6 +1,7 @@
 #include "auvplan/runs/training_run.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -78,7 +79,10 @@ TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> s
   env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
   trainer_ = std::make_unique<rl::Trainer>(config_.ddpg, config_.train, *env_);
   trainer_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
-  trainer_->set_checkpoint_callback([this](const rl::Trainer&) { write_checkpoint(); });
+  trainer_->set_checkpoint_callback([this](const rl::Trainer&) {
+    write_checkpoint();
+    write_snapshot();
+  });
   log_.header = train_log_header();
 }
 
@@ -121,6 +125,17 @@ void TrainingRun::write_checkpoint() {
   write_log();
   rl::save_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation), config_hash_,
                            config_text_);
+}
+
+void TrainingRun::write_snapshot() const {
+  // DDPG's learning curve is not monotone: keep the policy of every checkpoint so the
+  // best one can be chosen by evaluating them (scripts/evaluate_snapshots.sh).
+  char name[64];
+  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol", static_cast<long long>(trainer_->episodes()));
+  const std::string dir = (std::filesystem::path(paths_.dir) / "policies").string();
+  io::make_directories(dir);
+  rl::save_policy_file((std::filesystem::path(dir) / name).string(), trainer_->agent().policy(),
+                       policy_preset_name(config_.env.observation), config_hash_, config_text_);
 }
 
 void TrainingRun::write_curve() const {

@@ -10,6 +10,7 @@
 //   train_log.csv     one row per episode (train_log_header())
 //   checkpoint.ckpt   the complete training state (rl::save_checkpoint_file)
 //   policy.auvpol     the final deterministic policy, with the config text inside
+//   policies/policy_eNNNNNN.auvpol   the policy at each periodic checkpoint (after NNNNNN episodes)
 //   learning_curve.png
 
 #include <atomic>
@@ -99,6 +100,7 @@ class TrainingRun {
  private:
   void on_episode(const rl::EpisodeStats& stats);
   void write_checkpoint();
+  void write_snapshot() const;
   void write_log() const;
   void write_curve() const;
   void restore_log();
