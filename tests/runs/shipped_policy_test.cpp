@@ -1,0 +1,35 @@
+// The policy shipped in data/ does what data/README.md says: on the paper scenario
+// it reaches the target without touching an obstacle and ends above SNR_th.
+
+#include <gtest/gtest.h>
+
+#include "auvplan/io/config.hpp"
+#include "auvplan/runs/evaluation.hpp"
+#include "auvplan/runs/training_run.hpp"
+
+namespace auvplan::runs {
+namespace {
+
+const std::string kSource = AUVPLAN_SOURCE_DIR;
+
+TEST(ShippedPolicy, ReachesThePaperTargetWithoutCollisionAndEndsAboveTheSnrThreshold) {
+  LoadedPolicy policy = load_policy(kSource + "/data/paper_policy.auvpol");
+  const io::ScenarioFile scenario = io::load_scenario(kSource + "/configs/scenarios/paper_sim.yaml");
+  const Evaluation ev = evaluate_policy(policy, fixed_source(scenario), 5, 1, 0);
+  const double threshold = policy.config.env.reward.snr_threshold_db;
+  for (const EvaluatedEpisode& ep : ev.episodes) {
+    const eval::EpisodeMetrics& m = ep.metrics;
+    EXPECT_TRUE(m.success) << "seed " << ep.seed << " ended by " << env::to_string(m.end);
+    EXPECT_FALSE(m.collision) << "seed " << ep.seed;
+    EXPECT_GT(m.min_clearance_m, 0.3) << "seed " << ep.seed;
+    EXPECT_GE(m.snr_final_db, threshold) << "seed " << ep.seed;
+    EXPECT_GE(m.snr_settle_step, 0) << "seed " << ep.seed;
+    // The straight line is 13.9 m; a path that wanders is a regression.
+    EXPECT_LT(m.path_length_m, 20.0) << "seed " << ep.seed;
+    EXPECT_LT(m.steps, 400) << "seed " << ep.seed;
+  }
+  EXPECT_DOUBLE_EQ(ev.aggregate.success_rate, 1.0);
+}
+
+}  // namespace
+}  // namespace auvplan::runs
