@@ -6,30 +6,7 @@ file(MAKE_DIRECTORY ${WORK_DIR})
 set(EP ${WORK_DIR}/episodes/paper_sim.csv)
 set(META ${WORK_DIR}/episodes/paper_sim.meta.yaml)
 
-# expect(name CODE c STREAM o|e EXPECT substrings... COMMAND args...): runs the CLI,
-# checks the exit code, that the stream contains every substring and, on failure,
-# that stderr is one line.
-function(expect name)
-  cmake_parse_arguments(PARSE_ARGV 1 A "" "CODE;STREAM" "EXPECT;COMMAND")
-  execute_process(COMMAND ${CLI} ${A_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc EQUAL ${A_CODE})
-    message(FATAL_ERROR "${name}: exit code ${rc}, expected ${A_CODE}\n${o}\n${e}")
-  endif()
-  foreach(want IN LISTS A_EXPECT)
-    string(FIND "${${A_STREAM}}" "${want}" at)
-    if(at EQUAL -1)
-      message(FATAL_ERROR "${name}: the output does not mention '${want}':\nstdout: ${o}\nstderr: ${e}")
-    endif()
-  endforeach()
-  if(NOT A_CODE EQUAL 0)
-    string(STRIP "${e}" e1)
-    string(FIND "${e1}" "\n" nl)
-    if(NOT nl EQUAL -1)
-      message(FATAL_ERROR "${name}: more than one line on stderr:\n${e}")
-    endif()
-  endif()
-  message(STATUS "${name}: ${o}${e}")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
 # Simulate writes the metadata beside the CSV.
 expect(simulate CODE 0 STREAM o EXPECT "paper_sim.meta.yaml" COMMAND simulate --config ${SOURCE_DIR}/configs/paper.yaml
