@@ -75,7 +75,12 @@ TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> s
   const bool has_scenario = !config_.generator.has_value();
   config_text_ = resolved_config_text(config_, has_scenario);
   if (has_scenario && scenario_) scenario_text_ = io::to_yaml(*scenario_);
-  config_hash_ = rl::fnv1a64(config_text_ + "\n---\n" + scenario_text_);
+  // The budget is left out of the hash: a run continues exactly under a larger
+  // budget (nothing before the last episode depends on it), so --resume may extend it.
+  io::RunConfig unbudgeted = config_;
+  unbudgeted.train.max_episodes = 1;
+  unbudgeted.train.max_env_steps = 0;
+  config_hash_ = rl::fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text_);
   env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
   trainer_ = std::make_unique<rl::Trainer>(config_.ddpg, config_.train, *env_);
   trainer_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
@@ -171,6 +176,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
     rl::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation),
                              config_hash_);
     restore_log();
+    io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {
     if (fs::exists(paths_.checkpoint) || fs::exists(paths_.policy))
       throw ConfigError(paths_.dir + ": holds a training run already; resume it with --resume or choose another --out");

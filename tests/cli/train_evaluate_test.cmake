@@ -53,7 +53,10 @@ if(NOT same EQUAL 0)
   message(FATAL_ERROR "the interrupted and resumed run's policy differs from the uninterrupted run's")
 endif()
 expect(resume_other_config CODE 2 STREAM e EXPECT "written with another config" COMMAND train --config ${CONFIG}
-  --out ${LONG_INT} --episodes 201 --resume)
+  --out ${LONG_INT} --episodes 200 --seed 4 --resume)
+# A larger budget extends a finished run: 200 + 20 episodes.
+expect(extend CODE 0 STREAM o EXPECT "train: 220 episodes" COMMAND train --config ${CONFIG} --out ${LONG_INT}
+  --episodes 220 --resume)
 
 # Evaluate writes metrics.json, the episode logs with their metadata, and a table;
 # the logged episode replays exactly.

@@ -131,6 +131,20 @@ TEST(TrainingRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
   }
 }
 
+TEST(TrainingRun, ALargerBudgetExtendsAFinishedRunExactly) {
+  const std::string base = test_dir();
+  TrainingRun straight(small_config(), paper_scenario(), base + "/straight");
+  straight.run(false);
+  io::RunConfig shorter = small_config();
+  shorter.train.max_episodes = 2;
+  TrainingRun first(shorter, paper_scenario(), base + "/extended");
+  ASSERT_EQ(first.run(false).result.status, rl::TrainStatus::budget_reached);
+  TrainingRun second(small_config(), paper_scenario(), base + "/extended");
+  const TrainOutcome out = second.run(true);
+  EXPECT_EQ(out.result.episodes, 4);
+  EXPECT_EQ(bytes_of(base + "/extended/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
+}
+
 TEST(TrainingRun, ResumeRefusesAnotherConfig) {
   const std::string dir = test_dir() + "/run";
   TrainingRun run(small_config(), paper_scenario(), dir);
