@@ -22,6 +22,21 @@ void apply_map(const In& in, Out& out, const V& shift, const V& scale, T clip) n
     for (Eigen::Index i = 0; i < rows; ++i)
       out(i, j) = std::clamp((in(i, j) - shift[i]) * scale[i], -clip, clip);
 }
+
+// The float and double normalize() share this body: identity when disabled, else the map.
+template <class Mat, class Vec>
+void normalize_matrix(const Eigen::Ref<const Mat>& in, Eigen::Ref<Mat> out, bool enabled, Eigen::Index size,
+                      const Vec& shift, const Vec& scale, double clip) noexcept {
+  AUVPLAN_CHECK(in.rows() == size && out.rows() == in.rows() && out.cols() == in.cols(),
+                "ObsNormalizer::normalize: shapes " << in.rows() << "x" << in.cols() << " -> "
+                                                    << out.rows() << "x" << out.cols() << " for size " << size);
+  if (!enabled) {
+    if (out.data() != in.data()) out = in;
+    return;
+  }
+  apply_map(in, out, shift, scale, static_cast<typename Mat::Scalar>(clip));
+}
+
 }  // namespace
 
 ObsNormalizer::ObsNormalizer(int size, bool enabled, double clip, double eps)
@@ -74,28 +89,12 @@ void ObsNormalizer::update(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcep
 
 void ObsNormalizer::normalize(const Eigen::Ref<const Eigen::MatrixXf>& in,
                               Eigen::Ref<Eigen::MatrixXf> out) const noexcept {
-  AUVPLAN_CHECK(in.rows() == mean_.size() && out.rows() == in.rows() && out.cols() == in.cols(),
-                "ObsNormalizer::normalize: shapes " << in.rows() << "x" << in.cols() << " -> "
-                                                    << out.rows() << "x" << out.cols()
-                                                    << " for size " << mean_.size());
-  if (!enabled_) {
-    if (out.data() != in.data()) out = in;
-    return;
-  }
-  apply_map(in, out, shift_f_, scale_f_, static_cast<float>(clip_));
+  normalize_matrix<Eigen::MatrixXf>(in, out, enabled_, mean_.size(), shift_f_, scale_f_, clip_);
 }
 
 void ObsNormalizer::normalize(const Eigen::Ref<const Eigen::MatrixXd>& in,
                               Eigen::Ref<Eigen::MatrixXd> out) const noexcept {
-  AUVPLAN_CHECK(in.rows() == mean_.size() && out.rows() == in.rows() && out.cols() == in.cols(),
-                "ObsNormalizer::normalize: shapes " << in.rows() << "x" << in.cols() << " -> "
-                                                    << out.rows() << "x" << out.cols()
-                                                    << " for size " << mean_.size());
-  if (!enabled_) {
-    if (out.data() != in.data()) out = in;
-    return;
-  }
-  apply_map(in, out, shift_d_, scale_d_, clip_);
+  normalize_matrix<Eigen::MatrixXd>(in, out, enabled_, mean_.size(), shift_d_, scale_d_, clip_);
 }
 
 void ObsNormalizer::set_statistics(const Eigen::Ref<const Eigen::VectorXd>& mean,

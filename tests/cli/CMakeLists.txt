@@ -6,22 +6,16 @@ add_test(NAME package.install_and_build_consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
 set_tests_properties(package.install_and_build_consumer PROPERTIES LABELS slow TIMEOUT 1200)
 
-add_test(NAME cli.bad_input
-  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/bad_input -P ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.cmake)
-set_tests_properties(cli.bad_input PROPERTIES LABELS unit TIMEOUT 300)
+# auvplan_cli_test(NAME SCRIPT FOLDER TIMEOUT): a CMake script run against the CLI in its
+# own work folder (ctest -j must not let two tests share one), label unit.
+function(auvplan_cli_test name script folder timeout)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${folder} -P ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT ${timeout})
+endfunction()
 
-add_test(NAME cli.simulate_paper_demo
-  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/simulate -P ${CMAKE_CURRENT_SOURCE_DIR}/simulate_test.cmake)
-set_tests_properties(cli.simulate_paper_demo PROPERTIES LABELS unit TIMEOUT 300)
-
-add_test(NAME cli.replay
-  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/replay -P ${CMAKE_CURRENT_SOURCE_DIR}/replay_test.cmake)
-set_tests_properties(cli.replay PROPERTIES LABELS unit TIMEOUT 300)
-
-add_test(NAME cli.train_evaluate
-  COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/train_evaluate -P ${CMAKE_CURRENT_SOURCE_DIR}/train_evaluate_test.cmake)
-set_tests_properties(cli.train_evaluate PROPERTIES LABELS unit TIMEOUT 600)
+auvplan_cli_test(cli.bad_input bad_input_test.cmake bad_input 300)
+auvplan_cli_test(cli.simulate_paper_demo simulate_test.cmake simulate 300)
+auvplan_cli_test(cli.replay replay_test.cmake replay 300)
+auvplan_cli_test(cli.train_evaluate train_evaluate_test.cmake train_evaluate 600)
