@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libopencv-dev libfcl-dev libnlopt-cxx-dev libnlopt-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  libopenmpi-dev openmpi-bin
 )
 
 missing=()

@@ -104,7 +104,9 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
 
 AuvEnv::~AuvEnv() = default;
 
-int AuvEnv::observation_size() const noexcept { return params_.observation == ObservationPreset::paper ? 11 : 13; }
+int observation_size(ObservationPreset p) noexcept { return p == ObservationPreset::paper ? 11 : 13; }
+
+int AuvEnv::observation_size() const noexcept { return env::observation_size(params_.observation); }
 
 std::vector<std::string> AuvEnv::observation_names() const {
   if (params_.observation == ObservationPreset::paper)

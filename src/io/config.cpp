@@ -27,7 +27,14 @@ void describe_config(Visitor& v, RunConfig& c) {
   });
   v.section("thrusters", [&](Visitor& tv) { detail::describe(tv, c.vehicle.thrusters); });
   detail::describe(v, c.env);
-  v.section("ddpg", [&](Visitor& dv) { detail::describe(dv, c.ddpg); });
+  v.enumeration("method", c.method, {rl::Method::ddpg, rl::Method::dqn, rl::Method::qlearning}, rl::to_string);
+  // Only the chosen learner's section is written; any present is read (and checked).
+  if (v.reading() ? v.has("ddpg") : c.method == rl::Method::ddpg)
+    v.section("ddpg", [&](Visitor& dv) { detail::describe(dv, c.ddpg); });
+  if (v.reading() ? v.has("dqn") : c.method == rl::Method::dqn)
+    v.section("dqn", [&](Visitor& dv) { detail::describe(dv, c.dqn); });
+  if (v.reading() ? v.has("qlearning") || c.method == rl::Method::qlearning : c.method == rl::Method::qlearning)
+    v.section("qlearning", [&](Visitor& qv) { detail::describe(qv, c.qlearning); }, Need::required);
   v.section("train", [&](Visitor& tv) { detail::describe(tv, c.train); });
   if (v.reading() ? v.has("generator") : c.generator.has_value()) {
     if (!c.generator) c.generator.emplace();
@@ -47,7 +54,18 @@ Issues prefixed(const Issues& issues, const std::string& prefix) {
 Issues validate_config(const RunConfig& c) {
   Issues issues = env::validate(c.vehicle);
   append(issues, env::validate(c.env));
-  append(issues, rl::validate(c.ddpg, "ddpg"));
+  switch (c.method) {
+    case rl::Method::ddpg:
+      append(issues, rl::validate(c.ddpg, "ddpg"));
+      break;
+    case rl::Method::dqn:
+      append(issues, rl::validate(c.dqn, "dqn"));
+      break;
+    case rl::Method::qlearning:
+      append(issues, rl::validate(c.qlearning, "qlearning"));
+      append(issues, rl::validate_for_observation(c.qlearning, env::observation_size(c.env.observation)));
+      break;
+  }
   append(issues, rl::validate(c.train, "train"));
   if (c.generator) {
     append(issues, prefixed(world::validate(c.generator->params), "generator"));

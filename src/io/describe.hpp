@@ -43,10 +43,14 @@ void describe(Visitor& v, env::EnvParams& p);
 }  // namespace auvplan::io::detail
 
 #include "auvplan/rl/ddpg_params.hpp"
+#include "auvplan/rl/discrete_params.hpp"
 #include "auvplan/rl/trainer.hpp"
 
 namespace auvplan::io::detail {
 void describe(Visitor& v, rl::NoiseParams& p);
 void describe(Visitor& v, rl::DdpgParams& p);
 void describe(Visitor& v, rl::TrainerParams& p);
+void describe(Visitor& v, rl::EpsilonParams& p);
+void describe(Visitor& v, rl::DqnParams& p);
+void describe(Visitor& v, rl::QLearningParams& p);
 }  // namespace auvplan::io::detail

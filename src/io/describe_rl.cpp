@@ -55,4 +55,43 @@ void describe(Visitor& v, rl::TrainerParams& p) {
   v.i64("checkpoint_every_episodes", p.checkpoint_every_episodes);
 }
 
+void describe(Visitor& v, rl::EpsilonParams& p) {
+  v.num("start", p.start);
+  v.num("end", p.end);
+  v.i64("decay_steps", p.decay_steps);
+}
+
+void describe(Visitor& v, rl::DqnParams& p) {
+  using nn::Activation;
+  v.integer("action_levels", p.action_levels);
+  v.integers("hidden", p.hidden);
+  v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh}, nn::to_string);
+  v.integer("batch_size", p.batch_size);
+  v.num("gamma", p.gamma);
+  v.num("lr", p.lr);
+  v.num("tau", p.tau);
+  v.boolean("double_q", p.double_q);
+  v.num("huber_delta", p.huber_delta);
+  v.num("reward_scale", p.reward_scale);
+  v.num("max_grad_norm", p.max_grad_norm);
+  v.i64("replay_capacity", p.replay_capacity);
+  v.i64("warmup_steps", p.warmup_steps);
+  v.integer("update_every", p.update_every);
+  v.integer("gradient_steps", p.gradient_steps);
+  v.section("epsilon", [&](Visitor& e) { describe(e, p.epsilon); });
+}
+
+void describe(Visitor& v, rl::QLearningParams& p) {
+  v.integer("action_levels", p.action_levels);
+  v.num("alpha", p.alpha);
+  v.num("gamma", p.gamma);
+  v.num("reward_scale", p.reward_scale);
+  v.num("initial_q", p.initial_q);
+  v.integers("bins", p.bins, Need::required);
+  v.numbers("low", p.low, Need::required);
+  v.numbers("high", p.high, Need::required);
+  v.i64("max_states", p.max_states);
+  v.section("epsilon", [&](Visitor& e) { describe(e, p.epsilon); });
+}
+
 }  // namespace auvplan::io::detail

@@ -13,6 +13,7 @@
 #include <type_traits>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/core/rng.hpp"
 
 namespace auvplan::rl::detail {
 
@@ -66,6 +67,22 @@ inline void expect_tag(std::istream& in, std::string_view tag, std::string_view 
 
 inline void check_written(const std::ostream& out, std::string_view owner) {
   if (!out) throw IoError(std::string(owner) + ": writing the checkpoint stream failed");
+}
+
+/// A random stream's complete state (words and the cached normal deviate).
+inline void write_rng(std::ostream& out, const Rng& rng) {
+  const Rng::Snapshot snap = rng.snapshot();
+  for (std::uint64_t w : snap.words) write_pod<std::uint64_t>(out, w);
+  write_pod<double>(out, snap.spare);
+  write_pod<std::uint8_t>(out, snap.has_spare ? 1 : 0);
+}
+
+inline Rng::Snapshot read_rng(std::istream& in, std::string_view owner, std::string_view which) {
+  Rng::Snapshot snap{};
+  for (std::uint64_t& w : snap.words) w = read_pod<std::uint64_t>(in, owner, which);
+  snap.spare = read_pod<double>(in, owner, which);
+  snap.has_spare = read_pod<std::uint8_t>(in, owner, which) != 0;
+  return snap;
 }
 
 }  // namespace auvplan::rl::detail

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "auvplan/core/error.hpp"
+#include "rl/binary_stream.hpp"
 
 namespace auvplan::rl {
 
@@ -147,6 +148,38 @@ class Reader {
   std::size_t end_ = std::string_view::npos;
 };
 
+std::uint8_t method_code(Method m) {
+  switch (m) {
+    case Method::ddpg:
+      return 0;
+    case Method::dqn:
+      return 1;
+    case Method::qlearning:
+      return 2;
+  }
+  return 255;
+}
+
+// Version 2 files are DDPG policies and always hold the actor.
+void read_method_and_network(Reader& r, std::uint32_t version, RlFileHeader& h) {
+  bool has_network = true;
+  if (version >= 3) {
+    const auto code = r.pod<std::uint8_t>("method");
+    if (code > 2) r.fail("unknown method code " + std::to_string(code) + "; corrupt file");
+    h.method = code == 0 ? Method::ddpg : code == 1 ? Method::dqn : Method::qlearning;
+    has_network = r.pod<std::uint8_t>("network flag") != 0;
+  }
+  if (has_network != (h.method != Method::qlearning))
+    r.fail("a " + to_string(h.method) + " file " + (has_network ? "with" : "without") + " a network; corrupt file");
+  if (!has_network) return;
+  h.actor = r.spec("network");
+  const bool outputs_fit = h.method == Method::ddpg ? h.actor->output == h.action_size : h.actor->output >= 2;
+  if (h.actor->input != h.obs_size || !outputs_fit)
+    r.fail("the network maps " + std::to_string(h.actor->input) + " -> " + std::to_string(h.actor->output) +
+           " but the file declares " + std::to_string(h.obs_size) + " observations and " +
+           std::to_string(h.action_size) + " actions; corrupt file");
+}
+
 }  // namespace
 
 std::string to_string(RlFileKind kind) {
@@ -203,8 +236,10 @@ std::string encode_rl_file(const RlFileHeader& h, std::string_view payload) {
     w.vec(h.norm_mean);
     w.vec(h.norm_var);
   }
-  // Network specs, payload, checksum.
-  w.spec(h.actor);
+  // Method, network specs, payload, checksum.
+  w.pod<std::uint8_t>(method_code(h.method));
+  w.pod<std::uint8_t>(h.actor ? 1 : 0);
+  if (h.actor) w.spec(*h.actor);
   w.pod<std::uint8_t>(h.critic ? 1 : 0);
   if (h.critic) w.spec(*h.critic);
   w.str(h.config_text);
@@ -231,9 +266,9 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
   r.set_end(bytes.size());
   r.pod<std::uint64_t>("magic");
   const auto version = r.pod<std::uint32_t>("format version");
-  if (version != kPolicyFileVersion)
-    r.fail("format version " + std::to_string(version) +
-           " is not supported; this build reads version " + std::to_string(kPolicyFileVersion));
+  if (version < kOldestPolicyFileVersion || version > kPolicyFileVersion)
+    r.fail("format version " + std::to_string(version) + " is not supported; this build reads versions " +
+           std::to_string(kOldestPolicyFileVersion) + " to " + std::to_string(kPolicyFileVersion));
   const auto kind = r.pod<std::uint32_t>("kind");
   const auto size = r.pod<std::uint64_t>("file size");
   if (size > bytes.size())
@@ -280,11 +315,7 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
           h.norm_var.allFinite() && (h.norm_var.array() >= 0).all()))
       r.fail("normaliser statistics are invalid; corrupt file");
   }
-  h.actor = r.spec("actor");
-  if (h.actor.input != h.obs_size || h.actor.output != h.action_size)
-    r.fail("actor maps " + std::to_string(h.actor.input) + " -> " + std::to_string(h.actor.output) +
-           " but the file declares " + std::to_string(h.obs_size) + " observations and " +
-           std::to_string(h.action_size) + " actions; corrupt file");
+  read_method_and_network(r, version, h);
   if (r.pod<std::uint8_t>("critic flag") != 0) h.critic = r.spec("critic");
   h.config_text = r.str("config text", kMaxConfigBytes);
   const auto payload = r.pod<std::uint64_t>("payload size");
@@ -352,10 +383,13 @@ void check_compatible(const RlFileHeader& h, const std::string& source,
 
 // ---- policies and checkpoints --------------------------------------------------------
 
-RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::string& obs_preset,
+namespace {
+
+RlFileHeader base_header(RlFileKind kind, Method method, const Policy& policy, const std::string& obs_preset,
                          std::uint64_t config_hash, const std::string& config_text) {
   RlFileHeader h;
   h.kind = kind;
+  h.method = method;
   h.config_hash = config_hash;
   h.config_text = config_text;
   h.obs_preset = obs_preset;
@@ -363,6 +397,14 @@ RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::s
   h.action_size = policy.action_size();
   h.action_low = policy.actions().low;
   h.action_high = policy.actions().high;
+  return h;
+}
+
+}  // namespace
+
+RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::string& obs_preset,
+                         std::uint64_t config_hash, const std::string& config_text) {
+  RlFileHeader h = base_header(kind, Method::ddpg, policy, obs_preset, config_hash, config_text);
   const ObsNormalizer& n = policy.normalizer();
   h.has_normalizer = n.enabled();
   if (h.has_normalizer) {
@@ -400,6 +442,8 @@ DdpgPolicy load_policy_file(const std::string& path, const std::string& obs_pres
   } catch (const IoError& e) {
     throw IoError(path + ": actor payload: " + e.what());
   }
+  if (h.method != Method::ddpg)
+    throw IoError(path + ": holds a " + to_string(h.method) + " policy, expected a ddpg one");
   if (!(actor.spec() == h.actor) || actor.spec().output_act != nn::Activation::tanh)
     throw IoError(
         path +
@@ -431,10 +475,140 @@ void load_checkpoint_file(const std::string& path, Trainer& trainer, const std::
     throw IoError(path + ": written with another config (hash " + std::to_string(h.config_hash) +
                   ", this one " + std::to_string(*expected_config_hash) +
                   "); resume with the checkpoint's own config");
+  if (h.method != Method::ddpg)
+    throw IoError(path + ": a " + to_string(h.method) + " checkpoint, this run trains ddpg");
   if (!(h.actor == trainer.agent().actor().spec()) || !h.critic ||
       !(*h.critic == trainer.agent().critic().spec()))
     throw IoError(path +
                   ": its networks have other sizes than the config's actor_hidden / critic_hidden");
+  try {
+    std::istringstream in(file.payload);
+    trainer.load_checkpoint(in);
+  } catch (const IoError& e) {
+    throw IoError(path + ": " + e.what());
+  }
+}
+
+// ---- the discrete learners' policies and checkpoints --------------------------------
+
+namespace {
+
+void write_grid(std::ostream& out, const StateGrid& g) {
+  detail::write_pod<std::uint32_t>(out, static_cast<std::uint32_t>(g.dimensions()));
+  for (int b : g.bins()) detail::write_pod<std::int32_t>(out, b);
+  for (double v : g.low()) detail::write_pod<double>(out, v);
+  for (double v : g.high()) detail::write_pod<double>(out, v);
+}
+
+StateGrid read_grid(std::istream& in, const char* owner, int obs_size) {
+  const auto n = detail::read_pod<std::uint32_t>(in, owner, "grid size");
+  if (static_cast<int>(n) != obs_size)
+    throw IoError(std::string(owner) + ": the grid has " + std::to_string(n) + " entries, the observation " +
+                  std::to_string(obs_size) + "; corrupt file");
+  std::vector<int> bins(n);
+  std::vector<double> low(n), high(n);
+  for (int& b : bins) b = detail::read_pod<std::int32_t>(in, owner, "grid bins");
+  for (double& v : low) v = detail::read_pod<double>(in, owner, "grid low");
+  for (double& v : high) v = detail::read_pod<double>(in, owner, "grid high");
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (bins[i] < 1 || !(low[i] < high[i]))
+      throw IoError(std::string(owner) + ": grid entry " + std::to_string(i) + " is invalid; corrupt file");
+  return StateGrid(std::move(bins), std::move(low), std::move(high));
+}
+
+std::string discrete_payload(const Policy& policy, Method& method, std::optional<nn::MlpSpec>& network) {
+  std::ostringstream out;
+  if (const auto* dqn = dynamic_cast<const DqnPolicy*>(&policy)) {
+    method = Method::dqn;
+    network = dqn->network().spec();
+    detail::write_pod<std::int32_t>(out, dqn->discrete_actions().levels());
+    dqn->network().save(out);
+  } else if (const auto* table = dynamic_cast<const QTablePolicy*>(&policy)) {
+    method = Method::qlearning;
+    detail::write_pod<std::int32_t>(out, table->discrete_actions().levels());
+    write_grid(out, table->grid());
+    table->table().save(out);
+  } else {
+    AUVPLAN_CHECK(false, "save_any_policy_file: unknown policy type");
+  }
+  return std::move(out).str();
+}
+
+DiscreteActions read_actions(std::istream& in, const RlFileHeader& h, const char* owner) {
+  const auto levels = detail::read_pod<std::int32_t>(in, owner, "action levels");
+  if (levels < 3 || levels > 9 || levels % 2 == 0)
+    throw IoError(std::string(owner) + ": action levels " + std::to_string(levels) + " is not odd in [3, 9]; corrupt file");
+  return DiscreteActions(ActionMap(h.action_low, h.action_high), levels);
+}
+
+std::unique_ptr<Policy> decode_discrete_policy(const RlFile& file, const std::string& path) {
+  const RlFileHeader& h = file.header;
+  std::istringstream in(file.payload);
+  const std::string owner = path + ": " + to_string(h.method) + " payload";
+  DiscreteActions actions = read_actions(in, h, owner.c_str());
+  if (h.method == Method::dqn) {
+    nn::Mlp q = nn::Mlp::load(in);
+    if (!(q.spec() == h.actor) || q.output_size() != actions.size())
+      throw IoError(path + ": the Q-network in the payload does not match the header's spec and action levels");
+    return std::make_unique<DqnPolicy>(std::move(q), std::move(actions));
+  }
+  StateGrid grid = read_grid(in, owner.c_str(), h.obs_size);
+  QTable table(actions.size(), 0.0f, 1);
+  table.load(in, owner.c_str());
+  return std::make_unique<QTablePolicy>(std::move(grid), std::move(table), std::move(actions));
+}
+
+}  // namespace
+
+void save_any_policy_file(const std::string& path, const Policy& policy, const std::string& obs_preset,
+                          std::uint64_t config_hash, const std::string& config_text) {
+  if (const auto* ddpg = dynamic_cast<const DdpgPolicy*>(&policy))
+    return save_policy_file(path, *ddpg, obs_preset, config_hash, config_text);
+  Method method = Method::dqn;
+  std::optional<nn::MlpSpec> network;
+  const std::string payload = discrete_payload(policy, method, network);
+  RlFileHeader h = base_header(RlFileKind::policy, method, policy, obs_preset, config_hash, config_text);
+  h.actor = network;
+  write_file_atomic(path, encode_rl_file(h, payload));
+}
+
+std::unique_ptr<Policy> load_any_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
+                                             int action_size) {
+  const RlFile file = read_rl_file(path, RlFileKind::policy);
+  check_compatible(file.header, path, obs_preset, obs_size, action_size);
+  if (file.header.method == Method::ddpg)
+    return std::make_unique<DdpgPolicy>(load_policy_file(path, obs_preset, obs_size, action_size));
+  try {
+    return decode_discrete_policy(file, path);
+  } catch (const IoError& e) {
+    throw IoError(path + ": " + e.what());
+  }
+}
+
+void save_checkpoint_file(const std::string& path, const DiscreteTrainer& trainer, const std::string& obs_preset,
+                          std::uint64_t config_hash, const std::string& config_text) {
+  std::ostringstream payload;
+  trainer.save_checkpoint(payload);
+  const std::unique_ptr<Policy> policy = trainer.agent().make_policy();
+  RlFileHeader h =
+      base_header(RlFileKind::checkpoint, trainer.agent().method(), *policy, obs_preset, config_hash, config_text);
+  h.actor = trainer.agent().network_spec();
+  write_file_atomic(path, encode_rl_file(h, std::move(payload).str()));
+}
+
+void load_checkpoint_file(const std::string& path, DiscreteTrainer& trainer, const std::string& obs_preset,
+                          std::optional<std::uint64_t> expected_config_hash) {
+  const RlFile file = read_rl_file(path, RlFileKind::checkpoint);
+  const RlFileHeader& h = file.header;
+  check_compatible(h, path, obs_preset, trainer.env().observation_size(), trainer.env().action_size());
+  if (h.method != trainer.agent().method())
+    throw IoError(path + ": a " + to_string(h.method) + " checkpoint, this run trains " +
+                  to_string(trainer.agent().method()));
+  if (expected_config_hash && *expected_config_hash != h.config_hash)
+    throw IoError(path + ": written with another config (hash " + std::to_string(h.config_hash) + ", this one " +
+                  std::to_string(*expected_config_hash) + "); resume with the checkpoint's own config");
+  if (h.actor != trainer.agent().network_spec())
+    throw IoError(path + ": its Q-network has other sizes than the config's dqn.hidden");
   try {
     std::istringstream in(file.payload);
     trainer.load_checkpoint(in);

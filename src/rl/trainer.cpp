@@ -9,6 +9,7 @@
 
 #include "auvplan/core/validate.hpp"
 #include "rl/binary_stream.hpp"
+#include "rl/episode_state_io.hpp"
 
 namespace auvplan::rl {
 
@@ -23,12 +24,6 @@ constexpr std::uint64_t kSampleStream = 4;
 constexpr std::uint64_t kWarmupStream = 5;
 constexpr std::uint64_t kEpisodeStream = 6;
 
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-
 void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::int64_t lo) {
   if (v < lo) s.add(key, "must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
 }
@@ -40,21 +35,6 @@ const DdpgParams& checked(const DdpgParams& ddpg, const TrainerParams& train) {
   if (!issues.empty())
     throw ConfigError("invalid training configuration:\n" + format_issues(issues));
   return ddpg;
-}
-
-void write_rng(std::ostream& out, const Rng& rng) {
-  const Rng::Snapshot snap = rng.snapshot();
-  for (std::uint64_t w : snap.words) detail::write_pod<std::uint64_t>(out, w);
-  detail::write_pod<double>(out, snap.spare);
-  detail::write_pod<std::uint8_t>(out, snap.has_spare ? 1 : 0);
-}
-
-Rng::Snapshot read_rng(std::istream& in, const char* which) {
-  Rng::Snapshot snap{};
-  for (std::uint64_t& w : snap.words) w = detail::read_pod<std::uint64_t>(in, kOwner, which);
-  snap.spare = detail::read_pod<double>(in, kOwner, which);
-  snap.has_spare = detail::read_pod<std::uint8_t>(in, kOwner, which) != 0;
-  return snap;
 }
 
 }  // namespace
@@ -92,20 +72,24 @@ Trainer::Trainer(const DdpgParams& ddpg, const TrainerParams& train, Env& env)
       replay_(env.observation_size(), env.action_size(), ddpg.replay_capacity),
       sample_rng_(Rng::derived(ddpg.seed, kSampleStream)),
       warmup_rng_(Rng::derived(ddpg.seed, kWarmupStream)),
-      wall_start_ns_(now_ns()) {
+      wall_start_ns_(detail::now_ns()) {
   batch_.resize(env.observation_size(), env.action_size(), ddpg.batch_size);
   obs_.resize(env.observation_size());
   next_obs_.resize(env.observation_size());
   action_.resize(env.action_size());
 }
 
-std::uint64_t Trainer::episode_seed(std::int64_t episode) const noexcept {
-  const std::uint64_t base = Rng::derived(ddpg_.seed, kEpisodeStream).next_u64();
+std::uint64_t training_episode_seed(std::uint64_t seed, std::int64_t episode) noexcept {
+  const std::uint64_t base = Rng::derived(seed, kEpisodeStream).next_u64();
   return Rng::derived(base, static_cast<std::uint64_t>(episode)).next_u64();
 }
 
+std::uint64_t Trainer::episode_seed(std::int64_t episode) const noexcept {
+  return training_episode_seed(ddpg_.seed, episode);
+}
+
 double Trainer::wall_seconds() const {
-  return wall_before_ + 1e-9 * static_cast<double>(now_ns() - wall_start_ns_);
+  return wall_before_ + 1e-9 * static_cast<double>(detail::now_ns() - wall_start_ns_);
 }
 
 bool Trainer::budget_reached() const noexcept {
@@ -294,20 +278,10 @@ void Trainer::save_checkpoint(std::ostream& out) const {
   detail::write_pod<std::uint8_t>(out, checkpoint_pending_ ? 1 : 0);
   detail::write_pod<double>(out, wall_seconds());
   // Random streams and the current observation.
-  write_rng(out, sample_rng_);
-  write_rng(out, warmup_rng_);
+  detail::write_rng(out, sample_rng_);
+  detail::write_rng(out, warmup_rng_);
   detail::write_bytes(out, obs_.data(), static_cast<std::size_t>(obs_.size()) * sizeof(float));
-  // The env's mid-episode state, length-prefixed so a foreign env is caught.
-  if (in_episode_) {
-    std::ostringstream env_state;
-    env_.save_state(env_state);
-    const std::string bytes = env_state.str();
-    detail::write_pod<std::uint8_t>(out, 1);
-    detail::write_pod<std::uint64_t>(out, bytes.size());
-    detail::write_bytes(out, bytes.data(), bytes.size());
-  } else {
-    detail::write_pod<std::uint8_t>(out, 0);
-  }
+  detail::write_env_state(out, env_, in_episode_);
   // The agent and the memory pool.
   agent_.save(out);
   replay_.save(out);
@@ -337,30 +311,14 @@ void Trainer::load_checkpoint(std::istream& in) {
   episode_actor_updates_ = detail::read_pod<std::int64_t>(in, kOwner, "episode actor updates");
   checkpoint_pending_ = detail::read_pod<std::uint8_t>(in, kOwner, "checkpoint flag") != 0;
   wall_before_ = detail::read_pod<double>(in, kOwner, "wall time");
-  wall_start_ns_ = now_ns();
+  wall_start_ns_ = detail::now_ns();
   if (episode_ < 0 || env_steps_ < 0 || updates_ < 0 || episode_step_ < 0 || episode_updates_ < 0)
     throw IoError(std::string(kOwner) + ": negative counters in checkpoint; the file is corrupt");
-  sample_rng_.restore(read_rng(in, "replay sampling stream"));
-  warmup_rng_.restore(read_rng(in, "warmup action stream"));
+  sample_rng_.restore(detail::read_rng(in, kOwner, "replay sampling stream"));
+  warmup_rng_.restore(detail::read_rng(in, kOwner, "warmup action stream"));
   detail::read_bytes(in, obs_.data(), static_cast<std::size_t>(obs_.size()) * sizeof(float), kOwner,
                      "current observation");
-  const bool has_env_state = detail::read_pod<std::uint8_t>(in, kOwner, "env state flag") != 0;
-  if (has_env_state != in_episode_)
-    throw IoError(std::string(kOwner) +
-                  ": checkpoint's env state does not match its episode flag; corrupt file");
-  if (has_env_state) {
-    const auto n = detail::read_pod<std::uint64_t>(in, kOwner, "env state size");
-    if (n > (std::uint64_t{1} << 32))
-      throw IoError(std::string(kOwner) + ": implausible env state size in checkpoint");
-    std::string bytes(n, '\0');
-    detail::read_bytes(in, bytes.data(), n, kOwner, "env state");
-    if (!env_.supports_state_io())
-      throw IoError(std::string(kOwner) +
-                    ": checkpoint was taken mid-episode but this environment cannot "
-                    "restore a state snapshot");
-    std::istringstream env_in(bytes);
-    env_.load_state(env_in);
-  }
+  detail::read_env_state(in, env_, in_episode_, kOwner);
   agent_.load(in);
   replay_.load(in);
   detail::expect_tag(in, kEndTag, kOwner);

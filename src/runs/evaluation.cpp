@@ -18,8 +18,8 @@ LoadedPolicy load_policy(const std::string& path) {
     throw IoError(path + ": holds no config text, so its environment is unknown; retrain with this version");
   LoadedPolicy p{path, {}, io::parse_config(file.header.config_text, path + " (embedded config)"),
                  file.header.config_text};
-  const int obs_size = p.config.env.observation == env::ObservationPreset::paper ? 11 : 13;
-  p.policy = rl::load_policy_file(path, policy_preset_name(p.config.env.observation), obs_size, 4);
+  p.policy = rl::load_any_policy_file(path, policy_preset_name(p.config.env.observation),
+                                      env::observation_size(p.config.env.observation), 4);
   return p;
 }
 
@@ -30,7 +30,7 @@ std::uint64_t evaluation_seed(std::uint64_t seed, int episode) noexcept {
 
 namespace {
 
-EvaluatedEpisode run_one(rl::DdpgPolicy& policy, env::TrainingEnv& env, std::uint64_t seed) {
+EvaluatedEpisode run_one(rl::Policy& policy, env::TrainingEnv& env, std::uint64_t seed) {
   EvaluatedEpisode ep;
   ep.seed = seed;
   Eigen::VectorXf obs(env.observation_size()), next(env.observation_size()), action(env.action_size());
@@ -64,7 +64,7 @@ Evaluation evaluate_policy(LoadedPolicy& policy, const env::ScenarioSource& sour
   Evaluation result;
   std::vector<eval::EpisodeMetrics> metrics;
   for (int i = 0; i < episodes; ++i) {
-    result.episodes.push_back(run_one(policy.policy, env, evaluation_seed(seed, i)));
+    result.episodes.push_back(run_one(*policy.policy, env, evaluation_seed(seed, i)));
     metrics.push_back(result.episodes.back().metrics);
     if (i >= keep_logs) result.episodes.back().log = Table{};
   }

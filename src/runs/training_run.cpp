@@ -10,6 +10,7 @@
 #include "auvplan/rl/policy_file.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/image.hpp"
+#include "runs/learner.hpp"
 
 namespace auvplan::runs {
 
@@ -71,7 +72,7 @@ TrainPaths train_paths(const std::string& out_dir) {
 
 TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> scenario, std::string out_dir)
     : config_(std::move(config)), scenario_(std::move(scenario)), paths_(train_paths(out_dir)) {
-  config_.ddpg.seed = config_.seed;
+  config_.ddpg.seed = config_.dqn.seed = config_.qlearning.seed = config_.seed;
   const bool has_scenario = !config_.generator.has_value();
   config_text_ = resolved_config_text(config_, has_scenario);
   if (has_scenario && scenario_) scenario_text_ = io::to_yaml(*scenario_);
@@ -82,9 +83,9 @@ TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> s
   unbudgeted.train.max_env_steps = 0;
   config_hash_ = rl::fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text_);
   env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
-  trainer_ = std::make_unique<rl::Trainer>(config_.ddpg, config_.train, *env_);
-  trainer_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
-  trainer_->set_checkpoint_callback([this](const rl::Trainer&) {
+  learner_ = detail::make_learner(config_, *env_);
+  learner_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
+  learner_->set_checkpoint_callback([this] {
     write_checkpoint();
     write_snapshot();
   });
@@ -128,19 +129,19 @@ void TrainingRun::write_log() const { io::write_csv(paths_.log, log_); }
 void TrainingRun::write_checkpoint() {
   // The log first: a checkpoint never refers to episodes its log lacks.
   write_log();
-  rl::save_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation), config_hash_,
-                           config_text_);
+  learner_->save_checkpoint(paths_.checkpoint, policy_preset_name(config_.env.observation), config_hash_,
+                            config_text_);
 }
 
 void TrainingRun::write_snapshot() const {
   // DDPG's learning curve is not monotone: keep the policy of every checkpoint so the
   // best one can be chosen by evaluating them (scripts/evaluate_snapshots.sh).
   char name[64];
-  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol", static_cast<long long>(trainer_->episodes()));
+  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol", static_cast<long long>(learner_->episodes()));
   const std::string dir = (std::filesystem::path(paths_.dir) / "policies").string();
   io::make_directories(dir);
-  rl::save_policy_file((std::filesystem::path(dir) / name).string(), trainer_->agent().policy(),
-                       policy_preset_name(config_.env.observation), config_hash_, config_text_);
+  learner_->save_policy((std::filesystem::path(dir) / name).string(), policy_preset_name(config_.env.observation),
+                         config_hash_, config_text_);
 }
 
 void TrainingRun::write_curve() const {
@@ -161,7 +162,7 @@ void TrainingRun::restore_log() {
   const Table old = io::read_csv(paths_.log, /*allow_infinite=*/true, /*allow_nan=*/true);
   if (old.header != log_.header)
     throw IoError(paths_.log + ": its columns are not those of a train log; cannot resume");
-  const auto episodes = static_cast<std::size_t>(trainer_->episodes());
+  const auto episodes = static_cast<std::size_t>(learner_->episodes());
   if (old.rows.size() < episodes)
     throw IoError(paths_.log + ": has " + std::to_string(old.rows.size()) + " episodes, the checkpoint " +
                   std::to_string(episodes) + "; cannot resume");
@@ -173,8 +174,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
   if (resume) {
     if (!fs::exists(paths_.checkpoint))
       throw IoError(paths_.checkpoint + ": no checkpoint to resume from; train without --resume first");
-    rl::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation),
-                             config_hash_);
+    learner_->load_checkpoint(paths_.checkpoint, policy_preset_name(config_.env.observation), config_hash_);
     restore_log();
     io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {
@@ -184,14 +184,14 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
     io::write_file_atomic(paths_.config, config_text_);
     if (!scenario_text_.empty()) io::write_file_atomic(paths_.scenario, scenario_text_);
   }
-  start_env_steps_ = trainer_->env_steps();
-  start_updates_ = trainer_->updates();
-  start_episodes_ = trainer_->episodes();
+  start_env_steps_ = learner_->env_steps();
+  start_updates_ = learner_->updates();
+  start_episodes_ = learner_->episodes();
   start_wall_ = log_.rows.empty() ? 0.0 : nan_to(log_.rows.back()[19], 0.0);
 
   TrainOutcome out;
   out.paths = paths_;
-  out.result = trainer_->run(stop);
+  out.result = learner_->run(stop);
   write_log();
   switch (out.result.status) {
     case rl::TrainStatus::non_finite:
@@ -203,8 +203,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
     case rl::TrainStatus::budget_reached:
       write_checkpoint();
       out.checkpoint_written = true;
-      rl::save_policy_file(paths_.policy, trainer_->agent().policy(), policy_preset_name(config_.env.observation),
-                           config_hash_, config_text_);
+      learner_->save_policy(paths_.policy, policy_preset_name(config_.env.observation), config_hash_, config_text_);
       out.policy_written = true;
       break;
   }

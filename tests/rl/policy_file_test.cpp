@@ -87,7 +87,7 @@ TEST(PolicyFile, HeaderLayoutIsTheDocumentedOne) {
   std::memcpy(&hash, bytes.data() + 24, 8);
   std::memcpy(&preset_len, bytes.data() + 32, 4);
   std::memcpy(&checksum, bytes.data() + bytes.size() - 8, 8);
-  EXPECT_EQ(version, 2u);
+  EXPECT_EQ(version, 3u);
   EXPECT_EQ(kind, 1u);
   EXPECT_EQ(size, bytes.size());
   EXPECT_EQ(hash, 0x1234u);
@@ -104,6 +104,36 @@ TEST(PolicyFile, HeaderLayoutIsTheDocumentedOne) {
   EXPECT_EQ(low0, -1.0);
   EXPECT_EQ(high1, 1.0);
   EXPECT_EQ(checksum, fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8)));
+}
+
+// Version 2 had no method byte and no network flag after the normaliser: a version-3
+// DDPG file with those two bytes cut, its version, size and checksum patched, is one.
+std::string as_version2(std::string v3) {
+  const RlFileHeader h = decode_rl_file(v3, "v3", RlFileKind::policy).header;
+  const std::size_t method_at = 8 + 4 + 4 + 8 + 8 + 4 + h.obs_preset.size() + 4 + 4 +
+                                16 * static_cast<std::size_t>(h.action_size) + 1 +
+                                (h.has_normalizer ? 24 + 16 * static_cast<std::size_t>(h.obs_size) : 0);
+  EXPECT_EQ(v3[method_at], 0) << "DDPG's method code";
+  EXPECT_EQ(v3[method_at + 1], 1) << "network present";
+  std::string v2 = v3.erase(method_at, 2);
+  v2.resize(v2.size() - 8);
+  const std::uint32_t version = 2;
+  const std::uint64_t size = v2.size() + 8;
+  std::memcpy(v2.data() + 8, &version, 4);
+  std::memcpy(v2.data() + 16, &size, 8);
+  const std::uint64_t sum = fnv1a64(v2);
+  v2.append(reinterpret_cast<const char*>(&sum), 8);
+  return v2;
+}
+
+TEST(PolicyFile, VersionTwoFilesStillLoadAsDdpgPolicies) {
+  const DdpgPolicy policy = trained_policy();
+  const RlFile old = decode_rl_file(as_version2(encoded_policy(policy)), "v2", RlFileKind::policy);
+  EXPECT_EQ(old.header.version, 2u);
+  EXPECT_EQ(old.header.method, Method::ddpg);
+  ASSERT_TRUE(old.header.actor.has_value());
+  EXPECT_EQ(*old.header.actor, policy.actor().spec());
+  EXPECT_EQ(old.header.config_hash, 0x1234u);
 }
 
 TEST(PolicyFile, SavedPolicyActsBitForBitAfterLoading) {

@@ -28,6 +28,8 @@ namespace auvplan::env {
 enum class ObservationPreset { paper, general };
 std::string to_string(ObservationPreset p);
 bool parse_observation_preset(const std::string& s, ObservationPreset& out);
+/// Entries of the preset's observation vector: 11 (paper) or 13 (general).
+int observation_size(ObservationPreset p) noexcept;
 
 /// Why an episode ended (or `running`).
 enum class EpisodeEnd { running, reached_target, collision, out_of_bounds, step_limit, non_finite };

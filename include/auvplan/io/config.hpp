@@ -18,6 +18,7 @@
 #include "auvplan/env/simulator.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/ddpg_params.hpp"
+#include "auvplan/rl/discrete_params.hpp"
 #include "auvplan/rl/trainer.hpp"
 #include "auvplan/world/scenario.hpp"
 #include "auvplan/world/scenario_generator.hpp"
@@ -48,7 +49,10 @@ struct RunConfig {
   std::uint64_t seed = 1;      // master seed of the run (initialisation, noise, episodes)
   env::VehicleConfig vehicle;  // `vehicle` (with `vehicle.hull`) and `thrusters`
   env::EnvParams env;          // `env`, `cameras`, `sonar`, `surface_grid`, `predictor`, `survey`, `reward`
+  rl::Method method = rl::Method::ddpg;  // `method`: which learner trains (ddpg, dqn, qlearning)
   rl::DdpgParams ddpg;         // `ddpg`: networks, optimiser, schedule, noise (seed comes from `seed`)
+  rl::DqnParams dqn;           // `dqn`, read and written when method is dqn
+  rl::QLearningParams qlearning;  // `qlearning`, read and written when method is qlearning
   rl::TrainerParams train;     // `train`: episode budget and checkpoint cadence
   std::optional<GeneratedScenarios> generator;  // `generator`, when present: train on random scenarios
 };

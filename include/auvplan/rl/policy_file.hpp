@@ -3,7 +3,8 @@
 // trained policy (what `evaluate` and `replay` load) and for a full training
 // checkpoint (what `train --resume` loads).
 //
-// Layout, format version 2. All integers little-endian, f64 IEEE-754 binary64, no
+// Layout, format version 3 (version 2, which had no method field and always an actor,
+// is still read: its files are DDPG policies). All integers little-endian, f64 IEEE-754 binary64, no
 // padding; a "str" is a u32 byte count followed by that many bytes (no terminator);
 // a "spec" is an MLP architecture:
 //   i32 input, i32 output, u32 n_hidden, i32 hidden[n_hidden], u8 hidden_act,
@@ -12,7 +13,7 @@
 //   offset  type        field
 //   0       u8[8]       magic "AUVRL" 0x0D 0x0A 0x1A ("AUVRL\r\n\x1a": catches text-mode
 //                       and truncated-transfer damage, like PNG's signature)
-//   8       u32         format version (1)
+//   8       u32         format version (3)
 //   12      u32         kind: 1 = policy, 2 = checkpoint
 //   16      u64         file size in bytes, including the trailing checksum
 //   24      u64         config hash (the caller's 64-bit hash of the config text,
@@ -25,7 +26,10 @@
 //           u8          normaliser present (0/1); if 1:
 //             f64         clip, f64 eps, f64 count,
 //             f64[S]      mean, f64[S] variance  (frozen: n = clip((s - mean) / sqrt(var + eps)))
-//           spec        actor
+//           u8          method: 0 = DDPG, 1 = DQN, 2 = tabular Q-learning   (version 3)
+//           u8          network present (0/1); if 1: spec network          (version 3;
+//                       version 2 always has it): DDPG's actor (S -> A, tanh output),
+//                       DQN's Q-network (S -> M action values, linear); Q-learning has none
 //           u8          critic present (0/1); if 1: spec critic
 //           str         config text (the caller's resolved config, e.g. YAML; may be
 //                       empty): what `evaluate` rebuilds the environment from
@@ -33,9 +37,13 @@
 //           u8[P]       payload
 //   size-8  u64         checksum: FNV-1a 64 of bytes [0, size - 8)
 //
-// Payload of a policy: the actor in nn::MlpT::save's format (float parameters, bit-exact).
-// Payload of a checkpoint: Trainer::save_checkpoint's stream (agent, memory pool,
-// random streams, counters, env state).
+// Payload of a policy:
+//   DDPG        the actor in nn::MlpT::save's format (float parameters, bit-exact);
+//   DQN         i32 action levels, then the Q-network in nn::MlpT::save's format;
+//   Q-learning  i32 action levels, u32 n, i32 bins[n], f64 low[n], f64 high[n], then
+//               QTable::save's record (cells in first-visit order, float values).
+// Payload of a checkpoint: Trainer::save_checkpoint's stream (DDPG: agent, memory pool,
+// random streams, counters, env state) or DiscreteTrainer::save_checkpoint's.
 //
 // Files are written atomically: to "<path>.tmp.<pid>", flushed and closed, then renamed
 // over <path> (std::rename; POSIX rename is atomic within a file system), so a reader
@@ -49,13 +57,20 @@
 #include <string_view>
 
 #include "auvplan/nn/mlp_spec.hpp"
+#include <memory>
+
 #include "auvplan/rl/ddpg_policy.hpp"
+#include "auvplan/rl/discrete_params.hpp"
+#include "auvplan/rl/discrete_policy.hpp"
+#include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/rl/trainer.hpp"
 
 namespace auvplan::rl {
 
-/// The format version this build writes and the only one it reads.
-inline constexpr std::uint32_t kPolicyFileVersion = 2;
+/// The format version this build writes.
+inline constexpr std::uint32_t kPolicyFileVersion = 3;
+/// The oldest version this build still reads.
+inline constexpr std::uint32_t kOldestPolicyFileVersion = 2;
 
 /// What a file holds.
 enum class RlFileKind : std::uint32_t { policy = 1, checkpoint = 2 };
@@ -79,7 +94,8 @@ struct RlFileHeader {
   double norm_count = 0.0;
   Eigen::VectorXd norm_mean;  // S
   Eigen::VectorXd norm_var;   // S
-  nn::MlpSpec actor;
+  Method method = Method::ddpg;         // which learner made it
+  std::optional<nn::MlpSpec> actor;     // the policy's network (see the layout), none for a table
   std::optional<nn::MlpSpec> critic;
   std::string config_text;  // the resolved config the policy was trained with ("" = none)
 };
@@ -130,10 +146,26 @@ void save_policy_file(const std::string& path, const DdpgPolicy& policy,
                       const std::string& obs_preset, std::uint64_t config_hash,
                       const std::string& config_text = {});
 
-/// Loads a policy file and checks it against the caller's environment
-/// (check_compatible). Throws auvplan::IoError naming the file.
+/// Loads a DDPG policy file and checks it against the caller's environment
+/// (check_compatible). Throws auvplan::IoError naming the file (also for another method's).
 DdpgPolicy load_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
                             int action_size);
+
+/// Saves a DQN, Q-learning or DDPG greedy policy (whichever `policy` is) at `path`.
+void save_any_policy_file(const std::string& path, const Policy& policy, const std::string& obs_preset,
+                          std::uint64_t config_hash, const std::string& config_text = {});
+
+/// Loads a policy file of any method and checks it against the caller's environment.
+/// Throws auvplan::IoError naming the file.
+std::unique_ptr<Policy> load_any_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
+                                             int action_size);
+
+/// The discrete learners' checkpoint, as save_checkpoint_file / load_checkpoint_file
+/// for DDPG (the header records the method and the Q-network's spec, if any).
+void save_checkpoint_file(const std::string& path, const DiscreteTrainer& trainer, const std::string& obs_preset,
+                          std::uint64_t config_hash, const std::string& config_text = {});
+void load_checkpoint_file(const std::string& path, DiscreteTrainer& trainer, const std::string& obs_preset,
+                          std::optional<std::uint64_t> expected_config_hash = std::nullopt);
 
 /// Saves the trainer's complete state as a checkpoint file at `path` (atomic). Throws
 /// auvplan::IoError (also mid-episode with an env that cannot snapshot its state).

@@ -54,6 +54,11 @@ struct EpisodeStats {
   double wall_seconds = 0.0;            // wall time of the run so far (with resumed parts), s
 };
 
+/// The env reset seed of training episode e of a run with master seed `seed`: the
+/// same for every learner, so that two methods trained with one seed see the same
+/// sequence of episodes (scenarios, starts).
+std::uint64_t training_episode_seed(std::uint64_t seed, std::int64_t episode) noexcept;
+
 /// Why run() / advance() returned.
 enum class TrainStatus {
   budget_reached,  // max_episodes or max_env_steps is done (or advance()'s step count)

@@ -1,6 +1,6 @@
 #pragma once
-// A training run as `auvplan train` does it: DDPG (Algorithm 1) on the environment
-// a config describes, with a run folder holding the resolved config, the per-episode
+// A training run as `auvplan train` does it: the config's learner (DDPG, Algorithm 1,
+// or a value-based baseline, `method`) on the environment a config describes, with a run folder holding the resolved config, the per-episode
 // log, checkpoints, the final policy and its learning curve. Files are written only
 // into the folder the caller names, each atomically.
 //
@@ -26,6 +26,10 @@
 #include "auvplan/rl/trainer.hpp"
 
 namespace auvplan::runs {
+
+namespace detail {
+class Learner;
+}
 
 /// The observation preset name a policy file records: "auv_paper" or "auv_general".
 std::string policy_preset_name(env::ObservationPreset preset);
@@ -95,7 +99,6 @@ class TrainingRun {
   const std::string& config_text() const noexcept { return config_text_; }
   std::uint64_t config_hash() const noexcept { return config_hash_; }
   const Table& log() const noexcept { return log_; }
-  rl::Trainer& trainer() noexcept { return *trainer_; }
 
  private:
   void on_episode(const rl::EpisodeStats& stats);
@@ -111,7 +114,7 @@ class TrainingRun {
   std::string config_text_, scenario_text_;
   std::uint64_t config_hash_ = 0;
   std::unique_ptr<env::TrainingEnv> env_;
-  std::unique_ptr<rl::Trainer> trainer_;
+  std::unique_ptr<detail::Learner> learner_;
   ProgressCallback on_progress_;
   Table log_;
   std::int64_t start_env_steps_ = 0, start_updates_ = 0, start_episodes_ = 0;

@@ -1,0 +1,41 @@
+# DQN (Mnih et al. 2015, with the double-DQN target) on the paper's scenario: the
+# discrete-action baseline of the paper's Fig. 13. Vehicle, thrusters, sensors,
+# observation and reward are those of configs/paper.yaml (the vehicle's defaults are
+# Table II's values); only the learner differs. Its actions are the 3^4 = 81 wrenches
+# with every axis at -tau_max, 0 or +tau_max.
+scenario: scenarios/paper_sim.yaml
+seed: 1
+method: dqn
+
+env:
+  observation: general
+
+reward:                  # as configs/paper.yaml
+  k1: 0.7
+  k2: 0.01
+  k3: 10
+  snr_threshold_db: 25
+  collision_penalty: 1000
+  bounds_penalty: 1000
+
+dqn:
+  action_levels: 3
+  hidden: [128, 128]
+  batch_size: 64
+  gamma: 0.99
+  lr: 5.0e-4
+  tau: 0.005             # soft target update per gradient step
+  double_q: true
+  huber_delta: 1.0
+  reward_scale: 0.01     # as configs/paper.yaml's DDPG
+  max_grad_norm: 10
+  replay_capacity: 200000
+  warmup_steps: 2000     # uniform random actions first
+  update_every: 1
+  gradient_steps: 1
+  epsilon: {start: 1.0, end: 0.05, decay_steps: 100000}
+
+train:                   # Table II's budget, as for DDPG
+  max_episodes: 1500
+  max_episode_steps: 800
+  checkpoint_every_episodes: 50

@@ -1,0 +1,126 @@
+#include "auvplan/rl/discrete_params.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auvplan/core/validate.hpp"
+#include "auvplan/nn/mlp_spec.hpp"
+
+namespace auvplan::rl {
+
+std::string to_string(Method m) {
+  switch (m) {
+    case Method::ddpg:
+      return "ddpg";
+    case Method::dqn:
+      return "dqn";
+    case Method::qlearning:
+      return "qlearning";
+  }
+  return "?";
+}
+
+bool parse_method(const std::string& text, Method& out) {
+  for (Method m : {Method::ddpg, Method::dqn, Method::qlearning})
+    if (text == to_string(m)) return out = m, true;
+  return false;
+}
+
+double epsilon_at(const EpsilonParams& p, std::int64_t env_steps) noexcept {
+  const double left = std::max(0.0, 1.0 - static_cast<double>(env_steps) / static_cast<double>(p.decay_steps));
+  return p.end + (p.start - p.end) * left;
+}
+
+namespace {
+
+void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::int64_t lo) {
+  if (v < lo) s.add(key, "must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
+}
+
+void check_levels(const IssueSink& s, int levels) {
+  if (levels < 3 || levels > 9 || levels % 2 == 0)
+    s.add("action_levels", "must be odd and in [3, 9] (so that 0 is a level), got " + std::to_string(levels));
+}
+
+void check_rate(const IssueSink& s, const std::string& key, double v) {
+  if (!(std::isfinite(v) && v > 0 && v <= 1)) s.add(key, "must be in (0, 1], got " + IssueSink::num(v));
+}
+
+void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
+
+}  // namespace
+
+Issues validate(const EpsilonParams& p, const std::string& prefix) {
+  Issues issues;
+  const IssueSink s(issues, prefix);
+  s.in_range("start", p.start, 0.0, 1.0);
+  s.in_range("end", p.end, 0.0, std::isfinite(p.start) ? std::clamp(p.start, 0.0, 1.0) : 1.0);
+  at_least(s, "decay_steps", p.decay_steps, 1);
+  return issues;
+}
+
+Issues validate(const DqnParams& p, const std::string& prefix) {
+  Issues issues;
+  const IssueSink s(issues, prefix);
+  check_levels(s, p.action_levels);
+  if (p.hidden.empty()) s.add("hidden", "must list at least one hidden layer width, got none");
+  for (std::size_t i = 0; i < p.hidden.size(); ++i)
+    if (p.hidden[i] < 1 || p.hidden[i] > nn::kMaxLayerWidth)
+      s.add("hidden[" + std::to_string(i) + "]", "must be in [1, " + std::to_string(nn::kMaxLayerWidth) + "], got " +
+                                                    std::to_string(p.hidden[i]));
+  if (p.hidden_activation == nn::Activation::linear)
+    s.add("hidden_activation", "must be relu or tanh, got linear (the network would be affine)");
+  at_least(s, "batch_size", p.batch_size, 1);
+  s.in_range("gamma", p.gamma, 0.0, 1.0);
+  check_rate(s, "lr", p.lr);
+  check_rate(s, "tau", p.tau);
+  s.positive("huber_delta", p.huber_delta);
+  s.positive("reward_scale", p.reward_scale);
+  s.non_negative("max_grad_norm", p.max_grad_norm);
+  at_least(s, "replay_capacity", p.replay_capacity, 1);
+  at_least(s, "warmup_steps", p.warmup_steps, 0);
+  at_least(s, "update_every", p.update_every, 1);
+  at_least(s, "gradient_steps", p.gradient_steps, 1);
+  append(issues, validate(p.epsilon, prefix + ".epsilon"));
+  return issues;
+}
+
+Issues validate(const QLearningParams& p, const std::string& prefix) {
+  Issues issues;
+  const IssueSink s(issues, prefix);
+  check_levels(s, p.action_levels);
+  check_rate(s, "alpha", p.alpha);
+  s.in_range("gamma", p.gamma, 0.0, 1.0);
+  s.positive("reward_scale", p.reward_scale);
+  s.finite("initial_q", p.initial_q);
+  at_least(s, "max_states", p.max_states, 1);
+  if (p.bins.size() != p.low.size() || p.bins.size() != p.high.size())
+    s.add("bins", "bins, low and high must have one entry per observation entry each; got " +
+                      std::to_string(p.bins.size()) + ", " + std::to_string(p.low.size()) + " and " +
+                      std::to_string(p.high.size()));
+  double cells = 1.0;
+  for (std::size_t i = 0; i < p.bins.size(); ++i) {
+    const std::string at = "[" + std::to_string(i) + "]";
+    if (p.bins[i] < 1) s.add("bins" + at, "must be >= 1, got " + std::to_string(p.bins[i]));
+    cells *= std::max(1, p.bins[i]);
+    if (i < p.low.size() && i < p.high.size() &&
+        !(std::isfinite(p.low[i]) && std::isfinite(p.high[i]) && p.low[i] < p.high[i]))
+      s.add("high" + at, "must be finite and > low" + at + " = " + IssueSink::num(p.low[i]) + ", got " +
+                             IssueSink::num(p.high[i]));
+  }
+  // A cell is keyed by its mixed-radix index in 63 bits.
+  if (cells > 9.2e18) s.add("bins", "the grid has " + IssueSink::num(cells) + " cells, more than 2^63; use fewer bins");
+  append(issues, validate(p.epsilon, prefix + ".epsilon"));
+  return issues;
+}
+
+Issues validate_for_observation(const QLearningParams& p, int observation_size, const std::string& prefix) {
+  Issues issues;
+  if (static_cast<int>(p.bins.size()) != observation_size)
+    issues.push_back({prefix + ".bins", "has " + std::to_string(p.bins.size()) + " entries, the observation has " +
+                                            std::to_string(observation_size) +
+                                            "; give bins, low and high one entry per observation entry"});
+  return issues;
+}
+
+}  // namespace auvplan::rl
