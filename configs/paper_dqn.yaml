@@ -19,7 +19,7 @@ reward:                  # as configs/paper.yaml
   bounds_penalty: 1000
 
 dqn:
-  action_levels: 3
+  action_levels: [3, 3, 3, 3]   # tau_u, tau_v, tau_w, tau_r: 81 actions
   hidden: [128, 128]
   batch_size: 64
   gamma: 0.99

@@ -1,6 +1,7 @@
 # Tabular Q-learning on the paper's scenario: the paper's Fig. 13 baseline. As
-# configs/paper_dqn.yaml (same vehicle, observation, reward, 81 discrete wrenches), with
-# a table over a regular grid of the `general` observation instead of a network.
+# configs/paper_dqn.yaml (same vehicle, observation, reward), with a table over a coarse
+# regular grid of the `general` observation instead of a network, and 27 wrenches (no
+# sway: a table cannot afford 81 actions per cell, and the vehicle steers by yaw).
 # Observation entries (src/env/auv_env.cpp): target in the body frame x, y, z (m); body
 # velocities u, v, w (m/s), r (rad/s); parallax left, right, up, down (scaled); sonar
 # range / max range; (SNR_max - SNR_th) / 10 dB.
@@ -20,14 +21,14 @@ reward:                  # as configs/paper.yaml
   bounds_penalty: 1000
 
 qlearning:
-  action_levels: 3
+  action_levels: [3, 1, 3, 3]   # tau_u, tau_v (held at 0), tau_w, tau_r: 27 actions
   alpha: 0.1
   gamma: 0.99
   reward_scale: 0.01
   #      tx   ty   tz    u    v    w    r   θHl  θHr  θVu  θVd sonar snr
-  bins: [8,   7,   3,   3,   1,   1,   3,   2,   2,   1,   1,   2,   2]
-  low:  [-2, -7, -1.5, -0.5, -1, -1, -0.6, 0,   0,   0,   0,   0,  -1]
-  high: [14,  7,  1.5, 1.5,  1,  1,  0.6, 1,   1,   1,   1,   1,   1]
+  bins: [4,   3,   3,   2,   1,   3,   1,   2,   2,   1,   1,   1,   1]
+  low:  [0,  -3,  -1,   0,  -1, -0.3, -1,  0,   0,   0,   0,   0,  -1]
+  high: [12,  3,   1,   1,   1,  0.3,  1,  1,   1,   1,   1,   1,   1]
   epsilon: {start: 1.0, end: 0.05, decay_steps: 100000}
 
 train:

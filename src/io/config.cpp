@@ -60,10 +60,12 @@ Issues validate_config(const RunConfig& c) {
       break;
     case rl::Method::dqn:
       append(issues, rl::validate(c.dqn, "dqn"));
+      append(issues, rl::validate_for_actions(c.dqn.action_levels, 4, "dqn"));
       break;
     case rl::Method::qlearning:
       append(issues, rl::validate(c.qlearning, "qlearning"));
       append(issues, rl::validate_for_observation(c.qlearning, env::observation_size(c.env.observation)));
+      append(issues, rl::validate_for_actions(c.qlearning.action_levels, 4, "qlearning"));
       break;
   }
   append(issues, rl::validate(c.train, "train"));

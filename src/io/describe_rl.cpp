@@ -63,7 +63,7 @@ void describe(Visitor& v, rl::EpsilonParams& p) {
 
 void describe(Visitor& v, rl::DqnParams& p) {
   using nn::Activation;
-  v.integer("action_levels", p.action_levels);
+  v.integers("action_levels", p.action_levels);
   v.integers("hidden", p.hidden);
   v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh}, nn::to_string);
   v.integer("batch_size", p.batch_size);
@@ -82,7 +82,7 @@ void describe(Visitor& v, rl::DqnParams& p) {
 }
 
 void describe(Visitor& v, rl::QLearningParams& p) {
-  v.integer("action_levels", p.action_levels);
+  v.integers("action_levels", p.action_levels);
   v.num("alpha", p.alpha);
   v.num("gamma", p.gamma);
   v.num("reward_scale", p.reward_scale);

@@ -4,20 +4,36 @@
 
 namespace auvplan::rl {
 
-DiscreteActions::DiscreteActions(const ActionMap& map, int levels) : map_(map), levels_(levels) {
-  AUVPLAN_CHECK(levels >= 3 && levels % 2 == 1, "DiscreteActions: levels must be odd and >= 3");
+namespace {
+
+// Level k of n odd levels in [-1, 1]; a single level is 0.
+float level_value(int k, int n) { return n == 1 ? 0.0f : -1.0f + 2.0f * static_cast<float>(k) / static_cast<float>(n - 1); }
+
+}  // namespace
+
+DiscreteActions::DiscreteActions(const ActionMap& map, std::vector<int> levels) : map_(map), levels_(std::move(levels)) {
   const int dims = map.size();
-  AUVPLAN_CHECK(dims >= 1 && dims <= 6, "DiscreteActions: 1 to 6 action dimensions");
+  AUVPLAN_CHECK(dims >= 1 && static_cast<int>(levels_.size()) == dims,
+                "DiscreteActions: one level count per action dimension");
   int count = 1;
-  for (int d = 0; d < dims; ++d) count *= levels;
+  for (int n : levels_) {
+    AUVPLAN_CHECK(n >= 1 && n % 2 == 1 && n <= 9, "DiscreteActions: level counts must be odd in [1, 9]");
+    count *= n;
+  }
   units_.resize(dims, count);
   for (int i = 0; i < count; ++i) {
     int rest = i;
-    for (int d = 0; d < dims; ++d, rest /= levels)
-      units_(d, i) = -1.0f + 2.0f * static_cast<float>(rest % levels) / static_cast<float>(levels - 1);
+    for (int d = 0; d < dims; ++d) {
+      const int n = levels_[static_cast<std::size_t>(d)];
+      units_(d, i) = level_value(rest % n, n);
+      rest /= n;
+    }
   }
-  const int mid = levels / 2;
-  for (int d = 0, place = 1; d < dims; ++d, place *= levels) zero_ += mid * place;
+  for (int d = 0, place = 1; d < dims; ++d) {
+    const int n = levels_[static_cast<std::size_t>(d)];
+    zero_ += (n / 2) * place;
+    place *= n;
+  }
 }
 
 }  // namespace auvplan::rl

@@ -37,9 +37,16 @@ void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::i
   if (v < lo) s.add(key, "must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
 }
 
-void check_levels(const IssueSink& s, int levels) {
-  if (levels < 3 || levels > 9 || levels % 2 == 0)
-    s.add("action_levels", "must be odd and in [3, 9] (so that 0 is a level), got " + std::to_string(levels));
+void check_levels(const IssueSink& s, const std::vector<int>& levels) {
+  if (levels.empty()) s.add("action_levels", "must list the levels of each action dimension, got none");
+  bool any_free = false;
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    if (levels[i] < 1 || levels[i] > 9 || levels[i] % 2 == 0)
+      s.add("action_levels[" + std::to_string(i) + "]",
+            "must be odd and in [1, 9] (so that 0 is a level), got " + std::to_string(levels[i]));
+    any_free = any_free || levels[i] > 1;
+  }
+  if (!levels.empty() && !any_free) s.add("action_levels", "every axis is held at 0 (all 1); give some axis 3 or more levels");
 }
 
 void check_rate(const IssueSink& s, const std::string& key, double v) {
@@ -111,6 +118,14 @@ Issues validate(const QLearningParams& p, const std::string& prefix) {
   // A cell is keyed by its mixed-radix index in 63 bits.
   if (cells > 9.2e18) s.add("bins", "the grid has " + IssueSink::num(cells) + " cells, more than 2^63; use fewer bins");
   append(issues, validate(p.epsilon, prefix + ".epsilon"));
+  return issues;
+}
+
+Issues validate_for_actions(const std::vector<int>& levels, int action_size, const std::string& prefix) {
+  Issues issues;
+  if (static_cast<int>(levels.size()) != action_size)
+    issues.push_back({prefix + ".action_levels", "has " + std::to_string(levels.size()) + " entries, the action has " +
+                                                     std::to_string(action_size) + "; give one per action dimension"});
   return issues;
 }
 

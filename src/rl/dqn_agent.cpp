@@ -15,8 +15,10 @@ namespace {
 constexpr const char* kOwner = "DQN agent";
 constexpr std::uint64_t kInitStream = 0xD010, kSampleStream = 0xD011;
 
-const DqnParams& checked(const DqnParams& p) {
-  const Issues issues = validate(p);
+const DqnParams& checked(const DqnParams& p, int action_size) {
+  Issues issues = validate(p);
+  const Issues fit = validate_for_actions(p.action_levels, action_size, "dqn");
+  issues.insert(issues.end(), fit.begin(), fit.end());
   if (!issues.empty()) throw ConfigError("invalid DQN configuration:\n" + format_issues(issues));
   return p;
 }
@@ -43,7 +45,7 @@ nn::AdamParams adam_params(const DqnParams& p) {
 }  // namespace
 
 DqnAgent::DqnAgent(const DqnParams& params, int observation_size, const ActionMap& map)
-    : params_(checked(params)),
+    : params_(checked(params, map.size())),
       actions_(map, params.action_levels),
       q_(q_spec(params, observation_size, actions_.size()), Rng::derived(params.seed, kInitStream).next_u64()),
       target_(q_),

@@ -516,16 +516,21 @@ StateGrid read_grid(std::istream& in, const char* owner, int obs_size) {
   return StateGrid(std::move(bins), std::move(low), std::move(high));
 }
 
+void write_levels(std::ostream& out, const std::vector<int>& levels) {
+  detail::write_pod<std::uint32_t>(out, static_cast<std::uint32_t>(levels.size()));
+  for (int n : levels) detail::write_pod<std::int32_t>(out, n);
+}
+
 std::string discrete_payload(const Policy& policy, Method& method, std::optional<nn::MlpSpec>& network) {
   std::ostringstream out;
   if (const auto* dqn = dynamic_cast<const DqnPolicy*>(&policy)) {
     method = Method::dqn;
     network = dqn->network().spec();
-    detail::write_pod<std::int32_t>(out, dqn->discrete_actions().levels());
+    write_levels(out, dqn->discrete_actions().levels());
     dqn->network().save(out);
   } else if (const auto* table = dynamic_cast<const QTablePolicy*>(&policy)) {
     method = Method::qlearning;
-    detail::write_pod<std::int32_t>(out, table->discrete_actions().levels());
+    write_levels(out, table->discrete_actions().levels());
     write_grid(out, table->grid());
     table->table().save(out);
   } else {
@@ -535,10 +540,17 @@ std::string discrete_payload(const Policy& policy, Method& method, std::optional
 }
 
 DiscreteActions read_actions(std::istream& in, const RlFileHeader& h, const char* owner) {
-  const auto levels = detail::read_pod<std::int32_t>(in, owner, "action levels");
-  if (levels < 3 || levels > 9 || levels % 2 == 0)
-    throw IoError(std::string(owner) + ": action levels " + std::to_string(levels) + " is not odd in [3, 9]; corrupt file");
-  return DiscreteActions(ActionMap(h.action_low, h.action_high), levels);
+  const auto n = detail::read_pod<std::uint32_t>(in, owner, "action level count");
+  if (static_cast<int>(n) != h.action_size)
+    throw IoError(std::string(owner) + ": " + std::to_string(n) + " action level counts for " +
+                  std::to_string(h.action_size) + " action dimensions; corrupt file");
+  std::vector<int> levels(n);
+  for (int& k : levels) {
+    k = detail::read_pod<std::int32_t>(in, owner, "action levels");
+    if (k < 1 || k > 9 || k % 2 == 0)
+      throw IoError(std::string(owner) + ": action levels " + std::to_string(k) + " is not odd in [1, 9]; corrupt file");
+  }
+  return DiscreteActions(ActionMap(h.action_low, h.action_high), std::move(levels));
 }
 
 std::unique_ptr<Policy> decode_discrete_policy(const RlFile& file, const std::string& path) {

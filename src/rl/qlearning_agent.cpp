@@ -11,10 +11,11 @@ namespace {
 
 constexpr const char* kOwner = "Q-learning agent";
 
-const QLearningParams& checked(const QLearningParams& p, int observation_size) {
+const QLearningParams& checked(const QLearningParams& p, int observation_size, int action_size) {
   Issues issues = validate(p);
-  const Issues fit = validate_for_observation(p, observation_size);
-  issues.insert(issues.end(), fit.begin(), fit.end());
+  for (const Issues& fit : {validate_for_observation(p, observation_size),
+                            validate_for_actions(p.action_levels, action_size, "qlearning")})
+    issues.insert(issues.end(), fit.begin(), fit.end());
   if (!issues.empty()) throw ConfigError("invalid Q-learning configuration:\n" + format_issues(issues));
   return p;
 }
@@ -22,7 +23,7 @@ const QLearningParams& checked(const QLearningParams& p, int observation_size) {
 }  // namespace
 
 QLearningAgent::QLearningAgent(const QLearningParams& params, int observation_size, const ActionMap& map)
-    : params_(checked(params, observation_size)),
+    : params_(checked(params, observation_size, map.size())),
       actions_(map, params.action_levels),
       grid_(params.bins, params.low, params.high),
       table_(actions_.size(), static_cast<float>(params.initial_q), params.max_states) {}

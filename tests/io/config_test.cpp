@@ -152,8 +152,10 @@ TEST_P(ShippedFile, LoadsAndValidates) {
 
 std::vector<std::string> shipped_files() {
   std::vector<std::string> out;
+  // Experiment files are another format (tests/experiment loads them).
+  const fs::path experiments = fs::path(kConfigs) / "experiments";
   for (const auto& e : fs::recursive_directory_iterator(kConfigs))
-    if (e.path().extension() == ".yaml") out.push_back(e.path().string());
+    if (e.path().extension() == ".yaml" && e.path().parent_path() != experiments) out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
 }

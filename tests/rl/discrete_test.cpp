@@ -21,7 +21,7 @@ ActionMap box(int dims, double half) {
 }
 
 TEST(DiscreteActions, EveryCombinationOfTheLevelsOnceWithZeroAmongThem) {
-  const DiscreteActions a(box(4, 80.0), 3);
+  const DiscreteActions a(box(4, 80.0), {3, 3, 3, 3});
   ASSERT_EQ(a.size(), 81);
   Eigen::VectorXf env(4);
   a.to_env(a.zero_index(), env);
@@ -34,10 +34,16 @@ TEST(DiscreteActions, EveryCombinationOfTheLevelsOnceWithZeroAmongThem) {
   EXPECT_EQ(a.units(7), (Eigen::VectorXf(4) << 0, 1, -1, -1).finished());
   for (int i = 0; i < a.size(); ++i)
     for (int j = i + 1; j < a.size(); ++j) EXPECT_NE(a.units(i), a.units(j)) << i << " " << j;
-  const DiscreteActions five(box(1, 2.0), 5);
+  const DiscreteActions five(box(1, 2.0), {5});
   EXPECT_EQ(five.size(), 5);
   EXPECT_FLOAT_EQ(five.units(1)(0), -0.5f);
   EXPECT_EQ(five.zero_index(), 2);
+  // One level holds an axis at 0: 3 x 1 x 3 = 9 actions, the middle axis always 0.
+  const DiscreteActions held(box(3, 1.0), {3, 1, 3});
+  ASSERT_EQ(held.size(), 9);
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(held.units(i)(1), 0.0f);
+  EXPECT_EQ(held.units(held.zero_index()), Eigen::VectorXf::Zero(3));
+  EXPECT_EQ(held.units(5), (Eigen::VectorXf(3) << 1, 0, 0).finished()) << "5 = 2 + 3 * 1: dims 0 -> +1, 2 -> 0";
 }
 
 TEST(StateGrid, MixedRadixCellsClampedAtTheEndsAndIgnoringSingleBins) {
@@ -113,6 +119,7 @@ constexpr double kGamma = 0.9;
 
 QLearningParams chain_qlearning() {
   QLearningParams p;
+  p.action_levels = {3};
   p.alpha = 0.5;
   p.gamma = kGamma;
   p.bins = {kCells};
@@ -145,6 +152,7 @@ TEST(QLearning, ReachesTheChainsClosedFormQStar) {
 
 DqnParams chain_dqn() {
   DqnParams p;
+  p.action_levels = {3};
   p.hidden = {32, 32};
   p.batch_size = 32;
   p.gamma = kGamma;
@@ -232,15 +240,16 @@ TEST(DiscretePolicyFiles, RoundTripBothKindsAndRefuseTheWrongLoader) {
 
 TEST(DiscreteParams, ValidationNamesEveryBadField) {
   QLearningParams q = chain_qlearning();
-  q.action_levels = 4;
+  q.action_levels = {3, 4};
   q.high = {-1.0};
   q.epsilon.end = 2.0;
   const Issues qi = validate(q);
   ASSERT_EQ(qi.size(), 3u) << format_issues(qi);
-  EXPECT_EQ(qi[0].path, "qlearning.action_levels");
+  EXPECT_EQ(qi[0].path, "qlearning.action_levels[1]");
   EXPECT_EQ(qi[1].path, "qlearning.high[0]");
   EXPECT_EQ(qi[2].path, "qlearning.epsilon.end");
   EXPECT_EQ(validate_for_observation(chain_qlearning(), 13).size(), 1u);
+  EXPECT_EQ(validate_for_actions({3, 3}, 4, "dqn").size(), 1u);
   DqnParams d;
   d.hidden = {};
   d.tau = 0.0;

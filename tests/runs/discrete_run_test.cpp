@@ -151,11 +151,11 @@ TEST(DiscreteConfig, MethodSectionsAreCheckedWithFileLineAndKey) {
   EXPECT_THROW(io::parse_config(base, "q.yaml"), ConfigError) << "qlearning needs its section";
   EXPECT_THROW(io::parse_config("method: sarsa\n", "m.yaml"), ConfigError);
   try {
-    io::parse_config("method: dqn\ndqn:\n  action_levels: 4\n", "d.yaml");
+    io::parse_config("method: dqn\ndqn:\n  action_levels: [3, 4, 3, 3]\n", "d.yaml");
     FAIL() << "expected a refusal";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("d.yaml:3"));
-    EXPECT_THAT(e.what(), HasSubstr("dqn.action_levels"));
+    EXPECT_THAT(e.what(), HasSubstr("dqn.action_levels[1]"));
   }
   // The resolved config keeps the method and only its learner's section.
   const io::RunConfig c = io::load_config(kConfigs + "/paper_dqn.yaml");

@@ -34,7 +34,9 @@ double epsilon_at(const EpsilonParams& p, std::int64_t env_steps) noexcept;
 /// target of van Hasselt et al. 2016: y = r + gamma (1 - d) Q'(s', argmax_a Q(s', a)).
 /// The loss is Huber on the taken action's Q (Mnih et al. 2015's error clipping).
 struct DqnParams {
-  int action_levels = 3;  // values per action dimension, odd, in [3, 9] (see DiscreteActions)
+  // Values per action dimension (one entry per dimension, each odd in [1, 9]; 1 holds that
+  // axis at 0; see DiscreteActions). 3 on each of the AUV's four axes: 81 actions.
+  std::vector<int> action_levels = {3, 3, 3, 3};
   std::vector<int> hidden = {128, 128};  // widths of the Q-network's hidden layers, each >= 1
   nn::Activation hidden_activation = nn::Activation::relu;
   int batch_size = 64;      // >= 1
@@ -59,7 +61,7 @@ struct DqnParams {
 /// cells); bins[i] = 1 ignores the entry. The three lists have the observation's size,
 /// checked when the learner is built for an environment.
 struct QLearningParams {
-  int action_levels = 3;    // as DqnParams::action_levels
+  std::vector<int> action_levels = {3, 3, 3, 3};  // as DqnParams::action_levels
   double alpha = 0.1;       // learning rate, (0, 1]
   double gamma = 0.99;      // [0, 1]
   double reward_scale = 1.0;  // > 0
@@ -75,6 +77,8 @@ struct QLearningParams {
 Issues validate(const EpsilonParams& p, const std::string& prefix);
 Issues validate(const DqnParams& p, const std::string& prefix = "dqn");
 Issues validate(const QLearningParams& p, const std::string& prefix = "qlearning");
+/// action_levels against the action size (the part validate() cannot know).
+Issues validate_for_actions(const std::vector<int>& action_levels, int action_size, const std::string& prefix);
 /// The per-entry lists against the observation size (the part validate() cannot know).
 Issues validate_for_observation(const QLearningParams& p, int observation_size,
                                 const std::string& prefix = "qlearning");

@@ -39,8 +39,8 @@
 //
 // Payload of a policy:
 //   DDPG        the actor in nn::MlpT::save's format (float parameters, bit-exact);
-//   DQN         i32 action levels, then the Q-network in nn::MlpT::save's format;
-//   Q-learning  i32 action levels, u32 n, i32 bins[n], f64 low[n], f64 high[n], then
+//   DQN         u32 A, i32 action levels[A], then the Q-network in nn::MlpT::save's format;
+//   Q-learning  u32 A, i32 action levels[A], u32 n, i32 bins[n], f64 low[n], f64 high[n], then
 //               QTable::save's record (cells in first-visit order, float values).
 // Payload of a checkpoint: Trainer::save_checkpoint's stream (DDPG: agent, memory pool,
 // random streams, counters, env state) or DiscreteTrainer::save_checkpoint's.
