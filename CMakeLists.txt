@@ -17,7 +17,7 @@ option(AUVPLAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.
-set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io runs)
+set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io runs experiment)
 set(AUVPLAN_ONLY_MODULES "" CACHE STRING "Build only these modules, a prefix of the list above (developer option; empty = all)")
 if(AUVPLAN_ONLY_MODULES)
   set(AUVPLAN_MODULES ${AUVPLAN_ONLY_MODULES})
@@ -59,7 +59,8 @@ auvplan_set_warnings(auvplan)
 auvplan_set_optimisation(auvplan)
 
 # ---- CLI, tests, benchmarks ------------------------------------------------
-if(AUVPLAN_BUILD_APPS AND "runs" IN_LIST AUVPLAN_MODULES)
+# The CLI needs every module up to `experiment` (its last command).
+if(AUVPLAN_BUILD_APPS AND "experiment" IN_LIST AUVPLAN_MODULES)
   add_subdirectory(apps)
 endif()
 if(AUVPLAN_BUILD_TESTS)

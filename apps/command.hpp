@@ -29,5 +29,6 @@ Command add_snr_map(CLI::App& parent);
 Command add_train(CLI::App& parent);
 Command add_evaluate(CLI::App& parent);
 Command add_replay(CLI::App& parent);
+Command add_experiment(CLI::App& parent);
 
 }  // namespace auvplan::cli

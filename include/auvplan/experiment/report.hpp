@@ -1,0 +1,48 @@
+#pragma once
+// The report of an experiment, from its run results and run folders:
+//   results.csv                      one row per run (results_csv)
+//   summary.md                       mean +- std over seeds per method, the paper's figures,
+//                                    and a sentence per comparison (summary_markdown)
+//   trajectories_<scenario>.png      each method's first evaluation episode per seed over
+//                                    the scenario's top view
+//   bars.png                         path length, steps, energy and compute time per step
+//   learning_curves_<scenario>.png   smoothed episode return, mean over seeds, min-max band
+// Files are written only into the folder the caller names, atomically.
+
+#include <string>
+#include <vector>
+
+#include "auvplan/experiment/experiment_config.hpp"
+#include "auvplan/experiment/run_result.hpp"
+
+namespace auvplan::experiment {
+
+/// Mean and spread over seeds of one metric (finite values only).
+struct SeedStats {
+  double mean = 0.0;  // NaN when n == 0
+  double std = 0.0;   // sample standard deviation (divides by n - 1); 0 when n == 1, NaN when 0
+  int n = 0;          // finite values used
+};
+SeedStats seed_stats(const std::vector<double>& values);
+
+/// The value of `key` for each seed's run of (method, scenario), in result order.
+std::vector<double> seed_values(const std::vector<RunResult>& results, const std::string& method,
+                                const std::string& scenario, const std::string& key);
+
+/// Column names of results.csv: method, scenario, seed, every aggregate_values name,
+/// gen_<name> for each when any run has generalisation values, train_episodes,
+/// env_steps, updates, train_wall_s, compute_us_per_step.
+std::vector<std::string> results_header(const std::vector<RunResult>& results);
+/// results.csv text: the header, then one row per result; numbers in shortest
+/// round-trip form, non-finite ones as "nan" / "inf".
+std::string results_csv(const std::vector<RunResult>& results);
+
+/// summary.md text.
+std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results);
+
+/// Writes results.csv, summary.md and the figures into `report_dir` (created);
+/// `out_dir` is the experiment folder whose runs/ hold the logs. Returns the files written.
+std::vector<std::string> write_report(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                                      const std::string& out_dir, const std::string& report_dir);
+
+}  // namespace auvplan::experiment

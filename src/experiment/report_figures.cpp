@@ -1,0 +1,182 @@
+// The report's figures and write_report.
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+
+#include "auvplan/experiment/report.hpp"
+#include "auvplan/experiment/runner.hpp"
+#include "auvplan/experiment/schedule.hpp"
+#include "auvplan/io/config.hpp"
+#include "auvplan/io/episode_meta.hpp"
+#include "auvplan/io/files.hpp"
+#include "auvplan/viz/figures.hpp"
+#include "auvplan/viz/scene_adapter.hpp"
+
+namespace auvplan::experiment {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string first_episode(const std::string& run_folder) { return (fs::path(run_folder) / "eval" / "episode_000.csv").string(); }
+
+std::vector<double> column(const Table& t, const std::string& name) {
+  const int c = t.column(name);
+  std::vector<double> out;
+  if (c < 0) return out;
+  for (const auto& row : t.rows) out.push_back(row[static_cast<std::size_t>(c)]);
+  return out;
+}
+
+/// The scene a scenario's trajectories are drawn over: its file, or for generated
+/// water the scenario of the first run's first evaluation episode.
+std::optional<viz::SceneView> scene_of(const ExperimentConfig& exp, std::size_t scenario, const std::string& out_dir) {
+  const ScenarioSpec& s = exp.scenarios[scenario];
+  if (!s.file.empty()) {
+    const io::ScenarioFile f = io::load_scenario(s.file);
+    return viz::scene_view(f.scenario, f.buoy_names);
+  }
+  const std::string csv = first_episode(run_dir(out_dir, exp, {0, scenario, exp.seeds.front()}));
+  if (!fs::exists(io::episode_meta_path(csv))) return std::nullopt;
+  const io::EpisodeMeta meta = io::load_episode_meta(io::episode_meta_path(csv));
+  const io::ScenarioFile f = io::parse_scenario(meta.scenario_yaml, csv + " (scenario)");
+  return viz::scene_view(f.scenario, f.buoy_names);
+}
+
+/// One path per method: every seed's first evaluation episode, joined by gaps.
+viz::PathView method_path(const ExperimentConfig& exp, std::size_t method, std::size_t scenario, const std::string& out_dir) {
+  viz::PathView p;
+  p.name = exp.methods[method].label;
+  p.color_index = static_cast<int>(method);
+  for (std::uint64_t seed : exp.seeds) {
+    const std::string csv = first_episode(run_dir(out_dir, exp, {method, scenario, seed}));
+    if (!fs::exists(csv)) continue;
+    const Table t = io::read_csv(csv, true, true);
+    if (!p.x.empty()) p.x.push_back(kNaN), p.y.push_back(kNaN);
+    const std::vector<double> x = column(t, "x"), y = column(t, "y");
+    p.x.insert(p.x.end(), x.begin(), x.end());
+    p.y.insert(p.y.end(), y.begin(), y.end());
+  }
+  return p;
+}
+
+bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario, const std::string& out_dir,
+                        const std::string& png) {
+  const std::optional<viz::SceneView> scene = scene_of(exp, scenario, out_dir);
+  if (!scene) return false;
+  std::vector<viz::PathView> paths;
+  for (std::size_t m = 0; m < exp.methods.size(); ++m) {
+    viz::PathView p = method_path(exp, m, scenario, out_dir);
+    if (!p.x.empty()) paths.push_back(std::move(p));
+  }
+  viz::SceneTopOptions opt;
+  opt.title = exp.title + ": " + exp.scenarios[scenario].name + ", first evaluation episode of each seed";
+  viz::write_png(png, viz::render_scene_top(*scene, nullptr, paths, opt).image);
+  return true;
+}
+
+/// Mean over seeds of each seed's smoothed return, with the min-max band.
+viz::Series learning_series(const ExperimentConfig& exp, std::size_t method, std::size_t scenario,
+                            const std::string& out_dir) {
+  std::vector<std::vector<double>> curves;
+  std::vector<double> episodes;
+  for (std::uint64_t seed : exp.seeds) {
+    const std::string log = (fs::path(run_dir(out_dir, exp, {method, scenario, seed})) / "train_log.csv").string();
+    if (!fs::exists(log)) continue;
+    const Table t = io::read_csv(log, true, true);
+    const std::vector<double> y = column(t, "return");
+    const int window = std::clamp(static_cast<int>(y.size()) / 20, 1, 50);
+    curves.push_back(viz::moving_average(y, window));
+    if (episodes.empty() || column(t, "episode").size() < episodes.size()) episodes = column(t, "episode");
+  }
+  viz::Series s;
+  s.name = exp.methods[method].label;
+  std::size_t n = episodes.size();
+  for (const auto& c : curves) n = std::min(n, c.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const auto& c : curves) sum += c[i], lo = std::min(lo, c[i]), hi = std::max(hi, c[i]);
+    s.x.push_back(episodes[i] + 1.0);
+    s.y.push_back(sum / static_cast<double>(curves.size()));
+    s.band_lo.push_back(lo);
+    s.band_hi.push_back(hi);
+  }
+  return s;
+}
+
+void write_learning_curves(const ExperimentConfig& exp, std::size_t scenario, const std::string& out_dir,
+                           const std::string& png) {
+  std::vector<viz::Series> series;
+  for (std::size_t m = 0; m < exp.methods.size(); ++m) series.push_back(learning_series(exp, m, scenario, out_dir));
+  viz::LearningCurveOptions opt;
+  opt.title = exp.title + ": " + exp.scenarios[scenario].name + ", smoothed return, mean and min-max over " +
+              std::to_string(exp.seeds.size()) + " seed(s)";
+  viz::write_png(png, viz::render_learning_curve(series, opt).image);
+}
+
+viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& results, const std::string& key,
+                     const std::string& title) {
+  std::vector<std::string> categories;
+  for (const ScenarioSpec& s : exp.scenarios) categories.push_back(s.name);
+  std::vector<viz::BarSeries> series;
+  for (const MethodSpec& m : exp.methods) {
+    viz::BarSeries b;
+    b.name = m.label;
+    for (const ScenarioSpec& s : exp.scenarios) {
+      const SeedStats st = seed_stats(seed_values(results, m.name, s.name, key));
+      b.values.push_back(st.mean);
+      b.errors.push_back(std::isfinite(st.std) ? st.std : 0.0);
+    }
+    series.push_back(std::move(b));
+  }
+  viz::BarOptions opt;
+  opt.width = 800;
+  opt.height = 520;
+  opt.y_title = title;
+  return viz::render_bars(title + " (mean +- std over seeds)", categories, series, opt).image;
+}
+
+/// Images of equal size side by side, `cols` per row, white where none is.
+viz::Image tile(const std::vector<viz::Image>& images, int cols) {
+  const int w = images.front().width, h = images.front().height;
+  const int rows = (static_cast<int>(images.size()) + cols - 1) / cols;
+  viz::Image out{w * cols, h * rows, std::vector<std::uint8_t>(static_cast<std::size_t>(3 * w * cols * h * rows), 255)};
+  for (std::size_t i = 0; i < images.size(); ++i) {
+    const int ox = static_cast<int>(i) % cols * w, oy = static_cast<int>(i) / cols * h;
+    for (int y = 0; y < h; ++y)
+      std::copy_n(images[i].bgr.begin() + 3 * y * w, 3 * w,
+                  out.bgr.begin() + 3 * ((oy + y) * out.width + ox));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> write_report(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                                      const std::string& out_dir, const std::string& report_dir) {
+  io::make_directories(report_dir);
+  const fs::path d(report_dir);
+  std::vector<std::string> files = {(d / "results.csv").string(), (d / "summary.md").string()};
+  io::write_file_atomic(files[0], results_csv(results));
+  io::write_file_atomic(files[1], summary_markdown(exp, results));
+  for (std::size_t s = 0; s < exp.scenarios.size(); ++s) {
+    const std::string traj = (d / ("trajectories_" + exp.scenarios[s].name + ".png")).string();
+    if (write_trajectories(exp, s, out_dir, traj)) files.push_back(traj);
+    const std::string curves = (d / ("learning_curves_" + exp.scenarios[s].name + ".png")).string();
+    write_learning_curves(exp, s, out_dir, curves);
+    files.push_back(curves);
+  }
+  const std::vector<viz::Image> bars = {bar_chart(exp, results, "path_length_m_mean", "path length [m]"),
+                                        bar_chart(exp, results, "steps_mean", "steps"),
+                                        bar_chart(exp, results, "energy_mean", "energy E_total"),
+                                        bar_chart(exp, results, "compute_us_per_step", "training time per step [us]")};
+  files.push_back((d / "bars.png").string());
+  viz::write_png(files.back(), tile(bars, 2));
+  return files;
+}
+
+}  // namespace auvplan::experiment

@@ -1,0 +1,151 @@
+// Scheduling, result files, seed statistics and the report's text.
+
+#include "auvplan/experiment/report.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "auvplan/experiment/run_result.hpp"
+#include "auvplan/experiment/schedule.hpp"
+
+namespace auvplan::experiment {
+namespace {
+
+MethodSpec method(const std::string& name, const std::string& label, MetricValues paper = {}) {
+  MethodSpec m;
+  m.name = name;
+  m.label = label;
+  m.overrides_yaml = "{}";
+  m.paper = std::move(paper);
+  return m;
+}
+
+using ::testing::HasSubstr;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(Schedule, EveryRunOnceForAnyWorkerCount) {
+  for (std::size_t n : {0u, 1u, 7u, 20u}) {
+    for (int k = 1; k <= 5; ++k) {
+      std::multiset<std::size_t> seen;
+      for (int w = 0; w < k; ++w)
+        for (std::size_t i : runs_for_worker(n, w, k)) {
+          EXPECT_EQ(static_cast<int>(i % static_cast<std::size_t>(k)), w);
+          seen.insert(i);
+        }
+      ASSERT_EQ(seen.size(), n);
+      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(seen.count(i), 1u);
+    }
+  }
+}
+
+TEST(Schedule, FixedOrderSeedsInnermost) {
+  ExperimentConfig e;
+  e.methods = {method("a", "a"), method("b", "b")};
+  e.scenarios = {{"s", "f", ""}};
+  e.seeds = {4, 9};
+  const std::vector<RunSpec> runs = enumerate_runs(e);
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[1].method, 0u);
+  EXPECT_EQ(runs[1].seed, 9u);
+  EXPECT_EQ(runs[2].method, 1u);
+  EXPECT_EQ(runs[2].seed, 4u);
+  EXPECT_EQ(run_dir("out", e, runs[3]), "out/runs/b/s/seed_9");
+}
+
+TEST(SeedStats, HandComputed) {
+  // 1, 2, 4: mean 7/3, sample variance ((4/3)^2 + (1/3)^2 + (5/3)^2) / 2 = 7/3.
+  const SeedStats s = seed_stats({1.0, 2.0, kNaN, 4.0});
+  EXPECT_EQ(s.n, 3);
+  EXPECT_NEAR(s.mean, 7.0 / 3.0, 1e-12);
+  EXPECT_NEAR(s.std, std::sqrt(7.0 / 3.0), 1e-12);
+  EXPECT_EQ(seed_stats({5.0}).std, 0.0);
+  EXPECT_EQ(seed_stats({kNaN}).n, 0);
+  EXPECT_TRUE(std::isnan(seed_stats({}).mean));
+}
+
+RunResult result(const std::string& method, std::uint64_t seed, double steps, double success) {
+  RunResult r;
+  r.method = method;
+  r.scenario = "s";
+  r.seed = seed;
+  r.config_hash = 0xabcdef0123456789ULL;
+  r.evaluation_key = "episodes=2";
+  r.train_budget = 10;
+  r.train_episodes = 10;
+  r.env_steps = 1000;
+  r.train_wall_s = 2.0;
+  eval::AggregateMetrics a;
+  a.episodes = 2;
+  a.success_rate = success;
+  a.steps = {steps, 1.0, steps - 1, steps + 1, 2};
+  a.min_clearance_m = {std::numeric_limits<double>::infinity(), kNaN, kNaN, kNaN, 0};
+  r.metrics = aggregate_values(a);
+  return r;
+}
+
+TEST(RunResult, JsonRoundTrip) {
+  const RunResult r = result("a", 3, 280.0, 0.5);
+  const RunResult back = parse_run_result(to_json(r), "r.json");
+  EXPECT_EQ(back.method, "a");
+  EXPECT_EQ(back.seed, 3u);
+  EXPECT_EQ(back.config_hash, r.config_hash);
+  EXPECT_EQ(back.train_budget, 10);
+  ASSERT_EQ(back.metrics.size(), r.metrics.size());
+  EXPECT_EQ(metric_value(back, "steps_mean"), 280.0);
+  EXPECT_TRUE(std::isnan(metric_value(back, "min_clearance_m_mean")));  // +inf is stored as null
+  EXPECT_DOUBLE_EQ(compute_us_per_step(back), 2000.0);
+  EXPECT_THROW(parse_run_result("{\"format\": 1}", "bad.json"), IoError);
+  EXPECT_THROW(parse_run_result("not json", "bad.json"), IoError);
+}
+
+TEST(Report, CsvHasOneRowPerRunAndEveryColumn) {
+  const std::vector<RunResult> rs = {result("a", 1, 280, 1), result("a", 2, 290, 1)};
+  const std::string csv = results_csv(rs);
+  std::istringstream in(csv);
+  std::string header, row;
+  std::getline(in, header);
+  for (const char* col : {"method,scenario,seed,episodes,success_rate,collision_rate,timeout_rate", "steps_mean",
+                          "path_length_m_mean", "energy_mean", "min_clearance_m_min", "snr_fraction_above_mean",
+                          "success_steps_mean", "train_wall_s,compute_us_per_step"})
+    EXPECT_THAT(header, HasSubstr(col));
+  EXPECT_THAT(header, ::testing::Not(HasSubstr("gen_")));
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+  }
+  EXPECT_EQ(rows, 2);
+  EXPECT_THAT(csv, HasSubstr("a,s,2,2,1,"));
+  std::vector<RunResult> gen = rs;
+  gen[0].generalisation = gen[0].metrics;
+  EXPECT_THAT(results_csv(gen), HasSubstr(",gen_success_rate,"));
+}
+
+TEST(Report, SummaryTablesPaperFiguresAndClaims) {
+  ExperimentConfig e;
+  e.name = "fig11";
+  e.title = "Fig. 11";
+  e.seeds = {1, 2};
+  e.scenarios = {{"s", "f", ""}};
+  e.methods = {method("hv", "H+V", {{"steps_mean", 285.0}}), method("h", "H only", {{"steps_mean", 354.0}})};
+  e.claims = {{"steps_mean", "hv", "h", true, "Fig. 11(d)"}};
+  const std::vector<RunResult> rs = {result("hv", 1, 280, 1), result("hv", 2, 300, 1), result("h", 1, 350, 0.25),
+                                     result("h", 2, 370, 0.25)};
+  const std::string md = summary_markdown(e, rs);
+  // hv: mean 290, sample std sqrt(200) = 14.1.
+  EXPECT_THAT(md, HasSubstr("| H+V | 1.00 ± 0.00 |"));
+  EXPECT_THAT(md, HasSubstr("290 ± 14.1"));
+  EXPECT_THAT(md, HasSubstr("steps_mean 285"));
+  EXPECT_THAT(md, HasSubstr("against the paper's 285 (ratio 1.02: agrees within 10 %)"));
+  EXPECT_THAT(md, HasSubstr("Fig. 11(d): the paper finds steps (steps_mean) of H+V lower than of H only"));
+  EXPECT_THAT(md, HasSubstr("(ratio 0.81): we agree."));
+  EXPECT_THAT(md, HasSubstr("H only reaches the target in 25.0 % of evaluation episodes"));
+}
+
+}  // namespace
+}  // namespace auvplan::experiment

@@ -1,0 +1,66 @@
+// A real (tiny) run: trained and evaluated once, skipped when finished,
+// re-evaluated when the evaluation changes, refused when the config changed.
+
+#include "auvplan/experiment/runner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "auvplan/core/error.hpp"
+
+namespace auvplan::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    out_ = (fs::path(AUVPLAN_TEST_TMP) / "experiment_runner").string();
+    fs::remove_all(out_);
+    exp_ = load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/tiny_experiment.yaml");
+    exp_.train_episodes = 2;
+    exp_.has_generalisation = false;
+    exp_.evaluation.episodes = 1;
+    exp_.seeds = {1};
+    exp_.methods.resize(1);
+  }
+  std::string out_;
+  ExperimentConfig exp_;
+};
+
+TEST_F(RunnerTest, TrainsOnceThenSkips) {
+  const RunSpec run{0, 0, 1};
+  EXPECT_EQ(run_state(exp_, run, out_), RunState::fresh);
+  const RunOutcome first = execute_run(exp_, run, out_);
+  EXPECT_EQ(first.state_before, RunState::fresh);
+  EXPECT_FALSE(first.stopped);
+  EXPECT_TRUE(fs::exists(result_path(first.dir)));
+  EXPECT_TRUE(fs::exists(fs::path(first.dir) / "eval" / "episode_000.csv"));
+  EXPECT_EQ(first.result.train_episodes, 2);
+  EXPECT_EQ(run_state(exp_, run, out_), RunState::finished);
+
+  const RunOutcome again = execute_run(exp_, run, out_);
+  EXPECT_EQ(again.state_before, RunState::finished);
+  EXPECT_EQ(to_json(again.result), to_json(first.result));
+
+  // Another evaluation re-evaluates the same policy; another budget continues training.
+  exp_.evaluation.episodes = 2;
+  EXPECT_EQ(run_state(exp_, run, out_), RunState::partial);
+  const RunOutcome reeval = execute_run(exp_, run, out_);
+  EXPECT_EQ(reeval.result.train_episodes, 2);
+  EXPECT_EQ(metric_value(reeval.result, "episodes"), 2.0);
+  exp_.train_episodes = 3;
+  EXPECT_EQ(execute_run(exp_, run, out_).result.train_episodes, 3);
+
+  // A changed config is refused rather than mixed in.
+  exp_.methods[0].overrides_yaml = "{reward: {k1: 0.5}}";
+  EXPECT_THROW(run_state(exp_, run, out_), ConfigError);
+  ShareSummary share = run_share(exp_, out_, 0, 1, 1, nullptr, nullptr);
+  EXPECT_EQ(share.failures.size(), 1u);
+  EXPECT_THROW(collect_results(exp_, out_ + "/nothing"), IoError);
+}
+
+}  // namespace
+}  // namespace auvplan::experiment
