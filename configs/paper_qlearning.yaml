@@ -29,7 +29,7 @@ qlearning:
   bins: [4,   3,   3,   2,   1,   3,   3,   2,   2,   1,   1,   1,   1]
   low:  [0,  -3,  -1,   0,  -1, -0.3, -0.3, 0,   0,   0,   0,   0,  -1]
   high: [12,  3,   1,   1,   1,  0.3,  0.3, 1,   1,   1,   1,   1,   1]
-  epsilon: {start: 1.0, end: 0.05, decay_steps: 100000}
+  epsilon: {start: 1.0, end: 0.05, decay_steps: 30000}
 
 train:
   max_episodes: 1500
