@@ -11,6 +11,7 @@
 #include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/rl/dqn_agent.hpp"
 #include "auvplan/runs/evaluation.hpp"
+#include "support/files.hpp"
 #include "auvplan/runs/training_run.hpp"
 
 namespace auvplan::runs {
@@ -21,20 +22,9 @@ using ::testing::HasSubstr;
 
 const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
 
-std::string test_dir() {
-  const fs::path d =
-      fs::path(AUVPLAN_TEST_TMP) / "discrete_run" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string test_dir() { return test::fresh_test_dir("discrete_run"); }
 
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string bytes_of(const std::string& path) { return test::file_bytes(path); }
 
 /// The shipped baseline config with a small network, short warmup and a few short
 /// episodes (bookkeeping, not learning, is under test here).

@@ -10,6 +10,7 @@
 #include "auvplan/io/files.hpp"
 #include "auvplan/rl/policy_file.hpp"
 #include "auvplan/runs/evaluation.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -19,20 +20,9 @@ using ::testing::HasSubstr;
 
 const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
 
-std::string test_dir() {
-  const fs::path d =
-      fs::path(AUVPLAN_TEST_TMP) / "training_run" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d.string();
-}
+std::string test_dir() { return test::fresh_test_dir("training_run"); }
 
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string bytes_of(const std::string& path) { return test::file_bytes(path); }
 
 /// The paper config with tiny networks and a budget of a few short episodes, so the
 /// whole run takes well under a second.
