@@ -6,12 +6,14 @@
 #include <limits>
 #include <optional>
 
+#include "auvplan/viz/episode_adapter.hpp"
 #include "auvplan/experiment/report.hpp"
 #include "auvplan/experiment/runner.hpp"
 #include "auvplan/experiment/schedule.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
+#include "auvplan/viz/episode_adapter.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/scene_adapter.hpp"
 
@@ -76,6 +78,23 @@ bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario, const
   viz::SceneTopOptions opt;
   opt.title = exp.title + ": " + exp.scenarios[scenario].name + ", first evaluation episode of each seed";
   viz::write_png(png, viz::render_scene_top(*scene, nullptr, paths, opt).image);
+  return true;
+}
+
+/// Fig. 9's panels (trajectory, side view, state against time, SNR per buoy with the
+/// threshold, clearance per obstacle, tau) for the first evaluation episode of the
+/// method's first seed. Returns false when that episode was not kept.
+bool write_episode_page(const ExperimentConfig& exp, std::size_t method, std::size_t scenario,
+                        const std::string& out_dir, const std::string& png) {
+  const std::optional<viz::SceneView> scene = scene_of(exp, scenario, out_dir);
+  const std::string csv = first_episode(run_dir(out_dir, exp, {method, scenario, exp.seeds.front()}));
+  if (!scene || !fs::exists(csv)) return false;
+  viz::EpisodeViewOptions view;
+  view.snr_threshold_db = method_config(exp, exp.methods[method]).env.reward.snr_threshold_db;
+  view.name = exp.methods[method].label + ", seed " + std::to_string(exp.seeds.front());
+  viz::EpisodeOptions opt;
+  opt.title = exp.title + ": " + view.name + ", evaluation episode 0";
+  viz::write_png(png, viz::render_episode(*scene, viz::episode_view(io::read_csv(csv, true, true), view), nullptr, opt).image);
   return true;
 }
 
@@ -169,6 +188,11 @@ std::vector<std::string> write_report(const ExperimentConfig& exp, const std::ve
     const std::string curves = (d / ("learning_curves_" + exp.scenarios[s].name + ".png")).string();
     write_learning_curves(exp, s, out_dir, curves);
     files.push_back(curves);
+    for (std::size_t m = 0; m < exp.methods.size(); ++m) {
+      const std::string page =
+          (d / ("episode_" + exp.methods[m].name + "_" + exp.scenarios[s].name + ".png")).string();
+      if (write_episode_page(exp, m, s, out_dir, page)) files.push_back(page);
+    }
   }
   const std::vector<viz::Image> bars = {bar_chart(exp, results, "path_length_m_mean", "path length [m]"),
                                         bar_chart(exp, results, "steps_mean", "steps"),

@@ -43,7 +43,8 @@ endfunction()
 
 # Every report file is there and the numbers of every row are in range.
 function(check_report dir)
-  foreach(f results.csv summary.md bars.png trajectories_paper.png learning_curves_paper.png)
+  foreach(f results.csv summary.md bars.png trajectories_paper.png learning_curves_paper.png episode_hv_paper.png
+           episode_h_paper.png)
     if(NOT EXISTS ${dir}/report/${f})
       message(FATAL_ERROR "experiment wrote no ${dir}/report/${f}")
     endif()
