@@ -27,6 +27,8 @@ void describe(Visitor& v, rl::DdpgParams& p) {
   v.num("final_layer_init", p.final_layer_init);
   v.boolean("twin_critics", p.twin_critics);
   v.integer("policy_delay", p.policy_delay);
+  v.num("target_noise", p.target_noise);
+  v.num("target_noise_clip", p.target_noise_clip);
   v.integer("batch_size", p.batch_size);
   v.num("gamma", p.gamma);
   v.num("tau", p.tau);

@@ -26,6 +26,7 @@ constexpr std::uint64_t kActorInitStream = 1;
 constexpr std::uint64_t kCriticInitStream = 2;
 constexpr std::uint64_t kNoiseStream = 3;
 constexpr std::uint64_t kCritic2InitStream = 4;
+constexpr std::uint64_t kTargetNoiseStream = 7;
 
 nn::MlpSpec make_spec(int input, const std::vector<int>& hidden, int output,
                       nn::Activation hidden_act, nn::Activation output_act, double final_init) {
@@ -139,6 +140,8 @@ DdpgAgentT<T>::DdpgAgentT(const DdpgParams& params, int observation_size,
     critic2_opt_ = nn::AdamT<T>(adam_params(params_.critic_lr, params_.max_grad_norm),
                                 critic2_.num_parameters());
   }
+  target_noise_rng_ = Rng::derived(params_.seed, kTargetNoiseStream);
+  if (params_.target_noise > 0) target_noise_ = Mat::Zero(act_dim_, params_.batch_size);
   // Noise lives in actor units, where the box is [-1, 1] in every dimension.
   noise_ = make_exploration_noise(params_.noise, Eigen::VectorXd::Ones(act_dim_),
                                   Rng::derived(params_.seed, kNoiseStream).next_u64());
@@ -255,6 +258,7 @@ void DdpgAgentT<T>::targets_pass() noexcept {
   wa_.prepare(actor_target_, B);
   normalizer_.normalize(Eigen::Map<const Mat>(s2_, obs_dim_, B), wa_.input());
   actor_target_.forward(wa_);
+  draw_target_noise();
   // q' = Q'([n(s'); a']), with twin critics the smaller of the two targets' values.
   target_q(critic_target_);
   q_next_ = wc_.output();
@@ -268,12 +272,24 @@ void DdpgAgentT<T>::targets_pass() noexcept {
 }
 
 template <class T>
+void DdpgAgentT<T>::draw_target_noise() noexcept {
+  if (!(params_.target_noise > 0)) return;
+  const double clip = params_.target_noise_clip;
+  for (Index j = 0; j < batch_; ++j)
+    for (Index i = 0; i < act_dim_; ++i)
+      target_noise_(i, j) = static_cast<T>(std::clamp(params_.target_noise * target_noise_rng_.normal(), -clip, clip));
+}
+
+template <class T>
 void DdpgAgentT<T>::target_q(const Net& critic_target) noexcept {
   // n(s') is copied from the actor workspace's input, not recomputed.
   wc_.prepare(critic_target, batch_);
   typename Net::MatMap in = wc_.input();
   in.topRows(obs_dim_) = wa_.input();
-  in.bottomRows(act_dim_) = wa_.output();
+  if (params_.target_noise > 0)
+    in.bottomRows(act_dim_) = (wa_.output() + target_noise_.leftCols(batch_)).cwiseMax(T(-1)).cwiseMin(T(1));
+  else
+    in.bottomRows(act_dim_) = wa_.output();
   critic_target.forward(wc_);
 }
 
@@ -426,6 +442,7 @@ void DdpgAgentT<T>::save(std::ostream& out) const {
     save_adam(out, critic2_opt_);
   }
   detail::write_pod<std::int64_t>(out, gradient_steps_);
+  if (params_.target_noise > 0) detail::write_rng(out, target_noise_rng_);
   normalizer_.save(out);
   noise_->save(out);
   detail::write_tag(out, kEndTag);
@@ -456,6 +473,7 @@ void DdpgAgentT<T>::load(std::istream& in) {
     load_adam(in, critic2_opt_, "second critic");
   }
   gradient_steps_ = detail::read_pod<std::int64_t>(in, kOwner, "gradient step count");
+  if (params_.target_noise > 0) target_noise_rng_.restore(detail::read_rng(in, kOwner, "target noise stream"));
   normalizer_.load(in);
   noise_->load(in);
   detail::expect_tag(in, kEndTag, kOwner);

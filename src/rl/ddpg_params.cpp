@@ -67,6 +67,8 @@ Issues validate(const DdpgParams& p, const std::string& prefix) {
   at_least(s, "update_every", p.update_every, 1);
   at_least(s, "gradient_steps", p.gradient_steps, 1);
   at_least(s, "policy_delay", p.policy_delay, 1);
+  s.non_negative("target_noise", p.target_noise);
+  s.positive("target_noise_clip", p.target_noise_clip);
   for (const Issue& issue : validate(p.noise, prefix.empty() ? "noise" : prefix + ".noise"))
     issues.push_back(issue);
   s.positive("obs_clip", p.obs_clip);

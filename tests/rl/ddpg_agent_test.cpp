@@ -431,5 +431,54 @@ TEST(DdpgAgent, PolicyDelaySkipsActorStepsAndTwinAgentsResumeBitForBit) {
   EXPECT_TRUE(same_bits(a.critic2_target().parameters(), b.critic2_target().parameters()));
 }
 
+TEST(DdpgAgent, TargetSmoothingMovesTheTargetActionByAtMostTheClipInsideTheBox) {
+  DdpgParams p = small_params();
+  p.gamma = 0.9;
+  p.twin_critics = true;
+  p.target_noise = 0.3;
+  p.target_noise_clip = 0.1;
+  DdpgAgentD agent(p, kObs, low(), high());
+  Rng rng(5);
+  warm_normalizer(agent, rng);
+  Batch batch = random_batch(kObs, low(), high(), 8, rng, 0.0);
+  Eigen::MatrixXd y(1, 8), y_again(1, 8);
+  agent.compute_targets(batch, y);
+  agent.compute_targets(batch, y_again);
+  EXPECT_FALSE(same_bits(y, y_again)) << "each pass draws new smoothing noise";
+  Eigen::MatrixXd s2 = batch.next_obs.cast<double>(), n2(kObs, 8);
+  agent.normalizer().normalize(s2, n2);
+  for (int j = 0; j < 8; ++j) {
+    // y lies between the bounds the target can take over every action within the clip.
+    const Eigen::VectorXd a = agent.actor_target().infer(n2.col(j));
+    double lo = 1e300, hi = -1e300;
+    for (int corner = 0; corner < 27; ++corner) {
+      Eigen::VectorXd in(kObs + 3);
+      in.head(kObs) = n2.col(j);
+      for (int i = 0, c = corner; i < 3; ++i, c /= 3)
+        in(kObs + i) = std::clamp(a(i) + 0.1 * (c % 3 - 1), -1.0, 1.0);
+      const double q = std::min(agent.critic_target().infer(in)[0], agent.critic2_target().infer(in)[0]);
+      lo = std::min(lo, q);
+      hi = std::max(hi, q);
+    }
+    // The critics are smooth at this scale: a margin covers the curvature between corners.
+    const double margin = 0.2 * (hi - lo) + 1e-9;
+    EXPECT_GE(y(0, j), batch.reward(0, j) + 0.9 * lo - margin) << j;
+    EXPECT_LE(y(0, j), batch.reward(0, j) + 0.9 * hi + margin) << j;
+  }
+  // The smoothing stream is part of the agent's state: a reloaded agent continues it.
+  std::stringstream ss;
+  agent.save(ss);
+  DdpgAgentD other(p, kObs, low(), high());
+  other.load(ss);
+  Eigen::MatrixXd ya(1, 8), yb(1, 8);
+  agent.compute_targets(batch, ya);
+  other.compute_targets(batch, yb);
+  EXPECT_TRUE(same_bits(ya, yb));
+  DdpgParams bad = p;
+  bad.target_noise = -1;
+  bad.target_noise_clip = 0;
+  EXPECT_EQ(validate(bad).size(), 2u);
+}
+
 }  // namespace
 }  // namespace auvplan::rl

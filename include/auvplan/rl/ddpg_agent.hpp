@@ -162,6 +162,7 @@ class DdpgAgentT {
   void target_q(const Net& critic_target) noexcept;
   double actor_pass(Vec* grad) noexcept;
   void targets_pass() noexcept;
+  void draw_target_noise() noexcept;
 
   DdpgParams params_;
   int obs_dim_ = 0;
@@ -181,6 +182,8 @@ class DdpgAgentT {
   nn::MlpWorkspaceT<T> wa_, wc_;
   Vec g_actor_, g_critic_;
   Mat y_, q_next_, dq_, da_, dq_actor_;
+  Mat target_noise_;     // act_dim x B, this update's target-smoothing draw (target_noise > 0)
+  Rng target_noise_rng_;
   // Converted batch for T = double (float batches are read in place).
   Mat s_d_, a_d_, r_d_, s2_d_, d_d_;
   const T* s_ = nullptr;

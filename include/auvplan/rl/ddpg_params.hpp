@@ -51,6 +51,12 @@ struct DdpgParams {
   // y = r + gamma (1 - d) min(Q1', Q2')(s', pi'(s')), the actor ascends Q1.
   bool twin_critics = false;
   int policy_delay = 1;  // >= 1: the actor step and its soft update run every policy_delay-th gradient step
+  // Target policy smoothing (TD3's third part): the target action is
+  // clip(pi'(s') + clip(N(0, target_noise^2), -target_noise_clip, target_noise_clip), -1, 1)
+  // in actor units, the same draw for both critics, so that Q cannot exploit a narrow
+  // peak of its own error. 0 = off (the paper's DDPG).
+  double target_noise = 0.0;       // >= 0
+  double target_noise_clip = 0.5;  // > 0
 
   // ---- optimisation (Table II) ----
   int batch_size = 128;     // N, transitions per gradient step, >= 1
