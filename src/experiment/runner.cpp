@@ -40,7 +40,9 @@ RunSetup setup(const ExperimentConfig& exp, const RunSpec& run, const std::strin
 
 RunState state_of(const ExperimentConfig& exp, std::uint64_t hash, std::int64_t budget, const std::string& dir) {
   const std::optional<RunResult> done = read_run_result(result_path(dir));
-  if (done && done->config_hash != hash)
+  // A result from an earlier version of the library records the hash of its config as
+  // that version wrote it; the run folder's config, read by this version, decides.
+  if (done && done->config_hash != hash && runs::folder_config_hash(dir) != hash)
     throw ConfigError(dir + ": holds a run of another config (the experiment file changed); delete the folder or "
                             "choose another --out");
   if (done && done->train_budget == budget && done->evaluation_key == evaluation_key(exp)) return RunState::finished;

@@ -41,7 +41,8 @@ class LearnerOf final : public Learner {
                        const std::string& text) const override {
     rl::save_checkpoint_file(path, trainer_, preset, hash, text);
   }
-  void load_checkpoint(const std::string& path, const std::string& preset, std::uint64_t hash) override {
+  void load_checkpoint(const std::string& path, const std::string& preset,
+                       std::optional<std::uint64_t> hash) override {
     rl::load_checkpoint_file(path, trainer_, preset, hash);
   }
 

@@ -30,7 +30,10 @@ class Learner {
                            const std::string& config_text) const = 0;
   virtual void save_checkpoint(const std::string& path, const std::string& preset, std::uint64_t hash,
                                const std::string& config_text) const = 0;
-  virtual void load_checkpoint(const std::string& path, const std::string& preset, std::uint64_t hash) = 0;
+  /// `hash`: refuse a checkpoint whose header records another config hash (nullopt: the
+  /// caller has checked the config another way).
+  virtual void load_checkpoint(const std::string& path, const std::string& preset,
+                               std::optional<std::uint64_t> hash) = 0;
 };
 
 /// The learner of config.method on `env` (which must outlive it), seeded by config.seed.

@@ -59,6 +59,24 @@ std::vector<std::string> train_log_header() {
           "mean_q",         "noise_sigma", "env_steps",   "updates",      "wall_s"};
 }
 
+std::uint64_t run_config_hash(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario) {
+  const bool has_scenario = !config.generator.has_value();
+  io::RunConfig unbudgeted = config;
+  unbudgeted.train.max_episodes = 1;
+  unbudgeted.train.max_env_steps = 0;
+  const std::string scenario_text = has_scenario && scenario ? io::to_yaml(*scenario) : std::string();
+  return rl::fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text);
+}
+
+std::optional<std::uint64_t> folder_config_hash(const std::string& run_dir) {
+  const TrainPaths p = train_paths(run_dir);
+  if (!std::filesystem::exists(p.config)) return std::nullopt;
+  const io::RunConfig c = io::load_config(p.config);
+  std::optional<io::ScenarioFile> scenario;
+  if (std::filesystem::exists(p.scenario)) scenario = io::load_scenario(p.scenario);
+  return run_config_hash(c, scenario);
+}
+
 TrainPaths train_paths(const std::string& out_dir) {
   const std::filesystem::path d(out_dir);
   return {out_dir,
@@ -78,10 +96,7 @@ TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> s
   if (has_scenario && scenario_) scenario_text_ = io::to_yaml(*scenario_);
   // The budget is left out of the hash: a run continues exactly under a larger
   // budget (nothing before the last episode depends on it), so --resume may extend it.
-  io::RunConfig unbudgeted = config_;
-  unbudgeted.train.max_episodes = 1;
-  unbudgeted.train.max_env_steps = 0;
-  config_hash_ = rl::fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text_);
+  config_hash_ = run_config_hash(config_, scenario_);
   env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
   learner_ = detail::make_learner(config_, *env_);
   learner_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
@@ -174,7 +189,13 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
   if (resume) {
     if (!fs::exists(paths_.checkpoint))
       throw IoError(paths_.checkpoint + ": no checkpoint to resume from; train without --resume first");
-    learner_->load_checkpoint(paths_.checkpoint, policy_preset_name(config_.env.observation), config_hash_);
+    // The folder's own config, read by this version, decides: a checkpoint written by a
+    // version that lacked some keys (their defaults unchanged) still resumes.
+    if (folder_config_hash(paths_.dir) != config_hash_)
+      throw IoError(paths_.config + ": written with another config (hash " +
+                    std::to_string(folder_config_hash(paths_.dir).value_or(0)) + ", this one " +
+                    std::to_string(config_hash_) + "); resume with the checkpoint's own config");
+    learner_->load_checkpoint(paths_.checkpoint, policy_preset_name(config_.env.observation), std::nullopt);
     restore_log();
     io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {

@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/io/files.hpp"
 
 namespace auvplan::experiment {
 namespace {
@@ -60,6 +62,28 @@ TEST_F(RunnerTest, TrainsOnceThenSkips) {
   ShareSummary share = run_share(exp_, out_, 0, 1, 1, nullptr, nullptr);
   EXPECT_EQ(share.failures.size(), 1u);
   EXPECT_THROW(collect_results(exp_, out_ + "/nothing"), IoError);
+}
+
+// A folder written by an earlier version: its config.yaml lacks keys added since (with
+// defaults that keep the old behaviour) and its result.json records that version's hash.
+TEST_F(RunnerTest, AFolderFromAnEarlierVersionWithTheSameConfigCountsAsFinished) {
+  const RunSpec run{0, 0, 1};
+  const RunOutcome first = execute_run(exp_, run, out_);
+  const fs::path config = fs::path(first.dir) / "config.yaml";
+  std::string text;
+  {
+    std::ifstream in(config);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("target_noise") == std::string::npos) text += line + "\n";
+  }
+  io::write_file_atomic(config.string(), text);
+  RunResult old = first.result;
+  old.config_hash ^= 0x5a5a;  // what the earlier version hashed
+  io::write_file_atomic(result_path(first.dir), to_json(old));
+  EXPECT_EQ(run_state(exp_, run, out_), RunState::finished);
+  // A real change is still refused.
+  exp_.methods[0].overrides_yaml = "{reward: {k1: 0.5}}";
+  EXPECT_THROW(run_state(exp_, run, out_), ConfigError);
 }
 
 }  // namespace

@@ -150,6 +150,32 @@ TEST(TrainingRun, ResumeRefusesAnotherConfig) {
   }
 }
 
+TEST(TrainingRun, ResumesAFolderWhoseConfigLacksKeysAddedSinceWithTheirDefaults) {
+  const std::string base = test_dir();
+  TrainingRun straight(small_config(), paper_scenario(), base + "/straight");
+  straight.run(false);
+  io::RunConfig shorter = small_config();
+  shorter.train.max_episodes = 2;
+  TrainingRun(shorter, paper_scenario(), base + "/old").run(false);
+  // As an earlier version wrote it: without the target-smoothing keys.
+  const std::string config = base + "/old/config.yaml";
+  std::string text;
+  {
+    std::ifstream in(config);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("target_noise") == std::string::npos) text += line + "\n";
+  }
+  io::write_file_atomic(config, text);
+  // ... and its checkpoint's header holds the hash of that version's text.
+  const std::string ckpt = base + "/old/checkpoint.ckpt";
+  rl::RlFile file = rl::read_rl_file(ckpt, rl::RlFileKind::checkpoint);
+  file.header.config_hash ^= 0x5a5a;
+  rl::write_file_atomic(ckpt, rl::encode_rl_file(file.header, file.payload));
+  TrainingRun resumed(small_config(), paper_scenario(), base + "/old");
+  ASSERT_EQ(resumed.run(true).result.status, rl::TrainStatus::budget_reached);
+  EXPECT_EQ(bytes_of(base + "/old/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
+}
+
 TEST(Evaluation, IsDeterministicAndItsMetricsMatchItsLog) {
   const std::string dir = test_dir() + "/run";
   TrainingRun run(small_config(), paper_scenario(), dir);

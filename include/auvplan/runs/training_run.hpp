@@ -47,6 +47,16 @@ env::ScenarioSource scenario_source(const io::RunConfig& config, const std::opti
 /// resolved config with `scenario: scenario.yaml` when there is a scenario file.
 std::string resolved_config_text(const io::RunConfig& config, bool has_scenario);
 
+/// The hash a run of `config` on `scenario` (none with a generator) records: FNV-1a of the
+/// resolved config without its budget (so a larger budget continues a run) and of the
+/// resolved scenario.
+std::uint64_t run_config_hash(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario);
+
+/// run_config_hash of the config.yaml (and scenario.yaml) a run folder holds, read by this
+/// version of the library: a folder written before a release added keys with defaults gets
+/// the hash that version would give it now. nullopt when the folder holds no config.yaml.
+std::optional<std::uint64_t> folder_config_hash(const std::string& run_dir);
+
 /// Columns of train_log.csv: episode, return, reward_track, reward_avoid,
 /// reward_comm, reward_terminal, steps, end (env::EpisodeEnd as in episode logs),
 /// success, min_clearance, snr_mean, snr_final, final_distance, critic_loss,
