@@ -10,6 +10,7 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/io/files.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::experiment {
 namespace {
@@ -19,8 +20,8 @@ namespace fs = std::filesystem;
 class RunnerTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    out_ = (fs::path(AUVPLAN_TEST_TMP) / "experiment_runner").string();
-    fs::remove_all(out_);
+    // A folder per test: ctest runs the tests of this file in parallel.
+    out_ = test::fresh_test_dir("experiment_runner");
     exp_ = load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/tiny_experiment.yaml");
     exp_.train_episodes = 2;
     exp_.has_generalisation = false;

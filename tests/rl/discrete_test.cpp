@@ -12,6 +12,7 @@
 #include "auvplan/rl/dqn_agent.hpp"
 #include "auvplan/rl/policy_file.hpp"
 #include "auvplan/rl/qlearning_agent.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -214,7 +215,7 @@ TEST(Dqn, HuberLossGradientMatchesFiniteDifferences) {
 }
 
 TEST(DiscretePolicyFiles, RoundTripBothKindsAndRefuseTheWrongLoader) {
-  const std::string dir = ::testing::TempDir();
+  const std::string dir = test::fresh_test_dir("discrete_policy_files");
   DqnAgent dqn(chain_dqn(), 1, box(1, 1.0));
   save_any_policy_file(dir + "/dqn.auvpol", *dqn.make_policy(), "chain", 7, "method: dqn\n");
   const auto loaded = load_any_policy_file(dir + "/dqn.auvpol", "chain", 1, 1);
