@@ -68,6 +68,10 @@ Issues validate(const EnvParams& p) {
   if (p.survey.points_per_buoy < 2)
     sv.add("points_per_buoy", "must be >= 2 (theta needs two ranges), got " + std::to_string(p.survey.points_per_buoy));
   sv.positive("radius", p.survey.radius);
+  s.non_negative("parallax_hold_s", p.parallax_hold_s);
+  if (p.parallax_hold_s > 0.0 && p.observation != ObservationPreset::general)
+    s.add("parallax_hold_s", "applies to the general observation only (the paper preset has no sector readings); "
+          "set env.observation: general or parallax_hold_s: 0");
   if (p.survey.sample_every < 1) sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
   append_prefixed(issues, vision::validate(p.cameras), "cameras");
   append_prefixed(issues, vision::validate(p.sonar), "sonar");
@@ -149,7 +153,17 @@ void AuvEnv::reset(std::uint64_t seed, Eigen::Ref<Eigen::VectorXf> obs) {
   info_.end = EpisodeEnd::running;
   sense();
   info_.reward = {};
+  hold_parallax(true);
   write_observation(obs);
+}
+
+void AuvEnv::hold_parallax(bool new_episode) noexcept {
+  if (new_episode || params_.parallax_hold_s <= 0.0) {
+    info_.parallax_held = info_.parallax_sectors;
+    return;
+  }
+  const double decay = std::exp(-sim_.dt() / params_.parallax_hold_s);
+  info_.parallax_held = info_.parallax_sectors.cwiseMax(decay * info_.parallax_held);
 }
 
 void AuvEnv::measure_along_path() noexcept {
@@ -178,6 +192,10 @@ void AuvEnv::sense() noexcept {
     info_.parallax_h_sum += info_.parallax[i].theta_h;
     info_.parallax_v_sum += info_.parallax[i].theta_v;
   }
+  Vec4& sec = info_.parallax_sectors;
+  sec.setZero();
+  for (const auto& px : info_.parallax)
+    sec = sec.cwiseMax(Vec4(px.theta_h_left, px.theta_h_right, px.theta_v_up, px.theta_v_down));
   info_.sonar = sonar_.measure(st.eta, shapes_);
   // Communication: predicted SNR per buoy (what the vehicle believes) and the truth.
   predictor_->predict_all(p, info_.snr_pred_db);
@@ -213,17 +231,7 @@ void AuvEnv::write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept {
   obs(1) = static_cast<float>(-s * d.x() + c * d.y());
   obs(2) = static_cast<float>(d.z());
   for (int i = 0; i < 4; ++i) obs(3 + i) = static_cast<float>(st.nu(i));
-  double hl = 0, hr = 0, vu = 0, vd = 0;
-  for (const auto& px : info_.parallax) {
-    hl = std::max(hl, px.theta_h_left);
-    hr = std::max(hr, px.theta_h_right);
-    vu = std::max(vu, px.theta_v_up);
-    vd = std::max(vd, px.theta_v_down);
-  }
-  obs(7) = static_cast<float>(hl / kParallaxScale);
-  obs(8) = static_cast<float>(hr / kParallaxScale);
-  obs(9) = static_cast<float>(vu / kParallaxScale);
-  obs(10) = static_cast<float>(vd / kParallaxScale);
+  for (int i = 0; i < 4; ++i) obs(7 + i) = static_cast<float>(info_.parallax_held(i) / kParallaxScale);
   obs(11) = static_cast<float>(info_.sonar.range / params_.sonar.max_range);
   obs(12) = static_cast<float>(snr_rel);
 }
@@ -251,6 +259,7 @@ rl::StepOutcome AuvEnv::finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexce
     return out;
   }
   sense();
+  hold_parallax(false);
   const auto& scen = sim_.scenario();
   const bool reached = info_.distance_to_target <= scen.target.tolerance;
   const bool collided = s.collision && params_.terminate_on_collision;
@@ -287,7 +296,7 @@ rl::StepOutcome AuvEnv::finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexce
 }
 
 void AuvEnv::save_state(std::ostream& os) const {
-  bin::write_tag(os, "AUVENV01");
+  bin::write_tag(os, "AUVENV02");
   bin::write_pod(os, seed_);
   const auto& st = sim_.state();
   write_vec(os, st.eta);
@@ -302,12 +311,14 @@ void AuvEnv::save_state(std::ostream& os) const {
   }
   bin::write_pod(os, multipath_rng_.snapshot());
   bin::write_pod(os, info_.end);
+  write_vec(os, info_.parallax_held);
   bin::check_written(os, "env state");
 }
 
 void AuvEnv::load_state(std::istream& is) {
   const char* who = "env state";
-  bin::expect_tag(is, "AUVENV01", who);
+  // AUVENV01 (before parallax_hold_s) lacks the held parallax; it was the current reading then.
+  const bool has_hold = bin::expect_one_of_tags(is, {"AUVENV01", "AUVENV02"}, who) == 1;
   const auto seed = bin::read_pod<std::uint64_t>(is, who, "seed");
   dynamics::VehicleState st;
   st.eta = read_vec<4>(is, "eta");
@@ -323,6 +334,7 @@ void AuvEnv::load_state(std::istream& is) {
   }
   const auto snap = bin::read_pod<Rng::Snapshot>(is, who, "rng");
   const auto end = bin::read_pod<EpisodeEnd>(is, who, "end");
+  const Vec4 held = has_hold ? read_vec<4>(is, "held parallax") : Vec4::Zero();
   if (survey < 0 || static_cast<std::uint64_t>(survey) > n || steps < 0)
     throw IoError("env state: inconsistent survey size or step count");
   // Replay the predictor's history in the order it happened, so its factorisation
@@ -340,6 +352,7 @@ void AuvEnv::load_state(std::istream& is) {
   multipath_rng_.restore(snap);
   sim_.restore(st, steps);
   sense();
+  info_.parallax_held = has_hold ? held : info_.parallax_sectors;
   info_.end = end;
 }
 

@@ -65,6 +65,7 @@ void describe(Visitor& v, env::EnvParams& p) {
     e.vec("tau_max", p.tau_max);
     e.boolean("terminate_on_collision", p.terminate_on_collision);
     e.boolean("terminate_out_of_bounds", p.terminate_out_of_bounds);
+    e.num("parallax_hold_s", p.parallax_hold_s);
   });
   v.section("cameras", [&](Visitor& c) { describe(c, p.cameras); });
   v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });

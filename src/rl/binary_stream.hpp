@@ -3,6 +3,8 @@
 // state). Values are written in the host's byte order with no padding; the
 // format is little-endian because every supported host is.
 
+#include <algorithm>
+#include <initializer_list>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -63,6 +65,22 @@ inline void expect_tag(std::istream& in, std::string_view tag, std::string_view 
     if (want[i] != got[i])
       throw IoError(std::string(owner) + ": expected record tag '" + std::string(tag) +
                     "' in the stream, found something else; wrong or corrupt checkpoint");
+}
+
+/// Which of several known tags opens the next record (its index in `tags`), for
+/// records whose layout grew: an older stream is still read.
+inline std::size_t expect_one_of_tags(std::istream& in, std::initializer_list<std::string_view> tags,
+                                      std::string_view owner) {
+  char got[8] = {};
+  read_bytes(in, got, 8, owner, "record tag");
+  std::size_t index = 0;
+  for (std::string_view tag : tags) {
+    char want[8] = {};
+    for (std::size_t i = 0; i < tag.size() && i < 8; ++i) want[i] = tag[i];
+    if (std::equal(want, want + 8, got)) return index;
+    ++index;
+  }
+  throw IoError(std::string(owner) + ": the record tag is none this version reads; wrong or corrupt checkpoint");
 }
 
 inline void check_written(const std::ostream& out, std::string_view owner) {

@@ -169,6 +169,88 @@ TEST(AuvEnv, ResetIsDeterministicAndSaveLoadResumesExactly) {
   EXPECT_TRUE((oa.array() == oc.array()).all());
 }
 
+EnvParams general_with_hold(double hold_s) {
+  EnvParams p;
+  p.observation = ObservationPreset::general;
+  p.parallax_hold_s = hold_s;
+  return p;
+}
+
+/// Straight ahead at the start depth: C2 comes into the cameras' window, then
+/// (turning hard) leaves it, so the sector readings rise and fall back to zero.
+Vec4 towards_c2_then_turn(int k) { return k < 25 ? Vec4(30, 0, 0, 0) : Vec4(-30, 0, 0, 40); }
+
+TEST(AuvEnv, WithoutAHoldTheSectorParallaxIsThisStepsReading) {
+  AuvEnv env = make_env(general_with_hold(0.0));
+  Eigen::VectorXf obs(13);
+  env.reset(1, obs);
+  double seen = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    env.step_tau(towards_c2_then_turn(k), obs);
+    const Vec4& sec = env.info().parallax_sectors;
+    double hl = 0, hr = 0, vu = 0, vd = 0;  // the definition, from the per-obstacle readings
+    for (const auto& px : env.info().parallax) {
+      hl = std::max(hl, px.theta_h_left), hr = std::max(hr, px.theta_h_right);
+      vu = std::max(vu, px.theta_v_up), vd = std::max(vd, px.theta_v_down);
+    }
+    ASSERT_EQ(sec, Vec4(hl, hr, vu, vd)) << k;
+    ASSERT_EQ(env.info().parallax_held, sec) << k;
+    seen = std::max(seen, sec.maxCoeff());
+  }
+  EXPECT_GT(seen, 0.05);  // the manoeuvre does see C2
+}
+
+TEST(AuvEnv, AHeldParallaxDecaysByExpMinusDtOverTheHoldAfterTheObstacleLeaves) {
+  const double hold = 1.5;
+  AuvEnv env = make_env(general_with_hold(hold));
+  Eigen::VectorXf obs(13);
+  env.reset(1, obs);
+  const double decay = std::exp(-env.simulator().dt() / hold);
+  Vec4 held = env.info().parallax_sectors;
+  int decaying_steps = 0;
+  for (int k = 0; k < 80; ++k) {
+    env.step_tau(towards_c2_then_turn(k), obs);
+    const Vec4& sec = env.info().parallax_sectors;
+    held = sec.cwiseMax(decay * held);  // the recurrence, independently
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_DOUBLE_EQ(env.info().parallax_held(i), held(i)) << k;
+      ASSERT_FLOAT_EQ(obs(7 + i), static_cast<float>(held(i))) << k;
+    }
+    if (sec.maxCoeff() == 0.0 && held.maxCoeff() > 0.0) ++decaying_steps;
+  }
+  // C2 left the window and its reading was remembered for a while, not dropped at once.
+  EXPECT_GT(decaying_steps, 10);
+}
+
+TEST(AuvEnv, SaveLoadKeepsTheHeldParallax) {
+  AuvEnv a = make_env(general_with_hold(2.0)), b = make_env(general_with_hold(2.0));
+  Eigen::VectorXf oa(13), ob(13);
+  a.reset(5, oa);
+  int k = 0;
+  for (; k < 40; ++k) a.step_tau(towards_c2_then_turn(k), oa);
+  ASSERT_GT(a.info().parallax_held.maxCoeff(), a.info().parallax_sectors.maxCoeff());  // a memory to lose
+  std::stringstream ss;
+  a.save_state(ss);
+  b.reset(99, ob);
+  b.load_state(ss);
+  for (; k < 70; ++k) {
+    a.step_tau(towards_c2_then_turn(k), oa);
+    b.step_tau(towards_c2_then_turn(k), ob);
+    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
+  }
+}
+
+TEST(AuvEnv, AParallaxHoldNeedsTheGeneralObservation) {
+  EnvParams p;
+  p.parallax_hold_s = 1.0;
+  const std::string paper = format_issues(validate(p));
+  EXPECT_NE(paper.find("env.parallax_hold_s"), std::string::npos) << paper;
+  EXPECT_NE(paper.find("general"), std::string::npos) << paper;
+  p = general_with_hold(-0.5);
+  EXPECT_NE(format_issues(validate(p)).find("env.parallax_hold_s: must be >= 0"), std::string::npos);
+  EXPECT_TRUE(validate(general_with_hold(1.0)).empty());
+}
+
 TEST(AuvEnv, BadParametersAreRejectedWithPaths) {
   EnvParams p;
   p.cameras.intrinsics.f_px = -1;

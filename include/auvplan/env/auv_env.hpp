@@ -50,6 +50,11 @@ struct EnvParams {
   Vec4 tau_max = Vec4(80.0, 80.0, 80.0, 40.0);  // N, N, N, N m: actions are tau in [-tau_max, tau_max], > 0
   bool terminate_on_collision = true;
   bool terminate_out_of_bounds = true;
+  // s, >= 0; general preset only. 0: the four sector parallaxes are this step's
+  // readings. > 0: each is the larger of this step's reading and the remembered one
+  // decayed by exp(-dt / parallax_hold_s), so an obstacle that slips out of the
+  // cameras' window beside the vehicle is not forgotten at once (docs/MODEL.md).
+  double parallax_hold_s = 0.0;
   vision::StereoRigParams cameras;
   vision::SonarParams sonar;
   world::SurfaceGridParams surface;
@@ -72,6 +77,8 @@ struct StepInfo {
   std::vector<vision::ObstacleParallax> parallax;  // per obstacle (zeros when out of range)
   double parallax_h_sum = 0.0;        // sum over obstacles in range, eq. (18)
   double parallax_v_sum = 0.0;
+  Vec4 parallax_sectors = Vec4::Zero();  // this step's max over obstacles: h left, h right, v up, v down
+  Vec4 parallax_held = Vec4::Zero();     // what the general observation sees (= sectors without a hold)
   vision::SonarReading sonar;
   double distance_to_target = 0.0;    // m
   double nearest_buoy_distance = 0.0; // m
@@ -116,6 +123,7 @@ class AuvEnv final : public rl::Env {
  private:
   void sense() noexcept;
   void measure_along_path() noexcept;
+  void hold_parallax(bool new_episode) noexcept;
   void write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept;
   rl::StepOutcome finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;
   void rebuild_predictor(std::uint64_t seed);
