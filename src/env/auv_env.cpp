@@ -72,6 +72,13 @@ Issues validate(const EnvParams& p) {
   if (p.parallax_hold_s > 0.0 && p.observation != ObservationPreset::general)
     s.add("parallax_hold_s", "applies to the general observation only (the paper preset has no sector readings); "
           "set env.observation: general or parallax_hold_s: 0");
+  if (p.proximity_sectors != 0 && (p.proximity_sectors < 3 || p.proximity_sectors > 64))
+    s.add("proximity_sectors", "must be 0 (off) or 3..64 (a cone of half-angle pi/N is < pi/2 only for N >= 3), got " +
+          std::to_string(p.proximity_sectors));
+  if (p.proximity_sectors != 0 && p.observation != ObservationPreset::general)
+    s.add("proximity_sectors", "applies to the general observation only; set env.observation: general or "
+          "proximity_sectors: 0");
+  s.positive("proximity_range", p.proximity_range);
   if (p.survey.sample_every < 1) sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
   append_prefixed(issues, vision::validate(p.cameras), "cameras");
   append_prefixed(issues, vision::validate(p.sonar), "sonar");
@@ -102,22 +109,28 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
   info_.snr_pred_db.assign(nb, 0.0);
   info_.snr_true_db.assign(nb, 0.0);
   info_.parallax.assign(obstacles.size(), vision::ObstacleParallax{});
+  info_.proximity.assign(static_cast<std::size_t>(params.proximity_sectors), params.proximity_range);
   Eigen::VectorXf obs(observation_size());
   reset(0, obs);
 }
 
 AuvEnv::~AuvEnv() = default;
 
-int observation_size(ObservationPreset p) noexcept { return p == ObservationPreset::paper ? 11 : 13; }
+int observation_size(const EnvParams& p) noexcept {
+  return p.observation == ObservationPreset::paper ? 11 : 13 + p.proximity_sectors;
+}
 
-int AuvEnv::observation_size() const noexcept { return env::observation_size(params_.observation); }
+int AuvEnv::observation_size() const noexcept { return env::observation_size(params_); }
 
 std::vector<std::string> AuvEnv::observation_names() const {
   if (params_.observation == ObservationPreset::paper)
     return {"x",  "y",  "z",  "psi", "u", "v", "w", "r",
             "theta_h_sum", "theta_v_sum", "snr_max_rel"};
-  return {"target_dx_body", "target_dy_body", "target_dz", "u", "v", "w", "r",
-          "theta_h_left", "theta_h_right", "theta_v_up", "theta_v_down", "sonar_range_rel", "snr_max_rel"};
+  std::vector<std::string> names = {"target_dx_body", "target_dy_body", "target_dz", "u", "v", "w", "r",
+                                    "theta_h_left", "theta_h_right", "theta_v_up", "theta_v_down",
+                                    "sonar_range_rel", "snr_max_rel"};
+  for (int k = 0; k < params_.proximity_sectors; ++k) names.push_back("proximity_" + std::to_string(k) + "_rel");
+  return names;
 }
 
 void AuvEnv::rebuild_predictor(std::uint64_t seed) {
@@ -155,6 +168,24 @@ void AuvEnv::reset(std::uint64_t seed, Eigen::Ref<Eigen::VectorXf> obs) {
   info_.reward = {};
   hold_parallax(true);
   write_observation(obs);
+}
+
+void AuvEnv::sense_proximity(const Vec4& eta, std::size_t n_in_range) noexcept {
+  const int n = params_.proximity_sectors;
+  if (n == 0) return;
+  // The first n_in_range entries of in_range_ are the obstacles within the world's
+  // sensing range; nothing farther can be nearer than proximity_range unless that is longer.
+  const bool all = params_.proximity_range > sim_.scenario().sensing_range;
+  const std::size_t count = all ? shapes_.size() : n_in_range;
+  const double half_angle = kPi / n;
+  const Vec3 apex = eta.head<3>();
+  for (int k = 0; k < n; ++k) {
+    const double axis = eta(3) + 2.0 * kPi * k / n;
+    double range = params_.proximity_range;
+    for (std::size_t j = 0; j < count; ++j)
+      range = std::min(range, vision::cone_range(shapes_[all ? j : in_range_[j]], apex, axis, half_angle));
+    info_.proximity[static_cast<std::size_t>(k)] = range;
+  }
 }
 
 void AuvEnv::hold_parallax(bool new_episode) noexcept {
@@ -197,6 +228,7 @@ void AuvEnv::sense() noexcept {
   for (const auto& px : info_.parallax)
     sec = sec.cwiseMax(Vec4(px.theta_h_left, px.theta_h_right, px.theta_v_up, px.theta_v_down));
   info_.sonar = sonar_.measure(st.eta, shapes_);
+  sense_proximity(st.eta, n_in);
   // Communication: predicted SNR per buoy (what the vehicle believes) and the truth.
   predictor_->predict_all(p, info_.snr_pred_db);
   info_.snr_max_db = -std::numeric_limits<double>::infinity();
@@ -234,6 +266,8 @@ void AuvEnv::write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept {
   for (int i = 0; i < 4; ++i) obs(7 + i) = static_cast<float>(info_.parallax_held(i) / kParallaxScale);
   obs(11) = static_cast<float>(info_.sonar.range / params_.sonar.max_range);
   obs(12) = static_cast<float>(snr_rel);
+  for (int k = 0; k < params_.proximity_sectors; ++k)
+    obs(13 + k) = static_cast<float>(info_.proximity[static_cast<std::size_t>(k)] / params_.proximity_range);
 }
 
 rl::StepOutcome AuvEnv::step(const Eigen::Ref<const Eigen::VectorXf>& action,

@@ -64,7 +64,7 @@ Issues validate_config(const RunConfig& c) {
       break;
     case rl::Method::qlearning:
       append(issues, rl::validate(c.qlearning, "qlearning"));
-      append(issues, rl::validate_for_observation(c.qlearning, env::observation_size(c.env.observation)));
+      append(issues, rl::validate_for_observation(c.qlearning, env::observation_size(c.env)));
       append(issues, rl::validate_for_actions(c.qlearning.action_levels, 4, "qlearning"));
       break;
   }

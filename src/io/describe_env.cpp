@@ -66,6 +66,8 @@ void describe(Visitor& v, env::EnvParams& p) {
     e.boolean("terminate_on_collision", p.terminate_on_collision);
     e.boolean("terminate_out_of_bounds", p.terminate_out_of_bounds);
     e.num("parallax_hold_s", p.parallax_hold_s);
+    e.integer("proximity_sectors", p.proximity_sectors);
+    e.num("proximity_range", p.proximity_range);
   });
   v.section("cameras", [&](Visitor& c) { describe(c, p.cameras); });
   v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });

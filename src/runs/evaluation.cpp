@@ -19,7 +19,7 @@ LoadedPolicy load_policy(const std::string& path) {
   LoadedPolicy p{path, {}, io::parse_config(file.header.config_text, path + " (embedded config)"),
                  file.header.config_text};
   p.policy = rl::load_any_policy_file(path, policy_preset_name(p.config.env.observation),
-                                      env::observation_size(p.config.env.observation), 4);
+                                      env::observation_size(p.config.env), 4);
   return p;
 }
 

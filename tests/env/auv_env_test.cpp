@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -169,6 +170,22 @@ TEST(AuvEnv, ResetIsDeterministicAndSaveLoadResumesExactly) {
   EXPECT_TRUE((oa.array() == oc.array()).all());
 }
 
+/// The paper's water with only the given obstacles; the vehicle at (0, 0, -3) facing yaw psi.
+world::ScenarioParams open_water(std::vector<world::Obstacle> obstacles, double psi) {
+  world::ScenarioParams s = world::paper_scenario();
+  s.obstacles = std::move(obstacles);
+  s.start.eta = Vec4(0.0, 0.0, -3.0, psi);
+  return s;
+}
+
+EnvParams with_proximity(int sectors) {
+  EnvParams p;
+  p.observation = ObservationPreset::general;
+  p.proximity_sectors = sectors;
+  p.proximity_range = 3.0;
+  return p;
+}
+
 EnvParams general_with_hold(double hold_s) {
   EnvParams p;
   p.observation = ObservationPreset::general;
@@ -249,6 +266,56 @@ TEST(AuvEnv, AParallaxHoldNeedsTheGeneralObservation) {
   p = general_with_hold(-0.5);
   EXPECT_NE(format_issues(validate(p)).find("env.parallax_hold_s: must be >= 0"), std::string::npos);
   EXPECT_TRUE(validate(general_with_hold(1.0)).empty());
+  EnvParams q = with_proximity(2);
+  EXPECT_NE(format_issues(validate(q)).find("env.proximity_sectors: must be 0 (off) or 3..64"), std::string::npos);
+  q = with_proximity(8);
+  q.observation = ObservationPreset::paper;
+  EXPECT_NE(format_issues(validate(q)).find("general observation only"), std::string::npos);
+}
+
+TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {
+  // A sphere 2 m to port (+y), a column 2 m astern (-x): both outside the cameras' view.
+  const std::vector<world::Obstacle> obstacles = {
+      {"S", ObstacleShape::sphere(Vec3(0.0, 2.0, -3.0), 0.5)},
+      {"C", ObstacleShape::column(Vec3(-2.0, 0.0, -4.0), 0.5, 3.0)}};
+  AuvEnv env(VehicleConfig{}, open_water(obstacles, 0.0), channel::ChannelParams{}, with_proximity(8));
+  ASSERT_EQ(env.observation_size(), 21);
+  EXPECT_EQ(env.observation_names()[13 + 2], "proximity_2_rel");
+  Eigen::VectorXf obs(21);
+  env.reset(1, obs);
+  const auto& prox = env.info().proximity;
+  // Sector k looks along yaw 2 pi k / 8 (half-angle 22.5 deg): 2 is port, 4 astern.
+  // The sphere subtends asin(0.5 / 2) = 14.5 deg about port, the column atan(0.5 / 2) astern.
+  const std::vector<double> expected = {3.0, 3.0, 1.5, 3.0, 1.5, 3.0, 3.0, 3.0};
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_NEAR(prox[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)], 1e-9) << k;
+    EXPECT_FLOAT_EQ(obs(13 + k), static_cast<float>(expected[static_cast<std::size_t>(k)] / 3.0)) << k;
+  }
+  // Turned to face the sphere (yaw pi/2), the same water reads it ahead and the column (-x) to port.
+  AuvEnv turned(VehicleConfig{}, open_water(obstacles, kPi / 2), channel::ChannelParams{}, with_proximity(8));
+  turned.reset(1, obs);
+  EXPECT_NEAR(turned.info().proximity[0], 1.5, 1e-9);
+  EXPECT_NEAR(turned.info().proximity[2], 1.5, 1e-9);
+  EXPECT_NEAR(turned.info().proximity[4], 3.0, 1e-9);
+  EXPECT_NEAR(turned.info().proximity[6], 3.0, 1e-9);
+}
+
+TEST(AuvEnv, NoProximitySectorReadsLessThanTheDistanceToTheNearestSolid) {
+  AuvEnv env = make_env(with_proximity(6));
+  Eigen::VectorXf obs(19);
+  env.reset(3, obs);
+  int seen = 0;
+  for (int k = 0; k < 300; ++k) {
+    env.step_tau(Vec4(25, 0, 4, k < 150 ? 6 : -6), obs);
+    if (env.info().end != EpisodeEnd::running) break;
+    const Vec3 p = env.simulator().state().eta.head<3>();
+    double nearest = 3.0;
+    for (const auto& o : env.simulator().scenario().obstacles) nearest = std::min(nearest, o.shape.distance_to(p));
+    const double reading = *std::min_element(env.info().proximity.begin(), env.info().proximity.end());
+    ASSERT_GE(reading, nearest - 1e-9) << k;
+    if (reading < 3.0) ++seen;
+  }
+  EXPECT_GT(seen, 20);  // the path passes obstacles within range
 }
 
 TEST(AuvEnv, BadParametersAreRejectedWithPaths) {

@@ -28,8 +28,9 @@ namespace auvplan::env {
 enum class ObservationPreset { paper, general };
 std::string to_string(ObservationPreset p);
 bool parse_observation_preset(const std::string& s, ObservationPreset& out);
-/// Entries of the preset's observation vector: 11 (paper) or 13 (general).
-int observation_size(ObservationPreset p) noexcept;
+struct EnvParams;
+/// Entries of the observation vector: 11 (paper), or 13 plus one per proximity sector (general).
+int observation_size(const EnvParams& p) noexcept;
 
 /// Why an episode ended (or `running`).
 enum class EpisodeEnd { running, reached_target, collision, out_of_bounds, step_limit, non_finite };
@@ -55,6 +56,13 @@ struct EnvParams {
   // decayed by exp(-dt / parallax_hold_s), so an obstacle that slips out of the
   // cameras' window beside the vehicle is not forgotten at once (docs/MODEL.md).
   double parallax_hold_s = 0.0;
+  // General preset only: a ring of proximity_sectors range cones around the vehicle
+  // (0 = none, else >= 3): sector k looks along yaw psi + 2 pi k / N (0 ahead,
+  // counter-clockwise, so N/4 is port), half-angle pi / N, and reads the range from
+  // the vehicle centre to the nearest obstacle in its cone, up to proximity_range.
+  // The cameras only look ahead; this is what sees an obstacle beside or behind.
+  int proximity_sectors = 0;
+  double proximity_range = 3.0;  // m, > 0
   vision::StereoRigParams cameras;
   vision::SonarParams sonar;
   world::SurfaceGridParams surface;
@@ -80,6 +88,7 @@ struct StepInfo {
   Vec4 parallax_sectors = Vec4::Zero();  // this step's max over obstacles: h left, h right, v up, v down
   Vec4 parallax_held = Vec4::Zero();     // what the general observation sees (= sectors without a hold)
   vision::SonarReading sonar;
+  std::vector<double> proximity;      // m, per proximity sector, proximity_range when nothing is near
   double distance_to_target = 0.0;    // m
   double nearest_buoy_distance = 0.0; // m
 };
@@ -124,6 +133,7 @@ class AuvEnv final : public rl::Env {
   void sense() noexcept;
   void measure_along_path() noexcept;
   void hold_parallax(bool new_episode) noexcept;
+  void sense_proximity(const Vec4& eta, std::size_t n_in_range) noexcept;
   void write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept;
   rl::StepOutcome finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;
   void rebuild_predictor(std::uint64_t seed);
