@@ -1,13 +1,22 @@
 # A policy for water it has never seen: every training episode draws a new scenario
 # from the generator below (7-12 spheres and floor-standing columns in a 14 m x 14 m
 # field, start and target in opposite corners, three buoys). The vehicle, thrusters
-# and sensors are the defaults, which are Table II's values (see configs/paper.yaml).
+# and cameras are the defaults, which are Table II's values (see configs/paper.yaml),
+# with three changes to what the vehicle senses and does (docs/MODEL.md, "Held
+# parallax" and "Proximity ring"; the measurements are in data/README.md): a ring of
+# 8 range sensors, a 2 s memory of the camera parallax, and a sway wrench of at most
+# 20 N so the vehicle mostly moves where its cameras look.
+# data/general_policy.auvpol is the snapshot after 3600 episodes of this config.
 # Evaluate on unseen scenarios with
-#   auvplan evaluate --policy runs/general/policy.auvpol --generator configs/general.yaml --episodes 200 --seed 777
+#   auvplan evaluate --policy runs/general/policy.auvpol --generator configs/general.yaml --episodes 200 --seed 778
 seed: 11
 
 env:
   observation: general   # body-frame quantities: the only preset that transfers between scenarios
+  parallax_hold_s: 2      # s: an obstacle that leaves the cameras' window is remembered, fading
+  proximity_sectors: 8    # eight 45-degree range cones around the vehicle (ahead, port, astern, ...)
+  proximity_range: 3      # m
+  tau_max: [80, 20, 80, 40]   # N, N, N, N m: sway limited (the default is 80 N)
 
 reward:                  # eq. (20); Fig. 12 case 2 weights, terminal penalties as configs/paper.yaml
   k1: 0.7
@@ -35,7 +44,7 @@ ddpg:                    # as configs/paper.yaml
   noise: {kind: ornstein_uhlenbeck, theta: 0.15, sigma: 0.2, dt: 1.0, schedule: exponential, decay: 0.998, sigma_min: 0.05}
 
 train:
-  max_episodes: 3000
+  max_episodes: 5000
   max_episode_steps: 800
   checkpoint_every_episodes: 50
 

@@ -1,9 +1,13 @@
 # Generalisation: policies trained on generated water (configs/general.yaml's generator,
 # a new scenario every episode) and measured on 200 generated scenarios they never saw.
+# The comparison is between the paper's avoidance terms on the paper's vehicle, so every
+# method turns off what configs/general.yaml adds to it (the proximity ring, the parallax
+# memory, the sway limit) and trains the 3000 episodes it had before they were added.
 name: generalisation
 title: "Generalisation: 200 unseen generated scenarios"
 base_config: ../general.yaml
 seeds: 5
+train_episodes: 3000
 scenarios:
   - {name: generated, generator: ../general.yaml}
 evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
@@ -11,13 +15,15 @@ generalisation: {generator: ../general.yaml, episodes: 200, seed: 778}
 methods:
   - name: ddpg_hv
     label: "DDPG, parallax H+V (paper)"
-    overrides: {reward: {avoidance: parallax_hv}}
+    overrides:
+      env: &paper_vehicle {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40]}
+      reward: {avoidance: parallax_hv}
   - name: ddpg_h
     label: "DDPG, horizontal parallax only"
-    overrides: {reward: {avoidance: parallax_h}}
+    overrides: {env: *paper_vehicle, reward: {avoidance: parallax_h}}
   - name: ddpg_sonar
     label: "DDPG, sonar distance"
-    overrides: {reward: {avoidance: sonar}}
+    overrides: {env: *paper_vehicle, reward: {avoidance: sonar}}
 claims:
   - {metric: gen_success_rate, higher: ddpg_hv, than: ddpg_sonar, source: "Section I (parallax reflects the sizes)"}
 notes: >

@@ -1,5 +1,6 @@
 // The policy shipped in data/ does what data/README.md says: on the paper scenario
-// it reaches the target without touching an obstacle and ends above SNR_th.
+// it reaches the target without touching an obstacle and ends above SNR_th; the
+// general policy meets its target on 200 generated scenarios it was not chosen on.
 
 #include <gtest/gtest.h>
 
@@ -29,6 +30,18 @@ TEST(ShippedPolicy, ReachesThePaperTargetWithoutCollisionAndEndsAboveTheSnrThres
     EXPECT_LT(m.steps, 400) << "seed " << ep.seed;
   }
   EXPECT_DOUBLE_EQ(ev.aggregate.success_rate, 1.0);
+}
+
+TEST(ShippedPolicy, GeneralPolicyReachesNinetyPercentOfUnseenScenariosWithAtMostTwoPercentCollisions) {
+  LoadedPolicy policy = load_policy(kSource + "/data/general_policy.auvpol");
+  io::RunConfig config = io::load_config(kSource + "/configs/general.yaml");
+  ASSERT_TRUE(config.generator.has_value());
+  config.generator->params.hull = policy.config.vehicle.hull;  // as `auvplan evaluate --generator` does
+  // Seed 778: not the seed the snapshot was chosen on (777); data/README.md has both.
+  const Evaluation ev = evaluate_policy(policy, generated_source(*config.generator), 200, 778, 0);
+  EXPECT_GE(ev.aggregate.success_rate, 0.90);
+  EXPECT_LE(ev.aggregate.collision_rate, 0.02);
+  EXPECT_EQ(ev.aggregate.non_finite_rate, 0.0);
 }
 
 }  // namespace
