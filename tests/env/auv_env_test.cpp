@@ -257,6 +257,31 @@ TEST(AuvEnv, SaveLoadKeepsTheHeldParallax) {
   }
 }
 
+TEST(AuvEnv, AnEnvStateOfTheFirstLayoutIsStillRead) {
+  // AUVENV01 is AUVENV02 without the held parallax (four doubles at the end).
+  AuvEnv a = make_env(), b = make_env();
+  Eigen::VectorXf oa(11), ob(11);
+  a.reset(5, oa);
+  for (int k = 0; k < 30; ++k) a.step_tau(autopilot(a), oa);
+  std::stringstream v2;
+  a.save_state(v2);
+  std::string bytes = v2.str();
+  ASSERT_EQ(bytes.substr(0, 8), "AUVENV02");
+  bytes.replace(0, 8, "AUVENV01");
+  bytes.resize(bytes.size() - 4 * sizeof(double));
+  std::stringstream v1(bytes);
+  b.reset(99, ob);
+  b.load_state(v1);
+  for (int k = 0; k < 20; ++k) {
+    const Vec4 tau = autopilot(a);
+    a.step_tau(tau, oa);
+    b.step_tau(tau, ob);
+    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
+  }
+  std::stringstream other(std::string("AUVENV09") + bytes.substr(8));
+  EXPECT_THROW(b.load_state(other), IoError);
+}
+
 TEST(AuvEnv, AParallaxHoldNeedsTheGeneralObservation) {
   EnvParams p;
   p.parallax_hold_s = 1.0;
