@@ -146,6 +146,22 @@ TEST(AuvEnv, RewardBreakdownMatchesEquation20) {
   EXPECT_NEAR(r.comm, -10.0 * std::pow(10.0, -env.info().snr_max_db / 10.0), 1e-12);
 }
 
+/// Steps a and b with the same wrench, tau_of(k, a) for k in [first, last), and
+/// asserts that rewards and observations stay bit-identical.
+template <class TauOf>
+void expect_same_continuation(AuvEnv& a, Eigen::VectorXf& oa, AuvEnv& b, Eigen::VectorXf& ob, int first, int last,
+                              TauOf tau_of) {
+  for (int k = first; k < last; ++k) {
+    const Vec4 tau = tau_of(k, a);
+    const rl::StepOutcome ra = a.step_tau(tau, oa);
+    const rl::StepOutcome rb = b.step_tau(tau, ob);
+    ASSERT_EQ(ra.reward, rb.reward) << k;
+    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
+  }
+}
+
+Vec4 autopilot_step(int /*k*/, const AuvEnv& env) { return autopilot(env); }
+
 TEST(AuvEnv, ResetIsDeterministicAndSaveLoadResumesExactly) {
   AuvEnv a = make_env(), b = make_env();
   Eigen::VectorXf oa(11), ob(11);
@@ -155,13 +171,7 @@ TEST(AuvEnv, ResetIsDeterministicAndSaveLoadResumesExactly) {
   a.save_state(ss);
   b.reset(99, ob);
   b.load_state(ss);
-  for (int k = 0; k < 40; ++k) {
-    const Vec4 tau = autopilot(a);
-    const rl::StepOutcome ra = a.step_tau(tau, oa);
-    const rl::StepOutcome rb = b.step_tau(tau, ob);
-    ASSERT_EQ(ra.reward, rb.reward) << k;
-    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
-  }
+  expect_same_continuation(a, oa, b, ob, 0, 40, autopilot_step);
   // Same seed, same episode.
   AuvEnv c = make_env();
   Eigen::VectorXf oc(11);
@@ -250,11 +260,7 @@ TEST(AuvEnv, SaveLoadKeepsTheHeldParallax) {
   a.save_state(ss);
   b.reset(99, ob);
   b.load_state(ss);
-  for (; k < 70; ++k) {
-    a.step_tau(towards_c2_then_turn(k), oa);
-    b.step_tau(towards_c2_then_turn(k), ob);
-    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
-  }
+  expect_same_continuation(a, oa, b, ob, k, 70, [](int i, const AuvEnv&) { return towards_c2_then_turn(i); });
 }
 
 TEST(AuvEnv, AnEnvStateOfTheFirstLayoutIsStillRead) {
@@ -272,12 +278,7 @@ TEST(AuvEnv, AnEnvStateOfTheFirstLayoutIsStillRead) {
   std::stringstream v1(bytes);
   b.reset(99, ob);
   b.load_state(v1);
-  for (int k = 0; k < 20; ++k) {
-    const Vec4 tau = autopilot(a);
-    a.step_tau(tau, oa);
-    b.step_tau(tau, ob);
-    ASSERT_TRUE((oa.array() == ob.array()).all()) << k;
-  }
+  expect_same_continuation(a, oa, b, ob, 0, 20, autopilot_step);
   std::stringstream other(std::string("AUVENV09") + bytes.substr(8));
   EXPECT_THROW(b.load_state(other), IoError);
 }
