@@ -30,7 +30,7 @@
 #include "auvplan/rl/ddpg_agent.hpp"
 #include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/replay_buffer.hpp"
-#include "auvplan/rl/trainer.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
 #include "nn/gemm.hpp"
 
 namespace {
@@ -316,7 +316,7 @@ void BM_PendulumTraining20k(benchmark::State& state) {
   std::int64_t updates = 0;
   for (auto _ : state) {
     Pendulum env;
-    Trainer trainer(p, t, env);
+    DdpgTrainer trainer(p, t, env);
     const TrainResult r = trainer.run();
     updates = r.updates;
     benchmark::DoNotOptimize(trainer.agent().actor().parameters().data());

@@ -6,11 +6,10 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/validate.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::env {
 
-namespace bin = rl::detail;
 
 std::string to_string(ObservationPreset p) { return p == ObservationPreset::paper ? "paper" : "general"; }
 
@@ -46,15 +45,31 @@ constexpr double kParallaxScale = 1.0;   // rad
 constexpr double kSnrOffsetScale = 10.0;  // dB
 
 template <int N>
-void write_vec(std::ostream& os, const Eigen::Matrix<double, N, 1>& v) {
-  bin::write_bytes(os, v.data(), sizeof(double) * N);
+Eigen::Matrix<double, N, 1> read_vec(ByteReader& in, const char* field) {
+  Eigen::Matrix<double, N, 1> v;
+  in.values(v, field);
+  return v;
 }
 
-template <int N>
-Eigen::Matrix<double, N, 1> read_vec(std::istream& is, const char* field) {
-  Eigen::Matrix<double, N, 1> v;
-  bin::read_bytes(is, v.data(), sizeof(double) * N, "env state", field);
-  return v;
+// Bounds a checkpointed measurement history (survey plus along-path samples) before
+// it is allocated: far above any episode's (points_per_buoy x buoys + k_m / sample_every).
+constexpr std::size_t kMaxStoredMeasurements = std::size_t{1} << 22;
+
+// The record keeps the layout of Rng::Snapshot as a struct: its 7 padding bytes after
+// the flag are written as zeros and skipped on reading.
+constexpr std::size_t kRngPadding = 7;
+
+void write_padded_rng(ByteWriter& out, const Rng& rng) {
+  out.rng(rng);
+  const char zeros[kRngPadding] = {};
+  out.raw(zeros, sizeof zeros);
+}
+
+Rng::Snapshot read_padded_rng(ByteReader& in) {
+  const Rng::Snapshot snap = in.rng("rng");
+  char padding[kRngPadding];
+  in.raw(padding, sizeof padding, "rng");
+  return snap;
 }
 
 }  // namespace
@@ -329,48 +344,50 @@ rl::StepOutcome AuvEnv::finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexce
   return out;
 }
 
-void AuvEnv::save_state(std::ostream& os) const {
-  bin::write_tag(os, "AUVENV02");
-  bin::write_pod(os, seed_);
+void AuvEnv::save_state(ByteWriter& out) const {
+  out.tag("AUVENV02");
+  out.pod<std::uint64_t>(seed_);
   const auto& st = sim_.state();
-  write_vec(os, st.eta);
-  write_vec(os, st.nu);
-  bin::write_pod(os, sim_.steps());
-  bin::write_pod(os, survey_size_);
-  bin::write_pod(os, static_cast<std::uint64_t>(measurements_.size()));
+  out.values(st.eta);
+  out.values(st.nu);
+  out.pod<std::int32_t>(sim_.steps());
+  out.pod<std::int32_t>(survey_size_);
+  out.pod<std::uint64_t>(measurements_.size());
   for (const auto& m : measurements_) {
-    bin::write_pod(os, m.buoy);
-    write_vec(os, m.pos);
-    bin::write_pod(os, m.snr_db);
+    out.pod<std::int32_t>(m.buoy);
+    out.values(m.pos);
+    out.pod<double>(m.snr_db);
   }
-  bin::write_pod(os, multipath_rng_.snapshot());
-  bin::write_pod(os, info_.end);
-  write_vec(os, info_.parallax_held);
-  bin::check_written(os, "env state");
+  write_padded_rng(out, multipath_rng_);
+  out.pod<std::int32_t>(static_cast<std::int32_t>(info_.end));
+  out.values(info_.parallax_held);
 }
 
-void AuvEnv::load_state(std::istream& is) {
-  const char* who = "env state";
-  // AUVENV01 (before parallax_hold_s) lacks the held parallax; it was the current reading then.
-  const bool has_hold = bin::expect_one_of_tags(is, {"AUVENV01", "AUVENV02"}, who) == 1;
-  const auto seed = bin::read_pod<std::uint64_t>(is, who, "seed");
+void AuvEnv::load_state(ByteReader& in) {
+  // AUVENV01 (before parallax_hold_s) lacks the held parallax; it was the current
+  // reading then.
+  const bool has_hold = in.one_of_tags({"AUVENV01", "AUVENV02"}) == 1;
+  const auto seed = in.pod<std::uint64_t>("seed");
   dynamics::VehicleState st;
-  st.eta = read_vec<4>(is, "eta");
-  st.nu = read_vec<4>(is, "nu");
-  const int steps = bin::read_pod<int>(is, who, "steps");
-  const int survey = bin::read_pod<int>(is, who, "survey size");
-  const auto n = bin::read_pod<std::uint64_t>(is, who, "measurement count");
+  st.eta = read_vec<4>(in, "eta");
+  st.nu = read_vec<4>(in, "nu");
+  const int steps = in.pod<std::int32_t>("steps");
+  const int survey = in.pod<std::int32_t>("survey size");
+  constexpr std::size_t kMeasurementBytes = 4 + 3 * 8 + 8;
+  const std::size_t n = in.count<std::uint64_t>("measurement count", kMaxStoredMeasurements, kMeasurementBytes);
   std::vector<channel::SnrMeasurement> ms(n);
   for (auto& m : ms) {
-    m.buoy = bin::read_pod<int>(is, who, "buoy");
-    m.pos = read_vec<3>(is, "position");
-    m.snr_db = bin::read_pod<double>(is, who, "snr");
+    m.buoy = in.pod<std::int32_t>("buoy");
+    m.pos = read_vec<3>(in, "position");
+    m.snr_db = in.pod<double>("snr");
   }
-  const auto snap = bin::read_pod<Rng::Snapshot>(is, who, "rng");
-  const auto end = bin::read_pod<EpisodeEnd>(is, who, "end");
-  const Vec4 held = has_hold ? read_vec<4>(is, "held parallax") : Vec4::Zero();
+  const Rng::Snapshot snap = read_padded_rng(in);
+  const auto end_code = in.pod<std::int32_t>("end");
+  if (end_code < 0 || end_code > static_cast<std::int32_t>(EpisodeEnd::non_finite))
+    in.fail("episode end code " + std::to_string(end_code) + " is unknown; corrupt data");
+  const Vec4 held = has_hold ? read_vec<4>(in, "held parallax") : Vec4::Zero();
   if (survey < 0 || static_cast<std::uint64_t>(survey) > n || steps < 0)
-    throw IoError("env state: inconsistent survey size or step count");
+    in.fail("inconsistent survey size or step count");
   // Replay the predictor's history in the order it happened, so its factorisation
   // is bit-identical to the one the saved run had.
   seed_ = seed;
@@ -387,7 +404,7 @@ void AuvEnv::load_state(std::istream& is) {
   sim_.restore(st, steps);
   sense();
   info_.parallax_held = has_hold ? held : info_.parallax_sectors;
-  info_.end = end;
+  info_.end = static_cast<EpisodeEnd>(end_code);
 }
 
 }  // namespace auvplan::env

@@ -5,11 +5,10 @@
 #include <limits>
 
 #include "auvplan/core/rng.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::env {
 
-namespace bin = rl::detail;
 
 namespace {
 constexpr std::uint64_t kScenarioStream = 0x5CE9A210;
@@ -78,19 +77,56 @@ rl::StepOutcome TrainingEnv::step(const Eigen::Ref<const Eigen::VectorXf>& actio
   return out;
 }
 
-void TrainingEnv::save_state(std::ostream& out) const {
-  bin::write_tag(out, "TRAINENV");
-  bin::write_pod(out, reset_seed_);
-  bin::write_pod(out, summary_);
-  env_->save_state(out);
-  bin::check_written(out, "training env state");
+namespace {
+
+// The record keeps the layout of EpisodeSummary as a struct: the 4 padding bytes after
+// each int are written as zeros and skipped on reading.
+void write_padding(ByteWriter& out) { out.pod<std::int32_t>(0); }
+
+void write_summary(ByteWriter& out, const EpisodeSummary& s) {
+  out.pod<std::int32_t>(s.steps);
+  write_padding(out);
+  out.pod<double>(s.episode_return);
+  for (double term : {s.reward_sum.track, s.reward_sum.avoid, s.reward_sum.comm, s.reward_sum.terminal,
+                      s.reward_sum.total})
+    out.pod<double>(term);
+  out.pod<std::int32_t>(static_cast<std::int32_t>(s.end));
+  write_padding(out);
+  for (double v : {s.min_clearance, s.snr_sum_db, s.snr_final_db, s.final_distance}) out.pod<double>(v);
 }
 
-void TrainingEnv::load_state(std::istream& in) {
-  const char* who = "training env state";
-  bin::expect_tag(in, "TRAINENV", who);
-  const auto seed = bin::read_pod<std::uint64_t>(in, who, "reset seed");
-  const auto summary = bin::read_pod<EpisodeSummary>(in, who, "episode summary");
+EpisodeSummary read_summary(ByteReader& in) {
+  auto skip_padding = [&] { in.pod<std::int32_t>("episode summary"); };
+  EpisodeSummary s;
+  s.steps = in.pod<std::int32_t>("episode summary");
+  skip_padding();
+  s.episode_return = in.pod<double>("episode summary");
+  for (double* term : {&s.reward_sum.track, &s.reward_sum.avoid, &s.reward_sum.comm, &s.reward_sum.terminal,
+                       &s.reward_sum.total})
+    *term = in.pod<double>("episode summary");
+  const auto end = in.pod<std::int32_t>("episode summary");
+  if (end < 0 || end > static_cast<std::int32_t>(EpisodeEnd::non_finite))
+    in.fail("episode end code " + std::to_string(end) + " is unknown; corrupt data");
+  s.end = static_cast<EpisodeEnd>(end);
+  skip_padding();
+  for (double* v : {&s.min_clearance, &s.snr_sum_db, &s.snr_final_db, &s.final_distance})
+    *v = in.pod<double>("episode summary");
+  return s;
+}
+
+}  // namespace
+
+void TrainingEnv::save_state(ByteWriter& out) const {
+  out.tag("TRAINENV");
+  out.pod<std::uint64_t>(reset_seed_);
+  write_summary(out, summary_);
+  env_->save_state(out);
+}
+
+void TrainingEnv::load_state(ByteReader& in) {
+  in.expect_tag("TRAINENV");
+  const auto seed = in.pod<std::uint64_t>("reset seed");
+  const EpisodeSummary summary = read_summary(in);
   // A generated episode's water is a function of its reset seed: draw it again.
   if (generated()) build(world::generate_scenario(*source_.generator, scenario_seed(seed)));
   env_->load_state(in);

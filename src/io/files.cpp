@@ -50,8 +50,19 @@ void AtomicFile::commit() {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   AtomicFile f(path);
-  f.stream() << content;
+  f.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
   f.commit();
+}
+
+std::string read_file_bytes(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw IoError(path + ": is a directory, expected a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw IoError(path + ": cannot open the file for reading (" + std::strerror(errno) + ")");
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  if (in.bad()) throw IoError(path + ": reading the file failed (" + std::strerror(errno) + ")");
+  return std::move(buf).str();
 }
 
 void make_directories(const std::string& path) {

@@ -37,4 +37,36 @@ Issues validate(const MlpSpec& spec) {
   return issues;
 }
 
+void save_spec(ByteWriter& out, const MlpSpec& spec) {
+  out.pod<std::int32_t>(spec.input);
+  out.pod<std::int32_t>(spec.output);
+  out.pod<std::uint32_t>(static_cast<std::uint32_t>(spec.hidden.size()));
+  for (int w : spec.hidden) out.pod<std::int32_t>(w);
+  out.pod<std::uint8_t>(activation_code(spec.hidden_act));
+  out.pod<std::uint8_t>(activation_code(spec.output_act));
+  out.pod<double>(spec.final_layer_init);
+}
+
+MlpSpec load_spec(ByteReader& in, const std::string& which) {
+  MlpSpec spec;
+  spec.input = in.pod<std::int32_t>(which + " input width");
+  spec.output = in.pod<std::int32_t>(which + " output width");
+  // Bounded by the count alone, so a short blob fails at the width it lacks.
+  spec.hidden.resize(in.count<std::uint32_t>(which + " hidden-layer count", kMaxStoredHiddenLayers, 0));
+  for (int& w : spec.hidden) w = in.pod<std::int32_t>("a hidden width");
+  const auto hidden_code = in.pod<std::uint8_t>(which + " hidden activation");
+  const auto output_code = in.pod<std::uint8_t>(which + " output activation");
+  const std::optional<Activation> hidden_act = activation_from_code(hidden_code);
+  const std::optional<Activation> output_act = activation_from_code(output_code);
+  if (!hidden_act || !output_act)
+    in.fail(which + " activation codes must be 0 (relu), 1 (tanh) or 2 (linear), got " +
+            std::to_string(hidden_code) + " and " + std::to_string(output_code));
+  spec.hidden_act = *hidden_act;
+  spec.output_act = *output_act;
+  spec.final_layer_init = in.pod<double>(which + " final_layer_init");
+  const Issues issues = validate(spec);
+  if (!issues.empty()) in.fail("invalid " + which + " spec: " + format_issues(issues));
+  return spec;
+}
+
 }  // namespace auvplan::nn

@@ -9,7 +9,7 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/validate.hpp"
 #include "auvplan/nn/loss.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -67,33 +67,29 @@ const DdpgParams& checked(const DdpgParams& params, int obs_dim, const Eigen::Ve
 }
 
 template <class T>
-void save_adam(std::ostream& out, const nn::AdamT<T>& opt) {
-  detail::write_pod<std::int64_t>(out, opt.step_count());
-  detail::write_pod<std::int64_t>(out, opt.num_parameters());
-  detail::write_bytes(out, opt.first_moment().data(),
-                      static_cast<std::size_t>(opt.num_parameters()) * sizeof(T));
-  detail::write_bytes(out, opt.second_moment().data(),
-                      static_cast<std::size_t>(opt.num_parameters()) * sizeof(T));
+void save_adam(ByteWriter& out, const nn::AdamT<T>& opt) {
+  out.pod<std::int64_t>(opt.step_count());
+  out.pod<std::int64_t>(opt.num_parameters());
+  out.raw(opt.first_moment().data(), static_cast<std::size_t>(opt.num_parameters()) * sizeof(T));
+  out.raw(opt.second_moment().data(), static_cast<std::size_t>(opt.num_parameters()) * sizeof(T));
 }
 
 template <class T>
-void load_adam(std::istream& in, nn::AdamT<T>& opt, const char* which) {
-  const auto t = detail::read_pod<std::int64_t>(in, kOwner, "optimiser step count");
-  const auto n = detail::read_pod<std::int64_t>(in, kOwner, "optimiser size");
+void load_adam(ByteReader& in, nn::AdamT<T>& opt, const char* which) {
+  const auto t = in.pod<std::int64_t>("optimiser step count");
+  const auto n = in.pod<std::int64_t>("optimiser size");
   if (n != opt.num_parameters() || t < 0)
     throw IoError(std::string(kOwner) + ": checkpoint's " + which + " optimiser has " +
                   std::to_string(n) + " moments (step " + std::to_string(t) +
                   "), this network has " + std::to_string(opt.num_parameters()));
   typename nn::AdamT<T>::Vec m(n), v(n);
-  detail::read_bytes(in, m.data(), static_cast<std::size_t>(n) * sizeof(T), kOwner,
-                     "optimiser first moment");
-  detail::read_bytes(in, v.data(), static_cast<std::size_t>(n) * sizeof(T), kOwner,
-                     "optimiser second moment");
+  in.raw(m.data(), static_cast<std::size_t>(n) * sizeof(T), "optimiser first moment");
+  in.raw(v.data(), static_cast<std::size_t>(n) * sizeof(T), "optimiser second moment");
   opt.set_state(m, v, t);
 }
 
 template <class T>
-void load_net(std::istream& in, nn::MlpT<T>& net, const char* which) {
+void load_net(ByteReader& in, nn::MlpT<T>& net, const char* which) {
   nn::MlpT<T> loaded = nn::MlpT<T>::load(in);
   if (!(loaded.spec() == net.spec()))
     throw IoError(std::string(kOwner) + ": checkpoint's " + which +
@@ -424,12 +420,12 @@ DdpgPolicy DdpgAgentT<T>::policy() const {
 }
 
 template <class T>
-void DdpgAgentT<T>::save(std::ostream& out) const {
+void DdpgAgentT<T>::save(ByteWriter& out) const {
   // Tag and shapes, the four networks, the optimisers, normaliser and noise.
-  detail::write_tag(out, kTag);
-  detail::write_pod<std::uint32_t>(out, static_cast<std::uint32_t>(sizeof(T)));
-  detail::write_pod<std::int32_t>(out, obs_dim_);
-  detail::write_pod<std::int32_t>(out, act_dim_);
+  out.tag(kTag);
+  out.pod<std::uint32_t>(static_cast<std::uint32_t>(sizeof(T)));
+  out.pod<std::int32_t>(obs_dim_);
+  out.pod<std::int32_t>(act_dim_);
   actor_.save(out);
   critic_.save(out);
   actor_target_.save(out);
@@ -441,20 +437,19 @@ void DdpgAgentT<T>::save(std::ostream& out) const {
     critic2_target_.save(out);
     save_adam(out, critic2_opt_);
   }
-  detail::write_pod<std::int64_t>(out, gradient_steps_);
-  if (params_.target_noise > 0) detail::write_rng(out, target_noise_rng_);
+  out.pod<std::int64_t>(gradient_steps_);
+  if (params_.target_noise > 0) out.rng(target_noise_rng_);
   normalizer_.save(out);
   noise_->save(out);
-  detail::write_tag(out, kEndTag);
-  detail::check_written(out, kOwner);
+  out.tag(kEndTag);
 }
 
 template <class T>
-void DdpgAgentT<T>::load(std::istream& in) {
-  detail::expect_tag(in, kTag, kOwner);
-  const auto scalar = detail::read_pod<std::uint32_t>(in, kOwner, "scalar size");
-  const auto obs = detail::read_pod<std::int32_t>(in, kOwner, "observation size");
-  const auto act = detail::read_pod<std::int32_t>(in, kOwner, "action size");
+void DdpgAgentT<T>::load(ByteReader& in) {
+  in.expect_tag(kTag);
+  const auto scalar = in.pod<std::uint32_t>("scalar size");
+  const auto obs = in.pod<std::int32_t>("observation size");
+  const auto act = in.pod<std::int32_t>("action size");
   if (scalar != sizeof(T) || obs != obs_dim_ || act != act_dim_)
     throw IoError(std::string(kOwner) + ": checkpoint is for " + std::to_string(scalar * 8) +
                   "-bit networks with " + std::to_string(obs) + " observations and " +
@@ -472,11 +467,11 @@ void DdpgAgentT<T>::load(std::istream& in) {
     load_net(in, critic2_target_, "second target critic");
     load_adam(in, critic2_opt_, "second critic");
   }
-  gradient_steps_ = detail::read_pod<std::int64_t>(in, kOwner, "gradient step count");
-  if (params_.target_noise > 0) target_noise_rng_.restore(detail::read_rng(in, kOwner, "target noise stream"));
+  gradient_steps_ = in.pod<std::int64_t>("gradient step count");
+  if (params_.target_noise > 0) target_noise_rng_.restore(in.rng("target noise stream"));
   normalizer_.load(in);
   noise_->load(in);
-  detail::expect_tag(in, kEndTag, kOwner);
+  in.expect_tag(kEndTag);
 }
 
 template class DdpgAgentT<float>;

@@ -63,4 +63,18 @@ void DdpgPolicy::act(const Eigen::Ref<const Eigen::VectorXf>& obs,
   actions_.to_env(u_, action);
 }
 
+PolicyContract DdpgPolicy::contract() const {
+  return {Method::ddpg, observation_size(), actions_, actor_.spec(), normalizer_};
+}
+
+void DdpgPolicy::save_payload(ByteWriter& out) const { actor_.save(out); }
+
+std::unique_ptr<Policy> DdpgPolicy::load_payload(const PolicyContract& contract, ByteReader& payload) {
+  nn::Mlp actor = nn::Mlp::load(payload);
+  payload.expect_end();
+  if (!(actor.spec() == contract.network) || actor.spec().output_act != nn::Activation::tanh)
+    payload.fail("the actor in the payload does not match the header's spec (or lacks a tanh output)");
+  return std::make_unique<DdpgPolicy>(std::move(actor), contract.normalizer, contract.actions);
+}
+
 }  // namespace auvplan::rl

@@ -8,24 +8,6 @@
 
 namespace auvplan::rl {
 
-std::string to_string(Method m) {
-  switch (m) {
-    case Method::ddpg:
-      return "ddpg";
-    case Method::dqn:
-      return "dqn";
-    case Method::qlearning:
-      return "qlearning";
-  }
-  return "?";
-}
-
-bool parse_method(const std::string& text, Method& out) {
-  for (Method m : {Method::ddpg, Method::dqn, Method::qlearning})
-    if (text == to_string(m)) return out = m, true;
-  return false;
-}
-
 double epsilon_at(const EpsilonParams& p, std::int64_t env_steps) noexcept {
   const double left = std::max(0.0, 1.0 - static_cast<double>(env_steps) / static_cast<double>(p.decay_steps));
   return p.end + (p.start - p.end) * left;

@@ -6,7 +6,7 @@
 #include <ostream>
 
 #include "auvplan/rl/discrete_policy.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -129,32 +129,31 @@ DqnUpdate DqnAgent::update(const Batch& b) {
   return u;
 }
 
-void DqnAgent::save(std::ostream& out) const {
-  detail::write_tag(out, "DQNAGENT");
+void DqnAgent::save(ByteWriter& out) const {
+  out.tag("DQNAGENT");
   q_.save(out);
   target_.save(out);
-  detail::write_pod<std::int64_t>(out, adam_.step_count());
+  out.pod<std::int64_t>(adam_.step_count());
   const auto& m = adam_.first_moment();
   const auto& v = adam_.second_moment();
-  detail::write_bytes(out, m.data(), static_cast<std::size_t>(m.size()) * sizeof(float));
-  detail::write_bytes(out, v.data(), static_cast<std::size_t>(v.size()) * sizeof(float));
+  out.values(m);
+  out.values(v);
   replay_.save(out);
-  detail::write_rng(out, sample_rng_);
-  detail::check_written(out, kOwner);
+  out.rng(sample_rng_);
 }
 
-void DqnAgent::load(std::istream& in) {
-  detail::expect_tag(in, "DQNAGENT", kOwner);
+void DqnAgent::load(ByteReader& in) {
+  in.expect_tag("DQNAGENT");
   nn::Mlp q = nn::Mlp::load(in), target = nn::Mlp::load(in);
   if (!(q.spec() == q_.spec()) || !(target.spec() == q_.spec()))
     throw IoError(std::string(kOwner) + ": the checkpoint's Q-network has another shape than the config's");
-  const auto t = detail::read_pod<std::int64_t>(in, kOwner, "Adam step count");
+  const auto t = in.pod<std::int64_t>("Adam step count");
   if (t < 0) throw IoError(std::string(kOwner) + ": negative Adam step count; corrupt checkpoint");
   nn::Mlp::Grad m(q_.num_parameters()), v(q_.num_parameters());
-  detail::read_bytes(in, m.data(), static_cast<std::size_t>(m.size()) * sizeof(float), kOwner, "Adam moments");
-  detail::read_bytes(in, v.data(), static_cast<std::size_t>(v.size()) * sizeof(float), kOwner, "Adam moments");
+  in.values(m, "Adam moments");
+  in.values(v, "Adam moments");
   replay_.load(in);
-  sample_rng_.restore(detail::read_rng(in, kOwner, "replay sampling stream"));
+  sample_rng_.restore(in.rng("replay sampling stream"));
   q_ = std::move(q);
   target_ = std::move(target);
   adam_.set_state(m, v, t);

@@ -4,12 +4,12 @@
 
 namespace auvplan::rl {
 
-void Env::save_state(std::ostream& /*out*/) const {
+void Env::save_state(ByteWriter& /*out*/) const {
   throw IoError(
       "env: this environment does not support state snapshots; checkpoint at episode ends");
 }
 
-void Env::load_state(std::istream& /*in*/) {
+void Env::load_state(ByteReader& /*in*/) {
   throw IoError(
       "env: this environment does not support state snapshots; checkpoint at episode ends");
 }

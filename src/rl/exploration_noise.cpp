@@ -6,7 +6,7 @@
 #include "auvplan/core/validate.hpp"
 #include "auvplan/rl/gaussian_noise.hpp"
 #include "auvplan/rl/ornstein_uhlenbeck_noise.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -108,48 +108,39 @@ void ExplorationNoise::reset(std::int64_t episode) noexcept {
   restart();
 }
 
-void ExplorationNoise::save(std::ostream& out) const {
+void ExplorationNoise::save(ByteWriter& out) const {
   // Tag, identity, schedule position, process state, then the random stream.
-  detail::write_tag(out, kTag);
-  detail::write_pod<std::int32_t>(out, static_cast<std::int32_t>(kind()));
-  detail::write_pod<std::int64_t>(out, scale_.size());
-  detail::write_pod<std::int64_t>(out, episode_);
-  detail::write_pod<double>(out, sigma_);
-  detail::write_pod<std::int64_t>(out, x_.size());
-  detail::write_bytes(out, x_.data(), static_cast<std::size_t>(x_.size()) * sizeof(double));
-  const Rng::Snapshot snap = rng_.snapshot();
-  for (std::uint64_t w : snap.words) detail::write_pod<std::uint64_t>(out, w);
-  detail::write_pod<double>(out, snap.spare);
-  detail::write_pod<std::uint8_t>(out, snap.has_spare ? 1 : 0);
-  detail::write_tag(out, kEndTag);
-  detail::check_written(out, kOwner);
+  out.tag(kTag);
+  out.pod<std::int32_t>(static_cast<std::int32_t>(kind()));
+  out.pod<std::int64_t>(scale_.size());
+  out.pod<std::int64_t>(episode_);
+  out.pod<double>(sigma_);
+  out.pod<std::int64_t>(x_.size());
+  out.values(x_);
+  out.rng(rng_);
+  out.tag(kEndTag);
 }
 
-void ExplorationNoise::load(std::istream& in) {
-  detail::expect_tag(in, kTag, kOwner);
-  const auto kind_code = detail::read_pod<std::int32_t>(in, kOwner, "kind");
-  const auto dim = detail::read_pod<std::int64_t>(in, kOwner, "size");
+void ExplorationNoise::load(ByteReader& in) {
+  in.expect_tag(kTag);
+  const auto kind_code = in.pod<std::int32_t>("kind");
+  const auto dim = in.pod<std::int64_t>("size");
   if (kind_code != static_cast<std::int32_t>(kind()) || dim != scale_.size())
     throw IoError(std::string(kOwner) + ": checkpoint holds kind code " +
                   std::to_string(kind_code) + " with " + std::to_string(dim) +
                   " dimensions; this noise is " + to_string(kind()) + " with " +
                   std::to_string(scale_.size()) + "; build the noise from the checkpoint's config");
-  const auto episode = detail::read_pod<std::int64_t>(in, kOwner, "episode");
-  const auto sigma = detail::read_pod<double>(in, kOwner, "sigma");
-  const auto state_size = detail::read_pod<std::int64_t>(in, kOwner, "state size");
+  const auto episode = in.pod<std::int64_t>("episode");
+  const auto sigma = in.pod<double>("sigma");
+  const auto state_size = in.pod<std::int64_t>("state size");
   if (state_size != x_.size())
     throw IoError(std::string(kOwner) + ": checkpoint process state has " +
                   std::to_string(state_size) + " entries, expected " + std::to_string(x_.size()));
   // Read into scratch so that a truncated stream leaves this noise unchanged.
   Eigen::VectorXd x_new(x_.size());
-  detail::read_bytes(in, x_new.data(), static_cast<std::size_t>(x_new.size()) * sizeof(double),
-                     kOwner, "process state");
-  Rng::Snapshot snap{};
-  for (std::uint64_t& w : snap.words)
-    w = detail::read_pod<std::uint64_t>(in, kOwner, "random stream");
-  snap.spare = detail::read_pod<double>(in, kOwner, "random stream");
-  snap.has_spare = detail::read_pod<std::uint8_t>(in, kOwner, "random stream") != 0;
-  detail::expect_tag(in, kEndTag, kOwner);
+  in.values(x_new, "process state");
+  const Rng::Snapshot snap = in.rng("random stream");
+  in.expect_tag(kEndTag);
   episode_ = episode;
   sigma_ = sigma;
   x_ = x_new;

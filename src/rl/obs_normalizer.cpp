@@ -5,7 +5,7 @@
 #include <string>
 
 #include "auvplan/core/error.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -119,36 +119,34 @@ void ObsNormalizer::set_statistics(const Eigen::Ref<const Eigen::VectorXd>& mean
   frozen_ = true;
 }
 
-void ObsNormalizer::save(std::ostream& out) const {
-  detail::write_tag(out, kTag);
-  detail::write_pod<std::int64_t>(out, mean_.size());
-  detail::write_pod<std::uint8_t>(out, enabled_ ? 1 : 0);
-  detail::write_pod<std::uint8_t>(out, frozen_ ? 1 : 0);
-  detail::write_pod<double>(out, clip_);
-  detail::write_pod<double>(out, eps_);
-  detail::write_pod<double>(out, count_);
-  detail::write_bytes(out, mean_.data(), static_cast<std::size_t>(mean_.size()) * sizeof(double));
-  detail::write_bytes(out, m2_.data(), static_cast<std::size_t>(m2_.size()) * sizeof(double));
-  detail::write_tag(out, kEndTag);
-  detail::check_written(out, kOwner);
+void ObsNormalizer::save(ByteWriter& out) const {
+  out.tag(kTag);
+  out.pod<std::int64_t>(mean_.size());
+  out.pod<std::uint8_t>(enabled_ ? 1 : 0);
+  out.pod<std::uint8_t>(frozen_ ? 1 : 0);
+  out.pod<double>(clip_);
+  out.pod<double>(eps_);
+  out.pod<double>(count_);
+  out.values(mean_);
+  out.values(m2_);
+  out.tag(kEndTag);
 }
 
-void ObsNormalizer::load(std::istream& in) {
-  detail::expect_tag(in, kTag, kOwner);
-  const auto size = detail::read_pod<std::int64_t>(in, kOwner, "size");
+void ObsNormalizer::load(ByteReader& in) {
+  in.expect_tag(kTag);
+  const auto size = in.pod<std::int64_t>("size");
   if (size != mean_.size())
     throw IoError(std::string(kOwner) + ": checkpoint has " + std::to_string(size) +
                   " entries, this one " + std::to_string(mean_.size()));
-  const bool enabled = detail::read_pod<std::uint8_t>(in, kOwner, "enabled flag") != 0;
-  const bool frozen = detail::read_pod<std::uint8_t>(in, kOwner, "frozen flag") != 0;
-  const auto clip = detail::read_pod<double>(in, kOwner, "clip");
-  const auto eps = detail::read_pod<double>(in, kOwner, "eps");
-  const auto count = detail::read_pod<double>(in, kOwner, "count");
+  const bool enabled = in.pod<std::uint8_t>("enabled flag") != 0;
+  const bool frozen = in.pod<std::uint8_t>("frozen flag") != 0;
+  const auto clip = in.pod<double>("clip");
+  const auto eps = in.pod<double>("eps");
+  const auto count = in.pod<double>("count");
   Eigen::VectorXd mean(size), m2(size);
-  detail::read_bytes(in, mean.data(), static_cast<std::size_t>(size) * sizeof(double), kOwner,
-                     "mean");
-  detail::read_bytes(in, m2.data(), static_cast<std::size_t>(size) * sizeof(double), kOwner, "M2");
-  detail::expect_tag(in, kEndTag, kOwner);
+  in.raw(mean.data(), static_cast<std::size_t>(size) * sizeof(double), "mean");
+  in.raw(m2.data(), static_cast<std::size_t>(size) * sizeof(double), "M2");
+  in.expect_tag(kEndTag);
   if (!(clip > 0 && eps > 0 && count >= 0 && mean.allFinite() && m2.allFinite() &&
         (m2.array() >= 0).all()))
     throw IoError(std::string(kOwner) + ": corrupt statistics in checkpoint");

@@ -6,7 +6,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/core/validate.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -111,21 +111,20 @@ void Pendulum::set_state(double theta, double theta_dot, Eigen::Ref<Eigen::Vecto
   observe(obs);
 }
 
-void Pendulum::save_state(std::ostream& out) const {
-  detail::write_tag(out, kTag);
-  detail::write_pod<double>(out, theta_);
-  detail::write_pod<double>(out, theta_dot_);
-  detail::write_pod<std::int32_t>(out, steps_);
-  detail::write_pod<std::uint8_t>(out, started_ ? 1 : 0);
-  detail::check_written(out, kOwner);
+void Pendulum::save_state(ByteWriter& out) const {
+  out.tag(kTag);
+  out.pod<double>(theta_);
+  out.pod<double>(theta_dot_);
+  out.pod<std::int32_t>(steps_);
+  out.pod<std::uint8_t>(started_ ? 1 : 0);
 }
 
-void Pendulum::load_state(std::istream& in) {
-  detail::expect_tag(in, kTag, kOwner);
-  const auto theta = detail::read_pod<double>(in, kOwner, "theta");
-  const auto theta_dot = detail::read_pod<double>(in, kOwner, "theta_dot");
-  const auto steps = detail::read_pod<std::int32_t>(in, kOwner, "step counter");
-  const auto started = detail::read_pod<std::uint8_t>(in, kOwner, "reset flag");
+void Pendulum::load_state(ByteReader& in) {
+  in.expect_tag(kTag);
+  const auto theta = in.pod<double>("theta");
+  const auto theta_dot = in.pod<double>("theta_dot");
+  const auto steps = in.pod<std::int32_t>("step counter");
+  const auto started = in.pod<std::uint8_t>("reset flag");
   if (steps < 0) throw IoError(std::string(kOwner) + ": negative step counter in checkpoint");
   theta_ = theta;
   theta_dot_ = theta_dot;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "auvplan/core/error.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -55,36 +55,38 @@ float QTable::max_value(std::uint64_t cell) const noexcept {
   return r < 0 ? initial_q_ : row(r).maxCoeff();
 }
 
-void QTable::save(std::ostream& out) const {
-  detail::write_tag(out, "QTABLE");
-  detail::write_pod<std::int32_t>(out, actions_);
-  detail::write_pod<float>(out, initial_q_);
-  detail::write_pod<std::int64_t>(out, max_states_);
-  detail::write_pod<std::int64_t>(out, states());
-  detail::write_bytes(out, keys_.data(), keys_.size() * sizeof(std::uint64_t));
-  detail::write_bytes(out, values_.data(), values_.size() * sizeof(float));
+void QTable::save(ByteWriter& out) const {
+  out.tag("QTABLE");
+  out.pod<std::int32_t>(actions_);
+  out.pod<float>(initial_q_);
+  out.pod<std::int64_t>(max_states_);
+  out.pod<std::int64_t>(states());
+  out.raw(keys_.data(), keys_.size() * sizeof(std::uint64_t));
+  out.raw(values_.data(), values_.size() * sizeof(float));
 }
 
-void QTable::load(std::istream& in, const char* owner) {
-  detail::expect_tag(in, "QTABLE", owner);
-  const auto actions = detail::read_pod<std::int32_t>(in, owner, "table action count");
+void QTable::load(ByteReader& in) {
+  in.expect_tag("QTABLE");
+  const auto actions = in.pod<std::int32_t>("table action count");
   if (actions != actions_)
-    throw IoError(std::string(owner) + ": the table has " + std::to_string(actions) + " actions, expected " +
-                  std::to_string(actions_));
-  initial_q_ = detail::read_pod<float>(in, owner, "initial value");
-  max_states_ = detail::read_pod<std::int64_t>(in, owner, "table capacity");
-  const auto n = detail::read_pod<std::int64_t>(in, owner, "table size");
+    in.fail("the table has " + std::to_string(actions) + " actions, expected " + std::to_string(actions_));
+  initial_q_ = in.pod<float>("initial value");
+  max_states_ = in.pod<std::int64_t>("table capacity");
+  const auto n = in.pod<std::int64_t>("table size");
   if (n < 0 || n > max_states_ || max_states_ < 1)
-    throw IoError(std::string(owner) + ": table size " + std::to_string(n) + " is not in [0, " +
-                  std::to_string(max_states_) + "]; corrupt file");
+    in.fail("table size " + std::to_string(n) + " is not in [0, " + std::to_string(max_states_) +
+            "]; corrupt file");
+  // Each cell is its key and one value per action: the bytes left bound the size.
+  in.checked_count(static_cast<std::uint64_t>(n), "table size", static_cast<std::size_t>(max_states_),
+                   sizeof(std::uint64_t) + sizeof(float) * static_cast<std::size_t>(actions_));
   keys_.resize(static_cast<std::size_t>(n));
   values_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(actions_));
-  detail::read_bytes(in, keys_.data(), keys_.size() * sizeof(std::uint64_t), owner, "table cells");
-  detail::read_bytes(in, values_.data(), values_.size() * sizeof(float), owner, "table values");
+  in.raw(keys_.data(), keys_.size() * sizeof(std::uint64_t), "table cells");
+  in.raw(values_.data(), values_.size() * sizeof(float), "table values");
   index_.clear();
   for (std::size_t r = 0; r < keys_.size(); ++r)
     if (!index_.emplace(keys_[r], static_cast<std::int64_t>(r)).second)
-      throw IoError(std::string(owner) + ": a cell appears twice in the table; corrupt file");
+      in.fail("a cell appears twice in the table; corrupt file");
 }
 
 int argmax(const Eigen::Ref<const Eigen::VectorXf>& values) noexcept {

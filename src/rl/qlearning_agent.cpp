@@ -3,13 +3,12 @@
 #include <cmath>
 
 #include "auvplan/rl/discrete_policy.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
 namespace {
 
-constexpr const char* kOwner = "Q-learning agent";
 
 const QLearningParams& checked(const QLearningParams& p, int observation_size, int action_size) {
   Issues issues = validate(p);
@@ -49,15 +48,14 @@ bool QLearningAgent::learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int act
   return std::isfinite(q);
 }
 
-void QLearningAgent::save(std::ostream& out) const {
-  detail::write_tag(out, "QLAGENT");
+void QLearningAgent::save(ByteWriter& out) const {
+  out.tag("QLAGENT");
   table_.save(out);
-  detail::check_written(out, kOwner);
 }
 
-void QLearningAgent::load(std::istream& in) {
-  detail::expect_tag(in, "QLAGENT", kOwner);
-  table_.load(in, kOwner);
+void QLearningAgent::load(ByteReader& in) {
+  in.expect_tag("QLAGENT");
+  table_.load(in);
 }
 
 std::unique_ptr<Policy> QLearningAgent::make_policy() const {

@@ -4,7 +4,7 @@
 #include <string>
 
 #include "auvplan/core/error.hpp"
-#include "rl/binary_stream.hpp"
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -105,37 +105,35 @@ void ReplayBuffer::clear() noexcept {
   total_added_ = 0;
 }
 
-void ReplayBuffer::save(std::ostream& out) const {
+void ReplayBuffer::save(ByteWriter& out) const {
   // Header: tag, shapes, ring position; then the stored records, slot by slot.
-  detail::write_tag(out, kTag);
-  detail::write_pod<std::int64_t>(out, obs_dim_);
-  detail::write_pod<std::int64_t>(out, act_dim_);
-  detail::write_pod<std::int64_t>(out, capacity_);
-  detail::write_pod<std::int64_t>(out, size_);
-  detail::write_pod<std::int64_t>(out, cursor_);
-  detail::write_pod<std::int64_t>(out, total_added_);
-  detail::write_bytes(out, data_.data(),
-                      static_cast<std::size_t>(data_.rows() * size_) * sizeof(float));
-  detail::write_tag(out, kEndTag);
-  detail::check_written(out, kOwner);
+  out.tag(kTag);
+  out.pod<std::int64_t>(obs_dim_);
+  out.pod<std::int64_t>(act_dim_);
+  out.pod<std::int64_t>(capacity_);
+  out.pod<std::int64_t>(size_);
+  out.pod<std::int64_t>(cursor_);
+  out.pod<std::int64_t>(total_added_);
+  out.raw(data_.data(), static_cast<std::size_t>(data_.rows() * size_) * sizeof(float));
+  out.tag(kEndTag);
 }
 
-void ReplayBuffer::load(std::istream& in) {
+void ReplayBuffer::load(ByteReader& in) {
   clear();
   // Header: the shapes must be this buffer's, the ring position consistent.
-  detail::expect_tag(in, kTag, kOwner);
-  const auto obs_dim = detail::read_pod<std::int64_t>(in, kOwner, "observation_size");
-  const auto act_dim = detail::read_pod<std::int64_t>(in, kOwner, "action_size");
-  const auto capacity = detail::read_pod<std::int64_t>(in, kOwner, "capacity");
+  in.expect_tag(kTag);
+  const auto obs_dim = in.pod<std::int64_t>("observation_size");
+  const auto act_dim = in.pod<std::int64_t>("action_size");
+  const auto capacity = in.pod<std::int64_t>("capacity");
   if (obs_dim != obs_dim_ || act_dim != act_dim_ || capacity != capacity_)
     throw IoError(std::string(kOwner) + ": checkpoint holds observation_size " +
                   std::to_string(obs_dim) + ", action_size " + std::to_string(act_dim) +
                   ", capacity " + std::to_string(capacity) + "; this buffer has " +
                   std::to_string(obs_dim_) + ", " + std::to_string(act_dim_) + ", " +
                   std::to_string(capacity_) + "; build the buffer with the checkpoint's sizes");
-  const auto size = detail::read_pod<std::int64_t>(in, kOwner, "size");
-  const auto cursor = detail::read_pod<std::int64_t>(in, kOwner, "cursor");
-  const auto total = detail::read_pod<std::int64_t>(in, kOwner, "total_added");
+  const auto size = in.pod<std::int64_t>("size");
+  const auto cursor = in.pod<std::int64_t>("cursor");
+  const auto total = in.pod<std::int64_t>("total_added");
   const bool consistent = size >= 0 && size <= capacity && cursor >= 0 && cursor < capacity &&
                           (size == capacity || cursor == size) && total >= size &&
                           (size < capacity ? total == size : total % capacity == cursor);
@@ -144,10 +142,8 @@ void ReplayBuffer::load(std::istream& in) {
                   std::to_string(size) + ", cursor " + std::to_string(cursor) + ", total_added " +
                   std::to_string(total) + ", capacity " + std::to_string(capacity) + ")");
   // Payload, then the closing tag; only then does the buffer claim the data.
-  detail::read_bytes(in, data_.data(),
-                     static_cast<std::size_t>(data_.rows() * size) * sizeof(float), kOwner,
-                     "transitions");
-  detail::expect_tag(in, kEndTag, kOwner);
+  in.raw(data_.data(), static_cast<std::size_t>(data_.rows() * size) * sizeof(float), "transitions");
+  in.expect_tag(kEndTag);
   size_ = size;
   cursor_ = cursor;
   total_added_ = total;

@@ -8,33 +8,47 @@
 #include <string>
 
 #include "auvplan/core/validate.hpp"
-#include "rl/binary_stream.hpp"
-#include "rl/episode_state_io.hpp"
 
 namespace auvplan::rl {
 
 namespace {
 
-constexpr const char* kOwner = "trainer";
-constexpr const char* kTag = "AUVTR001";
-constexpr const char* kEndTag = "AUVTREND";
-
-// Random streams derived from DdpgParams::seed; 1-3 belong to the agent.
-constexpr std::uint64_t kSampleStream = 4;
-constexpr std::uint64_t kWarmupStream = 5;
+// The stream of episode reset seeds, derived from the run's seed (DDPG's agent owns
+// streams 1-5 of the same seed).
 constexpr std::uint64_t kEpisodeStream = 6;
 
 void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::int64_t lo) {
   if (v < lo) s.add(key, "must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
 }
 
-// Validates both structs before any member is built, so a bad config is one exception.
-const DdpgParams& checked(const DdpgParams& ddpg, const TrainerParams& train) {
-  Issues issues = validate(ddpg);
-  for (const Issue& issue : validate(train)) issues.push_back(issue);
-  if (!issues.empty())
-    throw ConfigError("invalid training configuration:\n" + format_issues(issues));
-  return ddpg;
+const TrainerParams& checked(const TrainerParams& train) {
+  const Issues issues = validate(train);
+  if (!issues.empty()) throw ConfigError("invalid training configuration:\n" + format_issues(issues));
+  return train;
+}
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+// A flag, then (mid-episode) the env's state as a nested record, so a foreign env is caught.
+void write_env_state(ByteWriter& out, const Env& env, bool in_episode) {
+  out.boolean(in_episode);
+  if (!in_episode) return;
+  ByteWriter state;
+  env.save_state(state);
+  out.blob(state.bytes());
+}
+
+void read_env_state(ByteReader& in, Env& env, bool in_episode) {
+  if (in.boolean("env state flag") != in_episode)
+    in.fail("the checkpoint's env state does not match its episode flag; corrupt file");
+  if (!in_episode) return;
+  ByteReader state(in.blob("env state"), in.owner() + ": env state");
+  if (!env.supports_state_io())
+    in.fail("the checkpoint was taken mid-episode but this environment cannot restore a state snapshot");
+  env.load_state(state);
 }
 
 }  // namespace
@@ -64,19 +78,16 @@ std::string to_string(TrainStatus status) {
 
 // ---- construction --------------------------------------------------------------------
 
-Trainer::Trainer(const DdpgParams& ddpg, const TrainerParams& train, Env& env)
-    : ddpg_(checked(ddpg, train)),
-      train_(train),
+Trainer::Trainer(std::unique_ptr<Learner> learner, std::uint64_t seed, const TrainerParams& train, Env& env)
+    : learner_(std::move(learner)),
+      seed_(seed),
+      train_(checked(train)),
       env_(env),
-      agent_(ddpg, env.observation_size(), env.action_low(), env.action_high()),
-      replay_(env.observation_size(), env.action_size(), ddpg.replay_capacity),
-      sample_rng_(Rng::derived(ddpg.seed, kSampleStream)),
-      warmup_rng_(Rng::derived(ddpg.seed, kWarmupStream)),
-      wall_start_ns_(detail::now_ns()) {
-  batch_.resize(env.observation_size(), env.action_size(), ddpg.batch_size);
-  obs_.resize(env.observation_size());
-  next_obs_.resize(env.observation_size());
-  action_.resize(env.action_size());
+      wall_start_ns_(now_ns()),
+      obs_(env.observation_size()),
+      next_obs_(env.observation_size()),
+      action_(env.action_size()) {
+  AUVPLAN_CHECK(learner_ != nullptr, "Trainer: no learner");
 }
 
 std::uint64_t training_episode_seed(std::uint64_t seed, std::int64_t episode) noexcept {
@@ -85,21 +96,16 @@ std::uint64_t training_episode_seed(std::uint64_t seed, std::int64_t episode) no
 }
 
 std::uint64_t Trainer::episode_seed(std::int64_t episode) const noexcept {
-  return training_episode_seed(ddpg_.seed, episode);
+  return training_episode_seed(seed_, episode);
 }
 
 double Trainer::wall_seconds() const {
-  return wall_before_ + 1e-9 * static_cast<double>(detail::now_ns() - wall_start_ns_);
+  return wall_before_ + 1e-9 * static_cast<double>(now_ns() - wall_start_ns_);
 }
 
 bool Trainer::budget_reached() const noexcept {
-  if (!in_episode_ && episode_ >= train_.max_episodes) return true;
-  return train_.max_env_steps > 0 && env_steps_ >= train_.max_env_steps;
-}
-
-bool Trainer::updates_allowed() const noexcept {
-  return episode_ >= ddpg_.warmup_episodes && env_steps_ > ddpg_.warmup_steps &&
-         replay_.size() >= ddpg_.batch_size;
+  if (!in_episode_ && clock_.episode >= train_.max_episodes) return true;
+  return train_.max_env_steps > 0 && clock_.env_steps >= train_.max_env_steps;
 }
 
 // ---- the loop ------------------------------------------------------------------------
@@ -108,41 +114,33 @@ TrainResult Trainer::run(const std::atomic<bool>* stop) { return advance(-1, sto
 
 TrainResult Trainer::advance(std::int64_t env_steps, const std::atomic<bool>* stop) {
   const std::int64_t target =
-      env_steps < 0 ? std::numeric_limits<std::int64_t>::max() : env_steps_ + env_steps;
-  TrainResult result;
+      env_steps < 0 ? std::numeric_limits<std::int64_t>::max() : clock_.env_steps + env_steps;
   auto finish = [&](TrainStatus status, std::string message) {
-    // A run that ends normally still must not hand back a poisoned agent.
-    if (status != TrainStatus::non_finite && !agent_.parameters_finite()) {
+    // A run that ends normally still must not hand back a poisoned learner.
+    if (status != TrainStatus::non_finite && !learner_->parameters_finite()) {
       status = TrainStatus::non_finite;
-      message =
-          "ddpg: non-finite network parameters at env step " + std::to_string(env_steps_) +
-          "; do not use this agent, resume from the last checkpoint with a smaller learning rate";
+      message = to_string(learner_->method()) + ": non-finite network parameters at env step " +
+                std::to_string(clock_.env_steps) +
+                "; do not use this agent, resume from the last checkpoint with a smaller learning rate";
     }
-    result.status = status;
-    result.message = std::move(message);
-    result.episodes = episode_;
-    result.env_steps = env_steps_;
-    result.updates = updates_;
-    return result;
+    return TrainResult{status, std::move(message), clock_.episode, clock_.env_steps, clock_.updates};
   };
   std::string message;
   for (;;) {
     if (budget_reached())
       return finish(TrainStatus::budget_reached, "training budget reached after " +
-                                                     std::to_string(episode_) + " episodes, " +
-                                                     std::to_string(env_steps_) + " env steps");
-    if (env_steps_ >= target)
-      return finish(TrainStatus::budget_reached,
-                    "advanced to env step " + std::to_string(env_steps_));
+                                                     std::to_string(clock_.episode) + " episodes, " +
+                                                     std::to_string(clock_.env_steps) + " env steps");
+    if (clock_.env_steps >= target)
+      return finish(TrainStatus::budget_reached, "advanced to env step " + std::to_string(clock_.env_steps));
     if (stop != nullptr && stop->load(std::memory_order_relaxed))
       return finish(TrainStatus::stopped, "training stopped on request at env step " +
-                                              std::to_string(env_steps_) + " (episode " +
-                                              std::to_string(episode_) + ")");
-    if (step_once(message) == StepOutcomeKind::non_finite)
-      return finish(TrainStatus::non_finite, message);
+                                              std::to_string(clock_.env_steps) + " (episode " +
+                                              std::to_string(clock_.episode) + ")");
+    if (!step_once(message)) return finish(TrainStatus::non_finite, message);
     // Checkpoint cadence: by steps here, by episodes in end_episode(); mid-episode only
     // when the env can snapshot itself, otherwise at the episode's end.
-    if (train_.checkpoint_every_steps > 0 && env_steps_ % train_.checkpoint_every_steps == 0)
+    if (train_.checkpoint_every_steps > 0 && clock_.env_steps % train_.checkpoint_every_steps == 0)
       checkpoint_pending_ = true;
     if (checkpoint_pending_ && checkpoint_safe() && !checkpoint_now(message))
       return finish(TrainStatus::non_finite, message);
@@ -150,102 +148,64 @@ TrainResult Trainer::advance(std::int64_t env_steps, const std::atomic<bool>* st
 }
 
 void Trainer::begin_episode() {
-  env_.reset(episode_seed(episode_), obs_);
-  agent_.begin_episode(episode_);
-  agent_.observe(obs_);
+  env_.reset(episode_seed(clock_.episode), obs_);
+  learner_->begin_episode(clock_, obs_);
   in_episode_ = true;
   episode_step_ = 0;
   episode_return_ = 0.0;
-  episode_updates_ = 0;
-  sum_critic_ = sum_actor_ = sum_q_ = 0.0;
-  episode_actor_updates_ = 0;
+  episode_learn_ = LearnStats{};
 }
 
-Trainer::StepOutcomeKind Trainer::step_once(std::string& message) {
+bool Trainer::step_once(std::string& message) {
   if (!in_episode_) begin_episode();
-  // 1. Action: uniform in the box during a uniform warmup, else pi(s) + N (23).
-  const bool warmup = episode_ < ddpg_.warmup_episodes || env_steps_ < ddpg_.warmup_steps;
-  if (warmup && ddpg_.warmup_action == WarmupAction::uniform) {
-    const ActionMap& box = agent_.actions();
-    for (Eigen::Index i = 0; i < action_.size(); ++i)
-      action_[i] = static_cast<float>(warmup_rng_.uniform(box.low[i], box.high[i]));
-  } else {
-    agent_.act(obs_, true, action_);
-  }
-  // 2. Environment step; store (24) with done = terminated, unless non-finite.
+  learner_->explore(obs_, clock_, action_);
   const StepOutcome o = env_.step(action_, next_obs_);
-  ++env_steps_;
+  ++clock_.env_steps;
   ++episode_step_;
   episode_return_ += o.reward;
   const bool truncated =
       o.truncated || (train_.max_episode_steps > 0 && episode_step_ >= train_.max_episode_steps);
-  if (!o.non_finite) {
-    replay_.add(obs_, action_, ddpg_.reward_scale * o.reward, next_obs_, o.terminated);
-    agent_.observe(next_obs_);
-  }
-  // 3. A block of gradient steps every update_every env steps (Algorithm 1 line 10).
-  if (updates_allowed() && env_steps_ % ddpg_.update_every == 0) {
-    for (int g = 0; g < ddpg_.gradient_steps; ++g) {
-      replay_.sample(ddpg_.batch_size, sample_rng_, batch_);
-      const DdpgUpdateResult r = agent_.update(batch_);
-      ++updates_;
-      ++episode_updates_;
-      if (r.status != UpdateStatus::ok) {
-        message =
-            "ddpg: non-finite loss at gradient step " + std::to_string(updates_) + " (env step " +
-            std::to_string(env_steps_) + ", episode " + std::to_string(episode_) +
-            "; critic loss " + IssueSink::num(r.critic_loss) + ", actor loss " +
-            IssueSink::num(r.actor_loss) +
-            "); training stopped, the last checkpoint written is the last good one; try smaller "
-            "learning rates or ddpg.max_grad_norm";
-        return StepOutcomeKind::non_finite;
-      }
-      sum_critic_ += r.critic_loss;
-      // With ddpg.policy_delay > 1 some steps run no actor step (actor loss NaN).
-      if (!std::isnan(r.actor_loss)) {
-        sum_actor_ += r.actor_loss;
-        ++episode_actor_updates_;
-      }
-      sum_q_ += r.q_mean;
-    }
-  }
+  const std::int64_t before = episode_learn_.updates;
+  const bool ok = learner_->learn({obs_, action_, o.reward, next_obs_, o.terminated, o.non_finite}, clock_,
+                                  episode_learn_, message);
+  clock_.updates += episode_learn_.updates - before;
+  if (!ok) return false;
   obs_.swap(next_obs_);
-  // 4. Episode end.
   if (o.terminated || truncated || o.non_finite) end_episode(o.terminated, truncated, o.non_finite);
-  return StepOutcomeKind::ok;
+  return true;
 }
 
 void Trainer::end_episode(bool terminated, bool truncated, bool non_finite) {
+  const LearnStats& l = episode_learn_;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double n = static_cast<double>(l.updates);
   EpisodeStats st;
-  st.episode = episode_;
+  st.episode = clock_.episode;
   st.episode_return = episode_return_;
   st.length = episode_step_;
   st.terminated = terminated;
   st.truncated = truncated;
   st.non_finite = non_finite;
-  st.updates_in_episode = episode_updates_;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  const double n = static_cast<double>(episode_updates_);
-  st.mean_critic_loss = episode_updates_ > 0 ? sum_critic_ / n : nan;
-  st.mean_actor_loss =
-      episode_actor_updates_ > 0 ? sum_actor_ / static_cast<double>(episode_actor_updates_) : nan;
-  st.mean_q = episode_updates_ > 0 ? sum_q_ / n : nan;
-  st.noise_sigma = agent_.noise().sigma();
-  st.env_steps = env_steps_;
-  st.updates = updates_;
+  st.updates_in_episode = l.updates;
+  st.mean_critic_loss = l.updates > 0 ? l.loss_sum / n : nan;
+  st.mean_actor_loss = l.actor_updates > 0 ? l.actor_loss_sum / static_cast<double>(l.actor_updates) : nan;
+  st.mean_q = l.updates > 0 ? l.q_sum / n : nan;
+  st.noise_sigma = learner_->exploration(clock_.env_steps);
+  st.env_steps = clock_.env_steps;
+  st.updates = clock_.updates;
   st.wall_seconds = wall_seconds();
-  ++episode_;
+  ++clock_.episode;
   in_episode_ = false;
-  if (train_.checkpoint_every_episodes > 0 && episode_ % train_.checkpoint_every_episodes == 0)
+  if (train_.checkpoint_every_episodes > 0 && clock_.episode % train_.checkpoint_every_episodes == 0)
     checkpoint_pending_ = true;
   if (on_episode_) on_episode_(st);
 }
 
 bool Trainer::checkpoint_now(std::string& message) {
   checkpoint_pending_ = false;
-  if (!agent_.parameters_finite()) {
-    message = "ddpg: non-finite network parameters at env step " + std::to_string(env_steps_) +
-              "; no checkpoint written, the last one is the last good one";
+  if (!learner_->parameters_finite()) {
+    message = to_string(learner_->method()) + ": non-finite network parameters at env step " +
+              std::to_string(clock_.env_steps) + "; no checkpoint written, the last one is the last good one";
     return false;
   }
   if (on_checkpoint_) on_checkpoint_(*this);
@@ -254,79 +214,65 @@ bool Trainer::checkpoint_now(std::string& message) {
 
 // ---- checkpoints ---------------------------------------------------------------------
 
-void Trainer::save_checkpoint(std::ostream& out) const {
+void Trainer::save_checkpoint(ByteWriter& out) const {
   if (!checkpoint_safe())
-    throw IoError(
-        std::string(kOwner) + ": cannot checkpoint in the middle of episode " +
-        std::to_string(episode_) + " (step " + std::to_string(episode_step_) +
-        "): the environment does not support state snapshots; checkpoint at an episode end");
+    throw IoError("trainer: cannot checkpoint in the middle of episode " + std::to_string(clock_.episode) +
+                  " (step " + std::to_string(episode_step_) +
+                  "): the environment does not support state snapshots; checkpoint at an episode end");
+  const Learner::CheckpointLayout layout = learner_->checkpoint_layout();
   // Header, counters and the episode in progress.
-  detail::write_tag(out, kTag);
-  detail::write_pod<std::int32_t>(out, env_.observation_size());
-  detail::write_pod<std::int32_t>(out, env_.action_size());
-  detail::write_pod<std::int64_t>(out, episode_);
-  detail::write_pod<std::int64_t>(out, env_steps_);
-  detail::write_pod<std::int64_t>(out, updates_);
-  detail::write_pod<std::uint8_t>(out, in_episode_ ? 1 : 0);
-  detail::write_pod<std::int32_t>(out, episode_step_);
-  detail::write_pod<double>(out, episode_return_);
-  detail::write_pod<std::int64_t>(out, episode_updates_);
-  detail::write_pod<double>(out, sum_critic_);
-  detail::write_pod<double>(out, sum_actor_);
-  detail::write_pod<double>(out, sum_q_);
-  detail::write_pod<std::int64_t>(out, episode_actor_updates_);
-  detail::write_pod<std::uint8_t>(out, checkpoint_pending_ ? 1 : 0);
-  detail::write_pod<double>(out, wall_seconds());
-  // Random streams and the current observation.
-  detail::write_rng(out, sample_rng_);
-  detail::write_rng(out, warmup_rng_);
-  detail::write_bytes(out, obs_.data(), static_cast<std::size_t>(obs_.size()) * sizeof(float));
-  detail::write_env_state(out, env_, in_episode_);
-  // The agent and the memory pool.
-  agent_.save(out);
-  replay_.save(out);
-  detail::write_tag(out, kEndTag);
-  detail::check_written(out, kOwner);
+  out.tag(layout.open_tag);
+  out.pod<std::int32_t>(env_.observation_size());
+  out.pod<std::int32_t>(layout.action_count);
+  out.pod<std::int64_t>(clock_.episode);
+  out.pod<std::int64_t>(clock_.env_steps);
+  out.pod<std::int64_t>(clock_.updates);
+  out.boolean(in_episode_);
+  out.pod<std::int32_t>(episode_step_);
+  out.pod<double>(episode_return_);
+  learner_->save_episode_stats(out, episode_learn_);
+  out.boolean(checkpoint_pending_);
+  out.pod<double>(wall_seconds());
+  // Random streams, the current observation, the env, then the learned state.
+  learner_->save_streams(out);
+  out.values(obs_);
+  write_env_state(out, env_, in_episode_);
+  learner_->save(out);
+  out.tag(layout.close_tag);
 }
 
-void Trainer::load_checkpoint(std::istream& in) {
-  detail::expect_tag(in, kTag, kOwner);
-  const auto obs_dim = detail::read_pod<std::int32_t>(in, kOwner, "observation size");
-  const auto act_dim = detail::read_pod<std::int32_t>(in, kOwner, "action size");
-  if (obs_dim != env_.observation_size() || act_dim != env_.action_size())
-    throw IoError(std::string(kOwner) + ": checkpoint is for an env with " +
-                  std::to_string(obs_dim) + " observations and " + std::to_string(act_dim) +
-                  " actions; this one has " + std::to_string(env_.observation_size()) + " and " +
-                  std::to_string(env_.action_size()));
-  episode_ = detail::read_pod<std::int64_t>(in, kOwner, "episode counter");
-  env_steps_ = detail::read_pod<std::int64_t>(in, kOwner, "env step counter");
-  updates_ = detail::read_pod<std::int64_t>(in, kOwner, "update counter");
-  in_episode_ = detail::read_pod<std::uint8_t>(in, kOwner, "episode flag") != 0;
-  episode_step_ = detail::read_pod<std::int32_t>(in, kOwner, "episode step");
-  episode_return_ = detail::read_pod<double>(in, kOwner, "episode return");
-  episode_updates_ = detail::read_pod<std::int64_t>(in, kOwner, "episode updates");
-  sum_critic_ = detail::read_pod<double>(in, kOwner, "loss sums");
-  sum_actor_ = detail::read_pod<double>(in, kOwner, "loss sums");
-  sum_q_ = detail::read_pod<double>(in, kOwner, "loss sums");
-  episode_actor_updates_ = detail::read_pod<std::int64_t>(in, kOwner, "episode actor updates");
-  checkpoint_pending_ = detail::read_pod<std::uint8_t>(in, kOwner, "checkpoint flag") != 0;
-  wall_before_ = detail::read_pod<double>(in, kOwner, "wall time");
-  wall_start_ns_ = detail::now_ns();
-  if (episode_ < 0 || env_steps_ < 0 || updates_ < 0 || episode_step_ < 0 || episode_updates_ < 0)
-    throw IoError(std::string(kOwner) + ": negative counters in checkpoint; the file is corrupt");
-  sample_rng_.restore(detail::read_rng(in, kOwner, "replay sampling stream"));
-  warmup_rng_.restore(detail::read_rng(in, kOwner, "warmup action stream"));
-  detail::read_bytes(in, obs_.data(), static_cast<std::size_t>(obs_.size()) * sizeof(float), kOwner,
-                     "current observation");
-  detail::read_env_state(in, env_, in_episode_, kOwner);
-  agent_.load(in);
-  replay_.load(in);
-  detail::expect_tag(in, kEndTag, kOwner);
+void Trainer::load_checkpoint(ByteReader& in) {
+  const Learner::CheckpointLayout layout = learner_->checkpoint_layout();
+  in.expect_tag(layout.open_tag);
+  const auto obs_dim = in.pod<std::int32_t>("observation size");
+  const auto act_dim = in.pod<std::int32_t>("action count");
+  if (obs_dim != env_.observation_size() || act_dim != layout.action_count)
+    in.fail("the checkpoint is for " + std::to_string(obs_dim) + " observations and " + std::to_string(act_dim) +
+            " actions; this run has " + std::to_string(env_.observation_size()) + " and " +
+            std::to_string(layout.action_count));
+  clock_.episode = in.pod<std::int64_t>("episode counter");
+  clock_.env_steps = in.pod<std::int64_t>("env step counter");
+  clock_.updates = in.pod<std::int64_t>("update counter");
+  in_episode_ = in.boolean("episode flag");
+  episode_step_ = in.pod<std::int32_t>("episode step");
+  episode_return_ = in.pod<double>("episode return");
+  episode_learn_ = learner_->load_episode_stats(in);
+  checkpoint_pending_ = in.boolean("checkpoint flag");
+  wall_before_ = in.pod<double>("wall time");
+  wall_start_ns_ = now_ns();
+  if (clock_.episode < 0 || clock_.env_steps < 0 || clock_.updates < 0 || episode_step_ < 0 ||
+      episode_learn_.updates < 0)
+    in.fail("negative counters in the checkpoint; the file is corrupt");
+  learner_->load_streams(in);
+  in.values(obs_, "current observation");
+  read_env_state(in, env_, in_episode_);
+  learner_->load(in);
+  in.expect_tag(layout.close_tag);
 }
 
 // ---- evaluation ----------------------------------------------------------------------
 
-EvalSummary evaluate(DdpgPolicy& policy, Env& env, const std::vector<std::uint64_t>& seeds,
+EvalSummary evaluate(Policy& policy, Env& env, const std::vector<std::uint64_t>& seeds,
                      int max_steps) {
   AUVPLAN_CHECK(!seeds.empty(), "evaluate: give at least one episode seed");
   AUVPLAN_CHECK(policy.observation_size() == env.observation_size() &&

@@ -2,7 +2,7 @@
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/env/episode_log.hpp"
-#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/io/policy_file.hpp"
 #include "auvplan/runs/training_run.hpp"
 
 namespace auvplan::runs {
@@ -13,13 +13,15 @@ const std::vector<std::string> kActorColumns = {"actor_u", "actor_v", "actor_w",
 }  // namespace
 
 LoadedPolicy load_policy(const std::string& path) {
-  const rl::RlFile file = rl::read_rl_file(path, rl::RlFileKind::policy);
+  // One read and one decode: the config inside decides the environment the policy must fit.
+  const io::RlFile file = io::read_rl_file(path, io::RlFileKind::policy);
   if (file.header.config_text.empty())
     throw IoError(path + ": holds no config text, so its environment is unknown; retrain with this version");
   LoadedPolicy p{path, {}, io::parse_config(file.header.config_text, path + " (embedded config)"),
                  file.header.config_text};
-  p.policy = rl::load_any_policy_file(path, policy_preset_name(p.config.env.observation),
-                                      env::observation_size(p.config.env), 4);
+  io::check_compatible(file.header, path, policy_preset_name(p.config.env.observation),
+                       env::observation_size(p.config.env), 4);
+  p.policy = io::decode_policy(file, path);
   return p;
 }
 

@@ -7,16 +7,42 @@
 #include <limits>
 
 #include "auvplan/io/files.hpp"
-#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/io/policy_file.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
+#include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/image.hpp"
-#include "runs/learner.hpp"
 
 namespace auvplan::runs {
 
 namespace {
 
 constexpr int kSuccessWindow = 50;
+
+rl::ActionMap action_box(const rl::Env& env) { return rl::ActionMap(env.action_low(), env.action_high()); }
+
+// The training loop around the learner config.method names, seeded by config.seed.
+std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) {
+  switch (c.method) {
+    case rl::Method::dqn: {
+      rl::DqnParams p = c.dqn;
+      p.seed = c.seed;
+      return std::make_unique<rl::DiscreteTrainer>(rl::make_dqn_agent(p, env.observation_size(), action_box(env)),
+                                                   p.epsilon, c.seed, c.train, env);
+    }
+    case rl::Method::qlearning: {
+      rl::QLearningParams p = c.qlearning;
+      p.seed = c.seed;
+      return std::make_unique<rl::DiscreteTrainer>(
+          rl::make_qlearning_agent(p, env.observation_size(), action_box(env)), p.epsilon, c.seed, c.train, env);
+    }
+    case rl::Method::ddpg:
+      break;
+  }
+  rl::DdpgParams p = c.ddpg;
+  p.seed = c.seed;
+  return std::make_unique<rl::DdpgTrainer>(p, c.train, env);
+}
 
 double nan_to(double v, double fallback) { return std::isnan(v) ? fallback : v; }
 
@@ -65,7 +91,7 @@ std::uint64_t run_config_hash(const io::RunConfig& config, const std::optional<i
   unbudgeted.train.max_episodes = 1;
   unbudgeted.train.max_env_steps = 0;
   const std::string scenario_text = has_scenario && scenario ? io::to_yaml(*scenario) : std::string();
-  return rl::fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text);
+  return fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text);
 }
 
 std::optional<std::uint64_t> folder_config_hash(const std::string& run_dir) {
@@ -98,9 +124,9 @@ TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> s
   // budget (nothing before the last episode depends on it), so --resume may extend it.
   config_hash_ = run_config_hash(config_, scenario_);
   env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
-  learner_ = detail::make_learner(config_, *env_);
-  learner_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
-  learner_->set_checkpoint_callback([this] {
+  trainer_ = make_trainer(config_, *env_);
+  trainer_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
+  trainer_->set_checkpoint_callback([this](const rl::Trainer&) {
     write_checkpoint();
     write_snapshot();
   });
@@ -144,19 +170,23 @@ void TrainingRun::write_log() const { io::write_csv(paths_.log, log_); }
 void TrainingRun::write_checkpoint() {
   // The log first: a checkpoint never refers to episodes its log lacks.
   write_log();
-  learner_->save_checkpoint(paths_.checkpoint, policy_preset_name(config_.env.observation), config_hash_,
-                            config_text_);
+  io::save_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation), config_hash_,
+                           config_text_);
+}
+
+void TrainingRun::write_policy(const std::string& path) const {
+  io::save_policy_file(path, *trainer_->learner().make_policy(), policy_preset_name(config_.env.observation),
+                       config_hash_, config_text_);
 }
 
 void TrainingRun::write_snapshot() const {
   // DDPG's learning curve is not monotone: keep the policy of every checkpoint so the
   // best one can be chosen by evaluating them (scripts/evaluate_snapshots.sh).
   char name[64];
-  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol", static_cast<long long>(learner_->episodes()));
+  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol", static_cast<long long>(trainer_->episodes()));
   const std::string dir = (std::filesystem::path(paths_.dir) / "policies").string();
   io::make_directories(dir);
-  learner_->save_policy((std::filesystem::path(dir) / name).string(), policy_preset_name(config_.env.observation),
-                         config_hash_, config_text_);
+  write_policy((std::filesystem::path(dir) / name).string());
 }
 
 void TrainingRun::write_curve() const {
@@ -177,7 +207,7 @@ void TrainingRun::restore_log() {
   const Table old = io::read_csv(paths_.log, /*allow_infinite=*/true, /*allow_nan=*/true);
   if (old.header != log_.header)
     throw IoError(paths_.log + ": its columns are not those of a train log; cannot resume");
-  const auto episodes = static_cast<std::size_t>(learner_->episodes());
+  const auto episodes = static_cast<std::size_t>(trainer_->episodes());
   if (old.rows.size() < episodes)
     throw IoError(paths_.log + ": has " + std::to_string(old.rows.size()) + " episodes, the checkpoint " +
                   std::to_string(episodes) + "; cannot resume");
@@ -195,7 +225,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
       throw IoError(paths_.config + ": written with another config (hash " +
                     std::to_string(folder_config_hash(paths_.dir).value_or(0)) + ", this one " +
                     std::to_string(config_hash_) + "); resume with the checkpoint's own config");
-    learner_->load_checkpoint(paths_.checkpoint, policy_preset_name(config_.env.observation), std::nullopt);
+    io::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation));
     restore_log();
     io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {
@@ -205,14 +235,14 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
     io::write_file_atomic(paths_.config, config_text_);
     if (!scenario_text_.empty()) io::write_file_atomic(paths_.scenario, scenario_text_);
   }
-  start_env_steps_ = learner_->env_steps();
-  start_updates_ = learner_->updates();
-  start_episodes_ = learner_->episodes();
+  start_env_steps_ = trainer_->env_steps();
+  start_updates_ = trainer_->updates();
+  start_episodes_ = trainer_->episodes();
   start_wall_ = log_.rows.empty() ? 0.0 : nan_to(log_.rows.back()[19], 0.0);
 
   TrainOutcome out;
   out.paths = paths_;
-  out.result = learner_->run(stop);
+  out.result = trainer_->run(stop);
   write_log();
   switch (out.result.status) {
     case rl::TrainStatus::non_finite:
@@ -224,7 +254,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
     case rl::TrainStatus::budget_reached:
       write_checkpoint();
       out.checkpoint_written = true;
-      learner_->save_policy(paths_.policy, policy_preset_name(config_.env.observation), config_hash_, config_text_);
+      write_policy(paths_.policy);
       out.policy_written = true;
       break;
   }

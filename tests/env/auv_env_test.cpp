@@ -9,6 +9,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/env/episode_log.hpp"
 #include "auvplan/world/scenario.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::env {
 namespace {
@@ -167,7 +168,7 @@ TEST(AuvEnv, ResetIsDeterministicAndSaveLoadResumesExactly) {
   Eigen::VectorXf oa(11), ob(11);
   a.reset(5, oa);
   for (int k = 0; k < 37; ++k) a.step_tau(autopilot(a), oa);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   a.save_state(ss);
   b.reset(99, ob);
   b.load_state(ss);
@@ -256,7 +257,7 @@ TEST(AuvEnv, SaveLoadKeepsTheHeldParallax) {
   int k = 0;
   for (; k < 40; ++k) a.step_tau(towards_c2_then_turn(k), oa);
   ASSERT_GT(a.info().parallax_held.maxCoeff(), a.info().parallax_sectors.maxCoeff());  // a memory to lose
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   a.save_state(ss);
   b.reset(99, ob);
   b.load_state(ss);
@@ -269,17 +270,17 @@ TEST(AuvEnv, AnEnvStateOfTheFirstLayoutIsStillRead) {
   Eigen::VectorXf oa(11), ob(11);
   a.reset(5, oa);
   for (int k = 0; k < 30; ++k) a.step_tau(autopilot(a), oa);
-  std::stringstream v2;
+  ::auvplan::test::ByteStream v2;
   a.save_state(v2);
   std::string bytes = v2.str();
   ASSERT_EQ(bytes.substr(0, 8), "AUVENV02");
   bytes.replace(0, 8, "AUVENV01");
   bytes.resize(bytes.size() - 4 * sizeof(double));
-  std::stringstream v1(bytes);
+  ::auvplan::test::ByteStream v1(bytes);
   b.reset(99, ob);
   b.load_state(v1);
   expect_same_continuation(a, oa, b, ob, 0, 20, autopilot_step);
-  std::stringstream other(std::string("AUVENV09") + bytes.substr(8));
+  ::auvplan::test::ByteStream other(std::string("AUVENV09") + bytes.substr(8));
   EXPECT_THROW(b.load_state(other), IoError);
 }
 

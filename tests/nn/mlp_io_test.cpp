@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "auvplan/nn/mlp.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::nn {
 namespace {
@@ -39,12 +40,12 @@ void check_round_trip() {
   p[2] = std::numeric_limits<T>::quiet_NaN();
   p[3] = std::numeric_limits<T>::infinity();
   p[4] = std::nextafter(T(1), T(2));
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   net.save(ss);
   const MlpT<T> back = MlpT<T>::load(ss);
   EXPECT_EQ(back.spec(), net.spec());
   EXPECT_TRUE(bit_equal(back.parameters(), net.parameters()));
-  EXPECT_EQ(ss.peek(), std::char_traits<char>::eof());  // consumed exactly the blob
+  EXPECT_EQ(ss.unread(), 0u);  // consumed exactly the blob
 }
 
 TEST(MlpIo, RoundTripIsBitExact) {
@@ -54,7 +55,7 @@ TEST(MlpIo, RoundTripIsBitExact) {
 
 TEST(MlpIo, LayoutMatchesTheDocumentedHeader) {
   const Mlp net(sample_spec(), 4);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   net.save(ss);
   const std::string blob = ss.str();
   // 8 magic + 4 version + 4 scalar + 4 input + 4 output + 4 count + 2 x 4 hidden
@@ -89,20 +90,20 @@ TEST(MlpIo, LayoutMatchesTheDocumentedHeader) {
 
 TEST(MlpIo, OtherScalarTypeIsConverted) {
   const Mlp f(sample_spec(), 5);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   f.save(ss);
   const MlpD d = MlpD::load(ss);
   EXPECT_EQ(d.parameters(), f.parameters().cast<double>());
 }
 
 std::string blob_of(const Mlp& net) {
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   net.save(ss);
   return ss.str();
 }
 
 void expect_io_error(const std::string& blob, const std::string& fragment) {
-  std::stringstream ss(blob);
+  ::auvplan::test::ByteStream ss(blob);
   try {
     (void)Mlp::load(ss);
     FAIL() << "expected IoError containing '" << fragment << "'";

@@ -11,6 +11,7 @@
 #include "auvplan/core/rng.hpp"
 #include "rl/ddpg_test_util.hpp"
 #include "support/numeric.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -347,7 +348,7 @@ TEST(DdpgAgent, SaveLoadResumesBitForBit) {
   Eigen::VectorXf obs = Eigen::VectorXf::Constant(kObs, 0.3f), act(3);
   a.begin_episode(2);
   a.act(obs, true, act);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   a.save(ss);
   DdpgAgent b(p, kObs, low(), high());
   b.load(ss);
@@ -369,7 +370,7 @@ TEST(DdpgAgent, SaveLoadResumesBitForBit) {
   DdpgParams q = p;
   q.actor_hidden = {16, 13};
   DdpgAgent c(q, kObs, low(), high());
-  std::stringstream again;
+  ::auvplan::test::ByteStream again;
   a.save(again);
   EXPECT_THROW(c.load(again), IoError);
 }
@@ -416,7 +417,7 @@ TEST(DdpgAgent, PolicyDelaySkipsActorStepsAndTwinAgentsResumeBitForBit) {
   EXPECT_TRUE(std::isfinite(second.actor_loss));
   EXPECT_FALSE(same_bits(a.actor().parameters(), before));
   a.update(random_batch(kObs, low(), high(), 8, rng));  // odd count: the next step is an actor step
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   a.save(ss);
   DdpgAgent b(p, kObs, low(), high());
   b.load(ss);
@@ -466,7 +467,7 @@ TEST(DdpgAgent, TargetSmoothingMovesTheTargetActionByAtMostTheClipInsideTheBox) 
     EXPECT_LE(y(0, j), batch.reward(0, j) + 0.9 * hi + margin) << j;
   }
   // The smoothing stream is part of the agent's state: a reloaded agent continues it.
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   agent.save(ss);
   DdpgAgentD other(p, kObs, low(), high());
   other.load(ss);

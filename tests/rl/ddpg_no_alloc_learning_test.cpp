@@ -16,7 +16,7 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/ddpg_agent.hpp"
 #include "auvplan/rl/pendulum.hpp"
-#include "auvplan/rl/trainer.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define AUVPLAN_COUNT_ALLOC 1
@@ -166,7 +166,7 @@ TEST(DdpgNoAllocation, TrainerStepLoop) {
   TrainerParams t;
   t.max_episodes = 100;
   t.checkpoint_every_steps = 50;
-  Trainer trainer(p, t, env);
+  DdpgTrainer trainer(p, t, env);
   // Count between the 2nd and the 14th checkpoint (env steps 100 to 700): the loop itself,
   // with its updates, episode ends and callbacks, but not advance()'s result message.
   long episodes = 0, checkpoints = 0, count = -1;

@@ -7,6 +7,7 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/obs_normalizer.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -108,7 +109,7 @@ TEST(ObsNormalizer, SaveLoadRoundTripAndSizeCheck) {
     o << static_cast<float>(k), static_cast<float>(k * k);
     a.update(o);
   }
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   a.save(ss);
   ObsNormalizer b(2, true, 10.0, 1e-8);
   b.load(ss);
@@ -116,13 +117,13 @@ TEST(ObsNormalizer, SaveLoadRoundTripAndSizeCheck) {
   EXPECT_EQ(b.mean(), a.mean());
   EXPECT_EQ(b.variance(), a.variance());
   ObsNormalizer c(3, true, 10.0, 1e-8);
-  std::stringstream again;
+  ::auvplan::test::ByteStream again;
   a.save(again);
   EXPECT_THROW(c.load(again), IoError);
-  std::stringstream cut;
+  ::auvplan::test::ByteStream cut;
   a.save(cut);
   std::string cut_bytes = cut.str();
-  std::stringstream truncated(cut_bytes.substr(0, cut_bytes.size() - 12));
+  ::auvplan::test::ByteStream truncated(cut_bytes.substr(0, cut_bytes.size() - 12));
   EXPECT_THROW(b.load(truncated), IoError);
 }
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "auvplan/rl/pendulum.hpp"
-#include "auvplan/rl/trainer.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -44,7 +44,7 @@ TEST(DdpgPendulumLearning, ReachesMinus200Within20000Steps) {
   Pendulum env;
   TrainerParams t;
   t.max_env_steps = 20'000;
-  Trainer trainer(pendulum_ddpg(1), t, env);
+  DdpgTrainer trainer(pendulum_ddpg(1), t, env);
   std::vector<double> returns;
   trainer.set_episode_callback([&](const EpisodeStats& s) { returns.push_back(s.episode_return); });
   const auto t0 = std::chrono::steady_clock::now();

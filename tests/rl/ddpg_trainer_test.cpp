@@ -9,8 +9,9 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/rl/pendulum.hpp"
-#include "auvplan/rl/trainer.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
 #include "rl/ddpg_test_util.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -68,7 +69,7 @@ TEST(Trainer, StoresDoneOnlyForTerminationAndReportsEpisodes) {
   TrainerParams t;
   t.max_episodes = 4;
   t.max_episode_steps = 4;
-  Trainer trainer(p, t, env);
+  DdpgTrainer trainer(p, t, env);
   std::vector<EpisodeStats> stats;
   trainer.set_episode_callback([&](const EpisodeStats& s) { stats.push_back(s); });
   const TrainResult r = trainer.run();
@@ -104,7 +105,7 @@ TEST(Trainer, UpdateScheduleFollowsWarmupEpisodesUpdateEveryAndGradientSteps) {
   p.warmup_episodes = 1;
   p.update_every = 50;
   p.gradient_steps = 3;
-  Trainer trainer(p, budget(0), env);
+  DdpgTrainer trainer(p, budget(0), env);
   std::vector<EpisodeStats> stats;
   trainer.set_episode_callback([&](const EpisodeStats& s) { stats.push_back(s); });
   trainer.advance(400);
@@ -123,7 +124,7 @@ TEST(Trainer, WarmupStepsAndBatchSizeGateTheFirstUpdate) {
   DdpgParams p = pendulum_params();
   p.warmup_steps = 120;
   p.gradient_steps = 2;
-  Trainer a(p, budget(0), env);
+  DdpgTrainer a(p, budget(0), env);
   a.advance(200);
   EXPECT_EQ(a.updates(), 2 * (200 - 120));  // after steps 121..200
   // The pool must hold a whole batch first: steps 150..200 with batch 150.
@@ -131,7 +132,7 @@ TEST(Trainer, WarmupStepsAndBatchSizeGateTheFirstUpdate) {
   p.gradient_steps = 1;
   p.batch_size = 150;
   Pendulum env2;
-  Trainer b(p, budget(0), env2);
+  DdpgTrainer b(p, budget(0), env2);
   b.advance(200);
   EXPECT_EQ(b.updates(), 51);
 }
@@ -144,10 +145,10 @@ TEST(Trainer, UniformWarmupSpreadsActionsOverTheBox) {
   p.noise.kind = NoiseKind::gaussian;
   p.noise.sigma = 0.1;
   p.warmup_action = WarmupAction::uniform;
-  Trainer uniform(p, budget(0), env_u);
+  DdpgTrainer uniform(p, budget(0), env_u);
   uniform.advance(400);
   p.warmup_action = WarmupAction::policy;
-  Trainer policy(p, budget(0), env_p);
+  DdpgTrainer policy(p, budget(0), env_p);
   policy.advance(400);
   auto spread = [](const Eigen::Ref<const Eigen::MatrixXf>& a) {
     const double m = a.mean();
@@ -171,17 +172,17 @@ TEST(Trainer, ResumeFromACheckpointIsBitIdentical) {
   const TrainerParams t = budget(700);
 
   Pendulum env_a;
-  Trainer straight(p, t, env_a);
+  DdpgTrainer straight(p, t, env_a);
   std::vector<double> returns_a;
   straight.set_episode_callback(
       [&](const EpisodeStats& s) { returns_a.push_back(s.episode_return); });
   ASSERT_EQ(straight.run().status, TrainStatus::budget_reached);
 
-  std::stringstream checkpoint;
+  ::auvplan::test::ByteStream checkpoint;
   std::vector<double> returns_b;
   {
     Pendulum env_b;
-    Trainer first(p, t, env_b);
+    DdpgTrainer first(p, t, env_b);
     first.set_episode_callback(
         [&](const EpisodeStats& s) { returns_b.push_back(s.episode_return); });
     first.advance(333);
@@ -189,7 +190,7 @@ TEST(Trainer, ResumeFromACheckpointIsBitIdentical) {
     first.save_checkpoint(checkpoint);
   }
   Pendulum env_c;
-  Trainer resumed(p, t, env_c);
+  DdpgTrainer resumed(p, t, env_c);
   resumed.set_episode_callback(
       [&](const EpisodeStats& s) { returns_b.push_back(s.episode_return); });
   resumed.load_checkpoint(checkpoint);
@@ -215,7 +216,7 @@ TEST(Trainer, CheckpointsFollowTheCadenceAndWaitForEpisodeEndsWithoutSnapshots) 
   Pendulum env;
   TrainerParams t = budget(400);
   t.checkpoint_every_steps = 150;
-  Trainer trainer(pendulum_params(), t, env);
+  DdpgTrainer trainer(pendulum_params(), t, env);
   std::vector<std::int64_t> at;
   trainer.set_checkpoint_callback([&](const Trainer& tr) { at.push_back(tr.env_steps()); });
   trainer.run();
@@ -227,12 +228,12 @@ TEST(Trainer, CheckpointsFollowTheCadenceAndWaitForEpisodeEndsWithoutSnapshots) 
   t2.max_episodes = 4;
   t2.max_episode_steps = 4;
   t2.checkpoint_every_steps = 5;
-  Trainer deferred(small_params(), t2, scripted);
+  DdpgTrainer deferred(small_params(), t2, scripted);
   std::vector<std::int64_t> at2;
   deferred.set_checkpoint_callback([&](const Trainer& tr) {
     EXPECT_FALSE(tr.in_episode());
     at2.push_back(tr.env_steps());
-    std::stringstream ss;
+    ::auvplan::test::ByteStream ss;
     tr.save_checkpoint(ss);  // allowed at an episode end
   });
   deferred.run();
@@ -241,15 +242,15 @@ TEST(Trainer, CheckpointsFollowTheCadenceAndWaitForEpisodeEndsWithoutSnapshots) 
   EXPECT_EQ(at2, (std::vector<std::int64_t>{7, 10}));
   TrainerParams t3 = t2;
   t3.max_episodes = 10;
-  Trainer mid(small_params(), t3, scripted);
+  DdpgTrainer mid(small_params(), t3, scripted);
   mid.advance(2);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   EXPECT_THROW(mid.save_checkpoint(ss), IoError);
 }
 
 TEST(Trainer, StopFlagEndsTheRunAtAConsistentPoint) {
   Pendulum env;
-  Trainer trainer(pendulum_params(), budget(0), env);
+  DdpgTrainer trainer(pendulum_params(), budget(0), env);
   std::atomic<bool> stop{false};
   trainer.set_episode_callback([&](const EpisodeStats& s) {
     if (s.episode == 1) stop = true;
@@ -265,7 +266,7 @@ TEST(Trainer, NonFiniteUpdateStopsTrainingAndNoCheckpointFollows) {
   Pendulum env;
   TrainerParams t = budget(1000);
   t.checkpoint_every_steps = 10;
-  Trainer trainer(pendulum_params(), t, env);
+  DdpgTrainer trainer(pendulum_params(), t, env);
   int checkpoints = 0;
   trainer.set_checkpoint_callback([&](const Trainer&) { ++checkpoints; });
   trainer.advance(100);
@@ -281,7 +282,7 @@ TEST(Trainer, NonFiniteUpdateStopsTrainingAndNoCheckpointFollows) {
   Pendulum env2;
   DdpgParams p = pendulum_params();
   p.warmup_steps = 1000;
-  Trainer warm(p, t, env2);
+  DdpgTrainer warm(p, t, env2);
   checkpoints = 0;
   warm.set_checkpoint_callback([&](const Trainer&) { ++checkpoints; });
   warm.advance(15);
@@ -296,7 +297,7 @@ TEST(Trainer, NonFiniteUpdateStopsTrainingAndNoCheckpointFollows) {
 
 TEST(Trainer, EvaluationIsDeterministicAndUsesThePolicy) {
   Pendulum env;
-  Trainer trainer(pendulum_params(), budget(300), env);
+  DdpgTrainer trainer(pendulum_params(), budget(300), env);
   trainer.run();
   DdpgPolicy policy = trainer.agent().policy();
   const std::vector<std::uint64_t> seeds = {1, 2, 3};
@@ -327,7 +328,7 @@ TEST(Trainer, RejectsBadConfigs) {
   TrainerParams t;
   t.max_episodes = 0;
   try {
-    Trainer trainer(p, t, env);
+    DdpgTrainer trainer(p, t, env);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();

@@ -10,9 +10,10 @@
 #include "auvplan/rl/discrete_policy.hpp"
 #include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/rl/dqn_agent.hpp"
-#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/io/policy_file.hpp"
 #include "auvplan/rl/qlearning_agent.hpp"
 #include "support/files.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -70,18 +71,18 @@ TEST(QTable, AddsRowsInFirstVisitOrderStopsWhenFullAndRoundTrips) {
   EXPECT_FLOAT_EQ(t.max_value(7), 4.0f);
   EXPECT_EQ(argmax(t.row(1)), 2);
   EXPECT_EQ(argmax((Eigen::VectorXf(3) << 1, 5, 5).finished()), 1) << "ties: the lowest index";
-  std::stringstream s;
+  ::auvplan::test::ByteStream s;
   t.save(s);
   QTable u(3, 0.0f, 1);
-  u.load(s, "test");
+  u.load(s);
   EXPECT_EQ(u.states(), 2);
   EXPECT_EQ(u.find(7), 1);
   EXPECT_FLOAT_EQ(u.row(1)(2), 4.0f);
   EXPECT_FLOAT_EQ(u.initial_q(), -1.5f);
-  std::stringstream again;
+  ::auvplan::test::ByteStream again;
   t.save(again);
   QTable wrong(4, 0.0f, 1);
-  EXPECT_THROW(wrong.load(again, "test"), IoError);
+  EXPECT_THROW(wrong.load(again), IoError);
 }
 
 /// A corridor of n cells: the action's sign moves the agent one cell (0 stays), every
@@ -217,26 +218,27 @@ TEST(Dqn, HuberLossGradientMatchesFiniteDifferences) {
 TEST(DiscretePolicyFiles, RoundTripBothKindsAndRefuseTheWrongLoader) {
   const std::string dir = test::fresh_test_dir("discrete_policy_files");
   DqnAgent dqn(chain_dqn(), 1, box(1, 1.0));
-  save_any_policy_file(dir + "/dqn.auvpol", *dqn.make_policy(), "chain", 7, "method: dqn\n");
-  const auto loaded = load_any_policy_file(dir + "/dqn.auvpol", "chain", 1, 1);
+  io::save_policy_file(dir + "/dqn.auvpol", *dqn.make_policy(), "chain", 7, "method: dqn\n");
+  const auto loaded = io::load_policy_file(dir + "/dqn.auvpol", "chain", 1, 1);
   const auto* as_dqn = dynamic_cast<const DqnPolicy*>(loaded.get());
   ASSERT_NE(as_dqn, nullptr);
   EXPECT_EQ(as_dqn->network().parameters(), dqn.network().parameters());
-  EXPECT_THROW(load_policy_file(dir + "/dqn.auvpol", "chain", 1, 1), IoError) << "not a DDPG policy";
-  EXPECT_EQ(read_rl_file(dir + "/dqn.auvpol", RlFileKind::policy).header.method, Method::dqn);
+  EXPECT_THROW(io::load_policy_file(dir + "/dqn.auvpol", "chain", 1, 1, Method::ddpg), IoError)
+      << "not a DDPG policy";
+  EXPECT_EQ(io::read_rl_file(dir + "/dqn.auvpol", io::RlFileKind::policy).header.method, Method::dqn);
 
   QLearningAgent ql(chain_qlearning(), 1, box(1, 1.0));
   LearnStats stats;
   const Eigen::VectorXf s0 = Eigen::VectorXf::Constant(1, 2.0f), s1 = Eigen::VectorXf::Constant(1, 3.0f);
   ql.learn(s0, 2, 1.0, s1, false, 1, stats);  // Q(s0, right) = 0.5, the rest 0
-  save_any_policy_file(dir + "/q.auvpol", *ql.make_policy(), "chain", 7, "");
-  const auto table = load_any_policy_file(dir + "/q.auvpol", "chain", 1, 1);
+  io::save_policy_file(dir + "/q.auvpol", *ql.make_policy(), "chain", 7, "");
+  const auto table = io::load_policy_file(dir + "/q.auvpol", "chain", 1, 1);
   Eigen::VectorXf action(1);
   table->act(s0, action);
   EXPECT_FLOAT_EQ(action(0), 1.0f) << "the only learned value is for moving right";
   table->act(Eigen::VectorXf::Constant(1, 0.0f), action);
   EXPECT_FLOAT_EQ(action(0), 0.0f) << "an unvisited cell applies no thrust";
-  EXPECT_THROW(load_any_policy_file(dir + "/q.auvpol", "chain", 2, 1), IoError) << "other observation size";
+  EXPECT_THROW(io::load_policy_file(dir + "/q.auvpol", "chain", 2, 1), IoError) << "other observation size";
 }
 
 TEST(DiscreteParams, ValidationNamesEveryBadField) {

@@ -12,6 +12,7 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/gaussian_noise.hpp"
 #include "auvplan/rl/ornstein_uhlenbeck_noise.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -305,7 +306,7 @@ TEST(ExplorationNoise, SaveLoadResumesBitExactly) {
     a->reset(4);
     // Three normals per step: after an odd number of draws the polar method holds a spare.
     for (int k = 0; k < 37; ++k) a->sample(out);
-    std::stringstream ss;
+    ::auvplan::test::ByteStream ss;
     a->save(ss);
     std::vector<Eigen::VectorXf> expected;
     for (int k = 0; k < 50; ++k) {
@@ -329,18 +330,18 @@ TEST(ExplorationNoise, SaveLoadResumesBitExactly) {
 TEST(ExplorationNoise, LoadRejectsAnotherKindSizeOrTruncation) {
   const NoiseParams p;
   OrnsteinUhlenbeckNoise ou(p, Eigen::VectorXd::Ones(2), 1);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   ou.save(ss);
   const std::string bytes = ss.str();
   GaussianNoise g(p, Eigen::VectorXd::Ones(2), 1);
-  std::stringstream s1(bytes);
+  ::auvplan::test::ByteStream s1(bytes);
   EXPECT_THROW(g.load(s1), IoError);
   OrnsteinUhlenbeckNoise ou3(p, Eigen::VectorXd::Ones(3), 1);
-  std::stringstream s2(bytes);
+  ::auvplan::test::ByteStream s2(bytes);
   EXPECT_THROW(ou3.load(s2), IoError);
   OrnsteinUhlenbeckNoise ou2(p, Eigen::VectorXd::Ones(2), 1);
   ou2.set_state(Eigen::Vector2d(4, 5));
-  std::stringstream s3(bytes.substr(0, bytes.size() - 12));
+  ::auvplan::test::ByteStream s3(bytes.substr(0, bytes.size() - 12));
   try {
     ou2.load(s3);
     FAIL() << "expected IoError";

@@ -9,6 +9,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -229,7 +230,7 @@ TEST(Pendulum, StateSaveLoadResumesExactly) {
   Eigen::VectorXf oa(3), ob(3);
   a.reset(8, oa);
   for (int k = 0; k < 57; ++k) a.step(act(0.3f), oa);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   a.save_state(ss);
   Pendulum b;
   b.load_state(ss);
@@ -243,7 +244,7 @@ TEST(Pendulum, StateSaveLoadResumesExactly) {
     ASSERT_EQ(ra.truncated, rb.truncated);
     ASSERT_EQ(oa, ob);
   }
-  std::stringstream junk("not a pendulum");
+  ::auvplan::test::ByteStream junk("not a pendulum");
   EXPECT_THROW(b.load_state(junk), IoError);
 }
 

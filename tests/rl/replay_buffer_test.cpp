@@ -13,6 +13,7 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -160,7 +161,7 @@ TEST(ReplayBuffer, SaveLoadRoundTripIsBitExact) {
     if (i == 5) next(2) = std::numeric_limits<float>::quiet_NaN();
     rb.add(obs, act, data.normal() * 1e3, next, i % 4 == 0);
   }
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   rb.save(ss);
   const std::string bytes = ss.str();
 
@@ -184,7 +185,7 @@ TEST(ReplayBuffer, SaveLoadRoundTripIsBitExact) {
   EXPECT_TRUE(same_bits(copy.next_observations(), rb.next_observations()));
   EXPECT_TRUE(same_bits(copy.dones(), rb.dones()));
   // Saving the copy reproduces the stream byte for byte.
-  std::stringstream again;
+  ::auvplan::test::ByteStream again;
   copy.save(again);
   EXPECT_EQ(again.str(), bytes);
   // Both continue identically: the next add lands in the same slot, sampling agrees.
@@ -203,12 +204,12 @@ TEST(ReplayBuffer, SaveLoadRoundTripIsBitExact) {
 TEST(ReplayBuffer, LoadRejectsForeignAndTruncatedStreams) {
   ReplayBuffer rb(3, 2, 6);
   for (int i = 0; i < 4; ++i) add_numbered(rb, i);
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   rb.save(ss);
   const std::string bytes = ss.str();
 
   ReplayBuffer other_capacity(3, 2, 7);
-  std::stringstream s1(bytes);
+  ::auvplan::test::ByteStream s1(bytes);
   try {
     other_capacity.load(s1);
     FAIL() << "expected IoError";
@@ -218,7 +219,7 @@ TEST(ReplayBuffer, LoadRejectsForeignAndTruncatedStreams) {
 
   ReplayBuffer target(3, 2, 6);
   add_numbered(target, 9);
-  std::stringstream s2(bytes.substr(0, bytes.size() - 20));
+  ::auvplan::test::ByteStream s2(bytes.substr(0, bytes.size() - 20));
   try {
     target.load(s2);
     FAIL() << "expected IoError";
@@ -227,14 +228,14 @@ TEST(ReplayBuffer, LoadRejectsForeignAndTruncatedStreams) {
   }
   EXPECT_EQ(target.size(), 0) << "a failed load leaves the buffer empty";
 
-  std::stringstream s3(std::string(200, 'x'));
+  ::auvplan::test::ByteStream s3(std::string(200, 'x'));
   EXPECT_THROW(target.load(s3), IoError);
 
   // A corrupt ring position (cursor beyond capacity) is caught before the payload.
   std::string bad = bytes;
   const std::int64_t cursor = 17;
   std::memcpy(bad.data() + 8 + 4 * 8, &cursor, sizeof cursor);
-  std::stringstream s4(bad);
+  ::auvplan::test::ByteStream s4(bad);
   EXPECT_THROW(target.load(s4), IoError);
 }
 

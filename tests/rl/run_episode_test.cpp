@@ -9,6 +9,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/rl/pendulum.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -95,7 +96,7 @@ TEST(RunEpisode, StopsAtATerminalState) {
   EXPECT_FALSE(r.truncated);
   // The interface's defaults: no state snapshots.
   EXPECT_FALSE(env.supports_state_io());
-  std::stringstream ss;
+  ::auvplan::test::ByteStream ss;
   EXPECT_THROW(env.save_state(ss), IoError);
   EXPECT_THROW(env.load_state(ss), IoError);
 }

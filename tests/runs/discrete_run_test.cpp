@@ -13,6 +13,7 @@
 #include "auvplan/runs/evaluation.hpp"
 #include "support/files.hpp"
 #include "auvplan/runs/training_run.hpp"
+#include "support/byte_stream.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -115,7 +116,7 @@ TEST(DiscreteTrainer, ACheckpointTakenMidEpisodeResumesExactly) {
   rl::DiscreteTrainer first = trainer_on(e2);
   first.advance(57);
   ASSERT_TRUE(first.in_episode()) << "the test wants a mid-episode checkpoint";
-  std::stringstream state;
+  ::auvplan::test::ByteStream state;
   first.save_checkpoint(state);
   rl::DiscreteTrainer second = trainer_on(e3);
   second.load_checkpoint(state);

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "auvplan/io/files.hpp"
-#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/io/policy_file.hpp"
 #include "auvplan/runs/evaluation.hpp"
 #include "support/files.hpp"
 
@@ -168,9 +168,9 @@ TEST(TrainingRun, ResumesAFolderWhoseConfigLacksKeysAddedSinceWithTheirDefaults)
   io::write_file_atomic(config, text);
   // ... and its checkpoint's header holds the hash of that version's text.
   const std::string ckpt = base + "/old/checkpoint.ckpt";
-  rl::RlFile file = rl::read_rl_file(ckpt, rl::RlFileKind::checkpoint);
+  io::RlFile file = io::read_rl_file(ckpt, io::RlFileKind::checkpoint);
   file.header.config_hash ^= 0x5a5a;
-  rl::write_file_atomic(ckpt, rl::encode_rl_file(file.header, file.payload));
+  io::write_file_atomic(ckpt, io::encode_rl_file(file.header, file.payload));
   TrainingRun resumed(small_config(), paper_scenario(), base + "/old");
   ASSERT_EQ(resumed.run(true).result.status, rl::TrainStatus::budget_reached);
   EXPECT_EQ(bytes_of(base + "/old/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/channel/channel.hpp"
 #include "auvplan/channel/multi_buoy_predictor.hpp"
 #include "auvplan/channel/predictor_params.hpp"
@@ -113,8 +114,8 @@ class AuvEnv final : public rl::Env {
   rl::StepOutcome step(const Eigen::Ref<const Eigen::VectorXf>& action,
                        Eigen::Ref<Eigen::VectorXf> next_obs) noexcept override;
   bool supports_state_io() const noexcept override { return true; }
-  void save_state(std::ostream& os) const override;
-  void load_state(std::istream& is) override;
+  void save_state(ByteWriter& os) const override;
+  void load_state(ByteReader& is) override;
 
   /// The same step with a double-precision wrench (open-loop simulation).
   rl::StepOutcome step_tau(const Vec4& tau, Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;

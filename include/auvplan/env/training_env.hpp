@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/env/auv_env.hpp"
 #include "auvplan/world/scenario_generator.hpp"
 
@@ -57,8 +58,8 @@ class TrainingEnv final : public rl::Env {
   rl::StepOutcome step(const Eigen::Ref<const Eigen::VectorXf>& action,
                        Eigen::Ref<Eigen::VectorXf> next_obs) noexcept override;
   bool supports_state_io() const noexcept override { return true; }
-  void save_state(std::ostream& out) const override;
-  void load_state(std::istream& in) override;
+  void save_state(ByteWriter& out) const override;
+  void load_state(ByteReader& in) override;
 
   bool generated() const noexcept { return !source_.fixed.has_value(); }
   /// The environment of the current episode (rebuilt at each reset when generated).

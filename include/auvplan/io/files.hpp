@@ -30,8 +30,12 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-/// Writes `content` to `path` atomically.
+/// Writes `content` (text or binary) to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& content);
+
+/// Reads the whole of `path` as bytes. Throws IoError naming the path (and why) when
+/// it cannot be opened or read, or is a directory.
+std::string read_file_bytes(const std::string& path);
 
 /// Creates a directory and its parents; throws IoError when that fails.
 void make_directories(const std::string& path);

@@ -1,6 +1,8 @@
 #pragma once
 // Element-wise activation functions of the MLP layers.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 namespace auvplan::nn {
@@ -19,5 +21,12 @@ std::string to_string(Activation act);
 /// Parses "relu", "tanh" or "linear" (exact, lower case); returns false and leaves `out`
 /// untouched on anything else.
 bool parse_activation(const std::string& text, Activation& out);
+
+/// The byte that stands for `act` in every binary format (network blobs, policy and
+/// checkpoint headers): 0 relu, 1 tanh, 2 linear.
+std::uint8_t activation_code(Activation act) noexcept;
+
+/// The activation a stored byte stands for, none for an unknown code.
+std::optional<Activation> activation_from_code(std::uint8_t code) noexcept;
 
 }  // namespace auvplan::nn

@@ -4,7 +4,6 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 #include <type_traits>
 #include <vector>
 
@@ -169,13 +168,12 @@ class MlpT {
   /// magic "AUVNNMLP", u32 version 1, u32 scalar bytes, i32 input, i32 output,
   /// u32 hidden count, i32 hidden widths, u8 hidden_act, u8 output_act,
   /// f64 final_layer_init, u64 parameter count, raw parameters; all little-endian.
-  /// Throws IoError if the stream fails.
-  void save(std::ostream& os) const;
+  void save(ByteWriter& out) const;
 
   /// Reads what save() wrote. A file written with the other scalar type is converted
   /// (bit-exact only for the same type). Throws IoError on a bad magic, version, spec,
-  /// parameter count or a truncated stream.
-  static MlpT load(std::istream& is);
+  /// parameter count or truncated data.
+  static MlpT load(ByteReader& in);
 
  private:
   template <class U>

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/nn/activation.hpp"
 
@@ -11,6 +12,9 @@ namespace auvplan::nn {
 /// Inclusive upper bound on any layer width; keeps parameter counts and workspace sizes
 /// far from integer overflow.
 inline constexpr int kMaxLayerWidth = 1 << 20;
+/// Upper bound on the hidden layers a stored spec may list (checked before the
+/// widths are read).
+inline constexpr std::size_t kMaxStoredHiddenLayers = 64;
 
 /// Architecture of an MLP: input -> hidden[0] -> ... -> hidden[n-1] -> output.
 /// Every hidden layer uses `hidden_act`, the last layer `output_act`. With no hidden
@@ -28,5 +32,13 @@ struct MlpSpec {
 
 /// Collects every problem of `spec`, with key paths such as "hidden[1]".
 Issues validate(const MlpSpec& spec);
+
+/// Writes `spec` in the layout every binary format uses: i32 input, i32 output,
+/// u32 n_hidden, i32 hidden[n_hidden], u8 hidden_act, u8 output_act (activation_code),
+/// f64 final_layer_init.
+void save_spec(ByteWriter& out, const MlpSpec& spec);
+
+/// Reads what save_spec wrote and validates it; failures name `which` (e.g. "actor").
+MlpSpec load_spec(ByteReader& in, const std::string& which);
 
 }  // namespace auvplan::nn

@@ -4,9 +4,9 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 #include <memory>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/nn/adam.hpp"
 #include "auvplan/nn/mlp.hpp"
 #include "auvplan/rl/ddpg_params.hpp"
@@ -150,10 +150,10 @@ class DdpgAgentT {
   /// Writes everything a bit-exact resume needs: the four networks, both optimisers'
   /// moments and step counts, the normaliser, the noise process and its random stream.
   /// Throws auvplan::IoError if the stream fails.
-  void save(std::ostream& out) const;
+  void save(ByteWriter& out) const;
   /// Restores what save() wrote into an agent built from the same params and sizes.
   /// Throws auvplan::IoError on a shape or scalar-type mismatch or a corrupt stream.
-  void load(std::istream& in);
+  void load(ByteReader& in);
 
  private:
   void bind_batch(const Batch& batch) noexcept;

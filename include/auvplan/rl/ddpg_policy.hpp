@@ -10,7 +10,6 @@
 
 namespace auvplan::rl {
 
-
 /// The deterministic policy of a trained DDPG agent (float, single state).
 /// act() normalises the observation with the frozen statistics, runs the actor by
 /// matrix-vector products (MlpT::infer) and maps tanh's output to the action box.
@@ -32,6 +31,14 @@ class DdpgPolicy final : public Policy {
   /// units, inside the box). No heap allocation after the first call.
   void act(const Eigen::Ref<const Eigen::VectorXf>& obs,
            Eigen::Ref<Eigen::VectorXf> action) noexcept override;
+
+  Method method() const noexcept override { return Method::ddpg; }
+  /// The actor's spec and the frozen normaliser.
+  PolicyContract contract() const override;
+  /// The actor in nn::MlpT::save's format (float parameters, bit-exact).
+  void save_payload(ByteWriter& out) const override;
+  /// The policy save_payload wrote; the contract gives the normaliser and action box.
+  static std::unique_ptr<Policy> load_payload(const PolicyContract& contract, ByteReader& payload);
 
  private:
   nn::Mlp actor_;

@@ -5,23 +5,17 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 #include <memory>
 #include <optional>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/nn/mlp_spec.hpp"
 #include "auvplan/rl/discrete_actions.hpp"
 #include "auvplan/rl/discrete_params.hpp"
+#include "auvplan/rl/learner.hpp"
 #include "auvplan/rl/policy.hpp"
 
 namespace auvplan::rl {
-
-/// What learn() did, summed over the calls of an episode.
-struct LearnStats {
-  std::int64_t updates = 0;  // table updates or gradient steps
-  double loss_sum = 0.0;     // TD loss (squared TD error, or DQN's Huber loss), summed
-  double q_sum = 0.0;        // Q(s, a) of the updated pairs, summed
-};
 
 class DiscreteAgent {
  public:
@@ -38,10 +32,10 @@ class DiscreteAgent {
                      const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
                      LearnStats& stats) = 0;
   /// Complete learner state (tables or networks, optimiser, memory pool, random streams).
-  virtual void save(std::ostream& out) const = 0;
+  virtual void save(ByteWriter& out) const = 0;
   /// Restores what save() wrote into an agent built from the same params and env;
   /// throws auvplan::IoError on a corrupt or foreign stream.
-  virtual void load(std::istream& in) = 0;
+  virtual void load(ByteReader& in) = 0;
   /// A standalone copy of the greedy policy.
   virtual std::unique_ptr<Policy> make_policy() const = 0;
   /// The Q-network's architecture (DQN), none for a table.

@@ -9,15 +9,9 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/nn/activation.hpp"
+#include "auvplan/rl/method.hpp"
 
 namespace auvplan::rl {
-
-/// Which learner a run trains.
-enum class Method { ddpg, dqn, qlearning };
-/// "ddpg", "dqn", "qlearning".
-std::string to_string(Method m);
-/// Parses to_string()'s words; returns false (and leaves `out` alone) otherwise.
-bool parse_method(const std::string& text, Method& out);
 
 /// epsilon-greedy exploration, annealed linearly over environment steps:
 /// eps(t) = end + (start - end) * max(0, 1 - t / decay_steps). Off at evaluation.

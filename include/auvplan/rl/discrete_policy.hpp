@@ -25,6 +25,12 @@ class DqnPolicy final : public Policy {
   const nn::Mlp& network() const noexcept { return q_; }
   const DiscreteActions& discrete_actions() const noexcept { return actions_; }
 
+  Method method() const noexcept override { return Method::dqn; }
+  PolicyContract contract() const override;
+  /// u32 A, i32 action levels[A], then the Q-network in nn::MlpT::save's format.
+  void save_payload(ByteWriter& out) const override;
+  static std::unique_ptr<Policy> load_payload(const PolicyContract& contract, ByteReader& payload);
+
  private:
   nn::Mlp q_;
   DiscreteActions actions_;
@@ -46,6 +52,13 @@ class QTablePolicy final : public Policy {
   const StateGrid& grid() const noexcept { return grid_; }
   const QTable& table() const noexcept { return table_; }
   const DiscreteActions& discrete_actions() const noexcept { return actions_; }
+
+  Method method() const noexcept override { return Method::qlearning; }
+  PolicyContract contract() const override;
+  /// u32 A, i32 action levels[A], u32 n, i32 bins[n], f64 low[n], f64 high[n], then
+  /// QTable::save's record (cells in first-visit order, float values).
+  void save_payload(ByteWriter& out) const override;
+  static std::unique_ptr<Policy> load_payload(const PolicyContract& contract, ByteReader& payload);
 
  private:
   StateGrid grid_;

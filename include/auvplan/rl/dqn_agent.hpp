@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/nn/adam.hpp"
 #include "auvplan/nn/mlp.hpp"
@@ -32,8 +33,8 @@ class DqnAgent final : public DiscreteAgent {
   bool learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
              const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
              LearnStats& stats) override;
-  void save(std::ostream& out) const override;
-  void load(std::istream& in) override;
+  void save(ByteWriter& out) const override;
+  void load(ByteReader& in) override;
   std::unique_ptr<Policy> make_policy() const override;
   std::optional<nn::MlpSpec> network_spec() const override { return q_.spec(); }
 

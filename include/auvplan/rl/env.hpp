@@ -4,9 +4,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -73,10 +74,10 @@ class Env {
   virtual bool supports_state_io() const noexcept { return false; }
   /// Writes the complete episode state (binary, bit-exact). The default throws
   /// auvplan::IoError: the environment cannot be snapshotted.
-  virtual void save_state(std::ostream& out) const;
+  virtual void save_state(ByteWriter& out) const;
   /// Restores what save_state() wrote; throws auvplan::IoError on a corrupt or
   /// foreign stream. The default throws auvplan::IoError.
-  virtual void load_state(std::istream& in);
+  virtual void load_state(ByteReader& in);
 };
 
 }  // namespace auvplan::rl

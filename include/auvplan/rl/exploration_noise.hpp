@@ -5,10 +5,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 #include <memory>
 #include <string>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
 
@@ -87,11 +87,11 @@ class ExplorationNoise {
 
   /// Writes kind, size, episode, sigma, process state and the random stream's
   /// complete state (binary, bit-exact). Throws auvplan::IoError if the stream fails.
-  void save(std::ostream& out) const;
+  void save(ByteWriter& out) const;
   /// Restores what save() wrote. Throws auvplan::IoError when the stream holds
   /// another kind or size, or is truncated or corrupt. Params are not part of
   /// the stream: build the noise from the same config before loading.
-  void load(std::istream& in);
+  void load(ByteReader& in);
 
  protected:
   /// Throws auvplan::ConfigError listing validate()'s issues, or when `scale`

@@ -4,7 +4,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
+
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -58,10 +59,10 @@ class ObsNormalizer {
 
   /// Writes the complete state (flags, clip, eps, count, mean, M2), binary and bit-exact.
   /// Throws auvplan::IoError if the stream fails.
-  void save(std::ostream& out) const;
+  void save(ByteWriter& out) const;
   /// Restores what save() wrote. Throws auvplan::IoError on another size, a truncated
   /// or corrupt stream; this normaliser is unchanged then.
-  void load(std::istream& in);
+  void load(ByteReader& in);
 
  private:
   void refresh() noexcept;

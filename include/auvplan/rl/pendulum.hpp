@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/rl/env.hpp"
 
@@ -79,8 +80,8 @@ class Pendulum final : public Env {
 
   bool supports_state_io() const noexcept override { return true; }
   /// Writes theta, theta_dot, the step counter and the reset flag (binary).
-  void save_state(std::ostream& out) const override;
-  void load_state(std::istream& in) override;
+  void save_state(ByteWriter& out) const override;
+  void load_state(ByteReader& in) override;
 
   /// Unwrapped angle, rad (0 upright).
   double theta() const noexcept { return theta_; }

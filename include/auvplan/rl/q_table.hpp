@@ -4,9 +4,10 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 #include <unordered_map>
 #include <vector>
+
+#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -59,10 +60,10 @@ class QTable {
   /// max_a Q(cell, a); initial_q for an unseen cell.
   float max_value(std::uint64_t cell) const noexcept;
 
-  /// Binary, bit-exact. load() throws auvplan::IoError naming `owner` on a corrupt stream
+  /// Binary, bit-exact. load() throws auvplan::IoError (named by the reader) on a corrupt stream
   /// or another action count.
-  void save(std::ostream& out) const;
-  void load(std::istream& in, const char* owner);
+  void save(ByteWriter& out) const;
+  void load(ByteReader& in);
 
  private:
   int actions_ = 0;

@@ -2,6 +2,7 @@
 // Tabular Q-learning (Watkins & Dayan 1992) on a regular grid over the observation:
 // one-step updates Q(s, a) += alpha (r + gamma (1 - d) max_a' Q(s', a') - Q(s, a)).
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/rl/discrete_agent.hpp"
 #include "auvplan/rl/q_table.hpp"
 
@@ -20,8 +21,8 @@ class QLearningAgent final : public DiscreteAgent {
   bool learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
              const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
              LearnStats& stats) override;
-  void save(std::ostream& out) const override;
-  void load(std::istream& in) override;
+  void save(ByteWriter& out) const override;
+  void load(ByteReader& in) override;
   std::unique_ptr<Policy> make_policy() const override;
   std::optional<nn::MlpSpec> network_spec() const override { return std::nullopt; }
 

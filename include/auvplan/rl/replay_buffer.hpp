@@ -5,8 +5,8 @@
 
 #include <Eigen/Core>
 #include <cstdint>
-#include <iosfwd>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/rng.hpp"
 
 namespace auvplan::rl {
@@ -94,12 +94,12 @@ class ReplayBuffer {
 
   /// Writes sizes, cursor, counters and the size() stored transitions (binary,
   /// bit-exact, little-endian). Throws auvplan::IoError if the stream fails.
-  void save(std::ostream& out) const;
+  void save(ByteWriter& out) const;
   /// Replaces this buffer's content with what save() wrote. The stream must
   /// come from a buffer with the same observation_size, action_size and
   /// capacity; otherwise, or on a truncated or corrupt stream, throws
   /// auvplan::IoError and leaves this buffer empty.
-  void load(std::istream& in);
+  void load(ByteReader& in);
 
  private:
   // Rows of one transition's column in data_: [obs | action | reward | next_obs | done].

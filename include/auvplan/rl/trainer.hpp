@@ -1,22 +1,22 @@
 #pragma once
-// The training loop of Algorithm 1 over any rl::Env: episodes, the memory pool,
-// exploration, the update schedule, statistics, checkpoints and evaluation.
-// It knows nothing about AUVs.
+// The one training loop over any rl::Env and any Learner: episodes, truncation, the
+// stop flag, statistics, checkpoints and exact resume; and the evaluation of a
+// policy. It knows nothing about AUVs.
 
 #include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
-#include "auvplan/rl/ddpg_agent.hpp"
-#include "auvplan/rl/ddpg_params.hpp"
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/rl/env.hpp"
-#include "auvplan/rl/replay_buffer.hpp"
+#include "auvplan/rl/learner.hpp"
+#include "auvplan/rl/policy.hpp"
 #include "auvplan/rl/run_episode.hpp"
 
 namespace auvplan::rl {
@@ -24,8 +24,10 @@ namespace auvplan::rl {
 /// Budget and checkpoint cadence of a training run (Algorithm 1, Table II).
 struct TrainerParams {
   std::int64_t max_episodes = 1500;  // T_m: the run ends after this many episodes, >= 1
-  int max_episode_steps = 800;       // k_m: an episode is truncated after this many steps, >= 0;
-                                     // 0 = only the environment's own limit
+  int max_episode_steps = 800;       // k_m of Table II as a time limit for envs without one of
+                                     // their own, >= 0; 0 = only the environment's own limit.
+                                     // Runs of the AUV env set it from env.max_steps, the one
+                                     // k_m of a config.
   std::int64_t max_env_steps = 0;    // the run also ends after this many env steps, >= 0; 0 = none
   // The checkpoint callback runs every checkpoint_every_steps env steps and after every
   // checkpoint_every_episodes episodes; 0 turns either off.
@@ -78,37 +80,36 @@ struct TrainResult {
   std::int64_t updates = 0;    // gradient steps of the whole run
 };
 
-/// Runs DDPG on one environment, following DdpgParams' schedule (see its comment):
-/// per step (Algorithm 1 lines 5-19)
-///   1. action: uniform in the box during a `uniform` warmup, else the agent's noisy
-///      action (23);
-///   2. env.step; the transition (s, a, r, s', done = terminated) goes into the memory
-///      pool unless the env flagged it non-finite; s' is folded into the normaliser;
-///   3. when gradient steps are allowed and t mod update_every == 0: gradient_steps
-///      times, sample N transitions uniformly and run DdpgAgent::update;
-///   4. an episode ends on terminated, truncated (env limit or max_episode_steps) or
-///      non-finite; the episode callback gets its EpisodeStats.
-/// Episode e starts from env.reset(episode_seed(e)).
+/// The one training loop, over any rl::Env and any Learner (the varying part). Per
+/// step (Algorithm 1 lines 5-19 for DDPG):
+///   1. the learner's exploring action for the current observation;
+///   2. env.step;
+///   3. the learner learns from the transition (it skips one the env flagged non-finite);
+///   4. an episode ends on terminated, truncated (the env's own limit, or
+///      max_episode_steps) or non-finite; the episode callback gets its EpisodeStats.
+/// Episode e starts from env.reset(training_episode_seed(seed, e)).
 ///
 /// The stop flag is read before every step. Checkpoints are taken through the
 /// checkpoint callback at the configured cadence; mid-episode only when the env
 /// supports state snapshots, otherwise at the next episode end. Before each callback
-/// the agent's parameters are checked to be finite, so a checkpoint written from the
+/// the learner's parameters are checked to be finite, so a checkpoint written from the
 /// callback is always a good one.
 ///
-/// Exact resume: save_checkpoint() writes the agent, the memory pool, every random
-/// stream, the counters, the current observation and the env's mid-episode state; a
-/// Trainer built from the same params and env and given load_checkpoint() continues
-/// bit for bit as if it had never stopped.
+/// Exact resume: save_checkpoint() writes the counters, the episode in progress, the
+/// current observation, the env's mid-episode state and the learner's state; a Trainer
+/// built from the same params and env and given load_checkpoint() continues bit for bit
+/// as if it had never stopped.
 class Trainer {
  public:
   using EpisodeCallback = std::function<void(const EpisodeStats&)>;
-  /// Receives the trainer at a checkpoint point; typically calls save_checkpoint_file.
+  /// Receives the trainer at a checkpoint point; typically calls io::save_checkpoint_file.
   using CheckpointCallback = std::function<void(const Trainer&)>;
 
-  /// Builds the agent and the memory pool for `env` (which must outlive the trainer).
-  /// Throws auvplan::ConfigError listing every problem of both params structs.
-  Trainer(const DdpgParams& ddpg, const TrainerParams& train, Env& env);
+  /// `env` must outlive the trainer and fit the learner. Throws auvplan::ConfigError
+  /// when `train` is invalid.
+  Trainer(std::unique_ptr<Learner> learner, std::uint64_t seed, const TrainerParams& train, Env& env);
+  virtual ~Trainer() = default;
+  Trainer(Trainer&&) = default;
 
   void set_episode_callback(EpisodeCallback cb) { on_episode_ = std::move(cb); }
   void set_checkpoint_callback(CheckpointCallback cb) { on_checkpoint_ = std::move(cb); }
@@ -118,67 +119,54 @@ class Trainer {
   /// Like run() but also returns after `env_steps` more environment steps (>= 0).
   TrainResult advance(std::int64_t env_steps, const std::atomic<bool>* stop = nullptr);
 
-  /// The reset seed of episode e: a function of DdpgParams::seed and e only.
+  /// The reset seed of episode e: a function of the run's seed and e only.
   std::uint64_t episode_seed(std::int64_t episode) const noexcept;
 
-  const DdpgAgent& agent() const noexcept { return agent_; }
-  DdpgAgent& agent() noexcept { return agent_; }
-  const ReplayBuffer& replay() const noexcept { return replay_; }
-  const DdpgParams& ddpg_params() const noexcept { return ddpg_; }
+  const Learner& learner() const noexcept { return *learner_; }
+  Learner& learner() noexcept { return *learner_; }
   const TrainerParams& trainer_params() const noexcept { return train_; }
   Env& env() noexcept { return env_; }
+  const Env& env() const noexcept { return env_; }
 
   /// Completed episodes, env steps and gradient steps of the whole run.
-  std::int64_t episodes() const noexcept { return episode_; }
-  std::int64_t env_steps() const noexcept { return env_steps_; }
-  std::int64_t updates() const noexcept { return updates_; }
+  std::int64_t episodes() const noexcept { return clock_.episode; }
+  std::int64_t env_steps() const noexcept { return clock_.env_steps; }
+  std::int64_t updates() const noexcept { return clock_.updates; }
   /// True between an episode's reset and its end.
   bool in_episode() const noexcept { return in_episode_; }
   /// True once max_episodes or max_env_steps is reached.
   bool budget_reached() const noexcept;
-  /// True when gradient steps are allowed now (warmup over, pool holds a batch).
-  bool updates_allowed() const noexcept;
 
   /// Writes the complete training state (see the class comment). Throws
-  /// auvplan::IoError if the stream fails, or mid-episode when the env cannot snapshot
-  /// its state (checkpoint at an episode end then).
-  void save_checkpoint(std::ostream& out) const;
+  /// auvplan::IoError mid-episode when the env cannot snapshot its state (checkpoint at
+  /// an episode end then).
+  void save_checkpoint(ByteWriter& out) const;
   /// Restores what save_checkpoint() wrote into a trainer built from the same params
-  /// and an env of the same kind. Throws auvplan::IoError on any mismatch or a corrupt
-  /// stream; the trainer must not be used after a failed load.
-  void load_checkpoint(std::istream& in);
+  /// and an env of the same kind. Throws auvplan::IoError on any mismatch or corrupt
+  /// data; the trainer must not be used after a failed load.
+  void load_checkpoint(ByteReader& in);
 
  private:
-  enum class StepOutcomeKind { ok, non_finite };
-  StepOutcomeKind step_once(std::string& message);
+  bool step_once(std::string& message);
   void begin_episode();
   void end_episode(bool terminated, bool truncated, bool non_finite);
   bool checkpoint_now(std::string& message);
   bool checkpoint_safe() const noexcept { return !in_episode_ || env_.supports_state_io(); }
   double wall_seconds() const;
 
-  DdpgParams ddpg_;
+  std::unique_ptr<Learner> learner_;
+  std::uint64_t seed_;
   TrainerParams train_;
   Env& env_;
-  DdpgAgent agent_;
-  ReplayBuffer replay_;
-  Batch batch_;
-  Rng sample_rng_;
-  Rng warmup_rng_;
-
   EpisodeCallback on_episode_;
   CheckpointCallback on_checkpoint_;
 
   // Counters and the episode in progress.
-  std::int64_t episode_ = 0;
-  std::int64_t env_steps_ = 0;
-  std::int64_t updates_ = 0;
+  TrainClock clock_;
   bool in_episode_ = false;
   int episode_step_ = 0;
   double episode_return_ = 0.0;
-  std::int64_t episode_updates_ = 0;
-  std::int64_t episode_actor_updates_ = 0;
-  double sum_critic_ = 0.0, sum_actor_ = 0.0, sum_q_ = 0.0;
+  LearnStats episode_learn_;
   bool checkpoint_pending_ = false;
   double wall_before_ = 0.0;        // wall seconds of earlier (resumed) parts of the run
   std::int64_t wall_start_ns_ = 0;  // steady-clock start of this process's part
@@ -198,7 +186,7 @@ struct EvalSummary {
 /// Runs the deterministic policy (no noise, eq. (34)) for one episode per seed
 /// (run_episode with max_steps, >= 1) and summarises the returns. `seeds` must not be
 /// empty.
-EvalSummary evaluate(DdpgPolicy& policy, Env& env, const std::vector<std::uint64_t>& seeds,
+EvalSummary evaluate(Policy& policy, Env& env, const std::vector<std::uint64_t>& seeds,
                      int max_steps = 1'000'000);
 
 }  // namespace auvplan::rl

@@ -25,7 +25,7 @@ struct LoadedPolicy {
   std::string config_text;
 };
 
-/// Reads `path` (rl::read_rl_file), parses its config text and loads the policy (of
+/// Reads `path` (io::read_rl_file), parses its config text and loads the policy (of
 /// whichever method made it) for the environment that config describes. Throws IoError / ConfigError naming the file.
 LoadedPolicy load_policy(const std::string& path);
 

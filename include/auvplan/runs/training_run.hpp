@@ -8,7 +8,7 @@
 //   config.yaml       the resolved config (every key; `scenario: scenario.yaml`)
 //   scenario.yaml     the resolved scenario (fixed-scenario runs)
 //   train_log.csv     one row per episode (train_log_header())
-//   checkpoint.ckpt   the complete training state (rl::save_checkpoint_file)
+//   checkpoint.ckpt   the complete training state (io::save_checkpoint_file)
 //   policy.auvpol     the final deterministic policy, with the config text inside
 //   policies/policy_eNNNNNN.auvpol   the policy at each periodic checkpoint (after NNNNNN episodes)
 //   learning_curve.png
@@ -26,10 +26,6 @@
 #include "auvplan/rl/trainer.hpp"
 
 namespace auvplan::runs {
-
-namespace detail {
-class Learner;
-}
 
 /// The observation preset name a policy file records: "auv_paper" or "auv_general".
 std::string policy_preset_name(env::ObservationPreset preset);
@@ -113,6 +109,7 @@ class TrainingRun {
  private:
   void on_episode(const rl::EpisodeStats& stats);
   void write_checkpoint();
+  void write_policy(const std::string& path) const;
   void write_snapshot() const;
   void write_log() const;
   void write_curve() const;
@@ -124,7 +121,7 @@ class TrainingRun {
   std::string config_text_, scenario_text_;
   std::uint64_t config_hash_ = 0;
   std::unique_ptr<env::TrainingEnv> env_;
-  std::unique_ptr<detail::Learner> learner_;
+  std::unique_ptr<rl::Trainer> trainer_;
   ProgressCallback on_progress_;
   Table log_;
   std::int64_t start_env_steps_ = 0, start_updates_ = 0, start_episodes_ = 0;

@@ -1,7 +1,8 @@
 #pragma once
 // Policy and checkpoint files: one versioned, checksummed binary container for a
 // trained policy (what `evaluate` and `replay` load) and for a full training
-// checkpoint (what `train --resume` loads).
+// checkpoint (what `train --resume` loads), written and read through the one byte
+// codec (core/byte_codec.hpp).
 //
 // Layout, format version 3 (version 2, which had no method field and always an actor,
 // is still read: its files are DDPG policies). All integers little-endian, f64 IEEE-754 binary64, no
@@ -42,30 +43,31 @@
 //   DQN         u32 A, i32 action levels[A], then the Q-network in nn::MlpT::save's format;
 //   Q-learning  u32 A, i32 action levels[A], u32 n, i32 bins[n], f64 low[n], f64 high[n], then
 //               QTable::save's record (cells in first-visit order, float values).
-// Payload of a checkpoint: Trainer::save_checkpoint's stream (DDPG: agent, memory pool,
-// random streams, counters, env state) or DiscreteTrainer::save_checkpoint's.
+// Payload of a policy is the policy's own (rl::Policy::save_payload), read back by the
+// loader of the header's method (rl::load_policy_payload). Payload of a checkpoint:
+// rl::Trainer::save_checkpoint's record (counters, random streams, env state, and the
+// learner's networks, optimisers and memory pool).
 //
-// Files are written atomically: to "<path>.tmp.<pid>", flushed and closed, then renamed
-// over <path> (std::rename; POSIX rename is atomic within a file system), so a reader
-// never sees half a file and a crash leaves the previous file intact. There is no
-// fsync: a power loss may lose the newest file, never corrupt the old one's name.
+// Files are written atomically (io::write_file_atomic): a reader never sees half a
+// file and a crash leaves the previous file intact.
+//
+// Bounds checked before anything is allocated: the preset name is at most 4 KiB, the
+// config text at most 16 MiB, observation and action sizes at most 2^20, a network
+// spec at most 64 hidden layers; every vector and the payload must fit the bytes left.
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 
 #include "auvplan/nn/mlp_spec.hpp"
-#include <memory>
-
-#include "auvplan/rl/ddpg_policy.hpp"
-#include "auvplan/rl/discrete_params.hpp"
-#include "auvplan/rl/discrete_policy.hpp"
-#include "auvplan/rl/discrete_trainer.hpp"
+#include "auvplan/rl/method.hpp"
+#include "auvplan/rl/policy.hpp"
 #include "auvplan/rl/trainer.hpp"
 
-namespace auvplan::rl {
+namespace auvplan::io {
 
 /// The format version this build writes.
 inline constexpr std::uint32_t kPolicyFileVersion = 3;
@@ -94,8 +96,8 @@ struct RlFileHeader {
   double norm_count = 0.0;
   Eigen::VectorXd norm_mean;  // S
   Eigen::VectorXd norm_var;   // S
-  Method method = Method::ddpg;         // which learner made it
-  std::optional<nn::MlpSpec> actor;     // the policy's network (see the layout), none for a table
+  rl::Method method = rl::Method::ddpg;  // which learner made it
+  std::optional<nn::MlpSpec> actor;      // the policy's network (see the layout), none for a table
   std::optional<nn::MlpSpec> critic;
   std::string config_text;  // the resolved config the policy was trained with ("" = none)
 };
@@ -105,10 +107,6 @@ struct RlFile {
   RlFileHeader header;
   std::string payload;
 };
-
-/// 64-bit FNV-1a of `bytes` (offset basis 0xcbf29ce484222325, prime 0x100000001b3),
-/// e.g. for the config hash.
-std::uint64_t fnv1a64(std::string_view bytes) noexcept;
 
 /// Serialises header and payload in the layout above (version and file size are
 /// filled in). Aborts on inconsistent sizes in the header.
@@ -120,13 +118,6 @@ std::string encode_rl_file(const RlFileHeader& header, std::string_view payload)
 /// "<source>: <what is wrong>" on the first failure.
 RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileKind expected);
 
-/// Writes `bytes` to `path` atomically (see the header comment). Throws
-/// auvplan::IoError naming the path on any failure; the temporary is removed then.
-void write_file_atomic(const std::string& path, std::string_view bytes);
-
-/// Reads the whole of `path`. Throws auvplan::IoError naming the path if it cannot.
-std::string read_file_bytes(const std::string& path);
-
 /// Reads and decodes `path` (read_file_bytes + decode_rl_file).
 RlFile read_rl_file(const std::string& path, RlFileKind expected);
 
@@ -136,48 +127,34 @@ RlFile read_rl_file(const std::string& path, RlFileKind expected);
 void check_compatible(const RlFileHeader& header, const std::string& source,
                       const std::string& obs_preset, int obs_size, int action_size);
 
-/// The header a policy or checkpoint of `policy` gets (kind, sizes, bounds, normaliser,
-/// actor spec); the critic spec is left empty.
-RlFileHeader make_header(RlFileKind kind, const DdpgPolicy& policy, const std::string& obs_preset,
+/// The header a policy or checkpoint of `policy` gets (kind, method, sizes, bounds,
+/// normaliser, network spec); the critic spec is left empty.
+RlFileHeader make_header(RlFileKind kind, const rl::Policy& policy, const std::string& obs_preset,
                          std::uint64_t config_hash, const std::string& config_text = {});
 
-/// Saves `policy` as a policy file at `path` (atomic). Throws auvplan::IoError.
-void save_policy_file(const std::string& path, const DdpgPolicy& policy,
-                      const std::string& obs_preset, std::uint64_t config_hash,
-                      const std::string& config_text = {});
+/// The policy of a decoded policy file (the loader of its method). Throws
+/// auvplan::IoError naming `source` when the payload is corrupt.
+std::unique_ptr<rl::Policy> decode_policy(const RlFile& file, const std::string& source);
 
-/// Loads a DDPG policy file and checks it against the caller's environment
-/// (check_compatible). Throws auvplan::IoError naming the file (also for another method's).
-DdpgPolicy load_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
-                            int action_size);
+/// Saves `policy` (any method) as a policy file at `path` (atomic). Throws auvplan::IoError.
+void save_policy_file(const std::string& path, const rl::Policy& policy, const std::string& obs_preset,
+                      std::uint64_t config_hash, const std::string& config_text = {});
 
-/// Saves a DQN, Q-learning or DDPG greedy policy (whichever `policy` is) at `path`.
-void save_any_policy_file(const std::string& path, const Policy& policy, const std::string& obs_preset,
-                          std::uint64_t config_hash, const std::string& config_text = {});
-
-/// Loads a policy file of any method and checks it against the caller's environment.
-/// Throws auvplan::IoError naming the file.
-std::unique_ptr<Policy> load_any_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
-                                             int action_size);
-
-/// The discrete learners' checkpoint, as save_checkpoint_file / load_checkpoint_file
-/// for DDPG (the header records the method and the Q-network's spec, if any).
-void save_checkpoint_file(const std::string& path, const DiscreteTrainer& trainer, const std::string& obs_preset,
-                          std::uint64_t config_hash, const std::string& config_text = {});
-void load_checkpoint_file(const std::string& path, DiscreteTrainer& trainer, const std::string& obs_preset,
-                          std::optional<std::uint64_t> expected_config_hash = std::nullopt);
+/// Loads a policy file and checks it against the caller's environment
+/// (check_compatible) and, when given, the method. Throws auvplan::IoError naming the file.
+std::unique_ptr<rl::Policy> load_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
+                                             int action_size, std::optional<rl::Method> expected = std::nullopt);
 
 /// Saves the trainer's complete state as a checkpoint file at `path` (atomic). Throws
 /// auvplan::IoError (also mid-episode with an env that cannot snapshot its state).
-void save_checkpoint_file(const std::string& path, const Trainer& trainer,
-                          const std::string& obs_preset, std::uint64_t config_hash,
-                          const std::string& config_text = {});
+void save_checkpoint_file(const std::string& path, const rl::Trainer& trainer, const std::string& obs_preset,
+                          std::uint64_t config_hash, const std::string& config_text = {});
 
 /// Loads a checkpoint file into `trainer` (built from the checkpoint's config). Checks
-/// the kind, the environment (check_compatible against trainer.env()), the network
-/// specs, and, when `expected_config_hash` is given, that the config hash is the same.
-/// Throws auvplan::IoError naming the file.
-void load_checkpoint_file(const std::string& path, Trainer& trainer, const std::string& obs_preset,
+/// the kind, the environment (check_compatible against trainer.env()), the config hash
+/// when `expected_config_hash` is given, the method and the network specs. Throws
+/// auvplan::IoError naming the file.
+void load_checkpoint_file(const std::string& path, rl::Trainer& trainer, const std::string& obs_preset,
                           std::optional<std::uint64_t> expected_config_hash = std::nullopt);
 
-}  // namespace auvplan::rl
+}  // namespace auvplan::io

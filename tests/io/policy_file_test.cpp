@@ -1,4 +1,4 @@
-#include "auvplan/rl/policy_file.hpp"
+#include "auvplan/io/policy_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,15 +9,18 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/rl/ddpg_agent.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
 #include "auvplan/rl/pendulum.hpp"
 #include "rl/ddpg_test_util.hpp"
+#include "support/byte_stream.hpp"
 
-namespace auvplan::rl {
+namespace auvplan::io {
 namespace {
 
 namespace fs = std::filesystem;
-using test::same_bits;
-using test::small_params;
+using namespace rl;
+using rl::test::same_bits;
+using rl::test::small_params;
 
 constexpr int kObs = 4;
 
@@ -39,12 +42,12 @@ DdpgPolicy trained_policy() {
   }
   for (int k = 0; k < 5; ++k)
     agent.update(
-        test::random_batch(kObs, Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(3.0, 1.0), 8, rng));
+        rl::test::random_batch(kObs, Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(3.0, 1.0), 8, rng));
   return agent.policy();
 }
 
 std::string encoded_policy(const DdpgPolicy& policy, RlFileKind kind = RlFileKind::policy) {
-  std::ostringstream payload;
+  ::auvplan::test::ByteStream payload;
   policy.actor().save(payload);
   return encode_rl_file(make_header(kind, policy, "test_preset", 0x1234), payload.str());
 }
@@ -143,7 +146,8 @@ TEST(PolicyFile, SavedPolicyActsBitForBitAfterLoading) {
   // Atomic write: no temporary is left behind.
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(path).parent_path()))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
-  DdpgPolicy loaded = load_policy_file(path, "test_preset", kObs, 2);
+  const std::unique_ptr<Policy> file_policy = load_policy_file(path, "test_preset", kObs, 2, Method::ddpg);
+  DdpgPolicy& loaded = dynamic_cast<DdpgPolicy&>(*file_policy);
   EXPECT_TRUE(same_bits(loaded.actor().parameters(), policy.actor().parameters()));
   EXPECT_TRUE(loaded.normalizer().frozen());
   Rng rng(2);
@@ -217,15 +221,15 @@ TEST(PolicyFile, CheckpointFileResumesTrainingExactly) {
   TrainerParams t;
   t.max_env_steps = 450;
   Pendulum env_a, env_b, env_c;
-  Trainer straight(p, t, env_a);
+  DdpgTrainer straight(p, t, env_a);
   straight.run();
   const std::string path = tmp_path("run.checkpoint");
   {
-    Trainer first(p, t, env_b);
+    DdpgTrainer first(p, t, env_b);
     first.advance(250);
     save_checkpoint_file(path, first, "pendulum", 77);
   }
-  Trainer resumed(p, t, env_c);
+  DdpgTrainer resumed(p, t, env_c);
   load_checkpoint_file(path, resumed, "pendulum", 77);
   resumed.run();
   EXPECT_TRUE(
@@ -241,15 +245,15 @@ TEST(PolicyFile, CheckpointFileResumesTrainingExactly) {
   ASSERT_TRUE(file.header.critic.has_value());
   EXPECT_EQ(file.header.critic->input, 4);
   Pendulum env_d;
-  Trainer again(p, t, env_d);
+  DdpgTrainer again(p, t, env_d);
   expect_refusal([&] { load_checkpoint_file(path, again, "pendulum", 78); }, path,
                  "written with another config");
   DdpgParams q = p;
   q.critic_hidden = {16, 16};
-  Trainer other(q, t, env_d);
+  DdpgTrainer other(q, t, env_d);
   expect_refusal([&] { load_checkpoint_file(path, other, "pendulum"); }, path, "other sizes");
   expect_refusal([&] { load_policy_file(path, "pendulum", 3, 1); }, path, "holds a checkpoint");
 }
 
 }  // namespace
-}  // namespace auvplan::rl
+}  // namespace auvplan::io
