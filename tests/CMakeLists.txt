@@ -4,6 +4,8 @@ include(GoogleTest)
 # One test executable per module and kind: tests/<m>/*_test.cpp are quick (label
 # unit); *_slow_test.cpp are long-running (label slow); *_learning_test.cpp train a
 # policy to a stated return (label learning). Only `unit` is the quick suite.
+# support/*.cpp go into every executable; alloc_counter.cpp among them replaces the
+# allocation functions, so each program has exactly one copy of the replacements.
 file(GLOB AUVPLAN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 foreach(m IN LISTS AUVPLAN_MODULES)
   file(GLOB _all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_test.cpp)

@@ -1,100 +1,31 @@
-// The rl hot paths (replay add/sample, noise sample, env step) must not touch
-// the heap. This file replaces malloc and friends, and the global operator
-// new, for the whole rl test executable with counting wrappers around glibc's
-// own allocator; counting is off except inside a measured region.
+// The rl hot paths (replay add/sample, noise sample, env step) must not touch the heap,
+// counted with tests/support/alloc_counter.hpp: operator new and the C allocators apart.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
 #include <cstdlib>
-#include <new>
+#include <utility>
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/gaussian_noise.hpp"
 #include "auvplan/rl/ornstein_uhlenbeck_noise.hpp"
 #include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/replay_buffer.hpp"
-
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
-#define AUVPLAN_COUNT_ALLOC 1
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_mallocs{0};
-std::atomic<long> g_news{0};
-void note_malloc() noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_mallocs.fetch_add(1, std::memory_order_relaxed);
-}
-void note_new() noexcept {
-  if (g_counting.load(std::memory_order_relaxed)) g_news.fetch_add(1, std::memory_order_relaxed);
-}
-}  // namespace
-extern "C" {
-void* __libc_malloc(std::size_t);
-void* __libc_calloc(std::size_t, std::size_t);
-void* __libc_realloc(void*, std::size_t);
-void* __libc_memalign(std::size_t, std::size_t);
-void* malloc(std::size_t n) {
-  note_malloc();
-  return __libc_malloc(n);
-}
-void* calloc(std::size_t n, std::size_t m) {
-  note_malloc();
-  return __libc_calloc(n, m);
-}
-void* realloc(void* p, std::size_t n) {
-  note_malloc();
-  return __libc_realloc(p, n);
-}
-void* aligned_alloc(std::size_t a, std::size_t n) {
-  note_malloc();
-  return __libc_memalign(a, n);
-}
-int posix_memalign(void** out, std::size_t a, std::size_t n) {
-  note_malloc();
-  *out = __libc_memalign(a, n);
-  return *out ? 0 : 12;  // ENOMEM
-}
-}
-// Global operator new: counted on its own, then served by glibc directly so a
-// std::vector or std::function growing on the hot path is seen even if it
-// never reached malloc through us.
-void* operator new(std::size_t n) {
-  note_new();
-  if (void* p = __libc_malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) {
-  note_new();
-  if (void* p = __libc_malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-#endif
+#include "support/alloc_counter.hpp"
 
 namespace auvplan::rl {
 namespace {
 
-#ifdef AUVPLAN_COUNT_ALLOC
 // Runs f with counting on and returns {mallocs, operator news}.
 template <class F>
-std::pair<long, long> count_allocations(F&& f) {
-  g_mallocs = 0;
-  g_news = 0;
-  g_counting = true;
+std::pair<std::size_t, std::size_t> count_allocations(F&& f) {
+  test::AllocationCounter counter;
   f();
-  g_counting = false;
-  return {g_mallocs.load(), g_news.load()};
+  return {counter.mallocs(), counter.news()};
 }
-#endif
 
-TEST(NoAllocation, TheCountersSeeAllocations) {
-#ifndef AUVPLAN_COUNT_ALLOC
-  GTEST_SKIP() << "allocation counting needs glibc without sanitizers";
-#else
+TEST(NoAllocation, CounterSeesMallocNewAndEigen) {
+  if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
   // Zeros below prove nothing unless the counters see these.
   void* volatile m = nullptr;
   int* volatile n = nullptr;
@@ -104,20 +35,17 @@ TEST(NoAllocation, TheCountersSeeAllocations) {
   });
   std::free(m);
   delete n;
-  EXPECT_EQ(mallocs, 1);
-  EXPECT_EQ(news, 1);
+  EXPECT_EQ(mallocs, 1u);
+  EXPECT_EQ(news, 1u);
   Eigen::VectorXf* volatile v = nullptr;
   const auto [eigen_mallocs, eigen_news] = count_allocations([&] { v = new Eigen::VectorXf(100); });
   delete v;
-  EXPECT_GE(eigen_mallocs, 1) << "Eigen's heap storage goes through malloc";
-  EXPECT_EQ(eigen_news, 1);
-#endif
+  EXPECT_GE(eigen_mallocs, 1u) << "Eigen's heap storage goes through malloc";
+  EXPECT_EQ(eigen_news, 1u);
 }
 
-TEST(NoAllocation, ReplayAddAndSample) {
-#ifndef AUVPLAN_COUNT_ALLOC
-  GTEST_SKIP() << "allocation counting needs glibc without sanitizers";
-#else
+TEST(NoAllocation, ReplayAddAndSampleDoNotAllocate) {
+  if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
   ReplayBuffer rb(10, 4, 500);
   Eigen::VectorXf obs = Eigen::VectorXf::Random(10), next = Eigen::VectorXf::Random(10);
   Eigen::VectorXf act = Eigen::VectorXf::Random(4);
@@ -134,16 +62,13 @@ TEST(NoAllocation, ReplayAddAndSample) {
     }
     for (int k = 0; k < 100; ++k) rb.sample(128, rng, batch);
   });
-  EXPECT_EQ(mallocs, 0);
-  EXPECT_EQ(news, 0);
+  EXPECT_EQ(mallocs, 0u);
+  EXPECT_EQ(news, 0u);
   EXPECT_TRUE(rb.full());
-#endif
 }
 
-TEST(NoAllocation, NoiseSampleAndReset) {
-#ifndef AUVPLAN_COUNT_ALLOC
-  GTEST_SKIP() << "allocation counting needs glibc without sanitizers";
-#else
+TEST(NoAllocation, NoiseSampleAndResetDoNotAllocate) {
+  if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
   NoiseParams p;
   p.schedule = NoiseSchedule::exponential;
   OrnsteinUhlenbeckNoise ou(p, Eigen::VectorXd::Ones(4), 3);
@@ -157,15 +82,12 @@ TEST(NoAllocation, NoiseSampleAndReset) {
       g.sample(out);
     }
   });
-  EXPECT_EQ(mallocs, 0);
-  EXPECT_EQ(news, 0);
-#endif
+  EXPECT_EQ(mallocs, 0u);
+  EXPECT_EQ(news, 0u);
 }
 
-TEST(NoAllocation, PendulumStep) {
-#ifndef AUVPLAN_COUNT_ALLOC
-  GTEST_SKIP() << "allocation counting needs glibc without sanitizers";
-#else
+TEST(NoAllocation, PendulumStepDoesNotAllocate) {
+  if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
   Pendulum env;
   Eigen::VectorXf obs(3), next(3), act(1);
   env.reset(5, obs);
@@ -178,9 +100,8 @@ TEST(NoAllocation, PendulumStep) {
         env.reset(static_cast<std::uint64_t>(k), obs);  // Pendulum's reset does not allocate either
     }
   });
-  EXPECT_EQ(mallocs, 0);
-  EXPECT_EQ(news, 0);
-#endif
+  EXPECT_EQ(mallocs, 0u);
+  EXPECT_EQ(news, 0u);
 }
 
 }  // namespace

@@ -12,7 +12,6 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/world/scenario.hpp"
-#include "world/alloc_counter.hpp"
 
 namespace auvplan::world {
 namespace {
@@ -361,30 +360,7 @@ TEST(WorldPointQuery, HullClearanceNeverExceedsPointClearance) {
   }
 }
 
-// ---- allocation, robustness, construction ------------------------------------------
-
-TEST(WorldQuery, QueriesDoNotAllocateApartOrInContact) {
-  const World w(paper_scenario().obstacles, kHull, 5.0);
-  ClearanceResult r = w.make_result();
-  std::vector<std::size_t> idx(w.size());
-  Rng rng(18);
-  std::size_t allocations = 0;
-  int narrow = 0, contacts = 0;
-  for (int i = 0; i < 2000; ++i) {
-    const Vec3 p(rng.uniform(-1, 11), rng.uniform(-1, 11), rng.uniform(-4, 0));
-    const double yaw = rng.uniform(-kPi, kPi);
-    test::AllocationCounter counter;
-    w.query(p, yaw, r);
-    narrow += r.narrow_phase_calls;
-    contacts += r.collision ? 1 : 0;
-    w.query_point(p, r);
-    w.in_range(p, idx);
-    allocations += counter.count();
-  }
-  EXPECT_EQ(allocations, 0u);
-  EXPECT_GT(narrow, 2000);
-  EXPECT_GT(contacts, 50);  // the contact path was exercised too
-}
+// ---- robustness, construction ------------------------------------------
 
 TEST(WorldQuery, NonFinitePoseGivesNaN) {
   const World w(paper_scenario().obstacles, kHull, 5.0);

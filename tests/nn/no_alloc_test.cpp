@@ -1,15 +1,10 @@
 // No heap allocation in forward / backward / Adam / soft update / infer after warm-up.
 //
-// Counting only operator new would miss Eigen, whose aligned_malloc calls std::malloc
-// directly (its GEMM packing buffers are exactly what we need to catch). So this test
-// interposes the C allocation functions of this executable and forwards them to glibc's
-// __libc_* entry points; operator new reaches malloc and is counted as well. Sanitizer
-// runtimes interpose malloc themselves, so under ASan/TSan the test is skipped.
+// Counted with tests/support/alloc_counter.hpp, which sees Eigen's aligned_malloc (its GEMM
+// packing buffers are exactly what we need to catch) as well as operator new.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstddef>
 #include <map>
 
 #include "auvplan/nn/adam.hpp"
@@ -17,70 +12,13 @@
 #include "auvplan/nn/mlp.hpp"
 #include "auvplan/nn/soft_update.hpp"
 #include "nn/nn_test_util.hpp"
-
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define AUVPLAN_ALLOC_COUNTING 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define AUVPLAN_ALLOC_COUNTING 0
-#endif
-#endif
-#if !defined(AUVPLAN_ALLOC_COUNTING) && defined(__GLIBC__)
-#define AUVPLAN_ALLOC_COUNTING 1
-#endif
-#ifndef AUVPLAN_ALLOC_COUNTING
-#define AUVPLAN_ALLOC_COUNTING 0
-#endif
-
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-#if AUVPLAN_ALLOC_COUNTING
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t n, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-
-void* malloc(std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t n, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(n, size);
-}
-void* realloc(void* p, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, std::size_t alignment, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  void* p = __libc_memalign(alignment, size);
-  if (p == nullptr) return 12;  // ENOMEM
-  *out = p;
-  return 0;
-}
-}  // extern "C"
-#endif
+#include "support/alloc_counter.hpp"
 
 namespace auvplan::nn {
 namespace {
 
 using Eigen::MatrixXf;
 using Eigen::VectorXf;
-
-long allocations() { return g_allocations.load(std::memory_order_relaxed); }
 
 MlpSpec spec_of(int in, int out, Activation act_out) {
   MlpSpec spec;
@@ -91,23 +29,23 @@ MlpSpec spec_of(int in, int out, Activation act_out) {
   return spec;
 }
 
-TEST(NoAllocation, TheCounterSeesEigenAndOperatorNew) {
-  if (!AUVPLAN_ALLOC_COUNTING) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
-  const long before = allocations();
+TEST(NoAllocation, CounterSeesEigenAndOperatorNew) {
+  if (!auvplan::test::kCountsAllocations) GTEST_SKIP() << auvplan::test::kNoAllocationCounting;
+  auvplan::test::AllocationCounter counter;
   VectorXf v(100000);
   v.setOnes();
-  EXPECT_GT(allocations(), before);
-  const long mid = allocations();
+  EXPECT_GT(counter.count(), 0u);
+  const std::size_t mid = counter.count();
   auto* p = new int(3);
-  EXPECT_GT(allocations(), mid);
+  EXPECT_GT(counter.count(), mid);
   delete p;
   // An Eigen product into fresh storage at the DDPG shape allocates (packing buffers),
   // which is why MlpT routes its products through a preallocated arena.
   const MatrixXf W = MatrixXf::Ones(256, 256), X = MatrixXf::Ones(256, 128);
   MatrixXf Y(256, 128);
-  const long pre = allocations();
+  const std::size_t pre = counter.count();
   Y.noalias() = W * X;
-  EXPECT_GT(allocations(), pre);
+  EXPECT_GT(counter.count(), pre);
   EXPECT_EQ(Y(0, 0), 256.0f);
 }
 
@@ -174,28 +112,28 @@ struct DdpgStep {
   }
 };
 
-TEST(NoAllocation, DdpgStepAfterWarmUp) {
-  if (!AUVPLAN_ALLOC_COUNTING) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
+TEST(NoAllocation, DdpgStepAfterWarmUpDoesNotAllocate) {
+  if (!auvplan::test::kCountsAllocations) GTEST_SKIP() << auvplan::test::kNoAllocationCounting;
   DdpgStep step;
   step.run(DdpgStep::kBatch);
   step.run(DdpgStep::kBatch);
-  const long before = allocations();
+  auvplan::test::AllocationCounter counter;
   for (int i = 0; i < 3; ++i) step.run(DdpgStep::kBatch);
-  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(counter.count(), 0u);
   EXPECT_TRUE(step.actor.parameters().allFinite());
   EXPECT_TRUE(step.critic.parameters().allFinite());
 }
 
-TEST(NoAllocation, SmallerBatchesReuseTheBuffers) {
-  if (!AUVPLAN_ALLOC_COUNTING) GTEST_SKIP() << "allocation counting needs glibc and no sanitizer";
+TEST(NoAllocation, SmallerBatchesAfterWarmUpDoNotAllocate) {
+  if (!auvplan::test::kCountsAllocations) GTEST_SKIP() << auvplan::test::kNoAllocationCounting;
   DdpgStep step;
   step.run(DdpgStep::kBatch);
   // Each new batch size allocates its caller-side outputs once (and may change the GEMM
   // blocking); after that, the workspaces sized for 128 serve every smaller batch.
   for (int batch : {64, 1, 100}) step.run(batch);
-  const long before = allocations();
+  auvplan::test::AllocationCounter counter;
   for (int batch : {64, 1, 100, DdpgStep::kBatch, 64}) step.run(batch);
-  EXPECT_EQ(allocations() - before, 0);
+  EXPECT_EQ(counter.count(), 0u);
 }
 
 }  // namespace
