@@ -4,6 +4,7 @@
 
 #include "auvplan/channel/acoustics.hpp"
 #include "auvplan/channel/channel.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
@@ -25,9 +26,9 @@ TEST(Channel, PaperScenarioWithoutFadingMatchesHandValues) {
   // Distances from the start: sqrt(38) = 6.164414, sqrt(81.25) = 9.013878, sqrt(199.25) = 14.115594;
   // 50 - 39.5 log10 d = 18.799274, 12.280988, 4.586883; absorption 6.1048051e-3 dB/m * d.
   const double a = 6.1048051e-3;
-  EXPECT_NEAR(ch.mean_snr_db(kStart, 0), 18.799274 - a * 6.164414, 1e-6);
-  EXPECT_NEAR(ch.mean_snr_db(kStart, 1), 12.280988 - a * 9.013878, 1e-6);
-  EXPECT_NEAR(ch.mean_snr_db(kStart, 2), 4.586883 - a * 14.115594, 1e-6);
+  EXPECT_NEAR(ch.mean_snr_db(kStart, 0), 18.799274 - a * 6.164414, test::tol::kQuoted6Decimals);
+  EXPECT_NEAR(ch.mean_snr_db(kStart, 1), 12.280988 - a * 9.013878, test::tol::kQuoted6Decimals);
+  EXPECT_NEAR(ch.mean_snr_db(kStart, 2), 4.586883 - a * 14.115594, test::tol::kQuoted6Decimals);
   const SnrMax start = ch.max_mean_snr(kStart);
   EXPECT_EQ(start.buoy, 0);
   // SNR_th = 25 dB: disconnected at the start (Fig. 9(f), k = 1), connected at the target
@@ -35,10 +36,11 @@ TEST(Channel, PaperScenarioWithoutFadingMatchesHandValues) {
   EXPECT_LT(start.snr_db, 25.0);  // SNR_th (reward.snr_threshold_db)
   const SnrMax target = ch.max_mean_snr(kTarget);
   EXPECT_EQ(target.buoy, 2);
-  EXPECT_NEAR(target.snr_db, 50.0 - a * 1.0, 1e-9);
+  EXPECT_NEAR(target.snr_db, 50.0 - a * 1.0, test::tol::kAccumulated);
   EXPECT_GT(target.snr_db, 25.0);
   // 25 dB is reached at 10^(25 / 39.5) = 4.2945 m (minus ~0.026 dB of absorption there).
-  EXPECT_NEAR(ch.mean_snr_db(Vec3(10, 9.5, -4.294488), 2), 25.0 - a * 4.294488, 1e-5);
+  constexpr double kRadiusRounding = 1e-5;  // the radius is quoted to 6 decimals, times a
+  EXPECT_NEAR(ch.mean_snr_db(Vec3(10, 9.5, -4.294488), 2), 25.0 - a * 4.294488, kRadiusRounding);
 }
 
 TEST(Channel, FallsMonotonicallyWithRangeWithoutShadowing) {
@@ -61,7 +63,7 @@ TEST(Channel, ZeroRangeIsClamped) {
   EXPECT_DOUBLE_EQ(ch.range(kPaperBuoys[0], 0), 0.1);
   const double at_buoy = ch.mean_snr_db(kPaperBuoys[0], 0);
   EXPECT_TRUE(std::isfinite(at_buoy));
-  EXPECT_NEAR(at_buoy, 89.5 - 6.1048051e-4, 1e-7);
+  EXPECT_NEAR(at_buoy, 89.5 - 6.1048051e-4, test::tol::kQuoted7Decimals);
   EXPECT_DOUBLE_EQ(ch.mean_snr_db(kPaperBuoys[0] + Vec3(0, 0, -0.05), 0), at_buoy);
 }
 
@@ -81,8 +83,9 @@ TEST(Channel, TrueSnrAddsShadowingAndZeroMeanMultipath) {
     sum += e;
     sum2 += e * e;
   }
-  EXPECT_NEAR(sum / n, 0.0, 0.05);                // se 1.5 / sqrt(2e4) = 0.011
-  EXPECT_NEAR(std::sqrt(sum2 / n), 1.5, 0.05);
+  constexpr double kMomentTol = 0.05;  // about 4 standard errors of the multipath mean and std
+  EXPECT_NEAR(sum / n, 0.0, kMomentTol);                // se 1.5 / sqrt(2e4) = 0.011
+  EXPECT_NEAR(std::sqrt(sum2 / n), 1.5, kMomentTol);
   // Seeded: the same multipath stream gives the same measurement.
   Rng r1(99), r2(99);
   EXPECT_EQ(ch.true_snr_db(x, 0, &r1), ch.true_snr_db(x, 0, &r2));
@@ -105,9 +108,9 @@ TEST(Channel, AmbientNoiseModeUsesTheNoiseModel) {
   p.acoustic.source_level_db = 170.0;  // dB re uPa at 1 m
   p.acoustic.spreading_exponent = 1.5;
   const Channel ch(p, {Vec3(0, 0, 0)}, 0);
-  EXPECT_NEAR(ch.noise_db(), 29.354704, 1e-6);
+  EXPECT_NEAR(ch.noise_db(), 29.354704, test::tol::kQuoted6Decimals);
   // d = 100 m: 170 - 30 - 0.11870299 - 29.354704
-  EXPECT_NEAR(ch.mean_snr_db(Vec3(0, 0, -100), 0), 170.0 - 30.0 - 0.11870299 - 29.354704, 1e-6);
+  EXPECT_NEAR(ch.mean_snr_db(Vec3(0, 0, -100), 0), 170.0 - 30.0 - 0.11870299 - 29.354704, test::tol::kQuoted6Decimals);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "auvplan/channel/multi_buoy_predictor.hpp"
 #include "channel/synthetic.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
@@ -62,10 +63,11 @@ TEST(MultiBuoyPredictor, SharedThetaIsThePooledGlsEstimate) {
     c += ref.hmat.transpose() * ref.omega_inv * ref.z;
   }
   const Vec2 theta = a.inverse() * c;
-  EXPECT_LT(auvplan::test::rel_error(mp.theta(), theta), 1e-9);
+  EXPECT_LT(auvplan::test::rel_error(mp.theta(), theta), auvplan::test::tol::kAccumulated);
   for (int j = 0; j < 3; ++j) EXPECT_EQ(mp.predictor(j).theta(), mp.theta());
   // The paper's channel has theta = [-50, 3.95]; 45 measurements per buoy get close.
-  EXPECT_NEAR(mp.theta()(1), 3.95, 0.6);
+  constexpr double kFitSpread = 0.6;  // the spread of a 45-per-buoy fit around the true exponent
+  EXPECT_NEAR(mp.theta()(1), 3.95, kFitSpread);
 }
 
 TEST(MultiBuoyPredictor, IncrementalEqualsFromScratchWithSharedAndSeparateTheta) {
@@ -80,12 +82,14 @@ TEST(MultiBuoyPredictor, IncrementalEqualsFromScratchWithSharedAndSeparateTheta)
     for (std::size_t i = 15; i < s.size(); ++i) ASSERT_EQ(inc.add_measurement(s[i]), AddStatus::added);
     full.fit(s);
     for (int j = 0; j < 3; ++j)
-      EXPECT_LT(auvplan::test::rel_error(inc.predictor(j).theta(), full.predictor(j).theta()), 1e-9);
+      EXPECT_LT(auvplan::test::rel_error(inc.predictor(j).theta(), full.predictor(j).theta()), auvplan::test::tol::kAccumulated);
     for (int i = 0; i < 20; ++i) {
       const Vec3 x(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
-      EXPECT_NEAR(inc.predict_max(x).snr_db, full.predict_max(x).snr_db, 1e-9);
+      EXPECT_NEAR(inc.predict_max(x).snr_db, full.predict_max(x).snr_db, auvplan::test::tol::kAccumulated);
     }
-    EXPECT_NEAR(inc.log_likelihood(), full.log_likelihood(), 1e-8);
+    // A sum of ~90 log terms of order 10, so kAccumulated scaled by the sum.
+    constexpr double kLogLikelihoodTol = 1e-8;
+    EXPECT_NEAR(inc.log_likelihood(), full.log_likelihood(), kLogLikelihoodTol);
     if (!share) {
       EXPECT_NE(full.predictor(0).theta(), full.predictor(1).theta());
     }
@@ -129,7 +133,7 @@ TEST(MultiBuoyPredictor, SharedHyperparameterFitUsesAllBuoys) {
   o.multistarts = 1;
   const HyperFitResult r = mp.fit_hyperparameters(o);
   EXPECT_GT(r.log_likelihood, r.initial_log_likelihood);
-  EXPECT_NEAR(mp.log_likelihood(), r.log_likelihood, 1e-9);
+  EXPECT_NEAR(mp.log_likelihood(), r.log_likelihood, auvplan::test::tol::kAccumulated);
   for (int j = 0; j < 3; ++j) {
     EXPECT_EQ(mp.predictor(j).hyperparameters().correlation_length, r.hyper.correlation_length);
     EXPECT_EQ(mp.predictor(j).theta(), r.theta);
@@ -144,8 +148,8 @@ TEST(MultiBuoyPredictor, PaperScenarioStartsDisconnected) {
   mp.fit({});
   const SnrMax s = mp.predict_max(Vec3(0, 0, -3));
   EXPECT_EQ(s.buoy, 0);
-  EXPECT_NEAR(s.snr_db, 18.799274, 1e-6);
-  EXPECT_NEAR(mp.predict_max(Vec3(10, 9.5, -1)).snr_db, 50.0, 1e-12);
+  EXPECT_NEAR(s.snr_db, 18.799274, auvplan::test::tol::kQuoted6Decimals);
+  EXPECT_NEAR(mp.predict_max(Vec3(10, 9.5, -1)).snr_db, 50.0, auvplan::test::tol::kDouble);
 }
 
 }  // namespace

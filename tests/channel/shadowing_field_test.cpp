@@ -70,10 +70,13 @@ TEST(ShadowingField, EnsembleCovarianceIsExponential) {
       for (int l = 0; l < 5; ++l) sum[l] += fx * f.value(x + lags[l] * p.correlation_length * dir);
     }
   }
-  EXPECT_NEAR(sum_mean / count / p.sigma_db, 0.0, 0.05);
+  constexpr double kMeanTol = 0.05;  // about 4 standard errors of the mean over 4800 draws
+  EXPECT_NEAR(sum_mean / count / p.sigma_db, 0.0, kMeanTol);
   for (int l = 0; l < 5; ++l) {
     const double rho = sum[l] / count / s2;
-    EXPECT_NEAR(rho, std::exp(-lags[l]), 0.07) << "lag " << lags[l] << " L";
+    // About 4 standard errors of a correlation over 4800 pairs.
+    constexpr double kCorrelationTol = 0.07;
+    EXPECT_NEAR(rho, std::exp(-lags[l]), kCorrelationTol) << "lag " << lags[l] << " L";
   }
 }
 
@@ -93,9 +96,12 @@ TEST(ShadowingField, MarginalIsGaussianWithStdSigma) {
   m1 /= n;
   m2 /= n;
   m4 /= n;
-  EXPECT_NEAR(m1, 0.0, 0.06);      // se 1/sqrt(4000) = 0.016
-  EXPECT_NEAR(m2, 1.0, 0.08);      // se sqrt(2/4000) = 0.022
-  EXPECT_NEAR(m4 / (m2 * m2), 3.0, 0.4);  // Gaussian kurtosis; se ~ sqrt(24/4000) = 0.08
+  constexpr double kMeanTol = 0.06;  // about 4 standard errors (the se of each moment is beside it)
+  EXPECT_NEAR(m1, 0.0, kMeanTol);      // se 1/sqrt(4000) = 0.016
+  constexpr double kVarianceTol = 0.08;  // about 4 standard errors
+  EXPECT_NEAR(m2, 1.0, kVarianceTol);      // se sqrt(2/4000) = 0.022
+  constexpr double kKurtosisTol = 0.4;  // about 5 standard errors
+  EXPECT_NEAR(m4 / (m2 * m2), 3.0, kKurtosisTol);  // Gaussian kurtosis; se ~ sqrt(24/4000) = 0.08
 }
 
 TEST(ShadowingField, ChannelBuoysGetIndependentFields) {
@@ -113,7 +119,8 @@ TEST(ShadowingField, ChannelBuoysGetIndependentFields) {
     auto1 += b * b;
   }
   // Same point, different buoys: correlation ~ 0 (se ~ 1/sqrt(1500) = 0.026).
-  EXPECT_NEAR(cross / std::sqrt(auto0 * auto1), 0.0, 0.1);
+  constexpr double kCorrelationTol = 0.1;  // about 4 standard errors
+  EXPECT_NEAR(cross / std::sqrt(auto0 * auto1), 0.0, kCorrelationTol);
   // Buoy j's field depends only on (seed, j): adding a third buoy leaves the first two alone.
   const Channel two(cp, buoys, 7);
   const Channel three(cp, {buoys[0], buoys[1], Vec3(9, 9, 0)}, 7);

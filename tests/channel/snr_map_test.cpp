@@ -4,6 +4,7 @@
 #include <string>
 
 #include "auvplan/channel/snr_map.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
@@ -20,9 +21,9 @@ TEST(SnrMap, GridShapeAndCellPositions) {
   const Eigen::MatrixXd m = snr_map(h, [](const Vec3& p) { return 100.0 * p.x() + p.y() + 1000.0 * p.z(); });
   ASSERT_EQ(m.rows(), 14);
   ASSERT_EQ(m.cols(), 4);
-  EXPECT_NEAR(m(0, 0), -1002.0, 1e-9);
-  EXPECT_NEAR(m(13, 3), 90.0 + 1.9 - 1000.0, 1e-9);
-  EXPECT_NEAR(m(2, 1), 30.0 - 1.4 - 1000.0, 1e-9);
+  EXPECT_NEAR(m(0, 0), -1002.0, test::tol::kAccumulated);
+  EXPECT_NEAR(m(13, 3), 90.0 + 1.9 - 1000.0, test::tol::kAccumulated);
+  EXPECT_NEAR(m(2, 1), 30.0 - 1.4 - 1000.0, test::tol::kAccumulated);
 }
 
 TEST(SnrMap, ChannelAndPredictorMapsAgreeWithPointQueries) {
@@ -41,7 +42,7 @@ TEST(SnrMap, ChannelAndPredictorMapsAgreeWithPointQueries) {
       EXPECT_EQ(pred_map(r, c), mp.predict_max(x).snr_db);
     }
   // Cell (19, 20) is (10, 9.5, -1), 1 m under buoy 3: the fixed-theta prediction is 50 dB.
-  EXPECT_NEAR(pred_map(19, 20), 50.0, 1e-12);
+  EXPECT_NEAR(pred_map(19, 20), 50.0, test::tol::kDouble);
 }
 
 TEST(SnrMap, CsvHasHeaderOneLinePerCellAndRestoresStreamState) {

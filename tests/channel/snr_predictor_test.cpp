@@ -7,6 +7,7 @@
 #include "auvplan/channel/snr_predictor.hpp"
 #include "channel/synthetic.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
@@ -34,12 +35,12 @@ TEST(SnrPredictor, LeastSquaresRecoversThetaExactlyWithoutFading) {
     p.trend = mode;
     SnrPredictor pred(p, kBuoy, 64);
     pred.fit(d.pos, d.snr);
-    EXPECT_NEAR(pred.theta()(0), truth(0), 1e-9) << to_string(mode);
-    EXPECT_NEAR(pred.theta()(1), truth(1), 1e-9) << to_string(mode);
+    EXPECT_NEAR(pred.theta()(0), truth(0), auvplan::test::tol::kAccumulated) << to_string(mode);
+    EXPECT_NEAR(pred.theta()(1), truth(1), auvplan::test::tol::kAccumulated) << to_string(mode);
     // Residuals are zero, so the kriging correction vanishes and the prediction is the trend.
     for (int i = 0; i < 10; ++i) {
       const Vec3 x(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
-      EXPECT_NEAR(pred.predict_mean(x), truth(0) + truth(1) * test::h2(x, kBuoy) + 100.0, 1e-9);
+      EXPECT_NEAR(pred.predict_mean(x), truth(0) + truth(1) * test::h2(x, kBuoy) + 100.0, auvplan::test::tol::kAccumulated);
     }
   }
 }
@@ -49,13 +50,13 @@ TEST(SnrPredictor, PaperThetaInFixedModeGivesFiftyMinus39point5Log10D) {
   p.trend = TrendMode::fixed;  // theta* = [-50, 3.95], epsilon = -100
   SnrPredictor pred(p, Vec3(5, 2, 0), 16);
   pred.fit({}, {});  // an empty survey is fine when theta is known
-  EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 50.0 - 39.5 * std::log10(std::sqrt(38.0)), 1e-12);
-  EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 18.799274, 1e-6);
+  EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 50.0 - 39.5 * std::log10(std::sqrt(38.0)), auvplan::test::tol::kDouble);
+  EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 18.799274, auvplan::test::tol::kQuoted6Decimals);
   const SnrPrediction pr = pred.predict(Vec3(0, 0, -3));
   EXPECT_DOUBLE_EQ(pr.latent_variance_db2, 3.3419 * 3.3419);  // prior variance: no data
   EXPECT_DOUBLE_EQ(pr.variance_db2, 3.3419 * 3.3419 + 1.0);
   // Zero range: h uses d = 0.1 m, 50 + 39.5.
-  EXPECT_NEAR(pred.predict_mean(Vec3(5, 2, 0)), 89.5, 1e-12);
+  EXPECT_NEAR(pred.predict_mean(Vec3(5, 2, 0)), 89.5, auvplan::test::tol::kDouble);
 }
 
 TEST(SnrPredictor, OneMeasurementSimpleKrigingClosedForm) {
@@ -76,10 +77,10 @@ TEST(SnrPredictor, OneMeasurementSimpleKrigingClosedForm) {
   const double rho = std::exp(-(x - x1).norm() / 2.0);
   const double mean = pred.trend_db(x) + s2 * rho * (y1 - pred.trend_db(x1)) / c;
   const SnrPrediction pr = pred.predict(x);
-  EXPECT_NEAR(pr.mean_db, mean, 1e-12);
-  EXPECT_NEAR(pred.predict_mean(x), mean, 1e-12);
-  EXPECT_NEAR(pr.latent_variance_db2, s2 - s2 * s2 * rho * rho / c, 1e-12);
-  EXPECT_NEAR(pr.variance_db2, pr.latent_variance_db2 + 2.25, 1e-12);
+  EXPECT_NEAR(pr.mean_db, mean, auvplan::test::tol::kDouble);
+  EXPECT_NEAR(pred.predict_mean(x), mean, auvplan::test::tol::kDouble);
+  EXPECT_NEAR(pr.latent_variance_db2, s2 - s2 * s2 * rho * rho / c, auvplan::test::tol::kDouble);
+  EXPECT_NEAR(pr.variance_db2, pr.latent_variance_db2 + 2.25, auvplan::test::tol::kDouble);
 }
 
 TEST(SnrPredictor, MatchesDenseUniversalKrigingAndReml) {
@@ -92,17 +93,19 @@ TEST(SnrPredictor, MatchesDenseUniversalKrigingAndReml) {
   SnrPredictor pred(p, kBuoy, 40);
   pred.fit(d.pos, d.snr);
   const DenseKriging ref(d, kBuoy, p.hyper, p.epsilon_db, pred.diagnostics().jitter);
-  EXPECT_LT(auvplan::test::rel_error(pred.theta(), ref.theta), 1e-9);
-  EXPECT_LT(auvplan::test::rel_error(pred.theta_covariance(), ref.a.inverse()), 1e-9);
+  EXPECT_LT(auvplan::test::rel_error(pred.theta(), ref.theta), auvplan::test::tol::kAccumulated);
+  EXPECT_LT(auvplan::test::rel_error(pred.theta_covariance(), ref.a.inverse()), auvplan::test::tol::kAccumulated);
   for (int i = 0; i < 20; ++i) {
     const Vec3 x(rng.uniform(-2, 12), rng.uniform(-2, 12), rng.uniform(-4, 0));
     const SnrPrediction pr = pred.predict(x);
-    EXPECT_NEAR(pr.mean_db, ref.mean(x), 1e-9);
-    EXPECT_NEAR(pred.predict_mean(x), pr.mean_db, 1e-10);
-    EXPECT_NEAR(pr.latent_variance_db2, ref.latent_variance(x), 1e-9);
+    EXPECT_NEAR(pr.mean_db, ref.mean(x), auvplan::test::tol::kAccumulated);
+    EXPECT_NEAR(pred.predict_mean(x), pr.mean_db, auvplan::test::tol::kDoubleLoose);
+    EXPECT_NEAR(pr.latent_variance_db2, ref.latent_variance(x), auvplan::test::tol::kAccumulated);
   }
-  EXPECT_NEAR(pred.log_likelihood(HyperObjective::reml), ref.reml(), 1e-8);
-  EXPECT_NEAR(pred.log_likelihood(HyperObjective::ml), ref.ml(), 1e-8);
+  // A sum of log terms of order 10 over the survey, so kAccumulated scaled by the sum.
+  constexpr double kLogLikelihoodTol = 1e-8;
+  EXPECT_NEAR(pred.log_likelihood(HyperObjective::reml), ref.reml(), kLogLikelihoodTol);
+  EXPECT_NEAR(pred.log_likelihood(HyperObjective::ml), ref.ml(), kLogLikelihoodTol);
 }
 
 TEST(SnrPredictor, UniversalKrigingVarianceExceedsSimpleKriging) {
@@ -133,7 +136,9 @@ TEST(SnrPredictor, InterpolatesMeasurementsWithoutMultipath) {
   pred.fit(d.pos, d.snr);
   for (int i = 0; i < 25; ++i) {
     const SnrPrediction pr = pred.predict(d.pos[i]);
-    EXPECT_NEAR(pr.mean_db, d.snr[i], 1e-6);
+    // Without multipath the kriging system is nearly singular at the data.
+    constexpr double kInterpolationTol = 1e-6;
+    EXPECT_NEAR(pr.mean_db, d.snr[i], kInterpolationTol);
     EXPECT_LT(pr.latent_variance_db2, 1e-6);
   }
 }
@@ -152,15 +157,17 @@ TEST_P(Incremental, AddMeasurementEqualsFromScratchFit) {
   full.fit(d.pos, d.snr);
   EXPECT_EQ(inc.size(), 60);
   EXPECT_EQ(inc.diagnostics().refactorizations, 1);  // only the survey fit
-  EXPECT_LT(auvplan::test::rel_error(inc.theta(), full.theta()), 1e-9);
+  EXPECT_LT(auvplan::test::rel_error(inc.theta(), full.theta()), auvplan::test::tol::kAccumulated);
   for (int i = 0; i < 25; ++i) {
     const Vec3 x(rng.uniform(-2, 12), rng.uniform(-2, 12), rng.uniform(-4, 0));
     const SnrPrediction a = inc.predict(x), b = full.predict(x);
-    EXPECT_NEAR(a.mean_db, b.mean_db, 1e-9);
-    EXPECT_NEAR(a.variance_db2, b.variance_db2, 1e-9);
-    EXPECT_NEAR(inc.predict_mean(x), full.predict_mean(x), 1e-9);
+    EXPECT_NEAR(a.mean_db, b.mean_db, auvplan::test::tol::kAccumulated);
+    EXPECT_NEAR(a.variance_db2, b.variance_db2, auvplan::test::tol::kAccumulated);
+    EXPECT_NEAR(inc.predict_mean(x), full.predict_mean(x), auvplan::test::tol::kAccumulated);
   }
-  EXPECT_NEAR(inc.log_likelihood(), full.log_likelihood(), 1e-8);
+  // A sum of log terms of order 10 over the survey, so kAccumulated scaled by the sum.
+  constexpr double kLogLikelihoodTol = 1e-8;
+  EXPECT_NEAR(inc.log_likelihood(), full.log_likelihood(), kLogLikelihoodTol);
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTrendModes, Incremental,
@@ -179,8 +186,8 @@ TEST(SnrPredictor, GrowsBeyondCapacityAndStaysConsistent) {
   EXPECT_GE(inc.capacity(), 30);
   EXPECT_GE(inc.diagnostics().reallocations, 1);
   const Vec3 x(4, 4, -1);
-  EXPECT_NEAR(inc.predict(x).mean_db, full.predict(x).mean_db, 1e-9);
-  EXPECT_NEAR(inc.predict(x).variance_db2, full.predict(x).variance_db2, 1e-9);
+  EXPECT_NEAR(inc.predict(x).mean_db, full.predict(x).mean_db, auvplan::test::tol::kAccumulated);
+  EXPECT_NEAR(inc.predict(x).variance_db2, full.predict(x).variance_db2, auvplan::test::tol::kAccumulated);
 }
 
 TEST(SnrPredictor, DuplicatePositionsWithoutMultipathRaiseJitter) {
@@ -210,11 +217,14 @@ TEST(SnrPredictor, DuplicatePositionsWithoutMultipathRaiseJitter) {
     const Vec3 x(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
     const SnrPrediction a = inc.predict(x), b = full.predict(x);
     ASSERT_TRUE(std::isfinite(a.mean_db) && std::isfinite(a.variance_db2));
-    EXPECT_NEAR(a.mean_db, b.mean_db, 1e-6);
-    EXPECT_NEAR(a.variance_db2, b.variance_db2, 1e-6);
+    constexpr double kJitteredTol = 1e-6;  // both paths solve a jittered, ill-conditioned system
+    EXPECT_NEAR(a.mean_db, b.mean_db, kJitteredTol);
+    EXPECT_NEAR(a.variance_db2, b.variance_db2, kJitteredTol);
   }
   // At a duplicated point the prediction is the average of its two measurements.
-  EXPECT_NEAR(full.predict_mean(d.pos[0]), d.snr[0] + 0.15, 1e-3);
+  // The nugget pulls the duplicated point slightly towards its neighbours.
+  constexpr double kDuplicateTol = 1e-3;
+  EXPECT_NEAR(full.predict_mean(d.pos[0]), d.snr[0] + 0.15, kDuplicateTol);
 }
 
 TEST(SnrPredictor, FewerThanTwoDistinctRangesIsAClearError) {
@@ -276,8 +286,8 @@ TEST(SnrPredictor, SetHyperparametersEqualsFreshFit) {
   p.hyper = h;
   SnrPredictor b(p, kBuoy, 40);
   b.fit(d.pos, d.snr);
-  EXPECT_LT(auvplan::test::rel_error(a.theta(), b.theta()), 1e-12);
-  EXPECT_NEAR(a.predict_mean(Vec3(3, 3, -1)), b.predict_mean(Vec3(3, 3, -1)), 1e-10);
+  EXPECT_LT(auvplan::test::rel_error(a.theta(), b.theta()), auvplan::test::tol::kDouble);
+  EXPECT_NEAR(a.predict_mean(Vec3(3, 3, -1)), b.predict_mean(Vec3(3, 3, -1)), auvplan::test::tol::kDoubleLoose);
   EXPECT_THROW(a.set_hyperparameters({-1.0, 1.0, 1.0}), ConfigError);
 }
 
@@ -357,7 +367,7 @@ TEST(SnrPredictor, HyperparameterFitImprovesLikelihoodAndInstallsResult) {
   EXPECT_TRUE(std::isfinite(r.log_likelihood));
   EXPECT_GT(r.log_likelihood, r.initial_log_likelihood);
   EXPECT_GE(r.log_likelihood, at_truth.log_likelihood() - 1e-6);  // the MLE beats the truth
-  EXPECT_NEAR(pred.log_likelihood(), r.log_likelihood, 1e-9);
+  EXPECT_NEAR(pred.log_likelihood(), r.log_likelihood, auvplan::test::tol::kAccumulated);
   EXPECT_EQ(pred.hyperparameters().sigma_sh_db, r.hyper.sigma_sh_db);
   EXPECT_EQ(pred.theta(), r.theta);
   EXPECT_EQ(r.starts, 2);

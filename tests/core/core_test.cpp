@@ -5,22 +5,23 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/core/validate.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan {
 
 TEST(WrapAngle, MapsIntoHalfOpenInterval) {
   EXPECT_DOUBLE_EQ(wrap_angle(kPi), kPi);
   EXPECT_DOUBLE_EQ(wrap_angle(-kPi), kPi);
-  EXPECT_NEAR(wrap_angle(3 * kPi), kPi, 1e-12);
-  EXPECT_NEAR(wrap_angle(2 * kPi + 0.25), 0.25, 1e-12);
-  EXPECT_NEAR(wrap_angle(-2 * kPi - 0.25), -0.25, 1e-12);
+  EXPECT_NEAR(wrap_angle(3 * kPi), kPi, test::tol::kDouble);
+  EXPECT_NEAR(wrap_angle(2 * kPi + 0.25), 0.25, test::tol::kDouble);
+  EXPECT_NEAR(wrap_angle(-2 * kPi - 0.25), -0.25, test::tol::kDouble);
   Rng rng(1);
   for (int i = 0; i < 10000; ++i) {
     const double a = rng.uniform(-100, 100);
     const double w = wrap_angle(a);
     EXPECT_GT(w, -kPi);
     EXPECT_LE(w, kPi);
-    EXPECT_NEAR(std::remainder(a - w, 2 * kPi), 0.0, 1e-9);
+    EXPECT_NEAR(std::remainder(a - w, 2 * kPi), 0.0, test::tol::kAccumulated);
   }
 }
 
@@ -46,9 +47,13 @@ TEST(Rng, MomentsOfUniformAndNormal) {
     sn += z;
     sn2 += z * z;
   }
-  EXPECT_NEAR(su / n, 0.5, 3e-3);
-  EXPECT_NEAR(sn / n, 0.0, 1e-2);
-  EXPECT_NEAR(sn2 / n, 1.0, 1e-2);
+  // About 4.6 standard errors (sqrt(1 / 12 / 200000) = 6.5e-4).
+  constexpr double kUniformMeanTol = 3e-3;
+  EXPECT_NEAR(su / n, 0.5, kUniformMeanTol);
+  // About 4.5 standard errors of the mean (2.2e-3) and 3 of the second moment (3.2e-3).
+  constexpr double kNormalMomentTol = 1e-2;
+  EXPECT_NEAR(sn / n, 0.0, kNormalMomentTol);
+  EXPECT_NEAR(sn2 / n, 1.0, kNormalMomentTol);
   std::set<std::uint64_t> seen;
   for (int i = 0; i < 1000; ++i) {
     const auto k = rng.below(5);

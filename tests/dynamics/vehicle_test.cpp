@@ -10,6 +10,7 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/dynamics/vehicle_model.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::dynamics {
 namespace {
@@ -61,7 +62,7 @@ TEST(VehicleModel, CoriolisIsSkewSoItDoesNoWork) {
     const Vec4 nu = random_vec(rng, -3.0, 3.0);
     const Mat4 c = model.coriolis(nu);
     EXPECT_EQ(c + c.transpose(), Mat4::Zero());
-    EXPECT_NEAR(nu.dot(c * nu), 0.0, 1e-12);
+    EXPECT_NEAR(nu.dot(c * nu), 0.0, test::tol::kDouble);
   }
 }
 
@@ -79,8 +80,8 @@ TEST(VehicleModel, DerivativeEqualsMatrixFormOfModel1) {
     const Vec4 rhs =
         tau - model.coriolis(s.nu) * s.nu - model.damping(s.nu) * s.nu - model.restoring(s.eta);
     const Vec4 nu_dot = model.mass_matrix().inverse() * rhs;
-    EXPECT_LT(test::rel_error(d.eta_dot, eta_dot), 1e-14);
-    EXPECT_LT(test::rel_error(d.nu_dot, nu_dot), 1e-14);
+    EXPECT_LT(test::rel_error(d.eta_dot, eta_dot), test::tol::kShortChain);
+    EXPECT_LT(test::rel_error(d.nu_dot, nu_dot), test::tol::kShortChain);
   }
 }
 
@@ -89,13 +90,13 @@ TEST(VehicleModel, RotationIsOrthonormal) {
   for (int i = 0; i < 1000; ++i) {
     const double psi = rng.uniform(-10.0, 10.0);
     const Mat4 j = VehicleModel::rotation(psi);
-    EXPECT_LT((j.transpose() * j - Mat4::Identity()).cwiseAbs().maxCoeff(), 1e-15);
-    EXPECT_NEAR(j.determinant(), 1.0, 1e-15);
-    EXPECT_LT((j.transpose() - VehicleModel::rotation(-psi)).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((j.transpose() * j - Mat4::Identity()).cwiseAbs().maxCoeff(), test::tol::kRoundoff);
+    EXPECT_NEAR(j.determinant(), 1.0, test::tol::kRoundoff);
+    EXPECT_LT((j.transpose() - VehicleModel::rotation(-psi)).cwiseAbs().maxCoeff(), test::tol::kRoundoff);
   }
   // psi = pi/2: body surge points along inertial +y.
   const Vec4 surge_world = VehicleModel::rotation(kPi / 2) * Vec4(1, 0, 0, 0);
-  EXPECT_LT((surge_world - Vec4(0, 1, 0, 0)).norm(), 1e-15);
+  EXPECT_LT((surge_world - Vec4(0, 1, 0, 0)).norm(), test::tol::kRoundoff);
 }
 
 // ---- invariants of the trajectory --------------------------------------------
@@ -122,7 +123,7 @@ TEST(VehicleStep, PositiveNetBuoyancyRaisesTheVehicle) {
   // Terminal heave speed solves k_w w + k_ww w^2 = B.
   for (int k = 0; k < 500; ++k) step(model, s, Vec4::Zero());
   const double w_terminal = (-25.6 + std::sqrt(25.6 * 25.6 + 4.0 * 26.8 * 5.0)) / (2.0 * 26.8);
-  EXPECT_NEAR(s.nu(2), w_terminal, 1e-9);
+  EXPECT_NEAR(s.nu(2), w_terminal, test::tol::kAccumulated);
 }
 
 // u(t) for m u' = -(k_u + k_uu |u|) u, u0 > 0 (Bernoulli equation; y = 1/u is linear).
@@ -149,8 +150,8 @@ TEST(VehicleStep, SurgeDecayMatchesClosedForm) {
     s.nu(0) = u0;
     for (int k = 1; k <= 1000; ++k) {
       step(model, s, Vec4::Zero());
-      ASSERT_NEAR(s.nu(0), surge_decay(u0, k * dt_rk4), 1e-10) << "step " << k;
-      ASSERT_NEAR(s.eta(0), surge_distance(u0, k * dt_rk4), 1e-10) << "step " << k;
+      ASSERT_NEAR(s.nu(0), surge_decay(u0, k * dt_rk4), test::tol::kDoubleLoose) << "step " << k;
+      ASSERT_NEAR(s.eta(0), surge_distance(u0, k * dt_rk4), test::tol::kDoubleLoose) << "step " << k;
     }
     EXPECT_EQ(s.nu.tail<3>(), Vec3::Zero());
     EXPECT_EQ(s.eta.tail<3>(), Vec3::Zero());
@@ -217,10 +218,10 @@ TEST(VehicleStep, YawRotationOfInitialPoseRotatesTrajectory) {
         step(model, b, tau);
         // Body velocities do not depend on the pose at all.
         ASSERT_EQ(a.nu, b.nu);
-        ASSERT_NEAR(b.eta(0), c * a.eta(0) - s * a.eta(1), 1e-9);
-        ASSERT_NEAR(b.eta(1), s * a.eta(0) + c * a.eta(1), 1e-9);
-        ASSERT_NEAR(b.eta(2), a.eta(2), 1e-12);
-        ASSERT_NEAR(wrap_angle(b.eta(3) - a.eta(3) - phi), 0.0, 1e-9);
+        ASSERT_NEAR(b.eta(0), c * a.eta(0) - s * a.eta(1), test::tol::kAccumulated);
+        ASSERT_NEAR(b.eta(1), s * a.eta(0) + c * a.eta(1), test::tol::kAccumulated);
+        ASSERT_NEAR(b.eta(2), a.eta(2), test::tol::kDouble);
+        ASSERT_NEAR(wrap_angle(b.eta(3) - a.eta(3) - phi), 0.0, test::tol::kAccumulated);
       }
     }
   }
@@ -238,10 +239,10 @@ TEST(VehicleStep, PsiStaysWrappedUnderConstantYawTorque) {
     step(model, s, tau);
     ASSERT_GT(s.eta(3), -kPi);
     ASSERT_LE(s.eta(3), kPi);
-    ASSERT_NEAR(std::remainder(unwrapped - s.eta(3), 2 * kPi), 0.0, 1e-9);
+    ASSERT_NEAR(std::remainder(unwrapped - s.eta(3), 2 * kPi), 0.0, test::tol::kAccumulated);
   }
   // r settles at k_r r + k_rr r^2 = 50, so the vehicle really went round many times.
-  EXPECT_NEAR(s.nu(3), (-25.4 + std::sqrt(25.4 * 25.4 + 4 * 21.6 * 50.0)) / (2 * 21.6), 1e-9);
+  EXPECT_NEAR(s.nu(3), (-25.4 + std::sqrt(25.4 * 25.4 + 4 * 21.6 * 50.0)) / (2 * 21.6), test::tol::kAccumulated);
   EXPECT_GT(unwrapped, 30 * 2 * kPi);
 }
 
@@ -322,21 +323,21 @@ TEST(VehicleStep, GoldenFiveEulerSteps) {
   //   r(1) = 0.05 + 0.1 (1 - (19.6 - 11.5)(0.5)(-0.2) - (25.4 + 21.6 * 0.05) 0.05) / 35.3
   const double c = std::cos(0.3), sn = std::sin(0.3);
   step(model, s, tau);
-  EXPECT_NEAR(s.eta(0), 1.0 + 0.1 * (c * 0.5 + sn * 0.2), 1e-15);
-  EXPECT_NEAR(s.eta(1), -2.0 + 0.1 * (sn * 0.5 - c * 0.2), 1e-15);
-  EXPECT_NEAR(s.eta(2), -3.0 + 0.1 * 0.1, 1e-15);
-  EXPECT_NEAR(s.eta(3), 0.3 + 0.1 * 0.05, 1e-15);
-  EXPECT_NEAR(s.nu(0), 0.5 + 0.1 * (10 - 0.196 - (16 + 29.4 * 0.5) * 0.5) / 11.5, 1e-15);
+  EXPECT_NEAR(s.eta(0), 1.0 + 0.1 * (c * 0.5 + sn * 0.2), test::tol::kRoundoff);
+  EXPECT_NEAR(s.eta(1), -2.0 + 0.1 * (sn * 0.5 - c * 0.2), test::tol::kRoundoff);
+  EXPECT_NEAR(s.eta(2), -3.0 + 0.1 * 0.1, test::tol::kRoundoff);
+  EXPECT_NEAR(s.eta(3), 0.3 + 0.1 * 0.05, test::tol::kRoundoff);
+  EXPECT_NEAR(s.nu(0), 0.5 + 0.1 * (10 - 0.196 - (16 + 29.4 * 0.5) * 0.5) / 11.5, test::tol::kRoundoff);
   EXPECT_NEAR(s.nu(1), -0.2 + 0.1 * (5 - 11.5 * 0.5 * 0.05 + (17.8 + 28.3 * 0.2) * 0.2) / 19.6,
-              1e-15);
-  EXPECT_NEAR(s.nu(2), 0.1 + 0.1 * (-2 - (25.6 + 26.8 * 0.1) * 0.1 + 2) / 19.6, 1e-15);
+              test::tol::kRoundoff);
+  EXPECT_NEAR(s.nu(2), 0.1 + 0.1 * (-2 - (25.6 + 26.8 * 0.1) * 0.1 + 2) / 19.6, test::tol::kRoundoff);
   EXPECT_NEAR(s.nu(3), 0.05 + 0.1 * (1 + 8.1 * 0.5 * 0.2 - (25.4 + 21.6 * 0.05) * 0.05) / 35.3,
-              1e-15);
+              test::tol::kRoundoff);
   // The same numbers evaluated on paper (5 significant digits).
-  EXPECT_NEAR(s.nu(0), 0.45177, 1e-5);
-  EXPECT_NEAR(s.nu(1), -0.15202, 1e-5);
-  EXPECT_NEAR(s.nu(2), 0.085571, 1e-6);
-  EXPECT_NEAR(s.nu(3), 0.051377, 1e-6);
+  EXPECT_NEAR(s.nu(0), 0.45177, test::tol::kQuoted5Decimals);
+  EXPECT_NEAR(s.nu(1), -0.15202, test::tol::kQuoted5Decimals);
+  EXPECT_NEAR(s.nu(2), 0.085571, test::tol::kQuoted6Decimals);
+  EXPECT_NEAR(s.nu(3), 0.051377, test::tol::kQuoted6Decimals);
 
   // Steps 2..5: the scalar formulas above looped in Python, independent of this library:
   //   for k in range(5):
@@ -348,14 +349,14 @@ TEST(VehicleStep, GoldenFiveEulerSteps) {
   //                   r + dt*(tr - (mv - mu)*u*v - (kr + krr*abs(r))*r)/Ir)
   // (all right-hand sides use the old values), printed with repr().
   for (int k = 2; k <= 5; ++k) step(model, s, tau);
-  EXPECT_NEAR(s.eta(0), 1.2242414427407935, 1e-13);
-  EXPECT_NEAR(s.eta(1), -1.9891917140776636, 1e-13);
-  EXPECT_NEAR(s.eta(2), -2.9623675030400394, 1e-13);
-  EXPECT_NEAR(s.eta(3), 0.3256790913513739, 1e-13);
-  EXPECT_NEAR(s.nu(0), 0.38498234295996314, 1e-13);
-  EXPECT_NEAR(s.nu(1), -0.0143351824927311, 1e-13);
-  EXPECT_NEAR(s.nu(2), 0.046795310563275024, 1e-13);
-  EXPECT_NEAR(s.nu(3), 0.050901142025693416, 1e-13);
+  EXPECT_NEAR(s.eta(0), 1.2242414427407935, test::tol::kLongChain);
+  EXPECT_NEAR(s.eta(1), -1.9891917140776636, test::tol::kLongChain);
+  EXPECT_NEAR(s.eta(2), -2.9623675030400394, test::tol::kLongChain);
+  EXPECT_NEAR(s.eta(3), 0.3256790913513739, test::tol::kLongChain);
+  EXPECT_NEAR(s.nu(0), 0.38498234295996314, test::tol::kLongChain);
+  EXPECT_NEAR(s.nu(1), -0.0143351824927311, test::tol::kLongChain);
+  EXPECT_NEAR(s.nu(2), 0.046795310563275024, test::tol::kLongChain);
+  EXPECT_NEAR(s.nu(3), 0.050901142025693416, test::tol::kLongChain);
 }
 
 }  // namespace

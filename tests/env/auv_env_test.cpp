@@ -9,6 +9,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/env/episode_log.hpp"
 #include "auvplan/world/scenario.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::env {
 namespace {
@@ -89,10 +90,10 @@ TEST(AuvEnv, GeneralObservationPutsTheTargetInTheBodyFrame) {
   Eigen::VectorXf obs(13);
   env.reset(1, obs);
   // Target (10, 9.5, -1) from (0, 0, -3) facing +y: 9.5 ahead, 10 to starboard (-y body), 2 up.
-  EXPECT_NEAR(obs(0), 9.5f, 1e-5f);
-  EXPECT_NEAR(obs(1), -10.0f, 1e-5f);
-  EXPECT_NEAR(obs(2), 2.0f, 1e-5f);
-  EXPECT_NEAR(obs(11), static_cast<float>(env.info().sonar.range / p.sonar.max_range), 1e-6f);
+  EXPECT_NEAR(obs(0), 9.5f, test::tol::kFloatOrder10);
+  EXPECT_NEAR(obs(1), -10.0f, test::tol::kFloatOrder10);
+  EXPECT_NEAR(obs(2), 2.0f, test::tol::kFloatOrder10);
+  EXPECT_NEAR(obs(11), static_cast<float>(env.info().sonar.range / p.sonar.max_range), test::tol::kFloat);
 }
 
 TEST(AuvEnv, EpisodesEndForTheStatedReasons) {
@@ -139,11 +140,11 @@ TEST(AuvEnv, RewardBreakdownMatchesEquation20) {
   const auto& x = env.simulator().state();
   Vec8 e;
   e << x.eta(0) - 10.0, x.eta(1) - 9.5, x.eta(2) + 1.0, x.eta(3), x.nu(0), x.nu(1), x.nu(2), x.nu(3);
-  EXPECT_NEAR(r.track, -0.7 * e.norm(), 1e-12);
-  EXPECT_NEAR(r.avoid, -0.01 * (env.info().parallax_h_sum + env.info().parallax_v_sum), 1e-12);
+  EXPECT_NEAR(r.track, -0.7 * e.norm(), test::tol::kDouble);
+  EXPECT_NEAR(r.avoid, -0.01 * (env.info().parallax_h_sum + env.info().parallax_v_sum), test::tol::kDouble);
   // At the start SNR_max (about 18.8 dB) is below SNR_th = 25 dB: eq. (19) applies.
   ASSERT_LT(env.info().snr_max_db, 25.0);
-  EXPECT_NEAR(r.comm, -10.0 * std::pow(10.0, -env.info().snr_max_db / 10.0), 1e-12);
+  EXPECT_NEAR(r.comm, -10.0 * std::pow(10.0, -env.info().snr_max_db / 10.0), test::tol::kDouble);
 }
 
 /// Steps a and b with the same wrench, tau_of(k, a) for k in [first, last), and
@@ -314,16 +315,16 @@ TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {
   // The sphere subtends asin(0.5 / 2) = 14.5 deg about port, the column atan(0.5 / 2) astern.
   const std::vector<double> expected = {3.0, 3.0, 1.5, 3.0, 1.5, 3.0, 3.0, 3.0};
   for (int k = 0; k < 8; ++k) {
-    EXPECT_NEAR(prox[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)], 1e-9) << k;
+    EXPECT_NEAR(prox[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)], test::tol::kAccumulated) << k;
     EXPECT_FLOAT_EQ(obs(13 + k), static_cast<float>(expected[static_cast<std::size_t>(k)] / 3.0)) << k;
   }
   // Turned to face the sphere (yaw pi/2), the same water reads it ahead and the column (-x) to port.
   AuvEnv turned(VehicleConfig{}, open_water(obstacles, kPi / 2), channel::ChannelParams{}, with_proximity(8));
   turned.reset(1, obs);
-  EXPECT_NEAR(turned.info().proximity[0], 1.5, 1e-9);
-  EXPECT_NEAR(turned.info().proximity[2], 1.5, 1e-9);
-  EXPECT_NEAR(turned.info().proximity[4], 3.0, 1e-9);
-  EXPECT_NEAR(turned.info().proximity[6], 3.0, 1e-9);
+  EXPECT_NEAR(turned.info().proximity[0], 1.5, test::tol::kAccumulated);
+  EXPECT_NEAR(turned.info().proximity[2], 1.5, test::tol::kAccumulated);
+  EXPECT_NEAR(turned.info().proximity[4], 3.0, test::tol::kAccumulated);
+  EXPECT_NEAR(turned.info().proximity[6], 3.0, test::tol::kAccumulated);
 }
 
 TEST(AuvEnv, NoProximitySectorReadsLessThanTheDistanceToTheNearestSolid) {

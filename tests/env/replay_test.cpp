@@ -9,6 +9,7 @@
 
 #include "auvplan/io/files.hpp"
 #include "auvplan/world/scenario.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::env {
 namespace {
@@ -98,7 +99,7 @@ TEST_F(Replay, APerturbedValueIsFoundAtItsRowAndColumn) {
   const auto x = static_cast<std::size_t>(t.column("x"));
   t.rows[5][x] += 1e-3;
   const ReplayResult r = replay(t);
-  EXPECT_NEAR(r.max_deviation, 1e-3, 1e-12);
+  EXPECT_NEAR(r.max_deviation, 1e-3, test::tol::kDouble);
   EXPECT_EQ(r.worst_column, "x");
   EXPECT_EQ(r.worst_row, 5);
   EXPECT_EQ(r.first_column_over, "x");

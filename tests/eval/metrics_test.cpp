@@ -13,6 +13,7 @@
 #include "auvplan/env/episode_log.hpp"
 #include "auvplan/eval/metrics_json.hpp"
 #include "auvplan/world/scenario.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::eval {
 namespace {
@@ -94,7 +95,7 @@ TEST(Metrics, StraightLineOf3_4_0StepsHasLength5PerStep) {
   const EpisodeMetrics m = compute_metrics(t, kTh, Vec3(13.0, 14.0, -5.0 + 2.0));
   EXPECT_EQ(m.steps, 4);
   EXPECT_DOUBLE_EQ(m.path_length_m, 20.0);
-  EXPECT_NEAR(m.duration_s, 0.4, 1e-12);
+  EXPECT_NEAR(m.duration_s, 0.4, test::tol::kDouble);
   EXPECT_DOUBLE_EQ(m.final_distance_m, 2.0);
 }
 
@@ -187,7 +188,7 @@ TEST(Metrics, SnrBelowAtTheLastRowNeverSettles) {
   set_column(t, "snr_max", {kTh + 1, kTh + 1, kTh + 1, kTh - 0.01});
   const EpisodeMetrics m = compute_metrics(t, kTh);
   EXPECT_EQ(m.snr_settle_step, -1);
-  EXPECT_NEAR(m.snr_fraction_above, 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(m.snr_fraction_above, 2.0 / 3.0, test::tol::kRoundoff);
 }
 
 TEST(Metrics, SnrSettleStepIsTheRowsKValueAndNaNCountsAsBelow) {
@@ -331,7 +332,7 @@ TEST(Metrics, ReadsTheTableOfARealRollout) {
   EXPECT_EQ(m.end, r.end);
   EXPECT_EQ(m.clearance.size(), world::paper_scenario().obstacles.size());
   // Commanded energy is the sum of the applied actions' squares.
-  EXPECT_NEAR(m.energy_commanded, r.steps * (900.0 + 100.0 + 4.0), 1e-9);
+  EXPECT_NEAR(m.energy_commanded, r.steps * (900.0 + 100.0 + 4.0), test::tol::kAccumulated);
   EXPECT_GT(m.energy, 0.0);
   EXPECT_GT(m.path_length_m, 0.0);
   EXPECT_TRUE(std::isfinite(m.episode_return));

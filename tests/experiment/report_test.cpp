@@ -12,6 +12,7 @@
 
 #include "auvplan/experiment/run_result.hpp"
 #include "auvplan/experiment/schedule.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::experiment {
 namespace {
@@ -61,8 +62,8 @@ TEST(SeedStats, HandComputed) {
   // 1, 2, 4: mean 7/3, sample variance ((4/3)^2 + (1/3)^2 + (5/3)^2) / 2 = 7/3.
   const SeedStats s = seed_stats({1.0, 2.0, kNaN, 4.0});
   EXPECT_EQ(s.n, 3);
-  EXPECT_NEAR(s.mean, 7.0 / 3.0, 1e-12);
-  EXPECT_NEAR(s.std, std::sqrt(7.0 / 3.0), 1e-12);
+  EXPECT_NEAR(s.mean, 7.0 / 3.0, test::tol::kDouble);
+  EXPECT_NEAR(s.std, std::sqrt(7.0 / 3.0), test::tol::kDouble);
   EXPECT_EQ(seed_stats({5.0}).std, 0.0);
   EXPECT_EQ(seed_stats({kNaN}).n, 0);
   EXPECT_TRUE(std::isnan(seed_stats({}).mean));

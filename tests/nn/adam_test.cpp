@@ -9,6 +9,7 @@
 #include "auvplan/nn/soft_update.hpp"
 #include "nn/nn_test_util.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::nn {
 namespace {
@@ -37,17 +38,17 @@ TEST(Adam, TwoStepsMatchTheHandComputedExample) {
   VectorXd p(2);
   p << 1.0, -2.0;
   adam.step(p, VectorXd((VectorXd(2) << 0.5, -1.0).finished()));
-  EXPECT_NEAR(p[0], 0.900000002, 1e-12);
-  EXPECT_NEAR(p[1], -1.900000001, 1e-12);
-  EXPECT_NEAR(adam.first_moment()[0], 0.05, 1e-15);
-  EXPECT_NEAR(adam.second_moment()[1], 0.001, 1e-15);
+  EXPECT_NEAR(p[0], 0.900000002, auvplan::test::tol::kDouble);
+  EXPECT_NEAR(p[1], -1.900000001, auvplan::test::tol::kDouble);
+  EXPECT_NEAR(adam.first_moment()[0], 0.05, auvplan::test::tol::kRoundoff);
+  EXPECT_NEAR(adam.second_moment()[1], 0.001, auvplan::test::tol::kRoundoff);
   adam.step(p, VectorXd((VectorXd(2) << 0.1, 0.2).finished()));
-  EXPECT_NEAR(adam.first_moment()[0], 0.055, 1e-15);
-  EXPECT_NEAR(adam.first_moment()[1], -0.07, 1e-15);
-  EXPECT_NEAR(adam.second_moment()[0], 0.00025975, 1e-15);
-  EXPECT_NEAR(adam.second_moment()[1], 0.001039, 1e-15);
-  EXPECT_NEAR(p[0], 0.819695906384652, 1e-12);
-  EXPECT_NEAR(p[1], -1.84889739399049, 1e-12);
+  EXPECT_NEAR(adam.first_moment()[0], 0.055, auvplan::test::tol::kRoundoff);
+  EXPECT_NEAR(adam.first_moment()[1], -0.07, auvplan::test::tol::kRoundoff);
+  EXPECT_NEAR(adam.second_moment()[0], 0.00025975, auvplan::test::tol::kRoundoff);
+  EXPECT_NEAR(adam.second_moment()[1], 0.001039, auvplan::test::tol::kRoundoff);
+  EXPECT_NEAR(p[0], 0.819695906384652, auvplan::test::tol::kDouble);
+  EXPECT_NEAR(p[1], -1.84889739399049, auvplan::test::tol::kDouble);
   EXPECT_EQ(adam.step_count(), 2);
 
   // The float optimiser follows to float precision.
@@ -56,8 +57,8 @@ TEST(Adam, TwoStepsMatchTheHandComputedExample) {
   pf << 1.0f, -2.0f;
   adam_f.step(pf, VectorXf((VectorXf(2) << 0.5f, -1.0f).finished()));
   adam_f.step(pf, VectorXf((VectorXf(2) << 0.1f, 0.2f).finished()));
-  EXPECT_NEAR(pf[0], 0.819695906384652, 1e-6);
-  EXPECT_NEAR(pf[1], -1.84889739399049, 1e-6);
+  EXPECT_NEAR(pf[0], 0.819695906384652, auvplan::test::tol::kFloatRelative);
+  EXPECT_NEAR(pf[1], -1.84889739399049, auvplan::test::tol::kFloatRelative);
 }
 
 TEST(Adam, FirstStepMovesEveryParameterByLrAgainstItsGradientSign) {
@@ -71,7 +72,7 @@ TEST(Adam, FirstStepMovesEveryParameterByLrAgainstItsGradientSign) {
   AdamD adam(hp, 3000);
   adam.step(p, g);
   for (Eigen::Index i = 0; i < g.size(); ++i)
-    ASSERT_NEAR(p[i], -0.01 * (g[i] > 0 ? 1 : -1), 1e-10) << i;
+    ASSERT_NEAR(p[i], -0.01 * (g[i] > 0 ? 1 : -1), auvplan::test::tol::kDoubleLoose) << i;
 }
 
 TEST(Adam, ClippingScalesTheGradientToTheMaximumNorm) {
@@ -85,21 +86,21 @@ TEST(Adam, ClippingScalesTheGradientToTheMaximumNorm) {
   const VectorXd g = (VectorXd(2) << 3.0, 4.0).finished();  // norm 5
   const AdamStepResult r = clipped.step(p1, g);
   EXPECT_DOUBLE_EQ(r.grad_norm, 5.0);
-  EXPECT_NEAR(r.clip_scale, 1.0 / (5.0 + 1e-6), 1e-15);
+  EXPECT_NEAR(r.clip_scale, 1.0 / (5.0 + 1e-6), auvplan::test::tol::kRoundoff);
   // m holds (1 - b1) * the clipped gradient (0.6, 0.8).
-  EXPECT_NEAR(clipped.first_moment()[0], 0.1 * 3.0 / (5.0 + 1e-6), 1e-15);
-  EXPECT_NEAR(clipped.first_moment()[1], 0.1 * 4.0 / (5.0 + 1e-6), 1e-15);
+  EXPECT_NEAR(clipped.first_moment()[0], 0.1 * 3.0 / (5.0 + 1e-6), auvplan::test::tol::kRoundoff);
+  EXPECT_NEAR(clipped.first_moment()[1], 0.1 * 4.0 / (5.0 + 1e-6), auvplan::test::tol::kRoundoff);
   const AdamStepResult r2 = plain.step(p2, g);
   EXPECT_EQ(r2.grad_norm, -1.0);
   EXPECT_EQ(r2.clip_scale, 1.0);
-  EXPECT_NEAR(plain.first_moment()[0], 0.3, 1e-15);
+  EXPECT_NEAR(plain.first_moment()[0], 0.3, auvplan::test::tol::kRoundoff);
   // A gradient already inside the ball is left alone.
   AdamParams loose = hp;
   loose.max_grad_norm = 10.0;
   AdamD inside(loose, 2);
   VectorXd p3 = VectorXd::Zero(2);
   EXPECT_EQ(inside.step(p3, g).clip_scale, 1.0);
-  EXPECT_NEAR(inside.first_moment()[1], 0.4, 1e-15);
+  EXPECT_NEAR(inside.first_moment()[1], 0.4, auvplan::test::tol::kRoundoff);
 }
 
 TEST(Adam, RestoredStateContinuesIdentically) {

@@ -32,7 +32,9 @@ TEST(MseLoss, GradientMatchesCentralDifferences) {
   const Eigen::VectorXd fd = auvplan::test::central_gradient(
       [&](const Eigen::VectorXd& p) { return mse_loss(p.reshaped(3, 5), target, nullptr); },
       pred.reshaped());
-  EXPECT_LT(auvplan::test::rel_error(grad.reshaped(), fd), 1e-8);
+  // The loss is quadratic, so central differences have no truncation error, only rounding.
+  constexpr double kQuadraticFd = 1e-8;
+  EXPECT_LT(auvplan::test::rel_error(grad.reshaped(), fd), kQuadraticFd);
 }
 
 }  // namespace

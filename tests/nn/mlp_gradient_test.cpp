@@ -11,6 +11,7 @@
 #include "auvplan/nn/mlp.hpp"
 #include "nn/nn_test_util.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::nn {
 
@@ -137,7 +138,7 @@ TEST(MlpGradient, InputRowSliceEqualsRowsOfTheFullInputGradient) {
     net.backward_input_rows(R, ws, begin, count, &slice);
     ASSERT_EQ(slice.rows(), count);
     ASSERT_EQ(slice.cols(), 7);
-    EXPECT_LT(rel_error(slice, dX_full.middleRows(begin, count)), 1e-14)
+    EXPECT_LT(rel_error(slice, dX_full.middleRows(begin, count)), auvplan::test::tol::kShortChain)
         << "rows " << begin << "+" << count;
     EXPECT_LT(rel_error(slice, fd_mat.middleRows(begin, count)), kTol)
         << "rows " << begin << "+" << count;
@@ -161,8 +162,8 @@ TEST(MlpGradient, AccumulateAddsAndOverwriteReplaces) {
   // The loss is linear in R, so the accumulated gradient is the gradient for R1 + R2.
   VectorXd g12 = net.zero_gradient();
   net.backward(R1 + R2, ws, &g12, nullptr);
-  EXPECT_LT(rel_error(sum, g1 + g2), 1e-14);
-  EXPECT_LT(rel_error(sum, g12), 1e-13);
+  EXPECT_LT(rel_error(sum, g1 + g2), auvplan::test::tol::kShortChain);
+  EXPECT_LT(rel_error(sum, g12), auvplan::test::tol::kLongChain);
 }
 
 TEST(MlpGradient, SkippingParameterGradientsKeepsTheInputGradient) {

@@ -8,6 +8,7 @@
 
 #include "nn/nn_test_util.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::nn {
 namespace {
@@ -147,7 +148,7 @@ TEST(Mlp, ForwardMatchesAScalarReference) {
       const MatrixXd X = random_matrix(rng, 4, 9, -2, 2);
       MlpWorkspaceD ws;
       net.forward(X, ws);
-      EXPECT_LT(rel_error(ws.output(), naive_forward(spec, net.parameters(), X)), 1e-13)
+      EXPECT_LT(rel_error(ws.output(), naive_forward(spec, net.parameters(), X)), auvplan::test::tol::kLongChain)
           << to_string(hid) << "/" << to_string(out);
     }
 }
@@ -193,17 +194,17 @@ TEST(Mlp, FloatAgreesWithDoubleOnTheSameParameters) {
     MlpWorkspaceD wd;
     f.forward(X.cast<float>(), wf);
     d.forward(X, wd);
-    EXPECT_LT(normwise_rel_error(wf.output(), wd.output()), 1e-5);
+    EXPECT_LT(normwise_rel_error(wf.output(), wd.output()), auvplan::test::tol::kFloatRelativeLong);
     VectorXf gf = f.zero_gradient();
     VectorXd gd = d.zero_gradient();
     MatrixXf dXf;
     MatrixXd dXd;
     f.backward(R.cast<float>(), wf, &gf, &dXf);
     d.backward(R, wd, &gd, &dXd);
-    EXPECT_LT(normwise_rel_error(gf, gd), 1e-5);
-    EXPECT_LT(normwise_rel_error(dXf, dXd), 1e-5);
+    EXPECT_LT(normwise_rel_error(gf, gd), auvplan::test::tol::kFloatRelativeLong);
+    EXPECT_LT(normwise_rel_error(dXf, dXd), auvplan::test::tol::kFloatRelativeLong);
     for (int l = 0; l < 3; ++l)
-      EXPECT_LT(normwise_rel_error(f.weight_view(gf, l), d.weight_view(gd, l)), 1e-5);
+      EXPECT_LT(normwise_rel_error(f.weight_view(gf, l), d.weight_view(gd, l)), auvplan::test::tol::kFloatRelativeLong);
   }
 }
 
@@ -218,11 +219,11 @@ TEST(Mlp, InferEqualsTheMatchingForwardColumn) {
   VectorXf y(4);
   for (Eigen::Index j = 0; j < X.cols(); ++j) {
     net.infer(X.col(j), y, ws);
-    EXPECT_LT(normwise_rel_error(y, Y.col(j)), 1e-6) << "column " << j;
+    EXPECT_LT(normwise_rel_error(y, Y.col(j)), auvplan::test::tol::kFloatRelative) << "column " << j;
   }
   // infer leaves the forward cache alone.
   EXPECT_EQ(MatrixXf(ws.output()), Y);
-  EXPECT_LT(normwise_rel_error(net.infer(VectorXf(X.col(3))), Y.col(3)), 1e-6);
+  EXPECT_LT(normwise_rel_error(net.infer(VectorXf(X.col(3))), Y.col(3)), auvplan::test::tol::kFloatRelative);
 }
 
 TEST(Mlp, WorkspaceReuseAcrossBatchSizesGivesFreshResults) {
@@ -268,7 +269,8 @@ TEST(Mlp, CastRoundTripIsWithinFloatRounding) {
   const MlpD d(spec_of(5, {9}, 2), 14);
   const MlpD back = d.cast<float>().cast<double>();
   EXPECT_EQ(back.spec(), d.spec());
-  EXPECT_LT(rel_error(back.parameters(), d.parameters()), 1e-7);
+  constexpr double kOneFloatRounding = 1e-7;  // one rounding to float: 2^-24 = 6e-8 relative
+  EXPECT_LT(rel_error(back.parameters(), d.parameters()), kOneFloatRounding);
   EXPECT_GT(rel_error(back.parameters(), d.parameters()), 0.0);
 }
 

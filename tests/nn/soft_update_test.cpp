@@ -24,7 +24,9 @@ TEST(SoftUpdate, EndpointsAreExactAndTheMixIsAffine) {
   target = original;
   soft_update(target, source, 0.25);
   const Eigen::VectorXf expected = 0.25f * source.parameters() + 0.75f * original.parameters();
-  EXPECT_LT((target.parameters() - expected).cwiseAbs().maxCoeff(), 1e-7f);
+  // One float blend of values below 1: about one FLT_EPSILON.
+  constexpr float kBlendRounding = 1e-7f;
+  EXPECT_LT((target.parameters() - expected).cwiseAbs().maxCoeff(), kBlendRounding);
   // Repeated updates converge geometrically: the gap shrinks by (1 - rho) each time.
   const float gap0 = (original.parameters() - source.parameters()).norm();
   for (int i = 0; i < 9; ++i) soft_update(target, source, 0.25);

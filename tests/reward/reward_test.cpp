@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::reward {
 namespace {
@@ -46,7 +47,7 @@ TEST(Reward, SnrTermIsZeroAtAndAboveThreshold) {
   in.snr_max_db = p.snr_threshold_db;
   EXPECT_EQ(comm_term(p, in), 0.0);
   in.snr_max_db = p.snr_threshold_db - 1e-9;
-  EXPECT_NEAR(comm_term(p, in), -std::pow(10.0, -p.snr_threshold_db / 10), 1e-12);
+  EXPECT_NEAR(comm_term(p, in), -std::pow(10.0, -p.snr_threshold_db / 10), test::tol::kDouble);
   // The paper's sign form of (19): (0.5 sign(SNR - th) - 0.5) / 10^(SNR/10).
   Rng rng(3);
   for (int i = 0; i < 1000; ++i) {

@@ -11,6 +11,7 @@
 #include "auvplan/core/rng.hpp"
 #include "rl/ddpg_test_util.hpp"
 #include "support/numeric.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -73,7 +74,9 @@ TEST(DdpgAgent, DeterministicActionIsTheAffineImageOfTheActorAndMatchesThePolicy
     const Eigen::VectorXf u = agent.actor().infer(n);
     for (int i = 0; i < 3; ++i) {
       const double c = 0.5 * (high()[i] + low()[i]), h = 0.5 * (high()[i] - low()[i]);
-      EXPECT_NEAR(a[i], c + h * u[i], 1e-5);
+      // The float action against its double recomputation, actions of order 1.
+      constexpr double kFloatActionTol = 1e-5;
+      EXPECT_NEAR(a[i], c + h * u[i], kFloatActionTol);
       EXPECT_GE(a[i], low()[i]);
       EXPECT_LE(a[i], high()[i]);
     }
@@ -148,7 +151,9 @@ TEST(DdpgAgent, SoftUpdateIsThePolyakAverage) {
   const Eigen::VectorXf c0 = agent.critic().parameters();
   ASSERT_EQ(agent.update(random_batch(kObs, low(), high(), 8, rng)).status, UpdateStatus::ok);
   const Eigen::VectorXf expected = 0.25f * agent.critic().parameters() + 0.75f * c0;
-  EXPECT_LT((agent.critic_target().parameters() - expected).cwiseAbs().maxCoeff(), 1e-7);
+  // One float blend of parameters below 1: about one FLT_EPSILON.
+  constexpr double kBlendRounding = 1e-7;
+  EXPECT_LT((agent.critic_target().parameters() - expected).cwiseAbs().maxCoeff(), kBlendRounding);
 }
 
 TEST(DdpgAgent, TargetsBootstrapOnlyForNonTerminalTransitions) {
@@ -176,7 +181,7 @@ TEST(DdpgAgent, TargetsBootstrapOnlyForNonTerminalTransitions) {
     const double r = batch.reward(0, j);
     const double q2 = agent.critic_target().infer(in.col(j))[0];
     EXPECT_EQ(y_term(0, j), r) << "a terminal transition's target is its reward";
-    EXPECT_NEAR(y_trunc(0, j), r + 0.9 * q2, 1e-12);
+    EXPECT_NEAR(y_trunc(0, j), r + 0.9 * q2, auvplan::test::tol::kDouble);
     EXPECT_GT(std::abs(y_trunc(0, j) - y_term(0, j)), 1e-4);
   }
 }
@@ -226,8 +231,10 @@ TEST(DdpgAgent, CriticGradientMatchesCentralDifferences) {
       w0, 1e-6);
   agent.mutable_critic().set_parameters(w0);
   ASSERT_GT(grad.norm(), 1e-3);
-  EXPECT_LT((grad - fd).norm() / grad.norm(), 1e-6);
-  EXPECT_LT(auvplan::test::rel_error(grad, fd), 1e-7);
+  EXPECT_LT((grad - fd).norm() / grad.norm(), auvplan::test::tol::kFiniteDifference);
+  // Elementwise, relative to max(1, |g|): tighter than the normwise bound above.
+  constexpr double kElementwiseFd = 1e-7;
+  EXPECT_LT(auvplan::test::rel_error(grad, fd), kElementwiseFd);
 }
 
 TEST(DdpgAgent, ActorGradientMatchesCentralDifferences) {
@@ -249,7 +256,7 @@ TEST(DdpgAgent, ActorGradientMatchesCentralDifferences) {
       th0, 1e-6);
   agent.mutable_actor().set_parameters(th0);
   ASSERT_GT(grad.norm(), 1e-4);
-  EXPECT_LT((grad - fd).norm() / grad.norm(), 1e-6);
+  EXPECT_LT((grad - fd).norm() / grad.norm(), auvplan::test::tol::kFiniteDifference);
   // The actor step must not touch the critic.
   const Eigen::VectorXd w0 = agent.critic().parameters();
   agent.actor_loss_and_gradient(batch, &grad);
@@ -267,10 +274,10 @@ TEST(DdpgAgent, FloatAndDoubleAgentsAgreeOnTheFirstUpdate) {
   EXPECT_NEAR(rf.critic_loss, rd.critic_loss, 1e-5 * std::abs(rd.critic_loss) + 1e-7);
   EXPECT_NEAR(rf.actor_loss, rd.actor_loss, 1e-5 * std::abs(rd.actor_loss) + 1e-7);
   EXPECT_LT((f.actor().parameters().cast<double>() - d.actor().parameters()).cwiseAbs().maxCoeff(),
-            1e-5);
+            auvplan::test::tol::kFloatRelativeLong);
   EXPECT_LT(
       (f.critic().parameters().cast<double>() - d.critic().parameters()).cwiseAbs().maxCoeff(),
-      1e-5);
+      auvplan::test::tol::kFloatRelativeLong);
 }
 
 TEST(DdpgAgent, SeededUpdatesAreBitIdentical) {
@@ -394,7 +401,7 @@ TEST(DdpgAgent, TwinCriticTargetsTakeTheSmallerTargetValue) {
     in.head(kObs) = n2.col(j);
     in.tail(3) = agent.actor_target().infer(n2.col(j));
     const double q1 = agent.critic_target().infer(in)[0], q2 = agent.critic2_target().infer(in)[0];
-    EXPECT_NEAR(y(0, j), batch.reward(0, j) + 0.9 * std::min(q1, q2), 1e-12);
+    EXPECT_NEAR(y(0, j), batch.reward(0, j) + 0.9 * std::min(q1, q2), auvplan::test::tol::kDouble);
     first_smaller += q1 < q2 ? 1 : 0;
   }
   // Which one is smaller depends on the draw; the min must hold either way.

@@ -7,6 +7,7 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/obs_normalizer.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -40,8 +41,10 @@ TEST(ObsNormalizer, WelfordMatchesTwoPassStatistics) {
   const Eigen::VectorXd m2 = out.rowwise().mean();
   const Eigen::VectorXd v2 = (out.colwise() - m2).array().square().rowwise().mean();
   for (int i = 0; i < 3; ++i) {
-    EXPECT_NEAR(m2[i], 0.0, 1e-9);
-    EXPECT_NEAR(v2[i], var[i] / (var[i] + 1e-8), 1e-6);  // eps matters for the 1e-4 variance
+    EXPECT_NEAR(m2[i], 0.0, test::tol::kAccumulated);
+    // The sample variance of standardised data through a sqrt of var + eps.
+    constexpr double kStandardisedVarTol = 1e-6;
+    EXPECT_NEAR(v2[i], var[i] / (var[i] + 1e-8), kStandardisedVarTol);  // eps matters for the 1e-4 variance
   }
 }
 
@@ -50,15 +53,15 @@ TEST(ObsNormalizer, ClipsAndStartsAsMeanZeroVarianceOne) {
   Eigen::MatrixXf in(2, 2), out(2, 2);
   in << 0.5f, 100.0f, -7.0f, 2.0f;
   n.normalize(in, out);  // count 0: mean 0, var 1, only the clip acts
-  EXPECT_NEAR(out(0, 0), 0.5f, 1e-6f);
+  EXPECT_NEAR(out(0, 0), 0.5f, test::tol::kFloat);
   EXPECT_EQ(out(0, 1), 3.0f);
   EXPECT_EQ(out(1, 0), -3.0f);
-  EXPECT_NEAR(out(1, 1), 2.0f, 1e-6f);
+  EXPECT_NEAR(out(1, 1), 2.0f, test::tol::kFloat);
   Eigen::VectorXf o(2);
   o << 1.0f, 1.0f;
   n.update(o);  // one sample is not yet statistics
   n.normalize(in, out);
-  EXPECT_NEAR(out(0, 0), 0.5f, 1e-6f);
+  EXPECT_NEAR(out(0, 0), 0.5f, test::tol::kFloat);
 }
 
 TEST(ObsNormalizer, DisabledIsIdentityAndFrozenIgnoresUpdates) {

@@ -11,6 +11,7 @@
 #include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/trainer.hpp"
 #include "rl/ddpg_test_util.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -310,7 +311,7 @@ TEST(Trainer, EvaluationIsDeterministicAndUsesThePolicy) {
   }
   double mean = 0;
   for (const EpisodeResult& e : a.episodes) mean += e.episode_return / 3.0;
-  EXPECT_NEAR(a.mean_return, mean, 1e-9);
+  EXPECT_NEAR(a.mean_return, mean, auvplan::test::tol::kAccumulated);
   EXPECT_LE(a.min_return, a.mean_return);
   EXPECT_GE(a.max_return, a.mean_return);
   // The same episodes by hand with the agent's deterministic action.

@@ -13,6 +13,7 @@
 #include "auvplan/rl/policy_file.hpp"
 #include "auvplan/rl/qlearning_agent.hpp"
 #include "support/files.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -259,7 +260,7 @@ TEST(DiscreteParams, ValidationNamesEveryBadField) {
   EXPECT_TRUE(parse_method("qlearning", m));
   EXPECT_EQ(m, Method::qlearning);
   EXPECT_FALSE(parse_method("sarsa", m));
-  EXPECT_NEAR(epsilon_at({1.0, 0.1, 100}, 50), 0.55, 1e-12);
+  EXPECT_NEAR(epsilon_at({1.0, 0.1, 100}, 50), 0.55, test::tol::kDouble);
   EXPECT_DOUBLE_EQ(epsilon_at({1.0, 0.1, 100}, 500), 0.1);
 }
 

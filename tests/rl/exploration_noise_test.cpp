@@ -12,6 +12,7 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/gaussian_noise.hpp"
 #include "auvplan/rl/ornstein_uhlenbeck_noise.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -116,8 +117,8 @@ TEST(ExplorationNoise, ScheduleGoldenValues) {
   p.decay = 0.9;
   EXPECT_DOUBLE_EQ(scheduled_sigma(p, 0), 0.2);
   EXPECT_DOUBLE_EQ(scheduled_sigma(p, 1), 0.18);
-  EXPECT_NEAR(scheduled_sigma(p, 5), 0.118098, 1e-15);
-  EXPECT_NEAR(scheduled_sigma(p, 13), 0.2 * std::pow(0.9, 13), 1e-15);  // 0.05083, above the floor
+  EXPECT_NEAR(scheduled_sigma(p, 5), 0.118098, test::tol::kRoundoff);
+  EXPECT_NEAR(scheduled_sigma(p, 13), 0.2 * std::pow(0.9, 13), test::tol::kRoundoff);  // 0.05083, above the floor
   EXPECT_EQ(scheduled_sigma(p, 14), 0.05);
   EXPECT_EQ(scheduled_sigma(p, 1 << 20), 0.05);
 
@@ -188,7 +189,7 @@ TEST(OrnsteinUhlenbeckNoise, WithoutDiffusionRevertsGeometricallyToMu) {
   for (int k = 1; k <= 100; ++k) {
     ou.sample(out);
     // x_k - mu = (1 - theta dt)^k (x_0 - mu) = 0.85^k * 1.7
-    ASSERT_NEAR(ou.state()(0) - 0.3, std::pow(0.85, k) * 1.7, 1e-13) << k;
+    ASSERT_NEAR(ou.state()(0) - 0.3, std::pow(0.85, k) * 1.7, test::tol::kLongChain) << k;
   }
 }
 
@@ -203,7 +204,7 @@ TEST(OrnsteinUhlenbeckNoise, StationaryMomentsAreThoseOfTheDiscreteRecursion) {
   p.mu = 0.5;
   OrnsteinUhlenbeckNoise ou(p, Eigen::Vector2d(1.0, 2.0), 2023);
   const double var_discrete = 0.04 / (0.15 * 1.85);
-  EXPECT_NEAR(ou.stationary_variance(), var_discrete, 1e-15);
+  EXPECT_NEAR(ou.stationary_variance(), var_discrete, test::tol::kRoundoff);
   Eigen::VectorXf out(2);
   for (int k = 0; k < 2000; ++k) ou.sample(out);  // burn-in: 0.85^4000 ~ 0
   const int n = 400000;
@@ -219,15 +220,19 @@ TEST(OrnsteinUhlenbeckNoise, StationaryMomentsAreThoseOfTheDiscreteRecursion) {
   // Standard error of the mean of an AR(1): sqrt(var (1 + a) / ((1 - a) n)) = 0.0015.
   EXPECT_NEAR(sa.mean, 0.5, 4 * 0.0015);
   // Variance estimate: relative standard error about sqrt(2 (1 + a^2) / ((1 - a^2) n)) = 0.8%.
-  EXPECT_NEAR(sa.var / var_discrete, 1.0, 0.035);
+  // About 4 relative standard errors of the variance estimate (0.8 %).
+  constexpr double kVarianceTol = 0.035;
+  EXPECT_NEAR(sa.var / var_discrete, 1.0, kVarianceTol);
   EXPECT_GT(std::abs(sa.var / (0.04 / 0.3) - 1.0), 0.04)
       << "should not match the continuous variance";
-  EXPECT_NEAR(sa.lag1, 0.85, 0.01);
+  constexpr double kLagTol = 0.01;  // the lag-1 autocorrelation estimate over 400000 samples
+  EXPECT_NEAR(sa.lag1, 0.85, kLagTol);
   // The scaled output: mean scale * mu, variance scale^2 * var.
   EXPECT_NEAR(sb.mean, 1.0, 4 * 2 * 0.0015);
-  EXPECT_NEAR(sb.var / (4 * var_discrete), 1.0, 0.035);
+  EXPECT_NEAR(sb.var / (4 * var_discrete), 1.0, kVarianceTol);
   // Dimensions are independent processes.
-  EXPECT_NEAR(cross / n / var_discrete, 0.0, 0.03);
+  constexpr double kCrossTol = 0.03;  // the cross-correlation of two independent AR(1) series
+  EXPECT_NEAR(cross / n / var_discrete, 0.0, kCrossTol);
 }
 
 TEST(OrnsteinUhlenbeckNoise, ResetRestartsAtMuWithScheduledSigmaAndKeepsTheStream) {
@@ -286,8 +291,11 @@ TEST(GaussianNoise, MomentsFirstDrawAndIndependence) {
   }
   const SeriesStats s = stats(x);
   EXPECT_NEAR(s.mean, 0.0, 4 * 0.2 / std::sqrt(200000.0));
-  EXPECT_NEAR(s.var / 0.04, 1.0, 0.02);
-  EXPECT_NEAR(s.lag1, 0.0, 0.01);
+  // About 6 relative standard errors (sqrt(2 / 200000) = 0.3 %).
+  constexpr double kVarianceTol = 0.02;
+  EXPECT_NEAR(s.var / 0.04, 1.0, kVarianceTol);
+  constexpr double kLagTol = 0.01;  // about 4 standard errors of a white-noise lag-1 estimate
+  EXPECT_NEAR(s.lag1, 0.0, kLagTol);
   g.reset(7);
   EXPECT_EQ(g.sigma(), 0.1);
 }

@@ -9,6 +9,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::rl {
 namespace {
@@ -35,13 +36,13 @@ TEST(PendulumParams, DefaultsAreGymsAndBadFieldsAreNamed) {
 
 TEST(Pendulum, AngleNormalizeIsGymsFloorModulo) {
   EXPECT_EQ(angle_normalize(0.0), 0.0);
-  EXPECT_NEAR(angle_normalize(kPi / 2), kPi / 2, 1e-15);
-  EXPECT_NEAR(angle_normalize(-kPi / 2), -kPi / 2, 1e-15);
-  EXPECT_NEAR(angle_normalize(3 * kPi / 2), -kPi / 2, 1e-15);
+  EXPECT_NEAR(angle_normalize(kPi / 2), kPi / 2, test::tol::kRoundoff);
+  EXPECT_NEAR(angle_normalize(-kPi / 2), -kPi / 2, test::tol::kRoundoff);
+  EXPECT_NEAR(angle_normalize(3 * kPi / 2), -kPi / 2, test::tol::kRoundoff);
   // Half-open at the top of the range: pi maps to -pi (numpy gives the same).
   EXPECT_EQ(angle_normalize(kPi), -kPi);
   EXPECT_EQ(angle_normalize(-kPi), -kPi);
-  EXPECT_NEAR(angle_normalize(5.0), 5.0 - 2 * kPi, 1e-15);
+  EXPECT_NEAR(angle_normalize(5.0), 5.0 - 2 * kPi, test::tol::kRoundoff);
   Rng rng(6);
   for (int i = 0; i < 10000; ++i) {
     const double x = rng.uniform(-60, 60);
@@ -49,9 +50,9 @@ TEST(Pendulum, AngleNormalizeIsGymsFloorModulo) {
     ASSERT_GE(r, -kPi);
     ASSERT_LT(r, kPi);
     const double turns = (x - r) / (2 * kPi);
-    ASSERT_NEAR(turns, std::round(turns), 1e-12);
+    ASSERT_NEAR(turns, std::round(turns), test::tol::kDouble);
     // The reward only uses r^2, where Gym's convention and wrap_angle's agree.
-    ASSERT_NEAR(r * r, wrap_angle(x) * wrap_angle(x), 1e-12);
+    ASSERT_NEAR(r * r, wrap_angle(x) * wrap_angle(x), test::tol::kDouble);
   }
 }
 
@@ -79,9 +80,9 @@ TEST(Pendulum, GoldenStepsDerivedByHand) {
   //           = [-0.044984814, 0.998987671, 0.9]
   env.set_state(kPi / 2, 0.0, obs);
   StepOutcome o = env.step(act(1.0f), obs);
-  EXPECT_NEAR(o.reward, -2.4684011002723394, 1e-14);
-  EXPECT_NEAR(env.theta_dot(), 0.9, 1e-15);
-  EXPECT_NEAR(env.theta(), 1.6157963267948965, 1e-15);
+  EXPECT_NEAR(o.reward, -2.4684011002723394, test::tol::kShortChain);
+  EXPECT_NEAR(env.theta_dot(), 0.9, test::tol::kRoundoff);
+  EXPECT_NEAR(env.theta(), 1.6157963267948965, test::tol::kRoundoff);
   EXPECT_EQ(obs(0), static_cast<float>(-0.0449848140376601));
   EXPECT_EQ(obs(1), static_cast<float>(0.9989876708478425));
   EXPECT_EQ(obs(2), 0.9f);
@@ -96,18 +97,18 @@ TEST(Pendulum, GoldenStepsDerivedByHand) {
   //   thdot'  = 0.9 + 0.05 (15 cos 0.045 - 6) = 0.6 + 0.75 cos 0.045 = 1.3492407531358817
   //   theta'  = 1.6157963267948965 + 0.05 * 1.3492407531358817 = 1.6832583644516905
   o = env.step(act(-5.0f), obs);
-  EXPECT_NEAR(o.reward, -2.69579776968388, 1e-14);
-  EXPECT_NEAR(env.theta_dot(), 1.3492407531358817, 1e-14);
-  EXPECT_NEAR(env.theta(), 1.6832583644516905, 1e-14);
+  EXPECT_NEAR(o.reward, -2.69579776968388, test::tol::kShortChain);
+  EXPECT_NEAR(env.theta_dot(), 1.3492407531358817, test::tol::kShortChain);
+  EXPECT_NEAR(env.theta(), 1.6832583644516905, test::tol::kShortChain);
 
   // Speed clip: theta = pi/2, theta_dot = 7.9, u = 2:
   //   reward  = -(2.4674011002723395 + 0.1 * 62.41 + 0.004) = -8.71240110027234
   //   thdot'  = 7.9 + (15 + 6) * 0.05 = 8.95 -> clipped to 8; theta' = pi/2 + 8 * 0.05 = pi/2 + 0.4
   env.set_state(kPi / 2, 7.9, obs);
   o = env.step(act(2.0f), obs);
-  EXPECT_NEAR(o.reward, -8.71240110027234, 1e-14);
+  EXPECT_NEAR(o.reward, -8.71240110027234, test::tol::kShortChain);
   EXPECT_EQ(env.theta_dot(), 8.0);
-  EXPECT_NEAR(env.theta(), kPi / 2 + 0.4, 1e-15);
+  EXPECT_NEAR(env.theta(), kPi / 2 + 0.4, test::tol::kRoundoff);
 
   // Unwrapped angle: theta = 5 (normalised 5 - 2 pi = -1.2831853071795862),
   // theta_dot = -3, u = 0.5:
@@ -117,14 +118,14 @@ TEST(Pendulum, GoldenStepsDerivedByHand) {
   //   theta'  = 5 + 0.05 * -3.644193205997354 = 4.8177903397001325 (kept unwrapped, as in Gym)
   env.set_state(5.0, -3.0, obs);
   o = env.step(act(0.5f), obs);
-  EXPECT_NEAR(o.reward, -2.546814532561569, 1e-14);
-  EXPECT_NEAR(env.theta_dot(), -3.644193205997354, 1e-14);
-  EXPECT_NEAR(env.theta(), 4.8177903397001325, 1e-14);
+  EXPECT_NEAR(o.reward, -2.546814532561569, test::tol::kShortChain);
+  EXPECT_NEAR(env.theta_dot(), -3.644193205997354, test::tol::kShortChain);
+  EXPECT_NEAR(env.theta(), 4.8177903397001325, test::tol::kShortChain);
 }
 
 TEST(Pendulum, RewardStaysWithinItsBoundsAndTheMinimumIsReached) {
   const double lowest = -(kPi * kPi + 0.1 * 64 + 0.001 * 4);  // -16.2736044
-  EXPECT_NEAR(lowest, -16.27360440108936, 1e-13);
+  EXPECT_NEAR(lowest, -16.27360440108936, test::tol::kLongChain);
   Pendulum env;
   Eigen::VectorXf obs(3);
   Rng rng(17);
@@ -141,7 +142,7 @@ TEST(Pendulum, RewardStaysWithinItsBoundsAndTheMinimumIsReached) {
   }
   // Hanging down at full speed with full torque is the worst step.
   env.set_state(kPi, 8.0, obs);
-  EXPECT_NEAR(env.step(act(2.0f), obs).reward, lowest, 1e-13);
+  EXPECT_NEAR(env.step(act(2.0f), obs).reward, lowest, test::tol::kLongChain);
   // Upright at rest with no torque pays nothing.
   env.set_state(0.0, 0.0, obs);
   EXPECT_EQ(env.step(act(0.0f), obs).reward, -0.0);
@@ -203,8 +204,10 @@ TEST(Pendulum, ResetIsDeterministicForASeedAndCoversGymsRanges) {
     ASSERT_EQ(oa(2), static_cast<float>(a.theta_dot()));
   }
   EXPECT_NEAR(m_th / n, 0.0, 4 * kPi / std::sqrt(3.0 * n));
-  EXPECT_NEAR(v_th / n / (kPi * kPi / 3), 1.0, 0.03);
-  EXPECT_NEAR(v_dot / n * 3, 1.0, 0.03);
+  // The relative standard error of a uniform variance estimate, several times over.
+  constexpr double kVarianceTol = 0.03;
+  EXPECT_NEAR(v_th / n / (kPi * kPi / 3), 1.0, kVarianceTol);
+  EXPECT_NEAR(v_dot / n * 3, 1.0, kVarianceTol);
   EXPECT_GE(lo, -kPi);
   EXPECT_LT(hi, kPi);
   EXPECT_LT(lo, -3.1);

@@ -110,8 +110,10 @@ TEST(RunEpisode, ScriptedSwingUpSolvesPendulum) {
     EXPECT_EQ(r.length, 200);
     sum += r.episode_return;
     // Every episode ends balanced at the top.
-    EXPECT_LT(std::abs(angle_normalize(env.theta())), 0.01) << "seed " << seed;
-    EXPECT_LT(std::abs(env.theta_dot()), 0.01) << "seed " << seed;
+    // What "balanced at the top" means here: within 0.01 rad and 0.01 rad/s.
+    constexpr double kBalanced = 0.01;
+    EXPECT_LT(std::abs(angle_normalize(env.theta())), kBalanced) << "seed " << seed;
+    EXPECT_LT(std::abs(env.theta_dot()), kBalanced) << "seed " << seed;
   }
   const double mean = sum / 10;
   EXPECT_GT(mean, -400.0);
@@ -126,7 +128,8 @@ TEST(RunEpisode, ScriptedSwingUpSolvesPendulum) {
     swing_up(obs, a);
     ret += env.step(a, obs).reward;
   }
-  EXPECT_LT(std::abs(angle_normalize(env.theta())), 0.01);
+  constexpr double kBalanced = 0.01;  // what "balanced at the top" means here: within 0.01 rad
+  EXPECT_LT(std::abs(angle_normalize(env.theta())), kBalanced);
   EXPECT_GT(ret, -600.0);
 }
 

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::thrusters::detail {
 namespace {
@@ -63,7 +64,7 @@ TEST(BoxQp, MatchesBruteForceOnRandomProblems) {
     const BoxQpResult r = solve_box_qp(g, c, lo, hi, x, 100);
     ASSERT_TRUE(r.converged) << "trial " << trial;
     const Vec6 ref = brute_force(g, c, lo, hi);
-    EXPECT_LT((x - ref).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
+    EXPECT_LT((x - ref).cwiseAbs().maxCoeff(), test::tol::kAccumulated) << "trial " << trial;
     EXPECT_TRUE(((x - lo).array() >= 0).all() && ((hi - x).array() >= 0).all());
     for (int i = 0; i < 6; ++i) {
       const BoundState state = r.bound[static_cast<std::size_t>(i)];
@@ -85,7 +86,7 @@ TEST(BoxQp, InteriorOptimumInOneIteration) {
   const BoxQpResult r = solve_box_qp(g, c, Vec6::Constant(-1), Vec6::Constant(1), x, 100);
   EXPECT_TRUE(r.converged);
   EXPECT_EQ(r.iterations, 1);
-  EXPECT_LT((x - Vec6::Constant(0.5)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((x - Vec6::Constant(0.5)).cwiseAbs().maxCoeff(), test::tol::kRoundoff);
 }
 
 TEST(BoxQp, WarmStartOutsideBoxIsClippedAndReleasedWhenWrong) {
@@ -98,7 +99,7 @@ TEST(BoxQp, WarmStartOutsideBoxIsClippedAndReleasedWhenWrong) {
   const BoxQpResult r = solve_box_qp(g, c, lo, hi, x, 100);
   EXPECT_TRUE(r.converged);
   const Vec6 expected(1, -1, 0.1, -0.075, 1, 0);
-  EXPECT_LT((x - expected).cwiseAbs().maxCoeff(), 1e-15) << x.transpose();
+  EXPECT_LT((x - expected).cwiseAbs().maxCoeff(), test::tol::kRoundoff) << x.transpose();
 }
 
 TEST(BoxQp, IterationCapIsReported) {

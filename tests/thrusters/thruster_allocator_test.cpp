@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::thrusters {
 namespace {
@@ -61,12 +62,12 @@ TEST(ThrusterAllocator, ForwardMapRoundTrip) {
     Vec6 f;
     for (int i = 0; i < 6; ++i) f(i) = rng.uniform(-20.0, 25.0);
     const Vec4 tau = fixed.wrench(f);
-    EXPECT_LT((tau - allocation_matrix(ThrusterLayout{}) * f).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((tau - allocation_matrix(ThrusterLayout{}) * f).cwiseAbs().maxCoeff(), test::tol::kLongChain);
     const AllocationResult r = alloc.allocate(tau);
     EXPECT_EQ(r.status, AllocationStatus::unconstrained);
     EXPECT_TRUE(r.exact);
     EXPECT_LT((r.tau_achieved - tau).norm(), 2.0 * alloc.damping_bias_bound() * tau.norm() + 1e-12);
-    EXPECT_LT((alloc.wrench(r.thrust) - r.tau_achieved).norm(), 1e-13);
+    EXPECT_LT((alloc.wrench(r.thrust) - r.tau_achieved).norm(), test::tol::kLongChain);
     EXPECT_EQ(r.iterations, 0);
   }
 }
@@ -81,14 +82,14 @@ TEST(ThrusterAllocator, UnconstrainedEqualsWeightedDampedPseudoInverse) {
   const Eigen::MatrixXd w = layout.weights.asDiagonal();
   const Eigen::MatrixXd lhs = h.transpose() * w * h + 0.05 * Eigen::MatrixXd::Identity(6, 6);
   const Eigen::MatrixXd a = lhs.ldlt().solve(h.transpose() * w);
-  EXPECT_LT((alloc.damped_pseudo_inverse() - a).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((alloc.damped_pseudo_inverse() - a).cwiseAbs().maxCoeff(), test::tol::kDouble);
   Rng rng(2);
   for (int trial = 0; trial < 200; ++trial) {
     const Vec4 tau = random_tau(rng, 15.0);
     const AllocationResult r = alloc.allocate(tau);
     ASSERT_EQ(r.status, AllocationStatus::unconstrained);
     const Vec6 expected = a * tau;
-    EXPECT_LT((r.thrust - expected).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((r.thrust - expected).cwiseAbs().maxCoeff(), test::tol::kDouble);
     EXPECT_NEAR(r.objective, objective(layout, r.thrust, tau), 1e-12 * (1 + r.objective));
     EXPECT_TRUE(r.exact);             // within the bias bound beta
     EXPECT_GT(r.wrench_error, 1e-6);  // the bias is real at lambda = 0.05
@@ -113,7 +114,7 @@ TEST(ThrusterAllocator, VanishingDampingGivesMoorePenrosePseudoInverse) {
       const AllocationResult r = alloc.allocate(tau);
       ASSERT_EQ(r.status, AllocationStatus::unconstrained);
       const Vec6 expected = pinv * tau;
-      EXPECT_LT((r.thrust - expected).cwiseAbs().maxCoeff(), 1e-9);
+      EXPECT_LT((r.thrust - expected).cwiseAbs().maxCoeff(), test::tol::kAccumulated);
       // Now "exact" means equal within 1e-9 relative.
       EXPECT_TRUE(r.exact);
       EXPECT_LT(r.wrench_error, 1e-9 * std::max(1.0, tau.cwiseAbs().maxCoeff()));
@@ -124,11 +125,11 @@ TEST(ThrusterAllocator, VanishingDampingGivesMoorePenrosePseudoInverse) {
 TEST(ThrusterAllocator, DefaultDampingBiasIsTinyAndBounded) {
   ThrusterAllocator alloc(ThrusterLayout{});
   // sigma_min^2(H) = 2 (H H^T = diag(2, 2, 2, 8)), so beta = 1e-4 / (2 + 1e-4).
-  EXPECT_NEAR(alloc.damping_bias_bound(), 1e-4 / (2.0 + 1e-4), 1e-15);
+  EXPECT_NEAR(alloc.damping_bias_bound(), 1e-4 / (2.0 + 1e-4), test::tol::kRoundoff);
   const Vec4 tau(30.0, 0.0, 0.0, 0.0);
   const AllocationResult r = alloc.allocate(tau);
   // Surge row has squared norm 2, so exactly tau_u * 2 / (2 + lambda) is produced.
-  EXPECT_NEAR(r.tau_achieved(0), 30.0 * 2.0 / (2.0 + 1e-4), 1e-12);
+  EXPECT_NEAR(r.tau_achieved(0), 30.0 * 2.0 / (2.0 + 1e-4), test::tol::kDouble);
   EXPECT_TRUE(r.exact);
 }
 
@@ -196,14 +197,14 @@ TEST(ThrusterAllocator, UnreachableHeaveGetsNearestReachableWrench) {
     EXPECT_EQ(r.status, AllocationStatus::constrained);
     EXPECT_EQ(r.thrust(4), 50.0);
     EXPECT_EQ(r.thrust(5), 50.0);
-    EXPECT_LT(r.thrust.head<4>().cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(r.thrust.head<4>().cwiseAbs().maxCoeff(), test::tol::kDouble);
     EXPECT_EQ(r.tau_achieved(2), 100.0);
     EXPECT_LT(
         std::abs(r.tau_achieved(0)) + std::abs(r.tau_achieved(1)) + std::abs(r.tau_achieved(3)),
-        1e-12);
+        test::tol::kDouble);
     EXPECT_EQ(r.saturated, (std::array<bool, 6>{false, false, false, false, true, true}));
     EXPECT_FALSE(r.exact);
-    EXPECT_NEAR(r.wrench_error, 900.0, 1e-9);
+    EXPECT_NEAR(r.wrench_error, 900.0, test::tol::kAccumulated);
   }
   {
     // Heave saturates; surge, sway and yaw are unaffected (H is block diagonal) and come
@@ -212,8 +213,8 @@ TEST(ThrusterAllocator, UnreachableHeaveGetsNearestReachableWrench) {
     const AllocationResult r = alloc.allocate(tau);
     const AllocationResult alone = alloc.allocate(Vec4(30, -20, 0, 5));
     EXPECT_EQ(r.tau_achieved(2), 100.0);
-    for (int i : {0, 1, 3}) EXPECT_NEAR(r.tau_achieved(i), alone.tau_achieved(i), 1e-9) << i;
-    EXPECT_NEAR(r.wrench_error, 900.0, 1e-9);
+    for (int i : {0, 1, 3}) EXPECT_NEAR(r.tau_achieved(i), alone.tau_achieved(i), test::tol::kAccumulated) << i;
+    EXPECT_NEAR(r.wrench_error, 900.0, test::tol::kAccumulated);
     EXPECT_TRUE(satisfies_kkt(layout, r.thrust, tau));
   }
 }
@@ -262,7 +263,9 @@ TEST(ThrusterAllocator, NloptAndActiveSetAgree) {
       const AllocationResult a = active.allocate(tau);
       const AllocationResult b = nlopt.allocate(tau);
       ASSERT_EQ(a.status, b.status) << to_string(b.status) << " trial " << trial;
-      EXPECT_LT((a.thrust - b.thrust).cwiseAbs().maxCoeff(), 1e-6) << "trial " << trial;
+      // NLopt stops at its own relative tolerance, not at the exact optimum
+      constexpr double kNloptTol = 1e-6;
+      EXPECT_LT((a.thrust - b.thrust).cwiseAbs().maxCoeff(), kNloptTol) << "trial " << trial;
       EXPECT_EQ(a.saturated, b.saturated) << "trial " << trial;
       // The exact solver is never beaten.
       EXPECT_LE(a.objective, b.objective * (1 + 1e-12)) << "trial " << trial;

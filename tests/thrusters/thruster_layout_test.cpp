@@ -11,6 +11,7 @@
 #include <string>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::thrusters {
 namespace {
@@ -38,11 +39,11 @@ TEST(AllocationMatrix, GoldenForDefaultLayout) {
       0, 0, 0, 0, 1, 1,              //
       -q, -q, q, q, 0, 0;
   const Mat46 h = allocation_matrix(ThrusterLayout{});
-  EXPECT_LT(max_abs_diff(h, expected), 1e-15) << h;
+  EXPECT_LT(max_abs_diff(h, expected), test::tol::kRoundoff) << h;
   // Its rows are orthogonal with squared norms 2, 2, 2, 8.
   Mat4 hht_expected = Mat4::Zero();
   hht_expected.diagonal() << 2, 2, 2, 8;
-  EXPECT_LT((h * h.transpose() - hht_expected).cwiseAbs().maxCoeff(), 1e-14);
+  EXPECT_LT((h * h.transpose() - hht_expected).cwiseAbs().maxCoeff(), test::tol::kShortChain);
 }
 
 TEST(AllocationMatrix, GoldenForMixedAngles) {
@@ -58,7 +59,7 @@ TEST(AllocationMatrix, GoldenForMixedAngles) {
       0, -1, 0.5, s3 / 2, 0, 0,            //
       0, 0, 0, 0, 1, 1,                    //
       -1, -1, 0.5 + s3 / 2, 0.5 - s3 / 2, 0, 0;
-  EXPECT_LT(max_abs_diff(h, expected), 1e-15) << h;
+  EXPECT_LT(max_abs_diff(h, expected), test::tol::kRoundoff) << h;
 }
 
 TEST(AllocationMatrix, YawRowIsMomentOfUnitLeverArms) {
@@ -71,8 +72,8 @@ TEST(AllocationMatrix, YawRowIsMomentOfUnitLeverArms) {
     for (int i = 0; i < 4; ++i) layout.alpha(i) = rng.uniform(-kPi, kPi);
     const Mat46 h = allocation_matrix(layout);
     for (int i = 0; i < 4; ++i) {
-      EXPECT_NEAR(h(3, i), px[i] * h(1, i) - py[i] * h(0, i), 1e-14);
-      EXPECT_NEAR(std::hypot(h(0, i), h(1, i)), 1.0, 1e-15);  // unit thrust direction
+      EXPECT_NEAR(h(3, i), px[i] * h(1, i) - py[i] * h(0, i), test::tol::kShortChain);
+      EXPECT_NEAR(std::hypot(h(0, i), h(1, i)), 1.0, test::tol::kRoundoff);  // unit thrust direction
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "auvplan/core/rng.hpp"
 #include "vision/opencv_projection.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -98,10 +99,10 @@ TEST(CameraIntrinsics, MonotoneRadiusIsTheFirstTurningPointOfTheRadialMap) {
   CameraIntrinsics k;
   EXPECT_TRUE(std::isinf(monotone_radius_sq(k)));
   k.k1 = -0.2;
-  EXPECT_NEAR(monotone_radius_sq(k), 1.0 / 0.6, 1e-15);
+  EXPECT_NEAR(monotone_radius_sq(k), 1.0 / 0.6, test::tol::kRoundoff);
   k.k2 = -0.05;  // 1 - 0.6 s - 0.25 s^2 = 0
   const double s = monotone_radius_sq(k);
-  EXPECT_NEAR(1.0 + 3.0 * k.k1 * s + 5.0 * k.k2 * s * s, 0.0, 1e-14);
+  EXPECT_NEAR(1.0 + 3.0 * k.k1 * s + 5.0 * k.k2 * s * s, 0.0, test::tol::kShortChain);
   EXPECT_GT(s, 0.0);
   EXPECT_LT(s, 1.0 / 0.6);
   k.k1 = 0.1;
@@ -109,7 +110,7 @@ TEST(CameraIntrinsics, MonotoneRadiusIsTheFirstTurningPointOfTheRadialMap) {
   EXPECT_TRUE(std::isinf(monotone_radius_sq(k)));
   k.k1 = -0.5;
   k.k2 = 0.1;  // 1 - 1.5 s + 0.5 s^2 = 0 at s = 1 and s = 2: the first one
-  EXPECT_NEAR(monotone_radius_sq(k), 1.0, 1e-14);
+  EXPECT_NEAR(monotone_radius_sq(k), 1.0, test::tol::kShortChain);
 }
 
 }  // namespace

@@ -21,9 +21,10 @@ TEST(ParallaxBoundsSlow, EveryPixelGridMatchesExactBounds) {
       const PairBounds exact = exact_bounds(p.intrinsics, pair, b, p.max_visible_distance, mode);
       const test::PairExtremes brute = test::brute_force_extremes(rig, pair, 641, 481, 12);
       EXPECT_GE(brute.p_min, exact.p_min - 1e-12);
-      EXPECT_LT(brute.p_min - exact.p_min, 1e-7);
+      constexpr double kGridTol = 1e-7;  // the brute-force grid cannot hit the extremum exactly
+      EXPECT_LT(brute.p_min - exact.p_min, kGridTol);
       EXPECT_LE(brute.p_max, exact.p_max + 1e-12);
-      EXPECT_LT(exact.p_max - brute.p_max, 1e-7);
+      EXPECT_LT(exact.p_max - brute.p_max, kGridTol);
     }
   }
 }

@@ -8,6 +8,7 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/vision/parallax.hpp"
 #include "vision/bounds_brute_force.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -42,9 +43,10 @@ TEST(ParallaxBounds, ExactBoundsAreTheBruteForceExtremes) {
         const test::PairExtremes brute = test::brute_force_extremes(rig, pair, 41, 31, 10);
         ASSERT_GT(brute.visible, 1000);
         EXPECT_GE(brute.p_min, exact.p_min - 1e-12);
-        EXPECT_LT(brute.p_min - exact.p_min, 1e-7);
+        constexpr double kGridTol = 1e-7;  // the brute-force grid cannot hit the extremum exactly
+        EXPECT_LT(brute.p_min - exact.p_min, kGridTol);
         EXPECT_LE(brute.p_max, exact.p_max + 1e-12);
-        EXPECT_LT(exact.p_max - brute.p_max, 1e-7);
+        EXPECT_LT(exact.p_max - brute.p_max, kGridTol);
       }
     }
   }
@@ -59,8 +61,9 @@ TEST(ParallaxBounds, PaperBoundsHoldOnThePairPlaneWithUpsilonAsDepth) {
     const PairBounds paper = paper_bounds(p.intrinsics, pair, baseline(p, pair), 5.0);
     const test::PairExtremes plane =
         test::brute_force_extremes(rig, pair, 81, 81, 12, /*plane_only=*/true);
-    EXPECT_NEAR(plane.p_min, paper.p_min, 1e-7);
-    EXPECT_NEAR(plane.p_max, paper.p_max, 1e-7);
+    constexpr double kGridTol = 1e-7;  // the brute-force grid cannot hit the extremum exactly
+    EXPECT_NEAR(plane.p_min, paper.p_min, kGridTol);
+    EXPECT_NEAR(plane.p_max, paper.p_max, kGridTol);
   }
 }
 
@@ -74,11 +77,11 @@ TEST(ParallaxBounds, PaperVersusExactNumbers) {
       exact_bounds(k, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range);
   const PairBounds depth =
       exact_bounds(k, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::depth);
-  EXPECT_NEAR(paper.p_min, 2.011982834703188, 1e-12);
-  EXPECT_NEAR(range.p_min, 2.011982834703188, 1e-12);  // centred principal point: same
-  EXPECT_NEAR(paper.p_max, 3.0976169280893133, 1e-12);
-  EXPECT_NEAR(range.p_max, 3.090112678032519, 1e-12);   // paper too loose by 7.5e-3 rad
-  EXPECT_NEAR(depth.p_max, 3.0998198051468564, 1e-12);  // paper too tight by 2.2e-3 rad (corners)
+  EXPECT_NEAR(paper.p_min, 2.011982834703188, test::tol::kDouble);
+  EXPECT_NEAR(range.p_min, 2.011982834703188, test::tol::kDouble);  // centred principal point: same
+  EXPECT_NEAR(paper.p_max, 3.0976169280893133, test::tol::kDouble);
+  EXPECT_NEAR(range.p_max, 3.090112678032519, test::tol::kDouble);   // paper too loose by 7.5e-3 rad
+  EXPECT_NEAR(depth.p_max, 3.0998198051468564, test::tol::kDouble);  // paper too tight by 2.2e-3 rad (corners)
   // Off-centre principal point (cx = 250): the paper's P_min is 0.198 rad too
   // high, so it zeroes the largest parallaxes (those above 52.7 deg); its P_max
   // (range reading) is 9.8e-4 rad too low.
@@ -87,10 +90,10 @@ TEST(ParallaxBounds, PaperVersusExactNumbers) {
   const PairBounds paper_off = paper_bounds(off, StereoPair::horizontal, 0.3, 5.0);
   const PairBounds range_off =
       exact_bounds(off, StereoPair::horizontal, 0.3, 5.0, VisibleDistance::range);
-  EXPECT_NEAR(paper_off.p_min, 2.2222339018662476, 1e-12);
-  EXPECT_NEAR(range_off.p_min, 2.024306521467321, 1e-12);
-  EXPECT_NEAR(paper_off.p_max, 3.0922650607794986, 1e-12);
-  EXPECT_NEAR(range_off.p_max, 3.0932420020375417, 1e-12);
+  EXPECT_NEAR(paper_off.p_min, 2.2222339018662476, test::tol::kDouble);
+  EXPECT_NEAR(range_off.p_min, 2.024306521467321, test::tol::kDouble);
+  EXPECT_NEAR(paper_off.p_max, 3.0922650607794986, test::tol::kDouble);
+  EXPECT_NEAR(range_off.p_max, 3.0932420020375417, test::tol::kDouble);
 }
 
 TEST(ParallaxBounds, PaperWindowZeroesVisiblePointsWhenThePrincipalPointIsOffCentre) {
@@ -141,7 +144,7 @@ TEST(ParallaxBounds, NearLimitIsTheApexOfTheCommonView) {
   // Just beyond the apex a point is seen by both cameras, just before it is not.
   const CameraIntrinsics k;
   const double z = common_fov_near_limit(k, StereoPair::horizontal, 0.3, VisibleDistance::depth);
-  EXPECT_NEAR(z, 505.0 * 0.3 / 640.0, 1e-15);
+  EXPECT_NEAR(z, 505.0 * 0.3 / 640.0, test::tol::kRoundoff);
   const StereoRig rig;
   const Vec3 m(0.23, 0.0, 0.0);
   EXPECT_TRUE(point_parallax(rig, Vec4::Zero(), m + Vec3(1.001 * z, 0, 0)).visible_h);

@@ -11,6 +11,7 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/vision/sonar.hpp"
 #include "vision/surface_points.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -56,10 +57,13 @@ TEST(ParallaxAngles, PaperExperimentGolden) {
   // would give theta_A = 85.31 deg < 90, so the paper used the signed form.
   const CameraIntrinsics k;
   const PairAngles a = horizontal_angles(k, Vec2(278, 158), Vec2(183, 205));
-  EXPECT_NEAR(rad_to_deg(a.first), 94.7, 0.06);
-  EXPECT_NEAR(rad_to_deg(a.second), 74.9, 0.06);
-  EXPECT_NEAR(rad_to_deg(kPi - a.first - a.second), 10.4, 0.06);
-  EXPECT_NEAR(rad_to_deg(std::atan(std::hypot(505.0, 82.0) / 42.0)), 85.31, 0.01);
+  // The paper prints one decimal; our 94.69, 74.86, 10.45 are within 0.06.
+  constexpr double kPaperRounding = 0.06;
+  EXPECT_NEAR(rad_to_deg(a.first), 94.7, kPaperRounding);
+  EXPECT_NEAR(rad_to_deg(a.second), 74.9, kPaperRounding);
+  EXPECT_NEAR(rad_to_deg(kPi - a.first - a.second), 10.4, kPaperRounding);
+  constexpr double kQuoted2Decimals = 0.01;  // 85.31 is quoted to two decimals
+  EXPECT_NEAR(rad_to_deg(std::atan(std::hypot(505.0, 82.0) / 42.0)), 85.31, kQuoted2Decimals);
 }
 
 TEST(ParallaxAngles, SignedAnglesAgreeWithEq13BetweenTheAxesOnly) {
@@ -68,17 +72,17 @@ TEST(ParallaxAngles, SignedAnglesAgreeWithEq13BetweenTheAxesOnly) {
   // Between the optical axes (dx_A > 0, dx_B < 0): both below pi/2 and equal to
   // arctan(f_ij / |d|) of (11)-(14).
   const PairAngles in = horizontal_angles(k, Vec2(350, 200), Vec2(300, 200));
-  EXPECT_NEAR(in.first, std::atan(std::hypot(f, 40.0) / 30.0), 1e-14);
-  EXPECT_NEAR(in.second, std::atan(std::hypot(f, 40.0) / 20.0), 1e-14);
+  EXPECT_NEAR(in.first, std::atan(std::hypot(f, 40.0) / 30.0), test::tol::kShortChain);
+  EXPECT_NEAR(in.second, std::atan(std::hypot(f, 40.0) / 20.0), test::tol::kShortChain);
   // Left of both axes: theta_A exceeds pi/2 (eq. (13) would fold it back).
   const PairAngles out = horizontal_angles(k, Vec2(300, 200), Vec2(250, 200));
-  EXPECT_NEAR(out.first, kPi - std::atan(std::hypot(f, 40.0) / 20.0), 1e-14);
+  EXPECT_NEAR(out.first, kPi - std::atan(std::hypot(f, 40.0) / 20.0), test::tol::kShortChain);
   // On the principal column, eq. (13)'s "else pi/2".
-  EXPECT_NEAR(horizontal_angles(k, Vec2(320, 100), Vec2(300, 100)).first, 0.5 * kPi, 1e-15);
+  EXPECT_NEAR(horizontal_angles(k, Vec2(320, 100), Vec2(300, 100)).first, 0.5 * kPi, test::tol::kRoundoff);
   // Vertical pair: C above D, baseline C -> D is +v (down).
   const PairAngles v = vertical_angles(k, Vec2(330, 260), Vec2(330, 230));
-  EXPECT_NEAR(v.first, std::atan(std::hypot(f, 10.0) / 20.0), 1e-14);
-  EXPECT_NEAR(v.second, std::atan(std::hypot(f, 10.0) / 10.0), 1e-14);
+  EXPECT_NEAR(v.first, std::atan(std::hypot(f, 10.0) / 20.0), test::tol::kShortChain);
+  EXPECT_NEAR(v.second, std::atan(std::hypot(f, 10.0) / 10.0), test::tol::kShortChain);
 }
 
 TEST(ParallaxAngles, WindowOfEq17) {
@@ -118,14 +122,14 @@ TEST(PointParallax, EqualsTheVergenceAngleFromGeometry) {
         EXPECT_NEAR(
             pp.theta_h,
             vergence(p, camera_world(rig, eta, Camera::a), camera_world(rig, eta, Camera::b)),
-            1e-9);
+            test::tol::kAccumulated);
       }
       if (pp.visible_v) {
         ++n_v;
         EXPECT_NEAR(
             pp.theta_v,
             vergence(p, camera_world(rig, eta, Camera::c), camera_world(rig, eta, Camera::d)),
-            1e-9);
+            test::tol::kAccumulated);
       }
     }
     EXPECT_GT(n_h, 1000);
@@ -146,12 +150,14 @@ TEST(PointParallax, FallsWithDistanceAndTendsToBaselineOverRange) {
     const PointParallax pp = point_parallax(rig, eta, from_rig(rig, eta, Vec3(z, 0.0, 0.0)));
     ASSERT_TRUE(pp.visible_h);
     EXPECT_LT(pp.theta_h, last);
-    EXPECT_NEAR(pp.theta_h, 2.0 * std::atan(0.5 * b / z), 1e-12);
+    EXPECT_NEAR(pp.theta_h, 2.0 * std::atan(0.5 * b / z), test::tol::kDouble);
     last = pp.theta_h;
   }
   const double z = 100.0 * b;
   const double theta = point_parallax(rig, eta, from_rig(rig, eta, Vec3(z, 0.0, 0.0))).theta_h;
-  EXPECT_LT(std::abs(theta - b / z) / (b / z), 1e-3);
+  // At z = 100 b the small-angle error of 2 atan(b / 2z) is (b / z)^2 / 12 ~ 1e-5.
+  constexpr double kSmallAngleTol = 1e-3;
+  EXPECT_LT(std::abs(theta - b / z) / (b / z), kSmallAngleTol);
   // The same along an off-axis ray: monotone decrease with range.
   last = kPi;
   for (double r = 1.0; r <= 40.0; r *= 1.2) {
@@ -375,8 +381,8 @@ TEST(ComputeParallax, SectorsFollowTheSideOfTheRig) {
   const ObstacleParallax m = parallax_of(
       rig, eta, test::sphere_surface_points(from_rig(rig, eta, Vec3(3.0, -0.8, -0.6)), 0.3));
   EXPECT_EQ(m.theta_h_left, 0.0);
-  EXPECT_NEAR(m.theta_h_right, o.theta_h_left, 1e-12);
-  EXPECT_NEAR(m.theta_v_down, o.theta_v_up, 1e-12);
+  EXPECT_NEAR(m.theta_h_right, o.theta_h_left, test::tol::kDouble);
+  EXPECT_NEAR(m.theta_v_down, o.theta_v_up, test::tol::kDouble);
 }
 
 TEST(ComputeParallax, SumOfEq18) {
@@ -407,7 +413,7 @@ TEST(VehicleWidth, SonarIgnoresItParallaxGrowsWithIt) {
   const std::vector<ObstacleShape> world{s};
   const SonarReading echo = sonar.measure(eta, world);
   ASSERT_TRUE(echo.hit);
-  EXPECT_NEAR(echo.range, std::hypot(4.0, 0.3) - 0.5, 1e-12);
+  EXPECT_NEAR(echo.range, std::hypot(4.0, 0.3) - 0.5, test::tol::kDouble);
 }
 
 // ---- Corollary 1: vertical parallax and depth ---------------------------------
@@ -425,11 +431,11 @@ TEST(Corollary1, RowsAreAffineInVehicleDepthColumnsDoNotMove) {
              b0 = pixel(rig, eta0, Camera::b, p);
   for (double dz = -1.0; dz <= 1.0; dz += 0.25) {
     const Vec4 eta(0.0, 1.0, -2.0 + dz, 0.0);
-    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y() - c0.y(), 505.0 * dz / x, 1e-9);
-    EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y() - c0.y(), 505.0 * (dz - 0.2) / x, 1e-9);
-    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x(), a0.x(), 1e-9);
+    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y() - c0.y(), 505.0 * dz / x, test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y() - c0.y(), 505.0 * (dz - 0.2) / x, test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x(), a0.x(), test::tol::kAccumulated);
     EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x() - pixel(rig, eta, Camera::b, p).x(),
-                a0.x() - b0.x(), 1e-9);
+                a0.x() - b0.x(), test::tol::kAccumulated);
   }
 }
 
@@ -448,7 +454,7 @@ TEST(Corollary1, VerticalParallaxOfAPointPeaksAtItsDepthAndFallsMonotonically) {
     const PointParallax up = at_depth(-2.0 + dz), down = at_depth(-2.0 - dz);
     ASSERT_TRUE(up.visible_v && down.visible_v);
     EXPECT_LT(up.theta_v, last);
-    EXPECT_NEAR(up.theta_v, down.theta_v, 1e-12);
+    EXPECT_NEAR(up.theta_v, down.theta_v, test::tol::kDouble);
     last = up.theta_v;
   }
   EXPECT_LT(last, 0.97 * peak);

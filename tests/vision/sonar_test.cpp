@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -117,7 +118,7 @@ TEST(Sonar, SphereStraightAheadAtDMinusRho) {
     const SonarReading r = sonar.measure(eta, world);
     ASSERT_TRUE(r.hit);
     EXPECT_EQ(r.obstacle, 0);
-    EXPECT_NEAR(r.range, 4.5, 1e-12);
+    EXPECT_NEAR(r.range, 4.5, test::tol::kDouble);
   }
 }
 
@@ -137,7 +138,7 @@ TEST(Sonar, NothingOutsideTheConeBehindOrBeyondRange) {
   const std::vector<ObstacleShape> far{ObstacleShape::sphere(Vec3(11.5, 0, -2), 1.0)};
   EXPECT_FALSE(sonar.measure(eta, far).hit);
   const std::vector<ObstacleShape> edge{ObstacleShape::sphere(Vec3(10.9, 0, -2), 1.0)};
-  EXPECT_NEAR(sonar.measure(eta, edge).range, 9.9, 1e-12);
+  EXPECT_NEAR(sonar.measure(eta, edge).range, 9.9, test::tol::kDouble);
 }
 
 TEST(Sonar, SphereClippedByTheConeIsSeenOnTheConeEdge) {
@@ -148,7 +149,7 @@ TEST(Sonar, SphereClippedByTheConeIsSeenOnTheConeEdge) {
       ObstacleShape::sphere(Vec3(d * std::cos(off), d * std::sin(off), 0.0), 1.0);
   const double expect =
       d * std::cos(delta) - std::sqrt(1.0 - d * d * std::sin(delta) * std::sin(delta));
-  EXPECT_NEAR(cone_range(s, Vec3::Zero(), 0.0, deg_to_rad(15.0)), expect, 1e-12);
+  EXPECT_NEAR(cone_range(s, Vec3::Zero(), 0.0, deg_to_rad(15.0)), expect, test::tol::kDouble);
   EXPECT_GT(expect, d - 1.0);
 }
 
@@ -157,7 +158,7 @@ TEST(Sonar, ColumnCases) {
   // Straight ahead, spanning the sonar's depth: d - rho.
   EXPECT_NEAR(
       cone_range(ObstacleShape::column(Vec3(6, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta), 5.0,
-      1e-12);
+      test::tol::kDouble);
   // Apex inside: 0.
   EXPECT_EQ(
       cone_range(ObstacleShape::column(Vec3(0.2, 0, -3), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta),
@@ -167,7 +168,7 @@ TEST(Sonar, ColumnCases) {
   // which is inside the disc spanning [3, 5], at range 1 / sin(15 deg).
   EXPECT_NEAR(
       cone_range(ObstacleShape::column(Vec3(4, 0, -5), 1.0, 2.0), Vec3(0, 0, -2), 0.0, beta),
-      1.0 / std::sin(beta), 1e-10);
+      1.0 / std::sin(beta), test::tol::kDoubleLoose);
   // Entirely beside the cone.
   EXPECT_EQ(cone_range(ObstacleShape::column(Vec3(2, 4, -3), 0.5, 2.0), Vec3(0, 0, -2), 0.0, beta),
             kInf);
@@ -232,7 +233,7 @@ TEST(Sonar, NearestOfSeveralAndMountOffset) {
   const SonarReading r = sonar.measure(eta, world);
   ASSERT_TRUE(r.hit);
   EXPECT_EQ(r.obstacle, 1);
-  EXPECT_NEAR(r.range, std::hypot(4.8, 0.5) - 0.5, 1e-12);
+  EXPECT_NEAR(r.range, std::hypot(4.8, 0.5) - 0.5, test::tol::kDouble);
 }
 
 }  // namespace

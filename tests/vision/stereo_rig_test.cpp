@@ -9,6 +9,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "vision/opencv_projection.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -55,7 +56,7 @@ TEST(StereoRigParams, UpsilonMustReachTheCommonFieldOfView) {
   p.max_visible_distance = 1.5;
   EXPECT_NEAR(
       common_fov_near_limit(p.intrinsics, StereoPair::horizontal, 2.0, VisibleDistance::depth),
-      505.0 * 2.0 / 640.0, 1e-12);
+      505.0 * 2.0 / 640.0, test::tol::kDouble);
   EXPECT_TRUE(has_issue(validate(p), "max_visible_distance"));
   p.max_visible_distance = 1.6;
   EXPECT_TRUE(validate(p).empty());
@@ -90,19 +91,19 @@ TEST(StereoRig, CameraLayoutAndFrames) {
   const Vec4 eta(1.0, -2.0, -3.0, 0.4);
   const Vec3 p = from_rig(rig, eta, Vec3(3.0, 0.0, 0.0));
   const double f = 505.0;
-  EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x(), 320.0 + f * 0.15 / 3.0, 1e-9);
-  EXPECT_NEAR(pixel(rig, eta, Camera::b, p).x(), 320.0 - f * 0.15 / 3.0, 1e-9);
-  EXPECT_NEAR(pixel(rig, eta, Camera::a, p).y(), 240.0, 1e-9);
-  EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y(), 240.0 + f * 0.1 / 3.0, 1e-9);
-  EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y(), 240.0 - f * 0.1 / 3.0, 1e-9);
-  EXPECT_NEAR(pixel(rig, eta, Camera::c, p).x(), 320.0, 1e-9);
+  EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x(), 320.0 + f * 0.15 / 3.0, test::tol::kAccumulated);
+  EXPECT_NEAR(pixel(rig, eta, Camera::b, p).x(), 320.0 - f * 0.15 / 3.0, test::tol::kAccumulated);
+  EXPECT_NEAR(pixel(rig, eta, Camera::a, p).y(), 240.0, test::tol::kAccumulated);
+  EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y(), 240.0 + f * 0.1 / 3.0, test::tol::kAccumulated);
+  EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y(), 240.0 - f * 0.1 / 3.0, test::tol::kAccumulated);
+  EXPECT_NEAR(pixel(rig, eta, Camera::c, p).x(), 320.0, test::tol::kAccumulated);
   // A point to port (body +y) and above appears left and up in every camera.
   const Vec3 q = from_rig(rig, eta, Vec3(3.0, 1.0, 0.5));
   for (const Camera cam : {Camera::a, Camera::b, Camera::c, Camera::d}) {
     EXPECT_LT(pixel(rig, eta, cam, q).x(), 320.0) << to_string(cam);
     EXPECT_LT(pixel(rig, eta, cam, q).y(), 240.0) << to_string(cam);
   }
-  EXPECT_TRUE(rig.world_to_rig(eta, q).isApprox(Vec3(3.0, 1.0, 0.5), 1e-12));
+  EXPECT_TRUE(rig.world_to_rig(eta, q).isApprox(Vec3(3.0, 1.0, 0.5), test::tol::kDouble));
 }
 
 TEST(StereoRig, KnownDepthGivesTheRightDisparity) {
@@ -116,12 +117,12 @@ TEST(StereoRig, KnownDepthGivesTheRightDisparity) {
     const Vec3 p = from_rig(rig, eta, Vec3(depth, rng.uniform(-3, 3), rng.uniform(-3, 3)));
     const double dh = pixel(rig, eta, Camera::a, p).x() - pixel(rig, eta, Camera::b, p).x();
     const double dv = pixel(rig, eta, Camera::c, p).y() - pixel(rig, eta, Camera::d, p).y();
-    EXPECT_NEAR(dh, 505.0 * 0.3 / depth, 1e-9);
-    EXPECT_NEAR(dv, 505.0 * 0.2 / depth, 1e-9);
+    EXPECT_NEAR(dh, 505.0 * 0.3 / depth, test::tol::kAccumulated);
+    EXPECT_NEAR(dv, 505.0 * 0.2 / depth, test::tol::kAccumulated);
     EXPECT_NEAR(505.0 * 0.3 / dh, depth, 1e-9 * depth * depth);
     // Rows agree in A and B, columns in C and D.
-    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).y(), pixel(rig, eta, Camera::b, p).y(), 1e-9);
-    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).x(), pixel(rig, eta, Camera::d, p).x(), 1e-9);
+    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).y(), pixel(rig, eta, Camera::b, p).y(), test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).x(), pixel(rig, eta, Camera::d, p).x(), test::tol::kAccumulated);
   }
 }
 
@@ -131,7 +132,7 @@ TEST(StereoRig, ProjectionIsInvariantToRotatingTheWholeScene) {
   const Vec2 ref = pixel(rig, Vec4(0, 0, 0, 0), Camera::b, from_rig(rig, Vec4(0, 0, 0, 0), r));
   for (const double psi : {-3.0, -1.0, 0.5, 2.9}) {
     const Vec4 eta(2.0, -1.0, -0.5, psi);
-    EXPECT_LT((pixel(rig, eta, Camera::b, from_rig(rig, eta, r)) - ref).norm(), 1e-9);
+    EXPECT_LT((pixel(rig, eta, Camera::b, from_rig(rig, eta, r)) - ref).norm(), test::tol::kAccumulated);
   }
 }
 

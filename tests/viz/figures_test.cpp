@@ -15,6 +15,8 @@ namespace auvplan::viz {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// A colour blended over white is one 8-bit rounding off the exact mix.
+constexpr int kBlendRounding = 1;
 
 int channel_distance(Color a, Color b) {
   return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
@@ -74,7 +76,7 @@ TEST(SceneTop, ImageSizeAndObjectsWhereTheMappingPutsThem) {
   // The sphere's inside is its translucent fill over white (off the centre, where its name is).
   EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(8.5, 7.6)),
                              blend_over_white(kSphereFill, kSphereAlpha)),
-            1);
+            kBlendRounding);
   // The buoy triangle in buoy 0's colour, the path in categorical(2).
   EXPECT_EQ(pixel(f.image, L.to_pixel(8, 2)), categorical(0));
   EXPECT_EQ(pixel(f.image, L.to_pixel(5, 5)), categorical(2));
@@ -91,8 +93,9 @@ TEST(SceneTop, PathsWithValuesUseTheValueScaleAndAColourBar) {
   const Figure f = render_scene_top(s, nullptr, {path});
   const PanelLayout& L = f.panel("top");
   // The segment 0 -> 5 has the mean value 15: a quarter of the way up [10, 30].
+  constexpr int kLineRounding = 1;  // the anti-aliased line is drawn with an 8-bit rounded colour
   EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(2.5, 5)), colormap(Colormap::magma, 0.25)),
-            1);
+            kLineRounding);
   // A colour bar right of the plot: the scale's top colour appears there.
   bool top_colour = false;
   for (int y = L.plot.y; y < L.plot.y + 4; ++y)
@@ -113,7 +116,9 @@ TEST(SceneTop, HeatMapIsLightenedUnderTheScene) {
   const double x = h.x0 + j * (h.x1 - h.x0) / 60, y = h.y0 + i * (h.y1 - h.y0) / 60;
   double lo = h.values.minCoeff(), hi = h.values.maxCoeff();
   const Color want = lighten(colormap(Colormap::viridis, h.values(i, j), lo, hi), 0.35);
-  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(x, y)), want), 3);
+  // The heat map is drawn smoothly between nodes, so a pixel near a node is a few units off.
+  constexpr int kHeatTol = 3;
+  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(x, y)), want), kHeatTol);
 }
 
 TEST(SnrMap, HeatColoursColourBarAndBuoys) {
@@ -130,7 +135,9 @@ TEST(SnrMap, HeatColoursColourBarAndBuoys) {
   const double x = h.x0 + j * 0.2, y = h.y0 + i * 0.2;
   const Color want =
       colormap(Colormap::viridis, h.values(i, j), h.values.minCoeff(), h.values.maxCoeff());
-  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(x, y)), want), 3);
+  // The heat map is drawn smoothly between nodes, so a pixel near a node is a few units off.
+  constexpr int kHeatTol = 3;
+  EXPECT_LE(channel_distance(pixel(f.image, L.to_pixel(x, y)), want), kHeatTol);
   // Buoy B2 at (4, 7.5) in categorical(1).
   EXPECT_EQ(pixel(f.image, L.to_pixel(4, 7.5)), categorical(1));
   // The heat map covers the whole plot.
@@ -172,7 +179,7 @@ TEST(Episode, SideViewDrawsColumnsFromTheirBase) {
   // Column at x = 2 spans z in [-4, -2]: its middle is column fill over white, above it water.
   EXPECT_LE(
       channel_distance(pixel(f.image, L.to_pixel(2.5, -3.0)), blend_over_white(kColumnFill, 0.85)),
-      1);
+      kBlendRounding);
   EXPECT_EQ(pixel(f.image, L.to_pixel(2.5, -1.7)), kWhite);
   // The clearance panel says it was not logged and has no data lines.
   EXPECT_EQ(column_hits(f.image, f.panel("clearance"), 5.0, categorical(0)), 0);
@@ -294,7 +301,7 @@ TEST(LearningCurve, BandsLinesAndSize) {
   EXPECT_EQ(pixel(f.image, L.to_pixel(50, -50)), categorical(0));
   EXPECT_LE(
       channel_distance(pixel(f.image, L.to_pixel(50, -44)), blend_over_white(categorical(0), 0.2)),
-      1);
+      kBlendRounding);
   EXPECT_EQ(pixel(f.image, L.to_pixel(50, -20)), kWhite);
 }
 

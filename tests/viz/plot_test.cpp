@@ -10,6 +10,7 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::viz {
 namespace {
@@ -58,10 +59,10 @@ TEST(NiceTicks, HandDerivedCases) {
   EXPECT_EQ(t.values, (std::vector<double>{-5, 0, 5, 10}));
   // [0.012, 0.047] / 5 = 0.007 -> step 0.01, from 0.01 to 0.05.
   t = nice_ticks(0.012, 0.047, 5);
-  EXPECT_NEAR(t.step, 0.01, 1e-15);
+  EXPECT_NEAR(t.step, 0.01, test::tol::kRoundoff);
   ASSERT_EQ(t.values.size(), 5u);
-  EXPECT_NEAR(t.values.front(), 0.01, 1e-15);
-  EXPECT_NEAR(t.values.back(), 0.05, 1e-15);
+  EXPECT_NEAR(t.values.front(), 0.01, test::tol::kRoundoff);
+  EXPECT_NEAR(t.values.back(), 0.05, test::tol::kRoundoff);
   // A range that is already nice keeps its ends.
   t = nice_ticks(0.0, 1500.0, 3);
   EXPECT_DOUBLE_EQ(t.step, 500.0);
@@ -131,8 +132,8 @@ TEST(PanelLayout, CornersMapToThePlotAreaAndBack) {
   for (int i = 0; i < 100; ++i) {
     const double x = rng.uniform(-5, 15), y = rng.uniform(-8, 3);
     const Eigen::Vector2d p = L.to_pixel(x, y), d = L.to_data(p.x(), p.y());
-    EXPECT_NEAR(d.x(), x, 1e-12);
-    EXPECT_NEAR(d.y(), y, 1e-12);
+    EXPECT_NEAR(d.x(), x, test::tol::kDouble);
+    EXPECT_NEAR(d.y(), y, test::tol::kDouble);
   }
 }
 
@@ -166,7 +167,9 @@ TEST(Canvas, EqualAspectGivesEqualScalesInsideTheCell) {
   s.y = AxisSpec{"z [m]", -4.5, 0.6, false, 4, true};
   s.equal_aspect = true;
   const PanelLayout L = c.add_panel(s).layout();
-  EXPECT_NEAR(L.px_per_unit_x() / L.px_per_unit_y(), 1.0, 0.01);
+  // The plot rectangle is whole pixels, so the two scales differ by up to 1 %.
+  constexpr double kWholePixelTol = 0.01;
+  EXPECT_NEAR(L.px_per_unit_x() / L.px_per_unit_y(), 1.0, kWholePixelTol);
   EXPECT_GE(L.plot.x, 0);
   EXPECT_GE(L.plot.y, 0);
   EXPECT_LE(L.plot.x + L.plot.width, 600);
@@ -220,7 +223,8 @@ TEST(Panel, TranslucentFillBlendsWithWhite) {
   const Color want{static_cast<std::uint8_t>(std::lround(255 + (100 - 255) * 0.25)),
                    static_cast<std::uint8_t>(std::lround(255 * 0.75)),
                    static_cast<std::uint8_t>(std::lround(255 + (200 - 255) * 0.25))};
-  EXPECT_LE(channel_distance(got, want), 1);
+  constexpr int kBlendRounding = 1;  // one 8-bit rounding of the alpha blend
+  EXPECT_LE(channel_distance(got, want), kBlendRounding);
 }
 
 TEST(Panel, PolylineBreaksAtNonFinitePoints) {
@@ -290,7 +294,9 @@ TEST(Panel, HeatMapShowsTheColourOfTheInterpolatedValue) {
   for (double x : {0.0, 2.5, 5.0, 7.3, 10.0}) {
     const Eigen::Vector2d px = L.to_pixel(x, 2.0);
     const double xs = L.to_data(std::lround(px.x()), 0).x();  // the data x of that pixel's centre
-    EXPECT_LE(channel_distance(pixel(img, px), colormap(Colormap::viridis, xs / 10.0)), 2)
+    // The heat map is interpolated between the columns and then rounded.
+    constexpr int kHeatTol = 2;
+    EXPECT_LE(channel_distance(pixel(img, px), colormap(Colormap::viridis, xs / 10.0)), kHeatTol)
         << "x = " << x;
   }
 }

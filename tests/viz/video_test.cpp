@@ -59,7 +59,9 @@ TEST(Video, MjpegAviHasTheRightFramesAndSize) {
   EXPECT_EQ(info.frames, 6);
   EXPECT_EQ(info.width, 640);
   EXPECT_EQ(info.height, 360);
-  EXPECT_NEAR(info.fps, 10.0, 1e-6);
+  // The container stores the frame rate as a rational time base.
+  constexpr double kTimebaseTol = 1e-6;
+  EXPECT_NEAR(info.fps, 10.0, kTimebaseTol);
   EXPECT_FALSE(has_temporary(dir));
 }
 

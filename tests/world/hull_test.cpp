@@ -1,4 +1,5 @@
 #include "auvplan/world/hull.hpp"
+#include "support/tolerance.hpp"
 
 #include <gtest/gtest.h>
 
@@ -9,8 +10,8 @@ namespace {
 
 TEST(Hull, HalfDiagonalOfTheDefaultBox) {
   // 0.5 * sqrt(0.46^2 + 0.34^2 + 0.25^2) = 0.5 * sqrt(0.3897)
-  EXPECT_NEAR(half_diagonal(HullParams{}), 0.5 * std::sqrt(0.3897), 1e-15);
-  EXPECT_NEAR(half_diagonal(HullParams{Vec3(2, 3, 6)}), 3.5, 1e-15);
+  EXPECT_NEAR(half_diagonal(HullParams{}), 0.5 * std::sqrt(0.3897), test::tol::kRoundoff);
+  EXPECT_NEAR(half_diagonal(HullParams{Vec3(2, 3, 6)}), 3.5, test::tol::kRoundoff);
 }
 
 TEST(Hull, ValidateNamesEveryBadEdge) {

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::world {
 namespace {
@@ -47,14 +48,14 @@ TEST(ObstacleFromMeasurement, GoldenSphereAndColumn) {
   const ObstacleShape s = obstacle_from_measurement({Vec3(2, 3, -2), 1.0, 1.1, 0.95}, 0.2, -4.0);
   EXPECT_EQ(s.kind, ShapeKind::sphere);
   EXPECT_EQ(s.center, Vec3(2, 3, -2));
-  EXPECT_NEAR(s.radius, 0.5 * std::sqrt(1.0 + 1.21 + 0.9025), 1e-15);
+  EXPECT_NEAR(s.radius, 0.5 * std::sqrt(1.0 + 1.21 + 0.9025), test::tol::kRoundoff);
   // A pillar 0.6 x 0.8 footprint, 2 m tall, centre at z = -2.5: radius 0.5,
   // from the floor -4 up to its top at -1.5.
   const ObstacleShape c = obstacle_from_measurement({Vec3(1, 1, -2.5), 0.6, 0.8, 2.0}, 0.2, -4.0);
   EXPECT_EQ(c.kind, ShapeKind::column);
   EXPECT_EQ(c.center, Vec3(1, 1, -4));
-  EXPECT_NEAR(c.radius, 0.5, 1e-15);
-  EXPECT_NEAR(c.height, 2.5, 1e-15);
+  EXPECT_NEAR(c.radius, 0.5, test::tol::kRoundoff);
+  EXPECT_NEAR(c.height, 2.5, test::tol::kRoundoff);
 }
 
 TEST(ObstacleFromMeasurement, CoveringShapeContainsTheBoxAtAnyHeading) {
@@ -75,7 +76,7 @@ TEST(ObstacleFromMeasurement, CoveringShapeContainsTheBoxAtAnyHeading) {
       Vec3 p = box.center + Vec3(c * a - sn * b, sn * a + c * b, z);
       p.z() = std::max(p.z(), floor_z);
       // Covering: every corner inside or on the solid (rounding allowed).
-      EXPECT_LE(s.distance_to(p), 1e-12) << "box " << i << " corner " << corner;
+      EXPECT_LE(s.distance_to(p), test::tol::kDouble) << "box " << i << " corner " << corner;
       touches_surface =
           touches_surface || s.distance_to(p + 1e-9 * (p - s.center).normalized()) > 0;
     }

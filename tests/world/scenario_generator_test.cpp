@@ -1,4 +1,5 @@
 #include "auvplan/world/scenario_generator.hpp"
+#include "support/tolerance.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -45,7 +46,7 @@ TEST(GenerateScenario, GoldenSeedOne) {
   EXPECT_EQ(s.name, "generated-1");
   EXPECT_EQ(s.start.eta.head<3>(),
             Vec3(0.27748196016513982, 0.58688572435099751, -3.2845147354990276));
-  EXPECT_NEAR(s.start.eta[3], 0.73073991899343571, 1e-15);
+  EXPECT_NEAR(s.start.eta[3], 0.73073991899343571, test::tol::kRoundoff);
   EXPECT_EQ(s.target.position, Vec3(9.2599516100911234, 8.6374323741926098, -0.6046034138635874));
   ASSERT_EQ(s.obstacles.size(), 7u);
   EXPECT_EQ(s.obstacles[0].name, "S1");
@@ -72,7 +73,7 @@ TEST(GenerateScenario, TwoHundredSeedsAreValidAndKeepTheirPromises) {
     // Start faces the target and is at rest.
     EXPECT_NEAR(s.start.eta[3],
                 std::atan2(s.target.position.y() - start.y(), s.target.position.x() - start.x()),
-                1e-15);
+                test::tol::kRoundoff);
     EXPECT_EQ(s.start.nu, Vec4::Zero());
     ASSERT_GE(s.obstacles.size(), static_cast<std::size_t>(p.min_obstacles));
     ASSERT_LE(s.obstacles.size(), static_cast<std::size_t>(p.max_obstacles));
@@ -100,7 +101,8 @@ TEST(GenerateScenario, TwoHundredSeedsAreValidAndKeepTheirPromises) {
   }
   // Sphere share near sphere_fraction (0.3): binomial sd over ~1400 draws is
   // ~0.012, and rejection barely depends on the kind; allow 5 sd.
-  EXPECT_NEAR(static_cast<double>(spheres) / total, p.sphere_fraction, 0.06);
+  constexpr double kShareTol = 0.06;  // 5 binomial sd, as the comment above derives
+  EXPECT_NEAR(static_cast<double>(spheres) / total, p.sphere_fraction, kShareTol);
 }
 
 TEST(GenerateScenario, DensityModeScalesWithTheRegion) {

@@ -1,4 +1,5 @@
 #include "auvplan/world/scenario.hpp"
+#include "support/tolerance.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -29,7 +30,7 @@ TEST(PaperScenario, HasTheSectionIVDataAndValidates) {
     const ObstacleShape& c = s.obstacles[2 + static_cast<std::size_t>(n)].shape;
     EXPECT_EQ(c.kind, ShapeKind::column);
     EXPECT_EQ(c.center.z(), -4.0);
-    EXPECT_NEAR(c.center.z() + c.height, tops[n], 1e-12);
+    EXPECT_NEAR(c.center.z() + c.height, tops[n], test::tol::kDouble);
   }
   EXPECT_EQ(s.obstacles[1].name, "S2");
   EXPECT_EQ(s.obstacles[1].shape.center, Vec3(8, 3, -0.3));

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "auvplan/core/rng.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::world {
 namespace {
@@ -38,8 +39,8 @@ TEST(SurfacePoints, SpherePointsLieOnTheSphereWithPolesOnce) {
     for (Eigen::Index i = 0; i < pts.cols(); ++i)
       EXPECT_NEAR((pts.col(i) - c).norm(), r, 1e-12 * (1 + r));
     // North pole first, south pole last, no duplicated point anywhere.
-    EXPECT_NEAR((pts.col(0) - (c + Vec3(0, 0, r))).norm(), 0.0, 1e-12);
-    EXPECT_NEAR((pts.col(pts.cols() - 1) - (c - Vec3(0, 0, r))).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((pts.col(0) - (c + Vec3(0, 0, r))).norm(), 0.0, test::tol::kDouble);
+    EXPECT_NEAR((pts.col(pts.cols() - 1) - (c - Vec3(0, 0, r))).norm(), 0.0, test::tol::kDouble);
     EXPECT_GT(min_pairwise_distance(pts), 1e-6 * r);
     // The grid is balanced: its centroid is the centre.
     EXPECT_NEAR((pts.rowwise().mean() - c).norm(), 0.0, 1e-12 * (1 + r));
@@ -65,16 +66,16 @@ TEST(SurfacePoints, ColumnPointsLieOnSideOrTopCap) {
                            q.z() <= base.z() + h + 1e-12;
       const bool on_cap = std::abs(q.z() - (base.z() + h)) < 1e-12 && radial <= rho + 1e-12;
       EXPECT_TRUE(on_side || on_cap) << "point " << i << " = " << q.transpose();
-      EXPECT_NEAR(col.distance_to(q), 0.0, 1e-12);
+      EXPECT_NEAR(col.distance_to(q), 0.0, test::tol::kDouble);
       side += on_side ? 1 : 0;
       cap += (on_cap && !on_side) ? 1 : 0;
     }
     EXPECT_EQ(side, p.column_n_theta * p.column_n_z);
     EXPECT_EQ(cap, p.column_n_theta * p.column_cap_rings + 1);
     // Rows run from the base edge to the top rim; the cap centre is last.
-    EXPECT_NEAR(pts.row(2).minCoeff(), base.z(), 1e-12);
-    EXPECT_NEAR(pts.row(2).maxCoeff(), base.z() + h, 1e-12);
-    EXPECT_NEAR((pts.col(pts.cols() - 1) - (base + Vec3(0, 0, h))).norm(), 0.0, 1e-12);
+    EXPECT_NEAR(pts.row(2).minCoeff(), base.z(), test::tol::kDouble);
+    EXPECT_NEAR(pts.row(2).maxCoeff(), base.z() + h, test::tol::kDouble);
+    EXPECT_NEAR((pts.col(pts.cols() - 1) - (base + Vec3(0, 0, h))).norm(), 0.0, test::tol::kDouble);
     EXPECT_GT(min_pairwise_distance(pts), 1e-6 * rho);
   }
 }
@@ -86,9 +87,9 @@ TEST(SurfacePoints, RowMajorOrderMatchesPij) {
   p.column_cap_rings = 1;
   const Eigen::Matrix3Xd pts = surface_points(ObstacleShape::column(Vec3(0, 0, -4), 2.0, 2.0), p);
   // P_ij = column (row i, around j): row i = 1 is at z = -3, j = 1 at 90 degrees.
-  EXPECT_NEAR((pts.col(1 * 4 + 1) - Vec3(0, 2, -3)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((pts.col(1 * 4 + 1) - Vec3(0, 2, -3)).norm(), 0.0, test::tol::kDouble);
   // The single cap ring is at half the radius.
-  EXPECT_NEAR((pts.col(3 * 4 + 0) - Vec3(1, 0, -2)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((pts.col(3 * 4 + 0) - Vec3(1, 0, -2)).norm(), 0.0, test::tol::kDouble);
 }
 
 TEST(SurfaceGridParams, ValidateNamesEachField) {

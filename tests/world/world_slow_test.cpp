@@ -12,6 +12,7 @@
 #include "auvplan/world/scenario_generator.hpp"
 #include "auvplan/world/surface_grid.hpp"
 #include "auvplan/world/world.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::world {
 namespace {
@@ -69,7 +70,7 @@ TEST(WorldStress, NearSurfacePosesMatchClosedFormsWithoutFailures) {
                                    << p.transpose() << " yaw " << yaw;
               continue;
             }
-            ASSERT_NEAR(c, ref, 1e-9) << "seed " << seed << " obstacle " << k << " pose "
+            ASSERT_NEAR(c, ref, test::tol::kAccumulated) << "seed " << seed << " obstacle " << k << " pose "
                                       << p.transpose() << " yaw " << yaw;
             ++checked;
           }

@@ -12,6 +12,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/world/scenario.hpp"
+#include "support/tolerance.hpp"
 
 namespace auvplan::world {
 namespace {
@@ -89,7 +90,7 @@ TEST(WorldQuery, SphereBoxMatchesClampFormulaAtRandomPoses) {
     const double yaw = rng.uniform(-kPi, kPi);
     const double expected = box_sphere_distance(p, yaw, kHull.size, c, r);
     if (expected < 1e-6) continue;  // contact cases are tested below
-    EXPECT_NEAR(clearance_of(w, p, yaw), expected, 1e-9)
+    EXPECT_NEAR(clearance_of(w, p, yaw), expected, test::tol::kAccumulated)
         << "pose " << p.transpose() << " yaw " << yaw;
     ++checked;
   }
@@ -100,18 +101,18 @@ TEST(WorldQuery, ColumnBoxGoldenCases) {
   // Column on the floor z = -4, radius 1, height 2: spans z in [-4, -2].
   const World w = single(ObstacleShape::column(Vec3(0, 0, -4), 1.0, 2.0));
   // Beside the side, box axis-aligned: gap to the long face's centre.
-  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHx + 0.5, 0, -3), 0.0), 0.5, 1e-9);
+  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHx + 0.5, 0, -3), 0.0), 0.5, test::tol::kAccumulated);
   // Turned 90 degrees: now the short half-extent faces the column.
-  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHy + 0.5, 0, -3), kPi / 2), 0.5, 1e-9);
+  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHy + 0.5, 0, -3), kPi / 2), 0.5, test::tol::kAccumulated);
   // Above the top disc: vertical gap, whatever the yaw.
   for (double yaw : {0.0, 0.3, 1.2, -2.0})
-    EXPECT_NEAR(clearance_of(w, Vec3(0.3, 0.2, -2.0 + kHz + 0.4), yaw), 0.4, 1e-9);
+    EXPECT_NEAR(clearance_of(w, Vec3(0.3, 0.2, -2.0 + kHz + 0.4), yaw), 0.4, test::tol::kAccumulated);
   // Beyond the top rim diagonally: bottom edge of the box to the rim, hypot(0.3, 0.4).
-  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHx + 0.3, 0, -2.0 + kHz + 0.4), 0.0), 0.5, 1e-9);
+  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHx + 0.3, 0, -2.0 + kHz + 0.4), 0.0), 0.5, test::tol::kAccumulated);
   // A vertical edge of the box pointing at the axis: corner at xy distance hypot(hx, hy).
   const double corner = std::hypot(kHx, kHy);
   const double yaw = -std::atan2(kHy, kHx);
-  EXPECT_NEAR(clearance_of(w, Vec3(-(1.0 + corner + 0.5), 0, -3), yaw), 0.5, 1e-9);
+  EXPECT_NEAR(clearance_of(w, Vec3(-(1.0 + corner + 0.5), 0, -3), yaw), 0.5, test::tol::kAccumulated);
 }
 
 TEST(WorldQuery, ColumnBoxMatchesAlternatingProjectionsAtRandomPoses) {
@@ -126,7 +127,9 @@ TEST(WorldQuery, ColumnBoxMatchesAlternatingProjectionsAtRandomPoses) {
     const double yaw = rng.uniform(-kPi, kPi);
     const double expected = box_column_distance(p, yaw, kHull.size, col);
     if (expected < 1e-4) continue;
-    EXPECT_NEAR(clearance_of(w, p, yaw), expected, 1e-7)
+    // FCL's box-cylinder distance is iterative (GJK), not closed form
+    constexpr double kFclColumnTol = 1e-7;
+    EXPECT_NEAR(clearance_of(w, p, yaw), expected, kFclColumnTol)
         << "pose " << p.transpose() << " yaw " << yaw;
     ++checked;
   }
@@ -141,17 +144,20 @@ TEST(WorldQuery, ContactAtSphereFaceBoundary) {
   // Box's +x... its -x face (at centre - hx) touches the sphere at (1, 0, -2).
   const Vec3 touching(1.0 + kHx, 0, -2);
   w.query(touching, 0.0, r);
-  EXPECT_NEAR(r.clearance[0], 0.0, 1e-6);
+  // FCL's GJK/EPA resolve touching contact to about a micrometre
+  constexpr double kFclContactTol = 1e-6;
+  EXPECT_NEAR(r.clearance[0], 0.0, kFclContactTol);
   EXPECT_EQ(r.collision, r.clearance[0] <= 0.0);
   // A micrometre apart: positive, no collision.
   w.query(touching + Vec3(1e-6, 0, 0), 0.0, r);
   EXPECT_FALSE(r.collision);
-  EXPECT_NEAR(r.clearance[0], 1e-6, 1e-12);
+  EXPECT_NEAR(r.clearance[0], 1e-6, test::tol::kDouble);
   // A micrometre in: collision, clearance minus the depth.
   w.query(touching - Vec3(1e-6, 0, 0), 0.0, r);
   EXPECT_TRUE(r.collision);
   EXPECT_LE(r.clearance[0], 0.0);
-  EXPECT_NEAR(r.clearance[0], -1e-6, 1e-7);
+  constexpr double kFclDepthTol = 1e-7;  // EPA's penetration depth for a micrometre overlap
+  EXPECT_NEAR(r.clearance[0], -1e-6, kFclDepthTol);
 }
 
 TEST(WorldQuery, ContactAtColumnSideAndTop) {
@@ -165,35 +171,38 @@ TEST(WorldQuery, ContactAtColumnSideAndTop) {
                         {Vec3(0.2, -0.1, -2.0 + kHz), Vec3::UnitZ()}};  // box resting on top
   for (const Case& c : cases) {
     w.query(c.touching, 0.0, r);
-    EXPECT_NEAR(r.clearance[0], 0.0, 1e-6);
+    // FCL's GJK/EPA resolve touching contact to about a micrometre
+    constexpr double kFclContactTol = 1e-6;
+    EXPECT_NEAR(r.clearance[0], 0.0, kFclContactTol);
     EXPECT_EQ(r.collision, r.clearance[0] <= 0.0);
     w.query(c.touching + 1e-5 * c.outward, 0.0, r);
     EXPECT_FALSE(r.collision);
-    EXPECT_NEAR(r.clearance[0], 1e-5, 1e-8);
+    constexpr double kFclSeparationTol = 1e-8;  // GJK's distance for a 10 um gap against a cylinder
+    EXPECT_NEAR(r.clearance[0], 1e-5, kFclSeparationTol);
     w.query(c.touching - 1e-5 * c.outward, 0.0, r);
     EXPECT_TRUE(r.collision);
-    EXPECT_NEAR(r.clearance[0], -1e-5, 1e-6);
+    EXPECT_NEAR(r.clearance[0], -1e-5, kFclContactTol);
   }
 }
 
 TEST(WorldQuery, PenetrationDepthGoldenCases) {
   // Sphere r 1 at (0, 0, -2); the box's -x face pushed 0.1 into it.
   const World big = single(ObstacleShape::sphere(Vec3(0, 0, -2), 1.0));
-  EXPECT_NEAR(clearance_of(big, Vec3(1.0 + kHx - 0.1, 0, -2), 0.0), -0.1, 1e-12);
+  EXPECT_NEAR(clearance_of(big, Vec3(1.0 + kHx - 0.1, 0, -2), 0.0), -0.1, test::tol::kDouble);
   // Small sphere r 0.1 whose centre sits inside the box, 0.2 m along the box's
   // x axis at yaw 0.5: nearest face 0.03 m away, depth 0.1 + 0.03.
   const World small = single(ObstacleShape::sphere(Vec3(0, 0, -2), 0.1));
   const double yaw = 0.5;
   const Vec3 centre = Vec3(0, 0, -2) - yaw_matrix(yaw) * Vec3(0.2, 0, 0);
-  EXPECT_NEAR(clearance_of(small, centre, yaw), -0.13, 1e-12);
+  EXPECT_NEAR(clearance_of(small, centre, yaw), -0.13, test::tol::kDouble);
   // Column r 1, z in [-4, -2].
   const World col = single(ObstacleShape::column(Vec3(0, 0, -4), 1.0, 2.0));
   // Resting 0.05 into the top disc, any yaw.
-  EXPECT_NEAR(clearance_of(col, Vec3(0.1, 0.0, -2.0 + kHz - 0.05), 0.4), -0.05, 1e-12);
+  EXPECT_NEAR(clearance_of(col, Vec3(0.1, 0.0, -2.0 + kHz - 0.05), 0.4), -0.05, test::tol::kDouble);
   // Pushed 0.03 into the side at mid height.
-  EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.03, 0.0, -3.0), 0.0), -0.03, 1e-12);
+  EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.03, 0.0, -3.0), 0.0), -0.03, test::tol::kDouble);
   // Over the rim: 0.02 radially and 0.05 vertically; the shallower one wins.
-  EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.02, 0.0, -2.0 + kHz - 0.05), 0.0), -0.02, 1e-12);
+  EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.02, 0.0, -2.0 + kHz - 0.05), 0.0), -0.02, test::tol::kDouble);
 }
 
 TEST(WorldQuery, ClearanceIsOneLipschitzAcrossContact) {
@@ -304,9 +313,9 @@ TEST(WorldQuery, PaperScenarioGoldenClearances) {
   ClearanceResult r = w.make_result();
   const Vec3 p(4.5, 4.5, -2);
   w.query(p, 0.7, r);
-  EXPECT_NEAR(r.clearance[4], 0.175, 1e-9);
+  EXPECT_NEAR(r.clearance[4], 0.175, test::tol::kAccumulated);
   // S1 = (3, 7, -1.3), r 1: clamp formula.
-  EXPECT_NEAR(r.clearance[0], box_sphere_distance(p, 0.7, kHull.size, Vec3(3, 7, -1.3), 1.0), 1e-9);
+  EXPECT_NEAR(r.clearance[0], box_sphere_distance(p, 0.7, kHull.size, Vec3(3, 7, -1.3), 1.0), test::tol::kAccumulated);
   EXPECT_EQ(r.nearest, 4);
   EXPECT_FALSE(r.collision);
 }
