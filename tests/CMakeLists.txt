@@ -38,6 +38,11 @@ foreach(m IN LISTS AUVPLAN_MODULES)
     target_compile_definitions(${_exe} PRIVATE
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVPLAN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     auvplan_set_warnings(${_exe})
+    if(m STREQUAL "viz")
+      # The colormap test compares against OpenCV's own tables.
+      target_link_libraries(${_exe} PRIVATE ${OpenCV_LIBS})
+      target_include_directories(${_exe} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    endif()
     gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()

@@ -3,36 +3,36 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 namespace auvplan::viz {
 
 namespace {
 
-using Table = std::array<Color, 11>;
+// OpenCV's 256-entry table of a scale (cv::applyColorMap on the ramp 0..255),
+// converted from B, G, R once on first use.
+using Table = std::array<Color, 256>;
 
-// matplotlib's tables at t = 0, 0.1, ..., 1 (matplotlib/_cm_listed.py).
-constexpr Table kViridis = {{{68, 1, 84},
-                             {72, 36, 117},
-                             {65, 68, 135},
-                             {53, 95, 141},
-                             {42, 120, 142},
-                             {33, 145, 140},
-                             {34, 168, 132},
-                             {68, 191, 112},
-                             {122, 209, 81},
-                             {189, 223, 38},
-                             {253, 231, 37}}};
-constexpr Table kMagma = {{{0, 0, 4},
-                           {20, 14, 54},
-                           {59, 15, 112},
-                           {100, 26, 128},
-                           {140, 41, 129},
-                           {183, 55, 121},
-                           {222, 73, 104},
-                           {247, 112, 92},
-                           {254, 159, 109},
-                           {254, 207, 146},
-                           {252, 253, 191}}};
+Table opencv_table(int cv_map) {
+  cv::Mat ramp(256, 1, CV_8UC1);
+  for (int i = 0; i < 256; ++i) ramp.at<std::uint8_t>(i) = static_cast<std::uint8_t>(i);
+  cv::Mat bgr;
+  cv::applyColorMap(ramp, bgr, cv_map);
+  Table table;
+  for (int i = 0; i < 256; ++i) {
+    const cv::Vec3b c = bgr.at<cv::Vec3b>(i);
+    table[static_cast<std::size_t>(i)] = Color{c[2], c[1], c[0]};
+  }
+  return table;
+}
+
+const Table& table_of(Colormap map) {
+  static const Table viridis = opencv_table(cv::COLORMAP_VIRIDIS);
+  static const Table magma = opencv_table(cv::COLORMAP_MAGMA);
+  return map == Colormap::viridis ? viridis : magma;
+}
 
 // matplotlib's "tab10" qualitative palette.
 constexpr std::array<Color, 10> kTab10 = {{{31, 119, 180},
@@ -66,13 +66,9 @@ bool parse_colormap(const std::string& text, Colormap& out) {
 
 Color colormap(Colormap map, double t) noexcept {
   if (std::isnan(t)) return kNoData;
-  const Table& table = map == Colormap::viridis ? kViridis : kMagma;
-  // Linear interpolation between the two neighbouring table entries.
-  const double s = std::clamp(t, 0.0, 1.0) * static_cast<double>(table.size() - 1);
-  const auto i = std::min(static_cast<std::size_t>(s), table.size() - 2);
-  const double w = s - static_cast<double>(i);
-  const Color a = table[i], b = table[i + 1];
-  return Color{mix(a.r, b.r, w), mix(a.g, b.g, w), mix(a.b, b.b, w)};
+  // The nearest of the 256 entries, as OpenCV and matplotlib look a value up.
+  const auto i = static_cast<std::size_t>(std::lround(std::clamp(t, 0.0, 1.0) * 255.0));
+  return table_of(map)[i];
 }
 
 Color colormap(Colormap map, double value, double lo, double hi) noexcept {

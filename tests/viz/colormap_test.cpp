@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <utility>
 
 namespace auvplan::viz {
 namespace {
@@ -34,10 +38,23 @@ TEST(Colormap, ValueOverloadMapsTheRange) {
   EXPECT_EQ(colormap(Colormap::viridis, 5.0, 3.0, 3.0), colormap(Colormap::viridis, 0.5));
 }
 
-TEST(Colormap, InterpolatesHalfWayBetweenTableEntries) {
-  // Half-way between the entries at 0.0 (68, 1, 84) and 0.1 (72, 36, 117).
-  const Color c = colormap(Colormap::viridis, 0.05);
-  EXPECT_EQ(c, (Color{70, 19, 101}));
+TEST(Colormap, EqualsOpenCvsTablesForEvery8BitInput) {
+  cv::Mat ramp(256, 1, CV_8UC1);
+  for (int i = 0; i < 256; ++i) ramp.at<std::uint8_t>(i) = static_cast<std::uint8_t>(i);
+  for (const auto& [m, cv_map] : {std::pair{Colormap::viridis, cv::COLORMAP_VIRIDIS},
+                                  std::pair{Colormap::magma, cv::COLORMAP_MAGMA}}) {
+    cv::Mat bgr;
+    cv::applyColorMap(ramp, bgr, cv_map);
+    for (int i = 0; i < 256; ++i) {
+      const cv::Vec3b c = bgr.at<cv::Vec3b>(i);
+      EXPECT_EQ(colormap(m, i / 255.0), (Color{c[2], c[1], c[0]})) << to_string(m) << " " << i;
+    }
+  }
+}
+
+TEST(Colormap, PicksTheNearestTableEntry) {
+  // 0.05 * 255 = 12.75, so entry 13 of OpenCV's viridis.
+  EXPECT_EQ(colormap(Colormap::viridis, 0.05), (Color{72, 20, 103}));
 }
 
 TEST(Colormap, LuminanceRisesMonotonically) {

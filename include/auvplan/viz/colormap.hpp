@@ -9,16 +9,17 @@
 namespace auvplan::viz {
 
 /// Sequential, perceptually uniform colour scales of matplotlib (van der Walt
-/// and Smith, 2015), sampled at 11 points and interpolated linearly in sRGB;
-/// the error against the 256-entry tables is a few units per channel.
+/// and Smith, 2015), as OpenCV's 256-entry tables (cv::COLORMAP_VIRIDIS,
+/// cv::COLORMAP_MAGMA) in 8-bit sRGB.
 enum class Colormap { viridis, magma };
 
 std::string to_string(Colormap map);
 /// Parses "viridis" or "magma"; returns false on anything else.
 bool parse_colormap(const std::string& text, Colormap& out);
 
-/// Colour of the scale at t, clamped to [0, 1] (0 = low end). A NaN maps to
-/// the no-data grey kNoData.
+/// Colour of the scale at t, clamped to [0, 1] (0 = low end): the table entry
+/// nearest to t * 255, so t = i / 255 gives OpenCV's colour for the 8-bit
+/// input i. A NaN maps to the no-data grey kNoData.
 Color colormap(Colormap map, double t) noexcept;
 
 /// Colour of `value` on the scale spanning [lo, hi]; lo == hi maps to the middle.
