@@ -4,6 +4,8 @@ include(GoogleTest)
 # One test executable per module and kind: tests/<m>/*_test.cpp are quick (label
 # unit); *_slow_test.cpp are long-running (label slow); *_learning_test.cpp train a
 # policy to a stated return (label learning). Only `unit` is the quick suite.
+# support/*.cpp go into every executable; alloc_counter.cpp among them replaces the
+# allocation functions, so each program has exactly one copy of the replacements.
 file(GLOB AUVPLAN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 foreach(m IN LISTS AUVPLAN_MODULES)
   file(GLOB _all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_test.cpp)
@@ -36,6 +38,11 @@ foreach(m IN LISTS AUVPLAN_MODULES)
     target_compile_definitions(${_exe} PRIVATE
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVPLAN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     auvplan_set_warnings(${_exe})
+    if(m STREQUAL "viz")
+      # The colormap test compares against OpenCV's own tables.
+      target_link_libraries(${_exe} PRIVATE ${OpenCV_LIBS})
+      target_include_directories(${_exe} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+    endif()
     gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()
