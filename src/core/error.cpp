@@ -2,6 +2,32 @@
 
 namespace auvplan {
 
+namespace {
+std::string first_line(const std::vector<LocatedIssue>& issues) {
+  if (issues.empty()) return "invalid input";
+  std::string line = to_string(issues.front());
+  if (issues.size() > 1)
+    line += " (and " + std::to_string(issues.size() - 1) + " more problem(s); check-config lists them all)";
+  return line;
+}
+}  // namespace
+
+std::string to_string(const LocatedIssue& issue) {
+  std::string out = issue.file;
+  if (issue.line > 0) out += ":" + std::to_string(issue.line) + ":" + std::to_string(issue.column);
+  if (!out.empty()) out += ": ";
+  if (!issue.path.empty()) out += issue.path + ": ";
+  return out + issue.message;
+}
+
+ConfigError::ConfigError(const std::string& message)
+    : Error(message), issues_(std::make_shared<const std::vector<LocatedIssue>>(1, LocatedIssue{"", 0, 0, "", message})) {}
+
+ConfigError::ConfigError(std::vector<LocatedIssue> issues)
+    : Error(first_line(issues)), issues_(std::make_shared<const std::vector<LocatedIssue>>(std::move(issues))) {
+  AUVPLAN_CHECK(!issues_->empty(), "ConfigError needs at least one issue");
+}
+
 std::string format_issues(const Issues& issues) {
   std::string out;
   for (const Issue& issue : issues) {

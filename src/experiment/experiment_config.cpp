@@ -6,13 +6,103 @@
 
 #include "auvplan/experiment/run_result.hpp"
 #include "auvplan/io/files.hpp"
-#include "io/yaml_reader.hpp"
+#include "io/document.hpp"
 
 namespace auvplan::experiment {
 
 namespace {
 
-using detail_reader = io::detail::MapReader;
+using io::detail::Need;
+using io::detail::Visitor;
+
+/// Values as written that fit the config's fields only once checked.
+struct WrittenSeeds {
+  bool listed = false;  // a list of seeds, not a count
+  int count = 5;
+  std::vector<int> list;
+};
+
+void describe(Visitor& v, ScenarioSpec& s) {
+  v.text("name", s.name, Need::required);
+  v.text("file", s.file);
+  v.text("generator", s.generator);
+  if (v.reading() && s.file.empty() == s.generator.empty())
+    v.fail("file", "give exactly one of `file` (a scenario) and `generator` (a config)");
+}
+
+void describe(Visitor& v, EvaluationSpec& e) {
+  v.integer("episodes", e.episodes);
+  v.u64("seed", e.seed);
+  v.integer("keep_episodes", e.keep_episodes);
+}
+
+void describe(Visitor& v, GeneralisationSpec& g) {
+  v.text("generator", g.generator, Need::required);
+  v.integer("episodes", g.episodes);
+  v.u64("seed", g.seed);
+}
+
+/// A mapping from metric names (the keys are data) to numbers.
+void describe(Visitor& v, MetricValues& values) {
+  if (v.reading())
+    for (const std::string& key : v.keys()) values.emplace_back(key, 0.0);
+  for (auto& [key, value] : values) v.num(key, value, Need::required);
+}
+
+void describe(Visitor& v, MethodSpec& m) {
+  v.text("name", m.name, Need::required);
+  if (v.reading()) m.label = m.name;
+  v.text("label", m.label);
+  if (v.reading() ? v.has("base_config") : !m.base_config.empty()) v.text("base_config", m.base_config);
+  v.mapping_text("overrides", m.overrides_yaml);
+  v.section("paper", [&](Visitor& pv) { describe(pv, m.paper); });
+}
+
+void describe(Visitor& v, ClaimSpec& c) {
+  v.text("metric", c.metric, Need::required);
+  if (v.reading()) {
+    if (v.has("lower") == v.has("higher")) v.fail("lower", "give exactly one of `lower: METHOD` and `higher: METHOD`");
+    c.lower = v.has("lower");
+  }
+  v.text(c.lower ? "lower" : "higher", c.method, Need::required);
+  v.text("than", c.than, Need::required);
+  v.text("source", c.source);
+}
+
+/// The experiment file's keys. Paths are as written here; parse_experiment
+/// resolves them and checks what needs more than one key or other files.
+void describe(Visitor& v, ExperimentConfig& e, WrittenSeeds& seeds) {
+  v.text("name", e.name, Need::required);
+  if (v.reading()) e.title = e.name;
+  v.text("title", e.title);
+  v.text("base_config", e.base_config, Need::required);
+  if (!v.reading()) seeds.list.assign(e.seeds.begin(), e.seeds.end());
+  seeds.listed = v.is_list("seeds");
+  if (seeds.listed) v.integers("seeds", seeds.list);
+  else v.integer("seeds", seeds.count);
+  v.i64("train_episodes", e.train_episodes);
+  std::size_t n = e.scenarios.size();
+  v.items("scenarios", n, [&](Visitor& sv, std::size_t i) {
+    if (sv.reading()) e.scenarios.resize(i + 1);
+    describe(sv, e.scenarios[i]);
+  }, Need::required);
+  v.section("evaluation", [&](Visitor& ev) { describe(ev, e.evaluation); });
+  if (v.reading() ? v.has("generalisation") : e.has_generalisation) {
+    e.has_generalisation = true;
+    v.section("generalisation", [&](Visitor& gv) { describe(gv, e.generalisation); });
+  }
+  n = e.methods.size();
+  v.items("methods", n, [&](Visitor& mv, std::size_t i) {
+    if (mv.reading()) e.methods.resize(i + 1);
+    describe(mv, e.methods[i]);
+  }, Need::required);
+  n = e.claims.size();
+  v.items("claims", n, [&](Visitor& cv, std::size_t i) {
+    if (cv.reading()) e.claims.resize(i + 1);
+    describe(cv, e.claims[i]);
+  });
+  v.text("notes", e.notes);
+}
 
 bool valid_name(const std::string& s) {
   if (s.empty()) return false;
@@ -21,208 +111,148 @@ bool valid_name(const std::string& s) {
   }) && s != "." && s != "..";
 }
 
-void require_name(detail_reader& r, const std::string& key, std::string& out) {
-  r.req(key, out);
-  if (!valid_name(out)) r.fail_value(key, "'" + out + "' is not a folder name; expected letters, digits, '_', '-' or '.'");
+std::string item_path(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+
+/// The name method_config gives a method's overrides, so that its issues can be told apart.
+std::string overrides_name(const ExperimentConfig& exp, const MethodSpec& method) {
+  return exp.path + " (overrides of method '" + method.name + "')";
 }
 
-/// Recursively merges `over` into `base`: mappings key by key, the rest replaced.
-void merge_into(YAML::Node base, const YAML::Node& over) {
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    YAML::Node slot = base[key];
-    if (slot && slot.IsMap() && kv.second.IsMap()) merge_into(slot, kv.second);
-    else base[key] = YAML::Clone(kv.second);
+/// Collects every problem of an experiment, each placed in its file.
+class Checks {
+ public:
+  explicit Checks(const io::detail::Document& doc) : doc_(doc) {}
+
+  void at(const std::string& path, const std::string& message) { issues_.push_back(doc_.locate({path, message})); }
+  /// The problems of another file (a scenario, a config) as they were placed there.
+  void add(const ConfigError& err) { issues_.insert(issues_.end(), err.issues().begin(), err.issues().end()); }
+  void add(LocatedIssue issue) { issues_.push_back(std::move(issue)); }
+  void name(const std::string& path, const std::string& value) {
+    if (!valid_name(value))
+      at(path, "'" + value + "' is not a folder name; expected letters, digits, '_', '-' or '.'");
   }
-}
-
-/// Records where every key below `node` is, so errors in the merged config can
-/// point at the override that caused them.
-void record_marks(const YAML::Node& node, const std::string& path, io::detail::SourceMap& map) {
-  if (!node.IsMap()) return;
-  for (const auto& kv : node) {
-    const std::string p = path + "." + kv.first.as<std::string>();
-    map.marks[p] = kv.first.Mark();
-    record_marks(kv.second, p, map);
-  }
-}
-
-/// "NAME:L:C: key.path: message" -> {"key.path", "message"}; {"", whole} when not of that form.
-std::pair<std::string, std::string> split_config_error(const std::string& what, const std::string& name) {
-  std::string rest = what;
-  if (rest.rfind(name + ":", 0) == 0) rest = rest.substr(name.size() + 1);
-  std::size_t i = 0;
-  for (int field = 0; field < 2; ++field) {
-    const std::size_t start = i;
-    while (i < rest.size() && std::isdigit(static_cast<unsigned char>(rest[i])) != 0) ++i;
-    if (i == start || i >= rest.size() || rest[i] != ':') return {"", what};
-    ++i;
-  }
-  if (i < rest.size() && rest[i] == ' ') ++i;
-  rest = rest.substr(i);
-  const std::size_t colon = rest.find(": ");
-  if (colon == std::string::npos) return {"", what};
-  return {rest.substr(0, colon), rest.substr(colon + 2)};
-}
-
-std::vector<std::uint64_t> read_seeds(detail_reader& r, const YAML::Node& root) {
-  std::vector<std::uint64_t> seeds;
-  if (root["seeds"] && root["seeds"].IsSequence()) {
-    std::vector<int> list;
-    r.req("seeds", list);
-    for (int s : list) {
-      if (s < 0) r.fail_value("seeds", "has " + std::to_string(s) + "; expected seeds >= 0");
-      seeds.push_back(static_cast<std::uint64_t>(s));
-    }
-    if (seeds.empty()) r.fail_value("seeds", "is an empty list; expected at least one seed");
-    if (std::set<std::uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size())
-      r.fail_value("seeds", "repeats a seed; expected distinct seeds");
-    return seeds;
-  }
-  int n = 5;
-  r.opt("seeds", n);
-  if (n < 1) r.fail_value("seeds", "must be >= 1, got " + std::to_string(n) + "; expected a count or a list");
-  for (int s = 1; s <= n; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
-  return seeds;
-}
-
-void read_scenario(detail_reader& r, const std::string& file, ScenarioSpec& s) {
-  require_name(r, "name", s.name);
-  std::string f, g;
-  r.opt("file", f);
-  r.opt("generator", g);
-  if (f.empty() == g.empty()) r.fail("file", "give exactly one of `file` (a scenario) and `generator` (a config)");
-  if (!f.empty()) {
-    s.file = io::resolve_relative(file, f);
-    io::load_scenario(s.file);
-  } else {
-    s.generator = io::resolve_relative(file, g);
-    if (!io::load_config(s.generator).generator)
-      r.fail_value("generator", s.generator + " has no generator section; expected a config with one");
-  }
-}
-
-void read_evaluation(detail_reader r, EvaluationSpec& e) {
-  r.opt("episodes", e.episodes);
-  r.opt("seed", e.seed);
-  r.opt("keep_episodes", e.keep_episodes);
-  if (e.episodes < 1) r.fail_value("episodes", "must be >= 1, got " + std::to_string(e.episodes));
-  if (e.keep_episodes < 0) r.fail_value("keep_episodes", "must be >= 0, got " + std::to_string(e.keep_episodes));
-  r.finish();
-}
-
-void read_generalisation(detail_reader r, const std::string& file, GeneralisationSpec& g) {
-  std::string gen;
-  r.req("generator", gen);
-  g.generator = io::resolve_relative(file, gen);
-  if (!io::load_config(g.generator).generator)
-    r.fail_value("generator", g.generator + " has no generator section; expected a config with one");
-  r.opt("episodes", g.episodes);
-  r.opt("seed", g.seed);
-  if (g.episodes < 1) r.fail_value("episodes", "must be >= 1, got " + std::to_string(g.episodes));
-  r.finish();
-}
-
-void read_paper(detail_reader r, const YAML::Node& node, MetricValues& out) {
-  if (!node || !node.IsMap()) return r.finish();
-  for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    double v = 0.0;
-    r.req(key, v);
-    if (!is_metric_key(key)) {
-      std::vector<std::string> keys;
-      for (const MetricInfo& m : summary_metrics()) keys.push_back(m.key);
-      const std::string near = io::detail::nearest_key(key, keys);
-      r.fail(key, "unknown metric" + (near.empty() ? std::string("; expected a column of results.csv")
-                                                  : "; did you mean '" + near + "'?"));
-    }
-    out.emplace_back(key, v);
-  }
-  r.finish();
-}
-
-void read_method(detail_reader& r, const YAML::Node& node, const std::string& file, MethodSpec& m) {
-  require_name(r, "name", m.name);
-  m.label = m.name;
-  r.opt("label", m.label);
-  if (r.has("base_config")) {
-    std::string base;
-    r.req("base_config", base);
-    m.base_config = io::resolve_relative(file, base);
-    m.base_config_text = io::detail::read_text_file(m.base_config);
-  }
-  detail_reader over = r.child("overrides");  // checks that it is a mapping
-  m.overrides_yaml = "{}";
-  if (node["overrides"] && node["overrides"].IsMap()) {
-    record_marks(node["overrides"], over.path(), r.source());
-    YAML::Emitter em;
-    em << node["overrides"];
-    m.overrides_yaml = em.c_str();
-  }
-  read_paper(r.child("paper"), node["paper"], m.paper);
-}
-
-void read_claim(detail_reader& r, ClaimSpec& c) {
-  r.req("metric", c.metric);
-  if (!is_metric_key(c.metric)) r.fail_value("metric", "'" + c.metric + "' is not a metric; expected a column of results.csv");
-  const bool lower = r.has("lower"), higher = r.has("higher");
-  if (lower == higher) r.fail("lower", "give exactly one of `lower: METHOD` and `higher: METHOD`");
-  c.lower = lower;
-  r.req(lower ? "lower" : "higher", c.method);
-  r.req("than", c.than);
-  r.opt("source", c.source);
-}
-
-/// Parses every method's config; a failure names the method's override that caused it.
-void check_methods(const ExperimentConfig& e, detail_reader& r) {
-  for (std::size_t i = 0; i < e.methods.size(); ++i) {
-    const std::string prefix = "methods[" + std::to_string(i) + "].overrides";
+  /// The text of the file `path` names (as written, resolved here against `file`); "" when unreadable.
+  std::string read(const std::string& file, std::string& path) {
+    path = io::resolve_relative(file, path);
     try {
-      method_config(e, e.methods[i]);
+      return io::detail::read_text_file(path);
     } catch (const ConfigError& err) {
-      const auto [path, message] =
-          split_config_error(err.what(), e.methods[i].base_config.empty() ? e.base_config : e.methods[i].base_config);
-      const io::detail::SourceMap& map = r.source();
-      if (!path.empty() && map.marks.count(prefix + "." + path))
-        throw ConfigError(map.where(map.marks.at(prefix + "." + path)) + ": " + prefix + "." + path + ": " + message);
-      throw ConfigError(map.where(map.find("methods[" + std::to_string(i) + "]")) + ": methods[" + std::to_string(i) +
-                        "]: base_config with this method's overrides is not a valid config: " + err.what());
+      add(err);
+      return "";
+    }
+  }
+  /// Whether `path` (already resolved) is a config with a generator section.
+  void generator(const std::string& key, const std::string& path) {
+    try {
+      if (!io::load_config(path).generator) at(key, path + " has no generator section; expected a config with one");
+    } catch (const ConfigError& err) {
+      add(err);
+    }
+  }
+  const std::vector<LocatedIssue>& issues() const { return issues_; }
+
+ private:
+  const io::detail::Document& doc_;
+  std::vector<LocatedIssue> issues_;
+};
+
+void check_seeds(const WrittenSeeds& w, std::vector<std::uint64_t>& seeds, Checks& c) {
+  if (!w.listed) {
+    if (w.count < 1) c.at("seeds", "must be >= 1, got " + std::to_string(w.count) + "; expected a count or a list");
+    for (int s = 1; s <= w.count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+    return;
+  }
+  for (int s : w.list) {
+    if (s < 0) c.at("seeds", "has " + std::to_string(s) + "; expected seeds >= 0");
+    else seeds.push_back(static_cast<std::uint64_t>(s));
+  }
+  if (w.list.empty()) c.at("seeds", "is an empty list; expected at least one seed");
+  if (std::set<std::uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size())
+    c.at("seeds", "repeats a seed; expected distinct seeds");
+}
+
+void check_scenarios(ExperimentConfig& e, Checks& c) {
+  if (e.scenarios.empty()) c.at("scenarios", "is empty; expected at least one scenario");
+  for (std::size_t i = 0; i < e.scenarios.size(); ++i) {
+    ScenarioSpec& s = e.scenarios[i];
+    c.name(item_path("scenarios", i) + ".name", s.name);
+    if (!s.file.empty()) {
+      s.file = io::resolve_relative(e.path, s.file);
+      try {
+        io::load_scenario(s.file);
+      } catch (const ConfigError& err) {
+        c.add(err);
+      }
+    } else {
+      s.generator = io::resolve_relative(e.path, s.generator);
+      c.generator(item_path("scenarios", i) + ".generator", s.generator);
     }
   }
 }
 
-void check_names(const ExperimentConfig& e, detail_reader& r) {
+void check_methods(ExperimentConfig& e, Checks& c) {
+  if (e.methods.empty()) c.at("methods", "is empty; expected at least one method");
+  std::vector<std::string> metric_keys;
+  for (const MetricInfo& m : summary_metrics()) metric_keys.push_back(m.key);
+  for (std::size_t i = 0; i < e.methods.size(); ++i) {
+    MethodSpec& m = e.methods[i];
+    c.name(item_path("methods", i) + ".name", m.name);
+    if (!m.base_config.empty()) m.base_config_text = c.read(e.path, m.base_config);
+    for (const auto& [key, value] : m.paper) {
+      if (is_metric_key(key)) continue;
+      const std::string near = io::detail::nearest_key(key, metric_keys);
+      c.at(item_path("methods", i) + ".paper." + key,
+           "unknown metric" + (near.empty() ? std::string("; expected a column of results.csv") : "; did you mean '" + near + "'?"));
+    }
+  }
+}
+
+void check_names(const ExperimentConfig& e, Checks& c) {
   std::set<std::string> methods, scenarios;
-  for (std::size_t i = 0; i < e.methods.size(); ++i)
-    if (!methods.insert(e.methods[i].name).second)
-      r.fail("methods", "two methods are named '" + e.methods[i].name + "'; expected unique names");
+  for (const MethodSpec& m : e.methods)
+    if (!methods.insert(m.name).second) c.at("methods", "two methods are named '" + m.name + "'; expected unique names");
   for (const ScenarioSpec& s : e.scenarios)
     if (!scenarios.insert(s.name).second)
-      r.fail("scenarios", "two scenarios are named '" + s.name + "'; expected unique names");
-  for (std::size_t i = 0; i < e.claims.size(); ++i)
-    for (const std::string& m : {e.claims[i].method, e.claims[i].than})
-      if (!methods.count(m))
-        r.fail("claims", "claims[" + std::to_string(i) + "] names the method '" + m + "', which is not in `methods`");
+      c.at("scenarios", "two scenarios are named '" + s.name + "'; expected unique names");
+  for (std::size_t i = 0; i < e.claims.size(); ++i) {
+    const ClaimSpec& claim = e.claims[i];
+    if (!is_metric_key(claim.metric))
+      c.at(item_path("claims", i) + ".metric", "'" + claim.metric + "' is not a metric; expected a column of results.csv");
+    for (const std::string& m : {claim.method, claim.than})
+      if (!methods.count(m)) c.at("claims", item_path("claims", i) + " names the method '" + m + "', which is not in `methods`");
+  }
+}
+
+/// Parses every method's config. An issue at a key the method's overrides set is
+/// placed at that key in the experiment file; any other stays in its base config.
+void check_method_configs(const ExperimentConfig& e, Checks& c) {
+  for (std::size_t i = 0; i < e.methods.size(); ++i) {
+    const MethodSpec& m = e.methods[i];
+    if ((m.base_config.empty() ? e.base_config_text : m.base_config_text).empty()) continue;  // already reported
+    try {
+      method_config(e, m);
+    } catch (const ConfigError& err) {
+      const std::string prefix = item_path("methods", i) + ".overrides";
+      for (const LocatedIssue& issue : err.issues()) {
+        if (issue.file == overrides_name(e, m)) {
+          c.at(issue.path.empty() ? prefix : prefix + "." + issue.path, issue.message);
+        } else {
+          LocatedIssue in_base = issue;
+          in_base.message += " (in the config of " + item_path("methods", i) + " '" + m.name + "': its base config with its overrides)";
+          c.add(std::move(in_base));
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
 
-std::string merge_yaml(const std::string& base_yaml, const std::string& overrides_yaml) {
-  YAML::Node base = io::detail::parse_yaml(base_yaml, "base config");
-  const YAML::Node over = io::detail::parse_yaml(overrides_yaml, "overrides");
-  if (base.IsNull()) base = YAML::Node(YAML::NodeType::Map);
-  if (!base.IsMap()) throw ConfigError("base config: expected a YAML mapping at the top level");
-  if (!over.IsNull() && !over.IsMap()) throw ConfigError("overrides: expected a YAML mapping");
-  if (over.IsMap()) merge_into(base, over);
-  YAML::Emitter em;
-  em << base;
-  return std::string(em.c_str()) + "\n";
-}
-
 io::RunConfig method_config(const ExperimentConfig& exp, const MethodSpec& method) {
-  if (!method.base_config.empty())
-    return io::parse_config(merge_yaml(method.base_config_text, method.overrides_yaml), method.base_config);
-  return io::parse_config(merge_yaml(exp.base_config_text, method.overrides_yaml), exp.base_config);
+  const bool own_base = !method.base_config.empty();
+  return io::parse_config(own_base ? method.base_config_text : exp.base_config_text,
+                          own_base ? method.base_config : exp.base_config, method.overrides_yaml,
+                          overrides_name(exp, method));
 }
 
 io::RunConfig run_config(const ExperimentConfig& exp, const MethodSpec& method, const ScenarioSpec& scenario,
@@ -243,35 +273,34 @@ io::RunConfig run_config(const ExperimentConfig& exp, const MethodSpec& method, 
 }
 
 ExperimentConfig parse_experiment(const std::string& yaml, const std::string& name) {
-  io::detail::SourceMap map{name, {}};
-  const YAML::Node root = io::detail::parse_yaml(yaml, name);
-  detail_reader r(root, "", map);
+  // Read: the file's shape (types, required and unknown keys) fails at the first problem.
+  io::detail::Document doc(yaml, name);
   ExperimentConfig e;
   e.path = name;
-  require_name(r, "name", e.name);
-  e.title = e.name;
-  r.opt("title", e.title);
-  std::string base;
-  r.req("base_config", base);
-  e.base_config = io::resolve_relative(name, base);
-  e.base_config_text = io::detail::read_text_file(e.base_config);
-  e.seeds = read_seeds(r, root);
-  r.opt("train_episodes", e.train_episodes);
-  if (e.train_episodes < 0) r.fail_value("train_episodes", "must be >= 0 (0 = the config's), got " + std::to_string(e.train_episodes));
-  r.each("scenarios", true, [&](detail_reader& s, std::size_t) { read_scenario(s, name, e.scenarios.emplace_back()); });
-  if (e.scenarios.empty()) r.fail("scenarios", "is empty; expected at least one scenario");
-  read_evaluation(r.child("evaluation"), e.evaluation);
-  if (r.has("generalisation")) {
-    e.has_generalisation = true;
-    read_generalisation(r.child("generalisation"), name, e.generalisation);
+  WrittenSeeds seeds;
+  doc.read([&](Visitor& v) { describe(v, e, seeds); });
+
+  // Check: every problem of the values and of the files they name, then all at once.
+  Checks c(doc);
+  c.name("name", e.name);
+  e.base_config_text = c.read(name, e.base_config);
+  check_seeds(seeds, e.seeds, c);
+  if (e.train_episodes < 0)
+    c.at("train_episodes", "must be >= 0 (0 = the config's), got " + std::to_string(e.train_episodes));
+  check_scenarios(e, c);
+  if (e.evaluation.episodes < 1) c.at("evaluation.episodes", "must be >= 1, got " + std::to_string(e.evaluation.episodes));
+  if (e.evaluation.keep_episodes < 0)
+    c.at("evaluation.keep_episodes", "must be >= 0, got " + std::to_string(e.evaluation.keep_episodes));
+  if (e.has_generalisation) {
+    e.generalisation.generator = io::resolve_relative(name, e.generalisation.generator);
+    c.generator("generalisation.generator", e.generalisation.generator);
+    if (e.generalisation.episodes < 1)
+      c.at("generalisation.episodes", "must be >= 1, got " + std::to_string(e.generalisation.episodes));
   }
-  r.each("methods", true, [&](detail_reader& m, std::size_t i) { read_method(m, root["methods"][i], name, e.methods.emplace_back()); });
-  if (e.methods.empty()) r.fail("methods", "is empty; expected at least one method");
-  r.each("claims", false, [&](detail_reader& c, std::size_t) { read_claim(c, e.claims.emplace_back()); });
-  r.opt("notes", e.notes);
-  r.finish();
-  check_names(e, r);
-  check_methods(e, r);
+  check_methods(e, c);
+  check_names(e, c);
+  check_method_configs(e, c);
+  if (!c.issues().empty()) throw ConfigError(c.issues());
   return e;
 }
 

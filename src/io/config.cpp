@@ -1,5 +1,7 @@
 #include "auvplan/io/config.hpp"
 
+#include <set>
+
 #include "auvplan/io/files.hpp"
 #include "io/describe.hpp"
 #include "io/yaml_visitors.hpp"
@@ -82,6 +84,25 @@ Issues validate_scenario_file(const ScenarioFile& f) {
   return issues;
 }
 
+/// The config `root` (of the file `name`), placed by `map`.
+RunConfig read_config(const YAML::Node& root, detail::SourceMap& map, const std::string& name) {
+  RunConfig c;
+  c.path = name;
+  detail::read_with(root, map, [&](Visitor& v) { describe_config(v, c); });
+  if (!c.scenario.empty()) c.scenario_path = resolve_relative(name, c.scenario);
+  // Drawn scenarios are collision-checked against the vehicle this config describes.
+  if (c.generator) c.generator->params.hull = c.vehicle.hull;
+  const Issues issues = validate_config(c);
+  if (!issues.empty()) detail::throw_issues(issues, map);
+  return c;
+}
+
+YAML::Node parse_overrides(const std::string& yaml, const std::string& name) {
+  const YAML::Node over = detail::parse_yaml(yaml, name);
+  if (!over.IsMap()) throw ConfigError({LocatedIssue{name, 0, 0, "", "expected a YAML mapping"}});
+  return over;
+}
+
 }  // namespace
 
 ScenarioFile parse_scenario(const std::string& yaml, const std::string& name) {
@@ -99,16 +120,27 @@ ScenarioFile load_scenario(const std::string& path) { return parse_scenario(deta
 
 RunConfig parse_config(const std::string& yaml, const std::string& name) {
   detail::SourceMap map{name, {}};
+  return read_config(detail::parse_yaml(yaml, name), map, name);
+}
+
+RunConfig parse_config(const std::string& yaml, const std::string& name, const std::string& overrides_yaml,
+                       const std::string& overrides_name) {
+  detail::SourceMap map{name, {}};
+  map.overlay_file = overrides_name;
   const YAML::Node root = detail::parse_yaml(yaml, name);
-  RunConfig c;
-  c.path = name;
-  detail::read_with(root, map, [&](Visitor& v) { describe_config(v, c); });
-  if (!c.scenario.empty()) c.scenario_path = resolve_relative(name, c.scenario);
-  // Drawn scenarios are collision-checked against the vehicle this config describes.
-  if (c.generator) c.generator->params.hull = c.vehicle.hull;
-  const Issues issues = validate_config(c);
-  if (!issues.empty()) detail::throw_issues(issues, map);
-  return c;
+  if (!root.IsMap()) throw ConfigError({LocatedIssue{name, 0, 0, "", "expected a YAML mapping at the top level"}});
+  detail::merge_into(root, parse_overrides(overrides_yaml, overrides_name), "", map.overlay);
+  return read_config(root, map, name);
+}
+
+std::string merge_yaml(const std::string& base_yaml, const std::string& overrides_yaml) {
+  const YAML::Node base = detail::parse_yaml(base_yaml, "base config");
+  if (!base.IsMap()) throw ConfigError("base config: expected a YAML mapping at the top level");
+  std::set<std::string> replaced;
+  detail::merge_into(base, parse_overrides(overrides_yaml, "overrides"), "", replaced);
+  YAML::Emitter em;
+  em << base;
+  return std::string(em.c_str()) + "\n";
 }
 
 RunConfig load_config(const std::string& path) { return parse_config(detail::read_text_file(path), path); }
@@ -116,7 +148,8 @@ RunConfig load_config(const std::string& path) { return parse_config(detail::rea
 FileKind detect_file_kind(const std::string& path) {
   const YAML::Node root = detail::parse_yaml(detail::read_text_file(path), path);
   if (!root.IsMap()) throw ConfigError(path + ": expected a YAML mapping at the top level");
-  return root["start"] ? FileKind::scenario : FileKind::config;
+  if (root["start"]) return FileKind::scenario;
+  return root["methods"] ? FileKind::experiment : FileKind::config;
 }
 
 std::string to_yaml(const ScenarioFile& file) {

@@ -41,8 +41,18 @@ class Visitor {
   /// the list's length before visiting item i = 0 .. count-1.
   virtual void items(const std::string& key, std::size_t& count,
                      const std::function<void(Visitor&, std::size_t)>& fn, Need need = Need::optional) = 0;
+  /// A mapping of any keys kept as YAML text, to be merged into another document
+  /// later (e.g. a method's overrides). Reading checks only that it is a mapping
+  /// and gives "{}" when absent; it records where each key below it is.
+  virtual void mapping_text(const std::string& key, std::string& yaml, Need need = Need::optional) = 0;
   /// Whether the key is present (reading) or should be written (writing: true).
   virtual bool has(const std::string& key) const = 0;
+  /// Whether the key holds a list (reading), for a value written either as a
+  /// count or as a list; writing: true, the list is what is written.
+  virtual bool is_list(const std::string& key) const = 0;
+  /// The keys of this mapping in file order (reading), for a table whose keys are
+  /// data (e.g. metric names); writing: none, the describe writes what it holds.
+  virtual std::vector<std::string> keys() const = 0;
   /// Rejects a value found invalid while reading (e.g. an obstacle type), at its key.
   [[noreturn]] virtual void fail(const std::string& key, const std::string& message) = 0;
 

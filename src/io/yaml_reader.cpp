@@ -32,9 +32,19 @@ YAML::Mark SourceMap::find(const std::string& path) const {
   return root != marks.end() ? root->second : YAML::Mark::null_mark();
 }
 
-std::string SourceMap::where(const YAML::Mark& mark) const {
-  if (mark.line < 0) return file;
-  return file + ":" + std::to_string(mark.line + 1) + ":" + std::to_string(mark.column + 1);
+LocatedIssue SourceMap::issue(const std::string& path, const YAML::Mark& mark, const std::string& message) const {
+  // A path comes from the overrides when it or one of its ancestors was replaced by them.
+  std::string origin = file;
+  for (std::string p = path; !overlay.empty() && !p.empty();) {
+    if (overlay.count(p)) {
+      origin = overlay_file;
+      break;
+    }
+    const auto cut = p.find_last_of(".[");
+    p = cut == std::string::npos ? std::string() : p.substr(0, cut);
+  }
+  if (mark.line < 0) return {origin, 0, 0, path, message};
+  return {origin, mark.line + 1, mark.column + 1, path, message};
 }
 
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -65,10 +75,10 @@ std::string nearest_key(const std::string& key, const std::vector<std::string>& 
 
 void throw_issues(const Issues& issues, const SourceMap& map) {
   AUVPLAN_CHECK(!issues.empty(), "throw_issues needs at least one issue");
-  const Issue& first = issues.front();
-  std::string msg = map.where(map.find(first.path)) + ": " + first.path + ": " + first.message;
-  if (issues.size() > 1) msg += " (and " + std::to_string(issues.size() - 1) + " more problem(s); check-config lists them all)";
-  throw ConfigError(msg);
+  std::vector<LocatedIssue> located;
+  located.reserve(issues.size());
+  for (const Issue& i : issues) located.push_back(map.locate(i));
+  throw ConfigError(std::move(located));
 }
 
 MapReader::MapReader(const YAML::Node& node, std::string path, SourceMap& map)
@@ -78,6 +88,35 @@ MapReader::MapReader(const YAML::Node& node, std::string path, SourceMap& map)
 }
 
 bool MapReader::has(const std::string& key) const { return present_ && node_[key]; }
+
+bool MapReader::is_list(const std::string& key) const { return has(key) && node_[key].IsSequence(); }
+
+std::vector<std::string> MapReader::keys() const {
+  std::vector<std::string> out;
+  if (present_)
+    for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+namespace {
+void record_marks(const YAML::Node& node, const std::string& path, SourceMap& map) {
+  if (!node.IsMap()) return;
+  for (const auto& kv : node) {
+    const std::string p = path + "." + kv.first.as<std::string>();
+    map.marks[p] = kv.first.Mark();
+    record_marks(kv.second, p, map);
+  }
+}
+}  // namespace
+
+std::string MapReader::mapping_text(const std::string& key) {
+  const MapReader checked = child(key);  // rejects anything but a mapping
+  if (!checked.present_) return "{}";
+  record_marks(checked.node_, checked.path_, map_);
+  YAML::Emitter em;
+  em << checked.node_;
+  return em.c_str();
+}
 
 YAML::Node MapReader::take(const std::string& key, bool required) {
   used_.insert(key);
@@ -130,18 +169,18 @@ void MapReader::finish() {
 
 void MapReader::fail(const std::string& key, const std::string& message) const {
   const YAML::Mark mark = present_ ? node_.Mark() : map_.find(path_);
-  throw ConfigError(map_.where(mark) + ": " + join(key) + ": " + message);
+  throw ConfigError({map_.issue(join(key), mark, message)});
 }
 
 void MapReader::fail_value(const std::string& key, const std::string& message) const {
   const auto it = map_.marks.find(join(key));
   if (it == map_.marks.end()) fail(key, message);
-  throw ConfigError(map_.where(it->second) + ": " + join(key) + ": " + message);
+  throw ConfigError({map_.issue(join(key), it->second, message)});
 }
 
 void MapReader::fail_at(const YAML::Node& n, const std::string& path, const std::string& message) const {
   const YAML::Mark mark = n ? n.Mark() : map_.find(path);
-  throw ConfigError(map_.where(mark) + ": " + path + ": " + message);
+  throw ConfigError({map_.issue(path, mark, message)});
 }
 
 void MapReader::read_value(const YAML::Node& n, const std::string& path, double& out) const {
@@ -213,24 +252,37 @@ void MapReader::read_value(const YAML::Node& n, const std::string& path, std::ve
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) throw ConfigError(file + ": the file is empty; expected a YAML mapping");
+    if (!root || root.IsNull()) throw ConfigError({LocatedIssue{file, 0, 0, "", "the file is empty; expected a YAML mapping"}});
     return root;
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                      ": YAML syntax error: " + e.msg);
+    throw ConfigError({LocatedIssue{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
   }
 }
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the file for reading; check the path");
+  if (!in) throw ConfigError({LocatedIssue{path, 0, 0, "", "cannot open the file for reading; check the path"}});
   std::ostringstream ss;
   ss << in.rdbuf();
-  if (in.bad()) throw ConfigError(path + ": read error");
+  if (in.bad()) throw ConfigError({LocatedIssue{path, 0, 0, "", "read error"}});
   std::string text = ss.str();
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
-    throw ConfigError(path + ": the file is empty; expected a YAML mapping");
+    throw ConfigError({LocatedIssue{path, 0, 0, "", "the file is empty; expected a YAML mapping"}});
   return text;
+}
+
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& path, std::set<std::string>& replaced) {
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    const std::string p = path.empty() ? key : path + "." + key;
+    YAML::Node slot = base[key];
+    if (slot && slot.IsMap() && kv.second.IsMap()) {
+      merge_into(slot, kv.second, p, replaced);
+    } else {
+      base[key] = kv.second;
+      replaced.insert(p);
+    }
+  }
 }
 
 }  // namespace auvplan::io::detail

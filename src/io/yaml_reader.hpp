@@ -16,28 +16,31 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/types.hpp"
+#include "io/document.hpp"
 
 namespace auvplan::io::detail {
 
 /// Where each key path was read from, so that validation issues found after
-/// loading can still name the line they come from.
+/// loading can still name the line they come from. A document merged from two
+/// (overrides on top of a base) names the overrides for the paths they set.
 struct SourceMap {
+  SourceMap(std::string file_name, std::map<std::string, YAML::Mark> key_marks = {})
+      : file(std::move(file_name)), marks(std::move(key_marks)) {}
+
   std::string file;
   std::map<std::string, YAML::Mark> marks;
+  std::string overlay_file;             // where the paths in `overlay` come from
+  std::set<std::string> overlay;        // paths set by the overrides (all below them too)
 
   /// The mark of `path` or of its nearest recorded ancestor.
   YAML::Mark find(const std::string& path) const;
-  /// "file:line:col" for a mark (1-based, as editors count).
-  std::string where(const YAML::Mark& mark) const;
+  /// `message` about `path`, placed at `mark` in the file the path comes from.
+  LocatedIssue issue(const std::string& path, const YAML::Mark& mark, const std::string& message) const;
+  /// `issue` placed at its path or the nearest recorded ancestor.
+  LocatedIssue locate(const Issue& i) const { return issue(i.path, find(i.path), i.message); }
 };
 
-/// Levenshtein distance, for "did you mean" suggestions.
-std::size_t edit_distance(const std::string& a, const std::string& b);
-
-/// The valid key closest to `key`, or "" when none is close enough to be a typo.
-std::string nearest_key(const std::string& key, const std::vector<std::string>& valid);
-
-/// Throws ConfigError for the first issue (and counts the rest), placed by `map`.
+/// Throws ConfigError with every issue, each placed by `map`.
 [[noreturn]] void throw_issues(const Issues& issues, const SourceMap& map);
 
 /// Reads one YAML mapping. Each key must be consumed by req/opt/child; finish()
@@ -47,6 +50,13 @@ class MapReader {
   MapReader(const YAML::Node& node, std::string path, SourceMap& map);
 
   bool has(const std::string& key) const;
+  /// Whether the key holds a list.
+  bool is_list(const std::string& key) const;
+  /// Every key of this mapping, in file order.
+  std::vector<std::string> keys() const;
+  /// A mapping of any keys kept as YAML text ("{}" when absent), recording where
+  /// each key below it is so that a later error can be placed here.
+  std::string mapping_text(const std::string& key);
 
   template <class T>
   void req(const std::string& key, T& out) {
@@ -116,7 +126,9 @@ class MapReader {
 
 /// Parses YAML text; syntax errors become ConfigError with file:line:col.
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
-/// Reads a whole file; an unreadable or empty file is a ConfigError.
-std::string read_text_file(const std::string& path);
+/// Merges `over` into `base`: mappings key by key (recursively), anything else
+/// replaced. Nodes are shared, not copied, so they keep their marks; each replaced
+/// path (below `path`) is added to `replaced`.
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& path, std::set<std::string>& replaced);
 
 }  // namespace auvplan::io::detail

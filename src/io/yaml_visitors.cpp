@@ -64,6 +64,15 @@ void ReadVisitor::items(const std::string& k, std::size_t& count, const std::fun
   if (r_.has(k) && !any) count = 0;
 }
 
+void ReadVisitor::mapping_text(const std::string& k, std::string& yaml, Need n) {
+  if (n == Need::required && !r_.has(k)) r_.req(k, yaml);  // throws "is missing"
+  yaml = r_.mapping_text(k);
+}
+
+void WriteVisitor::mapping_text(const std::string& k, std::string& yaml, Need) {
+  out_ << YAML::Key << k << YAML::Value << YAML::Load(yaml);
+}
+
 void WriteVisitor::numbers(const std::string& k, std::vector<double>& v, Need) {
   out_ << YAML::Key << k << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (double x : v) out_ << shortest_text(x);

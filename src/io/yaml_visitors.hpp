@@ -25,7 +25,10 @@ class ReadVisitor final : public Visitor {
   void section(const std::string& k, const std::function<void(Visitor&)>& fn, Need n) override;
   void items(const std::string& k, std::size_t& count, const std::function<void(Visitor&, std::size_t)>& fn,
              Need n) override;
+  void mapping_text(const std::string& k, std::string& yaml, Need n) override;
   bool has(const std::string& k) const override { return r_.has(k); }
+  bool is_list(const std::string& k) const override { return r_.is_list(k); }
+  std::vector<std::string> keys() const override { return r_.keys(); }
   [[noreturn]] void fail(const std::string& k, const std::string& message) override { r_.fail_value(k, message); }
 
  private:
@@ -62,7 +65,10 @@ class WriteVisitor final : public Visitor {
   void section(const std::string& k, const std::function<void(Visitor&)>& fn, Need) override;
   void items(const std::string& k, std::size_t& count, const std::function<void(Visitor&, std::size_t)>& fn,
              Need) override;
+  void mapping_text(const std::string& k, std::string& yaml, Need) override;
   bool has(const std::string&) const override { return true; }
+  bool is_list(const std::string&) const override { return true; }
+  std::vector<std::string> keys() const override { return {}; }
   [[noreturn]] void fail(const std::string& k, const std::string& message) override;
 
  private:

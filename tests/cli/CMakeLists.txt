@@ -16,6 +16,7 @@ function(auvplan_cli_test name script folder timeout)
 endfunction()
 
 auvplan_cli_test(cli.bad_input bad_input_test.cmake bad_input 300)
+auvplan_cli_test(cli.check_config check_config_test.cmake check_config 300)
 auvplan_cli_test(cli.simulate_paper_demo simulate_test.cmake simulate 300)
 auvplan_cli_test(cli.replay replay_test.cmake replay 300)
 auvplan_cli_test(cli.train_evaluate train_evaluate_test.cmake train_evaluate 600)

@@ -93,14 +93,14 @@ methods: [{name: wide, overrides: {vehicle: {hull: {size: [0.46, 2.0, 0.25]}}}}]
 }
 
 TEST(ExperimentConfig, MergeYaml) {
-  const std::string merged = merge_yaml("a: {b: 1, c: [1, 2]}\nd: x\n", "a: {c: [3]}\ne: 2\n");
-  const std::string again = merge_yaml(merged, "{}");
+  const std::string merged = io::merge_yaml("a: {b: 1, c: [1, 2]}\nd: x\n", "a: {c: [3]}\ne: 2\n");
+  const std::string again = io::merge_yaml(merged, "{}");
   EXPECT_EQ(merged, again);
   EXPECT_THAT(merged, HasSubstr("b: 1"));
   EXPECT_THAT(merged, HasSubstr("d: x"));
   EXPECT_THAT(merged, HasSubstr("e: 2"));
   EXPECT_THAT(merged, ::testing::Not(HasSubstr("- 1")));
-  EXPECT_THROW(merge_yaml("a: 1\n", "[1, 2]\n"), ConfigError);
+  EXPECT_THROW(io::merge_yaml("a: 1\n", "[1, 2]\n"), ConfigError);
 }
 
 TEST(ExperimentConfig, UnknownOverrideKeyNamesTheOverridesLine) {
@@ -113,6 +113,35 @@ TEST(ExperimentConfig, BadOverrideValueNamesTheOverride) {
   const std::string msg = error_of(kBase + "methods:\n  - name: a\n    overrides: {reward: {k1: -1}}\n");
   EXPECT_THAT(msg, HasSubstr("inline.yaml:7:"));
   EXPECT_THAT(msg, HasSubstr("methods[0].overrides.reward.k1: must be >= 0"));
+}
+
+TEST(ExperimentConfig, AnErrorInAnOverrideNamesTheExperimentFileAndTheOverrideKeysLine) {
+  try {
+    parse_experiment(kBase + "methods:\n  - name: a\n    overrides:\n      reward:\n        k1: -1\n", kName);
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 1u) << e.what();
+    const LocatedIssue& issue = e.issues()[0];
+    EXPECT_EQ(issue.file, kName);
+    EXPECT_EQ(issue.line, 9);
+    EXPECT_EQ(issue.path, "methods[0].overrides.reward.k1");
+    EXPECT_THAT(issue.message, HasSubstr("must be >= 0"));
+  }
+}
+
+TEST(ExperimentConfig, EveryProblemIsReported) {
+  try {
+    parse_experiment(kBase + "seeds: 0\nevaluation: {episodes: 0}\nmethods:\n  - {name: a, overrides: {reward: {k1: -1}}}\n",
+                     kName);
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 3u) << e.what();
+    EXPECT_EQ(to_string(e.issues()[0]).substr(kName.size()), ":5:8: seeds: must be >= 1, got 0; expected a count or a list");
+    EXPECT_EQ(e.issues()[1].path, "evaluation.episodes");
+    EXPECT_EQ(e.issues()[1].line, 6);
+    EXPECT_EQ(e.issues()[2].path, "methods[0].overrides.reward.k1");
+    EXPECT_EQ(e.issues()[2].line, 8);
+  }
 }
 
 TEST(ExperimentConfig, Errors) {

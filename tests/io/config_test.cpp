@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -109,6 +110,40 @@ TEST(ConfigErrors, EachClass) {
   EXPECT_THAT(config_error("thrusters:\n  alpha: [0, 0, 0, 0]\n"), HasSubstr("thrusters.alpha"));
   EXPECT_THAT(config_error("reward:\n  k1: -1\n"), HasSubstr("c.yaml:2:7: reward.k1: must be >= 0, got -1"));
   EXPECT_THAT(config_error("vehicle:\n  hull:\n    size: [0.4, 0, 0.2]\n"), HasSubstr("c.yaml:3:11: vehicle.hull.size"));
+}
+
+TEST(ConfigErrors, EveryProblemIsInTheErrorAtItsLine) {
+  try {
+    parse_config("vehicle:\n  dt: 0\n  m_u: -3\nreward:\n  k1: -1\n", "c.yaml");
+    FAIL();
+  } catch (const ConfigError& e) {
+    const std::vector<LocatedIssue>& issues = e.issues();
+    ASSERT_EQ(issues.size(), 3u) << e.what();
+    EXPECT_THAT(std::string(e.what()), HasSubstr("(and 2 more problem(s); check-config lists them all)"));
+    const std::vector<std::pair<std::string, int>> want = {{"vehicle.dt", 2}, {"vehicle.m_u", 3}, {"reward.k1", 5}};
+    for (const auto& [path, line] : want) {
+      const auto it = std::find_if(issues.begin(), issues.end(), [&](const LocatedIssue& i) { return i.path == path; });
+      ASSERT_NE(it, issues.end()) << path;
+      EXPECT_EQ(it->file, "c.yaml");
+      EXPECT_EQ(it->line, line) << path;
+    }
+  }
+}
+
+TEST(ConfigErrors, OverridesNameTheirOwnSourceTheRestTheBase) {
+  try {
+    parse_config("vehicle:\n  dt: 0\nreward:\n  k2: 1\n", "base.yaml", "{reward: {k1: -1}}", "over");
+    FAIL();
+  } catch (const ConfigError& e) {
+    ASSERT_EQ(e.issues().size(), 2u) << e.what();
+    EXPECT_EQ(to_string(e.issues()[0]), "base.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");
+    EXPECT_EQ(e.issues()[1].file, "over");
+    EXPECT_EQ(e.issues()[1].path, "reward.k1");
+  }
+  // Mappings merge key by key: the base's reward.k2 is kept beside the override's k1.
+  const RunConfig c = parse_config("reward:\n  k2: 0.25\n", "base.yaml", "{reward: {k1: 0.5}}", "over");
+  EXPECT_EQ(c.env.reward.k1, 0.5);
+  EXPECT_EQ(c.env.reward.k2, 0.25);
 }
 
 TEST(Files, UnreadableAndEmpty) {

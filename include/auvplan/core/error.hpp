@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -17,11 +18,35 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// One problem in an input and where it is, e.g.
+/// {"scenario.yaml", 12, 5, "obstacles[1].radius", "must be > 0, got -1.2"}.
+struct LocatedIssue {
+  std::string file;     // the file it is in; "" when the input is not a file
+  int line = 0;         // 1-based; 0 when unknown
+  int column = 0;       // 1-based; 0 when unknown
+  std::string path;     // dotted key path; "" when it concerns the whole input
+  std::string message;  // what is wrong and what was expected
+};
+
+/// "file:line:col: key.path: message", leaving out the parts that are unknown.
+std::string to_string(const LocatedIssue& issue);
+
 /// A config, scenario or CLI value is missing, malformed or out of range.
-/// `what()` is one line: "file:line: key.path: problem; expected ...".
+/// `what()` is one line: "file:line:col: key.path: problem; expected ..." for the
+/// first problem, with a count of the others; issues() holds all of them.
 class ConfigError : public Error {
  public:
-  using Error::Error;
+  /// One problem known only by its text (e.g. a bad command-line value).
+  explicit ConfigError(const std::string& message);
+  /// Every problem found in one input; precondition: at least one.
+  explicit ConfigError(std::vector<LocatedIssue> issues);
+
+  /// Never empty; one issue with only a message when built from text.
+  const std::vector<LocatedIssue>& issues() const { return *issues_; }
+
+ private:
+  // Shared so that copying the exception, as throw and catch may, cannot throw.
+  std::shared_ptr<const std::vector<LocatedIssue>> issues_;
 };
 
 /// A file could not be read or written, or its content is corrupt.

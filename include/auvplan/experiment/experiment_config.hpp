@@ -3,7 +3,8 @@
 // seeds make up one of the paper's comparisons (Figs. 9-13) and how each run is
 // evaluated. A method is the base config with YAML overrides merged into it, so
 // every run config goes through io::parse_config and all of its validation.
-// Every problem throws ConfigError "file:line:col: key.path: what is wrong; expected ...".
+// Problems throw ConfigError, whose issues() hold every problem found, each placed
+// in its file: the experiment file, or a scenario or config file it names.
 //
 //   name: fig11
 //   title: "Fig. 11: three columns blocking the way"
@@ -96,18 +97,17 @@ struct ExperimentConfig {
 
 /// Reads and validates an experiment file: every method's merged config parses
 /// (io::parse_config), every scenario and generator file loads, names are unique
-/// and claims and paper figures name known metrics and methods.
+/// and claims and paper figures name known metrics and methods. A malformed file
+/// fails at its first problem; otherwise every problem found is in the ConfigError,
+/// those in a method's overrides placed at their key in the experiment file.
 ExperimentConfig load_experiment(const std::string& path);
 /// The same from text; relative paths resolve against `name`'s folder.
 ExperimentConfig parse_experiment(const std::string& yaml, const std::string& name);
 
-/// `base_yaml` with `overrides_yaml` merged in: mappings key by key (recursively),
-/// anything else (scalars, lists) replaced. Both must be YAML mappings (or empty).
-/// Returns the merged document as YAML text.
-std::string merge_yaml(const std::string& base_yaml, const std::string& overrides_yaml);
-
-/// The config of `method` (base config + overrides, parsed by io::parse_config with
-/// relative paths against the base config) before the run's scenario and seed are set.
+/// The config of `method` (base config + overrides, merged as io::merge_yaml does and
+/// parsed by io::parse_config with relative paths against the base config) before the
+/// run's scenario and seed are set. An issue at a key the overrides set names the
+/// experiment file and "overrides of method 'NAME'", with lines of overrides_yaml.
 io::RunConfig method_config(const ExperimentConfig& exp, const MethodSpec& method);
 
 /// The config one run trains with: method_config with `seed`, the experiment's

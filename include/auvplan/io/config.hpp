@@ -5,8 +5,9 @@
 // surface, bounds, sensing range and the acoustic channel (README, "Scenario
 // files"). A *config file* describes the vehicle and the run: vehicle dynamics,
 // hull, thrusters, sensors, reward, and which scenario to use (README, "Config
-// files"). Every problem throws ConfigError with one line
-// "file:line:col: key.path: what is wrong; expected ...".
+// files"). Problems throw ConfigError: what() is one line
+// "file:line:col: key.path: what is wrong; expected ..." for the first problem,
+// and ConfigError::issues() holds every problem found, each with its location.
 
 #include <cstdint>
 #include <optional>
@@ -57,14 +58,26 @@ struct RunConfig {
   std::optional<GeneratedScenarios> generator;  // `generator`, when present: train on random scenarios
 };
 
-/// What kind of file a YAML document is: a scenario has a `start` key.
-enum class FileKind { config, scenario };
+/// What kind of file a YAML document is: a scenario has a `start` key, an
+/// experiment (experiment::load_experiment) a `methods` key.
+enum class FileKind { config, scenario, experiment };
 
 ScenarioFile load_scenario(const std::string& path);
 ScenarioFile parse_scenario(const std::string& yaml, const std::string& name);
 RunConfig load_config(const std::string& path);
 RunConfig parse_config(const std::string& yaml, const std::string& name);
+/// The config `yaml` (the text of the file `name`) with the mapping
+/// `overrides_yaml` merged in (see merge_yaml), read and validated once. Issues at
+/// keys the overrides set name `overrides_name` as their file, with lines of
+/// `overrides_yaml`; the rest name `name` and its lines.
+RunConfig parse_config(const std::string& yaml, const std::string& name, const std::string& overrides_yaml,
+                       const std::string& overrides_name);
 FileKind detect_file_kind(const std::string& path);
+
+/// `base_yaml` with `overrides_yaml` merged in: mappings key by key (recursively),
+/// anything else (scalars, lists) replaced. Both must be YAML mappings.
+/// Returns the merged document as YAML text.
+std::string merge_yaml(const std::string& base_yaml, const std::string& overrides_yaml);
 
 /// The resolved values as YAML (what check-config prints and runs save).
 std::string to_yaml(const ScenarioFile& file);
