@@ -13,7 +13,11 @@ function(expect_lines name want_rc)
     message(FATAL_ERROR "${name}: exit code ${rc}, expected ${want_rc}\n${o}\n${e}")
   endif()
   string(STRIP "${e}" e)
-  string(REPLACE "\n" ";" lines "${e}")
+  # Brackets group list elements in CMake and ';' separates them; messages have both.
+  string(REPLACE ";" "," flat "${e}")
+  string(REPLACE "[" "<" flat "${flat}")
+  string(REPLACE "]" ">" flat "${flat}")
+  string(REPLACE "\n" ";" lines "${flat}")
   list(LENGTH lines n)
   list(LENGTH A_LINES want_n)
   if(NOT n EQUAL want_n)
@@ -22,6 +26,9 @@ function(expect_lines name want_rc)
   set(k 0)
   foreach(want IN LISTS A_LINES)
     list(GET lines ${k} line)
+    string(REPLACE ";" "," want "${want}")
+    string(REPLACE "[" "<" want "${want}")
+    string(REPLACE "]" ">" want "${want}")
     string(FIND "${line}" "${want}" at)
     if(at EQUAL -1)
       message(FATAL_ERROR "${name}: stderr line ${k} (from 0) does not mention '${want}':\n${e}")
@@ -40,9 +47,9 @@ endfunction()
 set(C ${WORK_DIR}/three_problems.yaml)
 file(WRITE ${C} "vehicle:\n  dt: 0\n  m_u: -3\nreward:\n  k1: -1\n")
 expect_lines(three_problems 2
-  LINES "auvplan check-config: ${C}:2:7: vehicle.dt: must be in (0, 1] s, got 0"
-        "${C}:3:8: vehicle.m_u: must be > 0"
-        "${C}:5:7: reward.k1: must be >= 0, got -1"
+  LINES "auvplan check-config: ${C}:3:8: vehicle.m_u: must be > 0, got -3"
+        "auvplan check-config: ${C}:2:7: vehicle.dt: must be in (0, 1> s, got 0"
+        "auvplan check-config: ${C}:5:7: reward.k1: must be >= 0, got -1"
   COMMAND check-config ${C})
 
 set(DATA ${SOURCE_DIR}/tests/cli/data)
