@@ -50,7 +50,8 @@ Command add_check_config(CLI::App& parent) {
             try {
               check(*file);
             } catch (const ConfigError& e) {
-              for (const LocatedIssue& issue : e.issues()) std::cerr << "auvplan check-config: " << to_string(issue) << '\n';
+              for (const LocatedIssue& issue : e.issues())
+                std::cerr << "auvplan check-config: " << to_string(issue) << '\n';
               return kExitBadInput;
             }
             return kExitOk;

@@ -21,7 +21,8 @@ std::string to_string(const LocatedIssue& issue) {
 }
 
 ConfigError::ConfigError(const std::string& message)
-    : Error(message), issues_(std::make_shared<const std::vector<LocatedIssue>>(1, LocatedIssue{"", 0, 0, "", message})) {}
+    : Error(message),
+      issues_(std::make_shared<const std::vector<LocatedIssue>>(1, LocatedIssue{"", 0, 0, "", message})) {}
 
 ConfigError::ConfigError(std::vector<LocatedIssue> issues)
     : Error(first_line(issues)), issues_(std::make_shared<const std::vector<LocatedIssue>>(std::move(issues))) {

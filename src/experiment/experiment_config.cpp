@@ -202,7 +202,8 @@ void check_methods(ExperimentConfig& e, Checks& c) {
       if (is_metric_key(key)) continue;
       const std::string near = io::detail::nearest_key(key, metric_keys);
       c.at(item_path("methods", i) + ".paper." + key,
-           "unknown metric" + (near.empty() ? std::string("; expected a column of results.csv") : "; did you mean '" + near + "'?"));
+           "unknown metric" + (near.empty() ? std::string("; expected a column of results.csv")
+                                            : "; did you mean '" + near + "'?"));
     }
   }
 }
@@ -210,16 +211,19 @@ void check_methods(ExperimentConfig& e, Checks& c) {
 void check_names(const ExperimentConfig& e, Checks& c) {
   std::set<std::string> methods, scenarios;
   for (const MethodSpec& m : e.methods)
-    if (!methods.insert(m.name).second) c.at("methods", "two methods are named '" + m.name + "'; expected unique names");
+    if (!methods.insert(m.name).second)
+      c.at("methods", "two methods are named '" + m.name + "'; expected unique names");
   for (const ScenarioSpec& s : e.scenarios)
     if (!scenarios.insert(s.name).second)
       c.at("scenarios", "two scenarios are named '" + s.name + "'; expected unique names");
   for (std::size_t i = 0; i < e.claims.size(); ++i) {
     const ClaimSpec& claim = e.claims[i];
     if (!is_metric_key(claim.metric))
-      c.at(item_path("claims", i) + ".metric", "'" + claim.metric + "' is not a metric; expected a column of results.csv");
+      c.at(item_path("claims", i) + ".metric",
+           "'" + claim.metric + "' is not a metric; expected a column of results.csv");
     for (const std::string& m : {claim.method, claim.than})
-      if (!methods.count(m)) c.at("claims", item_path("claims", i) + " names the method '" + m + "', which is not in `methods`");
+      if (!methods.count(m))
+        c.at("claims", item_path("claims", i) + " names the method '" + m + "', which is not in `methods`");
   }
 }
 
@@ -238,7 +242,8 @@ void check_method_configs(const ExperimentConfig& e, Checks& c) {
           c.at(issue.path.empty() ? prefix : prefix + "." + issue.path, issue.message);
         } else {
           LocatedIssue in_base = issue;
-          in_base.message += " (in the config of " + item_path("methods", i) + " '" + m.name + "': its base config with its overrides)";
+          in_base.message +=
+              " (in the config of " + item_path("methods", i) + " '" + m.name + "': its base config with its overrides)";
           c.add(std::move(in_base));
         }
       }
@@ -288,7 +293,8 @@ ExperimentConfig parse_experiment(const std::string& yaml, const std::string& na
   if (e.train_episodes < 0)
     c.at("train_episodes", "must be >= 0 (0 = the config's), got " + std::to_string(e.train_episodes));
   check_scenarios(e, c);
-  if (e.evaluation.episodes < 1) c.at("evaluation.episodes", "must be >= 1, got " + std::to_string(e.evaluation.episodes));
+  if (e.evaluation.episodes < 1)
+    c.at("evaluation.episodes", "must be >= 1, got " + std::to_string(e.evaluation.episodes));
   if (e.evaluation.keep_episodes < 0)
     c.at("evaluation.keep_episodes", "must be >= 0, got " + std::to_string(e.evaluation.keep_episodes));
   if (e.has_generalisation) {

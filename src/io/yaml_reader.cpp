@@ -252,7 +252,8 @@ void MapReader::read_value(const YAML::Node& n, const std::string& path, std::ve
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) throw ConfigError({LocatedIssue{file, 0, 0, "", "the file is empty; expected a YAML mapping"}});
+    if (!root || root.IsNull())
+      throw ConfigError({LocatedIssue{file, 0, 0, "", "the file is empty; expected a YAML mapping"}});
     return root;
   } catch (const YAML::ParserException& e) {
     throw ConfigError({LocatedIssue{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
