@@ -1,31 +1,19 @@
 #include "auvplan/env/episode_log.hpp"
 
+#include <algorithm>
+
 namespace auvplan::env {
 
-namespace {
-std::string name_or_index(const std::string& name, const char* prefix, std::size_t i) {
-  return name.empty() ? prefix + std::to_string(i + 1) : name;
-}
-}  // namespace
-
 EpisodeLog::EpisodeLog(const AuvEnv& env, std::vector<std::string> buoy_names, std::vector<std::string> extra_columns)
-    : extra_(extra_columns.size()) {
-  auto& h = table_.header;
-  h = {"k",     "t",     "x",     "y",     "z",  "psi", "u",  "v",  "w",  "r",  "tau_cmd_u", "tau_cmd_v",
-       "tau_cmd_w", "tau_cmd_r", "tau_u", "tau_v", "tau_w", "tau_r", "F1", "F2", "F3", "F4", "F5", "F6",
-       "sat1",  "sat2",  "sat3",  "sat4",  "sat5", "sat6", "min_clearance", "collision", "out_of_bounds"};
+    : columns_({}), extra_(extra_columns.size()) {
   const auto& s = env.simulator().scenario();
   buoy_names.resize(s.buoys.size());
-  for (std::size_t j = 0; j < s.buoys.size(); ++j) h.push_back("snr_true_" + name_or_index(buoy_names[j], "B", j));
-  for (std::size_t j = 0; j < s.buoys.size(); ++j) h.push_back("snr_pred_" + name_or_index(buoy_names[j], "B", j));
-  h.push_back("snr_max");
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) h.push_back("theta_h_" + name_or_index(s.obstacles[i].name, "O", i));
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i) h.push_back("theta_v_" + name_or_index(s.obstacles[i].name, "O", i));
-  for (std::size_t i = 0; i < s.obstacles.size(); ++i)
-    h.push_back("clearance_" + name_or_index(s.obstacles[i].name, "O", i));
-  for (const char* c : {"sonar_range", "reward_track", "reward_avoid", "reward_comm", "reward_terminal", "reward", "end"})
-    h.emplace_back(c);
+  std::vector<std::string> obstacle_names;
+  for (const auto& o : s.obstacles) obstacle_names.push_back(o.name);
+  auto& h = table_.header;
+  h = episode_header(buoy_names, obstacle_names);
   for (auto& c : extra_columns) h.push_back(std::move(c));
+  columns_ = EpisodeColumns(h);
 }
 
 void EpisodeLog::record(const AuvEnv& env, const std::vector<double>& extra) {
@@ -34,33 +22,49 @@ void EpisodeLog::record(const AuvEnv& env, const std::vector<double>& extra) {
   const SimStep& s = sim.last_step();
   const auto& x = sim.state();
   const StepInfo& in = env.info();
-  std::vector<double> row;
-  row.reserve(table_.header.size());
-  row.push_back(sim.steps());
-  row.push_back(sim.steps() * sim.dt());
-  for (int i = 0; i < 4; ++i) row.push_back(x.eta(i));
-  for (int i = 0; i < 4; ++i) row.push_back(x.nu(i));
-  for (int i = 0; i < 4; ++i) row.push_back(s.tau_cmd(i));
-  for (int i = 0; i < 4; ++i) row.push_back(s.tau(i));
-  for (int i = 0; i < 6; ++i) row.push_back(s.thrust(i));
-  for (int i = 0; i < 6; ++i) row.push_back(s.saturated[static_cast<std::size_t>(i)] ? 1.0 : 0.0);
-  row.push_back(sim.clearance().min_clearance);
-  row.push_back(s.collision ? 1.0 : 0.0);
-  row.push_back(s.out_of_bounds ? 1.0 : 0.0);
-  for (double v : in.snr_true_db) row.push_back(v);
-  for (double v : in.snr_pred_db) row.push_back(v);
-  row.push_back(in.snr_max_db);
-  for (const auto& p : in.parallax) row.push_back(p.theta_h);
-  for (const auto& p : in.parallax) row.push_back(p.theta_v);
-  for (double c : sim.clearance().clearance) row.push_back(c);
-  row.push_back(in.sonar.range);
-  row.push_back(in.reward.track);
-  row.push_back(in.reward.avoid);
-  row.push_back(in.reward.comm);
-  row.push_back(in.reward.terminal);
-  row.push_back(in.reward.total);
-  row.push_back(static_cast<double>(in.end));
-  row.insert(row.end(), extra.begin(), extra.end());
+  AUVPLAN_CHECK(in.snr_true_db.size() == columns_.family(EpisodeFamily::snr_true).size() &&
+                    in.parallax.size() == columns_.family(EpisodeFamily::theta_h).size(),
+                "EpisodeLog::record: the env's buoys or obstacles differ from the log's columns");
+  std::vector<double> row(table_.header.size());
+  const auto set = [&](EpisodeColumn c, double v) { row[columns_.index(c)] = v; };
+  const auto set_from = [&](EpisodeColumn first, int i, double v) {
+    set(static_cast<EpisodeColumn>(static_cast<int>(first) + i), v);
+  };
+  const auto set_family = [&](EpisodeFamily f, std::size_t j, double v) { row[columns_.family(f)[j]] = v; };
+
+  // State, wrenches and thrusters.
+  set(EpisodeColumn::k, sim.steps());
+  set(EpisodeColumn::t, sim.steps() * sim.dt());
+  for (int i = 0; i < 4; ++i) set_from(EpisodeColumn::x, i, x.eta(i));
+  for (int i = 0; i < 4; ++i) set_from(EpisodeColumn::u, i, x.nu(i));
+  for (int i = 0; i < 4; ++i) set_from(EpisodeColumn::tau_cmd_u, i, s.tau_cmd(i));
+  for (int i = 0; i < 4; ++i) set_from(EpisodeColumn::tau_u, i, s.tau(i));
+  for (int i = 0; i < 6; ++i) set_from(EpisodeColumn::thrust_1, i, s.thrust(i));
+  for (int i = 0; i < 6; ++i) set_from(EpisodeColumn::sat_1, i, s.saturated[static_cast<std::size_t>(i)] ? 1.0 : 0.0);
+
+  // Contact, channel and perception.
+  set(EpisodeColumn::min_clearance, sim.clearance().min_clearance);
+  set(EpisodeColumn::collision, s.collision ? 1.0 : 0.0);
+  set(EpisodeColumn::out_of_bounds, s.out_of_bounds ? 1.0 : 0.0);
+  for (std::size_t j = 0; j < in.snr_true_db.size(); ++j) set_family(EpisodeFamily::snr_true, j, in.snr_true_db[j]);
+  for (std::size_t j = 0; j < in.snr_pred_db.size(); ++j) set_family(EpisodeFamily::snr_pred, j, in.snr_pred_db[j]);
+  set(EpisodeColumn::snr_max, in.snr_max_db);
+  for (std::size_t i = 0; i < in.parallax.size(); ++i) {
+    set_family(EpisodeFamily::theta_h, i, in.parallax[i].theta_h);
+    set_family(EpisodeFamily::theta_v, i, in.parallax[i].theta_v);
+  }
+  const auto& clearance = sim.clearance().clearance;
+  for (std::size_t i = 0; i < clearance.size(); ++i) set_family(EpisodeFamily::clearance, i, clearance[i]);
+  set(EpisodeColumn::sonar_range, in.sonar.range);
+
+  // Reward terms and the outcome.
+  set(EpisodeColumn::reward_track, in.reward.track);
+  set(EpisodeColumn::reward_avoid, in.reward.avoid);
+  set(EpisodeColumn::reward_comm, in.reward.comm);
+  set(EpisodeColumn::reward_terminal, in.reward.terminal);
+  set(EpisodeColumn::reward, in.reward.total);
+  set(EpisodeColumn::end, end_code(in.end));
+  std::copy(extra.begin(), extra.end(), row.end() - static_cast<std::ptrdiff_t>(extra_));
   table_.rows.push_back(std::move(row));
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/env/episode_schema.hpp"
 
 namespace auvplan::env {
 
@@ -27,18 +28,18 @@ double replay_deviation(double a, double b) noexcept {
 }
 
 std::vector<Vec4> recorded_actions(const Table& recorded) {
-  const char* names[4] = {"tau_cmd_u", "tau_cmd_v", "tau_cmd_w", "tau_cmd_r"};
-  int col[4];
-  for (int i = 0; i < 4; ++i)
-    col[i] = require_column(recorded, names[i],
-                            "the commanded wrench tau_cmd_u..tau_cmd_r of an episode log");
+  const EpisodeColumn cmd[4] = {EpisodeColumn::tau_cmd_u, EpisodeColumn::tau_cmd_v,
+                                EpisodeColumn::tau_cmd_w, EpisodeColumn::tau_cmd_r};
+  const EpisodeTableView view(recorded);
+  for (EpisodeColumn c : cmd)
+    if (!view.columns().has(c))
+      throw ConfigError("column '" + std::string(name(c)) + "' is missing; expected the commanded wrench " +
+                        std::string(name(cmd[0])) + ".." + std::string(name(cmd[3])) + " of an episode log");
   std::vector<Vec4> actions;
   actions.reserve(recorded.rows.empty() ? 0 : recorded.rows.size() - 1);
-  for (std::size_t k = 1; k < recorded.rows.size(); ++k) {
-    const auto& row = recorded.rows[k];
-    actions.emplace_back(
-        row[static_cast<std::size_t>(col[0])], row[static_cast<std::size_t>(col[1])],
-        row[static_cast<std::size_t>(col[2])], row[static_cast<std::size_t>(col[3])]);
+  for (std::size_t k = 1; k < view.rows(); ++k) {
+    const EpisodeRow row = view.row(k);
+    actions.emplace_back(row[cmd[0]], row[cmd[1]], row[cmd[2]], row[cmd[3]]);
   }
   return actions;
 }
@@ -103,8 +104,8 @@ ReplayResult replay_episode(AuvEnv& env, const Table& recorded, std::uint64_t se
     }
   }
 
-  const std::size_t end_rec = rec_col[static_cast<std::size_t>(replayed.column("end"))];
-  const std::size_t end_rep = static_cast<std::size_t>(replayed.column("end"));
+  const std::size_t end_rep = EpisodeColumns(replayed.header).index(EpisodeColumn::end);
+  const std::size_t end_rec = rec_col[end_rep];
   r.same_end = recorded.rows.back()[end_rec] == replayed.rows.back()[end_rep];
   r.reproduces = same_rows && r.max_deviation <= tolerance && r.same_end;
   return r;

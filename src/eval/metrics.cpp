@@ -14,28 +14,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::string_view kClearancePrefix = "clearance_";
-
-/// Index of a column the metrics need; throws ConfigError naming it when absent.
-std::size_t require(const Table& log, const std::string& name) {
-  const int c = log.column(name);
-  if (c < 0) throw ConfigError("episode table: no column '" + name + "'");
-  return static_cast<std::size_t>(c);
-}
 
 /// min(a, b), keeping a when b is NaN (start from +inf).
 double min_skip_nan(double a, double b) { return b < a ? b : a; }
-
-/// The EpisodeEnd coded in the last row, checked to be one of the six codes.
-env::EpisodeEnd end_code(double v, std::size_t row) {
-  if (!(v >= 0.0 && v <= 5.0) || v != std::floor(v)) {
-    std::ostringstream os;
-    os << "episode table: row " << row << " column 'end': expected an EpisodeEnd code 0..5, got "
-       << v;
-    throw ConfigError(os.str());
-  }
-  return static_cast<env::EpisodeEnd>(static_cast<int>(v));
-}
 
 /// Fraction of the episodes for which `pred` holds; NaN for an empty batch.
 template <class Pred>
@@ -67,24 +48,20 @@ EpisodeMetrics compute_metrics(const Table& log, double snr_threshold_db,
   }
 
   // Columns first, so a wrong file fails before anything is computed.
-  const std::size_t c_k = require(log, "k"), c_t = require(log, "t");
-  const std::size_t c_p[3] = {require(log, "x"), require(log, "y"), require(log, "z")};
-  const std::size_t c_tau[4] = {require(log, "tau_u"), require(log, "tau_v"), require(log, "tau_w"),
-                                require(log, "tau_r")};
-  const std::size_t c_cmd[4] = {require(log, "tau_cmd_u"), require(log, "tau_cmd_v"),
-                                require(log, "tau_cmd_w"), require(log, "tau_cmd_r")};
-  const std::size_t c_min_clear = require(log, "min_clearance");
-  const std::size_t c_collision = require(log, "collision");
-  const std::size_t c_snr = require(log, "snr_max");
-  const std::size_t c_reward = require(log, "reward");
-  const std::size_t c_end = require(log, "end");
-  std::vector<std::size_t> c_clear;
+  using env::EpisodeColumn;
+  using env::EpisodeFamily;
+  const env::EpisodeTableView view(log);
+  const env::EpisodeColumns& cols = view.columns();
+  if (const auto missing = cols.first_missing(
+          {EpisodeColumn::k, EpisodeColumn::t, EpisodeColumn::x, EpisodeColumn::y, EpisodeColumn::z,
+           EpisodeColumn::tau_u, EpisodeColumn::tau_v, EpisodeColumn::tau_w, EpisodeColumn::tau_r,
+           EpisodeColumn::tau_cmd_u, EpisodeColumn::tau_cmd_v, EpisodeColumn::tau_cmd_w,
+           EpisodeColumn::tau_cmd_r, EpisodeColumn::min_clearance, EpisodeColumn::collision,
+           EpisodeColumn::snr_max, EpisodeColumn::reward, EpisodeColumn::end}))
+    throw ConfigError("episode table: no column '" + std::string(env::name(*missing)) + "'");
+  const std::size_t n_clear = cols.family(EpisodeFamily::clearance).size();
   EpisodeMetrics m;
-  for (std::size_t c = 0; c < log.header.size(); ++c)
-    if (log.header[c].starts_with(kClearancePrefix)) {
-      c_clear.push_back(c);
-      m.clearance.push_back({log.header[c].substr(kClearancePrefix.size()), kInf});
-    }
+  for (const std::string& name : cols.members(EpisodeFamily::clearance)) m.clearance.push_back({name, kInf});
 
   // Rows: at least row 0, each as long as the header.
   if (log.rows.empty())
@@ -96,45 +73,54 @@ EpisodeMetrics compute_metrics(const Table& log, double snr_threshold_db,
          << " values, the header has " << log.header.size();
       throw ConfigError(os.str());
     }
-  const auto& rows = log.rows;
-  const std::size_t last = rows.size() - 1;
+  const std::size_t last = view.rows() - 1;
+  const auto row = [&](std::size_t i) { return view.row(i); };
 
   // Outcome: the last row's end code; contact at any row.
-  m.end = end_code(rows[last][c_end], last);
+  m.end = row(last).end();
   m.success = m.end == env::EpisodeEnd::reached_target;
   m.collision = m.end == env::EpisodeEnd::collision;
-  for (const auto& row : rows) m.collision = m.collision || row[c_collision] != 0.0;
+  for (std::size_t i = 0; i <= last; ++i) m.collision = m.collision || row(i)[EpisodeColumn::collision] != 0.0;
   m.steps = static_cast<int>(last);
-  m.duration_s = rows[last][c_t] - rows[0][c_t];
+  m.duration_s = row(last)[EpisodeColumn::t] - row(0)[EpisodeColumn::t];
 
   // Path length: the polyline through every logged position.
   const auto position = [&](std::size_t i) {
-    return Vec3(rows[i][c_p[0]], rows[i][c_p[1]], rows[i][c_p[2]]);
+    const env::EpisodeRow r = row(i);
+    return Vec3(r[EpisodeColumn::x], r[EpisodeColumn::y], r[EpisodeColumn::z]);
   };
   for (std::size_t i = 1; i <= last; ++i) m.path_length_m += (position(i) - position(i - 1)).norm();
   m.final_distance_m = target ? (position(last) - *target).norm() : kNaN;
 
   // Energy and return: step rows only (row 0 carries no action).
+  const EpisodeColumn tau[4] = {EpisodeColumn::tau_u, EpisodeColumn::tau_v, EpisodeColumn::tau_w,
+                                EpisodeColumn::tau_r};
+  const EpisodeColumn cmd[4] = {EpisodeColumn::tau_cmd_u, EpisodeColumn::tau_cmd_v,
+                                EpisodeColumn::tau_cmd_w, EpisodeColumn::tau_cmd_r};
   for (std::size_t i = 1; i <= last; ++i) {
+    const env::EpisodeRow r = row(i);
     for (int j = 0; j < 4; ++j) {
-      m.energy += rows[i][c_tau[j]] * rows[i][c_tau[j]];
-      m.energy_commanded += rows[i][c_cmd[j]] * rows[i][c_cmd[j]];
+      m.energy += r[tau[j]] * r[tau[j]];
+      m.energy_commanded += r[cmd[j]] * r[cmd[j]];
     }
-    m.episode_return += rows[i][c_reward];
+    m.episode_return += r[EpisodeColumn::reward];
   }
 
   // Clearances: every row, since row 0's state can already be close.
   m.min_clearance_m = kInf;
-  for (const auto& row : rows) {
-    m.min_clearance_m = min_skip_nan(m.min_clearance_m, row[c_min_clear]);
-    for (std::size_t o = 0; o < c_clear.size(); ++o)
-      m.clearance[o].min_clearance = min_skip_nan(m.clearance[o].min_clearance, row[c_clear[o]]);
+  for (std::size_t i = 0; i <= last; ++i) {
+    const env::EpisodeRow r = row(i);
+    m.min_clearance_m = min_skip_nan(m.min_clearance_m, r[EpisodeColumn::min_clearance]);
+    for (std::size_t o = 0; o < n_clear; ++o)
+      m.clearance[o].min_clearance =
+          min_skip_nan(m.clearance[o].min_clearance, r.member(EpisodeFamily::clearance, o));
   }
 
   // SNR over the step rows: fraction above, mean, and the suffix that stays above.
   m.snr_threshold_db = snr_threshold_db;
-  m.snr_final_db = rows[last][c_snr];
-  const auto above = [&](std::size_t i) { return rows[i][c_snr] >= snr_threshold_db; };
+  const auto snr = [&](std::size_t i) { return row(i)[EpisodeColumn::snr_max]; };
+  m.snr_final_db = snr(last);
+  const auto above = [&](std::size_t i) { return snr(i) >= snr_threshold_db; };
   if (last == 0) {
     m.snr_fraction_above = kNaN;
     m.snr_mean_db = kNaN;
@@ -144,17 +130,18 @@ EpisodeMetrics compute_metrics(const Table& log, double snr_threshold_db,
   double snr_sum = 0.0;
   for (std::size_t i = 1; i <= last; ++i) {
     n_above += above(i) ? 1 : 0;
-    snr_sum += rows[i][c_snr];
+    snr_sum += snr(i);
   }
   m.snr_fraction_above = static_cast<double>(n_above) / static_cast<double>(last);
   m.snr_mean_db = snr_sum / static_cast<double>(last);
   std::size_t settle = last + 1;
   while (settle > 1 && above(settle - 1)) --settle;
   if (settle <= last) {
-    const double k = rows[settle][c_k];
+    const double k = row(settle)[EpisodeColumn::k];
     if (!std::isfinite(k)) {
       std::ostringstream os;
-      os << "episode table: row " << settle << " column 'k': expected a step index, got " << k;
+      os << "episode table: row " << settle << " column '" << env::name(EpisodeColumn::k)
+         << "': expected a step index, got " << k;
       throw ConfigError(os.str());
     }
     m.snr_settle_step = static_cast<int>(std::lround(k));

@@ -9,7 +9,6 @@ namespace auvplan::runs {
 
 namespace {
 constexpr std::uint64_t kEvaluationStream = 0xE7A1;
-const std::vector<std::string> kActorColumns = {"actor_u", "actor_v", "actor_w", "actor_r"};
 }  // namespace
 
 LoadedPolicy load_policy(const std::string& path) {
@@ -37,7 +36,7 @@ EvaluatedEpisode run_one(rl::Policy& policy, env::TrainingEnv& env, std::uint64_
   env.reset(seed, obs);
   ep.scenario = env.scenario();
   ep.buoy_names = env.buoy_names();
-  env::EpisodeLog log(env.current(), ep.buoy_names, kActorColumns);
+  env::EpisodeLog log(env.current(), ep.buoy_names, {env::kActorColumns.begin(), env::kActorColumns.end()});
   std::vector<double> actor(4, 0.0);
   log.record(env.current(), actor);
   const rl::ActionMap& map = policy.actions();

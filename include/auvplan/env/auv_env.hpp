@@ -12,6 +12,7 @@
 #include "auvplan/channel/channel.hpp"
 #include "auvplan/channel/multi_buoy_predictor.hpp"
 #include "auvplan/channel/predictor_params.hpp"
+#include "auvplan/env/episode_schema.hpp"
 #include "auvplan/env/simulator.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/env.hpp"
@@ -31,10 +32,6 @@ bool parse_observation_preset(const std::string& s, ObservationPreset& out);
 struct EnvParams;
 /// Entries of the observation vector: 11 (paper), or 13 plus one per proximity sector (general).
 int observation_size(const EnvParams& p) noexcept;
-
-/// Why an episode ended (or `running`).
-enum class EpisodeEnd { running, reached_target, collision, out_of_bounds, step_limit, non_finite };
-std::string to_string(EpisodeEnd e);
 
 /// How the vehicle learns the channel during an episode.
 struct SurveyParams {

@@ -7,10 +7,11 @@
 
 #include "auvplan/core/table.hpp"
 #include "auvplan/env/auv_env.hpp"
+#include "auvplan/env/episode_schema.hpp"
 
 namespace auvplan::env {
 
-/// Builds the episode table of an AuvEnv. Columns, in order:
+/// Builds the episode table of an AuvEnv. Columns (declared in episode_schema.hpp), in order:
 ///   k, t, x, y, z, psi, u, v, w, r,
 ///   tau_cmd_{u,v,w,r} (commanded), tau_{u,v,w,r} (achieved H F), F1..F6, sat1..sat6,
 ///   min_clearance (m, inf when nothing is in sensing range), collision, out_of_bounds,
@@ -34,6 +35,7 @@ class EpisodeLog {
 
  private:
   Table table_;
+  EpisodeColumns columns_;  // of table_.header
   std::size_t extra_ = 0;
 };
 
