@@ -1,13 +1,12 @@
 // auvplan evaluate: run a saved policy without exploration noise and measure it.
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include "auvplan/eval/metrics_json.hpp"
-#include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/runs/evaluation.hpp"
+#include "auvplan/runs/evaluation_files.hpp"
 #include "auvplan/runs/training_run.hpp"
 #include "command.hpp"
 
@@ -21,28 +20,6 @@ struct EvaluateArgs {
   int keep = 10;
   std::uint64_t seed = 1;
 };
-
-std::string episode_stem(int i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "episode_%03d", i);
-  return buf;
-}
-
-void write_episode(const std::string& dir, int i, const runs::EvaluatedEpisode& ep, const runs::LoadedPolicy& p,
-                   const channel::ChannelParams& channel) {
-  const std::string csv = (std::filesystem::path(dir) / (episode_stem(i) + ".csv")).string();
-  io::write_csv(csv, ep.log);
-  io::EpisodeMeta meta;
-  meta.source = "evaluate";
-  meta.seed = ep.seed;
-  meta.max_steps = p.config.env.max_steps;
-  meta.through_contact = false;
-  meta.policy = p.path;
-  meta.config_yaml = p.config_text;
-  io::ScenarioFile scenario{"", ep.scenario, ep.buoy_names, channel};
-  meta.scenario_yaml = io::to_yaml(scenario);
-  io::write_episode_meta(io::episode_meta_path(csv), meta);
-}
 
 int run_evaluate(const EvaluateArgs& a) {
   if (a.scenario.empty() == a.generator.empty())
@@ -61,13 +38,9 @@ int run_evaluate(const EvaluateArgs& a) {
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
 
   const std::string episodes_dir = (std::filesystem::path(a.out) / "episodes").string();
-  io::make_directories(episodes_dir);
+  runs::write_evaluation_episodes(episodes_dir, ev, policy, source.channel);
   std::vector<eval::EpisodeMetrics> metrics;
-  for (std::size_t i = 0; i < ev.episodes.size(); ++i) {
-    metrics.push_back(ev.episodes[i].metrics);
-    if (!ev.episodes[i].log.rows.empty())
-      write_episode(episodes_dir, static_cast<int>(i), ev.episodes[i], policy, source.channel);
-  }
+  for (const runs::EvaluatedEpisode& ep : ev.episodes) metrics.push_back(ep.metrics);
   const std::vector<std::pair<std::string, std::string>> context = {
       {"policy", a.policy},
       {a.scenario.empty() ? "generator" : "scenario", a.scenario.empty() ? a.generator : a.scenario},

@@ -7,11 +7,11 @@
 #include <iostream>
 #include <sstream>
 
-#include "auvplan/channel/snr_map.hpp"
 #include "auvplan/env/replay.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
+#include "auvplan/runs/replay_figures.hpp"
 #include "auvplan/viz/episode_adapter.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/scene_adapter.hpp"
@@ -102,14 +102,7 @@ int run_replay(const ReplayArgs& a) {
     view_options.snr_threshold_db = config.env.reward.snr_threshold_db;
     view_options.name = fs::path(a.episode).stem().string();
     const viz::EpisodeView episode = viz::episode_view(r.log, view_options);
-    const auto& b = scenario.scenario.bounds;
-    channel::GridSpec grid;
-    grid.x_min = b.min.x(), grid.x_max = b.max.x(), grid.y_min = b.min.y(), grid.y_max = b.max.y();
-    grid.z = scenario.scenario.target.position.z();  // the depth the vehicle travels to
-    grid.resolution = 0.1;
-    const viz::HeatMap heat = viz::heat_map(grid.x_min, grid.y_min, grid.resolution,
-                                            channel::snr_map(grid, environment.predictor()),
-                                            "predicted SNR_max at z = " + num(grid.z) + " m [dB]");
+    const viz::HeatMap heat = runs::replay_heat_map(scenario.scenario, environment.predictor());
     if (!a.png.empty()) {
       io::make_parent_directories(a.png);
       viz::write_png(a.png, viz::render_episode(scene, episode, &heat).image);

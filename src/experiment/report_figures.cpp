@@ -6,13 +6,14 @@
 #include <limits>
 #include <optional>
 
-#include "auvplan/viz/episode_adapter.hpp"
+#include "auvplan/env/episode_schema.hpp"
 #include "auvplan/experiment/report.hpp"
 #include "auvplan/experiment/runner.hpp"
 #include "auvplan/experiment/schedule.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
+#include "auvplan/runs/evaluation_files.hpp"
 #include "auvplan/viz/episode_adapter.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/scene_adapter.hpp"
@@ -24,8 +25,11 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string first_episode(const std::string& run_folder) { return (fs::path(run_folder) / "eval" / "episode_000.csv").string(); }
+std::string first_episode(const std::string& run_folder) {
+  return (fs::path(run_folder) / "eval" / (runs::evaluation_episode_stem(0) + ".csv")).string();
+}
 
+/// A column of the training log (runs::train_log_header()), empty when absent.
 std::vector<double> column(const Table& t, const std::string& name) {
   const int c = t.column(name);
   std::vector<double> out;
@@ -59,7 +63,12 @@ viz::PathView method_path(const ExperimentConfig& exp, std::size_t method, std::
     if (!fs::exists(csv)) continue;
     const Table t = io::read_csv(csv, true, true);
     if (!p.x.empty()) p.x.push_back(kNaN), p.y.push_back(kNaN);
-    const std::vector<double> x = column(t, "x"), y = column(t, "y");
+    const env::EpisodeTableView episode(t);
+    const auto column_or_empty = [&](env::EpisodeColumn c) {
+      return episode.columns().has(c) ? episode.column(c) : std::vector<double>{};
+    };
+    const std::vector<double> x = column_or_empty(env::EpisodeColumn::x);
+    const std::vector<double> y = column_or_empty(env::EpisodeColumn::y);
     p.x.insert(p.x.end(), x.begin(), x.end());
     p.y.insert(p.y.end(), y.begin(), y.end());
   }

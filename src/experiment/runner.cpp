@@ -1,15 +1,14 @@
 #include "auvplan/experiment/runner.hpp"
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <optional>
 #include <thread>
 
-#include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/runs/evaluation.hpp"
+#include "auvplan/runs/evaluation_files.hpp"
 #include "auvplan/runs/training_run.hpp"
 
 namespace auvplan::experiment {
@@ -50,33 +49,6 @@ RunState state_of(const ExperimentConfig& exp, std::uint64_t hash, std::int64_t 
   return RunState::fresh;
 }
 
-std::string episode_stem(int i) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "episode_%03d", i);
-  return buf;
-}
-
-/// The kept evaluation episodes as replayable logs in DIR/eval.
-void write_episodes(const std::string& dir, const runs::Evaluation& ev, const runs::LoadedPolicy& policy,
-                    const channel::ChannelParams& channel) {
-  const fs::path eval_dir = fs::path(dir) / "eval";
-  io::make_directories(eval_dir.string());
-  for (std::size_t i = 0; i < ev.episodes.size(); ++i) {
-    const runs::EvaluatedEpisode& ep = ev.episodes[i];
-    if (ep.log.rows.empty()) continue;
-    const std::string csv = (eval_dir / (episode_stem(static_cast<int>(i)) + ".csv")).string();
-    io::write_csv(csv, ep.log);
-    io::EpisodeMeta meta;
-    meta.source = "evaluate";
-    meta.seed = ep.seed;
-    meta.max_steps = policy.config.env.max_steps;
-    meta.policy = policy.path;
-    meta.config_yaml = policy.config_text;
-    meta.scenario_yaml = io::to_yaml(io::ScenarioFile{"", ep.scenario, ep.buoy_names, channel});
-    io::write_episode_meta(io::episode_meta_path(csv), meta);
-  }
-}
-
 /// The policy on held-out generated scenarios.
 NamedValues generalise(const ExperimentConfig& exp, runs::LoadedPolicy& policy) {
   io::RunConfig gen = io::load_config(exp.generalisation.generator);
@@ -92,7 +64,7 @@ RunResult evaluate_run(const ExperimentConfig& exp, const RunSpec& run, const Ru
   const env::ScenarioSource source = runs::scenario_source(s.config, s.scenario);
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, exp.evaluation.episodes, exp.evaluation.seed,
                                                     exp.evaluation.keep_episodes);
-  write_episodes(s.dir, ev, policy, source.channel);
+  runs::write_evaluation_episodes((fs::path(s.dir) / "eval").string(), ev, policy, source.channel);
   RunResult r;
   r.method = exp.methods[run.method].name;
   r.scenario = exp.scenarios[run.scenario].name;

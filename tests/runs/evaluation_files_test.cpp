@@ -1,0 +1,101 @@
+#include "auvplan/runs/evaluation_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "auvplan/env/episode_log.hpp"
+#include "auvplan/env/replay.hpp"
+#include "auvplan/io/config.hpp"
+#include "auvplan/io/episode_meta.hpp"
+#include "auvplan/io/files.hpp"
+#include "support/files.hpp"
+
+namespace auvplan::runs {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+
+/// An evaluation of three episodes on the paper scenario whose middle log was not
+/// kept: two short open-loop rollouts stand in for the policy's episodes.
+struct Fixture {
+  io::ScenarioFile scenario = io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
+  LoadedPolicy policy;
+  Evaluation ev;
+
+  Fixture() {
+    policy.path = "runs/p/policy.auvpol";
+    policy.config.env.max_steps = 321;
+    policy.config_text = io::to_yaml(policy.config);
+    for (std::uint64_t seed : {11u, 12u, 13u}) {
+      env::AuvEnv e(policy.config.vehicle, scenario.scenario, scenario.channel, policy.config.env);
+      EvaluatedEpisode ep;
+      ep.seed = seed;
+      ep.scenario = scenario.scenario;
+      ep.buoy_names = scenario.buoy_names;
+      ep.log = env::rollout(e, seed, std::vector<Vec4>(6, Vec4(25.0, 0.0, 10.0, 2.0)), scenario.buoy_names).log;
+      ev.episodes.push_back(std::move(ep));
+    }
+    ev.episodes[1].log = Table{};
+  }
+};
+
+TEST(EvaluationFiles, StemHasThreeDigits) {
+  EXPECT_EQ(evaluation_episode_stem(0), "episode_000");
+  EXPECT_EQ(evaluation_episode_stem(42), "episode_042");
+  EXPECT_EQ(evaluation_episode_stem(1234), "episode_1234");
+}
+
+TEST(EvaluationFiles, WritesEachKeptEpisodeWithItsMetadataUnderItsIndex) {
+  const Fixture f;
+  const std::string dir = test::fresh_test_dir("evaluation_files") + "/eval";
+  const std::vector<std::string> written = write_evaluation_episodes(dir, f.ev, f.policy, f.scenario.channel);
+  ASSERT_EQ(written, (std::vector<std::string>{dir + "/episode_000.csv", dir + "/episode_002.csv"}));
+  EXPECT_FALSE(fs::exists(dir + "/episode_001.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/episode_001.meta.yaml"));
+  for (std::size_t i : {0u, 2u}) {
+    const std::string csv = written[i == 0 ? 0 : 1];
+    const Table back = io::read_csv(csv, /*allow_infinite=*/true);
+    EXPECT_EQ(back.header, f.ev.episodes[i].log.header);
+    EXPECT_EQ(back.rows, f.ev.episodes[i].log.rows);
+    const io::EpisodeMeta m = io::load_episode_meta(io::episode_meta_path(csv));
+    EXPECT_EQ(m.source, "evaluate");
+    EXPECT_EQ(m.seed, f.ev.episodes[i].seed);
+    EXPECT_EQ(m.max_steps, 321);
+    EXPECT_FALSE(m.through_contact);
+    EXPECT_EQ(m.policy, "runs/p/policy.auvpol");
+    EXPECT_EQ(m.config_yaml, f.policy.config_text);
+    EXPECT_EQ(m.scenario_yaml,
+              io::to_yaml(io::ScenarioFile{"", f.scenario.scenario, f.scenario.buoy_names, f.scenario.channel}));
+  }
+}
+
+TEST(EvaluationFiles, AWrittenEpisodeReplaysFromItsFilesAlone) {
+  const Fixture f;
+  const std::string dir = test::fresh_test_dir("evaluation_files");
+  const std::string csv = write_evaluation_episodes(dir, f.ev, f.policy, f.scenario.channel).at(0);
+  // What `auvplan replay` does with the two files.
+  const io::EpisodeMeta meta = io::load_episode_meta(io::episode_meta_path(csv));
+  const io::RunConfig config = io::parse_config(meta.config_yaml, "config");
+  const io::ScenarioFile scenario = io::parse_scenario(meta.scenario_yaml, "scenario");
+  env::EnvParams params = config.env;
+  params.max_steps = meta.max_steps;
+  env::AuvEnv e(config.vehicle, scenario.scenario, scenario.channel, params);
+  const env::ReplayResult r = env::replay_episode(e, io::read_csv(csv, true), meta.seed, scenario.buoy_names,
+                                                  meta.through_contact, 1e-9);
+  EXPECT_TRUE(r.reproduces) << r.worst_column << " row " << r.worst_row;
+  EXPECT_EQ(r.steps, 6);
+}
+
+TEST(EvaluationFiles, NoKeptLogStillCreatesTheFolder) {
+  Fixture f;
+  for (EvaluatedEpisode& ep : f.ev.episodes) ep.log = Table{};
+  const std::string dir = test::fresh_test_dir("evaluation_files") + "/empty";
+  EXPECT_TRUE(write_evaluation_episodes(dir, f.ev, f.policy, f.scenario.channel).empty());
+  EXPECT_TRUE(fs::is_directory(dir));
+}
+
+}  // namespace
+}  // namespace auvplan::runs
