@@ -7,15 +7,7 @@
 #include <iostream>
 #include <sstream>
 
-#include "auvplan/env/replay.hpp"
-#include "auvplan/io/config.hpp"
-#include "auvplan/io/episode_meta.hpp"
-#include "auvplan/io/files.hpp"
-#include "auvplan/runs/replay_figures.hpp"
-#include "auvplan/viz/episode_adapter.hpp"
-#include "auvplan/viz/figures.hpp"
-#include "auvplan/viz/scene_adapter.hpp"
-#include "auvplan/viz/video.hpp"
+#include "auvplan/runs/replay_run.hpp"
 #include "command.hpp"
 
 namespace auvplan::cli {
@@ -60,60 +52,24 @@ std::string divergence(const env::ReplayResult& r, std::size_t recorded_rows, do
 }
 
 int run_replay(const ReplayArgs& a) {
-  // Check the flags and load everything before running or writing anything.
+  // Check the flags before loading, running or writing anything.
   if (!(a.tolerance >= 0.0))
     throw ConfigError("--tolerance: must be >= 0, got " + num(a.tolerance));
   if (!a.video.empty() && lower_extension(a.video) != ".mp4" && lower_extension(a.video) != ".avi")
     throw ConfigError("--video: '" + a.video + "' has extension '" + lower_extension(a.video) +
                       "'; expected .mp4 or .avi");
-  const std::string meta_path = a.meta.empty() ? io::episode_meta_path(a.episode) : a.meta;
-  if (!fs::exists(meta_path))
-    throw ConfigError(meta_path +
-                      ": no such file; replay needs the metadata that simulate and evaluate write "
-                      "beside the episode CSV (or name it with --meta)");
-  const io::EpisodeMeta meta = io::load_episode_meta(meta_path);
-  const io::RunConfig config = io::parse_config(meta.config_yaml, meta_path + ":config");
-  const io::ScenarioFile scenario = io::parse_scenario(meta.scenario_yaml, meta_path + ":scenario");
-  const Table recorded = io::read_csv(a.episode, /*allow_infinite=*/true);
-
-  // The environment as it was: the step limit in force is the recorded one.
-  env::EnvParams params = config.env;
-  params.max_steps = meta.max_steps;
-  env::AuvEnv environment(config.vehicle, scenario.scenario, scenario.channel, params);
-  env::ReplayResult r;
-  try {
-    r = env::replay_episode(environment, recorded, meta.seed, scenario.buoy_names,
-                            meta.through_contact, a.tolerance);
-  } catch (const ConfigError& e) {
-    throw ConfigError(a.episode + ": " + e.what());
-  }
+  const runs::ReplayRun run = runs::replay_recording(a.episode, a.meta, a.tolerance);
+  const env::ReplayResult& r = run.result;
   if (!r.reproduces) {
     std::cerr << "auvplan replay: " << a.episode
-              << ": does not reproduce: " << divergence(r, recorded.rows.size(), a.tolerance)
+              << ": does not reproduce: " << divergence(r, run.recorded_rows, a.tolerance)
               << '\n';
     return kExitFailure;
   }
-
-  // Figures of the reproduced episode over the predictor's map at its end.
   std::string wrote;
-  if (!a.png.empty() || !a.video.empty()) {
-    const viz::SceneView scene = viz::scene_view(scenario.scenario, scenario.buoy_names);
-    viz::EpisodeViewOptions view_options;
-    view_options.snr_threshold_db = config.env.reward.snr_threshold_db;
-    view_options.name = fs::path(a.episode).stem().string();
-    const viz::EpisodeView episode = viz::episode_view(r.log, view_options);
-    const viz::HeatMap heat = runs::replay_heat_map(scenario.scenario, environment.predictor());
-    if (!a.png.empty()) {
-      io::make_parent_directories(a.png);
-      viz::write_png(a.png, viz::render_episode(scene, episode, &heat).image);
-      wrote += "; wrote " + a.png;
-    }
-    if (!a.video.empty()) {
-      io::make_parent_directories(a.video);
-      const viz::VideoResult v = viz::write_episode_video(a.video, scene, episode, &heat);
-      wrote += (wrote.empty() ? "; wrote " : " and ") + v.path;
-    }
-  }
+  for (const std::string& f :
+       runs::write_replay_figures(run, fs::path(a.episode).stem().string(), a.png, a.video))
+    wrote += (wrote.empty() ? "; wrote " : " and ") + f;
 
   const std::string why = r.end == env::EpisodeEnd::running ? "the last action" : to_string(r.end);
   std::cout << "replay: " << r.steps << " steps, ended by " << why << "; largest deviation "

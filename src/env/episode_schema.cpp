@@ -9,8 +9,8 @@ namespace auvplan::env {
 
 namespace {
 
-// Each name table must be complete (a short initialiser list would leave empty
-// names at its end) and free of duplicates, checked where the tables live.
+// Each name table must be complete: a short initialiser list would leave empty
+// names at its end. (Order and uniqueness are checked by episode_schema_test.)
 constexpr bool all_named() {
   for (std::string_view n : kEpisodeColumnNames)
     if (n.empty()) return false;
@@ -19,7 +19,6 @@ constexpr bool all_named() {
   return true;
 }
 static_assert(all_named(), "every EpisodeColumn and EpisodeFamily needs a name");
-static_assert(name(EpisodeColumn::end) == "end", "kEpisodeColumnNames is out of step with EpisodeColumn");
 
 std::string member_or_default(const std::vector<std::string>& names, std::size_t i, const char* letter) {
   if (i < names.size() && !names[i].empty()) return names[i];

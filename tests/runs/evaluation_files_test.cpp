@@ -5,10 +5,10 @@
 #include <filesystem>
 
 #include "auvplan/env/episode_log.hpp"
-#include "auvplan/env/replay.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
+#include "auvplan/runs/replay_run.hpp"
 #include "support/files.hpp"
 
 namespace auvplan::runs {
@@ -76,16 +76,10 @@ TEST(EvaluationFiles, AWrittenEpisodeReplaysFromItsFilesAlone) {
   const Fixture f;
   const std::string dir = test::fresh_test_dir("evaluation_files");
   const std::string csv = write_evaluation_episodes(dir, f.ev, f.policy, f.scenario.channel).at(0);
-  // What `auvplan replay` does with the two files.
-  const io::EpisodeMeta meta = io::load_episode_meta(io::episode_meta_path(csv));
-  const io::RunConfig config = io::parse_config(meta.config_yaml, "config");
-  const io::ScenarioFile scenario = io::parse_scenario(meta.scenario_yaml, "scenario");
-  env::EnvParams params = config.env;
-  params.max_steps = meta.max_steps;
-  env::AuvEnv e(config.vehicle, scenario.scenario, scenario.channel, params);
-  const env::ReplayResult r = env::replay_episode(e, io::read_csv(csv, true), meta.seed, scenario.buoy_names,
-                                                  meta.through_contact, 1e-9);
+  const ReplayRun run = replay_recording(csv, "", 1e-9);
+  const env::ReplayResult& r = run.result;
   EXPECT_TRUE(r.reproduces) << r.worst_column << " row " << r.worst_row;
+  EXPECT_EQ(run.env->params().max_steps, 321);
   EXPECT_EQ(r.steps, 6);
 }
 
