@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <string_view>
 
 #include "auvplan/core/error.hpp"
 
