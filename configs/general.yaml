@@ -45,7 +45,6 @@ ddpg:                    # as configs/paper.yaml
 
 train:
   max_episodes: 5000
-  max_episode_steps: 800
   checkpoint_every_episodes: 50
 
 generator:               # include/auvplan/world/scenario_generator.hpp documents every key

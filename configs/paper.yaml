@@ -72,5 +72,4 @@ ddpg:                    # Algorithm 1 with Table II's preset where it prints on
 
 train:
   max_episodes: 1500     # T_m
-  max_episode_steps: 800 # k_m
   checkpoint_every_episodes: 50

@@ -37,5 +37,4 @@ dqn:
 
 train:                   # Table II's budget, as for DDPG
   max_episodes: 1500
-  max_episode_steps: 800
   checkpoint_every_episodes: 50

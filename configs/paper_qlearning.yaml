@@ -33,5 +33,4 @@ qlearning:
 
 train:
   max_episodes: 1500
-  max_episode_steps: 800
   checkpoint_every_episodes: 50

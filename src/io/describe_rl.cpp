@@ -51,7 +51,9 @@ void describe(Visitor& v, rl::DdpgParams& p) {
 
 void describe(Visitor& v, rl::TrainerParams& p) {
   v.i64("max_episodes", p.max_episodes);
-  v.integer("max_episode_steps", p.max_episode_steps);
+  // k_m is env.max_steps alone. Files written before kept a second episode limit here;
+  // it is still read (and obeyed, so those runs resume exactly) but never written.
+  if (v.reading() && v.has("max_episode_steps")) v.integer("max_episode_steps", p.max_episode_steps);
   v.i64("max_env_steps", p.max_env_steps);
   v.i64("checkpoint_every_steps", p.checkpoint_every_steps);
   v.i64("checkpoint_every_episodes", p.checkpoint_every_episodes);

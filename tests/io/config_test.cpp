@@ -146,6 +146,19 @@ TEST(ConfigErrors, OverridesNameTheirOwnSourceTheRestTheBase) {
   EXPECT_EQ(c.env.reward.k2, 0.25);
 }
 
+TEST(EpisodeLimit, IsEnvMaxStepsAloneAndAnOldSecondLimitIsReadButNeverWritten) {
+  const RunConfig c = parse_config("env:\n  max_steps: 120\n", "c.yaml");
+  EXPECT_EQ(c.env.max_steps, 120);
+  EXPECT_EQ(c.train.max_episode_steps, 0) << "the trainer adds no limit of its own";
+  EXPECT_EQ(to_yaml(c).find("max_episode_steps"), std::string::npos);
+  // As an earlier version wrote a run's config: the trainer's limit is obeyed.
+  const RunConfig old = parse_config("train:\n  max_episode_steps: 40\n", "old.yaml");
+  EXPECT_EQ(old.train.max_episode_steps, 40);
+  EXPECT_EQ(old.env.max_steps, 800);
+  EXPECT_EQ(to_yaml(old).find("max_episode_steps"), std::string::npos);
+  EXPECT_THROW(parse_config("train:\n  max_episode_steps: -1\n", "bad.yaml"), ConfigError);
+}
+
 TEST(Files, UnreadableAndEmpty) {
   EXPECT_THROW(load_scenario("/no/such/file.yaml"), ConfigError);
   const std::string dir = std::string(AUVPLAN_TEST_TMP) + "/config_test";

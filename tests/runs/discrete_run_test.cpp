@@ -36,7 +36,7 @@ io::RunConfig small(const std::string& method) {
   c.dqn.warmup_steps = 30;
   c.dqn.update_every = 2;
   c.train.max_episodes = 4;
-  c.train.max_episode_steps = 40;
+  c.env.max_steps = 40;
   c.train.checkpoint_every_episodes = 0;
   c.env.surface.sphere_n_lat = 4;
   c.env.surface.sphere_n_lon = 6;

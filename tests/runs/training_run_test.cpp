@@ -35,7 +35,7 @@ io::RunConfig small_config() {
   c.ddpg.update_every = 5;
   c.ddpg.gradient_steps = 5;
   c.train.max_episodes = 4;
-  c.train.max_episode_steps = 40;
+  c.env.max_steps = 40;
   c.train.checkpoint_every_episodes = 0;
   c.env.surface.sphere_n_lat = 4;  // few surface points: this test checks bookkeeping, not sensing
   c.env.surface.sphere_n_lon = 6;

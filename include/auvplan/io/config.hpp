@@ -54,7 +54,13 @@ struct RunConfig {
   rl::DdpgParams ddpg;         // `ddpg`: networks, optimiser, schedule, noise (seed comes from `seed`)
   rl::DqnParams dqn;           // `dqn`, read and written when method is dqn
   rl::QLearningParams qlearning;  // `qlearning`, read and written when method is qlearning
-  rl::TrainerParams train;     // `train`: episode budget and checkpoint cadence
+  // `train`: episode budget and checkpoint cadence. Its max_episode_steps is 0 (the
+  // episode limit k_m is env.max_steps) unless a file written before says otherwise.
+  rl::TrainerParams train = [] {
+    rl::TrainerParams p;
+    p.max_episode_steps = 0;
+    return p;
+  }();
   std::optional<GeneratedScenarios> generator;  // `generator`, when present: train on random scenarios
 };
 

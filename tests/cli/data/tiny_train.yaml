@@ -11,7 +11,7 @@ ddpg:
   warmup_episodes: 1
   update_every: 5
   gradient_steps: 5
+env: {max_steps: 40}
 train:
   max_episodes: 4
-  max_episode_steps: 40
   checkpoint_every_episodes: 2
