@@ -22,8 +22,9 @@ void check(const std::string& file) {
     }
     case io::FileKind::experiment: {
       const experiment::ExperimentConfig e = experiment::load_experiment(file);
-      std::cout << "# " << file << ": valid experiment file: " << e.methods.size() << " method(s) x "
-                << e.scenarios.size() << " scenario(s) x " << e.seeds.size() << " seed(s)\n";
+      std::cout << "# " << file << ": valid experiment file: " << e.methods.size()
+                << " method(s) x " << e.scenarios.size() << " scenario(s) x " << e.seeds.size()
+                << " seed(s)\n";
       return;
     }
     case io::FileKind::config: {
@@ -41,8 +42,9 @@ void check(const std::string& file) {
 }  // namespace
 
 Command add_check_config(CLI::App& parent) {
-  auto* app = parent.add_subcommand("check-config",
-                                    "Validate a config, scenario or experiment file and print its resolved values");
+  auto* app = parent.add_subcommand(
+      "check-config",
+      "Validate a config, scenario or experiment file and print its resolved values");
   auto file = std::make_shared<std::string>();
   app->add_option("file", *file, "Config, scenario or experiment YAML file")->required();
   return {app, [file]() {

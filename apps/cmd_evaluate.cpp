@@ -31,7 +31,8 @@ int run_evaluate(const EvaluateArgs& a) {
   } else {
     io::RunConfig config = io::load_config(a.generator);
     if (!config.generator)
-      throw ConfigError(a.generator + ": generator: missing; expected a config with a generator section");
+      throw ConfigError(a.generator +
+                        ": generator: missing; expected a config with a generator section");
     config.generator->params.hull = policy.config.vehicle.hull;
     source = runs::generated_source(*config.generator);
   }
@@ -43,32 +44,40 @@ int run_evaluate(const EvaluateArgs& a) {
   for (const runs::EvaluatedEpisode& ep : ev.episodes) metrics.push_back(ep.metrics);
   const std::vector<std::pair<std::string, std::string>> context = {
       {"policy", a.policy},
-      {a.scenario.empty() ? "generator" : "scenario", a.scenario.empty() ? a.generator : a.scenario},
+      {a.scenario.empty() ? "generator" : "scenario",
+       a.scenario.empty() ? a.generator : a.scenario},
       {"seed", std::to_string(a.seed)},
       {"episodes", std::to_string(a.episodes)},
       {"snr_threshold_db", std::to_string(policy.config.env.reward.snr_threshold_db)},
-      {"episode_logs", "episodes/episode_NNN.csv for the first " + std::to_string(std::min(a.keep, a.episodes))}};
+      {"episode_logs",
+       "episodes/episode_NNN.csv for the first " + std::to_string(std::min(a.keep, a.episodes))}};
   const std::string json_path = (std::filesystem::path(a.out) / "metrics.json").string();
   io::write_file_atomic(json_path, eval::metrics_json(metrics, ev.aggregate, context));
   std::cout << eval::format_table(metrics, ev.aggregate);
-  std::cout << "evaluate: wrote " << json_path << " and " << std::min(a.keep, a.episodes) << " episode logs in "
-            << episodes_dir << '\n';
+  std::cout << "evaluate: wrote " << json_path << " and " << std::min(a.keep, a.episodes)
+            << " episode logs in " << episodes_dir << '\n';
   return kExitOk;
 }
 
 }  // namespace
 
 Command add_evaluate(CLI::App& parent) {
-  auto* app = parent.add_subcommand("evaluate", "Run a saved policy without exploration noise and measure it");
+  auto* app = parent.add_subcommand("evaluate",
+                                    "Run a saved policy without exploration noise and measure it");
   auto a = std::make_shared<EvaluateArgs>();
   app->add_option("--policy", a->policy, "Policy file written by `auvplan train`")->required();
   app->add_option("--scenario", a->scenario, "Scenario YAML to evaluate on");
   app->add_option("--generator", a->generator,
-                  "Config YAML whose `generator` section draws a new scenario per episode (instead of --scenario)");
-  app->add_option("--episodes", a->episodes, "Episodes to run (default 1)")->check(CLI::PositiveNumber);
-  app->add_option("--seed", a->seed, "Master seed of the episodes' channels and scenarios (default 1)");
-  app->add_option("--out", a->out, "Output folder for metrics.json and episode logs (default out/evaluate)");
-  app->add_option("--keep-episodes", a->keep, "Write the step logs of this many episodes (default 10)")
+                  "Config YAML whose `generator` section draws a new scenario per episode (instead "
+                  "of --scenario)");
+  app->add_option("--episodes", a->episodes, "Episodes to run (default 1)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--seed", a->seed,
+                  "Master seed of the episodes' channels and scenarios (default 1)");
+  app->add_option("--out", a->out,
+                  "Output folder for metrics.json and episode logs (default out/evaluate)");
+  app->add_option("--keep-episodes", a->keep,
+                  "Write the step logs of this many episodes (default 10)")
       ->check(CLI::NonNegativeNumber);
   return {app, [a]() { return run_evaluate(*a); }};
 }

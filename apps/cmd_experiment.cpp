@@ -30,14 +30,17 @@ struct ExperimentArgs {
 };
 
 std::string outcome_line(const experiment::ExperimentConfig& exp, const experiment::RunOutcome& o) {
-  const std::string name = exp.methods[o.spec.method].name + " / " + exp.scenarios[o.spec.scenario].name +
-                           " / seed " + std::to_string(o.spec.seed);
+  const std::string name = exp.methods[o.spec.method].name + " / " +
+                           exp.scenarios[o.spec.scenario].name + " / seed " +
+                           std::to_string(o.spec.seed);
   if (o.stopped) return "run " + name + ": interrupted, checkpoint written";
   const experiment::RunResult& r = o.result;
   char buf[256];
-  std::snprintf(buf, sizeof buf, ": success %3.0f%%  steps %6.1f  train %s%s", 100.0 * experiment::metric_value(r, "success_rate"),
-                experiment::metric_value(r, "steps_mean"), format_duration(r.train_wall_s).c_str(),
-                o.state_before == experiment::RunState::finished ? "  (finished before; skipped)" : "");
+  std::snprintf(
+      buf, sizeof buf, ": success %3.0f%%  steps %6.1f  train %s%s",
+      100.0 * experiment::metric_value(r, "success_rate"),
+      experiment::metric_value(r, "steps_mean"), format_duration(r.train_wall_s).c_str(),
+      o.state_before == experiment::RunState::finished ? "  (finished before; skipped)" : "");
   return "run " + name + buf;
 }
 
@@ -51,20 +54,24 @@ int run_experiment(const ExperimentArgs& a) {
   const std::string out = a.out.empty() ? "experiments/" + exp.name : a.out;
 
   MpiSession mpi;
-  const int jobs = a.jobs.value_or(mpi.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  const int jobs = a.jobs.value_or(
+      mpi.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::size_t total = experiment::enumerate_runs(exp).size();
   if (mpi.rank() == 0)
-    std::cout << "experiment " << exp.name << ": " << total << " runs into " << out << " on " << mpi.size()
-              << " process(es) x " << jobs << " thread(s)\n" << std::flush;
+    std::cout << "experiment " << exp.name << ": " << total << " runs into " << out << " on "
+              << mpi.size() << " process(es) x " << jobs << " thread(s)\n"
+              << std::flush;
 
   std::signal(SIGINT, request_experiment_stop);
   std::signal(SIGTERM, request_experiment_stop);
   const experiment::ShareSummary share = experiment::run_share(
-      exp, out, mpi.rank(), mpi.size(), jobs, &g_stop,
-      [&](const experiment::RunOutcome& o) { std::cout << mpi.prefix() << outcome_line(exp, o) << '\n' << std::flush; });
+      exp, out, mpi.rank(), mpi.size(), jobs, &g_stop, [&](const experiment::RunOutcome& o) {
+        std::cout << mpi.prefix() << outcome_line(exp, o) << '\n' << std::flush;
+      });
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
-  for (const std::string& f : share.failures) std::cerr << "auvplan experiment: " << mpi.prefix() << f << '\n';
+  for (const std::string& f : share.failures)
+    std::cerr << "auvplan experiment: " << mpi.prefix() << f << '\n';
 
   // Every rank learns the totals; rank 0 writes the report once all runs are in.
   const long long failed = mpi.sum(static_cast<long long>(share.failures.size()));
@@ -72,20 +79,22 @@ int run_experiment(const ExperimentArgs& a) {
   const long long skipped = mpi.sum(share.skipped);
   if (stopped > 0) {
     if (mpi.rank() == 0)
-      std::cout << "experiment: interrupted; run the same command again to resume where it stopped\n";
+      std::cout
+          << "experiment: interrupted; run the same command again to resume where it stopped\n";
     return kExitInterrupted;
   }
   if (failed > 0) {
     if (mpi.rank() == 0)
-      std::cerr << "auvplan experiment: " << failed << " of " << total << " runs failed; no report written\n";
+      std::cerr << "auvplan experiment: " << failed << " of " << total
+                << " runs failed; no report written\n";
     return kExitFailure;
   }
   if (mpi.rank() != 0) return kExitOk;
   const std::string report = (std::filesystem::path(out) / "report").string();
   const std::vector<std::string> files =
       experiment::write_report(exp, experiment::collect_results(exp, out), out, report);
-  std::cout << "experiment: " << total << " runs (" << skipped << " finished before); wrote " << files.size()
-            << " report files in " << report << '\n';
+  std::cout << "experiment: " << total << " runs (" << skipped << " finished before); wrote "
+            << files.size() << " report files in " << report << '\n';
   return kExitOk;
 }
 
@@ -93,15 +102,21 @@ int run_experiment(const ExperimentArgs& a) {
 
 Command add_experiment(CLI::App& parent) {
   auto* app = parent.add_subcommand(
-      "experiment", "Train and evaluate methods x scenarios x seeds of an experiment file and write its report "
-                    "(under mpirun the runs are spread over the ranks)");
+      "experiment",
+      "Train and evaluate methods x scenarios x seeds of an experiment file and write its report "
+      "(under mpirun the runs are spread over the ranks)");
   auto a = std::make_shared<ExperimentArgs>();
   app->add_option("config", a->config, "Experiment YAML (configs/experiments/*.yaml)")->required();
-  app->add_option("--out", a->out, "Experiment folder (default experiments/<name>); finished runs in it are skipped");
-  app->add_option("--jobs", a->jobs, "Worker threads per process (default: the core count, 1 under mpirun)")
+  app->add_option(
+      "--out", a->out,
+      "Experiment folder (default experiments/<name>); finished runs in it are skipped");
+  app->add_option("--jobs", a->jobs,
+                  "Worker threads per process (default: the core count, 1 under mpirun)")
       ->check(CLI::PositiveNumber);
-  app->add_option("--seeds", a->seeds, "Use seeds 1..N instead of the file's (quick runs)")->check(CLI::PositiveNumber);
-  app->add_option("--episodes", a->episodes, "Training episodes per run instead of the file's (quick runs)")
+  app->add_option("--seeds", a->seeds, "Use seeds 1..N instead of the file's (quick runs)")
+      ->check(CLI::PositiveNumber);
+  app->add_option("--episodes", a->episodes,
+                  "Training episodes per run instead of the file's (quick runs)")
       ->check(CLI::PositiveNumber);
   return {app, [a]() { return run_experiment(*a); }};
 }

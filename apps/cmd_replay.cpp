@@ -62,8 +62,7 @@ int run_replay(const ReplayArgs& a) {
   const env::ReplayResult& r = run.result;
   if (!r.reproduces) {
     std::cerr << "auvplan replay: " << a.episode
-              << ": does not reproduce: " << divergence(r, run.recorded_rows, a.tolerance)
-              << '\n';
+              << ": does not reproduce: " << divergence(r, run.recorded_rows, a.tolerance) << '\n';
     return kExitFailure;
   }
   std::string wrote;

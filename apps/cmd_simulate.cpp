@@ -27,9 +27,11 @@ std::vector<Vec4> read_actions(const std::string& path) {
   if (t.header != need) {
     std::string got;
     for (const auto& h : t.header) got += (got.empty() ? "" : ",") + h;
-    throw ConfigError(path + ":1: header is '" + got + "'; expected exactly tau_u,tau_v,tau_w,tau_r");
+    throw ConfigError(path + ":1: header is '" + got +
+                      "'; expected exactly tau_u,tau_v,tau_w,tau_r");
   }
-  if (t.rows.empty()) throw ConfigError(path + ": no action rows after the header; expected at least one");
+  if (t.rows.empty())
+    throw ConfigError(path + ": no action rows after the header; expected at least one");
   std::vector<Vec4> actions;
   actions.reserve(t.rows.size());
   for (const auto& r : t.rows) actions.emplace_back(r[0], r[1], r[2], r[3]);
@@ -61,7 +63,8 @@ int run_simulate(const SimulateArgs& a) {
   // that a replay from the metadata reproduces this run bit for bit.
   const std::string meta_path = io::episode_meta_path(a.out);
   const io::RunConfig run_config = io::parse_config(meta.config_yaml, meta_path + ":config");
-  const io::ScenarioFile run_scenario = io::parse_scenario(meta.scenario_yaml, meta_path + ":scenario");
+  const io::ScenarioFile run_scenario =
+      io::parse_scenario(meta.scenario_yaml, meta_path + ":scenario");
 
   env::EnvParams params = run_config.env;
   params.max_steps = max_steps;
@@ -72,19 +75,24 @@ int run_simulate(const SimulateArgs& a) {
   io::write_csv(a.out, r.log);
   io::write_episode_meta(meta_path, meta);
   const std::string why = r.end == env::EpisodeEnd::running ? "the last action" : to_string(r.end);
-  std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << why << "; wrote "
-            << r.log.rows.size() << " rows to " << a.out << " and its metadata to " << meta_path << '\n';
+  std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << why
+            << "; wrote " << r.log.rows.size() << " rows to " << a.out << " and its metadata to "
+            << meta_path << '\n';
   return r.end == env::EpisodeEnd::non_finite ? kExitFailure : kExitOk;
 }
 
 }  // namespace
 
 Command add_simulate(CLI::App& parent) {
-  auto* app = parent.add_subcommand("simulate", "Roll the vehicle forward under a CSV of commanded wrenches");
+  auto* app = parent.add_subcommand("simulate",
+                                    "Roll the vehicle forward under a CSV of commanded wrenches");
   auto a = std::make_shared<SimulateArgs>();
   app->add_option("--scenario", a->scenario, "Scenario YAML file")->required();
-  app->add_option("--actions", a->actions, "CSV with header tau_u,tau_v,tau_w,tau_r, one row per step")->required();
-  app->add_option("--out", a->out, "Output CSV (one row per step); its metadata goes beside it (.meta.yaml)")
+  app->add_option("--actions", a->actions,
+                  "CSV with header tau_u,tau_v,tau_w,tau_r, one row per step")
+      ->required();
+  app->add_option("--out", a->out,
+                  "Output CSV (one row per step); its metadata goes beside it (.meta.yaml)")
       ->required();
   app->add_option("--config", a->config, "Config YAML for the vehicle (default: Table II values)");
   app->add_option("--seed", a->seed, "Seed of the channel's shadowing and the survey (default 1)");

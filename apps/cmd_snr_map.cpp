@@ -27,7 +27,8 @@ int run_snr_map(const SnrMapArgs& a) {
   const io::ScenarioFile scenario = io::load_scenario(a.scenario);
   io::RunConfig config;
   if (!a.config.empty()) config = io::load_config(a.config);
-  if (!(a.resolution > 0)) throw ConfigError("--resolution: must be > 0, got " + std::to_string(a.resolution));
+  if (!(a.resolution > 0))
+    throw ConfigError("--resolution: must be > 0, got " + std::to_string(a.resolution));
   env::AuvEnv environment(config.vehicle, scenario.scenario, scenario.channel, config.env);
   Eigen::VectorXf obs(environment.observation_size());
   environment.reset(a.seed, obs);
@@ -49,18 +50,20 @@ int run_snr_map(const SnrMapArgs& a) {
   if (a.truth) options.title = "True mean SNR over the region (eq. (2))";
   const viz::HeatMap heat = viz::heat_map(grid.x_min, grid.y_min, grid.resolution, map,
                                           a.truth ? "true mean SNR [dB]" : "predicted SNR [dB]");
-  const viz::Figure fig = viz::render_snr_map(viz::scene_view(scenario.scenario, scenario.buoy_names), heat, options);
+  const viz::Figure fig =
+      viz::render_snr_map(viz::scene_view(scenario.scenario, scenario.buoy_names), heat, options);
   viz::write_png(a.out + "/snr_map.png", fig.image);
-  std::cout << "snr-map: " << map.rows() << " x " << map.cols() << " grid at z = " << a.z << ", SNR from "
-            << map.minCoeff() << " to " << map.maxCoeff() << " dB; wrote " << a.out << "/snr_map.csv and "
-            << a.out << "/snr_map.png\n";
+  std::cout << "snr-map: " << map.rows() << " x " << map.cols() << " grid at z = " << a.z
+            << ", SNR from " << map.minCoeff() << " to " << map.maxCoeff() << " dB; wrote " << a.out
+            << "/snr_map.csv and " << a.out << "/snr_map.png\n";
   return kExitOk;
 }
 
 }  // namespace
 
 Command add_snr_map(CLI::App& parent) {
-  auto* app = parent.add_subcommand("snr-map", "Map the predicted (or true) SNR over a scenario (Fig. 9(a))");
+  auto* app = parent.add_subcommand("snr-map",
+                                    "Map the predicted (or true) SNR over a scenario (Fig. 9(a))");
   auto a = std::make_shared<SnrMapArgs>();
   app->add_option("--scenario", a->scenario, "Scenario YAML file")->required();
   app->add_option("--out", a->out, "Output folder for snr_map.csv and snr_map.png")->required();

@@ -33,8 +33,10 @@ MpiSession::MpiSession() {
   active_ = true;
 #else
   if (env_int("OMPI_COMM_WORLD_SIZE", env_int("PMI_SIZE", 1)) > 1)
-    throw ConfigError("experiment: started by an MPI launcher, but this auvplan was built without MPI; rebuild with "
-                      "libopenmpi-dev installed, or run it without mpirun");
+    throw ConfigError(
+        "experiment: started by an MPI launcher, but this auvplan was built without MPI; rebuild "
+        "with "
+        "libopenmpi-dev installed, or run it without mpirun");
 #endif
 }
 

@@ -17,7 +17,9 @@ using namespace auvplan::channel;
 
 const std::vector<Vec3> kBuoys = {Vec3(5, 2, 0), Vec3(4, 7.5, 0), Vec3(10, 9.5, 0)};
 
-Vec3 random_point(Rng& rng) { return Vec3(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0)); }
+Vec3 random_point(Rng& rng) {
+  return Vec3(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
+}
 
 // A predictor over the paper's three buoys with n measurements per buoy from the true channel.
 MultiBuoyPredictor make_multi(int n, int capacity) {

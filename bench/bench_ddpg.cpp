@@ -28,9 +28,9 @@
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/ddpg_agent.hpp"
+#include "auvplan/rl/ddpg_trainer.hpp"
 #include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/replay_buffer.hpp"
-#include "auvplan/rl/ddpg_trainer.hpp"
 #include "nn/gemm.hpp"
 
 namespace {

@@ -33,7 +33,8 @@ void BM_EnvStep(benchmark::State& state) {
   Eigen::VectorXf obs(e.observation_size()), action(4);
   e.reset(1, obs);
   long points = 0;
-  for (std::size_t i = 0; i < world::paper_scenario().obstacles.size(); ++i) points += e.surface(i).cols();
+  for (std::size_t i = 0; i < world::paper_scenario().obstacles.size(); ++i)
+    points += e.surface(i).cols();
   // A slow circle through the middle of the field keeps obstacles in view
   // without drifting away; reset every 2000 steps so the predictor stays small.
   action << 25.0f, 0.0f, 0.0f, 4.0f;

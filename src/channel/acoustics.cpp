@@ -18,12 +18,15 @@ double spreading_loss_db(double range_m, double spreading_exponent) noexcept {
   return 10.0 * spreading_exponent * std::log10(range_m);
 }
 
-AmbientNoise ambient_noise(double frequency_khz, double shipping_activity, double wind_speed) noexcept {
+AmbientNoise ambient_noise(double frequency_khz, double shipping_activity,
+                           double wind_speed) noexcept {
   const double lf = std::log10(frequency_khz);
   AmbientNoise n{};
   n.turbulence_db = 17.0 - 30.0 * lf;
-  n.shipping_db = 40.0 + 20.0 * (shipping_activity - 0.5) + 26.0 * lf - 60.0 * std::log10(frequency_khz + 0.03);
-  n.wind_db = 50.0 + 7.5 * std::sqrt(wind_speed) + 20.0 * lf - 40.0 * std::log10(frequency_khz + 0.4);
+  n.shipping_db =
+      40.0 + 20.0 * (shipping_activity - 0.5) + 26.0 * lf - 60.0 * std::log10(frequency_khz + 0.03);
+  n.wind_db =
+      50.0 + 7.5 * std::sqrt(wind_speed) + 20.0 * lf - 40.0 * std::log10(frequency_khz + 0.4);
   n.thermal_db = -15.0 + 20.0 * lf;
   // Independent sources add in linear power, not in dB.
   const double total = std::pow(10.0, 0.1 * n.turbulence_db) + std::pow(10.0, 0.1 * n.shipping_db) +

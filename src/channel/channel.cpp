@@ -31,18 +31,22 @@ Channel::Channel(const ChannelParams& params, std::vector<Vec3> buoys, std::uint
 }
 
 double Channel::range(const Vec3& pos, int buoy) const noexcept {
-  AUVPLAN_DCHECK(buoy >= 0 && buoy < num_buoys(), "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
-  return clamped_range((pos - buoys_[static_cast<std::size_t>(buoy)]).norm(), params_.acoustic.min_range);
+  AUVPLAN_DCHECK(buoy >= 0 && buoy < num_buoys(),
+                 "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
+  return clamped_range((pos - buoys_[static_cast<std::size_t>(buoy)]).norm(),
+                       params_.acoustic.min_range);
 }
 
 double Channel::path_loss_snr_db(const Vec3& pos, int buoy) const noexcept {
   const double d = range(pos, buoy);
   const AcousticParams& a = params_.acoustic;
-  return a.source_level_db - spreading_loss_db(d, a.spreading_exponent) - absorption_db_per_m_ * d - noise_db_;
+  return a.source_level_db - spreading_loss_db(d, a.spreading_exponent) - absorption_db_per_m_ * d -
+         noise_db_;
 }
 
 double Channel::shadowing_db(const Vec3& pos, int buoy) const noexcept {
-  AUVPLAN_DCHECK(buoy >= 0 && buoy < num_buoys(), "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
+  AUVPLAN_DCHECK(buoy >= 0 && buoy < num_buoys(),
+                 "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
   return fields_[static_cast<std::size_t>(buoy)].value(pos);
 }
 
@@ -65,7 +69,8 @@ SnrMax Channel::max_mean_snr(const Vec3& pos) const noexcept {
 }
 
 const ShadowingField& Channel::shadowing_field(int buoy) const noexcept {
-  AUVPLAN_DCHECK(buoy >= 0 && buoy < num_buoys(), "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
+  AUVPLAN_DCHECK(buoy >= 0 && buoy < num_buoys(),
+                 "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
   return fields_[static_cast<std::size_t>(buoy)];
 }
 

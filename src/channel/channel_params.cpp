@@ -17,16 +17,22 @@ void in_range_unit(const IssueSink& sink, const std::string& key, double v, doub
 void positive_at_most(const IssueSink& sink, const std::string& key, double v, double hi,
                       const std::string& unit) {
   if (!(std::isfinite(v) && v > 0 && v <= hi))
-    sink.add(key, "must be in (0, " + IssueSink::num(hi) + "] " + unit + ", got " + IssueSink::num(v));
+    sink.add(key,
+             "must be in (0, " + IssueSink::num(hi) + "] " + unit + ", got " + IssueSink::num(v));
 }
 }  // namespace
 
-std::string to_string(NoiseMode mode) { return mode == NoiseMode::constant ? "constant" : "ambient"; }
+std::string to_string(NoiseMode mode) {
+  return mode == NoiseMode::constant ? "constant" : "ambient";
+}
 
 bool parse_noise_mode(const std::string& text, NoiseMode& out) {
-  if (text == "constant") out = NoiseMode::constant;
-  else if (text == "ambient") out = NoiseMode::ambient;
-  else return false;
+  if (text == "constant")
+    out = NoiseMode::constant;
+  else if (text == "ambient")
+    out = NoiseMode::ambient;
+  else
+    return false;
   return true;
 }
 

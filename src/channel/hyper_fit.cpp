@@ -24,8 +24,8 @@ struct Problem {
   std::span<SnrPredictor> group;
   bool shared = false;
   HyperObjective objective = HyperObjective::reml;
-  KrigingHyperparams base;       // values of the parameters not being fitted
-  std::vector<int> active;       // 0 = s, 1 = L, 2 = m
+  KrigingHyperparams base;  // values of the parameters not being fitted
+  std::vector<int> active;  // 0 = s, 1 = L, 2 = m
   int evaluations = 0;
   double best_f = std::numeric_limits<double>::infinity();
   std::vector<double> best_x;
@@ -34,9 +34,12 @@ struct Problem {
     KrigingHyperparams h = base;
     for (std::size_t k = 0; k < active.size(); ++k) {
       const double v = std::exp(x[k]);
-      if (active[k] == 0) h.sigma_sh_db = v;
-      else if (active[k] == 1) h.correlation_length = v;
-      else h.sigma_mp_db = v;
+      if (active[k] == 0)
+        h.sigma_sh_db = v;
+      else if (active[k] == 1)
+        h.correlation_length = v;
+      else
+        h.sigma_mp_db = v;
     }
     return h;
   }
@@ -47,7 +50,8 @@ struct Problem {
     const KrigingHyperparams h = to_hyper(x);
     for (SnrPredictor& p : group)
       if (!PredictorAccess::refactor(p, h)) return kBadObjective;
-    const double ll = group_log_likelihood(std::span<const SnrPredictor>(group.data(), group.size()), shared, objective);
+    const double ll = group_log_likelihood(
+        std::span<const SnrPredictor>(group.data(), group.size()), shared, objective);
     const double f = std::isfinite(ll) ? -ll : kBadObjective;
     if (f < best_f) {
       best_f = f;
@@ -65,26 +69,40 @@ double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
 
 const char* result_name(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "stopval reached";
-    case nlopt::FTOL_REACHED: return "ftol reached";
-    case nlopt::XTOL_REACHED: return "xtol reached";
-    case nlopt::MAXEVAL_REACHED: return "maxeval reached";
-    case nlopt::MAXTIME_REACHED: return "maxtime reached";
-    case nlopt::ROUNDOFF_LIMITED: return "roundoff limited";
-    case nlopt::FORCED_STOP: return "forced stop";
-    case nlopt::OUT_OF_MEMORY: return "out of memory";
-    case nlopt::INVALID_ARGS: return "invalid arguments";
-    case nlopt::FAILURE: return "failure";
-    default: return "unknown";
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval reached";
+    case nlopt::FTOL_REACHED:
+      return "ftol reached";
+    case nlopt::XTOL_REACHED:
+      return "xtol reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "maxeval reached";
+    case nlopt::MAXTIME_REACHED:
+      return "maxtime reached";
+    case nlopt::ROUNDOFF_LIMITED:
+      return "roundoff limited";
+    case nlopt::FORCED_STOP:
+      return "forced stop";
+    case nlopt::OUT_OF_MEMORY:
+      return "out of memory";
+    case nlopt::INVALID_ARGS:
+      return "invalid arguments";
+    case nlopt::FAILURE:
+      return "failure";
+    default:
+      return "unknown";
   }
 }
 
 }  // namespace
 
-HyperFitResult fit_hyperparameters(std::span<SnrPredictor> group, bool shared, const HyperFitOptions& options) {
+HyperFitResult fit_hyperparameters(std::span<SnrPredictor> group, bool shared,
+                                   const HyperFitOptions& options) {
   const Issues issues = validate(options, "hyper_fit");
-  if (!issues.empty()) throw ConfigError("SnrPredictor::fit_hyperparameters: " + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("SnrPredictor::fit_hyperparameters: " + format_issues(issues));
   AUVPLAN_CHECK(!group.empty(), "fit_hyperparameters on an empty group");
   const std::span<const SnrPredictor> cgroup(group.data(), group.size());
 

@@ -8,8 +8,8 @@
 
 namespace auvplan::channel {
 
-MultiBuoyPredictor::MultiBuoyPredictor(const PredictorParams& params, const std::vector<Vec3>& buoys,
-                                       int capacity_per_buoy)
+MultiBuoyPredictor::MultiBuoyPredictor(const PredictorParams& params,
+                                       const std::vector<Vec3>& buoys, int capacity_per_buoy)
     : params_(params) {
   Issues issues;
   const IssueSink sink(issues, "channel");
@@ -20,7 +20,8 @@ MultiBuoyPredictor::MultiBuoyPredictor(const PredictorParams& params, const std:
 }
 
 const SnrPredictor& MultiBuoyPredictor::predictor(int buoy) const {
-  AUVPLAN_CHECK(buoy >= 0 && buoy < num_buoys(), "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
+  AUVPLAN_CHECK(buoy >= 0 && buoy < num_buoys(),
+                "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
   return preds_[static_cast<std::size_t>(buoy)];
 }
 
@@ -32,13 +33,15 @@ void MultiBuoyPredictor::fit(std::span<const SnrMeasurement> survey) {
   for (std::size_t i = 0; i < survey.size(); ++i) {
     const SnrMeasurement& s = survey[i];
     if (s.buoy < 0 || s.buoy >= num_buoys())
-      throw ConfigError("MultiBuoyPredictor::fit: survey[" + std::to_string(i) + "].buoy: must be in [0, " +
-                        std::to_string(num_buoys() - 1) + "], got " + std::to_string(s.buoy));
+      throw ConfigError("MultiBuoyPredictor::fit: survey[" + std::to_string(i) +
+                        "].buoy: must be in [0, " + std::to_string(num_buoys() - 1) + "], got " +
+                        std::to_string(s.buoy));
     pos[static_cast<std::size_t>(s.buoy)].push_back(s.pos);
     snr[static_cast<std::size_t>(s.buoy)].push_back(s.snr_db);
   }
   fitted_ = false;
-  for (std::size_t j = 0; j < m; ++j) detail::PredictorAccess::load(preds_[j], pos[j], snr[j], "MultiBuoyPredictor::fit");
+  for (std::size_t j = 0; j < m; ++j)
+    detail::PredictorAccess::load(preds_[j], pos[j], snr[j], "MultiBuoyPredictor::fit");
   detail::assign_theta(preds_, params_.share_theta, "MultiBuoyPredictor::fit");
   for (SnrPredictor& p : preds_) detail::PredictorAccess::set_fitted(p, true);
   fitted_ = true;
@@ -46,15 +49,19 @@ void MultiBuoyPredictor::fit(std::span<const SnrMeasurement> survey) {
 
 AddStatus MultiBuoyPredictor::add_measurement(int buoy, const Vec3& pos, double snr_db) {
   AUVPLAN_CHECK(fitted_, "MultiBuoyPredictor::add_measurement before fit()");
-  AUVPLAN_CHECK(buoy >= 0 && buoy < num_buoys(), "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
+  AUVPLAN_CHECK(buoy >= 0 && buoy < num_buoys(),
+                "buoy index " << buoy << " not in [0, " << num_buoys() << ")");
   if (!pos.allFinite() || !std::isfinite(snr_db)) return AddStatus::rejected_non_finite;
   SnrPredictor& p = preds_[static_cast<std::size_t>(buoy)];
   const bool ok = detail::PredictorAccess::append(p, pos, snr_db);
-  AUVPLAN_CHECK(ok, "MultiBuoyPredictor::add_measurement: Omega not positive definite even with maximum jitter");
+  AUVPLAN_CHECK(
+      ok,
+      "MultiBuoyPredictor::add_measurement: Omega not positive definite even with maximum jitter");
   if (params_.share_theta)
     detail::assign_theta(preds_, true, "MultiBuoyPredictor::add_measurement");
   else
-    detail::assign_theta(std::span<SnrPredictor>(&p, 1), false, "MultiBuoyPredictor::add_measurement");
+    detail::assign_theta(std::span<SnrPredictor>(&p, 1), false,
+                         "MultiBuoyPredictor::add_measurement");
   return AddStatus::added;
 }
 
@@ -68,8 +75,8 @@ SnrMax MultiBuoyPredictor::predict_max(const Vec3& pos) const noexcept {
 }
 
 void MultiBuoyPredictor::predict_all(const Vec3& pos, std::span<double> out_db) const noexcept {
-  AUVPLAN_DCHECK(out_db.size() >= preds_.size(), "output of size " << out_db.size() << " for " << preds_.size()
-                                                                    << " buoys");
+  AUVPLAN_DCHECK(out_db.size() >= preds_.size(),
+                 "output of size " << out_db.size() << " for " << preds_.size() << " buoys");
   for (std::size_t j = 0; j < preds_.size(); ++j) out_db[j] = preds_[j].predict_mean(pos);
 }
 
@@ -80,12 +87,16 @@ HyperFitResult MultiBuoyPredictor::fit_hyperparameters(const HyperFitOptions& op
 
 void MultiBuoyPredictor::set_hyperparameters(const KrigingHyperparams& hyper) {
   const Issues issues = validate(hyper, "channel.predictor.hyper");
-  if (!issues.empty()) throw ConfigError("MultiBuoyPredictor::set_hyperparameters: " + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("MultiBuoyPredictor::set_hyperparameters: " + format_issues(issues));
   for (SnrPredictor& p : preds_) {
     const bool ok = detail::PredictorAccess::refactor(p, hyper);
-    AUVPLAN_CHECK(ok, "MultiBuoyPredictor::set_hyperparameters: Omega not positive definite even with maximum jitter");
+    AUVPLAN_CHECK(ok,
+                  "MultiBuoyPredictor::set_hyperparameters: Omega not positive definite even with "
+                  "maximum jitter");
   }
-  if (fitted_) detail::assign_theta(preds_, params_.share_theta, "MultiBuoyPredictor::set_hyperparameters");
+  if (fitted_)
+    detail::assign_theta(preds_, params_.share_theta, "MultiBuoyPredictor::set_hyperparameters");
 }
 
 double MultiBuoyPredictor::log_likelihood(HyperObjective objective) const noexcept {

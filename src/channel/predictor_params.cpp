@@ -20,38 +20,51 @@ void positive_at_most(const IssueSink& sink, const std::string& key, double v, d
                       ", got " + IssueSink::num(v));
 }
 // A (min, max) pair of bounds: each positive and finite, min < max.
-void bound_pair(const IssueSink& sink, const std::string& lo_key, double lo, const std::string& hi_key,
-                double hi, double hi_cap, const std::string& unit) {
+void bound_pair(const IssueSink& sink, const std::string& lo_key, double lo,
+                const std::string& hi_key, double hi, double hi_cap, const std::string& unit) {
   positive_at_most(sink, lo_key, lo, hi_cap, unit);
   positive_at_most(sink, hi_key, hi, hi_cap, unit);
   if (std::isfinite(lo) && std::isfinite(hi) && lo > 0 && hi > 0 && !(lo < hi))
-    sink.add(lo_key, "must be < " + hi_key + " (" + IssueSink::num(hi) + "), got " + IssueSink::num(lo));
+    sink.add(lo_key,
+             "must be < " + hi_key + " (" + IssueSink::num(hi) + "), got " + IssueSink::num(lo));
 }
 }  // namespace
 
 std::string to_string(TrendMode mode) {
   switch (mode) {
-    case TrendMode::gls: return "gls";
-    case TrendMode::ols: return "ols";
-    case TrendMode::fixed: return "fixed";
+    case TrendMode::gls:
+      return "gls";
+    case TrendMode::ols:
+      return "ols";
+    case TrendMode::fixed:
+      return "fixed";
   }
   return "unknown";
 }
 
 bool parse_trend_mode(const std::string& text, TrendMode& out) {
-  if (text == "gls") out = TrendMode::gls;
-  else if (text == "ols") out = TrendMode::ols;
-  else if (text == "fixed") out = TrendMode::fixed;
-  else return false;
+  if (text == "gls")
+    out = TrendMode::gls;
+  else if (text == "ols")
+    out = TrendMode::ols;
+  else if (text == "fixed")
+    out = TrendMode::fixed;
+  else
+    return false;
   return true;
 }
 
-std::string to_string(HyperObjective objective) { return objective == HyperObjective::reml ? "reml" : "ml"; }
+std::string to_string(HyperObjective objective) {
+  return objective == HyperObjective::reml ? "reml" : "ml";
+}
 
 bool parse_hyper_objective(const std::string& text, HyperObjective& out) {
-  if (text == "reml") out = HyperObjective::reml;
-  else if (text == "ml") out = HyperObjective::ml;
-  else return false;
+  if (text == "reml")
+    out = HyperObjective::reml;
+  else if (text == "ml")
+    out = HyperObjective::ml;
+  else
+    return false;
   return true;
 }
 
@@ -69,7 +82,8 @@ Issues validate(const PredictorParams& p, const std::string& prefix) {
   const IssueSink s(issues, prefix);
   s.finite("epsilon_db", p.epsilon_db);
   if (p.trend != TrendMode::gls && p.trend != TrendMode::ols && p.trend != TrendMode::fixed)
-    s.add("trend", "must be 'gls', 'ols' or 'fixed', got enum value " + std::to_string(static_cast<int>(p.trend)));
+    s.add("trend", "must be 'gls', 'ols' or 'fixed', got enum value " +
+                       std::to_string(static_cast<int>(p.trend)));
   s.finite_all("theta_fixed", p.theta_fixed);
   positive_at_most(s, "min_range", p.min_range, 100.0, "m");
   positive_at_most(s, "jitter_floor_rel", p.jitter_floor_rel, 1e-3, "");
@@ -83,11 +97,14 @@ Issues validate(const HyperFitOptions& o, const std::string& prefix) {
   Issues issues;
   const IssueSink s(issues, prefix);
   if (o.objective != HyperObjective::reml && o.objective != HyperObjective::ml)
-    s.add("objective", "must be 'reml' or 'ml', got enum value " + std::to_string(static_cast<int>(o.objective)));
-  bound_pair(s, "sigma_sh_min_db", o.sigma_sh_min_db, "sigma_sh_max_db", o.sigma_sh_max_db, 50.0, "dB");
+    s.add("objective", "must be 'reml' or 'ml', got enum value " +
+                           std::to_string(static_cast<int>(o.objective)));
+  bound_pair(s, "sigma_sh_min_db", o.sigma_sh_min_db, "sigma_sh_max_db", o.sigma_sh_max_db, 50.0,
+             "dB");
   bound_pair(s, "correlation_length_min", o.correlation_length_min, "correlation_length_max",
              o.correlation_length_max, 1e4, "m");
-  bound_pair(s, "sigma_mp_min_db", o.sigma_mp_min_db, "sigma_mp_max_db", o.sigma_mp_max_db, 50.0, "dB");
+  bound_pair(s, "sigma_mp_min_db", o.sigma_mp_min_db, "sigma_mp_max_db", o.sigma_mp_max_db, 50.0,
+             "dB");
   if (o.multistarts < 1 || o.multistarts > 100)
     s.add("multistarts", "must be in [1, 100], got " + std::to_string(o.multistarts));
   if (o.max_evaluations < 10 || o.max_evaluations > 100000)

@@ -35,8 +35,8 @@ double ShadowingField::value(const Vec3& pos) const noexcept {
   double sum = 0.0;
   const Eigen::Index m = features_.cols();
   for (Eigen::Index i = 0; i < m; ++i) {
-    const double phase =
-        features_(0, i) * pos.x() + features_(1, i) * pos.y() + features_(2, i) * pos.z() + features_(3, i);
+    const double phase = features_(0, i) * pos.x() + features_(1, i) * pos.y() +
+                         features_(2, i) * pos.z() + features_(3, i);
     sum += std::cos(phase);
   }
   return amplitude_ * sum;

@@ -27,15 +27,17 @@ Issues validate(const GridSpec& g, const std::string& prefix) {
   s.finite("z", g.z);
   s.positive("resolution", g.resolution);
   if (std::isfinite(g.x_min) && std::isfinite(g.x_max) && g.x_max < g.x_min)
-    s.add("x_max", "must be >= x_min (" + IssueSink::num(g.x_min) + "), got " + IssueSink::num(g.x_max));
+    s.add("x_max",
+          "must be >= x_min (" + IssueSink::num(g.x_min) + "), got " + IssueSink::num(g.x_max));
   if (std::isfinite(g.y_min) && std::isfinite(g.y_max) && g.y_max < g.y_min)
-    s.add("y_max", "must be >= y_min (" + IssueSink::num(g.y_min) + "), got " + IssueSink::num(g.y_max));
+    s.add("y_max",
+          "must be >= y_min (" + IssueSink::num(g.y_min) + "), got " + IssueSink::num(g.y_max));
   if (issues.empty()) {
     const double cells = (std::floor((g.x_max - g.x_min) / g.resolution) + 1.0) *
                          (std::floor((g.y_max - g.y_min) / g.resolution) + 1.0);
     if (!(cells <= kMaxCells))
-      s.add("resolution", "gives " + IssueSink::num(cells) + " cells, more than " + IssueSink::num(kMaxCells) +
-                              "; use a coarser resolution");
+      s.add("resolution", "gives " + IssueSink::num(cells) + " cells, more than " +
+                              IssueSink::num(kMaxCells) + "; use a coarser resolution");
   }
   return issues;
 }
@@ -57,15 +59,15 @@ void write_snr_map_csv(std::ostream& os, const GridSpec& grid, const Eigen::Matr
   const int rows = grid_rows(grid), cols = grid_cols(grid);
   if (map.rows() != rows || map.cols() != cols)
     throw ConfigError("write_snr_map_csv: map is " + std::to_string(map.rows()) + " x " +
-                      std::to_string(map.cols()) + " but the grid is " + std::to_string(rows) + " x " +
-                      std::to_string(cols) + " (rows = y samples, cols = x samples)");
+                      std::to_string(map.cols()) + " but the grid is " + std::to_string(rows) +
+                      " x " + std::to_string(cols) + " (rows = y samples, cols = x samples)");
   const std::ios_base::fmtflags flags = os.flags();
   const std::streamsize precision = os.precision();
   os << std::setprecision(10) << "x,y,z,snr_db\n";
   for (int r = 0; r < rows; ++r)
     for (int c = 0; c < cols; ++c)
-      os << grid.x_min + c * grid.resolution << ',' << grid.y_min + r * grid.resolution << ',' << grid.z << ','
-         << map(r, c) << '\n';
+      os << grid.x_min + c * grid.resolution << ',' << grid.y_min + r * grid.resolution << ','
+         << grid.z << ',' << map(r, c) << '\n';
   os.flags(flags);
   os.precision(precision);
 }

@@ -72,10 +72,12 @@ bool SnrPredictor::identifiable_() const noexcept {
   return n_ > 0 && h2_max_ - h2_min_ > detail::kMinRegressorSpread;
 }
 
-void SnrPredictor::load_(std::span<const Vec3> positions, std::span<const double> snr_db, const char* who) {
+void SnrPredictor::load_(std::span<const Vec3> positions, std::span<const double> snr_db,
+                         const char* who) {
   if (positions.size() != snr_db.size())
-    throw ConfigError(std::string(who) + ": " + std::to_string(positions.size()) + " positions but " +
-                      std::to_string(snr_db.size()) + " SNR values; they must pair up");
+    throw ConfigError(std::string(who) + ": " + std::to_string(positions.size()) +
+                      " positions but " + std::to_string(snr_db.size()) +
+                      " SNR values; they must pair up");
   for (std::size_t i = 0; i < positions.size(); ++i) {
     if (!positions[i].allFinite() || !std::isfinite(snr_db[i])) {
       std::ostringstream os;
@@ -246,8 +248,9 @@ void SnrPredictor::fit(std::span<const Vec3> positions, std::span<const double> 
 }
 
 AddStatus SnrPredictor::add_measurement(const Vec3& pos, double snr_db) {
-  AUVPLAN_CHECK(fitted_, "SnrPredictor::add_measurement before fit(); fit a survey first "
-                         "(an empty one is allowed with trend = fixed)");
+  AUVPLAN_CHECK(fitted_,
+                "SnrPredictor::add_measurement before fit(); fit a survey first "
+                "(an empty one is allowed with trend = fixed)");
   if (!pos.allFinite() || !std::isfinite(snr_db)) return AddStatus::rejected_non_finite;
   const bool ok = append_(pos, snr_db);
   AUVPLAN_CHECK(ok, "SnrPredictor::add_measurement: Omega not positive definite even with jitter "
@@ -261,7 +264,8 @@ double SnrPredictor::predict_mean(const Vec3& pos) const noexcept {
   const double trend = trend_db(pos);
   const double inv_len = 1.0 / hyper_.correlation_length;
   double corr = 0.0;
-  for (Eigen::Index i = 0; i < n_; ++i) corr += alpha_(i) * std::exp(-(pos - pos_.col(i)).norm() * inv_len);
+  for (Eigen::Index i = 0; i < n_; ++i)
+    corr += alpha_(i) * std::exp(-(pos - pos_.col(i)).norm() * inv_len);
   return trend + hyper_.sigma_sh_db * hyper_.sigma_sh_db * corr;
 }
 
@@ -269,8 +273,8 @@ SnrPrediction SnrPredictor::predict(const Vec3& pos) const noexcept { return pre
 
 SnrPrediction SnrPredictor::predict(const Vec3& pos, SnrPredictorWorkspace& ws) const noexcept {
   AUVPLAN_DCHECK(fitted_, "SnrPredictor::predict before fit()");
-  AUVPLAN_DCHECK(ws.xi.size() >= n_ && ws.v.size() >= n_, "workspace of size " << ws.xi.size()
-                                                                               << " for n = " << n_);
+  AUVPLAN_DCHECK(ws.xi.size() >= n_ && ws.v.size() >= n_,
+                 "workspace of size " << ws.xi.size() << " for n = " << n_);
   const Eigen::Index n = n_;
   const double s2 = hyper_.sigma_sh_db * hyper_.sigma_sh_db;
   const double inv_len = 1.0 / hyper_.correlation_length;
@@ -302,10 +306,15 @@ SnrPrediction SnrPredictor::predict(const Vec3& pos, SnrPredictorWorkspace& ws) 
 
 void SnrPredictor::set_hyperparameters(const KrigingHyperparams& hyper) {
   const Issues issues = validate(hyper, "channel.predictor.hyper");
-  if (!issues.empty()) throw ConfigError("SnrPredictor::set_hyperparameters: " + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("SnrPredictor::set_hyperparameters: " + format_issues(issues));
   const bool ok = detail::PredictorAccess::refactor(*this, hyper);
-  AUVPLAN_CHECK(ok, "SnrPredictor::set_hyperparameters: Omega not positive definite even with maximum jitter");
-  if (fitted_) detail::assign_theta(std::span<SnrPredictor>(this, 1), false, "SnrPredictor::set_hyperparameters");
+  AUVPLAN_CHECK(
+      ok,
+      "SnrPredictor::set_hyperparameters: Omega not positive definite even with maximum jitter");
+  if (fitted_)
+    detail::assign_theta(std::span<SnrPredictor>(this, 1), false,
+                         "SnrPredictor::set_hyperparameters");
 }
 
 HyperFitResult SnrPredictor::fit_hyperparameters(const HyperFitOptions& options) {
@@ -361,17 +370,19 @@ bool spread_ok(std::span<const SnrPredictor> group) noexcept {
   return hi - lo > kMinRegressorSpread;
 }
 
-[[noreturn]] void throw_unidentifiable(std::span<const SnrPredictor> group, bool shared, const char* who) {
+[[noreturn]] void throw_unidentifiable(std::span<const SnrPredictor> group, bool shared,
+                                       const char* who) {
   int n = 0;
   for (const SnrPredictor& p : group) n += p.size();
   std::ostringstream os;
   os << who << ": theta = [K_dB, k#] needs measurements at >= 2 distinct ranges"
-     << (shared ? " (pooled over all buoys, shared theta)" : "") << ", got " << n << " measurement(s)";
+     << (shared ? " (pooled over all buoys, shared theta)" : "") << ", got " << n
+     << " measurement(s)";
   if (n > 0) {
     for (const SnrPredictor& p : group) {
       if (p.size() == 0) continue;
-      os << ", all at range " << std::pow(10.0, -PredictorAccess::h2_min(p) / 10.0) << " m from buoy ("
-         << p.buoy().transpose() << ")";
+      os << ", all at range " << std::pow(10.0, -PredictorAccess::h2_min(p) / 10.0)
+         << " m from buoy (" << p.buoy().transpose() << ")";
       break;
     }
   }
@@ -383,7 +394,8 @@ bool spread_ok(std::span<const SnrPredictor> group) noexcept {
 void solve_unit(std::span<SnrPredictor> unit, bool shared, const char* who) {
   const TrendMode mode = unit.front().params().trend;
   if (mode == TrendMode::fixed) {
-    for (SnrPredictor& p : unit) PredictorAccess::set_theta(p, p.params().theta_fixed, Mat2::Zero());
+    for (SnrPredictor& p : unit)
+      PredictorAccess::set_theta(p, p.params().theta_fixed, Mat2::Zero());
     return;
   }
   const std::span<const SnrPredictor> cunit(unit.data(), unit.size());
@@ -404,7 +416,8 @@ double unit_log_likelihood(std::span<const SnrPredictor> unit, HyperObjective ob
   }
   if (mode == TrendMode::fixed) {
     double rss = 0.0;
-    for (const SnrPredictor& p : unit) rss += PredictorAccess::weighted_rss(p, p.params().theta_fixed);
+    for (const SnrPredictor& p : unit)
+      rss += PredictorAccess::weighted_rss(p, p.params().theta_fixed);
     return -0.5 * (n * kLog2Pi + log_det + rss);
   }
   if (!spread_ok(unit)) return -std::numeric_limits<double>::infinity();
@@ -438,11 +451,13 @@ void assign_theta(std::span<SnrPredictor> group, bool shared, const char* who) {
   for (std::size_t j = 0; j < group.size(); ++j) solve_unit(group.subspan(j, 1), false, who);
 }
 
-double group_log_likelihood(std::span<const SnrPredictor> group, bool shared, HyperObjective objective) noexcept {
+double group_log_likelihood(std::span<const SnrPredictor> group, bool shared,
+                            HyperObjective objective) noexcept {
   if (group.empty()) return 0.0;
   if (shared) return unit_log_likelihood(group, objective);
   double sum = 0.0;
-  for (std::size_t j = 0; j < group.size(); ++j) sum += unit_log_likelihood(group.subspan(j, 1), objective);
+  for (std::size_t j = 0; j < group.size(); ++j)
+    sum += unit_log_likelihood(group.subspan(j, 1), objective);
   return sum;
 }
 

@@ -17,7 +17,8 @@ std::array<char, 8> padded_tag(std::string_view tag) {
 // ---- writer --------------------------------------------------------------------------
 
 void ByteWriter::str(std::string_view s) {
-  AUVPLAN_CHECK(s.size() <= UINT32_MAX, "ByteWriter::str: " << s.size() << " bytes do not fit a u32 count");
+  AUVPLAN_CHECK(s.size() <= UINT32_MAX,
+                "ByteWriter::str: " << s.size() << " bytes do not fit a u32 count");
   pod<std::uint32_t>(static_cast<std::uint32_t>(s.size()));
   raw(s.data(), s.size());
 }
@@ -40,7 +41,8 @@ void ByteWriter::rng(const Rng& rng) {
 }
 
 void ByteWriter::patch_u64(std::size_t offset, std::uint64_t v) {
-  AUVPLAN_CHECK(offset + 8 <= bytes_.size(), "ByteWriter::patch_u64: offset " << offset << " past the end");
+  AUVPLAN_CHECK(offset + 8 <= bytes_.size(),
+                "ByteWriter::patch_u64: offset " << offset << " past the end");
   std::memcpy(bytes_.data() + offset, &v, sizeof v);
 }
 
@@ -50,8 +52,9 @@ void ByteReader::fail(const std::string& what) const { throw IoError(owner_ + ":
 
 const char* ByteReader::take(std::size_t n, std::string_view field) {
   if (n > remaining())
-    fail("truncated while reading " + std::string(field) + " (" + std::to_string(n) + " bytes wanted, " +
-         std::to_string(remaining()) + " left); the data is truncated or corrupt");
+    fail("truncated while reading " + std::string(field) + " (" + std::to_string(n) +
+         " bytes wanted, " + std::to_string(remaining()) +
+         " left); the data is truncated or corrupt");
   const char* p = bytes_.data() + pos_;
   pos_ += n;
   return p;
@@ -59,18 +62,20 @@ const char* ByteReader::take(std::size_t n, std::string_view field) {
 
 bool ByteReader::boolean(std::string_view field) {
   const auto v = pod<std::uint8_t>(field);
-  if (v > 1) fail(std::string(field) + " flag is " + std::to_string(v) + ", expected 0 or 1; corrupt data");
+  if (v > 1)
+    fail(std::string(field) + " flag is " + std::to_string(v) + ", expected 0 or 1; corrupt data");
   return v == 1;
 }
 
 std::size_t ByteReader::checked_count(std::uint64_t n, std::string_view field, std::size_t max,
                                       std::size_t item_bytes) {
   if (n > max)
-    fail(std::string(field) + " is " + std::to_string(n) + ", more than the bound " + std::to_string(max) +
-         "; corrupt data");
+    fail(std::string(field) + " is " + std::to_string(n) + ", more than the bound " +
+         std::to_string(max) + "; corrupt data");
   if (item_bytes > 0 && n > remaining() / item_bytes)
-    fail(std::string(field) + " is " + std::to_string(n) + " items of " + std::to_string(item_bytes) +
-         " bytes, but only " + std::to_string(remaining()) + " bytes are left; truncated or corrupt");
+    fail(std::string(field) + " is " + std::to_string(n) + " items of " +
+         std::to_string(item_bytes) + " bytes, but only " + std::to_string(remaining()) +
+         " bytes are left; truncated or corrupt");
   return static_cast<std::size_t>(n);
 }
 
@@ -87,7 +92,8 @@ std::string_view ByteReader::blob(std::string_view field) {
 void ByteReader::expect_tag(std::string_view tag) {
   const std::array<char, 8> want = padded_tag(tag);
   if (std::memcmp(take(8, "record tag"), want.data(), 8) != 0)
-    fail("expected the record tag '" + std::string(tag) + "', found something else; wrong or corrupt data");
+    fail("expected the record tag '" + std::string(tag) +
+         "', found something else; wrong or corrupt data");
 }
 
 std::size_t ByteReader::one_of_tags(std::initializer_list<std::string_view> tags) {
@@ -110,7 +116,8 @@ Rng::Snapshot ByteReader::rng(std::string_view field) {
 }
 
 void ByteReader::expect_end() {
-  if (remaining() != 0) fail(std::to_string(remaining()) + " bytes left over after the last field; corrupt data");
+  if (remaining() != 0)
+    fail(std::to_string(remaining()) + " bytes left over after the last field; corrupt data");
 }
 
 std::uint64_t fnv1a64(std::string_view bytes) noexcept {

@@ -7,7 +7,8 @@ std::string first_line(const std::vector<LocatedIssue>& issues) {
   if (issues.empty()) return "invalid input";
   std::string line = to_string(issues.front());
   if (issues.size() > 1)
-    line += " (and " + std::to_string(issues.size() - 1) + " more problem(s); check-config lists them all)";
+    line += " (and " + std::to_string(issues.size() - 1) +
+            " more problem(s); check-config lists them all)";
   return line;
 }
 }  // namespace
@@ -22,10 +23,12 @@ std::string to_string(const LocatedIssue& issue) {
 
 ConfigError::ConfigError(const std::string& message)
     : Error(message),
-      issues_(std::make_shared<const std::vector<LocatedIssue>>(1, LocatedIssue{"", 0, 0, "", message})) {}
+      issues_(std::make_shared<const std::vector<LocatedIssue>>(
+          1, LocatedIssue{"", 0, 0, "", message})) {}
 
 ConfigError::ConfigError(std::vector<LocatedIssue> issues)
-    : Error(first_line(issues)), issues_(std::make_shared<const std::vector<LocatedIssue>>(std::move(issues))) {
+    : Error(first_line(issues)),
+      issues_(std::make_shared<const std::vector<LocatedIssue>>(std::move(issues))) {
   AUVPLAN_CHECK(!issues_->empty(), "ConfigError needs at least one issue");
 }
 

@@ -8,9 +8,12 @@ namespace auvplan {
 std::string to_string(ShapeKind kind) { return kind == ShapeKind::sphere ? "sphere" : "column"; }
 
 bool parse_shape_kind(const std::string& text, ShapeKind& out) {
-  if (text == "sphere") out = ShapeKind::sphere;
-  else if (text == "column") out = ShapeKind::column;
-  else return false;
+  if (text == "sphere")
+    out = ShapeKind::sphere;
+  else if (text == "column")
+    out = ShapeKind::column;
+  else
+    return false;
   return true;
 }
 

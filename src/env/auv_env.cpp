@@ -5,29 +5,39 @@
 #include <limits>
 
 #include "auvplan/core/angles.hpp"
-#include "auvplan/core/validate.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/core/validate.hpp"
 
 namespace auvplan::env {
 
-
-std::string to_string(ObservationPreset p) { return p == ObservationPreset::paper ? "paper" : "general"; }
+std::string to_string(ObservationPreset p) {
+  return p == ObservationPreset::paper ? "paper" : "general";
+}
 
 bool parse_observation_preset(const std::string& s, ObservationPreset& out) {
-  if (s == "paper") out = ObservationPreset::paper;
-  else if (s == "general") out = ObservationPreset::general;
-  else return false;
+  if (s == "paper")
+    out = ObservationPreset::paper;
+  else if (s == "general")
+    out = ObservationPreset::general;
+  else
+    return false;
   return true;
 }
 
 std::string to_string(EpisodeEnd e) {
   switch (e) {
-    case EpisodeEnd::running: return "running";
-    case EpisodeEnd::reached_target: return "reached_target";
-    case EpisodeEnd::collision: return "collision";
-    case EpisodeEnd::out_of_bounds: return "out_of_bounds";
-    case EpisodeEnd::step_limit: return "step_limit";
-    case EpisodeEnd::non_finite: return "non_finite";
+    case EpisodeEnd::running:
+      return "running";
+    case EpisodeEnd::reached_target:
+      return "reached_target";
+    case EpisodeEnd::collision:
+      return "collision";
+    case EpisodeEnd::out_of_bounds:
+      return "out_of_bounds";
+    case EpisodeEnd::step_limit:
+      return "step_limit";
+    case EpisodeEnd::non_finite:
+      return "non_finite";
   }
   return "?";
 }
@@ -41,7 +51,7 @@ void append_prefixed(Issues& to, const Issues& from, const std::string& prefix) 
 
 // Scales that bring each observation entry to order one before the trainer's
 // own running normalisation takes over.
-constexpr double kParallaxScale = 1.0;   // rad
+constexpr double kParallaxScale = 1.0;    // rad
 constexpr double kSnrOffsetScale = 10.0;  // dB
 
 template <int N>
@@ -81,20 +91,25 @@ Issues validate(const EnvParams& p) {
   for (int i = 0; i < 4; ++i) s.positive("tau_max[" + std::to_string(i) + "]", p.tau_max(i));
   IssueSink sv(issues, "survey");
   if (p.survey.points_per_buoy < 2)
-    sv.add("points_per_buoy", "must be >= 2 (theta needs two ranges), got " + std::to_string(p.survey.points_per_buoy));
+    sv.add("points_per_buoy", "must be >= 2 (theta needs two ranges), got " +
+                                  std::to_string(p.survey.points_per_buoy));
   sv.positive("radius", p.survey.radius);
   s.non_negative("parallax_hold_s", p.parallax_hold_s);
   if (p.parallax_hold_s > 0.0 && p.observation != ObservationPreset::general)
-    s.add("parallax_hold_s", "applies to the general observation only (the paper preset has no sector readings); "
+    s.add("parallax_hold_s",
+          "applies to the general observation only (the paper preset has no sector readings); "
           "set env.observation: general or parallax_hold_s: 0");
   if (p.proximity_sectors != 0 && (p.proximity_sectors < 3 || p.proximity_sectors > 64))
-    s.add("proximity_sectors", "must be 0 (off) or 3..64 (a cone of half-angle pi/N is < pi/2 only for N >= 3), got " +
-          std::to_string(p.proximity_sectors));
+    s.add("proximity_sectors",
+          "must be 0 (off) or 3..64 (a cone of half-angle pi/N is < pi/2 only for N >= 3), got " +
+              std::to_string(p.proximity_sectors));
   if (p.proximity_sectors != 0 && p.observation != ObservationPreset::general)
-    s.add("proximity_sectors", "applies to the general observation only; set env.observation: general or "
+    s.add("proximity_sectors",
+          "applies to the general observation only; set env.observation: general or "
           "proximity_sectors: 0");
   s.positive("proximity_range", p.proximity_range);
-  if (p.survey.sample_every < 1) sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
+  if (p.survey.sample_every < 1)
+    sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
   append_prefixed(issues, vision::validate(p.cameras), "cameras");
   append_prefixed(issues, vision::validate(p.sonar), "sonar");
   append_prefixed(issues, world::validate(p.surface), "surface_grid");
@@ -124,7 +139,8 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
   info_.snr_pred_db.assign(nb, 0.0);
   info_.snr_true_db.assign(nb, 0.0);
   info_.parallax.assign(obstacles.size(), vision::ObstacleParallax{});
-  info_.proximity.assign(static_cast<std::size_t>(params.proximity_sectors), params.proximity_range);
+  info_.proximity.assign(static_cast<std::size_t>(params.proximity_sectors),
+                         params.proximity_range);
   Eigen::VectorXf obs(observation_size());
   reset(0, obs);
 }
@@ -139,25 +155,37 @@ int AuvEnv::observation_size() const noexcept { return env::observation_size(par
 
 std::vector<std::string> AuvEnv::observation_names() const {
   if (params_.observation == ObservationPreset::paper)
-    return {"x",  "y",  "z",  "psi", "u", "v", "w", "r",
-            "theta_h_sum", "theta_v_sum", "snr_max_rel"};
-  std::vector<std::string> names = {"target_dx_body", "target_dy_body", "target_dz", "u", "v", "w", "r",
-                                    "theta_h_left", "theta_h_right", "theta_v_up", "theta_v_down",
-                                    "sonar_range_rel", "snr_max_rel"};
-  for (int k = 0; k < params_.proximity_sectors; ++k) names.push_back("proximity_" + std::to_string(k) + "_rel");
+    return {"x", "y", "z", "psi", "u", "v", "w", "r", "theta_h_sum", "theta_v_sum", "snr_max_rel"};
+  std::vector<std::string> names = {"target_dx_body",
+                                    "target_dy_body",
+                                    "target_dz",
+                                    "u",
+                                    "v",
+                                    "w",
+                                    "r",
+                                    "theta_h_left",
+                                    "theta_h_right",
+                                    "theta_v_up",
+                                    "theta_v_down",
+                                    "sonar_range_rel",
+                                    "snr_max_rel"};
+  for (int k = 0; k < params_.proximity_sectors; ++k)
+    names.push_back("proximity_" + std::to_string(k) + "_rel");
   return names;
 }
 
 void AuvEnv::rebuild_predictor(std::uint64_t seed) {
   const auto& s = sim_.scenario();
-  channel_ = std::make_unique<channel::Channel>(channel_params_, s.buoys, Rng::derived(seed, 1).next_u64());
+  channel_ = std::make_unique<channel::Channel>(channel_params_, s.buoys,
+                                                Rng::derived(seed, 1).next_u64());
   // Room for every path sample of an episode up to a cap; a longer episode grows
   // the predictor's storage (one allocation per doubling) instead of reserving gigabytes.
   const int path_samples = std::min(params_.max_steps / params_.survey.sample_every + 2, 2048);
-  predictor_ = std::make_unique<channel::MultiBuoyPredictor>(params_.predictor, s.buoys,
-                                                             params_.survey.points_per_buoy + path_samples);
+  predictor_ = std::make_unique<channel::MultiBuoyPredictor>(
+      params_.predictor, s.buoys, params_.survey.points_per_buoy + path_samples);
   measurements_.clear();
-  measurements_.reserve(static_cast<std::size_t>((params_.survey.points_per_buoy + path_samples) * s.buoys.size()));
+  measurements_.reserve(
+      static_cast<std::size_t>((params_.survey.points_per_buoy + path_samples) * s.buoys.size()));
 }
 
 void AuvEnv::reset(std::uint64_t seed, Eigen::Ref<Eigen::VectorXf> obs) {
@@ -173,7 +201,8 @@ void AuvEnv::reset(std::uint64_t seed, Eigen::Ref<Eigen::VectorXf> obs) {
     const double r = params_.survey.radius * std::sqrt(survey_rng.uniform());
     const double a = survey_rng.uniform(-kPi, kPi);
     const Vec3 p = start + Vec3(r * std::cos(a), r * std::sin(a), 0.0);
-    for (int j = 0; j < nb; ++j) measurements_.push_back({j, p, channel_->true_snr_db(p, j, &multipath_rng_)});
+    for (int j = 0; j < nb; ++j)
+      measurements_.push_back({j, p, channel_->true_snr_db(p, j, &multipath_rng_)});
   }
   survey_size_ = static_cast<int>(measurements_.size());
   predictor_->fit(measurements_);
@@ -198,7 +227,8 @@ void AuvEnv::sense_proximity(const Vec4& eta, std::size_t n_in_range) noexcept {
     const double axis = eta(3) + 2.0 * kPi * k / n;
     double range = params_.proximity_range;
     for (std::size_t j = 0; j < count; ++j)
-      range = std::min(range, vision::cone_range(shapes_[all ? j : in_range_[j]], apex, axis, half_angle));
+      range = std::min(range,
+                       vision::cone_range(shapes_[all ? j : in_range_[j]], apex, axis, half_angle));
     info_.proximity[static_cast<std::size_t>(k)] = range;
   }
 }
@@ -278,11 +308,13 @@ void AuvEnv::write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept {
   obs(1) = static_cast<float>(-s * d.x() + c * d.y());
   obs(2) = static_cast<float>(d.z());
   for (int i = 0; i < 4; ++i) obs(3 + i) = static_cast<float>(st.nu(i));
-  for (int i = 0; i < 4; ++i) obs(7 + i) = static_cast<float>(info_.parallax_held(i) / kParallaxScale);
+  for (int i = 0; i < 4; ++i)
+    obs(7 + i) = static_cast<float>(info_.parallax_held(i) / kParallaxScale);
   obs(11) = static_cast<float>(info_.sonar.range / params_.sonar.max_range);
   obs(12) = static_cast<float>(snr_rel);
   for (int k = 0; k < params_.proximity_sectors; ++k)
-    obs(13 + k) = static_cast<float>(info_.proximity[static_cast<std::size_t>(k)] / params_.proximity_range);
+    obs(13 + k) =
+        static_cast<float>(info_.proximity[static_cast<std::size_t>(k)] / params_.proximity_range);
 }
 
 rl::StepOutcome AuvEnv::step(const Eigen::Ref<const Eigen::VectorXf>& action,
@@ -327,10 +359,14 @@ rl::StepOutcome AuvEnv::finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexce
   in.reached_target = reached;
   info_.reward = reward::compute_reward(params_.reward, in);
   out.reward = info_.reward.total;
-  if (collided) info_.end = EpisodeEnd::collision;
-  else if (left) info_.end = EpisodeEnd::out_of_bounds;
-  else if (reached) info_.end = EpisodeEnd::reached_target;
-  else if (sim_.steps() >= params_.max_steps) info_.end = EpisodeEnd::step_limit;
+  if (collided)
+    info_.end = EpisodeEnd::collision;
+  else if (left)
+    info_.end = EpisodeEnd::out_of_bounds;
+  else if (reached)
+    info_.end = EpisodeEnd::reached_target;
+  else if (sim_.steps() >= params_.max_steps)
+    info_.end = EpisodeEnd::step_limit;
   out.terminated = collided || left || reached;
   out.truncated = !out.terminated && info_.end == EpisodeEnd::step_limit;
   write_observation(next_obs);
@@ -374,7 +410,8 @@ void AuvEnv::load_state(ByteReader& in) {
   const int steps = in.pod<std::int32_t>("steps");
   const int survey = in.pod<std::int32_t>("survey size");
   constexpr std::size_t kMeasurementBytes = 4 + 3 * 8 + 8;
-  const std::size_t n = in.count<std::uint64_t>("measurement count", kMaxStoredMeasurements, kMeasurementBytes);
+  const std::size_t n =
+      in.count<std::uint64_t>("measurement count", kMaxStoredMeasurements, kMeasurementBytes);
   std::vector<channel::SnrMeasurement> ms(n);
   for (auto& m : ms) {
     m.buoy = in.pod<std::int32_t>("buoy");

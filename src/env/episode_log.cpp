@@ -4,7 +4,8 @@
 
 namespace auvplan::env {
 
-EpisodeLog::EpisodeLog(const AuvEnv& env, std::vector<std::string> buoy_names, std::vector<std::string> extra_columns)
+EpisodeLog::EpisodeLog(const AuvEnv& env, std::vector<std::string> buoy_names,
+                       std::vector<std::string> extra_columns)
     : columns_({}), extra_(extra_columns.size()) {
   const auto& s = env.simulator().scenario();
   buoy_names.resize(s.buoys.size());
@@ -17,7 +18,8 @@ EpisodeLog::EpisodeLog(const AuvEnv& env, std::vector<std::string> buoy_names, s
 }
 
 void EpisodeLog::record(const AuvEnv& env, const std::vector<double>& extra) {
-  AUVPLAN_CHECK(extra.size() == extra_, "EpisodeLog::record: " << extra.size() << " extra values, expected " << extra_);
+  AUVPLAN_CHECK(extra.size() == extra_,
+                "EpisodeLog::record: " << extra.size() << " extra values, expected " << extra_);
   const Simulator& sim = env.simulator();
   const SimStep& s = sim.last_step();
   const auto& x = sim.state();
@@ -30,7 +32,9 @@ void EpisodeLog::record(const AuvEnv& env, const std::vector<double>& extra) {
   const auto set_from = [&](EpisodeColumn first, int i, double v) {
     set(static_cast<EpisodeColumn>(static_cast<int>(first) + i), v);
   };
-  const auto set_family = [&](EpisodeFamily f, std::size_t j, double v) { row[columns_.family(f)[j]] = v; };
+  const auto set_family = [&](EpisodeFamily f, std::size_t j, double v) {
+    row[columns_.family(f)[j]] = v;
+  };
 
   // State, wrenches and thrusters.
   set(EpisodeColumn::k, sim.steps());
@@ -40,21 +44,25 @@ void EpisodeLog::record(const AuvEnv& env, const std::vector<double>& extra) {
   for (int i = 0; i < 4; ++i) set_from(EpisodeColumn::tau_cmd_u, i, s.tau_cmd(i));
   for (int i = 0; i < 4; ++i) set_from(EpisodeColumn::tau_u, i, s.tau(i));
   for (int i = 0; i < 6; ++i) set_from(EpisodeColumn::thrust_1, i, s.thrust(i));
-  for (int i = 0; i < 6; ++i) set_from(EpisodeColumn::sat_1, i, s.saturated[static_cast<std::size_t>(i)] ? 1.0 : 0.0);
+  for (int i = 0; i < 6; ++i)
+    set_from(EpisodeColumn::sat_1, i, s.saturated[static_cast<std::size_t>(i)] ? 1.0 : 0.0);
 
   // Contact, channel and perception.
   set(EpisodeColumn::min_clearance, sim.clearance().min_clearance);
   set(EpisodeColumn::collision, s.collision ? 1.0 : 0.0);
   set(EpisodeColumn::out_of_bounds, s.out_of_bounds ? 1.0 : 0.0);
-  for (std::size_t j = 0; j < in.snr_true_db.size(); ++j) set_family(EpisodeFamily::snr_true, j, in.snr_true_db[j]);
-  for (std::size_t j = 0; j < in.snr_pred_db.size(); ++j) set_family(EpisodeFamily::snr_pred, j, in.snr_pred_db[j]);
+  for (std::size_t j = 0; j < in.snr_true_db.size(); ++j)
+    set_family(EpisodeFamily::snr_true, j, in.snr_true_db[j]);
+  for (std::size_t j = 0; j < in.snr_pred_db.size(); ++j)
+    set_family(EpisodeFamily::snr_pred, j, in.snr_pred_db[j]);
   set(EpisodeColumn::snr_max, in.snr_max_db);
   for (std::size_t i = 0; i < in.parallax.size(); ++i) {
     set_family(EpisodeFamily::theta_h, i, in.parallax[i].theta_h);
     set_family(EpisodeFamily::theta_v, i, in.parallax[i].theta_v);
   }
   const auto& clearance = sim.clearance().clearance;
-  for (std::size_t i = 0; i < clearance.size(); ++i) set_family(EpisodeFamily::clearance, i, clearance[i]);
+  for (std::size_t i = 0; i < clearance.size(); ++i)
+    set_family(EpisodeFamily::clearance, i, clearance[i]);
   set(EpisodeColumn::sonar_range, in.sonar.range);
 
   // Reward terms and the outcome.
@@ -81,7 +89,8 @@ RolloutResult rollout(AuvEnv& env, std::uint64_t seed, const std::vector<Vec4>& 
     log.record(env);
     const EpisodeEnd e = env.info().end;
     const bool contact_end = e == EpisodeEnd::collision || e == EpisodeEnd::out_of_bounds;
-    if (e == EpisodeEnd::non_finite || ((o.terminated || o.truncated) && !(through_contact && contact_end))) {
+    if (e == EpisodeEnd::non_finite ||
+        ((o.terminated || o.truncated) && !(through_contact && contact_end))) {
       r.end = e;
       break;
     }

@@ -20,7 +20,8 @@ constexpr bool all_named() {
 }
 static_assert(all_named(), "every EpisodeColumn and EpisodeFamily needs a name");
 
-std::string member_or_default(const std::vector<std::string>& names, std::size_t i, const char* letter) {
+std::string member_or_default(const std::vector<std::string>& names, std::size_t i,
+                              const char* letter) {
   if (i < names.size() && !names[i].empty()) return names[i];
   return letter + std::to_string(i + 1);
 }
@@ -75,7 +76,8 @@ EpisodeColumns::EpisodeColumns(const std::vector<std::string>& header) {
   }
 }
 
-std::optional<EpisodeColumn> EpisodeColumns::first_missing(const std::vector<EpisodeColumn>& required) const {
+std::optional<EpisodeColumn> EpisodeColumns::first_missing(
+    const std::vector<EpisodeColumn>& required) const {
   for (EpisodeColumn c : required)
     if (!has(c)) return c;
   return std::nullopt;

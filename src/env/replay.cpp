@@ -33,8 +33,9 @@ std::vector<Vec4> recorded_actions(const Table& recorded) {
   const EpisodeTableView view(recorded);
   for (EpisodeColumn c : cmd)
     if (!view.columns().has(c))
-      throw ConfigError("column '" + std::string(name(c)) + "' is missing; expected the commanded wrench " +
-                        std::string(name(cmd[0])) + ".." + std::string(name(cmd[3])) + " of an episode log");
+      throw ConfigError("column '" + std::string(name(c)) +
+                        "' is missing; expected the commanded wrench " + std::string(name(cmd[0])) +
+                        ".." + std::string(name(cmd[3])) + " of an episode log");
   std::vector<Vec4> actions;
   actions.reserve(recorded.rows.empty() ? 0 : recorded.rows.size() - 1);
   for (std::size_t k = 1; k < view.rows(); ++k) {

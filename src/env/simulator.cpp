@@ -12,7 +12,8 @@ world::ScenarioParams with_hull(world::ScenarioParams s, const world::HullParams
 
 Issues prefixed(const Issues& in, const std::string& prefix) {
   Issues out;
-  for (const Issue& i : in) out.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
+  for (const Issue& i : in)
+    out.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
   return out;
 }
 
@@ -57,7 +58,8 @@ void Simulator::restore(const dynamics::VehicleState& state, int steps) {
 }
 
 bool Simulator::in_bounds(const Vec3& p) const noexcept {
-  return (p.array() >= scenario_.bounds.min.array()).all() && (p.array() <= scenario_.bounds.max.array()).all();
+  return (p.array() >= scenario_.bounds.min.array()).all() &&
+         (p.array() <= scenario_.bounds.max.array()).all();
 }
 
 void Simulator::update_contacts() noexcept {

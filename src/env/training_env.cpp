@@ -4,11 +4,10 @@
 #include <cmath>
 #include <limits>
 
-#include "auvplan/core/rng.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/core/rng.hpp"
 
 namespace auvplan::env {
-
 
 namespace {
 constexpr std::uint64_t kScenarioStream = 0x5CE9A210;
@@ -22,7 +21,8 @@ double EpisodeSummary::snr_mean_db() const noexcept {
   return steps > 0 ? snr_sum_db / steps : std::numeric_limits<double>::quiet_NaN();
 }
 
-TrainingEnv::TrainingEnv(const VehicleConfig& vehicle, const EnvParams& params, ScenarioSource source)
+TrainingEnv::TrainingEnv(const VehicleConfig& vehicle, const EnvParams& params,
+                         ScenarioSource source)
     : vehicle_(vehicle), params_(params), source_(std::move(source)) {
   if (source_.fixed.has_value() == source_.generator.has_value())
     throw ConfigError("training environment: give either a scenario or a generator, not " +
@@ -87,12 +87,13 @@ void write_summary(ByteWriter& out, const EpisodeSummary& s) {
   out.pod<std::int32_t>(s.steps);
   write_padding(out);
   out.pod<double>(s.episode_return);
-  for (double term : {s.reward_sum.track, s.reward_sum.avoid, s.reward_sum.comm, s.reward_sum.terminal,
-                      s.reward_sum.total})
+  for (double term : {s.reward_sum.track, s.reward_sum.avoid, s.reward_sum.comm,
+                      s.reward_sum.terminal, s.reward_sum.total})
     out.pod<double>(term);
   out.pod<std::int32_t>(static_cast<std::int32_t>(s.end));
   write_padding(out);
-  for (double v : {s.min_clearance, s.snr_sum_db, s.snr_final_db, s.final_distance}) out.pod<double>(v);
+  for (double v : {s.min_clearance, s.snr_sum_db, s.snr_final_db, s.final_distance})
+    out.pod<double>(v);
 }
 
 EpisodeSummary read_summary(ByteReader& in) {
@@ -101,8 +102,8 @@ EpisodeSummary read_summary(ByteReader& in) {
   s.steps = in.pod<std::int32_t>("episode summary");
   skip_padding();
   s.episode_return = in.pod<double>("episode summary");
-  for (double* term : {&s.reward_sum.track, &s.reward_sum.avoid, &s.reward_sum.comm, &s.reward_sum.terminal,
-                       &s.reward_sum.total})
+  for (double* term : {&s.reward_sum.track, &s.reward_sum.avoid, &s.reward_sum.comm,
+                       &s.reward_sum.terminal, &s.reward_sum.total})
     *term = in.pod<double>("episode summary");
   const auto end = in.pod<std::int32_t>("episode summary");
   if (end < 0 || end > static_cast<std::int32_t>(EpisodeEnd::non_finite))

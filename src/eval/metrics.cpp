@@ -60,7 +60,8 @@ EpisodeMetrics compute_metrics(const Table& log, double snr_threshold_db,
     throw ConfigError("episode table: no column '" + std::string(env::name(*missing)) + "'");
   const std::size_t n_clear = cols.family(EpisodeFamily::clearance).size();
   EpisodeMetrics m;
-  for (const std::string& name : cols.members(EpisodeFamily::clearance)) m.clearance.push_back({name, kInf});
+  for (const std::string& name : cols.members(EpisodeFamily::clearance))
+    m.clearance.push_back({name, kInf});
 
   // Rows: at least row 0, each as long as the header.
   if (log.rows.empty())
@@ -79,7 +80,8 @@ EpisodeMetrics compute_metrics(const Table& log, double snr_threshold_db,
   m.end = row(last).end();
   m.success = m.end == env::EpisodeEnd::reached_target;
   m.collision = m.end == env::EpisodeEnd::collision;
-  for (std::size_t i = 0; i <= last; ++i) m.collision = m.collision || row(i)[EpisodeColumn::collision] != 0.0;
+  for (std::size_t i = 0; i <= last; ++i)
+    m.collision = m.collision || row(i)[EpisodeColumn::collision] != 0.0;
   m.steps = static_cast<int>(last);
   m.duration_s = row(last)[EpisodeColumn::t] - row(0)[EpisodeColumn::t];
 

@@ -53,7 +53,8 @@ void describe(Visitor& v, MethodSpec& m) {
   v.text("name", m.name, Need::required);
   if (v.reading()) m.label = m.name;
   v.text("label", m.label);
-  if (v.reading() ? v.has("base_config") : !m.base_config.empty()) v.text("base_config", m.base_config);
+  if (v.reading() ? v.has("base_config") : !m.base_config.empty())
+    v.text("base_config", m.base_config);
   v.mapping_text("overrides", m.overrides_yaml);
   v.section("paper", [&](Visitor& pv) { describe(pv, m.paper); });
 }
@@ -61,7 +62,8 @@ void describe(Visitor& v, MethodSpec& m) {
 void describe(Visitor& v, ClaimSpec& c) {
   v.text("metric", c.metric, Need::required);
   if (v.reading()) {
-    if (v.has("lower") == v.has("higher")) v.fail("lower", "give exactly one of `lower: METHOD` and `higher: METHOD`");
+    if (v.has("lower") == v.has("higher"))
+      v.fail("lower", "give exactly one of `lower: METHOD` and `higher: METHOD`");
     c.lower = v.has("lower");
   }
   v.text(c.lower ? "lower" : "higher", c.method, Need::required);
@@ -78,24 +80,32 @@ void describe(Visitor& v, ExperimentConfig& e, WrittenSeeds& seeds) {
   v.text("base_config", e.base_config, Need::required);
   if (!v.reading()) seeds.list.assign(e.seeds.begin(), e.seeds.end());
   seeds.listed = v.is_list("seeds");
-  if (seeds.listed) v.integers("seeds", seeds.list);
-  else v.integer("seeds", seeds.count);
+  if (seeds.listed)
+    v.integers("seeds", seeds.list);
+  else
+    v.integer("seeds", seeds.count);
   v.i64("train_episodes", e.train_episodes);
   std::size_t n = e.scenarios.size();
-  v.items("scenarios", n, [&](Visitor& sv, std::size_t i) {
-    if (sv.reading()) e.scenarios.resize(i + 1);
-    describe(sv, e.scenarios[i]);
-  }, Need::required);
+  v.items(
+      "scenarios", n,
+      [&](Visitor& sv, std::size_t i) {
+        if (sv.reading()) e.scenarios.resize(i + 1);
+        describe(sv, e.scenarios[i]);
+      },
+      Need::required);
   v.section("evaluation", [&](Visitor& ev) { describe(ev, e.evaluation); });
   if (v.reading() ? v.has("generalisation") : e.has_generalisation) {
     e.has_generalisation = true;
     v.section("generalisation", [&](Visitor& gv) { describe(gv, e.generalisation); });
   }
   n = e.methods.size();
-  v.items("methods", n, [&](Visitor& mv, std::size_t i) {
-    if (mv.reading()) e.methods.resize(i + 1);
-    describe(mv, e.methods[i]);
-  }, Need::required);
+  v.items(
+      "methods", n,
+      [&](Visitor& mv, std::size_t i) {
+        if (mv.reading()) e.methods.resize(i + 1);
+        describe(mv, e.methods[i]);
+      },
+      Need::required);
   n = e.claims.size();
   v.items("claims", n, [&](Visitor& cv, std::size_t i) {
     if (cv.reading()) e.claims.resize(i + 1);
@@ -106,12 +116,17 @@ void describe(Visitor& v, ExperimentConfig& e, WrittenSeeds& seeds) {
 
 bool valid_name(const std::string& s) {
   if (s.empty()) return false;
-  return std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '.';
-  }) && s != "." && s != "..";
+  return std::all_of(s.begin(), s.end(),
+                     [](char c) {
+                       return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' ||
+                              c == '-' || c == '.';
+                     }) &&
+         s != "." && s != "..";
 }
 
-std::string item_path(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+std::string item_path(const std::string& key, std::size_t i) {
+  return key + "[" + std::to_string(i) + "]";
+}
 
 /// The name method_config gives a method's overrides, so that its issues can be told apart.
 std::string overrides_name(const ExperimentConfig& exp, const MethodSpec& method) {
@@ -123,15 +138,20 @@ class Checks {
  public:
   explicit Checks(const io::detail::Document& doc) : doc_(doc) {}
 
-  void at(const std::string& path, const std::string& message) { issues_.push_back(doc_.locate({path, message})); }
+  void at(const std::string& path, const std::string& message) {
+    issues_.push_back(doc_.locate({path, message}));
+  }
   /// The problems of another file (a scenario, a config) as they were placed there.
-  void add(const ConfigError& err) { issues_.insert(issues_.end(), err.issues().begin(), err.issues().end()); }
+  void add(const ConfigError& err) {
+    issues_.insert(issues_.end(), err.issues().begin(), err.issues().end());
+  }
   void add(LocatedIssue issue) { issues_.push_back(std::move(issue)); }
   void name(const std::string& path, const std::string& value) {
     if (!valid_name(value))
       at(path, "'" + value + "' is not a folder name; expected letters, digits, '_', '-' or '.'");
   }
-  /// The text of the file `path` names (as written, resolved here against `file`); "" when unreadable.
+  /// The text of the file `path` names (as written, resolved here against `file`); "" when
+  /// unreadable.
   std::string read(const std::string& file, std::string& path) {
     path = io::resolve_relative(file, path);
     try {
@@ -144,7 +164,8 @@ class Checks {
   /// Whether `path` (already resolved) is a config with a generator section.
   void generator(const std::string& key, const std::string& path) {
     try {
-      if (!io::load_config(path).generator) at(key, path + " has no generator section; expected a config with one");
+      if (!io::load_config(path).generator)
+        at(key, path + " has no generator section; expected a config with one");
     } catch (const ConfigError& err) {
       add(err);
     }
@@ -158,13 +179,17 @@ class Checks {
 
 void check_seeds(const WrittenSeeds& w, std::vector<std::uint64_t>& seeds, Checks& c) {
   if (!w.listed) {
-    if (w.count < 1) c.at("seeds", "must be >= 1, got " + std::to_string(w.count) + "; expected a count or a list");
+    if (w.count < 1)
+      c.at("seeds",
+           "must be >= 1, got " + std::to_string(w.count) + "; expected a count or a list");
     for (int s = 1; s <= w.count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
     return;
   }
   for (int s : w.list) {
-    if (s < 0) c.at("seeds", "has " + std::to_string(s) + "; expected seeds >= 0");
-    else seeds.push_back(static_cast<std::uint64_t>(s));
+    if (s < 0)
+      c.at("seeds", "has " + std::to_string(s) + "; expected seeds >= 0");
+    else
+      seeds.push_back(static_cast<std::uint64_t>(s));
   }
   if (w.list.empty()) c.at("seeds", "is an empty list; expected at least one seed");
   if (std::set<std::uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size())
@@ -223,7 +248,8 @@ void check_names(const ExperimentConfig& e, Checks& c) {
            "'" + claim.metric + "' is not a metric; expected a column of results.csv");
     for (const std::string& m : {claim.method, claim.than})
       if (!methods.count(m))
-        c.at("claims", item_path("claims", i) + " names the method '" + m + "', which is not in `methods`");
+        c.at("claims",
+             item_path("claims", i) + " names the method '" + m + "', which is not in `methods`");
   }
 }
 
@@ -232,7 +258,8 @@ void check_names(const ExperimentConfig& e, Checks& c) {
 void check_method_configs(const ExperimentConfig& e, Checks& c) {
   for (std::size_t i = 0; i < e.methods.size(); ++i) {
     const MethodSpec& m = e.methods[i];
-    if ((m.base_config.empty() ? e.base_config_text : m.base_config_text).empty()) continue;  // already reported
+    if ((m.base_config.empty() ? e.base_config_text : m.base_config_text).empty())
+      continue;  // already reported
     try {
       method_config(e, m);
     } catch (const ConfigError& err) {
@@ -242,8 +269,8 @@ void check_method_configs(const ExperimentConfig& e, Checks& c) {
           c.at(issue.path.empty() ? prefix : prefix + "." + issue.path, issue.message);
         } else {
           LocatedIssue in_base = issue;
-          in_base.message +=
-              " (in the config of " + item_path("methods", i) + " '" + m.name + "': its base config with its overrides)";
+          in_base.message += " (in the config of " + item_path("methods", i) + " '" + m.name +
+                             "': its base config with its overrides)";
           c.add(std::move(in_base));
         }
       }
@@ -260,8 +287,8 @@ io::RunConfig method_config(const ExperimentConfig& exp, const MethodSpec& metho
                           overrides_name(exp, method));
 }
 
-io::RunConfig run_config(const ExperimentConfig& exp, const MethodSpec& method, const ScenarioSpec& scenario,
-                         std::uint64_t seed) {
+io::RunConfig run_config(const ExperimentConfig& exp, const MethodSpec& method,
+                         const ScenarioSpec& scenario, std::uint64_t seed) {
   io::RunConfig c = method_config(exp, method);
   c.seed = seed;
   if (exp.train_episodes > 0) c.train.max_episodes = exp.train_episodes;
@@ -291,17 +318,20 @@ ExperimentConfig parse_experiment(const std::string& yaml, const std::string& na
   e.base_config_text = c.read(name, e.base_config);
   check_seeds(seeds, e.seeds, c);
   if (e.train_episodes < 0)
-    c.at("train_episodes", "must be >= 0 (0 = the config's), got " + std::to_string(e.train_episodes));
+    c.at("train_episodes",
+         "must be >= 0 (0 = the config's), got " + std::to_string(e.train_episodes));
   check_scenarios(e, c);
   if (e.evaluation.episodes < 1)
     c.at("evaluation.episodes", "must be >= 1, got " + std::to_string(e.evaluation.episodes));
   if (e.evaluation.keep_episodes < 0)
-    c.at("evaluation.keep_episodes", "must be >= 0, got " + std::to_string(e.evaluation.keep_episodes));
+    c.at("evaluation.keep_episodes",
+         "must be >= 0, got " + std::to_string(e.evaluation.keep_episodes));
   if (e.has_generalisation) {
     e.generalisation.generator = io::resolve_relative(name, e.generalisation.generator);
     c.generator("generalisation.generator", e.generalisation.generator);
     if (e.generalisation.episodes < 1)
-      c.at("generalisation.episodes", "must be >= 1, got " + std::to_string(e.generalisation.episodes));
+      c.at("generalisation.episodes",
+           "must be >= 1, got " + std::to_string(e.generalisation.episodes));
   }
   check_methods(e, c);
   check_names(e, c);

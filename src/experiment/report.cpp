@@ -25,10 +25,14 @@ std::string cell(double v) {
   if (!std::isfinite(v)) return "-";
   char buf[32];
   const double a = std::fabs(v);
-  if (a >= 100.0) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else if (a >= 10.0) std::snprintf(buf, sizeof buf, "%.1f", v);
-  else if (a >= 0.01 || a == 0.0) std::snprintf(buf, sizeof buf, "%.2f", v);
-  else std::snprintf(buf, sizeof buf, "%.2g", v);
+  if (a >= 100.0)
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else if (a >= 10.0)
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+  else if (a >= 0.01 || a == 0.0)
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.2g", v);
   return buf;
 }
 
@@ -65,19 +69,23 @@ std::string method_label(const ExperimentConfig& exp, const std::string& name) {
 std::string header_text(const ExperimentConfig& exp, const std::vector<RunResult>& results) {
   std::ostringstream o;
   o << "# " << exp.title << "\n\n";
-  o << "Experiment `" << exp.name << "`: " << exp.methods.size() << " method(s) x " << exp.scenarios.size()
-    << " scenario(s) x " << exp.seeds.size() << " training seed(s) (";
+  o << "Experiment `" << exp.name << "`: " << exp.methods.size() << " method(s) x "
+    << exp.scenarios.size() << " scenario(s) x " << exp.seeds.size() << " training seed(s) (";
   for (std::size_t i = 0; i < exp.seeds.size(); ++i) o << (i ? ", " : "") << exp.seeds[i];
   o << "), " << results.size() << " runs; ";
-  if (!results.empty()) o << "training budget " << results.front().train_budget << " episodes per run; ";
+  if (!results.empty())
+    o << "training budget " << results.front().train_budget << " episodes per run; ";
   o << "evaluation: " << exp.evaluation.episodes << " deterministic episode(s) per run (seed "
     << exp.evaluation.seed << ")";
   if (exp.has_generalisation)
-    o << "; held out: " << exp.generalisation.episodes << " generated scenarios (seed " << exp.generalisation.seed
-      << ") the policy never saw";
-  o << ".\n\nEach cell is the mean ± standard deviation over seeds (sample std, n - 1) of the per-run mean over "
-       "its evaluation episodes; min clearance is the smallest over a run's episodes; `-` is no value (e.g. "
-       "nothing ever in sensing range, or no successful episode). `train us/step` is training wall time per "
+    o << "; held out: " << exp.generalisation.episodes << " generated scenarios (seed "
+      << exp.generalisation.seed << ") the policy never saw";
+  o << ".\n\nEach cell is the mean ± standard deviation over seeds (sample std, n - 1) of the "
+       "per-run mean over "
+       "its evaluation episodes; min clearance is the smallest over a run's episodes; `-` is no "
+       "value (e.g. "
+       "nothing ever in sensing range, or no successful episode). `train us/step` is training wall "
+       "time per "
        "environment step (networks updates included). results.csv has every run and metric.\n";
   return o.str();
 }
@@ -88,8 +96,8 @@ std::string paper_cell(const MethodSpec& m) {
   return s.empty() ? "-" : s;
 }
 
-std::string table_text(const ExperimentConfig& exp, const std::vector<RunResult>& results, const std::string& scenario,
-                       bool main_table) {
+std::string table_text(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                       const std::string& scenario, bool main_table) {
   std::vector<const MetricInfo*> cols;
   const bool gen = any_generalisation(results);
   for (const MetricInfo& m : summary_metrics())
@@ -103,7 +111,8 @@ std::string table_text(const ExperimentConfig& exp, const std::vector<RunResult>
   o << '\n';
   for (const MethodSpec& m : exp.methods) {
     o << "| " << m.label << " |";
-    for (const MetricInfo* c : cols) o << ' ' << mean_std(seed_stats(seed_values(results, m.name, scenario, c->key))) << " |";
+    for (const MetricInfo* c : cols)
+      o << ' ' << mean_std(seed_stats(seed_values(results, m.name, scenario, c->key))) << " |";
     if (main_table) o << ' ' << paper_cell(m) << " |";
     o << '\n';
   }
@@ -114,25 +123,35 @@ std::string ratio_text(double ours, double theirs) {
   const double r = ours / theirs;
   if (!std::isfinite(r)) return "no ratio";
   char buf[96];
-  if (std::fabs(r - 1.0) <= 0.1) std::snprintf(buf, sizeof buf, "ratio %.2f: agrees within 10 %%", r);
-  else std::snprintf(buf, sizeof buf, "ratio %.2f: ours is %.0f %% %s", r, 100.0 * std::fabs(r - 1.0), r > 1 ? "higher" : "lower");
+  if (std::fabs(r - 1.0) <= 0.1)
+    std::snprintf(buf, sizeof buf, "ratio %.2f: agrees within 10 %%", r);
+  else
+    std::snprintf(buf, sizeof buf, "ratio %.2f: ours is %.0f %% %s", r, 100.0 * std::fabs(r - 1.0),
+                  r > 1 ? "higher" : "lower");
   return buf;
 }
 
-std::string paper_sentences(const ExperimentConfig& exp, const std::vector<RunResult>& results, const std::string& scenario) {
+std::string paper_sentences(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                            const std::string& scenario) {
   std::ostringstream o;
   for (const MethodSpec& m : exp.methods)
     for (const auto& [key, theirs] : m.paper) {
       const SeedStats s = seed_stats(seed_values(results, m.name, scenario, key));
       o << "- " << m.label << ", " << metric_title(key) << ": ";
-      if (s.n == 0) o << "no run gave a value (for success_* metrics: no successful episode), so there is nothing to compare with the paper's " << cell(theirs) << ".\n";
-      else o << "ours " << mean_std(s) << " (" << s.n << " seed(s)) against the paper's " << cell(theirs) << " (" << ratio_text(s.mean, theirs) << ").\n";
+      if (s.n == 0)
+        o << "no run gave a value (for success_* metrics: no successful episode), so there is "
+             "nothing to compare with the paper's "
+          << cell(theirs) << ".\n";
+      else
+        o << "ours " << mean_std(s) << " (" << s.n << " seed(s)) against the paper's "
+          << cell(theirs) << " (" << ratio_text(s.mean, theirs) << ").\n";
     }
   for (const ClaimSpec& c : exp.claims) {
     const SeedStats a = seed_stats(seed_values(results, c.method, scenario, c.metric));
     const SeedStats b = seed_stats(seed_values(results, c.than, scenario, c.metric));
-    o << "- " << (c.source.empty() ? "The paper" : c.source + ": the paper") << " finds " << metric_title(c.metric) << " of "
-      << method_label(exp, c.method) << ' ' << (c.lower ? "lower" : "higher") << " than of " << method_label(exp, c.than)
+    o << "- " << (c.source.empty() ? "The paper" : c.source + ": the paper") << " finds "
+      << metric_title(c.metric) << " of " << method_label(exp, c.method) << ' '
+      << (c.lower ? "lower" : "higher") << " than of " << method_label(exp, c.than)
       << ". Ours: " << mean_std(a) << " against " << mean_std(b);
     if (a.n == 0 || b.n == 0) {
       o << ": undecided (a method has no value).\n";
@@ -141,22 +160,28 @@ std::string paper_sentences(const ExperimentConfig& exp, const std::vector<RunRe
     const bool agree = c.lower ? a.mean < b.mean : a.mean > b.mean;
     char buf[64];
     std::snprintf(buf, sizeof buf, " (ratio %.2f)", a.mean / b.mean);
-    o << (std::isfinite(a.mean / b.mean) ? buf : "") << ": " << (agree ? "we agree" : "we disagree");
-    const double spread = std::max(std::isfinite(a.std) ? a.std : 0.0, std::isfinite(b.std) ? b.std : 0.0);
-    if (std::fabs(a.mean - b.mean) <= spread) o << ", but the gap is within one standard deviation over seeds, so it is not a clear difference";
+    o << (std::isfinite(a.mean / b.mean) ? buf : "") << ": "
+      << (agree ? "we agree" : "we disagree");
+    const double spread =
+        std::max(std::isfinite(a.std) ? a.std : 0.0, std::isfinite(b.std) ? b.std : 0.0);
+    if (std::fabs(a.mean - b.mean) <= spread)
+      o << ", but the gap is within one standard deviation over seeds, so it is not a clear "
+           "difference";
     o << ".\n";
   }
   return o.str();
 }
 
 /// Plain reasons the numbers may differ from the paper's, read off the results.
-std::string hints(const ExperimentConfig& exp, const std::vector<RunResult>& results, const std::string& scenario) {
+std::string hints(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                  const std::string& scenario) {
   std::ostringstream o;
   for (const MethodSpec& m : exp.methods) {
     const SeedStats s = seed_stats(seed_values(results, m.name, scenario, "success_rate"));
     if (s.n > 0 && s.mean < 0.5)
       o << "- " << m.label << " reaches the target in " << cell(100.0 * s.mean)
-        << " % of evaluation episodes, so its steps, path and energy describe mostly failed episodes (the paper "
+        << " % of evaluation episodes, so its steps, path and energy describe mostly failed "
+           "episodes (the paper "
            "shows successful ones); a larger training budget is the first thing to try.\n";
   }
   return o.str();
@@ -192,7 +217,8 @@ std::vector<std::string> results_header(const std::vector<RunResult>& results) {
   for (const auto& [k, v] : names) h.push_back(k);
   if (any_generalisation(results))
     for (const auto& [k, v] : names) h.push_back("gen_" + k);
-  for (const char* k : {"train_budget", "train_episodes", "env_steps", "updates", "train_wall_s", "compute_us_per_step"})
+  for (const char* k : {"train_budget", "train_episodes", "env_steps", "updates", "train_wall_s",
+                        "compute_us_per_step"})
     h.push_back(k);
   return h;
 }
@@ -207,10 +233,14 @@ std::string results_csv(const std::vector<RunResult>& results) {
     for (std::size_t i = 3; i < header.size(); ++i) {
       const std::string& k = header[i];
       double v = 0.0;
-      if (k == "train_budget") v = static_cast<double>(r.train_budget);
-      else if (k == "train_episodes") v = static_cast<double>(r.train_episodes);
-      else if (k == "updates") v = static_cast<double>(r.updates);
-      else v = metric_value(r, k);
+      if (k == "train_budget")
+        v = static_cast<double>(r.train_budget);
+      else if (k == "train_episodes")
+        v = static_cast<double>(r.train_episodes);
+      else if (k == "updates")
+        v = static_cast<double>(r.updates);
+      else
+        v = metric_value(r, k);
       o << ',' << csv_number(v);
     }
     o << '\n';
@@ -223,14 +253,16 @@ std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunR
   o << header_text(exp, results);
   for (const ScenarioSpec& s : exp.scenarios) {
     o << "\n## Scenario `" << s.name << "`\n\n" << table_text(exp, results, s.name, true);
-    o << "\nOver successful episodes only" << (any_generalisation(results) ? ", and on held-out scenarios" : "")
-      << ":\n\n" << table_text(exp, results, s.name, false);
+    o << "\nOver successful episodes only"
+      << (any_generalisation(results) ? ", and on held-out scenarios" : "") << ":\n\n"
+      << table_text(exp, results, s.name, false);
     const std::string against = paper_sentences(exp, results, s.name);
     const std::string why = hints(exp, results, s.name);
     if (!against.empty()) o << "\n### Against the paper\n\n" << against;
     if (!why.empty()) o << "\n### Why the numbers may differ\n\n" << why;
   }
-  if (!exp.notes.empty()) o << "\n## Notes\n\n" << exp.notes << (exp.notes.back() == '\n' ? "" : "\n");
+  if (!exp.notes.empty())
+    o << "\n## Notes\n\n" << exp.notes << (exp.notes.back() == '\n' ? "" : "\n");
   return o.str();
 }
 

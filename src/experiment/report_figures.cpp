@@ -40,7 +40,8 @@ std::vector<double> column(const Table& t, const std::string& name) {
 
 /// The scene a scenario's trajectories are drawn over: its file, or for generated
 /// water the scenario of the first run's first evaluation episode.
-std::optional<viz::SceneView> scene_of(const ExperimentConfig& exp, std::size_t scenario, const std::string& out_dir) {
+std::optional<viz::SceneView> scene_of(const ExperimentConfig& exp, std::size_t scenario,
+                                       const std::string& out_dir) {
   const ScenarioSpec& s = exp.scenarios[scenario];
   if (!s.file.empty()) {
     const io::ScenarioFile f = io::load_scenario(s.file);
@@ -54,7 +55,8 @@ std::optional<viz::SceneView> scene_of(const ExperimentConfig& exp, std::size_t 
 }
 
 /// One path per method: every seed's first evaluation episode, joined by gaps.
-viz::PathView method_path(const ExperimentConfig& exp, std::size_t method, std::size_t scenario, const std::string& out_dir) {
+viz::PathView method_path(const ExperimentConfig& exp, std::size_t method, std::size_t scenario,
+                          const std::string& out_dir) {
   viz::PathView p;
   p.name = exp.methods[method].label;
   p.color_index = static_cast<int>(method);
@@ -75,8 +77,8 @@ viz::PathView method_path(const ExperimentConfig& exp, std::size_t method, std::
   return p;
 }
 
-bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario, const std::string& out_dir,
-                        const std::string& png) {
+bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario,
+                        const std::string& out_dir, const std::string& png) {
   const std::optional<viz::SceneView> scene = scene_of(exp, scenario, out_dir);
   if (!scene) return false;
   std::vector<viz::PathView> paths;
@@ -85,7 +87,8 @@ bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario, const
     if (!p.x.empty()) paths.push_back(std::move(p));
   }
   viz::SceneTopOptions opt;
-  opt.title = exp.title + ": " + exp.scenarios[scenario].name + ", first evaluation episode of each seed";
+  opt.title =
+      exp.title + ": " + exp.scenarios[scenario].name + ", first evaluation episode of each seed";
   viz::write_png(png, viz::render_scene_top(*scene, nullptr, paths, opt).image);
   return true;
 }
@@ -96,14 +99,18 @@ bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario, const
 bool write_episode_page(const ExperimentConfig& exp, std::size_t method, std::size_t scenario,
                         const std::string& out_dir, const std::string& png) {
   const std::optional<viz::SceneView> scene = scene_of(exp, scenario, out_dir);
-  const std::string csv = first_episode(run_dir(out_dir, exp, {method, scenario, exp.seeds.front()}));
+  const std::string csv =
+      first_episode(run_dir(out_dir, exp, {method, scenario, exp.seeds.front()}));
   if (!scene || !fs::exists(csv)) return false;
   viz::EpisodeViewOptions view;
   view.snr_threshold_db = method_config(exp, exp.methods[method]).env.reward.snr_threshold_db;
   view.name = exp.methods[method].label + ", seed " + std::to_string(exp.seeds.front());
   viz::EpisodeOptions opt;
   opt.title = exp.title + ": " + view.name + ", evaluation episode 0";
-  viz::write_png(png, viz::render_episode(*scene, viz::episode_view(io::read_csv(csv, true, true), view), nullptr, opt).image);
+  viz::write_png(png,
+                 viz::render_episode(*scene, viz::episode_view(io::read_csv(csv, true, true), view),
+                                     nullptr, opt)
+                     .image);
   return true;
 }
 
@@ -113,13 +120,15 @@ viz::Series learning_series(const ExperimentConfig& exp, std::size_t method, std
   std::vector<std::vector<double>> curves;
   std::vector<double> episodes;
   for (std::uint64_t seed : exp.seeds) {
-    const std::string log = (fs::path(run_dir(out_dir, exp, {method, scenario, seed})) / "train_log.csv").string();
+    const std::string log =
+        (fs::path(run_dir(out_dir, exp, {method, scenario, seed})) / "train_log.csv").string();
     if (!fs::exists(log)) continue;
     const Table t = io::read_csv(log, true, true);
     const std::vector<double> y = column(t, "return");
     const int window = std::clamp(static_cast<int>(y.size()) / 20, 1, 50);
     curves.push_back(viz::moving_average(y, window));
-    if (episodes.empty() || column(t, "episode").size() < episodes.size()) episodes = column(t, "episode");
+    if (episodes.empty() || column(t, "episode").size() < episodes.size())
+      episodes = column(t, "episode");
   }
   viz::Series s;
   s.name = exp.methods[method].label;
@@ -136,18 +145,20 @@ viz::Series learning_series(const ExperimentConfig& exp, std::size_t method, std
   return s;
 }
 
-void write_learning_curves(const ExperimentConfig& exp, std::size_t scenario, const std::string& out_dir,
-                           const std::string& png) {
+void write_learning_curves(const ExperimentConfig& exp, std::size_t scenario,
+                           const std::string& out_dir, const std::string& png) {
   std::vector<viz::Series> series;
-  for (std::size_t m = 0; m < exp.methods.size(); ++m) series.push_back(learning_series(exp, m, scenario, out_dir));
+  for (std::size_t m = 0; m < exp.methods.size(); ++m)
+    series.push_back(learning_series(exp, m, scenario, out_dir));
   viz::LearningCurveOptions opt;
-  opt.title = exp.title + ": " + exp.scenarios[scenario].name + ", smoothed return, mean and min-max over " +
-              std::to_string(exp.seeds.size()) + " seed(s)";
+  opt.title = exp.title + ": " + exp.scenarios[scenario].name +
+              ", smoothed return, mean and min-max over " + std::to_string(exp.seeds.size()) +
+              " seed(s)";
   viz::write_png(png, viz::render_learning_curve(series, opt).image);
 }
 
-viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& results, const std::string& key,
-                     const std::string& title) {
+viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                     const std::string& key, const std::string& title) {
   std::vector<std::string> categories;
   for (const ScenarioSpec& s : exp.scenarios) categories.push_back(s.name);
   std::vector<viz::BarSeries> series;
@@ -172,7 +183,8 @@ viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& 
 viz::Image tile(const std::vector<viz::Image>& images, int cols) {
   const int w = images.front().width, h = images.front().height;
   const int rows = (static_cast<int>(images.size()) + cols - 1) / cols;
-  viz::Image out{w * cols, h * rows, std::vector<std::uint8_t>(static_cast<std::size_t>(3 * w * cols * h * rows), 255)};
+  viz::Image out{w * cols, h * rows,
+                 std::vector<std::uint8_t>(static_cast<std::size_t>(3 * w * cols * h * rows), 255)};
   for (std::size_t i = 0; i < images.size(); ++i) {
     const int ox = static_cast<int>(i) % cols * w, oy = static_cast<int>(i) / cols * h;
     for (int y = 0; y < h; ++y)
@@ -184,7 +196,8 @@ viz::Image tile(const std::vector<viz::Image>& images, int cols) {
 
 }  // namespace
 
-std::vector<std::string> write_report(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+std::vector<std::string> write_report(const ExperimentConfig& exp,
+                                      const std::vector<RunResult>& results,
                                       const std::string& out_dir, const std::string& report_dir) {
   io::make_directories(report_dir);
   const fs::path d(report_dir);
@@ -203,10 +216,11 @@ std::vector<std::string> write_report(const ExperimentConfig& exp, const std::ve
       if (write_episode_page(exp, m, s, out_dir, page)) files.push_back(page);
     }
   }
-  const std::vector<viz::Image> bars = {bar_chart(exp, results, "path_length_m_mean", "path length [m]"),
-                                        bar_chart(exp, results, "steps_mean", "steps"),
-                                        bar_chart(exp, results, "energy_mean", "energy E_total"),
-                                        bar_chart(exp, results, "compute_us_per_step", "training time per step [us]")};
+  const std::vector<viz::Image> bars = {
+      bar_chart(exp, results, "path_length_m_mean", "path length [m]"),
+      bar_chart(exp, results, "steps_mean", "steps"),
+      bar_chart(exp, results, "energy_mean", "energy E_total"),
+      bar_chart(exp, results, "compute_us_per_step", "training time per step [us]")};
   files.push_back((d / "bars.png").string());
   viz::write_png(files.back(), tile(bars, 2));
   return files;

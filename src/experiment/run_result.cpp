@@ -46,12 +46,10 @@ double find(const NamedValues& values, const std::string& key) {
 }  // namespace
 
 NamedValues aggregate_values(const eval::AggregateMetrics& a) {
-  NamedValues out = {{"episodes", static_cast<double>(a.episodes)},
-                     {"success_rate", a.success_rate},
-                     {"collision_rate", a.collision_rate},
-                     {"timeout_rate", a.timeout_rate},
-                     {"out_of_bounds_rate", a.out_of_bounds_rate},
-                     {"non_finite_rate", a.non_finite_rate}};
+  NamedValues out = {
+      {"episodes", static_cast<double>(a.episodes)}, {"success_rate", a.success_rate},
+      {"collision_rate", a.collision_rate},          {"timeout_rate", a.timeout_rate},
+      {"out_of_bounds_rate", a.out_of_bounds_rate},  {"non_finite_rate", a.non_finite_rate}};
   add_summary(out, "steps", a.steps);
   add_summary(out, "duration_s", a.duration_s);
   add_summary(out, "path_length_m", a.path_length_m);
@@ -120,7 +118,10 @@ std::string to_json(const RunResult& r) {
   j["seed"] = r.seed;
   j["config_hash"] = hash;
   j["evaluation_key"] = r.evaluation_key;
-  j["train"] = {{"budget", r.train_budget}, {"episodes", r.train_episodes}, {"env_steps", r.env_steps}, {"updates", r.updates},
+  j["train"] = {{"budget", r.train_budget},
+                {"episodes", r.train_episodes},
+                {"env_steps", r.env_steps},
+                {"updates", r.updates},
                 {"wall_s", number(r.train_wall_s)}};
   j["metrics"] = values_json(r.metrics);
   j["generalisation"] = values_json(r.generalisation);
@@ -148,7 +149,8 @@ RunResult parse_run_result(const std::string& json, const std::string& name) {
     r.generalisation = values_from(j.at("generalisation"));
     return r;
   } catch (const nlohmann::json::exception& e) {
-    throw IoError(name + ": not an experiment run result (" + e.what() + "); delete it to redo the run");
+    throw IoError(name + ": not an experiment run result (" + e.what() +
+                  "); delete it to redo the run");
   } catch (const std::logic_error& e) {
     throw IoError(name + ": bad config_hash (" + e.what() + "); delete it to redo the run");
   }

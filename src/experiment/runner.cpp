@@ -32,19 +32,24 @@ struct RunSetup {
 
 RunSetup setup(const ExperimentConfig& exp, const RunSpec& run, const std::string& out_dir) {
   const ScenarioSpec& s = exp.scenarios.at(run.scenario);
-  RunSetup r{run_config(exp, exp.methods.at(run.method), s, run.seed), std::nullopt, run_dir(out_dir, exp, run)};
+  RunSetup r{run_config(exp, exp.methods.at(run.method), s, run.seed), std::nullopt,
+             run_dir(out_dir, exp, run)};
   if (!s.file.empty()) r.scenario = io::load_scenario(s.file);
   return r;
 }
 
-RunState state_of(const ExperimentConfig& exp, std::uint64_t hash, std::int64_t budget, const std::string& dir) {
+RunState state_of(const ExperimentConfig& exp, std::uint64_t hash, std::int64_t budget,
+                  const std::string& dir) {
   const std::optional<RunResult> done = read_run_result(result_path(dir));
   // A result from an earlier version of the library records the hash of its config as
   // that version wrote it; the run folder's config, read by this version, decides.
   if (done && done->config_hash != hash && runs::folder_config_hash(dir) != hash)
-    throw ConfigError(dir + ": holds a run of another config (the experiment file changed); delete the folder or "
-                            "choose another --out");
-  if (done && done->train_budget == budget && done->evaluation_key == evaluation_key(exp)) return RunState::finished;
+    throw ConfigError(
+        dir +
+        ": holds a run of another config (the experiment file changed); delete the folder or "
+        "choose another --out");
+  if (done && done->train_budget == budget && done->evaluation_key == evaluation_key(exp))
+    return RunState::finished;
   if (done || fs::exists(runs::train_paths(dir).checkpoint)) return RunState::partial;
   return RunState::fresh;
 }
@@ -53,8 +58,9 @@ RunState state_of(const ExperimentConfig& exp, std::uint64_t hash, std::int64_t 
 NamedValues generalise(const ExperimentConfig& exp, runs::LoadedPolicy& policy) {
   io::RunConfig gen = io::load_config(exp.generalisation.generator);
   gen.generator->params.hull = policy.config.vehicle.hull;
-  const runs::Evaluation ev = runs::evaluate_policy(policy, runs::generated_source(*gen.generator),
-                                                    exp.generalisation.episodes, exp.generalisation.seed, 0);
+  const runs::Evaluation ev =
+      runs::evaluate_policy(policy, runs::generated_source(*gen.generator),
+                            exp.generalisation.episodes, exp.generalisation.seed, 0);
   return aggregate_values(ev.aggregate);
 }
 
@@ -62,8 +68,8 @@ RunResult evaluate_run(const ExperimentConfig& exp, const RunSpec& run, const Ru
                        const runs::TrainingRun& training, const runs::TrainOutcome& trained) {
   runs::LoadedPolicy policy = runs::load_policy(trained.paths.policy);
   const env::ScenarioSource source = runs::scenario_source(s.config, s.scenario);
-  const runs::Evaluation ev = runs::evaluate_policy(policy, source, exp.evaluation.episodes, exp.evaluation.seed,
-                                                    exp.evaluation.keep_episodes);
+  const runs::Evaluation ev = runs::evaluate_policy(
+      policy, source, exp.evaluation.episodes, exp.evaluation.seed, exp.evaluation.keep_episodes);
   runs::write_evaluation_episodes((fs::path(s.dir) / "eval").string(), ev, policy, source.channel);
   RunResult r;
   r.method = exp.methods[run.method].name;
@@ -90,11 +96,14 @@ std::string evaluation_key(const ExperimentConfig& exp) {
                     " keep=" + std::to_string(exp.evaluation.keep_episodes);
   if (exp.has_generalisation)
     key += " generalisation=" + fs::path(exp.generalisation.generator).filename().string() + ":" +
-           std::to_string(exp.generalisation.episodes) + ":" + std::to_string(exp.generalisation.seed);
+           std::to_string(exp.generalisation.episodes) + ":" +
+           std::to_string(exp.generalisation.seed);
   return key;
 }
 
-std::string result_path(const std::string& run_folder) { return (fs::path(run_folder) / "result.json").string(); }
+std::string result_path(const std::string& run_folder) {
+  return (fs::path(run_folder) / "result.json").string();
+}
 
 RunState run_state(const ExperimentConfig& exp, const RunSpec& run, const std::string& out_dir) {
   const RunSetup s = setup(exp, run, out_dir);
@@ -118,7 +127,8 @@ RunOutcome execute_run(const ExperimentConfig& exp, const RunSpec& run, const st
     return out;
   }
   // Train (or continue the checkpoint), then evaluate; result.json goes last.
-  const runs::TrainOutcome trained = training.run(fs::exists(runs::train_paths(s.dir).checkpoint), stop);
+  const runs::TrainOutcome trained =
+      training.run(fs::exists(runs::train_paths(s.dir).checkpoint), stop);
   if (trained.result.status == rl::TrainStatus::stopped) {
     out.stopped = true;
     out.wall_s = seconds_since(t0);
@@ -132,8 +142,9 @@ RunOutcome execute_run(const ExperimentConfig& exp, const RunSpec& run, const st
   return out;
 }
 
-ShareSummary run_share(const ExperimentConfig& exp, const std::string& out_dir, int worker, int workers,
-                       int threads, const std::atomic<bool>* stop, const RunCallback& on_run) {
+ShareSummary run_share(const ExperimentConfig& exp, const std::string& out_dir, int worker,
+                       int workers, int threads, const std::atomic<bool>* stop,
+                       const RunCallback& on_run) {
   const std::vector<RunSpec> all = enumerate_runs(exp);
   const std::vector<std::size_t> mine = runs_for_worker(all.size(), worker, workers);
   std::atomic<std::size_t> next{0};
@@ -149,8 +160,10 @@ ShareSummary run_share(const ExperimentConfig& exp, const std::string& out_dir, 
       try {
         const RunOutcome o = execute_run(exp, run, out_dir, stop);
         const std::lock_guard<std::mutex> lock(mu);
-        if (o.stopped) ++sum.stopped;
-        else ++sum.finished;
+        if (o.stopped)
+          ++sum.stopped;
+        else
+          ++sum.finished;
         if (o.state_before == RunState::finished) ++sum.skipped;
         if (on_run) on_run(o);
       } catch (const std::exception& e) {
@@ -172,7 +185,9 @@ std::vector<RunResult> collect_results(const ExperimentConfig& exp, const std::s
   for (const RunSpec& run : enumerate_runs(exp)) {
     const std::string path = result_path(run_dir(out_dir, exp, run));
     std::optional<RunResult> r = read_run_result(path);
-    if (!r) throw IoError(path + ": missing; the run has not finished (run the experiment again to finish it)");
+    if (!r)
+      throw IoError(path +
+                    ": missing; the run has not finished (run the experiment again to finish it)");
     results.push_back(std::move(*r));
   }
   return results;

@@ -18,7 +18,8 @@ std::vector<std::size_t> runs_for_worker(std::size_t run_count, int worker, int 
   AUVPLAN_CHECK(workers >= 1 && worker >= 0 && worker < workers,
                 "worker " << worker << " of " << workers << ": expected 0 <= worker < workers");
   std::vector<std::size_t> mine;
-  for (std::size_t i = static_cast<std::size_t>(worker); i < run_count; i += static_cast<std::size_t>(workers))
+  for (std::size_t i = static_cast<std::size_t>(worker); i < run_count;
+       i += static_cast<std::size_t>(workers))
     mine.push_back(i);
   return mine;
 }

@@ -29,14 +29,17 @@ void describe_config(Visitor& v, RunConfig& c) {
   });
   v.section("thrusters", [&](Visitor& tv) { detail::describe(tv, c.vehicle.thrusters); });
   detail::describe(v, c.env);
-  v.enumeration("method", c.method, {rl::Method::ddpg, rl::Method::dqn, rl::Method::qlearning}, rl::to_string);
+  v.enumeration("method", c.method, {rl::Method::ddpg, rl::Method::dqn, rl::Method::qlearning},
+                rl::to_string);
   // Only the chosen learner's section is written; any present is read (and checked).
   if (v.reading() ? v.has("ddpg") : c.method == rl::Method::ddpg)
     v.section("ddpg", [&](Visitor& dv) { detail::describe(dv, c.ddpg); });
   if (v.reading() ? v.has("dqn") : c.method == rl::Method::dqn)
     v.section("dqn", [&](Visitor& dv) { detail::describe(dv, c.dqn); });
-  if (v.reading() ? v.has("qlearning") || c.method == rl::Method::qlearning : c.method == rl::Method::qlearning)
-    v.section("qlearning", [&](Visitor& qv) { detail::describe(qv, c.qlearning); }, Need::required);
+  if (v.reading() ? v.has("qlearning") || c.method == rl::Method::qlearning
+                  : c.method == rl::Method::qlearning)
+    v.section(
+        "qlearning", [&](Visitor& qv) { detail::describe(qv, c.qlearning); }, Need::required);
   v.section("train", [&](Visitor& tv) { detail::describe(tv, c.train); });
   if (v.reading() ? v.has("generator") : c.generator.has_value()) {
     if (!c.generator) c.generator.emplace();
@@ -116,19 +119,22 @@ ScenarioFile parse_scenario(const std::string& yaml, const std::string& name) {
   return f;
 }
 
-ScenarioFile load_scenario(const std::string& path) { return parse_scenario(detail::read_text_file(path), path); }
+ScenarioFile load_scenario(const std::string& path) {
+  return parse_scenario(detail::read_text_file(path), path);
+}
 
 RunConfig parse_config(const std::string& yaml, const std::string& name) {
   detail::SourceMap map{name, {}};
   return read_config(detail::parse_yaml(yaml, name), map, name);
 }
 
-RunConfig parse_config(const std::string& yaml, const std::string& name, const std::string& overrides_yaml,
-                       const std::string& overrides_name) {
+RunConfig parse_config(const std::string& yaml, const std::string& name,
+                       const std::string& overrides_yaml, const std::string& overrides_name) {
   detail::SourceMap map{name, {}};
   map.overlay_file = overrides_name;
   const YAML::Node root = detail::parse_yaml(yaml, name);
-  if (!root.IsMap()) throw ConfigError({LocatedIssue{name, 0, 0, "", "expected a YAML mapping at the top level"}});
+  if (!root.IsMap())
+    throw ConfigError({LocatedIssue{name, 0, 0, "", "expected a YAML mapping at the top level"}});
   detail::merge_into(root, parse_overrides(overrides_yaml, overrides_name), "", map.overlay);
   return read_config(root, map, name);
 }
@@ -143,7 +149,9 @@ std::string merge_yaml(const std::string& base_yaml, const std::string& override
   return std::string(em.c_str()) + "\n";
 }
 
-RunConfig load_config(const std::string& path) { return parse_config(detail::read_text_file(path), path); }
+RunConfig load_config(const std::string& path) {
+  return parse_config(detail::read_text_file(path), path);
+}
 
 FileKind detect_file_kind(const std::string& path) {
   const YAML::Node root = detail::parse_yaml(detail::read_text_file(path), path);

@@ -38,7 +38,8 @@ void describe(Visitor& v, vision::StereoRigParams& p);
 void describe(Visitor& v, vision::SonarParams& p);
 void describe(Visitor& v, channel::PredictorParams& p);
 void describe(Visitor& v, env::SurveyParams& p);
-/// The environment's top-level sections: env, cameras, sonar, surface_grid, predictor, survey, reward.
+/// The environment's top-level sections: env, cameras, sonar, surface_grid, predictor, survey,
+/// reward.
 void describe(Visitor& v, env::EnvParams& p);
 }  // namespace auvplan::io::detail
 

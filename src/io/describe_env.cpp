@@ -21,9 +21,10 @@ void describe(Visitor& v, vision::StereoRigParams& p) {
   v.num("baseline_v", p.baseline_v);
   v.num("max_visible_distance", p.max_visible_distance);
   v.num("mount_x", p.mount_x);
-  v.enumeration("visible_distance", p.visible_distance, {VisibleDistance::range, VisibleDistance::depth},
-                vision::to_string);
-  v.enumeration("window", p.window, {ParallaxWindow::exact, ParallaxWindow::paper, ParallaxWindow::none},
+  v.enumeration("visible_distance", p.visible_distance,
+                {VisibleDistance::range, VisibleDistance::depth}, vision::to_string);
+  v.enumeration("window", p.window,
+                {ParallaxWindow::exact, ParallaxWindow::paper, ParallaxWindow::none},
                 vision::to_string);
 }
 
@@ -36,7 +37,8 @@ void describe(Visitor& v, vision::SonarParams& p) {
 void describe(Visitor& v, channel::PredictorParams& p) {
   using namespace channel;
   v.num("epsilon_db", p.epsilon_db);
-  v.enumeration("trend", p.trend, {TrendMode::gls, TrendMode::ols, TrendMode::fixed}, channel::to_string);
+  v.enumeration("trend", p.trend, {TrendMode::gls, TrendMode::ols, TrendMode::fixed},
+                channel::to_string);
   v.vec("theta_fixed", p.theta_fixed);
   v.section("hyper", [&](Visitor& h) {
     h.num("sigma_sh_db", p.hyper.sigma_sh_db);
@@ -60,8 +62,8 @@ void describe(Visitor& v, env::SurveyParams& p) {
 void describe(Visitor& v, env::EnvParams& p) {
   v.section("env", [&](Visitor& e) {
     e.integer("max_steps", p.max_steps);
-    e.enumeration("observation", p.observation, {env::ObservationPreset::paper, env::ObservationPreset::general},
-                  env::to_string);
+    e.enumeration("observation", p.observation,
+                  {env::ObservationPreset::paper, env::ObservationPreset::general}, env::to_string);
     e.vec("tau_max", p.tau_max);
     e.boolean("terminate_on_collision", p.terminate_on_collision);
     e.boolean("terminate_out_of_bounds", p.terminate_out_of_bounds);

@@ -6,12 +6,14 @@ namespace auvplan::io::detail {
 
 void describe(Visitor& v, rl::NoiseParams& p) {
   using namespace rl;
-  v.enumeration("kind", p.kind, {NoiseKind::ornstein_uhlenbeck, NoiseKind::gaussian}, rl::to_string);
+  v.enumeration("kind", p.kind, {NoiseKind::ornstein_uhlenbeck, NoiseKind::gaussian},
+                rl::to_string);
   v.num("theta", p.theta);
   v.num("sigma", p.sigma);
   v.num("mu", p.mu);
   v.num("dt", p.dt);
-  v.enumeration("schedule", p.schedule, {NoiseSchedule::constant, NoiseSchedule::exponential, NoiseSchedule::linear},
+  v.enumeration("schedule", p.schedule,
+                {NoiseSchedule::constant, NoiseSchedule::exponential, NoiseSchedule::linear},
                 rl::to_string);
   v.num("sigma_min", p.sigma_min);
   v.num("decay", p.decay);
@@ -23,7 +25,8 @@ void describe(Visitor& v, rl::DdpgParams& p) {
   v.integers("actor_hidden", p.actor_hidden);
   v.integers("critic_hidden", p.critic_hidden);
   // A hidden layer's activation; linear would collapse the network to one layer.
-  v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh}, nn::to_string);
+  v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh},
+                nn::to_string);
   v.num("final_layer_init", p.final_layer_init);
   v.boolean("twin_critics", p.twin_critics);
   v.integer("policy_delay", p.policy_delay);
@@ -39,8 +42,8 @@ void describe(Visitor& v, rl::DdpgParams& p) {
   v.i64("replay_capacity", p.replay_capacity);
   v.integer("warmup_episodes", p.warmup_episodes);
   v.i64("warmup_steps", p.warmup_steps);
-  v.enumeration("warmup_action", p.warmup_action, {rl::WarmupAction::policy, rl::WarmupAction::uniform},
-                rl::to_string);
+  v.enumeration("warmup_action", p.warmup_action,
+                {rl::WarmupAction::policy, rl::WarmupAction::uniform}, rl::to_string);
   v.integer("update_every", p.update_every);
   v.integer("gradient_steps", p.gradient_steps);
   v.section("noise", [&](Visitor& n) { describe(n, p.noise); });
@@ -53,7 +56,8 @@ void describe(Visitor& v, rl::TrainerParams& p) {
   v.i64("max_episodes", p.max_episodes);
   // k_m is env.max_steps alone. Files written before kept a second episode limit here;
   // it is still read (and obeyed, so those runs resume exactly) but never written.
-  if (v.reading() && v.has("max_episode_steps")) v.integer("max_episode_steps", p.max_episode_steps);
+  if (v.reading() && v.has("max_episode_steps"))
+    v.integer("max_episode_steps", p.max_episode_steps);
   v.i64("max_env_steps", p.max_env_steps);
   v.i64("checkpoint_every_steps", p.checkpoint_every_steps);
   v.i64("checkpoint_every_episodes", p.checkpoint_every_episodes);
@@ -69,7 +73,8 @@ void describe(Visitor& v, rl::DqnParams& p) {
   using nn::Activation;
   v.integers("action_levels", p.action_levels);
   v.integers("hidden", p.hidden);
-  v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh}, nn::to_string);
+  v.enumeration("hidden_activation", p.hidden_activation, {Activation::relu, Activation::tanh},
+                nn::to_string);
   v.integer("batch_size", p.batch_size);
   v.num("gamma", p.gamma);
   v.num("lr", p.lr);

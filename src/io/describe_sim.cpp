@@ -23,8 +23,8 @@ void describe(Visitor& v, dynamics::VehicleParams& p) {
   v.num("k_rr", p.k_rr);
   v.num("net_buoyancy", p.net_buoyancy);
   v.num("dt", p.dt);
-  v.enumeration("integrator", p.integrator, {dynamics::Integrator::euler, dynamics::Integrator::rk4},
-                dynamics::to_string);
+  v.enumeration("integrator", p.integrator,
+                {dynamics::Integrator::euler, dynamics::Integrator::rk4}, dynamics::to_string);
 }
 
 void describe(Visitor& v, world::HullParams& p) { v.vec("size", p.size); }
@@ -66,34 +66,46 @@ void describe_buoy(Visitor& v, Vec3& position, std::string& name) {
 void describe(Visitor& v, world::ScenarioParams& s, std::vector<std::string>& buoy_names) {
   v.text("name", s.name);
   v.text("description", s.description);
-  v.section("start", [&](Visitor& sv) {
-    Vec3 pos = s.start.eta.head<3>();
-    double yaw = s.start.eta(3);
-    sv.vec("position", pos, Need::required);
-    sv.num("yaw", yaw);
-    sv.vec("velocity", s.start.nu);
-    s.start.eta << pos, yaw;
-  }, Need::required);
-  v.section("target", [&](Visitor& tv) {
-    tv.vec("position", s.target.position, Need::required);
-    tv.num("tolerance", s.target.tolerance);
-  }, Need::required);
+  v.section(
+      "start",
+      [&](Visitor& sv) {
+        Vec3 pos = s.start.eta.head<3>();
+        double yaw = s.start.eta(3);
+        sv.vec("position", pos, Need::required);
+        sv.num("yaw", yaw);
+        sv.vec("velocity", s.start.nu);
+        s.start.eta << pos, yaw;
+      },
+      Need::required);
+  v.section(
+      "target",
+      [&](Visitor& tv) {
+        tv.vec("position", s.target.position, Need::required);
+        tv.num("tolerance", s.target.tolerance);
+      },
+      Need::required);
   v.num("floor_z", s.floor_z, Need::required);
   v.num("surface_z", s.surface_z);
-  v.section("bounds", [&](Visitor& bv) {
-    bv.vec("min", s.bounds.min, Need::required);
-    bv.vec("max", s.bounds.max, Need::required);
-  }, Need::required);
+  v.section(
+      "bounds",
+      [&](Visitor& bv) {
+        bv.vec("min", s.bounds.min, Need::required);
+        bv.vec("max", s.bounds.max, Need::required);
+      },
+      Need::required);
   v.num("sensing_range", s.sensing_range);
   std::size_t nb = s.buoys.size();
   buoy_names.resize(nb);
-  v.items("buoys", nb, [&](Visitor& bv, std::size_t i) {
-    if (bv.reading()) {
-      s.buoys.resize(i + 1, Vec3::Zero());
-      buoy_names.resize(i + 1);
-    }
-    describe_buoy(bv, s.buoys[i], buoy_names[i]);
-  }, Need::required);
+  v.items(
+      "buoys", nb,
+      [&](Visitor& bv, std::size_t i) {
+        if (bv.reading()) {
+          s.buoys.resize(i + 1, Vec3::Zero());
+          buoy_names.resize(i + 1);
+        }
+        describe_buoy(bv, s.buoys[i], buoy_names[i]);
+      },
+      Need::required);
   std::size_t no = s.obstacles.size();
   v.items("obstacles", no, [&](Visitor& ov, std::size_t i) {
     if (ov.reading()) s.obstacles.resize(i + 1);
@@ -106,7 +118,8 @@ void describe(Visitor& v, world::GeneratorParams& g) {
   v.vec("region_max", g.region_max);
   v.num("floor_z", g.floor_z);
   v.num("surface_z", g.surface_z);
-  v.enumeration("count_mode", g.count_mode, {world::ObstacleCountMode::count, world::ObstacleCountMode::density},
+  v.enumeration("count_mode", g.count_mode,
+                {world::ObstacleCountMode::count, world::ObstacleCountMode::density},
                 world::to_string);
   v.integer("min_obstacles", g.min_obstacles);
   v.integer("max_obstacles", g.max_obstacles);
@@ -140,11 +153,14 @@ void describe(Visitor& v, reward::RewardParams& p) {
   v.num("k2", p.k2);
   v.num("k3", p.k3);
   v.num("snr_threshold_db", p.snr_threshold_db);
-  v.enumeration("tracking", p.tracking, {TrackingMode::state, TrackingMode::position}, reward::to_string);
-  v.enumeration("avoidance", p.avoidance,
-                {AvoidanceMode::parallax_hv, AvoidanceMode::parallax_h, AvoidanceMode::sonar, AvoidanceMode::off},
+  v.enumeration("tracking", p.tracking, {TrackingMode::state, TrackingMode::position},
                 reward::to_string);
-  v.enumeration("comm", p.comm, {CommMode::predictor, CommMode::disk, CommMode::off}, reward::to_string);
+  v.enumeration("avoidance", p.avoidance,
+                {AvoidanceMode::parallax_hv, AvoidanceMode::parallax_h, AvoidanceMode::sonar,
+                 AvoidanceMode::off},
+                reward::to_string);
+  v.enumeration("comm", p.comm, {CommMode::predictor, CommMode::disk, CommMode::off},
+                reward::to_string);
   v.num("disk_range", p.disk_range);
   v.num("sonar_scale", p.sonar_scale);
   v.num("collision_penalty", p.collision_penalty);
@@ -162,7 +178,8 @@ void describe(Visitor& v, thrusters::ThrusterLayout& p) {
   v.vec("f_max", p.f_max);
   v.vec("weights", p.weights);
   v.num("effort_penalty", p.effort_penalty);
-  v.enumeration("solver", p.solver, {thrusters::AllocationSolver::active_set, thrusters::AllocationSolver::nlopt},
+  v.enumeration("solver", p.solver,
+                {thrusters::AllocationSolver::active_set, thrusters::AllocationSolver::nlopt},
                 thrusters::to_string);
 }
 
@@ -172,7 +189,8 @@ void describe(Visitor& v, channel::ChannelParams& p) {
     a.num("source_level_db", p.acoustic.source_level_db);
     a.num("spreading_exponent", p.acoustic.spreading_exponent);
     a.num("frequency_khz", p.acoustic.frequency_khz);
-    a.enumeration("noise_mode", p.acoustic.noise_mode, {NoiseMode::constant, NoiseMode::ambient}, channel::to_string);
+    a.enumeration("noise_mode", p.acoustic.noise_mode, {NoiseMode::constant, NoiseMode::ambient},
+                  channel::to_string);
     a.num("noise_db", p.acoustic.noise_db);
     a.num("shipping_activity", p.acoustic.shipping_activity);
     a.num("wind_speed", p.acoustic.wind_speed);

@@ -58,7 +58,8 @@ std::string read_file_bytes(const std::string& path) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) throw IoError(path + ": is a directory, expected a file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open the file for reading (" + std::strerror(errno) + ")");
+  if (!in)
+    throw IoError(path + ": cannot open the file for reading (" + std::strerror(errno) + ")");
   std::ostringstream buf;
   buf << in.rdbuf();
   if (in.bad()) throw IoError(path + ": reading the file failed (" + std::strerror(errno) + ")");
@@ -107,8 +108,9 @@ CsvTable read_csv(const std::string& path, bool allow_infinite, bool allow_nan) 
       continue;
     }
     if (cells.size() != t.header.size())
-      throw ConfigError(path + ":" + std::to_string(lineno) + ": row has " + std::to_string(cells.size()) +
-                        " values; expected " + std::to_string(t.header.size()) + " as in the header");
+      throw ConfigError(path + ":" + std::to_string(lineno) + ": row has " +
+                        std::to_string(cells.size()) + " values; expected " +
+                        std::to_string(t.header.size()) + " as in the header");
     std::vector<double> row(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const std::string& s = cells[c];
@@ -116,8 +118,9 @@ CsvTable read_csv(const std::string& path, bool allow_infinite, bool allow_nan) 
       const auto res = std::from_chars(s.data(), s.data() + s.size(), v);
       const bool parsed = res.ec == std::errc() && res.ptr == s.data() + s.size();
       if (!parsed || (std::isnan(v) && !allow_nan) || (!allow_infinite && std::isinf(v)))
-        throw ConfigError(path + ":" + std::to_string(lineno) + ": column '" + t.header[c] + "': '" + s +
-                          "' is not a " + (allow_infinite ? "number" : "finite number"));
+        throw ConfigError(path + ":" + std::to_string(lineno) + ": column '" + t.header[c] +
+                          "': '" + s + "' is not a " +
+                          (allow_infinite ? "number" : "finite number"));
       row[c] = v;
     }
     t.rows.push_back(std::move(row));

@@ -23,7 +23,8 @@ constexpr std::size_t kMaxConfigBytes = 16u << 20;
 constexpr std::int32_t kMaxDim = 1 << 20;
 
 Eigen::VectorXd read_doubles(ByteReader& r, Eigen::Index n, const char* field) {
-  r.checked_count(static_cast<std::uint64_t>(n), field, static_cast<std::size_t>(kMaxDim), sizeof(double));
+  r.checked_count(static_cast<std::uint64_t>(n), field, static_cast<std::size_t>(kMaxDim),
+                  sizeof(double));
   Eigen::VectorXd v(n);
   r.values(v, field);
   return v;
@@ -53,14 +54,17 @@ void read_method_and_network(ByteReader& r, std::uint32_t version, RlFileHeader&
     has_network = r.boolean("network flag");
   }
   if (has_network != (h.method != rl::Method::qlearning))
-    r.fail("a " + to_string(h.method) + " file " + (has_network ? "with" : "without") + " a network; corrupt file");
+    r.fail("a " + to_string(h.method) + " file " + (has_network ? "with" : "without") +
+           " a network; corrupt file");
   if (!has_network) return;
   h.actor = nn::load_spec(r, "network");
-  const bool outputs_fit = h.method == rl::Method::ddpg ? h.actor->output == h.action_size : h.actor->output >= 2;
+  const bool outputs_fit =
+      h.method == rl::Method::ddpg ? h.actor->output == h.action_size : h.actor->output >= 2;
   if (h.actor->input != h.obs_size || !outputs_fit)
-    r.fail("the network maps " + std::to_string(h.actor->input) + " -> " + std::to_string(h.actor->output) +
-           " but the file declares " + std::to_string(h.obs_size) + " observations and " +
-           std::to_string(h.action_size) + " actions; corrupt file");
+    r.fail("the network maps " + std::to_string(h.actor->input) + " -> " +
+           std::to_string(h.actor->output) + " but the file declares " +
+           std::to_string(h.obs_size) + " observations and " + std::to_string(h.action_size) +
+           " actions; corrupt file");
 }
 
 // What the header says of the policy beside its payload.
@@ -70,8 +74,9 @@ rl::PolicyContract contract_of(const RlFileHeader& h) {
   c.observation_size = h.obs_size;
   c.actions = rl::ActionMap(h.action_low, h.action_high);
   c.network = h.actor;
-  c.normalizer = rl::ObsNormalizer(h.obs_size, h.has_normalizer, h.has_normalizer ? h.norm_clip : 10.0,
-                                   h.has_normalizer ? h.norm_eps : 1e-8);
+  c.normalizer =
+      rl::ObsNormalizer(h.obs_size, h.has_normalizer, h.has_normalizer ? h.norm_clip : 10.0,
+                        h.has_normalizer ? h.norm_eps : 1e-8);
   if (h.has_normalizer) c.normalizer.set_statistics(h.norm_mean, h.norm_var, h.norm_count);
   return c;
 }
@@ -93,12 +98,14 @@ std::string to_string(RlFileKind kind) {
 std::string encode_rl_file(const RlFileHeader& h, std::string_view payload) {
   AUVPLAN_CHECK(h.obs_size >= 1 && h.action_size >= 1 && h.action_low.size() == h.action_size &&
                     h.action_high.size() == h.action_size,
-                "encode_rl_file: inconsistent sizes (obs " << h.obs_size << ", action " << h.action_size
-                                                           << ", bounds " << h.action_low.size() << "/"
-                                                           << h.action_high.size() << ")");
-  AUVPLAN_CHECK(!h.has_normalizer || (h.norm_mean.size() == h.obs_size && h.norm_var.size() == h.obs_size),
-                "encode_rl_file: normaliser statistics must have " << h.obs_size << " entries");
-  AUVPLAN_CHECK(h.obs_preset.size() <= kMaxPresetBytes, "encode_rl_file: observation preset name too long");
+                "encode_rl_file: inconsistent sizes (obs "
+                    << h.obs_size << ", action " << h.action_size << ", bounds "
+                    << h.action_low.size() << "/" << h.action_high.size() << ")");
+  AUVPLAN_CHECK(
+      !h.has_normalizer || (h.norm_mean.size() == h.obs_size && h.norm_var.size() == h.obs_size),
+      "encode_rl_file: normaliser statistics must have " << h.obs_size << " entries");
+  AUVPLAN_CHECK(h.obs_preset.size() <= kMaxPresetBytes,
+                "encode_rl_file: observation preset name too long");
   AUVPLAN_CHECK(h.config_text.size() <= kMaxConfigBytes, "encode_rl_file: config text too long");
   ByteWriter w;
   // Fixed header; the file size is patched in once known.
@@ -138,15 +145,20 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
   ByteReader whole(bytes, source);
   // 1. Long enough, magic, version, declared size: the cheap refusals first.
   if (bytes.size() < kFixedHeader + kChecksumBytes)
-    whole.fail("only " + std::to_string(bytes.size()) + " bytes, shorter than any policy or checkpoint file (" +
-               std::to_string(kFixedHeader + kChecksumBytes) + "); it is truncated or not such a file");
+    whole.fail("only " + std::to_string(bytes.size()) +
+               " bytes, shorter than any policy or checkpoint file (" +
+               std::to_string(kFixedHeader + kChecksumBytes) +
+               "); it is truncated or not such a file");
   if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
-    whole.fail("bad magic: not an auvplan policy or checkpoint file (or damaged by a text-mode transfer)");
+    whole.fail(
+        "bad magic: not an auvplan policy or checkpoint file (or damaged by a text-mode transfer)");
   whole.pod<std::uint64_t>("magic");
   const auto version = whole.pod<std::uint32_t>("format version");
   if (version < kOldestPolicyFileVersion || version > kPolicyFileVersion)
-    whole.fail("format version " + std::to_string(version) + " is not supported; this build reads versions " +
-               std::to_string(kOldestPolicyFileVersion) + " to " + std::to_string(kPolicyFileVersion));
+    whole.fail("format version " + std::to_string(version) +
+               " is not supported; this build reads versions " +
+               std::to_string(kOldestPolicyFileVersion) + " to " +
+               std::to_string(kPolicyFileVersion));
   const auto kind = whole.pod<std::uint32_t>("kind");
   const auto size = whole.pod<std::uint64_t>("file size");
   if (size > bytes.size())
@@ -162,8 +174,8 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
     whole.fail("checksum mismatch: the file is corrupt (damaged on disk or in transfer)");
   // 3. The kind the caller wants.
   if (kind != static_cast<std::uint32_t>(expected))
-    whole.fail("holds a " + to_string(static_cast<RlFileKind>(kind)) + ", expected a " + to_string(expected) +
-               " file");
+    whole.fail("holds a " + to_string(static_cast<RlFileKind>(kind)) + ", expected a " +
+               to_string(expected) + " file");
   // 4. The fields, up to the checksum.
   ByteReader r(bytes.substr(0, bytes.size() - kChecksumBytes), source);
   std::array<char, kFixedHeader - 8> fixed{};  // magic, version, kind, size: checked above
@@ -181,7 +193,8 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
            std::to_string(h.action_size) + "; corrupt file");
   h.action_low = read_doubles(r, h.action_size, "action low bounds");
   h.action_high = read_doubles(r, h.action_size, "action high bounds");
-  if (!(h.action_low.allFinite() && h.action_high.allFinite() && (h.action_low.array() < h.action_high.array()).all()))
+  if (!(h.action_low.allFinite() && h.action_high.allFinite() &&
+        (h.action_low.array() < h.action_high.array()).all()))
     r.fail("action bounds are not finite with low < high; corrupt file");
   read_normalizer(r, h);
   read_method_and_network(r, version, h);
@@ -189,8 +202,8 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
   h.config_text = r.str("config text", kMaxConfigBytes);
   const auto payload = r.pod<std::uint64_t>("payload size");
   if (payload != r.remaining())
-    r.fail("payload size " + std::to_string(payload) + " does not match the " + std::to_string(r.remaining()) +
-           " bytes left; corrupt file");
+    r.fail("payload size " + std::to_string(payload) + " does not match the " +
+           std::to_string(r.remaining()) + " bytes left; corrupt file");
   file.payload.resize(static_cast<std::size_t>(payload));
   r.raw(file.payload.data(), file.payload.size(), "payload");
   return file;
@@ -200,15 +213,17 @@ RlFile read_rl_file(const std::string& path, RlFileKind expected) {
   return decode_rl_file(read_file_bytes(path), path, expected);
 }
 
-void check_compatible(const RlFileHeader& h, const std::string& source, const std::string& obs_preset, int obs_size,
-                      int action_size) {
+void check_compatible(const RlFileHeader& h, const std::string& source,
+                      const std::string& obs_preset, int obs_size, int action_size) {
   if (h.obs_preset != obs_preset || h.obs_size != obs_size)
-    throw IoError(source + ": made for observation preset '" + h.obs_preset + "' (" + std::to_string(h.obs_size) +
+    throw IoError(source + ": made for observation preset '" + h.obs_preset + "' (" +
+                  std::to_string(h.obs_size) +
                   " entries), which does not match this environment's '" + obs_preset + "' (" +
                   std::to_string(obs_size) + " entries)");
   if (h.action_size != action_size)
     throw IoError(source + ": made for " + std::to_string(h.action_size) +
-                  " action dimensions, which does not match this environment's " + std::to_string(action_size));
+                  " action dimensions, which does not match this environment's " +
+                  std::to_string(action_size));
 }
 
 // ---- policies ------------------------------------------------------------------------
@@ -243,16 +258,19 @@ std::unique_ptr<rl::Policy> decode_policy(const RlFile& file, const std::string&
   return rl::load_policy_payload(contract_of(file.header), payload);
 }
 
-void save_policy_file(const std::string& path, const rl::Policy& policy, const std::string& obs_preset,
-                      std::uint64_t config_hash, const std::string& config_text) {
+void save_policy_file(const std::string& path, const rl::Policy& policy,
+                      const std::string& obs_preset, std::uint64_t config_hash,
+                      const std::string& config_text) {
   ByteWriter payload;
   policy.save_payload(payload);
-  write_file_atomic(path, encode_rl_file(make_header(RlFileKind::policy, policy, obs_preset, config_hash, config_text),
+  write_file_atomic(path, encode_rl_file(make_header(RlFileKind::policy, policy, obs_preset,
+                                                     config_hash, config_text),
                                          payload.bytes()));
 }
 
-std::unique_ptr<rl::Policy> load_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
-                                             int action_size, std::optional<rl::Method> expected) {
+std::unique_ptr<rl::Policy> load_policy_file(const std::string& path, const std::string& obs_preset,
+                                             int obs_size, int action_size,
+                                             std::optional<rl::Method> expected) {
   const RlFile file = read_rl_file(path, RlFileKind::policy);
   check_compatible(file.header, path, obs_preset, obs_size, action_size);
   if (expected && file.header.method != *expected)
@@ -263,32 +281,38 @@ std::unique_ptr<rl::Policy> load_policy_file(const std::string& path, const std:
 
 // ---- checkpoints ---------------------------------------------------------------------
 
-void save_checkpoint_file(const std::string& path, const rl::Trainer& trainer, const std::string& obs_preset,
-                          std::uint64_t config_hash, const std::string& config_text) {
+void save_checkpoint_file(const std::string& path, const rl::Trainer& trainer,
+                          const std::string& obs_preset, std::uint64_t config_hash,
+                          const std::string& config_text) {
   ByteWriter payload;
   trainer.save_checkpoint(payload);
   const rl::Learner& learner = trainer.learner();
-  RlFileHeader h = make_header(RlFileKind::checkpoint, *learner.make_policy(), obs_preset, config_hash, config_text);
+  RlFileHeader h = make_header(RlFileKind::checkpoint, *learner.make_policy(), obs_preset,
+                               config_hash, config_text);
   h.critic = learner.critic_spec();
   write_file_atomic(path, encode_rl_file(h, payload.bytes()));
 }
 
-void load_checkpoint_file(const std::string& path, rl::Trainer& trainer, const std::string& obs_preset,
+void load_checkpoint_file(const std::string& path, rl::Trainer& trainer,
+                          const std::string& obs_preset,
                           std::optional<std::uint64_t> expected_config_hash) {
   const RlFile file = read_rl_file(path, RlFileKind::checkpoint);
   const RlFileHeader& h = file.header;
   const rl::Env& env = trainer.env();
   check_compatible(h, path, obs_preset, env.observation_size(), env.action_size());
   if (expected_config_hash && *expected_config_hash != h.config_hash)
-    throw IoError(path + ": written with another config (hash " + std::to_string(h.config_hash) + ", this one " +
-                  std::to_string(*expected_config_hash) + "); resume with the checkpoint's own config");
+    throw IoError(path + ": written with another config (hash " + std::to_string(h.config_hash) +
+                  ", this one " + std::to_string(*expected_config_hash) +
+                  "); resume with the checkpoint's own config");
   const rl::Learner& learner = trainer.learner();
   if (h.method != learner.method())
     throw IoError(path + ": a " + to_string(h.method) + " checkpoint, this run trains " +
                   to_string(learner.method()));
   if (h.actor != learner.make_policy()->contract().network || h.critic != learner.critic_spec())
-    throw IoError(path + ": its networks have other sizes than the config's (actor_hidden / critic_hidden, "
-                         "dqn.hidden)");
+    throw IoError(
+        path +
+        ": its networks have other sizes than the config's (actor_hidden / critic_hidden, "
+        "dqn.hidden)");
   ByteReader payload(file.payload, path);
   trainer.load_checkpoint(payload);
 }

@@ -10,11 +10,16 @@ namespace auvplan::io::detail {
 namespace {
 std::string node_kind(const YAML::Node& n) {
   switch (n.Type()) {
-    case YAML::NodeType::Map: return "a mapping";
-    case YAML::NodeType::Sequence: return "a list";
-    case YAML::NodeType::Null: return "nothing (null)";
-    case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
-    default: return "an undefined node";
+    case YAML::NodeType::Map:
+      return "a mapping";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Null:
+      return "nothing (null)";
+    case YAML::NodeType::Scalar:
+      return "'" + n.Scalar() + "'";
+    default:
+      return "an undefined node";
   }
 }
 }  // namespace
@@ -32,7 +37,8 @@ YAML::Mark SourceMap::find(const std::string& path) const {
   return root != marks.end() ? root->second : YAML::Mark::null_mark();
 }
 
-LocatedIssue SourceMap::issue(const std::string& path, const YAML::Mark& mark, const std::string& message) const {
+LocatedIssue SourceMap::issue(const std::string& path, const YAML::Mark& mark,
+                              const std::string& message) const {
   // A path comes from the overrides when it or one of its ancestors was replaced by them.
   std::string origin = file;
   for (std::string p = path; !overlay.empty() && !p.empty();) {
@@ -82,14 +88,21 @@ void throw_issues(const Issues& issues, const SourceMap& map) {
 }
 
 MapReader::MapReader(const YAML::Node& node, std::string path, SourceMap& map)
-    : node_(node), path_(std::move(path)), map_(map), present_(static_cast<bool>(node) && !node.IsNull()) {
-  if (present_ && !node_.IsMap()) fail_at(node_, path_.empty() ? "(top level)" : path_, "is " + node_kind(node_) + "; expected a mapping of keys");
+    : node_(node),
+      path_(std::move(path)),
+      map_(map),
+      present_(static_cast<bool>(node) && !node.IsNull()) {
+  if (present_ && !node_.IsMap())
+    fail_at(node_, path_.empty() ? "(top level)" : path_,
+            "is " + node_kind(node_) + "; expected a mapping of keys");
   if (present_) map_.marks.emplace(path_, node_.Mark());
 }
 
 bool MapReader::has(const std::string& key) const { return present_ && node_[key]; }
 
-bool MapReader::is_list(const std::string& key) const { return has(key) && node_[key].IsSequence(); }
+bool MapReader::is_list(const std::string& key) const {
+  return has(key) && node_[key].IsSequence();
+}
 
 std::vector<std::string> MapReader::keys() const {
   std::vector<std::string> out;
@@ -158,7 +171,8 @@ void MapReader::finish() {
     if (used_.count(key)) continue;
     std::string msg = "unknown key";
     const std::string near = nearest_key(key, valid);
-    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    if (!near.empty())
+      msg += "; did you mean '" + near + "'?";
     else {
       msg += "; valid keys here are:";
       for (const auto& v : valid) msg += " " + v;
@@ -178,7 +192,8 @@ void MapReader::fail_value(const std::string& key, const std::string& message) c
   throw ConfigError({map_.issue(join(key), it->second, message)});
 }
 
-void MapReader::fail_at(const YAML::Node& n, const std::string& path, const std::string& message) const {
+void MapReader::fail_at(const YAML::Node& n, const std::string& path,
+                        const std::string& message) const {
   const YAML::Mark mark = n ? n.Mark() : map_.find(path);
   throw ConfigError({map_.issue(path, mark, message)});
 }
@@ -237,32 +252,41 @@ void MapReader::read_value(const YAML::Node& n, const std::string& path, std::st
   out = n.Scalar();
 }
 
-void MapReader::read_value(const YAML::Node& n, const std::string& path, std::vector<double>& out) const {
+void MapReader::read_value(const YAML::Node& n, const std::string& path,
+                           std::vector<double>& out) const {
   if (!n.IsSequence()) fail_at(n, path, "is " + node_kind(n) + "; expected a list of numbers");
   out.resize(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) read_value(n[i], path + "[" + std::to_string(i) + "]", out[i]);
+  for (std::size_t i = 0; i < n.size(); ++i)
+    read_value(n[i], path + "[" + std::to_string(i) + "]", out[i]);
 }
 
-void MapReader::read_value(const YAML::Node& n, const std::string& path, std::vector<int>& out) const {
-  if (!n.IsSequence()) fail_at(n, path, "is " + node_kind(n) + "; expected a list of whole numbers");
+void MapReader::read_value(const YAML::Node& n, const std::string& path,
+                           std::vector<int>& out) const {
+  if (!n.IsSequence())
+    fail_at(n, path, "is " + node_kind(n) + "; expected a list of whole numbers");
   out.resize(n.size());
-  for (std::size_t i = 0; i < n.size(); ++i) read_value(n[i], path + "[" + std::to_string(i) + "]", out[i]);
+  for (std::size_t i = 0; i < n.size(); ++i)
+    read_value(n[i], path + "[" + std::to_string(i) + "]", out[i]);
 }
 
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);
     if (!root || root.IsNull())
-      throw ConfigError({LocatedIssue{file, 0, 0, "", "the file is empty; expected a YAML mapping"}});
+      throw ConfigError(
+          {LocatedIssue{file, 0, 0, "", "the file is empty; expected a YAML mapping"}});
     return root;
   } catch (const YAML::ParserException& e) {
-    throw ConfigError({LocatedIssue{file, e.mark.line + 1, e.mark.column + 1, "", "YAML syntax error: " + e.msg}});
+    throw ConfigError({LocatedIssue{file, e.mark.line + 1, e.mark.column + 1, "",
+                                    "YAML syntax error: " + e.msg}});
   }
 }
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError({LocatedIssue{path, 0, 0, "", "cannot open the file for reading; check the path"}});
+  if (!in)
+    throw ConfigError(
+        {LocatedIssue{path, 0, 0, "", "cannot open the file for reading; check the path"}});
   std::ostringstream ss;
   ss << in.rdbuf();
   if (in.bad()) throw ConfigError({LocatedIssue{path, 0, 0, "", "read error"}});
@@ -272,7 +296,8 @@ std::string read_text_file(const std::string& path) {
   return text;
 }
 
-void merge_into(YAML::Node base, const YAML::Node& over, const std::string& path, std::set<std::string>& replaced) {
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& path,
+                std::set<std::string>& replaced) {
   for (const auto& kv : over) {
     const std::string key = kv.first.as<std::string>();
     const std::string p = path.empty() ? key : path + "." + key;

@@ -29,13 +29,14 @@ struct SourceMap {
 
   std::string file;
   std::map<std::string, YAML::Mark> marks;
-  std::string overlay_file;             // where the paths in `overlay` come from
-  std::set<std::string> overlay;        // paths set by the overrides (all below them too)
+  std::string overlay_file;       // where the paths in `overlay` come from
+  std::set<std::string> overlay;  // paths set by the overrides (all below them too)
 
   /// The mark of `path` or of its nearest recorded ancestor.
   YAML::Mark find(const std::string& path) const;
   /// `message` about `path`, placed at `mark` in the file the path comes from.
-  LocatedIssue issue(const std::string& path, const YAML::Mark& mark, const std::string& message) const;
+  LocatedIssue issue(const std::string& path, const YAML::Mark& mark,
+                     const std::string& message) const;
   /// `issue` placed at its path or the nearest recorded ancestor.
   LocatedIssue locate(const Issue& i) const { return issue(i.path, find(i.path), i.message); }
 };
@@ -77,7 +78,8 @@ class MapReader {
     if (!n) return;
     std::string s;
     read_value(n, join(key), s);
-    if (!parse(s, out)) fail_at(n, join(key), "unknown value '" + s + "'; expected one of " + expected);
+    if (!parse(s, out))
+      fail_at(n, join(key), "unknown value '" + s + "'; expected one of " + expected);
   }
 
   /// A nested mapping; when absent and not required, returns an empty reader.
@@ -98,7 +100,8 @@ class MapReader {
 
  private:
   YAML::Node take(const std::string& key, bool required);
-  [[noreturn]] void fail_at(const YAML::Node& n, const std::string& path, const std::string& message) const;
+  [[noreturn]] void fail_at(const YAML::Node& n, const std::string& path,
+                            const std::string& message) const;
 
   void read_value(const YAML::Node& n, const std::string& path, double& out) const;
   void read_value(const YAML::Node& n, const std::string& path, int& out) const;
@@ -109,11 +112,14 @@ class MapReader {
   void read_value(const YAML::Node& n, const std::string& path, std::vector<double>& out) const;
   void read_value(const YAML::Node& n, const std::string& path, std::vector<int>& out) const;
   template <int N>
-  void read_value(const YAML::Node& n, const std::string& path, Eigen::Matrix<double, N, 1>& out) const {
+  void read_value(const YAML::Node& n, const std::string& path,
+                  Eigen::Matrix<double, N, 1>& out) const {
     std::vector<double> v;
     read_value(n, path, v);
     if (static_cast<int>(v.size()) != N)
-      fail_at(n, path, "has " + std::to_string(v.size()) + " numbers; expected a list of " + std::to_string(N));
+      fail_at(
+          n, path,
+          "has " + std::to_string(v.size()) + " numbers; expected a list of " + std::to_string(N));
     for (int i = 0; i < N; ++i) out(i) = v[static_cast<std::size_t>(i)];
   }
 
@@ -129,6 +135,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file);
 /// Merges `over` into `base`: mappings key by key (recursively), anything else
 /// replaced. Nodes are shared, not copied, so they keep their marks; each replaced
 /// path (below `path`) is added to `replaced`.
-void merge_into(YAML::Node base, const YAML::Node& over, const std::string& path, std::set<std::string>& replaced);
+void merge_into(YAML::Node base, const YAML::Node& over, const std::string& path,
+                std::set<std::string>& replaced);
 
 }  // namespace auvplan::io::detail

@@ -22,12 +22,13 @@ void ReadVisitor::vec(const std::string& k, double* data, int n, Need need) {
   std::vector<double> v(data, data + n);
   get(k, v, need);
   if (static_cast<int>(v.size()) != n)
-    r_.fail_value(k, "has " + std::to_string(v.size()) + " numbers; expected a list of " + std::to_string(n));
+    r_.fail_value(
+        k, "has " + std::to_string(v.size()) + " numbers; expected a list of " + std::to_string(n));
   std::copy(v.begin(), v.end(), data);
 }
 
-void ReadVisitor::choice(const std::string& k, std::string& token, const std::vector<std::string>& choices,
-                         Need n) {
+void ReadVisitor::choice(const std::string& k, std::string& token,
+                         const std::vector<std::string>& choices, Need n) {
   if (!r_.has(k)) {
     if (n == Need::required) r_.req(k, token);  // throws "is missing"
     return;
@@ -38,7 +39,8 @@ void ReadVisitor::choice(const std::string& k, std::string& token, const std::ve
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "" : ", ") + c;
     const std::string near = nearest_key(s, choices);
-    r_.fail_value(k, "unknown value '" + s + "'; expected one of " + list + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    r_.fail_value(k, "unknown value '" + s + "'; expected one of " + list +
+                         (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
   token = s;
 }
@@ -50,8 +52,8 @@ void ReadVisitor::section(const std::string& k, const std::function<void(Visitor
   child.finish();
 }
 
-void ReadVisitor::items(const std::string& k, std::size_t& count, const std::function<void(Visitor&, std::size_t)>& fn,
-                        Need n) {
+void ReadVisitor::items(const std::string& k, std::size_t& count,
+                        const std::function<void(Visitor&, std::size_t)>& fn, Need n) {
   std::size_t i = 0;
   bool any = false;
   r_.each(k, n == Need::required, [&](MapReader& item, std::size_t index) {
@@ -97,8 +99,8 @@ void WriteVisitor::section(const std::string& k, const std::function<void(Visito
   out_ << YAML::EndMap;
 }
 
-void WriteVisitor::items(const std::string& k, std::size_t& count, const std::function<void(Visitor&, std::size_t)>& fn,
-                         Need) {
+void WriteVisitor::items(const std::string& k, std::size_t& count,
+                         const std::function<void(Visitor&, std::size_t)>& fn, Need) {
   out_ << YAML::Key << k << YAML::Value << YAML::BeginSeq;
   for (std::size_t i = 0; i < count; ++i) {
     out_ << YAML::Flow << YAML::BeginMap;
@@ -112,7 +114,8 @@ void WriteVisitor::fail(const std::string& k, const std::string& message) {
   throw Error("while writing " + k + ": " + message);
 }
 
-void read_with(const YAML::Node& root, SourceMap& map, const std::function<void(Visitor&)>& describe) {
+void read_with(const YAML::Node& root, SourceMap& map,
+               const std::function<void(Visitor&)>& describe) {
   MapReader r(root, "", map);
   ReadVisitor v(r);
   describe(v);

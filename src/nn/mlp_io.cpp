@@ -32,7 +32,8 @@ constexpr std::uint32_t kVersion = 1;
 
 // Reads `count` stored values of type U into `params`, converting to T.
 template <class U, class T>
-void read_parameters(ByteReader& in, std::uint64_t count, Eigen::Matrix<T, Eigen::Dynamic, 1>& params) {
+void read_parameters(ByteReader& in, std::uint64_t count,
+                     Eigen::Matrix<T, Eigen::Dynamic, 1>& params) {
   if (in.remaining() / sizeof(U) < count)
     in.fail("truncated in the parameters: expected " + std::to_string(count) + " values");
   if constexpr (std::is_same_v<U, T>) {
@@ -59,12 +60,15 @@ void MlpT<T>::save(ByteWriter& out) const {
 template <class T>
 MlpT<T> MlpT<T>::load(ByteReader& in) {
   std::array<char, 8> magic{};
-  if (in.remaining() < magic.size()) in.fail("bad magic, expected \"AUVNNMLP\" (not an auvplan network, or truncated)");
+  if (in.remaining() < magic.size())
+    in.fail("bad magic, expected \"AUVNNMLP\" (not an auvplan network, or truncated)");
   in.raw(magic.data(), magic.size(), "magic");
-  if (magic != kMagic) in.fail("bad magic, expected \"AUVNNMLP\" (not an auvplan network, or truncated)");
+  if (magic != kMagic)
+    in.fail("bad magic, expected \"AUVNNMLP\" (not an auvplan network, or truncated)");
   const auto version = in.pod<std::uint32_t>("the version");
   if (version != kVersion)
-    in.fail("unsupported version " + std::to_string(version) + ", expected " + std::to_string(kVersion));
+    in.fail("unsupported version " + std::to_string(version) + ", expected " +
+            std::to_string(kVersion));
   const auto scalar_bytes = in.pod<std::uint32_t>("the scalar size");
   if (scalar_bytes != 4 && scalar_bytes != 8)
     in.fail("bytes per parameter must be 4 or 8, got " + std::to_string(scalar_bytes));

@@ -52,7 +52,8 @@ MlpSpec load_spec(ByteReader& in, const std::string& which) {
   spec.input = in.pod<std::int32_t>(which + " input width");
   spec.output = in.pod<std::int32_t>(which + " output width");
   // Bounded by the count alone, so a short blob fails at the width it lacks.
-  spec.hidden.resize(in.count<std::uint32_t>(which + " hidden-layer count", kMaxStoredHiddenLayers, 0));
+  spec.hidden.resize(
+      in.count<std::uint32_t>(which + " hidden-layer count", kMaxStoredHiddenLayers, 0));
   for (int& w : spec.hidden) w = in.pod<std::int32_t>("a hidden width");
   const auto hidden_code = in.pod<std::uint8_t>(which + " hidden activation");
   const auto output_code = in.pod<std::uint8_t>(which + " output activation");

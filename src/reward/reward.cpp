@@ -10,32 +10,43 @@ std::string to_string(TrackingMode m) { return m == TrackingMode::state ? "state
 
 std::string to_string(AvoidanceMode m) {
   switch (m) {
-    case AvoidanceMode::parallax_hv: return "parallax_hv";
-    case AvoidanceMode::parallax_h: return "parallax_h";
-    case AvoidanceMode::sonar: return "sonar";
-    case AvoidanceMode::off: return "off";
+    case AvoidanceMode::parallax_hv:
+      return "parallax_hv";
+    case AvoidanceMode::parallax_h:
+      return "parallax_h";
+    case AvoidanceMode::sonar:
+      return "sonar";
+    case AvoidanceMode::off:
+      return "off";
   }
   return "?";
 }
 
 std::string to_string(CommMode m) {
   switch (m) {
-    case CommMode::predictor: return "predictor";
-    case CommMode::disk: return "disk";
-    case CommMode::off: return "off";
+    case CommMode::predictor:
+      return "predictor";
+    case CommMode::disk:
+      return "disk";
+    case CommMode::off:
+      return "off";
   }
   return "?";
 }
 
 bool parse_tracking_mode(const std::string& s, TrackingMode& out) {
-  if (s == "state") out = TrackingMode::state;
-  else if (s == "position") out = TrackingMode::position;
-  else return false;
+  if (s == "state")
+    out = TrackingMode::state;
+  else if (s == "position")
+    out = TrackingMode::position;
+  else
+    return false;
   return true;
 }
 
 bool parse_avoidance_mode(const std::string& s, AvoidanceMode& out) {
-  for (AvoidanceMode m : {AvoidanceMode::parallax_hv, AvoidanceMode::parallax_h, AvoidanceMode::sonar, AvoidanceMode::off})
+  for (AvoidanceMode m : {AvoidanceMode::parallax_hv, AvoidanceMode::parallax_h,
+                          AvoidanceMode::sonar, AvoidanceMode::off})
     if (s == to_string(m)) return out = m, true;
   return false;
 }
@@ -67,12 +78,15 @@ double tracking_term(const RewardParams& p, const Vec8& e) noexcept {
 
 double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept {
   switch (p.avoidance) {
-    case AvoidanceMode::parallax_hv: return -(in.parallax_h_sum + in.parallax_v_sum);
-    case AvoidanceMode::parallax_h: return -in.parallax_h_sum;
+    case AvoidanceMode::parallax_hv:
+      return -(in.parallax_h_sum + in.parallax_v_sum);
+    case AvoidanceMode::parallax_h:
+      return -in.parallax_h_sum;
     case AvoidanceMode::sonar:
       // A range of 0 means contact; cap it so the term stays finite.
       return std::isfinite(in.sonar_range) ? -p.sonar_scale / std::max(in.sonar_range, 1e-3) : 0.0;
-    case AvoidanceMode::off: return 0.0;
+    case AvoidanceMode::off:
+      return 0.0;
   }
   return 0.0;
 }
@@ -84,8 +98,10 @@ double comm_term(const RewardParams& p, const RewardInputs& in) noexcept {
       return in.snr_max_db >= p.snr_threshold_db ? 0.0 : -std::pow(10.0, -in.snr_max_db / 10.0);
     case CommMode::disk:
       // Disconnected pays what the SNR term pays just below the threshold.
-      return in.nearest_buoy_distance <= p.disk_range ? 0.0 : -std::pow(10.0, -p.snr_threshold_db / 10.0);
-    case CommMode::off: return 0.0;
+      return in.nearest_buoy_distance <= p.disk_range ? 0.0
+                                                      : -std::pow(10.0, -p.snr_threshold_db / 10.0);
+    case CommMode::off:
+      return 0.0;
   }
   return 0.0;
 }

@@ -6,10 +6,10 @@
 #include <string>
 #include <type_traits>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/validate.hpp"
 #include "auvplan/nn/loss.hpp"
-#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 
@@ -273,7 +273,8 @@ void DdpgAgentT<T>::draw_target_noise() noexcept {
   const double clip = params_.target_noise_clip;
   for (Index j = 0; j < batch_; ++j)
     for (Index i = 0; i < act_dim_; ++i)
-      target_noise_(i, j) = static_cast<T>(std::clamp(params_.target_noise * target_noise_rng_.normal(), -clip, clip));
+      target_noise_(i, j) = static_cast<T>(
+          std::clamp(params_.target_noise * target_noise_rng_.normal(), -clip, clip));
 }
 
 template <class T>
@@ -283,7 +284,8 @@ void DdpgAgentT<T>::target_q(const Net& critic_target) noexcept {
   typename Net::MatMap in = wc_.input();
   in.topRows(obs_dim_) = wa_.input();
   if (params_.target_noise > 0)
-    in.bottomRows(act_dim_) = (wa_.output() + target_noise_.leftCols(batch_)).cwiseMax(T(-1)).cwiseMin(T(1));
+    in.bottomRows(act_dim_) =
+        (wa_.output() + target_noise_.leftCols(batch_)).cwiseMax(T(-1)).cwiseMin(T(1));
   else
     in.bottomRows(act_dim_) = wa_.output();
   critic_target.forward(wc_);

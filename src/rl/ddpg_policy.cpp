@@ -69,11 +69,13 @@ PolicyContract DdpgPolicy::contract() const {
 
 void DdpgPolicy::save_payload(ByteWriter& out) const { actor_.save(out); }
 
-std::unique_ptr<Policy> DdpgPolicy::load_payload(const PolicyContract& contract, ByteReader& payload) {
+std::unique_ptr<Policy> DdpgPolicy::load_payload(const PolicyContract& contract,
+                                                 ByteReader& payload) {
   nn::Mlp actor = nn::Mlp::load(payload);
   payload.expect_end();
   if (!(actor.spec() == contract.network) || actor.spec().output_act != nn::Activation::tanh)
-    payload.fail("the actor in the payload does not match the header's spec (or lacks a tanh output)");
+    payload.fail(
+        "the actor in the payload does not match the header's spec (or lacks a tanh output)");
   return std::make_unique<DdpgPolicy>(std::move(actor), contract.normalizer, contract.actions);
 }
 

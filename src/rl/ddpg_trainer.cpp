@@ -18,7 +18,8 @@ constexpr std::uint64_t kWarmupStream = 5;
 const DdpgParams& checked(const DdpgParams& ddpg, const TrainerParams& train) {
   Issues issues = validate(ddpg);
   for (const Issue& issue : validate(train)) issues.push_back(issue);
-  if (!issues.empty()) throw ConfigError("invalid training configuration:\n" + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("invalid training configuration:\n" + format_issues(issues));
   return ddpg;
 }
 
@@ -43,7 +44,8 @@ void DdpgLearner::begin_episode(const TrainClock& clock, const Eigen::VectorXf& 
   agent_.observe(obs);
 }
 
-void DdpgLearner::explore(const Eigen::VectorXf& obs, const TrainClock& clock, Eigen::VectorXf& action) {
+void DdpgLearner::explore(const Eigen::VectorXf& obs, const TrainClock& clock,
+                          Eigen::VectorXf& action) {
   // Uniform in the box during a uniform warmup, else pi(s) + N (23).
   const bool warmup = clock.episode < ddpg_.warmup_episodes || clock.env_steps < ddpg_.warmup_steps;
   if (warmup && ddpg_.warmup_action == WarmupAction::uniform) {
@@ -59,7 +61,8 @@ bool DdpgLearner::learn(const Transition& step, const TrainClock& clock, LearnSt
                         std::string& message) {
   // Store (24) with done = terminated, unless non-finite.
   if (!step.non_finite) {
-    replay_.add(step.obs, step.action, ddpg_.reward_scale * step.reward, step.next_obs, step.terminated);
+    replay_.add(step.obs, step.action, ddpg_.reward_scale * step.reward, step.next_obs,
+                step.terminated);
     agent_.observe(step.next_obs);
   }
   // A block of gradient steps every update_every env steps (Algorithm 1 line 10).
@@ -69,12 +72,13 @@ bool DdpgLearner::learn(const Transition& step, const TrainClock& clock, LearnSt
     const DdpgUpdateResult r = agent_.update(batch_);
     ++stats.updates;
     if (r.status != UpdateStatus::ok) {
-      message = "ddpg: non-finite loss at gradient step " + std::to_string(clock.updates + g + 1) + " (env step " +
-                std::to_string(clock.env_steps) + ", episode " + std::to_string(clock.episode) +
-                "; critic loss " + IssueSink::num(r.critic_loss) + ", actor loss " +
-                IssueSink::num(r.actor_loss) +
-                "); training stopped, the last checkpoint written is the last good one; try smaller "
-                "learning rates or ddpg.max_grad_norm";
+      message =
+          "ddpg: non-finite loss at gradient step " + std::to_string(clock.updates + g + 1) +
+          " (env step " + std::to_string(clock.env_steps) + ", episode " +
+          std::to_string(clock.episode) + "; critic loss " + IssueSink::num(r.critic_loss) +
+          ", actor loss " + IssueSink::num(r.actor_loss) +
+          "); training stopped, the last checkpoint written is the last good one; try smaller "
+          "learning rates or ddpg.max_grad_norm";
       return false;
     }
     stats.loss_sum += r.critic_loss;
@@ -88,7 +92,9 @@ bool DdpgLearner::learn(const Transition& step, const TrainClock& clock, LearnSt
   return true;
 }
 
-std::unique_ptr<Policy> DdpgLearner::make_policy() const { return std::make_unique<DdpgPolicy>(agent_.policy()); }
+std::unique_ptr<Policy> DdpgLearner::make_policy() const {
+  return std::make_unique<DdpgPolicy>(agent_.policy());
+}
 
 // ---- checkpoint pieces (the layout of the AUVTR001 record) ---------------------------
 
@@ -111,7 +117,8 @@ LearnStats DdpgLearner::load_episode_stats(ByteReader& in) const {
   s.actor_loss_sum = in.pod<double>("loss sums");
   s.q_sum = in.pod<double>("loss sums");
   s.actor_updates = in.pod<std::int64_t>("episode actor updates");
-  if (s.actor_updates < 0) in.fail("negative actor update count in the checkpoint; the file is corrupt");
+  if (s.actor_updates < 0)
+    in.fail("negative actor update count in the checkpoint; the file is corrupt");
   return s;
 }
 

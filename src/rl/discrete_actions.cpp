@@ -7,17 +7,21 @@ namespace auvplan::rl {
 namespace {
 
 // Level k of n odd levels in [-1, 1]; a single level is 0.
-float level_value(int k, int n) { return n == 1 ? 0.0f : -1.0f + 2.0f * static_cast<float>(k) / static_cast<float>(n - 1); }
+float level_value(int k, int n) {
+  return n == 1 ? 0.0f : -1.0f + 2.0f * static_cast<float>(k) / static_cast<float>(n - 1);
+}
 
 }  // namespace
 
-DiscreteActions::DiscreteActions(const ActionMap& map, std::vector<int> levels) : map_(map), levels_(std::move(levels)) {
+DiscreteActions::DiscreteActions(const ActionMap& map, std::vector<int> levels)
+    : map_(map), levels_(std::move(levels)) {
   const int dims = map.size();
   AUVPLAN_CHECK(dims >= 1 && static_cast<int>(levels_.size()) == dims,
                 "DiscreteActions: one level count per action dimension");
   int count = 1;
   for (int n : levels_) {
-    AUVPLAN_CHECK(n >= 1 && n % 2 == 1 && n <= 9, "DiscreteActions: level counts must be odd in [1, 9]");
+    AUVPLAN_CHECK(n >= 1 && n % 2 == 1 && n <= 9,
+                  "DiscreteActions: level counts must be odd in [1, 9]");
     count *= n;
   }
   units_.resize(dims, count);

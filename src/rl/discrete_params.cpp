@@ -9,7 +9,8 @@
 namespace auvplan::rl {
 
 double epsilon_at(const EpsilonParams& p, std::int64_t env_steps) noexcept {
-  const double left = std::max(0.0, 1.0 - static_cast<double>(env_steps) / static_cast<double>(p.decay_steps));
+  const double left =
+      std::max(0.0, 1.0 - static_cast<double>(env_steps) / static_cast<double>(p.decay_steps));
   return p.end + (p.start - p.end) * left;
 }
 
@@ -20,7 +21,8 @@ void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::i
 }
 
 void check_levels(const IssueSink& s, const std::vector<int>& levels) {
-  if (levels.empty()) s.add("action_levels", "must list the levels of each action dimension, got none");
+  if (levels.empty())
+    s.add("action_levels", "must list the levels of each action dimension, got none");
   bool any_free = false;
   for (std::size_t i = 0; i < levels.size(); ++i) {
     if (levels[i] < 1 || levels[i] > 9 || levels[i] % 2 == 0)
@@ -28,11 +30,13 @@ void check_levels(const IssueSink& s, const std::vector<int>& levels) {
             "must be odd and in [1, 9] (so that 0 is a level), got " + std::to_string(levels[i]));
     any_free = any_free || levels[i] > 1;
   }
-  if (!levels.empty() && !any_free) s.add("action_levels", "every axis is held at 0 (all 1); give some axis 3 or more levels");
+  if (!levels.empty() && !any_free)
+    s.add("action_levels", "every axis is held at 0 (all 1); give some axis 3 or more levels");
 }
 
 void check_rate(const IssueSink& s, const std::string& key, double v) {
-  if (!(std::isfinite(v) && v > 0 && v <= 1)) s.add(key, "must be in (0, 1], got " + IssueSink::num(v));
+  if (!(std::isfinite(v) && v > 0 && v <= 1))
+    s.add(key, "must be in (0, 1], got " + IssueSink::num(v));
 }
 
 void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
@@ -55,8 +59,9 @@ Issues validate(const DqnParams& p, const std::string& prefix) {
   if (p.hidden.empty()) s.add("hidden", "must list at least one hidden layer width, got none");
   for (std::size_t i = 0; i < p.hidden.size(); ++i)
     if (p.hidden[i] < 1 || p.hidden[i] > nn::kMaxLayerWidth)
-      s.add("hidden[" + std::to_string(i) + "]", "must be in [1, " + std::to_string(nn::kMaxLayerWidth) + "], got " +
-                                                    std::to_string(p.hidden[i]));
+      s.add("hidden[" + std::to_string(i) + "]", "must be in [1, " +
+                                                     std::to_string(nn::kMaxLayerWidth) +
+                                                     "], got " + std::to_string(p.hidden[i]));
   if (p.hidden_activation == nn::Activation::linear)
     s.add("hidden_activation", "must be relu or tanh, got linear (the network would be affine)");
   at_least(s, "batch_size", p.batch_size, 1);
@@ -85,8 +90,8 @@ Issues validate(const QLearningParams& p, const std::string& prefix) {
   at_least(s, "max_states", p.max_states, 1);
   if (p.bins.size() != p.low.size() || p.bins.size() != p.high.size())
     s.add("bins", "bins, low and high must have one entry per observation entry each; got " +
-                      std::to_string(p.bins.size()) + ", " + std::to_string(p.low.size()) + " and " +
-                      std::to_string(p.high.size()));
+                      std::to_string(p.bins.size()) + ", " + std::to_string(p.low.size()) +
+                      " and " + std::to_string(p.high.size()));
   double cells = 1.0;
   for (std::size_t i = 0; i < p.bins.size(); ++i) {
     const std::string at = "[" + std::to_string(i) + "]";
@@ -94,29 +99,35 @@ Issues validate(const QLearningParams& p, const std::string& prefix) {
     cells *= std::max(1, p.bins[i]);
     if (i < p.low.size() && i < p.high.size() &&
         !(std::isfinite(p.low[i]) && std::isfinite(p.high[i]) && p.low[i] < p.high[i]))
-      s.add("high" + at, "must be finite and > low" + at + " = " + IssueSink::num(p.low[i]) + ", got " +
-                             IssueSink::num(p.high[i]));
+      s.add("high" + at, "must be finite and > low" + at + " = " + IssueSink::num(p.low[i]) +
+                             ", got " + IssueSink::num(p.high[i]));
   }
   // A cell is keyed by its mixed-radix index in 63 bits.
-  if (cells > 9.2e18) s.add("bins", "the grid has " + IssueSink::num(cells) + " cells, more than 2^63; use fewer bins");
+  if (cells > 9.2e18)
+    s.add("bins",
+          "the grid has " + IssueSink::num(cells) + " cells, more than 2^63; use fewer bins");
   append(issues, validate(p.epsilon, prefix + ".epsilon"));
   return issues;
 }
 
-Issues validate_for_actions(const std::vector<int>& levels, int action_size, const std::string& prefix) {
+Issues validate_for_actions(const std::vector<int>& levels, int action_size,
+                            const std::string& prefix) {
   Issues issues;
   if (static_cast<int>(levels.size()) != action_size)
-    issues.push_back({prefix + ".action_levels", "has " + std::to_string(levels.size()) + " entries, the action has " +
-                                                     std::to_string(action_size) + "; give one per action dimension"});
+    issues.push_back({prefix + ".action_levels",
+                      "has " + std::to_string(levels.size()) + " entries, the action has " +
+                          std::to_string(action_size) + "; give one per action dimension"});
   return issues;
 }
 
-Issues validate_for_observation(const QLearningParams& p, int observation_size, const std::string& prefix) {
+Issues validate_for_observation(const QLearningParams& p, int observation_size,
+                                const std::string& prefix) {
   Issues issues;
   if (static_cast<int>(p.bins.size()) != observation_size)
-    issues.push_back({prefix + ".bins", "has " + std::to_string(p.bins.size()) + " entries, the observation has " +
-                                            std::to_string(observation_size) +
-                                            "; give bins, low and high one entry per observation entry"});
+    issues.push_back(
+        {prefix + ".bins", "has " + std::to_string(p.bins.size()) +
+                               " entries, the observation has " + std::to_string(observation_size) +
+                               "; give bins, low and high one entry per observation entry"});
   return issues;
 }
 

@@ -39,8 +39,8 @@ void write_grid(ByteWriter& out, const StateGrid& g) {
 StateGrid read_grid(ByteReader& in, int obs_size) {
   const auto n = in.pod<std::uint32_t>("grid size");
   if (static_cast<int>(n) != obs_size)
-    in.fail("the grid has " + std::to_string(n) + " entries, the observation " + std::to_string(obs_size) +
-            "; corrupt file");
+    in.fail("the grid has " + std::to_string(n) + " entries, the observation " +
+            std::to_string(obs_size) + "; corrupt file");
   std::vector<int> bins(n);
   std::vector<double> low(n), high(n);
   for (int& b : bins) b = in.pod<std::int32_t>("grid bins");
@@ -56,7 +56,8 @@ StateGrid read_grid(ByteReader& in, int obs_size) {
 
 DqnPolicy::DqnPolicy(nn::Mlp q, DiscreteActions actions)
     : q_(std::move(q)), actions_(std::move(actions)), values_(actions_.size()) {
-  AUVPLAN_CHECK(q_.output_size() == actions_.size(), "DqnPolicy: the network's outputs are not the action count");
+  AUVPLAN_CHECK(q_.output_size() == actions_.size(),
+                "DqnPolicy: the network's outputs are not the action count");
 }
 
 int DqnPolicy::choose(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcept {
@@ -64,13 +65,15 @@ int DqnPolicy::choose(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcept {
   return argmax(values_);
 }
 
-void DqnPolicy::act(const Eigen::Ref<const Eigen::VectorXf>& obs, Eigen::Ref<Eigen::VectorXf> action) noexcept {
+void DqnPolicy::act(const Eigen::Ref<const Eigen::VectorXf>& obs,
+                    Eigen::Ref<Eigen::VectorXf> action) noexcept {
   actions_.to_env(choose(obs), action);
 }
 
 QTablePolicy::QTablePolicy(StateGrid grid, QTable table, DiscreteActions actions)
     : grid_(std::move(grid)), table_(std::move(table)), actions_(std::move(actions)) {
-  AUVPLAN_CHECK(table_.actions() == actions_.size(), "QTablePolicy: the table's actions are not the action count");
+  AUVPLAN_CHECK(table_.actions() == actions_.size(),
+                "QTablePolicy: the table's actions are not the action count");
 }
 
 int QTablePolicy::choose(const Eigen::Ref<const Eigen::VectorXf>& obs) const noexcept {
@@ -78,7 +81,8 @@ int QTablePolicy::choose(const Eigen::Ref<const Eigen::VectorXf>& obs) const noe
   return r < 0 ? actions_.zero_index() : argmax(table_.row(r));
 }
 
-void QTablePolicy::act(const Eigen::Ref<const Eigen::VectorXf>& obs, Eigen::Ref<Eigen::VectorXf> action) noexcept {
+void QTablePolicy::act(const Eigen::Ref<const Eigen::VectorXf>& obs,
+                       Eigen::Ref<Eigen::VectorXf> action) noexcept {
   actions_.to_env(choose(obs), action);
 }
 
@@ -91,7 +95,8 @@ void DqnPolicy::save_payload(ByteWriter& out) const {
   q_.save(out);
 }
 
-std::unique_ptr<Policy> DqnPolicy::load_payload(const PolicyContract& contract, ByteReader& payload) {
+std::unique_ptr<Policy> DqnPolicy::load_payload(const PolicyContract& contract,
+                                                ByteReader& payload) {
   DiscreteActions actions = read_actions(payload, contract);
   nn::Mlp q = nn::Mlp::load(payload);
   payload.expect_end();
@@ -110,7 +115,8 @@ void QTablePolicy::save_payload(ByteWriter& out) const {
   table_.save(out);
 }
 
-std::unique_ptr<Policy> QTablePolicy::load_payload(const PolicyContract& contract, ByteReader& payload) {
+std::unique_ptr<Policy> QTablePolicy::load_payload(const PolicyContract& contract,
+                                                   ByteReader& payload) {
   DiscreteActions actions = read_actions(payload, contract);
   StateGrid grid = read_grid(payload, contract.observation_size);
   QTable table(actions.size(), 0.0f, 1);

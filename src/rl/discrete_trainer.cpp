@@ -14,7 +14,8 @@ const EpsilonParams& checked(const EpsilonParams& eps, const TrainerParams* trai
   Issues issues = train != nullptr ? validate(*train) : Issues{};
   const Issues e = validate(eps, "epsilon");
   issues.insert(issues.end(), e.begin(), e.end());
-  if (!issues.empty()) throw ConfigError("invalid training configuration:\n" + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("invalid training configuration:\n" + format_issues(issues));
   return eps;
 }
 
@@ -34,11 +35,13 @@ DiscreteLearner::DiscreteLearner(std::unique_ptr<DiscreteAgent> agent, const Eps
   AUVPLAN_CHECK(agent_ != nullptr, "DiscreteLearner: no agent");
 }
 
-void DiscreteLearner::explore(const Eigen::VectorXf& obs, const TrainClock& clock, Eigen::VectorXf& action) {
+void DiscreteLearner::explore(const Eigen::VectorXf& obs, const TrainClock& clock,
+                              Eigen::VectorXf& action) {
   // Both draws happen every step, so the exploration stream's position depends only
   // on the step count (and resume stays exact whatever the agent answers).
   const double u = explore_rng_.uniform();
-  const auto random = static_cast<int>(explore_rng_.below(static_cast<std::uint64_t>(agent_->actions().size())));
+  const auto random =
+      static_cast<int>(explore_rng_.below(static_cast<std::uint64_t>(agent_->actions().size())));
   const bool uniform = agent_->warming_up(clock.env_steps) || u < exploration(clock.env_steps);
   chosen_ = uniform ? random : agent_->greedy(obs);
   agent_->actions().to_env(chosen_, action);
@@ -47,10 +50,11 @@ void DiscreteLearner::explore(const Eigen::VectorXf& obs, const TrainClock& cloc
 bool DiscreteLearner::learn(const Transition& step, const TrainClock& clock, LearnStats& stats,
                             std::string& message) {
   if (step.non_finite) return true;
-  if (agent_->learn(step.obs, chosen_, step.reward, step.next_obs, step.terminated, clock.env_steps, stats))
+  if (agent_->learn(step.obs, chosen_, step.reward, step.next_obs, step.terminated, clock.env_steps,
+                    stats))
     return true;
-  message = to_string(agent_->method()) + ": non-finite value at env step " + std::to_string(clock.env_steps) +
-            " (episode " + std::to_string(clock.episode) +
+  message = to_string(agent_->method()) + ": non-finite value at env step " +
+            std::to_string(clock.env_steps) + " (episode " + std::to_string(clock.episode) +
             "); training stopped, the last checkpoint written is the last good one; try a smaller "
             "learning rate or reward_scale";
   return false;
@@ -78,7 +82,8 @@ LearnStats DiscreteLearner::load_episode_stats(ByteReader& in) const {
 
 DiscreteTrainer::DiscreteTrainer(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
                                  std::uint64_t seed, const TrainerParams& train, Env& env)
-    : Trainer(std::make_unique<DiscreteLearner>(fitted(std::move(agent), env), checked(epsilon, &train), seed), seed,
-              train, env) {}
+    : Trainer(std::make_unique<DiscreteLearner>(fitted(std::move(agent), env),
+                                                checked(epsilon, &train), seed),
+              seed, train, env) {}
 
 }  // namespace auvplan::rl

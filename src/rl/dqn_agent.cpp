@@ -5,8 +5,8 @@
 #include <istream>
 #include <ostream>
 
-#include "auvplan/rl/discrete_policy.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/rl/discrete_policy.hpp"
 
 namespace auvplan::rl {
 
@@ -47,7 +47,8 @@ nn::AdamParams adam_params(const DqnParams& p) {
 DqnAgent::DqnAgent(const DqnParams& params, int observation_size, const ActionMap& map)
     : params_(checked(params, map.size())),
       actions_(map, params.action_levels),
-      q_(q_spec(params, observation_size, actions_.size()), Rng::derived(params.seed, kInitStream).next_u64()),
+      q_(q_spec(params, observation_size, actions_.size()),
+         Rng::derived(params.seed, kInitStream).next_u64()),
       target_(q_),
       adam_(adam_params(params), q_.num_parameters()),
       replay_(observation_size, 1, params.replay_capacity),
@@ -64,11 +65,12 @@ int DqnAgent::greedy(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcept {
 }
 
 bool DqnAgent::learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
-                     const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
-                     LearnStats& stats) {
+                     const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated,
+                     std::int64_t env_steps, LearnStats& stats) {
   stored_action_(0) = static_cast<float>(action);  // exact: M < 2^24
   replay_.add(obs, stored_action_, params_.reward_scale * reward, next_obs, terminated);
-  if (warming_up(env_steps) || replay_.size() < params_.batch_size || env_steps % params_.update_every != 0)
+  if (warming_up(env_steps) || replay_.size() < params_.batch_size ||
+      env_steps % params_.update_every != 0)
     return true;
   for (int g = 0; g < params_.gradient_steps; ++g) {
     replay_.sample(params_.batch_size, sample_rng_, batch_);
@@ -124,7 +126,8 @@ DqnUpdate DqnAgent::update(const Batch& b) {
   DqnUpdate u;
   u.loss = td_loss(b, q_, &grad_);
   u.mean_q = last_mean_q_;
-  adam_.step_and_soft_update(q_.mutable_parameters(), grad_, target_.mutable_parameters(), params_.tau);
+  adam_.step_and_soft_update(q_.mutable_parameters(), grad_, target_.mutable_parameters(),
+                             params_.tau);
   u.finite = std::isfinite(u.loss) && q_.parameters().allFinite();
   return u;
 }
@@ -146,7 +149,8 @@ void DqnAgent::load(ByteReader& in) {
   in.expect_tag("DQNAGENT");
   nn::Mlp q = nn::Mlp::load(in), target = nn::Mlp::load(in);
   if (!(q.spec() == q_.spec()) || !(target.spec() == q_.spec()))
-    throw IoError(std::string(kOwner) + ": the checkpoint's Q-network has another shape than the config's");
+    throw IoError(std::string(kOwner) +
+                  ": the checkpoint's Q-network has another shape than the config's");
   const auto t = in.pod<std::int64_t>("Adam step count");
   if (t < 0) throw IoError(std::string(kOwner) + ": negative Adam step count; corrupt checkpoint");
   nn::Mlp::Grad m(q_.num_parameters()), v(q_.num_parameters());
@@ -159,9 +163,12 @@ void DqnAgent::load(ByteReader& in) {
   adam_.set_state(m, v, t);
 }
 
-std::unique_ptr<Policy> DqnAgent::make_policy() const { return std::make_unique<DqnPolicy>(q_, actions_); }
+std::unique_ptr<Policy> DqnAgent::make_policy() const {
+  return std::make_unique<DqnPolicy>(q_, actions_);
+}
 
-std::unique_ptr<DiscreteAgent> make_dqn_agent(const DqnParams& params, int observation_size, const ActionMap& map) {
+std::unique_ptr<DiscreteAgent> make_dqn_agent(const DqnParams& params, int observation_size,
+                                              const ActionMap& map) {
   return std::make_unique<DqnAgent>(params, observation_size, map);
 }
 

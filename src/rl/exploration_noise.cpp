@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/validate.hpp"
 #include "auvplan/rl/gaussian_noise.hpp"
 #include "auvplan/rl/ornstein_uhlenbeck_noise.hpp"
-#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 

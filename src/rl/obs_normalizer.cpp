@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "auvplan/core/error.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/core/error.hpp"
 
 namespace auvplan::rl {
 
@@ -25,11 +25,12 @@ void apply_map(const In& in, Out& out, const V& shift, const V& scale, T clip) n
 
 // The float and double normalize() share this body: identity when disabled, else the map.
 template <class Mat, class Vec>
-void normalize_matrix(const Eigen::Ref<const Mat>& in, Eigen::Ref<Mat> out, bool enabled, Eigen::Index size,
-                      const Vec& shift, const Vec& scale, double clip) noexcept {
+void normalize_matrix(const Eigen::Ref<const Mat>& in, Eigen::Ref<Mat> out, bool enabled,
+                      Eigen::Index size, const Vec& shift, const Vec& scale, double clip) noexcept {
   AUVPLAN_CHECK(in.rows() == size && out.rows() == in.rows() && out.cols() == in.cols(),
                 "ObsNormalizer::normalize: shapes " << in.rows() << "x" << in.cols() << " -> "
-                                                    << out.rows() << "x" << out.cols() << " for size " << size);
+                                                    << out.rows() << "x" << out.cols()
+                                                    << " for size " << size);
   if (!enabled) {
     if (out.data() != in.data()) out = in;
     return;

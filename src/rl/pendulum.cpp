@@ -4,9 +4,9 @@
 #include <cmath>
 
 #include "auvplan/core/angles.hpp"
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/core/validate.hpp"
-#include "auvplan/core/byte_codec.hpp"
 
 namespace auvplan::rl {
 

@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "auvplan/core/error.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/core/error.hpp"
 
 namespace auvplan::rl {
 
 StateGrid::StateGrid(std::vector<int> bins, std::vector<double> low, std::vector<double> high)
     : bins_(std::move(bins)), low_(std::move(low)), high_(std::move(high)) {
-  AUVPLAN_CHECK(bins_.size() == low_.size() && bins_.size() == high_.size(), "StateGrid: list sizes differ");
+  AUVPLAN_CHECK(bins_.size() == low_.size() && bins_.size() == high_.size(),
+                "StateGrid: list sizes differ");
   for (std::size_t i = 0; i < bins_.size(); ++i)
     AUVPLAN_CHECK(bins_[i] >= 1 && low_[i] < high_[i], "StateGrid: need bins >= 1 and low < high");
 }
@@ -20,9 +21,11 @@ std::uint64_t StateGrid::cell(const Eigen::Ref<const Eigen::VectorXf>& obs) cons
   for (std::size_t i = 0; i < bins_.size(); ++i) {
     const int n = bins_[i];
     if (n > 1) {
-      const double t = (static_cast<double>(obs(static_cast<Eigen::Index>(i))) - low_[i]) / (high_[i] - low_[i]);
+      const double t =
+          (static_cast<double>(obs(static_cast<Eigen::Index>(i))) - low_[i]) / (high_[i] - low_[i]);
       const double scaled = std::isnan(t) ? 0.0 : std::clamp(t, 0.0, 1.0) * n;
-      const auto c = static_cast<std::uint64_t>(std::min(static_cast<double>(n - 1), std::floor(scaled)));
+      const auto c =
+          static_cast<std::uint64_t>(std::min(static_cast<double>(n - 1), std::floor(scaled)));
       key += c * place;
       place *= static_cast<std::uint64_t>(n);
     }
@@ -69,7 +72,8 @@ void QTable::load(ByteReader& in) {
   in.expect_tag("QTABLE");
   const auto actions = in.pod<std::int32_t>("table action count");
   if (actions != actions_)
-    in.fail("the table has " + std::to_string(actions) + " actions, expected " + std::to_string(actions_));
+    in.fail("the table has " + std::to_string(actions) + " actions, expected " +
+            std::to_string(actions_));
   initial_q_ = in.pod<float>("initial value");
   max_states_ = in.pod<std::int64_t>("table capacity");
   const auto n = in.pod<std::int64_t>("table size");
@@ -77,7 +81,8 @@ void QTable::load(ByteReader& in) {
     in.fail("table size " + std::to_string(n) + " is not in [0, " + std::to_string(max_states_) +
             "]; corrupt file");
   // Each cell is its key and one value per action: the bytes left bound the size.
-  in.checked_count(static_cast<std::uint64_t>(n), "table size", static_cast<std::size_t>(max_states_),
+  in.checked_count(static_cast<std::uint64_t>(n), "table size",
+                   static_cast<std::size_t>(max_states_),
                    sizeof(std::uint64_t) + sizeof(float) * static_cast<std::size_t>(actions_));
   keys_.resize(static_cast<std::size_t>(n));
   values_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(actions_));

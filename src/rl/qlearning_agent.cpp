@@ -2,26 +2,27 @@
 
 #include <cmath>
 
-#include "auvplan/rl/discrete_policy.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/rl/discrete_policy.hpp"
 
 namespace auvplan::rl {
 
 namespace {
-
 
 const QLearningParams& checked(const QLearningParams& p, int observation_size, int action_size) {
   Issues issues = validate(p);
   for (const Issues& fit : {validate_for_observation(p, observation_size),
                             validate_for_actions(p.action_levels, action_size, "qlearning")})
     issues.insert(issues.end(), fit.begin(), fit.end());
-  if (!issues.empty()) throw ConfigError("invalid Q-learning configuration:\n" + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("invalid Q-learning configuration:\n" + format_issues(issues));
   return p;
 }
 
 }  // namespace
 
-QLearningAgent::QLearningAgent(const QLearningParams& params, int observation_size, const ActionMap& map)
+QLearningAgent::QLearningAgent(const QLearningParams& params, int observation_size,
+                               const ActionMap& map)
     : params_(checked(params, observation_size, map.size())),
       actions_(map, params.action_levels),
       grid_(params.bins, params.low, params.high),
@@ -33,11 +34,12 @@ int QLearningAgent::greedy(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcep
 }
 
 bool QLearningAgent::learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
-                           const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t,
-                           LearnStats& stats) {
+                           const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated,
+                           std::int64_t, LearnStats& stats) {
   const std::int64_t r = table_.find_or_add(grid_.cell(obs));
   if (r < 0) return true;  // the table is full: this cell stays at initial_q
-  const double next = terminated ? 0.0 : static_cast<double>(table_.max_value(grid_.cell(next_obs)));
+  const double next =
+      terminated ? 0.0 : static_cast<double>(table_.max_value(grid_.cell(next_obs)));
   const double target = params_.reward_scale * reward + params_.gamma * next;
   float& q = table_.row(r)(action);
   const double delta = target - static_cast<double>(q);
@@ -62,8 +64,8 @@ std::unique_ptr<Policy> QLearningAgent::make_policy() const {
   return std::make_unique<QTablePolicy>(grid_, table_, actions_);
 }
 
-std::unique_ptr<DiscreteAgent> make_qlearning_agent(const QLearningParams& params, int observation_size,
-                                                    const ActionMap& map) {
+std::unique_ptr<DiscreteAgent> make_qlearning_agent(const QLearningParams& params,
+                                                    int observation_size, const ActionMap& map) {
   return std::make_unique<QLearningAgent>(params, observation_size, map);
 }
 

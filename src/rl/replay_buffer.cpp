@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "auvplan/core/error.hpp"
 #include "auvplan/core/byte_codec.hpp"
+#include "auvplan/core/error.hpp"
 
 namespace auvplan::rl {
 
@@ -142,7 +142,8 @@ void ReplayBuffer::load(ByteReader& in) {
                   std::to_string(size) + ", cursor " + std::to_string(cursor) + ", total_added " +
                   std::to_string(total) + ", capacity " + std::to_string(capacity) + ")");
   // Payload, then the closing tag; only then does the buffer claim the data.
-  in.raw(data_.data(), static_cast<std::size_t>(data_.rows() * size) * sizeof(float), "transitions");
+  in.raw(data_.data(), static_cast<std::size_t>(data_.rows() * size) * sizeof(float),
+         "transitions");
   in.expect_tag(kEndTag);
   size_ = size;
   cursor_ = cursor;

@@ -23,12 +23,14 @@ void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::i
 
 const TrainerParams& checked(const TrainerParams& train) {
   const Issues issues = validate(train);
-  if (!issues.empty()) throw ConfigError("invalid training configuration:\n" + format_issues(issues));
+  if (!issues.empty())
+    throw ConfigError("invalid training configuration:\n" + format_issues(issues));
   return train;
 }
 
 std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
       .count();
 }
 
@@ -47,7 +49,9 @@ void read_env_state(ByteReader& in, Env& env, bool in_episode) {
   if (!in_episode) return;
   ByteReader state(in.blob("env state"), in.owner() + ": env state");
   if (!env.supports_state_io())
-    in.fail("the checkpoint was taken mid-episode but this environment cannot restore a state snapshot");
+    in.fail(
+        "the checkpoint was taken mid-episode but this environment cannot restore a state "
+        "snapshot");
   env.load_state(state);
 }
 
@@ -78,7 +82,8 @@ std::string to_string(TrainStatus status) {
 
 // ---- construction --------------------------------------------------------------------
 
-Trainer::Trainer(std::unique_ptr<Learner> learner, std::uint64_t seed, const TrainerParams& train, Env& env)
+Trainer::Trainer(std::unique_ptr<Learner> learner, std::uint64_t seed, const TrainerParams& train,
+                 Env& env)
     : learner_(std::move(learner)),
       seed_(seed),
       train_(checked(train)),
@@ -119,20 +124,23 @@ TrainResult Trainer::advance(std::int64_t env_steps, const std::atomic<bool>* st
     // A run that ends normally still must not hand back a poisoned learner.
     if (status != TrainStatus::non_finite && !learner_->parameters_finite()) {
       status = TrainStatus::non_finite;
-      message = to_string(learner_->method()) + ": non-finite network parameters at env step " +
-                std::to_string(clock_.env_steps) +
-                "; do not use this agent, resume from the last checkpoint with a smaller learning rate";
+      message =
+          to_string(learner_->method()) + ": non-finite network parameters at env step " +
+          std::to_string(clock_.env_steps) +
+          "; do not use this agent, resume from the last checkpoint with a smaller learning rate";
     }
-    return TrainResult{status, std::move(message), clock_.episode, clock_.env_steps, clock_.updates};
+    return TrainResult{status, std::move(message), clock_.episode, clock_.env_steps,
+                       clock_.updates};
   };
   std::string message;
   for (;;) {
     if (budget_reached())
-      return finish(TrainStatus::budget_reached, "training budget reached after " +
-                                                     std::to_string(clock_.episode) + " episodes, " +
-                                                     std::to_string(clock_.env_steps) + " env steps");
+      return finish(TrainStatus::budget_reached,
+                    "training budget reached after " + std::to_string(clock_.episode) +
+                        " episodes, " + std::to_string(clock_.env_steps) + " env steps");
     if (clock_.env_steps >= target)
-      return finish(TrainStatus::budget_reached, "advanced to env step " + std::to_string(clock_.env_steps));
+      return finish(TrainStatus::budget_reached,
+                    "advanced to env step " + std::to_string(clock_.env_steps));
     if (stop != nullptr && stop->load(std::memory_order_relaxed))
       return finish(TrainStatus::stopped, "training stopped on request at env step " +
                                               std::to_string(clock_.env_steps) + " (episode " +
@@ -166,8 +174,8 @@ bool Trainer::step_once(std::string& message) {
   const bool truncated =
       o.truncated || (train_.max_episode_steps > 0 && episode_step_ >= train_.max_episode_steps);
   const std::int64_t before = episode_learn_.updates;
-  const bool ok = learner_->learn({obs_, action_, o.reward, next_obs_, o.terminated, o.non_finite}, clock_,
-                                  episode_learn_, message);
+  const bool ok = learner_->learn({obs_, action_, o.reward, next_obs_, o.terminated, o.non_finite},
+                                  clock_, episode_learn_, message);
   clock_.updates += episode_learn_.updates - before;
   if (!ok) return false;
   obs_.swap(next_obs_);
@@ -188,7 +196,8 @@ void Trainer::end_episode(bool terminated, bool truncated, bool non_finite) {
   st.non_finite = non_finite;
   st.updates_in_episode = l.updates;
   st.mean_critic_loss = l.updates > 0 ? l.loss_sum / n : nan;
-  st.mean_actor_loss = l.actor_updates > 0 ? l.actor_loss_sum / static_cast<double>(l.actor_updates) : nan;
+  st.mean_actor_loss =
+      l.actor_updates > 0 ? l.actor_loss_sum / static_cast<double>(l.actor_updates) : nan;
   st.mean_q = l.updates > 0 ? l.q_sum / n : nan;
   st.noise_sigma = learner_->exploration(clock_.env_steps);
   st.env_steps = clock_.env_steps;
@@ -196,7 +205,8 @@ void Trainer::end_episode(bool terminated, bool truncated, bool non_finite) {
   st.wall_seconds = wall_seconds();
   ++clock_.episode;
   in_episode_ = false;
-  if (train_.checkpoint_every_episodes > 0 && clock_.episode % train_.checkpoint_every_episodes == 0)
+  if (train_.checkpoint_every_episodes > 0 &&
+      clock_.episode % train_.checkpoint_every_episodes == 0)
     checkpoint_pending_ = true;
   if (on_episode_) on_episode_(st);
 }
@@ -205,7 +215,8 @@ bool Trainer::checkpoint_now(std::string& message) {
   checkpoint_pending_ = false;
   if (!learner_->parameters_finite()) {
     message = to_string(learner_->method()) + ": non-finite network parameters at env step " +
-              std::to_string(clock_.env_steps) + "; no checkpoint written, the last one is the last good one";
+              std::to_string(clock_.env_steps) +
+              "; no checkpoint written, the last one is the last good one";
     return false;
   }
   if (on_checkpoint_) on_checkpoint_(*this);
@@ -216,9 +227,10 @@ bool Trainer::checkpoint_now(std::string& message) {
 
 void Trainer::save_checkpoint(ByteWriter& out) const {
   if (!checkpoint_safe())
-    throw IoError("trainer: cannot checkpoint in the middle of episode " + std::to_string(clock_.episode) +
-                  " (step " + std::to_string(episode_step_) +
-                  "): the environment does not support state snapshots; checkpoint at an episode end");
+    throw IoError(
+        "trainer: cannot checkpoint in the middle of episode " + std::to_string(clock_.episode) +
+        " (step " + std::to_string(episode_step_) +
+        "): the environment does not support state snapshots; checkpoint at an episode end");
   const Learner::CheckpointLayout layout = learner_->checkpoint_layout();
   // Header, counters and the episode in progress.
   out.tag(layout.open_tag);
@@ -247,8 +259,9 @@ void Trainer::load_checkpoint(ByteReader& in) {
   const auto obs_dim = in.pod<std::int32_t>("observation size");
   const auto act_dim = in.pod<std::int32_t>("action count");
   if (obs_dim != env_.observation_size() || act_dim != layout.action_count)
-    in.fail("the checkpoint is for " + std::to_string(obs_dim) + " observations and " + std::to_string(act_dim) +
-            " actions; this run has " + std::to_string(env_.observation_size()) + " and " +
+    in.fail("the checkpoint is for " + std::to_string(obs_dim) + " observations and " +
+            std::to_string(act_dim) + " actions; this run has " +
+            std::to_string(env_.observation_size()) + " and " +
             std::to_string(layout.action_count));
   clock_.episode = in.pod<std::int64_t>("episode counter");
   clock_.env_steps = in.pod<std::int64_t>("env step counter");

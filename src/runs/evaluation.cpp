@@ -15,8 +15,11 @@ LoadedPolicy load_policy(const std::string& path) {
   // One read and one decode: the config inside decides the environment the policy must fit.
   const io::RlFile file = io::read_rl_file(path, io::RlFileKind::policy);
   if (file.header.config_text.empty())
-    throw IoError(path + ": holds no config text, so its environment is unknown; retrain with this version");
-  LoadedPolicy p{path, {}, io::parse_config(file.header.config_text, path + " (embedded config)"),
+    throw IoError(
+        path + ": holds no config text, so its environment is unknown; retrain with this version");
+  LoadedPolicy p{path,
+                 {},
+                 io::parse_config(file.header.config_text, path + " (embedded config)"),
                  file.header.config_text};
   io::check_compatible(file.header, path, policy_preset_name(p.config.env.observation),
                        env::observation_size(p.config.env), 4);
@@ -34,17 +37,20 @@ namespace {
 EvaluatedEpisode run_one(rl::Policy& policy, env::TrainingEnv& env, std::uint64_t seed) {
   EvaluatedEpisode ep;
   ep.seed = seed;
-  Eigen::VectorXf obs(env.observation_size()), next(env.observation_size()), action(env.action_size());
+  Eigen::VectorXf obs(env.observation_size()), next(env.observation_size()),
+      action(env.action_size());
   env.reset(seed, obs);
   ep.scenario = env.scenario();
   ep.buoy_names = env.buoy_names();
-  env::EpisodeLog log(env.current(), ep.buoy_names, {env::kActorColumns.begin(), env::kActorColumns.end()});
+  env::EpisodeLog log(env.current(), ep.buoy_names,
+                      {env::kActorColumns.begin(), env::kActorColumns.end()});
   std::vector<double> actor(4, 0.0);
   log.record(env.current(), actor);
   const rl::ActionMap& map = policy.actions();
   for (;;) {
     policy.act(obs, action);
-    for (int i = 0; i < 4; ++i) actor[static_cast<std::size_t>(i)] = (action[i] - map.center[i]) * map.inv_half_range[i];
+    for (int i = 0; i < 4; ++i)
+      actor[static_cast<std::size_t>(i)] = (action[i] - map.center[i]) * map.inv_half_range[i];
     const rl::StepOutcome out = env.step(action, next);
     log.record(env.current(), actor);
     if (out.done()) break;

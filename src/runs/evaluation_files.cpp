@@ -24,7 +24,8 @@ std::vector<std::string> write_evaluation_episodes(const std::string& dir, const
     const EvaluatedEpisode& ep = ev.episodes[i];
     if (ep.log.rows.empty()) continue;
     const std::string csv =
-        (std::filesystem::path(dir) / (evaluation_episode_stem(static_cast<int>(i)) + ".csv")).string();
+        (std::filesystem::path(dir) / (evaluation_episode_stem(static_cast<int>(i)) + ".csv"))
+            .string();
     io::write_csv(csv, ep.log);
     // What replay needs to re-run the episode from the CSV alone.
     io::EpisodeMeta meta;

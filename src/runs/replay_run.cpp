@@ -20,7 +20,8 @@ std::string num(double v) {
 }
 }  // namespace
 
-ReplayRun replay_recording(const std::string& episode_csv, const std::string& meta_path, double tolerance) {
+ReplayRun replay_recording(const std::string& episode_csv, const std::string& meta_path,
+                           double tolerance) {
   // Load everything before running anything.
   const std::string meta_file = meta_path.empty() ? io::episode_meta_path(episode_csv) : meta_path;
   if (!std::filesystem::exists(meta_file))
@@ -37,7 +38,8 @@ ReplayRun replay_recording(const std::string& episode_csv, const std::string& me
   // The environment as it was: the step limit in force is the recorded one.
   env::EnvParams params = run.config.env;
   params.max_steps = run.meta.max_steps;
-  run.env = std::make_unique<env::AuvEnv>(run.config.vehicle, run.scenario.scenario, run.scenario.channel, params);
+  run.env = std::make_unique<env::AuvEnv>(run.config.vehicle, run.scenario.scenario,
+                                          run.scenario.channel, params);
   try {
     run.result = env::replay_episode(*run.env, recorded, run.meta.seed, run.scenario.buoy_names,
                                      run.meta.through_contact, tolerance);

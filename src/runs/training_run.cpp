@@ -1,8 +1,8 @@
 #include "auvplan/runs/training_run.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -19,7 +19,9 @@ namespace {
 
 constexpr int kSuccessWindow = 50;
 
-rl::ActionMap action_box(const rl::Env& env) { return rl::ActionMap(env.action_low(), env.action_high()); }
+rl::ActionMap action_box(const rl::Env& env) {
+  return rl::ActionMap(env.action_low(), env.action_high());
+}
 
 // The training loop around the learner config.method names, seeded by config.seed.
 std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) {
@@ -27,14 +29,16 @@ std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) 
     case rl::Method::dqn: {
       rl::DqnParams p = c.dqn;
       p.seed = c.seed;
-      return std::make_unique<rl::DiscreteTrainer>(rl::make_dqn_agent(p, env.observation_size(), action_box(env)),
-                                                   p.epsilon, c.seed, c.train, env);
+      return std::make_unique<rl::DiscreteTrainer>(
+          rl::make_dqn_agent(p, env.observation_size(), action_box(env)), p.epsilon, c.seed,
+          c.train, env);
     }
     case rl::Method::qlearning: {
       rl::QLearningParams p = c.qlearning;
       p.seed = c.seed;
       return std::make_unique<rl::DiscreteTrainer>(
-          rl::make_qlearning_agent(p, env.observation_size(), action_box(env)), p.epsilon, c.seed, c.train, env);
+          rl::make_qlearning_agent(p, env.observation_size(), action_box(env)), p.epsilon, c.seed,
+          c.train, env);
     }
     case rl::Method::ddpg:
       break;
@@ -48,7 +52,9 @@ double nan_to(double v, double fallback) { return std::isnan(v) ? fallback : v; 
 
 }  // namespace
 
-std::string policy_preset_name(env::ObservationPreset preset) { return "auv_" + env::to_string(preset); }
+std::string policy_preset_name(env::ObservationPreset preset) {
+  return "auv_" + env::to_string(preset);
+}
 
 env::ScenarioSource fixed_source(const io::ScenarioFile& scenario) {
   env::ScenarioSource src;
@@ -65,10 +71,13 @@ env::ScenarioSource generated_source(const io::GeneratedScenarios& generator) {
   return src;
 }
 
-env::ScenarioSource scenario_source(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario) {
+env::ScenarioSource scenario_source(const io::RunConfig& config,
+                                    const std::optional<io::ScenarioFile>& scenario) {
   if (config.generator) return generated_source(*config.generator);
   if (!scenario)
-    throw ConfigError(config.path + ": scenario: no scenario file and no generator section; expected one of them");
+    throw ConfigError(
+        config.path +
+        ": scenario: no scenario file and no generator section; expected one of them");
   return fixed_source(*scenario);
 }
 
@@ -79,18 +88,21 @@ std::string resolved_config_text(const io::RunConfig& config, bool has_scenario)
 }
 
 std::vector<std::string> train_log_header() {
-  return {"episode",        "return",     "reward_track", "reward_avoid", "reward_comm",
-          "reward_terminal", "steps",     "end",          "success",      "min_clearance",
-          "snr_mean",       "snr_final",  "final_distance", "critic_loss", "actor_loss",
-          "mean_q",         "noise_sigma", "env_steps",   "updates",      "wall_s"};
+  return {"episode",        "return",          "reward_track", "reward_avoid",
+          "reward_comm",    "reward_terminal", "steps",        "end",
+          "success",        "min_clearance",   "snr_mean",     "snr_final",
+          "final_distance", "critic_loss",     "actor_loss",   "mean_q",
+          "noise_sigma",    "env_steps",       "updates",      "wall_s"};
 }
 
-std::uint64_t run_config_hash(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario) {
+std::uint64_t run_config_hash(const io::RunConfig& config,
+                              const std::optional<io::ScenarioFile>& scenario) {
   const bool has_scenario = !config.generator.has_value();
   io::RunConfig unbudgeted = config;
   unbudgeted.train.max_episodes = 1;
   unbudgeted.train.max_env_steps = 0;
-  const std::string scenario_text = has_scenario && scenario ? io::to_yaml(*scenario) : std::string();
+  const std::string scenario_text =
+      has_scenario && scenario ? io::to_yaml(*scenario) : std::string();
   return fnv1a64(resolved_config_text(unbudgeted, has_scenario) + "\n---\n" + scenario_text);
 }
 
@@ -114,7 +126,8 @@ TrainPaths train_paths(const std::string& out_dir) {
           (d / "learning_curve.png").string()};
 }
 
-TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> scenario, std::string out_dir)
+TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> scenario,
+                         std::string out_dir)
     : config_(std::move(config)), scenario_(std::move(scenario)), paths_(train_paths(out_dir)) {
   config_.ddpg.seed = config_.dqn.seed = config_.qlearning.seed = config_.seed;
   const bool has_scenario = !config_.generator.has_value();
@@ -123,7 +136,8 @@ TrainingRun::TrainingRun(io::RunConfig config, std::optional<io::ScenarioFile> s
   // The budget is left out of the hash: a run continues exactly under a larger
   // budget (nothing before the last episode depends on it), so --resume may extend it.
   config_hash_ = run_config_hash(config_, scenario_);
-  env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env, scenario_source(config_, scenario_));
+  env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env,
+                                            scenario_source(config_, scenario_));
   trainer_ = make_trainer(config_, *env_);
   trainer_->set_episode_callback([this](const rl::EpisodeStats& s) { on_episode(s); });
   trainer_->set_checkpoint_callback([this](const rl::Trainer&) {
@@ -138,11 +152,25 @@ TrainingRun::~TrainingRun() = default;
 void TrainingRun::on_episode(const rl::EpisodeStats& s) {
   const env::EpisodeSummary& e = env_->summary();
   const bool success = e.end == env::EpisodeEnd::reached_target;
-  log_.rows.push_back({static_cast<double>(s.episode), s.episode_return, e.reward_sum.track, e.reward_sum.avoid,
-                       e.reward_sum.comm, e.reward_sum.terminal, static_cast<double>(s.length),
-                       static_cast<double>(static_cast<int>(e.end)), success ? 1.0 : 0.0, e.min_clearance,
-                       e.snr_mean_db(), e.snr_final_db, e.final_distance, s.mean_critic_loss, s.mean_actor_loss,
-                       s.mean_q, s.noise_sigma, static_cast<double>(s.env_steps), static_cast<double>(s.updates),
+  log_.rows.push_back({static_cast<double>(s.episode),
+                       s.episode_return,
+                       e.reward_sum.track,
+                       e.reward_sum.avoid,
+                       e.reward_sum.comm,
+                       e.reward_sum.terminal,
+                       static_cast<double>(s.length),
+                       static_cast<double>(static_cast<int>(e.end)),
+                       success ? 1.0 : 0.0,
+                       e.min_clearance,
+                       e.snr_mean_db(),
+                       e.snr_final_db,
+                       e.final_distance,
+                       s.mean_critic_loss,
+                       s.mean_actor_loss,
+                       s.mean_q,
+                       s.noise_sigma,
+                       static_cast<double>(s.env_steps),
+                       static_cast<double>(s.updates),
                        s.wall_seconds});
   if (log_every_ > 0 && (s.episode + 1) % log_every_ == 0) write_log();
   if (!on_progress_) return;
@@ -170,20 +198,21 @@ void TrainingRun::write_log() const { io::write_csv(paths_.log, log_); }
 void TrainingRun::write_checkpoint() {
   // The log first: a checkpoint never refers to episodes its log lacks.
   write_log();
-  io::save_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation), config_hash_,
-                           config_text_);
+  io::save_checkpoint_file(paths_.checkpoint, *trainer_,
+                           policy_preset_name(config_.env.observation), config_hash_, config_text_);
 }
 
 void TrainingRun::write_policy(const std::string& path) const {
-  io::save_policy_file(path, *trainer_->learner().make_policy(), policy_preset_name(config_.env.observation),
-                       config_hash_, config_text_);
+  io::save_policy_file(path, *trainer_->learner().make_policy(),
+                       policy_preset_name(config_.env.observation), config_hash_, config_text_);
 }
 
 void TrainingRun::write_snapshot() const {
   // DDPG's learning curve is not monotone: keep the policy of every checkpoint so the
   // best one can be chosen by evaluating them (scripts/evaluate_snapshots.sh).
   char name[64];
-  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol", static_cast<long long>(trainer_->episodes()));
+  std::snprintf(name, sizeof name, "policy_e%06lld.auvpol",
+                static_cast<long long>(trainer_->episodes()));
   const std::string dir = (std::filesystem::path(paths_.dir) / "policies").string();
   io::make_directories(dir);
   write_policy((std::filesystem::path(dir) / name).string());
@@ -209,8 +238,8 @@ void TrainingRun::restore_log() {
     throw IoError(paths_.log + ": its columns are not those of a train log; cannot resume");
   const auto episodes = static_cast<std::size_t>(trainer_->episodes());
   if (old.rows.size() < episodes)
-    throw IoError(paths_.log + ": has " + std::to_string(old.rows.size()) + " episodes, the checkpoint " +
-                  std::to_string(episodes) + "; cannot resume");
+    throw IoError(paths_.log + ": has " + std::to_string(old.rows.size()) +
+                  " episodes, the checkpoint " + std::to_string(episodes) + "; cannot resume");
   log_.rows.assign(old.rows.begin(), old.rows.begin() + static_cast<std::ptrdiff_t>(episodes));
 }
 
@@ -218,19 +247,23 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
   namespace fs = std::filesystem;
   if (resume) {
     if (!fs::exists(paths_.checkpoint))
-      throw IoError(paths_.checkpoint + ": no checkpoint to resume from; train without --resume first");
+      throw IoError(paths_.checkpoint +
+                    ": no checkpoint to resume from; train without --resume first");
     // The folder's own config, read by this version, decides: a checkpoint written by a
     // version that lacked some keys (their defaults unchanged) still resumes.
     if (folder_config_hash(paths_.dir) != config_hash_)
       throw IoError(paths_.config + ": written with another config (hash " +
                     std::to_string(folder_config_hash(paths_.dir).value_or(0)) + ", this one " +
                     std::to_string(config_hash_) + "); resume with the checkpoint's own config");
-    io::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env.observation));
+    io::load_checkpoint_file(paths_.checkpoint, *trainer_,
+                             policy_preset_name(config_.env.observation));
     restore_log();
     io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {
     if (fs::exists(paths_.checkpoint) || fs::exists(paths_.policy))
-      throw ConfigError(paths_.dir + ": holds a training run already; resume it with --resume or choose another --out");
+      throw ConfigError(
+          paths_.dir +
+          ": holds a training run already; resume it with --resume or choose another --out");
     io::make_directories(paths_.dir);
     io::write_file_atomic(paths_.config, config_text_);
     if (!scenario_text_.empty()) io::write_file_atomic(paths_.scenario, scenario_text_);

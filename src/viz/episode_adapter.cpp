@@ -36,7 +36,8 @@ EpisodeView episode_view(const Table& log, const EpisodeViewOptions& options) {
                                                EpisodeColumn::z, EpisodeColumn::psi};
   if (const auto missing = cols.first_missing(required)) {
     std::string names;
-    for (EpisodeColumn c : required) names += (names.empty() ? "" : ", ") + std::string(env::name(c));
+    for (EpisodeColumn c : required)
+      names += (names.empty() ? "" : ", ") + std::string(env::name(c));
     throw ConfigError("episode log: column '" + std::string(env::name(*missing)) +
                       "' is missing; expected " + names);
   }
@@ -65,7 +66,8 @@ EpisodeView episode_view(const Table& log, const EpisodeViewOptions& options) {
 
   // Achieved wrench, when all four components were logged.
   std::vector<std::size_t> tau;
-  for (EpisodeColumn c : {EpisodeColumn::tau_u, EpisodeColumn::tau_v, EpisodeColumn::tau_w, EpisodeColumn::tau_r})
+  for (EpisodeColumn c :
+       {EpisodeColumn::tau_u, EpisodeColumn::tau_v, EpisodeColumn::tau_w, EpisodeColumn::tau_r})
     if (cols.has(c)) tau.push_back(cols.index(c));
   if (tau.size() == 4) v.tau = matrix(log, tau);
   return v;

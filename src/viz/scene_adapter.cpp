@@ -9,10 +9,13 @@ SceneView scene_view(const world::ScenarioParams& s, const std::vector<std::stri
     if (sh.kind == ShapeKind::sphere)
       v.spheres.push_back({sh.center.x(), sh.center.y(), sh.center.z(), sh.radius, o.name});
     else
-      v.columns.push_back({sh.center.x(), sh.center.y(), sh.center.z(), sh.radius, sh.height, o.name});
+      v.columns.push_back(
+          {sh.center.x(), sh.center.y(), sh.center.z(), sh.radius, sh.height, o.name});
   }
   for (std::size_t j = 0; j < s.buoys.size(); ++j) {
-    const std::string name = j < buoy_names.size() && !buoy_names[j].empty() ? buoy_names[j] : "B" + std::to_string(j + 1);
+    const std::string name = j < buoy_names.size() && !buoy_names[j].empty()
+                                 ? buoy_names[j]
+                                 : "B" + std::to_string(j + 1);
     v.buoys.push_back({s.buoys[j].x(), s.buoys[j].y(), s.buoys[j].z(), name});
   }
   v.start = s.start.eta.head<3>();
@@ -25,7 +28,8 @@ SceneView scene_view(const world::ScenarioParams& s, const std::vector<std::stri
   return v;
 }
 
-HeatMap heat_map(double x0, double y0, double resolution, const Eigen::MatrixXd& values, std::string label) {
+HeatMap heat_map(double x0, double y0, double resolution, const Eigen::MatrixXd& values,
+                 std::string label) {
   HeatMap h;
   h.x0 = x0;
   h.y0 = y0;

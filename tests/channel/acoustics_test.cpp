@@ -12,10 +12,12 @@ namespace {
 
 TEST(Thorp, MatchesHandArithmetic) {
   // f = 1 kHz:  0.11*1/2 + 44*1/4101 + 2.75e-4*1 + 0.003 = 0.055 + 0.0107291 + 0.000275 + 0.003
-  EXPECT_NEAR(thorp_absorption_db_per_km(1.0), 0.055 + 44.0 / 4101.0 + 0.000275 + 0.003, test::tol::kRoundoff);
+  EXPECT_NEAR(thorp_absorption_db_per_km(1.0), 0.055 + 44.0 / 4101.0 + 0.000275 + 0.003,
+              test::tol::kRoundoff);
   EXPECT_NEAR(thorp_absorption_db_per_km(1.0), 0.0690041, test::tol::kQuoted7Decimals);
   // f = 10 kHz: 0.11*100/101 + 44*100/4200 + 0.0275 + 0.003 = 0.1089109 + 1.0476190 + 0.0305
-  EXPECT_NEAR(thorp_absorption_db_per_km(10.0), 0.1089109 + 1.0476190 + 0.0305, test::tol::kQuoted7Decimals);
+  EXPECT_NEAR(thorp_absorption_db_per_km(10.0), 0.1089109 + 1.0476190 + 0.0305,
+              test::tol::kQuoted7Decimals);
   EXPECT_NEAR(thorp_absorption_db_per_km(10.0), 1.1870299, test::tol::kQuoted7Decimals);
   // f = 25 kHz (default carrier): 0.11*625/626 + 44*625/4725 + 0.171875 + 0.003
   //   = 0.1098243 + 5.8201058 + 0.174875 = 6.1048051
@@ -117,7 +119,8 @@ TEST(PathLoss, PaperDefaultsGiveFiftyMinus39point5Log10D) {
   EXPECT_NEAR(path_loss_snr_db(p, 10.0), 10.4389519, test::tol::kQuoted7Decimals);
   // Start (0,0,-3) to buoy 1 (5,2,0): d = sqrt(38) = 6.164414, 50 - 39.5 log10 d = 18.799274,
   // minus absorption 0.0376326.
-  EXPECT_NEAR(path_loss_snr_db(p, std::sqrt(38.0)), 18.799274 - 0.0376326, test::tol::kQuoted6Decimals);
+  EXPECT_NEAR(path_loss_snr_db(p, std::sqrt(38.0)), 18.799274 - 0.0376326,
+              test::tol::kQuoted6Decimals);
   // The default epsilon is -100 dB and within 0.13 dB of N0 + A(d) for d <= 20 m.
   EXPECT_DOUBLE_EQ(nominal_epsilon_db(p, 0.0), -100.0);
   EXPECT_NEAR(nominal_epsilon_db(p, 20.0), -100.0 + 0.1220961, test::tol::kQuoted7Decimals);
@@ -133,7 +136,8 @@ TEST(PathLoss, FallsStrictlyWithRange) {
     double prev = path_loss_snr_db(p, p.min_range);
     for (double d = p.min_range * 1.01; d < 1e4; d *= 1.01) {
       const double s = path_loss_snr_db(p, d);
-      ASSERT_LT(s, prev) << "d = " << d << ", k = " << p.spreading_exponent << ", f = " << p.frequency_khz;
+      ASSERT_LT(s, prev) << "d = " << d << ", k = " << p.spreading_exponent
+                         << ", f = " << p.frequency_khz;
       prev = s;
     }
   }

@@ -29,7 +29,8 @@ TEST(ChannelParams, FrequencyOutOfRangeNamesPathRangeAndValue) {
   p.acoustic.frequency_khz = 5000.0;
   const Issues issues = validate(p);
   ASSERT_EQ(issues.size(), 1u);
-  EXPECT_EQ(format_issues(issues), "channel.acoustic.frequency_khz: must be in [0.1, 1000] kHz, got 5000");
+  EXPECT_EQ(format_issues(issues),
+            "channel.acoustic.frequency_khz: must be in [0.1, 1000] kHz, got 5000");
   p.acoustic.frequency_khz = 0.05;
   EXPECT_TRUE(has_path(validate(p), "channel.acoustic.frequency_khz"));
   p.acoustic.frequency_khz = kMinFrequencyKhz;  // edges are accepted
@@ -63,7 +64,8 @@ TEST(ChannelParams, CollectsEveryProblem) {
 TEST(ChannelParams, NegativeVarianceMessage) {
   ChannelParams p;
   p.shadowing.sigma_db = -3.0;
-  EXPECT_EQ(format_issues(validate(p)), "channel.shadowing.sigma_db: must be in [0, 50] dB, got -3");
+  EXPECT_EQ(format_issues(validate(p)),
+            "channel.shadowing.sigma_db: must be in [0, 50] dB, got -3");
 }
 
 TEST(ChannelParams, EnumStringsRoundTrip) {
@@ -100,10 +102,11 @@ TEST(PredictorParams, CatchesBadHyperparametersAndJitterPolicy) {
   p.jitter_max_rel = 1e-8;  // below the floor
   const Issues issues = validate(p);
   EXPECT_EQ(issues.size(), 7u) << format_issues(issues);
-  for (const char* path : {"channel.predictor.hyper.sigma_sh_db", "channel.predictor.hyper.correlation_length",
-                           "channel.predictor.hyper.sigma_mp_db", "channel.predictor.epsilon_db",
-                           "channel.predictor.theta_fixed[1]", "channel.predictor.min_range",
-                           "channel.predictor.jitter_max_rel"})
+  for (const char* path :
+       {"channel.predictor.hyper.sigma_sh_db", "channel.predictor.hyper.correlation_length",
+        "channel.predictor.hyper.sigma_mp_db", "channel.predictor.epsilon_db",
+        "channel.predictor.theta_fixed[1]", "channel.predictor.min_range",
+        "channel.predictor.jitter_max_rel"})
     EXPECT_TRUE(has_path(issues, path)) << path;
   KrigingHyperparams zero_mp;
   zero_mp.sigma_mp_db = 0.0;  // no multipath is allowed
@@ -130,7 +133,8 @@ TEST(Channel, ConstructorThrowsConfigErrorWithPaths) {
     const Channel ch(p, {Vec3(0, 0, 0)}, 1);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("channel.acoustic.frequency_khz"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("channel.acoustic.frequency_khz"), std::string::npos)
+        << e.what();
   }
   try {
     const Channel ch(ChannelParams{}, {Vec3(0, 0, 0), Vec3(1, std::nan(""), 0)}, 1);

@@ -23,8 +23,9 @@ ChannelParams no_fading() {
 
 TEST(Channel, PaperScenarioWithoutFadingMatchesHandValues) {
   const Channel ch(no_fading(), kPaperBuoys, 0);
-  // Distances from the start: sqrt(38) = 6.164414, sqrt(81.25) = 9.013878, sqrt(199.25) = 14.115594;
-  // 50 - 39.5 log10 d = 18.799274, 12.280988, 4.586883; absorption 6.1048051e-3 dB/m * d.
+  // Distances from the start: sqrt(38) = 6.164414, sqrt(81.25) = 9.013878, sqrt(199.25)
+  // = 14.115594; 50 - 39.5 log10 d = 18.799274, 12.280988, 4.586883; absorption 6.1048051e-3 dB/m *
+  // d.
   const double a = 6.1048051e-3;
   EXPECT_NEAR(ch.mean_snr_db(kStart, 0), 18.799274 - a * 6.164414, test::tol::kQuoted6Decimals);
   EXPECT_NEAR(ch.mean_snr_db(kStart, 1), 12.280988 - a * 9.013878, test::tol::kQuoted6Decimals);
@@ -83,8 +84,8 @@ TEST(Channel, TrueSnrAddsShadowingAndZeroMeanMultipath) {
     sum += e;
     sum2 += e * e;
   }
-  constexpr double kMomentTol = 0.05;  // about 4 standard errors of the multipath mean and std
-  EXPECT_NEAR(sum / n, 0.0, kMomentTol);                // se 1.5 / sqrt(2e4) = 0.011
+  constexpr double kMomentTol = 0.05;     // about 4 standard errors of the multipath mean and std
+  EXPECT_NEAR(sum / n, 0.0, kMomentTol);  // se 1.5 / sqrt(2e4) = 0.011
   EXPECT_NEAR(std::sqrt(sum2 / n), 1.5, kMomentTol);
   // Seeded: the same multipath stream gives the same measurement.
   Rng r1(99), r2(99);
@@ -110,7 +111,8 @@ TEST(Channel, AmbientNoiseModeUsesTheNoiseModel) {
   const Channel ch(p, {Vec3(0, 0, 0)}, 0);
   EXPECT_NEAR(ch.noise_db(), 29.354704, test::tol::kQuoted6Decimals);
   // d = 100 m: 170 - 30 - 0.11870299 - 29.354704
-  EXPECT_NEAR(ch.mean_snr_db(Vec3(0, 0, -100), 0), 170.0 - 30.0 - 0.11870299 - 29.354704, test::tol::kQuoted6Decimals);
+  EXPECT_NEAR(ch.mean_snr_db(Vec3(0, 0, -100), 0), 170.0 - 30.0 - 0.11870299 - 29.354704,
+              test::tol::kQuoted6Decimals);
 }
 
 }  // namespace

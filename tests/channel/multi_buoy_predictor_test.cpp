@@ -36,7 +36,8 @@ TEST(MultiBuoyPredictor, PredictMaxIsTheMaximumOfPredictAll) {
     const auto it = std::max_element(all.begin(), all.end());
     EXPECT_EQ(best.snr_db, *it);
     EXPECT_EQ(best.buoy, static_cast<int>(it - all.begin()));
-    for (int j = 0; j < 3; ++j) EXPECT_EQ(all[static_cast<std::size_t>(j)], mp.predictor(j).predict_mean(x));
+    for (int j = 0; j < 3; ++j)
+      EXPECT_EQ(all[static_cast<std::size_t>(j)], mp.predictor(j).predict_mean(x));
   }
 }
 
@@ -79,13 +80,16 @@ TEST(MultiBuoyPredictor, IncrementalEqualsFromScratchWithSharedAndSeparateTheta)
     p.share_theta = share;
     MultiBuoyPredictor inc(p, kPaperBuoys, 32), full(p, kPaperBuoys, 32);
     inc.fit(std::span(s).first(15));
-    for (std::size_t i = 15; i < s.size(); ++i) ASSERT_EQ(inc.add_measurement(s[i]), AddStatus::added);
+    for (std::size_t i = 15; i < s.size(); ++i)
+      ASSERT_EQ(inc.add_measurement(s[i]), AddStatus::added);
     full.fit(s);
     for (int j = 0; j < 3; ++j)
-      EXPECT_LT(auvplan::test::rel_error(inc.predictor(j).theta(), full.predictor(j).theta()), auvplan::test::tol::kAccumulated);
+      EXPECT_LT(auvplan::test::rel_error(inc.predictor(j).theta(), full.predictor(j).theta()),
+                auvplan::test::tol::kAccumulated);
     for (int i = 0; i < 20; ++i) {
       const Vec3 x(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
-      EXPECT_NEAR(inc.predict_max(x).snr_db, full.predict_max(x).snr_db, auvplan::test::tol::kAccumulated);
+      EXPECT_NEAR(inc.predict_max(x).snr_db, full.predict_max(x).snr_db,
+                  auvplan::test::tol::kAccumulated);
     }
     // A sum of ~90 log terms of order 10, so kAccumulated scaled by the sum.
     constexpr double kLogLikelihoodTol = 1e-8;
@@ -99,8 +103,10 @@ TEST(MultiBuoyPredictor, IncrementalEqualsFromScratchWithSharedAndSeparateTheta)
 TEST(MultiBuoyPredictor, PooledThetaNeedsTwoRangesOverallSeparateNeedsThemPerBuoy) {
   // Buoy 0 gets one range only, buoy 1 two ranges.
   const std::vector<Vec3> buoys = {Vec3(0, 0, 0), Vec3(10, 0, 0)};
-  const std::vector<SnrMeasurement> s = {{0, Vec3(0, 0, -2), 40.0}, {0, Vec3(2, 0, 0), 39.0},
-                                         {1, Vec3(10, 0, -1), 50.0}, {1, Vec3(10, 0, -4), 26.0}};
+  const std::vector<SnrMeasurement> s = {{0, Vec3(0, 0, -2), 40.0},
+                                         {0, Vec3(2, 0, 0), 39.0},
+                                         {1, Vec3(10, 0, -1), 50.0},
+                                         {1, Vec3(10, 0, -4), 26.0}};
   PredictorParams p;
   MultiBuoyPredictor shared(p, buoys, 4);
   EXPECT_NO_THROW(shared.fit(s));

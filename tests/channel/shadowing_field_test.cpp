@@ -88,7 +88,8 @@ TEST(ShadowingField, MarginalIsGaussianWithStdSigma) {
   const int n = 4000;
   for (int s = 0; s < n; ++s) {
     const ShadowingField f(p, 77 + s);
-    const double v = f.value(Vec3(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-3, 0))) / p.sigma_db;
+    const double v =
+        f.value(Vec3(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-3, 0))) / p.sigma_db;
     m1 += v;
     m2 += v * v;
     m4 += v * v * v * v;
@@ -97,10 +98,10 @@ TEST(ShadowingField, MarginalIsGaussianWithStdSigma) {
   m2 /= n;
   m4 /= n;
   constexpr double kMeanTol = 0.06;  // about 4 standard errors (the se of each moment is beside it)
-  EXPECT_NEAR(m1, 0.0, kMeanTol);      // se 1/sqrt(4000) = 0.016
-  constexpr double kVarianceTol = 0.08;  // about 4 standard errors
-  EXPECT_NEAR(m2, 1.0, kVarianceTol);      // se sqrt(2/4000) = 0.022
-  constexpr double kKurtosisTol = 0.4;  // about 5 standard errors
+  EXPECT_NEAR(m1, 0.0, kMeanTol);    // se 1/sqrt(4000) = 0.016
+  constexpr double kVarianceTol = 0.08;            // about 4 standard errors
+  EXPECT_NEAR(m2, 1.0, kVarianceTol);              // se sqrt(2/4000) = 0.022
+  constexpr double kKurtosisTol = 0.4;             // about 5 standard errors
   EXPECT_NEAR(m4 / (m2 * m2), 3.0, kKurtosisTol);  // Gaussian kurtosis; se ~ sqrt(24/4000) = 0.08
 }
 

@@ -18,7 +18,8 @@ TEST(SnrMap, GridShapeAndCellPositions) {
   GridSpec h{0.0, 1.0, -2.0, 2.0, -1.0, 0.3};  // x: 0, .3, .6, .9; y: -2, -1.7, ..., 1.9
   EXPECT_EQ(grid_cols(h), 4);
   EXPECT_EQ(grid_rows(h), 14);
-  const Eigen::MatrixXd m = snr_map(h, [](const Vec3& p) { return 100.0 * p.x() + p.y() + 1000.0 * p.z(); });
+  const Eigen::MatrixXd m =
+      snr_map(h, [](const Vec3& p) { return 100.0 * p.x() + p.y() + 1000.0 * p.z(); });
   ASSERT_EQ(m.rows(), 14);
   ASSERT_EQ(m.cols(), 4);
   EXPECT_NEAR(m(0, 0), -1002.0, test::tol::kAccumulated);
@@ -52,7 +53,9 @@ TEST(SnrMap, CsvHasHeaderOneLinePerCellAndRestoresStreamState) {
   std::ostringstream os;
   os.precision(3);
   write_snr_map_csv(os, g, m);
-  EXPECT_EQ(os.str(), "x,y,z,snr_db\n0,0,-2,1\n0.5,0,-2,2\n1,0,-2,3\n0,0.5,-2,4\n0.5,0.5,-2,5\n1,0.5,-2,6.25\n");
+  EXPECT_EQ(
+      os.str(),
+      "x,y,z,snr_db\n0,0,-2,1\n0.5,0,-2,2\n1,0,-2,3\n0,0.5,-2,4\n0.5,0.5,-2,5\n1,0.5,-2,6.25\n");
   EXPECT_EQ(os.precision(), 3);
   const Eigen::MatrixXd wrong(3, 2);
   EXPECT_THROW(write_snr_map_csv(os, g, wrong), ConfigError);

@@ -20,7 +20,8 @@ const Vec3 kBuoy(5, 5, 0);
 // walls). The close pairs along the path are what makes the multipath variance identifiable.
 std::vector<Vec3> survey_and_path(Rng& rng, int n) {
   std::vector<Vec3> p;
-  for (int i = 0; i < n / 2; ++i) p.emplace_back(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
+  for (int i = 0; i < n / 2; ++i)
+    p.emplace_back(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
   Vec3 c(rng.uniform(0, 10), rng.uniform(0, 10), -1.5), v(1, 0, 0);
   const Vec3 lo(0, 0, -3), hi(10, 10, 0);
   while (static_cast<int>(p.size()) < n) {
@@ -69,7 +70,8 @@ TEST(SnrPredictorSlow, RemlRecoversHyperparametersFrom350Samples) {
     const HyperFitResult r = pred.fit_hyperparameters();
     ASSERT_TRUE(std::isfinite(r.log_likelihood));
     EXPECT_TRUE(r.converged) << "seed " << seed << ": " << r.message;
-    EXPECT_NEAR(r.hyper.sigma_sh_db, truth.sigma_sh_db, 0.25 * truth.sigma_sh_db) << "seed " << seed;
+    EXPECT_NEAR(r.hyper.sigma_sh_db, truth.sigma_sh_db, 0.25 * truth.sigma_sh_db)
+        << "seed " << seed;
     len_ok += std::abs(r.hyper.correlation_length / truth.correlation_length - 1.0) <= 0.4;
     mp_ok += std::abs(r.hyper.sigma_mp_db / truth.sigma_mp_db - 1.0) <= 0.4;
     s.push_back(r.hyper.sigma_sh_db);

@@ -40,7 +40,8 @@ TEST(SnrPredictor, LeastSquaresRecoversThetaExactlyWithoutFading) {
     // Residuals are zero, so the kriging correction vanishes and the prediction is the trend.
     for (int i = 0; i < 10; ++i) {
       const Vec3 x(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(-3, 0));
-      EXPECT_NEAR(pred.predict_mean(x), truth(0) + truth(1) * test::h2(x, kBuoy) + 100.0, auvplan::test::tol::kAccumulated);
+      EXPECT_NEAR(pred.predict_mean(x), truth(0) + truth(1) * test::h2(x, kBuoy) + 100.0,
+                  auvplan::test::tol::kAccumulated);
     }
   }
 }
@@ -50,7 +51,8 @@ TEST(SnrPredictor, PaperThetaInFixedModeGivesFiftyMinus39point5Log10D) {
   p.trend = TrendMode::fixed;  // theta* = [-50, 3.95], epsilon = -100
   SnrPredictor pred(p, Vec3(5, 2, 0), 16);
   pred.fit({}, {});  // an empty survey is fine when theta is known
-  EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 50.0 - 39.5 * std::log10(std::sqrt(38.0)), auvplan::test::tol::kDouble);
+  EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 50.0 - 39.5 * std::log10(std::sqrt(38.0)),
+              auvplan::test::tol::kDouble);
   EXPECT_NEAR(pred.predict_mean(Vec3(0, 0, -3)), 18.799274, auvplan::test::tol::kQuoted6Decimals);
   const SnrPrediction pr = pred.predict(Vec3(0, 0, -3));
   EXPECT_DOUBLE_EQ(pr.latent_variance_db2, 3.3419 * 3.3419);  // prior variance: no data
@@ -94,7 +96,8 @@ TEST(SnrPredictor, MatchesDenseUniversalKrigingAndReml) {
   pred.fit(d.pos, d.snr);
   const DenseKriging ref(d, kBuoy, p.hyper, p.epsilon_db, pred.diagnostics().jitter);
   EXPECT_LT(auvplan::test::rel_error(pred.theta(), ref.theta), auvplan::test::tol::kAccumulated);
-  EXPECT_LT(auvplan::test::rel_error(pred.theta_covariance(), ref.a.inverse()), auvplan::test::tol::kAccumulated);
+  EXPECT_LT(auvplan::test::rel_error(pred.theta_covariance(), ref.a.inverse()),
+            auvplan::test::tol::kAccumulated);
   for (int i = 0; i < 20; ++i) {
     const Vec3 x(rng.uniform(-2, 12), rng.uniform(-2, 12), rng.uniform(-4, 0));
     const SnrPrediction pr = pred.predict(x);
@@ -153,7 +156,8 @@ TEST_P(Incremental, AddMeasurementEqualsFromScratchFit) {
   p.trend = GetParam();
   SnrPredictor inc(p, kBuoy, 64), full(p, kBuoy, 64);
   inc.fit(std::span(d.pos).first(10), std::span(d.snr).first(10));
-  for (int i = 10; i < 60; ++i) ASSERT_EQ(inc.add_measurement(d.pos[i], d.snr[i]), AddStatus::added);
+  for (int i = 10; i < 60; ++i)
+    ASSERT_EQ(inc.add_measurement(d.pos[i], d.snr[i]), AddStatus::added);
   full.fit(d.pos, d.snr);
   EXPECT_EQ(inc.size(), 60);
   EXPECT_EQ(inc.diagnostics().refactorizations, 1);  // only the survey fit
@@ -172,7 +176,9 @@ TEST_P(Incremental, AddMeasurementEqualsFromScratchFit) {
 
 INSTANTIATE_TEST_SUITE_P(AllTrendModes, Incremental,
                          ::testing::Values(TrendMode::gls, TrendMode::ols, TrendMode::fixed),
-                         [](const ::testing::TestParamInfo<TrendMode>& param_info) { return to_string(param_info.param); });
+                         [](const ::testing::TestParamInfo<TrendMode>& param_info) {
+                           return to_string(param_info.param);
+                         });
 
 TEST(SnrPredictor, GrowsBeyondCapacityAndStaysConsistent) {
   const Channel ch(ChannelParams{}, {kBuoy}, 9);
@@ -187,7 +193,8 @@ TEST(SnrPredictor, GrowsBeyondCapacityAndStaysConsistent) {
   EXPECT_GE(inc.diagnostics().reallocations, 1);
   const Vec3 x(4, 4, -1);
   EXPECT_NEAR(inc.predict(x).mean_db, full.predict(x).mean_db, auvplan::test::tol::kAccumulated);
-  EXPECT_NEAR(inc.predict(x).variance_db2, full.predict(x).variance_db2, auvplan::test::tol::kAccumulated);
+  EXPECT_NEAR(inc.predict(x).variance_db2, full.predict(x).variance_db2,
+              auvplan::test::tol::kAccumulated);
 }
 
 TEST(SnrPredictor, DuplicatePositionsWithoutMultipathRaiseJitter) {
@@ -231,8 +238,8 @@ TEST(SnrPredictor, FewerThanTwoDistinctRangesIsAClearError) {
   PredictorParams p;
   SnrPredictor pred(p, kBuoy, 8);
   // All on a sphere of radius 3 m around the buoy: h2 is the same for every row.
-  const std::vector<Vec3> sphere = {kBuoy + Vec3(3, 0, 0), kBuoy + Vec3(0, 3, 0), kBuoy + Vec3(0, 0, -3),
-                                    kBuoy + Vec3(0, -3, 0)};
+  const std::vector<Vec3> sphere = {kBuoy + Vec3(3, 0, 0), kBuoy + Vec3(0, 3, 0),
+                                    kBuoy + Vec3(0, 0, -3), kBuoy + Vec3(0, -3, 0)};
   const std::vector<double> snr = {30, 31, 29, 30.5};
   try {
     pred.fit(sphere, snr);
@@ -287,7 +294,8 @@ TEST(SnrPredictor, SetHyperparametersEqualsFreshFit) {
   SnrPredictor b(p, kBuoy, 40);
   b.fit(d.pos, d.snr);
   EXPECT_LT(auvplan::test::rel_error(a.theta(), b.theta()), auvplan::test::tol::kDouble);
-  EXPECT_NEAR(a.predict_mean(Vec3(3, 3, -1)), b.predict_mean(Vec3(3, 3, -1)), auvplan::test::tol::kDoubleLoose);
+  EXPECT_NEAR(a.predict_mean(Vec3(3, 3, -1)), b.predict_mean(Vec3(3, 3, -1)),
+              auvplan::test::tol::kDoubleLoose);
   EXPECT_THROW(a.set_hyperparameters({-1.0, 1.0, 1.0}), ConfigError);
 }
 
@@ -316,7 +324,8 @@ TEST(SnrPredictor, KrigingBeatsPathLossAndIsCalibrated) {
     }
   }
   const double rmse_krig = std::sqrt(se_krig / total), rmse_trend = std::sqrt(se_trend / total);
-  EXPECT_LT(rmse_krig, 0.8 * rmse_trend) << "kriging " << rmse_krig << " dB, trend " << rmse_trend << " dB";
+  EXPECT_LT(rmse_krig, 0.8 * rmse_trend)
+      << "kriging " << rmse_krig << " dB, trend " << rmse_trend << " dB";
   const double frac = static_cast<double>(within) / total;
   EXPECT_GE(frac, 0.60);
   EXPECT_LE(frac, 0.76);

@@ -22,7 +22,8 @@ struct Data {
 
 inline std::vector<Vec3> uniform_box(Rng& rng, int n, const Vec3& lo, const Vec3& hi) {
   std::vector<Vec3> p(static_cast<std::size_t>(n));
-  for (Vec3& x : p) x = Vec3(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(lo.z(), hi.z()));
+  for (Vec3& x : p)
+    x = Vec3(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()), rng.uniform(lo.z(), hi.z()));
   return p;
 }
 
@@ -31,13 +32,14 @@ inline double h2(const Vec3& x, const Vec3& buoy, double min_range = 0.1) {
 }
 
 /// y_i = theta0 + theta1 h2_i - epsilon + s(x_i) + m N(0,1), s an exact GP draw (dense Cholesky).
-inline Data gp_draw(Rng& rng, const std::vector<Vec3>& pos, const Vec3& buoy, const Vec2& theta, double epsilon,
-                    const KrigingHyperparams& h) {
+inline Data gp_draw(Rng& rng, const std::vector<Vec3>& pos, const Vec3& buoy, const Vec2& theta,
+                    double epsilon, const KrigingHyperparams& h) {
   const int n = static_cast<int>(pos.size());
   Eigen::MatrixXd k(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      k(i, j) = h.sigma_sh_db * h.sigma_sh_db * std::exp(-(pos[i] - pos[j]).norm() / h.correlation_length) +
+      k(i, j) = h.sigma_sh_db * h.sigma_sh_db *
+                    std::exp(-(pos[i] - pos[j]).norm() / h.correlation_length) +
                 (i == j ? 1e-12 : 0.0);
   const Eigen::LLT<Eigen::MatrixXd> llt(k);
   Eigen::VectorXd z(n);
@@ -45,7 +47,8 @@ inline Data gp_draw(Rng& rng, const std::vector<Vec3>& pos, const Vec3& buoy, co
   const Eigen::VectorXd f = llt.matrixL() * z;
   Data d{pos, std::vector<double>(static_cast<std::size_t>(n))};
   for (int i = 0; i < n; ++i)
-    d.snr[i] = theta(0) + theta(1) * h2(pos[i], buoy) - epsilon + f(i) + h.sigma_mp_db * rng.normal();
+    d.snr[i] =
+        theta(0) + theta(1) * h2(pos[i], buoy) - epsilon + f(i) + h.sigma_mp_db * rng.normal();
   return d;
 }
 
@@ -61,16 +64,22 @@ struct DenseKriging {
   Vec3 buoy;
   std::vector<Vec3> pos;
 
-  DenseKriging(const Data& d, const Vec3& b, const KrigingHyperparams& h, double epsilon, double jitter)
-      : s2(h.sigma_sh_db * h.sigma_sh_db), len(h.correlation_length), m2(h.sigma_mp_db * h.sigma_mp_db),
-        eps(epsilon), buoy(b), pos(d.pos) {
+  DenseKriging(const Data& d, const Vec3& b, const KrigingHyperparams& h, double epsilon,
+               double jitter)
+      : s2(h.sigma_sh_db * h.sigma_sh_db),
+        len(h.correlation_length),
+        m2(h.sigma_mp_db * h.sigma_mp_db),
+        eps(epsilon),
+        buoy(b),
+        pos(d.pos) {
     const int n = static_cast<int>(d.pos.size());
     Eigen::MatrixXd omega(n, n);
     hmat.resize(n, 2);
     z.resize(n);
     for (int i = 0; i < n; ++i) {
       for (int j = 0; j < n; ++j)
-        omega(i, j) = s2 * std::exp(-(d.pos[i] - d.pos[j]).norm() / len) + (i == j ? m2 + jitter : 0.0);
+        omega(i, j) =
+            s2 * std::exp(-(d.pos[i] - d.pos[j]).norm() / len) + (i == j ? m2 + jitter : 0.0);
       hmat(i, 0) = 1.0;
       hmat(i, 1) = h2(d.pos[i], b);
       z(i) = d.snr[i] + epsilon;
@@ -83,7 +92,8 @@ struct DenseKriging {
   }
   Eigen::VectorXd xi(const Vec3& x) const {
     Eigen::VectorXd v(static_cast<Eigen::Index>(pos.size()));
-    for (std::size_t i = 0; i < pos.size(); ++i) v(static_cast<Eigen::Index>(i)) = s2 * std::exp(-(x - pos[i]).norm() / len);
+    for (std::size_t i = 0; i < pos.size(); ++i)
+      v(static_cast<Eigen::Index>(i)) = s2 * std::exp(-(x - pos[i]).norm() / len);
     return v;
   }
   double mean(const Vec3& x) const {
@@ -99,7 +109,8 @@ struct DenseKriging {
   double reml() const {
     const double n = static_cast<double>(pos.size());
     const Eigen::VectorXd r = z - hmat * theta;
-    return -0.5 * ((n - 2.0) * std::log(2.0 * std::numbers::pi) + log_det + std::log(a.determinant()) + r.dot(omega_inv * r));
+    return -0.5 * ((n - 2.0) * std::log(2.0 * std::numbers::pi) + log_det +
+                   std::log(a.determinant()) + r.dot(omega_inv * r));
   }
   double ml() const {
     const double n = static_cast<double>(pos.size());

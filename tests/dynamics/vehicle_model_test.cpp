@@ -92,7 +92,8 @@ TEST(VehicleModel, RotationIsOrthonormal) {
     const Mat4 j = VehicleModel::rotation(psi);
     EXPECT_LT((j.transpose() * j - Mat4::Identity()).cwiseAbs().maxCoeff(), test::tol::kRoundoff);
     EXPECT_NEAR(j.determinant(), 1.0, test::tol::kRoundoff);
-    EXPECT_LT((j.transpose() - VehicleModel::rotation(-psi)).cwiseAbs().maxCoeff(), test::tol::kRoundoff);
+    EXPECT_LT((j.transpose() - VehicleModel::rotation(-psi)).cwiseAbs().maxCoeff(),
+              test::tol::kRoundoff);
   }
   // psi = pi/2: body surge points along inertial +y.
   const Vec4 surge_world = VehicleModel::rotation(kPi / 2) * Vec4(1, 0, 0, 0);
@@ -151,7 +152,8 @@ TEST(VehicleStep, SurgeDecayMatchesClosedForm) {
     for (int k = 1; k <= 1000; ++k) {
       step(model, s, Vec4::Zero());
       ASSERT_NEAR(s.nu(0), surge_decay(u0, k * dt_rk4), test::tol::kDoubleLoose) << "step " << k;
-      ASSERT_NEAR(s.eta(0), surge_distance(u0, k * dt_rk4), test::tol::kDoubleLoose) << "step " << k;
+      ASSERT_NEAR(s.eta(0), surge_distance(u0, k * dt_rk4), test::tol::kDoubleLoose)
+          << "step " << k;
     }
     EXPECT_EQ(s.nu.tail<3>(), Vec3::Zero());
     EXPECT_EQ(s.eta.tail<3>(), Vec3::Zero());
@@ -242,7 +244,8 @@ TEST(VehicleStep, PsiStaysWrappedUnderConstantYawTorque) {
     ASSERT_NEAR(std::remainder(unwrapped - s.eta(3), 2 * kPi), 0.0, test::tol::kAccumulated);
   }
   // r settles at k_r r + k_rr r^2 = 50, so the vehicle really went round many times.
-  EXPECT_NEAR(s.nu(3), (-25.4 + std::sqrt(25.4 * 25.4 + 4 * 21.6 * 50.0)) / (2 * 21.6), test::tol::kAccumulated);
+  EXPECT_NEAR(s.nu(3), (-25.4 + std::sqrt(25.4 * 25.4 + 4 * 21.6 * 50.0)) / (2 * 21.6),
+              test::tol::kAccumulated);
   EXPECT_GT(unwrapped, 30 * 2 * kPi);
 }
 
@@ -327,10 +330,12 @@ TEST(VehicleStep, GoldenFiveEulerSteps) {
   EXPECT_NEAR(s.eta(1), -2.0 + 0.1 * (sn * 0.5 - c * 0.2), test::tol::kRoundoff);
   EXPECT_NEAR(s.eta(2), -3.0 + 0.1 * 0.1, test::tol::kRoundoff);
   EXPECT_NEAR(s.eta(3), 0.3 + 0.1 * 0.05, test::tol::kRoundoff);
-  EXPECT_NEAR(s.nu(0), 0.5 + 0.1 * (10 - 0.196 - (16 + 29.4 * 0.5) * 0.5) / 11.5, test::tol::kRoundoff);
+  EXPECT_NEAR(s.nu(0), 0.5 + 0.1 * (10 - 0.196 - (16 + 29.4 * 0.5) * 0.5) / 11.5,
+              test::tol::kRoundoff);
   EXPECT_NEAR(s.nu(1), -0.2 + 0.1 * (5 - 11.5 * 0.5 * 0.05 + (17.8 + 28.3 * 0.2) * 0.2) / 19.6,
               test::tol::kRoundoff);
-  EXPECT_NEAR(s.nu(2), 0.1 + 0.1 * (-2 - (25.6 + 26.8 * 0.1) * 0.1 + 2) / 19.6, test::tol::kRoundoff);
+  EXPECT_NEAR(s.nu(2), 0.1 + 0.1 * (-2 - (25.6 + 26.8 * 0.1) * 0.1 + 2) / 19.6,
+              test::tol::kRoundoff);
   EXPECT_NEAR(s.nu(3), 0.05 + 0.1 * (1 + 8.1 * 0.5 * 0.2 - (25.4 + 21.6 * 0.05) * 0.05) / 35.3,
               test::tol::kRoundoff);
   // The same numbers evaluated on paper (5 significant digits).

@@ -28,7 +28,8 @@ Vec4 autopilot(const AuvEnv& env) {
   const double heading = std::atan2(d.y(), d.x());
   const double e_psi = wrap_angle(heading - x.eta(3));
   const bool climbing = x.eta(2) < target.z() - 0.3;
-  const double speed = (climbing || std::abs(e_psi) > 0.3) ? 0.0 : std::clamp(0.4 * d.head<2>().norm(), 0.0, 0.5);
+  const double speed =
+      (climbing || std::abs(e_psi) > 0.3) ? 0.0 : std::clamp(0.4 * d.head<2>().norm(), 0.0, 0.5);
   Vec4 tau;
   tau(0) = std::clamp(80.0 * (speed - x.nu(0)) + (16.0 + 29.4 * speed) * speed, -40.0, 60.0);
   tau(1) = std::clamp(-60.0 * x.nu(1), -20.0, 20.0);
@@ -94,7 +95,8 @@ TEST(AuvEnv, GeneralObservationPutsTheTargetInTheBodyFrame) {
   EXPECT_NEAR(obs(0), 9.5f, test::tol::kFloatOrder10);
   EXPECT_NEAR(obs(1), -10.0f, test::tol::kFloatOrder10);
   EXPECT_NEAR(obs(2), 2.0f, test::tol::kFloatOrder10);
-  EXPECT_NEAR(obs(11), static_cast<float>(env.info().sonar.range / p.sonar.max_range), test::tol::kFloat);
+  EXPECT_NEAR(obs(11), static_cast<float>(env.info().sonar.range / p.sonar.max_range),
+              test::tol::kFloat);
 }
 
 TEST(AuvEnv, EpisodesEndForTheStatedReasons) {
@@ -140,9 +142,11 @@ TEST(AuvEnv, RewardBreakdownMatchesEquation20) {
   EXPECT_DOUBLE_EQ(r.total, r.track + r.avoid + r.comm + r.terminal);
   const auto& x = env.simulator().state();
   Vec8 e;
-  e << x.eta(0) - 10.0, x.eta(1) - 9.5, x.eta(2) + 1.0, x.eta(3), x.nu(0), x.nu(1), x.nu(2), x.nu(3);
+  e << x.eta(0) - 10.0, x.eta(1) - 9.5, x.eta(2) + 1.0, x.eta(3), x.nu(0), x.nu(1), x.nu(2),
+      x.nu(3);
   EXPECT_NEAR(r.track, -0.7 * e.norm(), test::tol::kDouble);
-  EXPECT_NEAR(r.avoid, -0.01 * (env.info().parallax_h_sum + env.info().parallax_v_sum), test::tol::kDouble);
+  EXPECT_NEAR(r.avoid, -0.01 * (env.info().parallax_h_sum + env.info().parallax_v_sum),
+              test::tol::kDouble);
   // At the start SNR_max (about 18.8 dB) is below SNR_th = 25 dB: eq. (19) applies.
   ASSERT_LT(env.info().snr_max_db, 25.0);
   EXPECT_NEAR(r.comm, -10.0 * std::pow(10.0, -env.info().snr_max_db / 10.0), test::tol::kDouble);
@@ -151,8 +155,8 @@ TEST(AuvEnv, RewardBreakdownMatchesEquation20) {
 /// Steps a and b with the same wrench, tau_of(k, a) for k in [first, last), and
 /// asserts that rewards and observations stay bit-identical.
 template <class TauOf>
-void expect_same_continuation(AuvEnv& a, Eigen::VectorXf& oa, AuvEnv& b, Eigen::VectorXf& ob, int first, int last,
-                              TauOf tau_of) {
+void expect_same_continuation(AuvEnv& a, Eigen::VectorXf& oa, AuvEnv& b, Eigen::VectorXf& ob,
+                              int first, int last, TauOf tau_of) {
   for (int k = first; k < last; ++k) {
     const Vec4 tau = tau_of(k, a);
     const rl::StepOutcome ra = a.step_tau(tau, oa);
@@ -257,12 +261,14 @@ TEST(AuvEnv, SaveLoadKeepsTheHeldParallax) {
   a.reset(5, oa);
   int k = 0;
   for (; k < 40; ++k) a.step_tau(towards_c2_then_turn(k), oa);
-  ASSERT_GT(a.info().parallax_held.maxCoeff(), a.info().parallax_sectors.maxCoeff());  // a memory to lose
+  ASSERT_GT(a.info().parallax_held.maxCoeff(),
+            a.info().parallax_sectors.maxCoeff());  // a memory to lose
   ::auvplan::test::ByteStream ss;
   a.save_state(ss);
   b.reset(99, ob);
   b.load_state(ss);
-  expect_same_continuation(a, oa, b, ob, k, 70, [](int i, const AuvEnv&) { return towards_c2_then_turn(i); });
+  expect_same_continuation(a, oa, b, ob, k, 70,
+                           [](int i, const AuvEnv&) { return towards_c2_then_turn(i); });
 }
 
 TEST(AuvEnv, AnEnvStateOfTheFirstLayoutIsStillRead) {
@@ -292,10 +298,12 @@ TEST(AuvEnv, AParallaxHoldNeedsTheGeneralObservation) {
   EXPECT_NE(paper.find("env.parallax_hold_s"), std::string::npos) << paper;
   EXPECT_NE(paper.find("general"), std::string::npos) << paper;
   p = general_with_hold(-0.5);
-  EXPECT_NE(format_issues(validate(p)).find("env.parallax_hold_s: must be >= 0"), std::string::npos);
+  EXPECT_NE(format_issues(validate(p)).find("env.parallax_hold_s: must be >= 0"),
+            std::string::npos);
   EXPECT_TRUE(validate(general_with_hold(1.0)).empty());
   EnvParams q = with_proximity(2);
-  EXPECT_NE(format_issues(validate(q)).find("env.proximity_sectors: must be 0 (off) or 3..64"), std::string::npos);
+  EXPECT_NE(format_issues(validate(q)).find("env.proximity_sectors: must be 0 (off) or 3..64"),
+            std::string::npos);
   q = with_proximity(8);
   q.observation = ObservationPreset::paper;
   EXPECT_NE(format_issues(validate(q)).find("general observation only"), std::string::npos);
@@ -306,7 +314,8 @@ TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {
   const std::vector<world::Obstacle> obstacles = {
       {"S", ObstacleShape::sphere(Vec3(0.0, 2.0, -3.0), 0.5)},
       {"C", ObstacleShape::column(Vec3(-2.0, 0.0, -4.0), 0.5, 3.0)}};
-  AuvEnv env(VehicleConfig{}, open_water(obstacles, 0.0), channel::ChannelParams{}, with_proximity(8));
+  AuvEnv env(VehicleConfig{}, open_water(obstacles, 0.0), channel::ChannelParams{},
+             with_proximity(8));
   ASSERT_EQ(env.observation_size(), 21);
   EXPECT_EQ(env.observation_names()[13 + 2], "proximity_2_rel");
   Eigen::VectorXf obs(21);
@@ -316,11 +325,16 @@ TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {
   // The sphere subtends asin(0.5 / 2) = 14.5 deg about port, the column atan(0.5 / 2) astern.
   const std::vector<double> expected = {3.0, 3.0, 1.5, 3.0, 1.5, 3.0, 3.0, 3.0};
   for (int k = 0; k < 8; ++k) {
-    EXPECT_NEAR(prox[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)], test::tol::kAccumulated) << k;
-    EXPECT_FLOAT_EQ(obs(13 + k), static_cast<float>(expected[static_cast<std::size_t>(k)] / 3.0)) << k;
+    EXPECT_NEAR(prox[static_cast<std::size_t>(k)], expected[static_cast<std::size_t>(k)],
+                test::tol::kAccumulated)
+        << k;
+    EXPECT_FLOAT_EQ(obs(13 + k), static_cast<float>(expected[static_cast<std::size_t>(k)] / 3.0))
+        << k;
   }
-  // Turned to face the sphere (yaw pi/2), the same water reads it ahead and the column (-x) to port.
-  AuvEnv turned(VehicleConfig{}, open_water(obstacles, kPi / 2), channel::ChannelParams{}, with_proximity(8));
+  // Turned to face the sphere (yaw pi/2), the same water reads it ahead and the column (-x) to
+  // port.
+  AuvEnv turned(VehicleConfig{}, open_water(obstacles, kPi / 2), channel::ChannelParams{},
+                with_proximity(8));
   turned.reset(1, obs);
   EXPECT_NEAR(turned.info().proximity[0], 1.5, test::tol::kAccumulated);
   EXPECT_NEAR(turned.info().proximity[2], 1.5, test::tol::kAccumulated);
@@ -338,8 +352,10 @@ TEST(AuvEnv, NoProximitySectorReadsLessThanTheDistanceToTheNearestSolid) {
     if (env.info().end != EpisodeEnd::running) break;
     const Vec3 p = env.simulator().state().eta.head<3>();
     double nearest = 3.0;
-    for (const auto& o : env.simulator().scenario().obstacles) nearest = std::min(nearest, o.shape.distance_to(p));
-    const double reading = *std::min_element(env.info().proximity.begin(), env.info().proximity.end());
+    for (const auto& o : env.simulator().scenario().obstacles)
+      nearest = std::min(nearest, o.shape.distance_to(p));
+    const double reading =
+        *std::min_element(env.info().proximity.begin(), env.info().proximity.end());
     ASSERT_GE(reading, nearest - 1e-9) << k;
     if (reading < 3.0) ++seen;
   }
@@ -361,7 +377,8 @@ TEST(AuvEnv, BadParametersAreRejectedWithPaths) {
 
 TEST(EpisodeLog, RowsFollowTheDocumentedLayout) {
   AuvEnv env = make_env();
-  const RolloutResult r = rollout(env, 1, std::vector<Vec4>(5, Vec4(20, 0, 0, 0)), {"B1", "B2", "B3"});
+  const RolloutResult r =
+      rollout(env, 1, std::vector<Vec4>(5, Vec4(20, 0, 0, 0)), {"B1", "B2", "B3"});
   ASSERT_EQ(r.log.rows.size(), 6u);
   const Table& t = r.log;
   EXPECT_EQ(t.column("snr_true_B2"), t.column("snr_true_B1") + 1);

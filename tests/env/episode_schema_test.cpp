@@ -33,7 +33,8 @@ TEST(EpisodeSchema, EveryColumnNameIsUnique) {
   EXPECT_EQ(std::set<std::string>(all.begin(), all.end()).size(), all.size());
   // A family prefix never swallows a single column or another family's member.
   for (std::string_view p : kEpisodeFamilyPrefixes) {
-    for (std::string_view n : kEpisodeColumnNames) EXPECT_FALSE(n.starts_with(p)) << n << " vs " << p;
+    for (std::string_view n : kEpisodeColumnNames)
+      EXPECT_FALSE(n.starts_with(p)) << n << " vs " << p;
     for (std::string_view a : kActorColumns) EXPECT_FALSE(a.starts_with(p)) << a << " vs " << p;
     for (std::string_view q : kEpisodeFamilyPrefixes) {
       if (p != q) {
@@ -64,8 +65,9 @@ TEST(EpisodeSchema, HeaderIsTheDocumentedLayout) {
 }
 
 TEST(EpisodeSchema, EndRoundTripsThroughItsIntegerCode) {
-  const EpisodeEnd all[] = {EpisodeEnd::running,       EpisodeEnd::reached_target, EpisodeEnd::collision,
-                            EpisodeEnd::out_of_bounds, EpisodeEnd::step_limit,     EpisodeEnd::non_finite};
+  const EpisodeEnd all[] = {EpisodeEnd::running,    EpisodeEnd::reached_target,
+                            EpisodeEnd::collision,  EpisodeEnd::out_of_bounds,
+                            EpisodeEnd::step_limit, EpisodeEnd::non_finite};
   ASSERT_EQ(std::size(all), static_cast<std::size_t>(kEpisodeEndCount));
   for (int code = 0; code < kEpisodeEndCount; ++code) {
     const EpisodeEnd e = all[code];
@@ -80,7 +82,8 @@ TEST(EpisodeSchema, BadEndCodeIsRefusedNamingTheRow) {
       episode_end_from_code(bad, 12);
       ADD_FAILURE() << "accepted " << bad;
     } catch (const ConfigError& e) {
-      EXPECT_THAT(e.what(), HasSubstr("row 12 column 'end': expected an EpisodeEnd code 0..5, got"));
+      EXPECT_THAT(e.what(),
+                  HasSubstr("row 12 column 'end': expected an EpisodeEnd code 0..5, got"));
     }
   }
   // Through a row view, the row is the table's.
@@ -106,7 +109,8 @@ TEST(EpisodeSchema, ColumnsResolveByNameAndFamiliesInHeaderOrder) {
   EXPECT_EQ(c.family(EpisodeFamily::clearance), (std::vector<std::size_t>{1, 3}));
   EXPECT_EQ(c.members(EpisodeFamily::clearance), (std::vector<std::string>{"S1", "C1"}));
   EXPECT_TRUE(c.family(EpisodeFamily::snr_true).empty());
-  EXPECT_EQ(c.first_missing({EpisodeColumn::t, EpisodeColumn::psi, EpisodeColumn::k}), EpisodeColumn::psi);
+  EXPECT_EQ(c.first_missing({EpisodeColumn::t, EpisodeColumn::psi, EpisodeColumn::k}),
+            EpisodeColumn::psi);
   EXPECT_EQ(c.first_missing({EpisodeColumn::t, EpisodeColumn::x}), std::nullopt);
 }
 
@@ -135,7 +139,8 @@ TEST(EpisodeSchema, RowViewReadsAWrittenEpisodeBack) {
   const std::size_t obstacles = env.simulator().scenario().obstacles.size();
   ASSERT_EQ(view.columns().family(EpisodeFamily::snr_pred).size(), buoys);
   ASSERT_EQ(view.columns().family(EpisodeFamily::theta_v).size(), obstacles);
-  EXPECT_EQ(view.columns().members(EpisodeFamily::snr_true), (std::vector<std::string>{"B1", "B2", "B3"}));
+  EXPECT_EQ(view.columns().members(EpisodeFamily::snr_true),
+            (std::vector<std::string>{"B1", "B2", "B3"}));
   for (std::size_t i = 0; i < view.rows(); ++i) {
     const EpisodeRow r = view.row(i);
     const StepInfo& in = infos[i];

@@ -104,20 +104,23 @@ TEST(ExperimentConfig, MergeYaml) {
 }
 
 TEST(ExperimentConfig, UnknownOverrideKeyNamesTheOverridesLine) {
-  const std::string msg = error_of(kBase + "methods:\n  - name: a\n    overrides: {reward: {avoidanc: parallax_h}}\n");
+  const std::string msg =
+      error_of(kBase + "methods:\n  - name: a\n    overrides: {reward: {avoidanc: parallax_h}}\n");
   EXPECT_THAT(msg, HasSubstr("inline.yaml:7:"));
   EXPECT_THAT(msg, HasSubstr("methods[0].overrides.reward.avoidanc: unknown key"));
 }
 
 TEST(ExperimentConfig, BadOverrideValueNamesTheOverride) {
-  const std::string msg = error_of(kBase + "methods:\n  - name: a\n    overrides: {reward: {k1: -1}}\n");
+  const std::string msg =
+      error_of(kBase + "methods:\n  - name: a\n    overrides: {reward: {k1: -1}}\n");
   EXPECT_THAT(msg, HasSubstr("inline.yaml:7:"));
   EXPECT_THAT(msg, HasSubstr("methods[0].overrides.reward.k1: must be >= 0"));
 }
 
 TEST(ExperimentConfig, AnErrorInAnOverrideNamesTheExperimentFileAndTheOverrideKeysLine) {
   try {
-    parse_experiment(kBase + "methods:\n  - name: a\n    overrides:\n      reward:\n        k1: -1\n", kName);
+    parse_experiment(
+        kBase + "methods:\n  - name: a\n    overrides:\n      reward:\n        k1: -1\n", kName);
     FAIL();
   } catch (const ConfigError& e) {
     ASSERT_EQ(e.issues().size(), 1u) << e.what();
@@ -131,12 +134,15 @@ TEST(ExperimentConfig, AnErrorInAnOverrideNamesTheExperimentFileAndTheOverrideKe
 
 TEST(ExperimentConfig, EveryProblemIsReported) {
   try {
-    parse_experiment(kBase + "seeds: 0\nevaluation: {episodes: 0}\nmethods:\n  - {name: a, overrides: {reward: {k1: -1}}}\n",
+    parse_experiment(kBase +
+                         "seeds: 0\nevaluation: {episodes: 0}\nmethods:\n  - {name: a, overrides: "
+                         "{reward: {k1: -1}}}\n",
                      kName);
     FAIL();
   } catch (const ConfigError& e) {
     ASSERT_EQ(e.issues().size(), 3u) << e.what();
-    EXPECT_EQ(to_string(e.issues()[0]).substr(kName.size()), ":5:8: seeds: must be >= 1, got 0; expected a count or a list");
+    EXPECT_EQ(to_string(e.issues()[0]).substr(kName.size()),
+              ":5:8: seeds: must be >= 1, got 0; expected a count or a list");
     EXPECT_EQ(e.issues()[1].path, "evaluation.episodes");
     EXPECT_EQ(e.issues()[1].line, 6);
     EXPECT_EQ(e.issues()[2].path, "methods[0].overrides.reward.k1");
@@ -145,26 +151,36 @@ TEST(ExperimentConfig, EveryProblemIsReported) {
 }
 
 TEST(ExperimentConfig, Errors) {
-  EXPECT_THAT(error_of(kBase + "methods: [{name: a}]\nseed: 3\n"), HasSubstr("seed: unknown key; did you mean 'seeds'?"));
-  EXPECT_THAT(error_of(kBase + "methods: [{name: a}, {name: a}]\n"), HasSubstr("two methods are named 'a'"));
-  EXPECT_THAT(error_of(kBase + "methods: [{name: 'a b'}]\n"), HasSubstr("methods[0].name: 'a b' is not a folder name"));
+  EXPECT_THAT(error_of(kBase + "methods: [{name: a}]\nseed: 3\n"),
+              HasSubstr("seed: unknown key; did you mean 'seeds'?"));
+  EXPECT_THAT(error_of(kBase + "methods: [{name: a}, {name: a}]\n"),
+              HasSubstr("two methods are named 'a'"));
+  EXPECT_THAT(error_of(kBase + "methods: [{name: 'a b'}]\n"),
+              HasSubstr("methods[0].name: 'a b' is not a folder name"));
   EXPECT_THAT(error_of(kBase + "methods: []\n"), HasSubstr("methods: is empty"));
   EXPECT_THAT(error_of(kBase), HasSubstr("methods: is missing"));
-  EXPECT_THAT(error_of(kBase + "seeds: 0\nmethods: [{name: a}]\n"), HasSubstr("seeds: must be >= 1"));
-  EXPECT_THAT(error_of(kBase + "seeds: [1, 1]\nmethods: [{name: a}]\n"), HasSubstr("repeats a seed"));
+  EXPECT_THAT(error_of(kBase + "seeds: 0\nmethods: [{name: a}]\n"),
+              HasSubstr("seeds: must be >= 1"));
+  EXPECT_THAT(error_of(kBase + "seeds: [1, 1]\nmethods: [{name: a}]\n"),
+              HasSubstr("repeats a seed"));
   EXPECT_THAT(error_of(kBase + "evaluation: {episodes: 0}\nmethods: [{name: a}]\n"),
               HasSubstr("evaluation.episodes: must be >= 1, got 0"));
   EXPECT_THAT(error_of(kBase + "methods: [{name: a, paper: {stepz_mean: 3}}]\n"),
               HasSubstr("methods[0].paper.stepz_mean: unknown metric; did you mean 'steps_mean'?"));
-  EXPECT_THAT(error_of(kBase + "methods: [{name: a}]\nclaims: [{metric: steps_mean, lower: a, than: b}]\n"),
-              HasSubstr("claims[0] names the method 'b'"));
+  EXPECT_THAT(
+      error_of(kBase + "methods: [{name: a}]\nclaims: [{metric: steps_mean, lower: a, than: b}]\n"),
+      HasSubstr("claims[0] names the method 'b'"));
   EXPECT_THAT(error_of(kBase + "methods: [{name: a}]\nclaims: [{metric: steps_mean, than: a}]\n"),
               HasSubstr("exactly one of `lower: METHOD` and `higher: METHOD`"));
-  EXPECT_THAT(error_of("name: t\nbase_config: tiny_train.yaml\nscenarios: [{name: s}]\nmethods: [{name: a}]\n"),
-              HasSubstr("exactly one of `file`"));
-  EXPECT_THAT(error_of("name: t\nbase_config: missing.yaml\nscenarios: [{name: s, file: x.yaml}]\nmethods: [{name: a}]\n"),
+  EXPECT_THAT(
+      error_of(
+          "name: t\nbase_config: tiny_train.yaml\nscenarios: [{name: s}]\nmethods: [{name: a}]\n"),
+      HasSubstr("exactly one of `file`"));
+  EXPECT_THAT(error_of("name: t\nbase_config: missing.yaml\nscenarios: [{name: s, file: "
+                       "x.yaml}]\nmethods: [{name: a}]\n"),
               HasSubstr("missing.yaml"));
-  EXPECT_THAT(error_of(kBase + "methods: [{name: a, overrides: [1]}]\n"), HasSubstr("methods[0].overrides: is a list"));
+  EXPECT_THAT(error_of(kBase + "methods: [{name: a, overrides: [1]}]\n"),
+              HasSubstr("methods[0].overrides: is a list"));
 }
 
 }  // namespace
@@ -177,7 +193,8 @@ namespace {
 class ShippedExperiment : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedExperiment, Loads) {
-  const ExperimentConfig e = load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/configs/experiments/" + GetParam());
+  const ExperimentConfig e =
+      load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/configs/experiments/" + GetParam());
   EXPECT_EQ(e.seeds.size(), 5u);
   for (const MethodSpec& m : e.methods)
     for (const ScenarioSpec& s : e.scenarios) EXPECT_NO_THROW(run_config(e, m, s, 1));
@@ -197,8 +214,9 @@ TEST(ShippedExperiment, Fig13sBaselinesTrainTheirOwnMethodsFromTheirOwnConfigs) 
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedExperiment,
-                         ::testing::Values("fig09_main.yaml", "fig10_sensors.yaml", "fig11_columns.yaml",
-                                           "fig12_weights.yaml", "fig13_discrete.yaml", "generalisation.yaml"),
+                         ::testing::Values("fig09_main.yaml", "fig10_sensors.yaml",
+                                           "fig11_columns.yaml", "fig12_weights.yaml",
+                                           "fig13_discrete.yaml", "generalisation.yaml"),
                          [](const auto& p) { return p.param.substr(0, p.param.find('.')); });
 
 }  // namespace

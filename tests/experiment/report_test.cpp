@@ -110,15 +110,17 @@ TEST(Report, CsvHasOneRowPerRunAndEveryColumn) {
   std::istringstream in(csv);
   std::string header, row;
   std::getline(in, header);
-  for (const char* col : {"method,scenario,seed,episodes,success_rate,collision_rate,timeout_rate", "steps_mean",
-                          "path_length_m_mean", "energy_mean", "min_clearance_m_min", "snr_fraction_above_mean",
-                          "success_steps_mean", "train_wall_s,compute_us_per_step"})
+  for (const char* col :
+       {"method,scenario,seed,episodes,success_rate,collision_rate,timeout_rate", "steps_mean",
+        "path_length_m_mean", "energy_mean", "min_clearance_m_min", "snr_fraction_above_mean",
+        "success_steps_mean", "train_wall_s,compute_us_per_step"})
     EXPECT_THAT(header, HasSubstr(col));
   EXPECT_THAT(header, ::testing::Not(HasSubstr("gen_")));
   int rows = 0;
   while (std::getline(in, row)) {
     ++rows;
-    EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','),
+              std::count(header.begin(), header.end(), ','));
   }
   EXPECT_EQ(rows, 2);
   EXPECT_THAT(csv, HasSubstr("a,s,2,2,1,"));
@@ -133,17 +135,19 @@ TEST(Report, SummaryTablesPaperFiguresAndClaims) {
   e.title = "Fig. 11";
   e.seeds = {1, 2};
   e.scenarios = {{"s", "f", ""}};
-  e.methods = {method("hv", "H+V", {{"steps_mean", 285.0}}), method("h", "H only", {{"steps_mean", 354.0}})};
+  e.methods = {method("hv", "H+V", {{"steps_mean", 285.0}}),
+               method("h", "H only", {{"steps_mean", 354.0}})};
   e.claims = {{"steps_mean", "hv", "h", true, "Fig. 11(d)"}};
-  const std::vector<RunResult> rs = {result("hv", 1, 280, 1), result("hv", 2, 300, 1), result("h", 1, 350, 0.25),
-                                     result("h", 2, 370, 0.25)};
+  const std::vector<RunResult> rs = {result("hv", 1, 280, 1), result("hv", 2, 300, 1),
+                                     result("h", 1, 350, 0.25), result("h", 2, 370, 0.25)};
   const std::string md = summary_markdown(e, rs);
   // hv: mean 290, sample std sqrt(200) = 14.1.
   EXPECT_THAT(md, HasSubstr("| H+V | 1.00 ± 0.00 |"));
   EXPECT_THAT(md, HasSubstr("290 ± 14.1"));
   EXPECT_THAT(md, HasSubstr("steps_mean 285"));
   EXPECT_THAT(md, HasSubstr("against the paper's 285 (ratio 1.02: agrees within 10 %)"));
-  EXPECT_THAT(md, HasSubstr("Fig. 11(d): the paper finds steps (steps_mean) of H+V lower than of H only"));
+  EXPECT_THAT(
+      md, HasSubstr("Fig. 11(d): the paper finds steps (steps_mean) of H+V lower than of H only"));
   EXPECT_THAT(md, HasSubstr("(ratio 0.81): we agree."));
   EXPECT_THAT(md, HasSubstr("H only reaches the target in 25.0 % of evaluation episodes"));
 }

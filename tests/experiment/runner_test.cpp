@@ -22,7 +22,8 @@ class RunnerTest : public ::testing::Test {
   void SetUp() override {
     // A folder per test: ctest runs the tests of this file in parallel.
     out_ = test::fresh_test_dir("experiment_runner");
-    exp_ = load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/tiny_experiment.yaml");
+    exp_ =
+        load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/tiny_experiment.yaml");
     exp_.train_episodes = 2;
     exp_.has_generalisation = false;
     exp_.evaluation.episodes = 1;

@@ -86,30 +86,41 @@ TEST(ScenarioErrors, EachClassNamesFileLineKeyAndExpectation) {
               HasSubstr("s.yaml:14:13: target.position: has 2 numbers; expected a list of 3"));
   EXPECT_THAT(scenario_error("position: [10, 9.5, -1]", "position: [20, 9.5, -1]"),
               HasSubstr("target.position"));
-  EXPECT_THAT(scenario_error("position: [10, 9.5, -1]", "position: [20, 9.5, -1]"), HasSubstr("bounds"));
+  EXPECT_THAT(scenario_error("position: [10, 9.5, -1]", "position: [20, 9.5, -1]"),
+              HasSubstr("bounds"));
   EXPECT_THAT(scenario_error("center: [3, 7, -1.3], radius: 1}", "center: [0, 0, -3], radius: 1}"),
               HasSubstr("contains the start"));
   EXPECT_EQ(scenario_error("type: sphere, center: [3", "type: sphear, center: [3"),
-            "s.yaml:31:22: obstacles[0].type: unknown value 'sphear'; expected one of sphere, column (did you mean 'sphere'?)");
-  EXPECT_EQ(scenario_error("floor_z: -4 ", "floor_z: deep "), "s.yaml:17:10: floor_z: is 'deep'; expected a number");
+            "s.yaml:31:22: obstacles[0].type: unknown value 'sphear'; expected one of sphere, "
+            "column (did you mean 'sphere'?)");
+  EXPECT_EQ(scenario_error("floor_z: -4 ", "floor_z: deep "),
+            "s.yaml:17:10: floor_z: is 'deep'; expected a number");
   EXPECT_EQ(scenario_error("sensing_range: 5 ", "sensing_range: .nan "),
             "s.yaml:22:16: sensing_range: is '.nan'; expected a finite number");
-  EXPECT_EQ(scenario_error("target:\n  position: [10, 9.5, -1]", "goal:\n  position: [10, 9.5, -1]"),
-            "s.yaml:4:1: target: is missing; it is required here");
+  EXPECT_EQ(
+      scenario_error("target:\n  position: [10, 9.5, -1]", "goal:\n  position: [10, 9.5, -1]"),
+      "s.yaml:4:1: target: is missing; it is required here");
 }
 
 TEST(ConfigErrors, EachClass) {
-  EXPECT_EQ(config_error("vehicle:\n  dt: 0\n"), "c.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");
-  EXPECT_THAT(config_error("vehicle:\n  m_u: -3\n"), HasSubstr("c.yaml:2:8: vehicle.m_u: must be > 0"));
+  EXPECT_EQ(config_error("vehicle:\n  dt: 0\n"),
+            "c.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");
+  EXPECT_THAT(config_error("vehicle:\n  m_u: -3\n"),
+              HasSubstr("c.yaml:2:8: vehicle.m_u: must be > 0"));
   EXPECT_EQ(config_error("vehicle:\n  integrator: rk5\n"),
-            "c.yaml:2:15: vehicle.integrator: unknown value 'rk5'; expected one of euler, rk4 (did you mean 'rk4'?)");
-  EXPECT_EQ(config_error("vehicel:\n  dt: 0.1\n"), "c.yaml:1:1: vehicel: unknown key; did you mean 'vehicle'?");
-  EXPECT_EQ(config_error("seed: -1\n"), "c.yaml:1:7: seed: is '-1'; expected a non-negative whole number");
+            "c.yaml:2:15: vehicle.integrator: unknown value 'rk5'; expected one of euler, rk4 (did "
+            "you mean 'rk4'?)");
+  EXPECT_EQ(config_error("vehicel:\n  dt: 0.1\n"),
+            "c.yaml:1:1: vehicel: unknown key; did you mean 'vehicle'?");
+  EXPECT_EQ(config_error("seed: -1\n"),
+            "c.yaml:1:7: seed: is '-1'; expected a non-negative whole number");
   EXPECT_THAT(config_error("thrusters:\n  f_max: [50, 50, 50, 50, 50]\n"),
               HasSubstr("c.yaml:2:10: thrusters.f_max: has 5 numbers; expected a list of 6"));
   EXPECT_THAT(config_error("thrusters:\n  alpha: [0, 0, 0, 0]\n"), HasSubstr("thrusters.alpha"));
-  EXPECT_THAT(config_error("reward:\n  k1: -1\n"), HasSubstr("c.yaml:2:7: reward.k1: must be >= 0, got -1"));
-  EXPECT_THAT(config_error("vehicle:\n  hull:\n    size: [0.4, 0, 0.2]\n"), HasSubstr("c.yaml:3:11: vehicle.hull.size"));
+  EXPECT_THAT(config_error("reward:\n  k1: -1\n"),
+              HasSubstr("c.yaml:2:7: reward.k1: must be >= 0, got -1"));
+  EXPECT_THAT(config_error("vehicle:\n  hull:\n    size: [0.4, 0, 0.2]\n"),
+              HasSubstr("c.yaml:3:11: vehicle.hull.size"));
 }
 
 TEST(ConfigErrors, EveryProblemIsInTheErrorAtItsLine) {
@@ -119,10 +130,13 @@ TEST(ConfigErrors, EveryProblemIsInTheErrorAtItsLine) {
   } catch (const ConfigError& e) {
     const std::vector<LocatedIssue>& issues = e.issues();
     ASSERT_EQ(issues.size(), 3u) << e.what();
-    EXPECT_THAT(std::string(e.what()), HasSubstr("(and 2 more problem(s); check-config lists them all)"));
-    const std::vector<std::pair<std::string, int>> want = {{"vehicle.dt", 2}, {"vehicle.m_u", 3}, {"reward.k1", 5}};
+    EXPECT_THAT(std::string(e.what()),
+                HasSubstr("(and 2 more problem(s); check-config lists them all)"));
+    const std::vector<std::pair<std::string, int>> want = {
+        {"vehicle.dt", 2}, {"vehicle.m_u", 3}, {"reward.k1", 5}};
     for (const auto& [path, line] : want) {
-      const auto it = std::find_if(issues.begin(), issues.end(), [&](const LocatedIssue& i) { return i.path == path; });
+      const auto it = std::find_if(issues.begin(), issues.end(),
+                                   [&](const LocatedIssue& i) { return i.path == path; });
       ASSERT_NE(it, issues.end()) << path;
       EXPECT_EQ(it->file, "c.yaml");
       EXPECT_EQ(it->line, line) << path;
@@ -132,7 +146,8 @@ TEST(ConfigErrors, EveryProblemIsInTheErrorAtItsLine) {
 
 TEST(ConfigErrors, OverridesNameTheirOwnSourceTheRestTheBase) {
   try {
-    parse_config("vehicle:\n  dt: 0\nreward:\n  k2: 1\n", "base.yaml", "{reward: {k1: -1}}", "over");
+    parse_config("vehicle:\n  dt: 0\nreward:\n  k2: 1\n", "base.yaml", "{reward: {k1: -1}}",
+                 "over");
     FAIL();
   } catch (const ConfigError& e) {
     ASSERT_EQ(e.issues().size(), 2u) << e.what();
@@ -141,7 +156,8 @@ TEST(ConfigErrors, OverridesNameTheirOwnSourceTheRestTheBase) {
     EXPECT_EQ(e.issues()[1].path, "reward.k1");
   }
   // Mappings merge key by key: the base's reward.k2 is kept beside the override's k1.
-  const RunConfig c = parse_config("reward:\n  k2: 0.25\n", "base.yaml", "{reward: {k1: 0.5}}", "over");
+  const RunConfig c =
+      parse_config("reward:\n  k2: 0.25\n", "base.yaml", "{reward: {k1: 0.5}}", "over");
   EXPECT_EQ(c.env.reward.k1, 0.5);
   EXPECT_EQ(c.env.reward.k2, 0.25);
 }
@@ -168,7 +184,8 @@ TEST(Files, UnreadableAndEmpty) {
     load_config(dir + "/empty.yaml");
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), dir + "/empty.yaml: the file is empty; expected a YAML mapping");
+    EXPECT_EQ(std::string(e.what()),
+              dir + "/empty.yaml: the file is empty; expected a YAML mapping");
   }
 }
 
@@ -178,7 +195,8 @@ TEST(RoundTrip, ResolvedYamlReadsBackToTheSameValues) {
   EXPECT_EQ(to_yaml(s), to_yaml(s2));
   EXPECT_EQ(s2.scenario.obstacles[4].shape.center, s.scenario.obstacles[4].shape.center);
   const RunConfig c = load_config(kConfigs + "/paper.yaml");
-  EXPECT_EQ(c.scenario_path, fs::path(kConfigs + "/scenarios/paper_sim.yaml").lexically_normal().string());
+  EXPECT_EQ(c.scenario_path,
+            fs::path(kConfigs + "/scenarios/paper_sim.yaml").lexically_normal().string());
   const RunConfig c2 = parse_config(to_yaml(c), "again.yaml");
   EXPECT_EQ(to_yaml(c), to_yaml(c2));
 }
@@ -203,7 +221,8 @@ std::vector<std::string> shipped_files() {
   // Experiment files are another format (tests/experiment loads them).
   const fs::path experiments = fs::path(kConfigs) / "experiments";
   for (const auto& e : fs::recursive_directory_iterator(kConfigs))
-    if (e.path().extension() == ".yaml" && e.path().parent_path() != experiments) out.push_back(e.path().string());
+    if (e.path().extension() == ".yaml" && e.path().parent_path() != experiments)
+      out.push_back(e.path().string());
   std::sort(out.begin(), out.end());
   return out;
 }

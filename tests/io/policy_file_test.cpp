@@ -26,8 +26,8 @@ constexpr int kObs = 4;
 
 std::string tmp_path(const std::string& name) {
   // One folder per test: ctest -j runs tests of this file in parallel processes.
-  const fs::path dir =
-      fs::path(AUVPLAN_TEST_TMP) / "policy_file" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const fs::path dir = fs::path(AUVPLAN_TEST_TMP) / "policy_file" /
+                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(dir);
   return (dir / name).string();
 }
@@ -41,8 +41,8 @@ DdpgPolicy trained_policy() {
     agent.observe(o);
   }
   for (int k = 0; k < 5; ++k)
-    agent.update(
-        rl::test::random_batch(kObs, Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(3.0, 1.0), 8, rng));
+    agent.update(rl::test::random_batch(kObs, Eigen::Vector2d(-1.0, 0.0), Eigen::Vector2d(3.0, 1.0),
+                                        8, rng));
   return agent.policy();
 }
 
@@ -113,9 +113,10 @@ TEST(PolicyFile, HeaderLayoutIsTheDocumentedOne) {
 // DDPG file with those two bytes cut, its version, size and checksum patched, is one.
 std::string as_version2(std::string v3) {
   const RlFileHeader h = decode_rl_file(v3, "v3", RlFileKind::policy).header;
-  const std::size_t method_at = 8 + 4 + 4 + 8 + 8 + 4 + h.obs_preset.size() + 4 + 4 +
-                                16 * static_cast<std::size_t>(h.action_size) + 1 +
-                                (h.has_normalizer ? 24 + 16 * static_cast<std::size_t>(h.obs_size) : 0);
+  const std::size_t method_at =
+      8 + 4 + 4 + 8 + 8 + 4 + h.obs_preset.size() + 4 + 4 +
+      16 * static_cast<std::size_t>(h.action_size) + 1 +
+      (h.has_normalizer ? 24 + 16 * static_cast<std::size_t>(h.obs_size) : 0);
   EXPECT_EQ(v3[method_at], 0) << "DDPG's method code";
   EXPECT_EQ(v3[method_at + 1], 1) << "network present";
   std::string v2 = v3.erase(method_at, 2);
@@ -146,7 +147,8 @@ TEST(PolicyFile, SavedPolicyActsBitForBitAfterLoading) {
   // Atomic write: no temporary is left behind.
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(path).parent_path()))
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
-  const std::unique_ptr<Policy> file_policy = load_policy_file(path, "test_preset", kObs, 2, Method::ddpg);
+  const std::unique_ptr<Policy> file_policy =
+      load_policy_file(path, "test_preset", kObs, 2, Method::ddpg);
   DdpgPolicy& loaded = dynamic_cast<DdpgPolicy&>(*file_policy);
   EXPECT_TRUE(same_bits(loaded.actor().parameters(), policy.actor().parameters()));
   EXPECT_TRUE(loaded.normalizer().frozen());

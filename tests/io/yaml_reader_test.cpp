@@ -62,30 +62,38 @@ TEST(MapReader, UnknownKeySuggestsNearest) {
 }
 
 TEST(MapReader, UnknownKeyFarFromAllListsValidOnes) {
-  EXPECT_THAT(error_of("body: {mass: 1}\nzebra: 1\n"), HasSubstr("toy.yaml:2:1: zebra: unknown key; valid keys here are: body count parts"));
+  EXPECT_THAT(error_of("body: {mass: 1}\nzebra: 1\n"),
+              HasSubstr("toy.yaml:2:1: zebra: unknown key; valid keys here are: body count parts"));
 }
 
 TEST(MapReader, MissingKeyNamesParentLine) {
-  EXPECT_EQ(error_of("count: 2\nbody:\n  position: [1, 2, 3]\n"), "toy.yaml:3:3: body.mass: is missing; it is required here");
+  EXPECT_EQ(error_of("count: 2\nbody:\n  position: [1, 2, 3]\n"),
+            "toy.yaml:3:3: body.mass: is missing; it is required here");
 }
 
 TEST(MapReader, WrongTypeAndWrongLength) {
-  EXPECT_EQ(error_of("body:\n  mass: heavy\n"), "toy.yaml:2:9: body.mass: is 'heavy'; expected a number");
+  EXPECT_EQ(error_of("body:\n  mass: heavy\n"),
+            "toy.yaml:2:9: body.mass: is 'heavy'; expected a number");
   EXPECT_EQ(error_of("body:\n  mass: 1\n  position: [1, 2]\n"),
             "toy.yaml:3:13: body.position: has 2 numbers; expected a list of 3");
-  EXPECT_EQ(error_of("body: {mass: 1}\ncount: 2.5\n"), "toy.yaml:2:8: count: is '2.5'; expected a whole number");
-  EXPECT_EQ(error_of("body: {mass: 1}\nparts:\n  - {radius: x}\n"), "toy.yaml:3:14: parts[0].radius: is 'x'; expected a number");
+  EXPECT_EQ(error_of("body: {mass: 1}\ncount: 2.5\n"),
+            "toy.yaml:2:8: count: is '2.5'; expected a whole number");
+  EXPECT_EQ(error_of("body: {mass: 1}\nparts:\n  - {radius: x}\n"),
+            "toy.yaml:3:14: parts[0].radius: is 'x'; expected a number");
 }
 
 TEST(MapReader, NonFiniteNumbersAreRejected) {
-  EXPECT_EQ(error_of("body:\n  mass: .nan\n"), "toy.yaml:2:9: body.mass: is '.nan'; expected a finite number");
-  EXPECT_EQ(error_of("body:\n  mass: .inf\n"), "toy.yaml:2:9: body.mass: is '.inf'; expected a finite number");
+  EXPECT_EQ(error_of("body:\n  mass: .nan\n"),
+            "toy.yaml:2:9: body.mass: is '.nan'; expected a finite number");
+  EXPECT_EQ(error_of("body:\n  mass: .inf\n"),
+            "toy.yaml:2:9: body.mass: is '.inf'; expected a finite number");
 }
 
 TEST(MapReader, SyntaxErrorAndEmptyFile) {
   EXPECT_THAT(error_of("body: [1, 2\n"), HasSubstr("toy.yaml:2:1: YAML syntax error"));
   EXPECT_EQ(error_of(""), "toy.yaml: the file is empty; expected a YAML mapping");
-  EXPECT_EQ(error_of("- 1\n- 2\n"), "toy.yaml:1:1: (top level): is a list; expected a mapping of keys");
+  EXPECT_EQ(error_of("- 1\n- 2\n"),
+            "toy.yaml:1:1: (top level): is a list; expected a mapping of keys");
 }
 
 TEST(SourceMap, IssuesArePlacedAtTheirKeyOrNearestAncestor) {
@@ -99,7 +107,8 @@ TEST(SourceMap, IssuesArePlacedAtTheirKeyOrNearestAncestor) {
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_EQ(std::string(e.what()),
-              "toy.yaml:2:9: body.mass: must be > 0, got -1 (and 1 more problem(s); check-config lists them all)");
+              "toy.yaml:2:9: body.mass: must be > 0, got -1 (and 1 more problem(s); check-config "
+              "lists them all)");
   }
   EXPECT_EQ(map.find("body.absent[3]").line, 1);  // falls back to "body"
 }

@@ -60,7 +60,8 @@ TEST(Gemm, MatchesEigenOnEveryPath) {
           detail::gemm(A.operand(), B.operand(), C.data(), C.rows(), 0.5, accumulate, arena);
           const MatrixXd expected =
               (accumulate ? MatrixXd(C0.topRows(m)) : MatrixXd::Zero(m, n)) + 0.5 * A.op() * B.op();
-          EXPECT_LT(auvplan::test::rel_error(C.topRows(m), expected), auvplan::test::tol::kLongChain);
+          EXPECT_LT(auvplan::test::rel_error(C.topRows(m), expected),
+                    auvplan::test::tol::kLongChain);
           // Rows beyond m inside the leading dimension are untouched.
           EXPECT_EQ(C.bottomRows(2), C0.bottomRows(2));
           ++cases;

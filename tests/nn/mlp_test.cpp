@@ -148,7 +148,8 @@ TEST(Mlp, ForwardMatchesAScalarReference) {
       const MatrixXd X = random_matrix(rng, 4, 9, -2, 2);
       MlpWorkspaceD ws;
       net.forward(X, ws);
-      EXPECT_LT(rel_error(ws.output(), naive_forward(spec, net.parameters(), X)), auvplan::test::tol::kLongChain)
+      EXPECT_LT(rel_error(ws.output(), naive_forward(spec, net.parameters(), X)),
+                auvplan::test::tol::kLongChain)
           << to_string(hid) << "/" << to_string(out);
     }
 }
@@ -204,7 +205,8 @@ TEST(Mlp, FloatAgreesWithDoubleOnTheSameParameters) {
     EXPECT_LT(normwise_rel_error(gf, gd), auvplan::test::tol::kFloatRelativeLong);
     EXPECT_LT(normwise_rel_error(dXf, dXd), auvplan::test::tol::kFloatRelativeLong);
     for (int l = 0; l < 3; ++l)
-      EXPECT_LT(normwise_rel_error(f.weight_view(gf, l), d.weight_view(gd, l)), auvplan::test::tol::kFloatRelativeLong);
+      EXPECT_LT(normwise_rel_error(f.weight_view(gf, l), d.weight_view(gd, l)),
+                auvplan::test::tol::kFloatRelativeLong);
   }
 }
 
@@ -219,11 +221,13 @@ TEST(Mlp, InferEqualsTheMatchingForwardColumn) {
   VectorXf y(4);
   for (Eigen::Index j = 0; j < X.cols(); ++j) {
     net.infer(X.col(j), y, ws);
-    EXPECT_LT(normwise_rel_error(y, Y.col(j)), auvplan::test::tol::kFloatRelative) << "column " << j;
+    EXPECT_LT(normwise_rel_error(y, Y.col(j)), auvplan::test::tol::kFloatRelative)
+        << "column " << j;
   }
   // infer leaves the forward cache alone.
   EXPECT_EQ(MatrixXf(ws.output()), Y);
-  EXPECT_LT(normwise_rel_error(net.infer(VectorXf(X.col(3))), Y.col(3)), auvplan::test::tol::kFloatRelative);
+  EXPECT_LT(normwise_rel_error(net.infer(VectorXf(X.col(3))), Y.col(3)),
+            auvplan::test::tol::kFloatRelative);
 }
 
 TEST(Mlp, WorkspaceReuseAcrossBatchSizesGivesFreshResults) {

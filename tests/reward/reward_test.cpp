@@ -16,7 +16,8 @@ RewardInputs random_inputs(Rng& rng) {
   for (int i = 0; i < 8; ++i) in.state_error(i) = rng.uniform(-10, 10);
   in.parallax_h_sum = rng.uniform(0, 2);
   in.parallax_v_sum = rng.uniform(0, 2);
-  in.sonar_range = rng.uniform() < 0.2 ? std::numeric_limits<double>::infinity() : rng.uniform(0, 10);
+  in.sonar_range =
+      rng.uniform() < 0.2 ? std::numeric_limits<double>::infinity() : rng.uniform(0, 10);
   in.snr_max_db = rng.uniform(-10, 60);
   in.nearest_buoy_distance = rng.uniform(0, 15);
   in.collided = rng.uniform() < 0.1;

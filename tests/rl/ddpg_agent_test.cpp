@@ -10,8 +10,8 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
 #include "rl/ddpg_test_util.hpp"
-#include "support/numeric.hpp"
 #include "support/byte_stream.hpp"
+#include "support/numeric.hpp"
 #include "support/tolerance.hpp"
 
 namespace auvplan::rl {
@@ -464,7 +464,8 @@ TEST(DdpgAgent, TargetSmoothingMovesTheTargetActionByAtMostTheClipInsideTheBox) 
       in.head(kObs) = n2.col(j);
       for (int i = 0, c = corner; i < 3; ++i, c /= 3)
         in(kObs + i) = std::clamp(a(i) + 0.1 * (c % 3 - 1), -1.0, 1.0);
-      const double q = std::min(agent.critic_target().infer(in)[0], agent.critic2_target().infer(in)[0]);
+      const double q =
+          std::min(agent.critic_target().infer(in)[0], agent.critic2_target().infer(in)[0]);
       lo = std::min(lo, q);
       hi = std::max(hi, q);
     }

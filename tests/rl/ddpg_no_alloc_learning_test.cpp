@@ -8,8 +8,8 @@
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/rl/ddpg_agent.hpp"
-#include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/ddpg_trainer.hpp"
+#include "auvplan/rl/pendulum.hpp"
 #include "support/alloc_counter.hpp"
 
 namespace auvplan::rl {

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <vector>
 
-#include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/ddpg_trainer.hpp"
+#include "auvplan/rl/pendulum.hpp"
 
 namespace auvplan::rl {
 namespace {

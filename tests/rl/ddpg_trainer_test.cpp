@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "auvplan/core/error.hpp"
-#include "auvplan/rl/pendulum.hpp"
 #include "auvplan/rl/ddpg_trainer.hpp"
+#include "auvplan/rl/pendulum.hpp"
 #include "rl/ddpg_test_util.hpp"
 #include "support/byte_stream.hpp"
 #include "support/tolerance.hpp"

@@ -6,14 +6,14 @@
 #include <cmath>
 #include <sstream>
 
+#include "auvplan/io/policy_file.hpp"
 #include "auvplan/rl/discrete_actions.hpp"
 #include "auvplan/rl/discrete_policy.hpp"
 #include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/rl/dqn_agent.hpp"
-#include "auvplan/io/policy_file.hpp"
 #include "auvplan/rl/qlearning_agent.hpp"
-#include "support/files.hpp"
 #include "support/byte_stream.hpp"
+#include "support/files.hpp"
 #include "support/tolerance.hpp"
 
 namespace auvplan::rl {
@@ -46,18 +46,21 @@ TEST(DiscreteActions, EveryCombinationOfTheLevelsOnceWithZeroAmongThem) {
   ASSERT_EQ(held.size(), 9);
   for (int i = 0; i < 9; ++i) EXPECT_EQ(held.units(i)(1), 0.0f);
   EXPECT_EQ(held.units(held.zero_index()), Eigen::VectorXf::Zero(3));
-  EXPECT_EQ(held.units(5), (Eigen::VectorXf(3) << 1, 0, 0).finished()) << "5 = 2 + 3 * 1: dims 0 -> +1, 2 -> 0";
+  EXPECT_EQ(held.units(5), (Eigen::VectorXf(3) << 1, 0, 0).finished())
+      << "5 = 2 + 3 * 1: dims 0 -> +1, 2 -> 0";
 }
 
 TEST(StateGrid, MixedRadixCellsClampedAtTheEndsAndIgnoringSingleBins) {
   const StateGrid g({4, 1, 3}, {0.0, -5.0, -1.0}, {4.0, 5.0, 2.0});
-  auto cell = [&](float a, float b, float c) { return g.cell((Eigen::VectorXf(3) << a, b, c).finished()); };
+  auto cell = [&](float a, float b, float c) {
+    return g.cell((Eigen::VectorXf(3) << a, b, c).finished());
+  };
   EXPECT_EQ(cell(0.5f, 0.0f, -0.5f), 0u);
-  EXPECT_EQ(cell(1.5f, 3.0f, -0.5f), 1u);         // entry 1 has one bin: ignored
-  EXPECT_EQ(cell(3.9f, 0.0f, 1.9f), 3u + 4u * 2u);  // entry 2 is the next digit, radix 4
-  EXPECT_EQ(cell(-7.0f, 0.0f, 9.0f), 0u + 4u * 2u); // below low -> cell 0, above high -> last
-  EXPECT_EQ(cell(4.0f, 0.0f, 0.0f), 3u + 4u * 1u);  // high itself is in the last cell
-  EXPECT_EQ(cell(std::nanf(""), 0.0f, 0.0f), 4u);   // NaN -> cell 0
+  EXPECT_EQ(cell(1.5f, 3.0f, -0.5f), 1u);            // entry 1 has one bin: ignored
+  EXPECT_EQ(cell(3.9f, 0.0f, 1.9f), 3u + 4u * 2u);   // entry 2 is the next digit, radix 4
+  EXPECT_EQ(cell(-7.0f, 0.0f, 9.0f), 0u + 4u * 2u);  // below low -> cell 0, above high -> last
+  EXPECT_EQ(cell(4.0f, 0.0f, 0.0f), 3u + 4u * 1u);   // high itself is in the last cell
+  EXPECT_EQ(cell(std::nanf(""), 0.0f, 0.0f), 4u);    // NaN -> cell 0
 }
 
 TEST(QTable, AddsRowsInFirstVisitOrderStopsWhenFullAndRoundTrips) {
@@ -102,7 +105,8 @@ class Chain final : public Env {
     pos_ = static_cast<int>(seed % static_cast<std::uint64_t>(n_ - 1));  // any non-terminal start
     obs(0) = static_cast<float>(pos_);
   }
-  StepOutcome step(const Eigen::Ref<const Eigen::VectorXf>& a, Eigen::Ref<Eigen::VectorXf> next) noexcept override {
+  StepOutcome step(const Eigen::Ref<const Eigen::VectorXf>& a,
+                   Eigen::Ref<Eigen::VectorXf> next) noexcept override {
     pos_ = std::clamp(pos_ + (a(0) > 0.5f) - (a(0) < -0.5f), 0, n_ - 1);
     next(0) = static_cast<float>(pos_);
     StepOutcome o;
@@ -110,7 +114,9 @@ class Chain final : public Env {
     o.terminated = pos_ == n_ - 1;
     return o;
   }
-  static double optimal_value(int n, int s, double g) { return -(1 - std::pow(g, n - 1 - s)) / (1 - g); }
+  static double optimal_value(int n, int s, double g) {
+    return -(1 - std::pow(g, n - 1 - s)) / (1 - g);
+  }
 
  private:
   int n_;
@@ -148,7 +154,8 @@ TEST(QLearning, ReachesTheChainsClosedFormQStar) {
     const auto q = agent.table().row(r);
     const double v_right = Chain::optimal_value(kCells, s, kGamma);
     EXPECT_NEAR(q(2), v_right, 1e-3) << "right from cell " << s;
-    EXPECT_NEAR(q(1), -1 + kGamma * Chain::optimal_value(kCells, s, kGamma), 1e-3) << "stay in cell " << s;
+    EXPECT_NEAR(q(1), -1 + kGamma * Chain::optimal_value(kCells, s, kGamma), 1e-3)
+        << "stay in cell " << s;
     EXPECT_EQ(argmax(q), 2);
   }
 }
@@ -179,7 +186,8 @@ TEST(Dqn, ReachesTheChainsClosedFormQStar) {
   ASSERT_EQ(trainer.run().status, TrainStatus::budget_reached);
   const auto& agent = dynamic_cast<const DqnAgent&>(trainer.agent());
   for (int s = 0; s + 1 < kCells; ++s) {
-    const Eigen::VectorXf q = agent.network().infer(Eigen::VectorXf::Constant(1, static_cast<float>(s)));
+    const Eigen::VectorXf q =
+        agent.network().infer(Eigen::VectorXf::Constant(1, static_cast<float>(s)));
     const double v = Chain::optimal_value(kCells, s, kGamma);
     EXPECT_NEAR(q(2), v, 0.05 * std::abs(v) + 0.05) << "right from cell " << s;
     EXPECT_EQ(argmax(q), 2) << "cell " << s;
@@ -196,7 +204,8 @@ TEST(Dqn, HuberLossGradientMatchesFiniteDifferences) {
   Rng rng(9);
   for (int j = 0; j < 6; ++j) {
     b.obs.col(j) << static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1));
-    b.next_obs.col(j) << static_cast<float>(rng.uniform(-1, 1)), static_cast<float>(rng.uniform(-1, 1));
+    b.next_obs.col(j) << static_cast<float>(rng.uniform(-1, 1)),
+        static_cast<float>(rng.uniform(-1, 1));
     b.action(0, j) = static_cast<float>(j % 3);
     b.reward(0, j) = static_cast<float>(rng.uniform(-2, 2));
     b.done(0, j) = j == 4 ? 1.0f : 0.0f;
@@ -226,11 +235,13 @@ TEST(DiscretePolicyFiles, RoundTripBothKindsAndRefuseTheWrongLoader) {
   EXPECT_EQ(as_dqn->network().parameters(), dqn.network().parameters());
   EXPECT_THROW(io::load_policy_file(dir + "/dqn.auvpol", "chain", 1, 1, Method::ddpg), IoError)
       << "not a DDPG policy";
-  EXPECT_EQ(io::read_rl_file(dir + "/dqn.auvpol", io::RlFileKind::policy).header.method, Method::dqn);
+  EXPECT_EQ(io::read_rl_file(dir + "/dqn.auvpol", io::RlFileKind::policy).header.method,
+            Method::dqn);
 
   QLearningAgent ql(chain_qlearning(), 1, box(1, 1.0));
   LearnStats stats;
-  const Eigen::VectorXf s0 = Eigen::VectorXf::Constant(1, 2.0f), s1 = Eigen::VectorXf::Constant(1, 3.0f);
+  const Eigen::VectorXf s0 = Eigen::VectorXf::Constant(1, 2.0f),
+                        s1 = Eigen::VectorXf::Constant(1, 3.0f);
   ql.learn(s0, 2, 1.0, s1, false, 1, stats);  // Q(s0, right) = 0.5, the rest 0
   io::save_policy_file(dir + "/q.auvpol", *ql.make_policy(), "chain", 7, "");
   const auto table = io::load_policy_file(dir + "/q.auvpol", "chain", 1, 1);
@@ -239,7 +250,8 @@ TEST(DiscretePolicyFiles, RoundTripBothKindsAndRefuseTheWrongLoader) {
   EXPECT_FLOAT_EQ(action(0), 1.0f) << "the only learned value is for moving right";
   table->act(Eigen::VectorXf::Constant(1, 0.0f), action);
   EXPECT_FLOAT_EQ(action(0), 0.0f) << "an unvisited cell applies no thrust";
-  EXPECT_THROW(io::load_policy_file(dir + "/q.auvpol", "chain", 2, 1), IoError) << "other observation size";
+  EXPECT_THROW(io::load_policy_file(dir + "/q.auvpol", "chain", 2, 1), IoError)
+      << "other observation size";
 }
 
 TEST(DiscreteParams, ValidationNamesEveryBadField) {

@@ -119,7 +119,8 @@ TEST(ExplorationNoise, ScheduleGoldenValues) {
   EXPECT_DOUBLE_EQ(scheduled_sigma(p, 0), 0.2);
   EXPECT_DOUBLE_EQ(scheduled_sigma(p, 1), 0.18);
   EXPECT_NEAR(scheduled_sigma(p, 5), 0.118098, test::tol::kRoundoff);
-  EXPECT_NEAR(scheduled_sigma(p, 13), 0.2 * std::pow(0.9, 13), test::tol::kRoundoff);  // 0.05083, above the floor
+  EXPECT_NEAR(scheduled_sigma(p, 13), 0.2 * std::pow(0.9, 13),
+              test::tol::kRoundoff);  // 0.05083, above the floor
   EXPECT_EQ(scheduled_sigma(p, 14), 0.05);
   EXPECT_EQ(scheduled_sigma(p, 1 << 20), 0.05);
 

@@ -45,7 +45,8 @@ TEST(ObsNormalizer, WelfordMatchesTwoPassStatistics) {
     EXPECT_NEAR(m2[i], 0.0, test::tol::kAccumulated);
     // The sample variance of standardised data through a sqrt of var + eps.
     constexpr double kStandardisedVarTol = 1e-6;
-    EXPECT_NEAR(v2[i], var[i] / (var[i] + 1e-8), kStandardisedVarTol);  // eps matters for the 1e-4 variance
+    EXPECT_NEAR(v2[i], var[i] / (var[i] + 1e-8),
+                kStandardisedVarTol);  // eps matters for the 1e-4 variance
   }
 }
 

@@ -11,9 +11,9 @@
 #include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/rl/dqn_agent.hpp"
 #include "auvplan/runs/evaluation.hpp"
-#include "support/files.hpp"
 #include "auvplan/runs/training_run.hpp"
 #include "support/byte_stream.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -46,7 +46,9 @@ io::RunConfig small(const std::string& method) {
   return c;
 }
 
-std::optional<io::ScenarioFile> paper_scenario() { return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml"); }
+std::optional<io::ScenarioFile> paper_scenario() {
+  return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
+}
 
 class DiscreteRun : public ::testing::TestWithParam<std::string> {};
 
@@ -67,7 +69,8 @@ TEST_P(DiscreteRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
   TrainingRun second(small(GetParam()), paper_scenario(), base + "/resumed");
   ASSERT_EQ(second.run(true).result.status, rl::TrainStatus::budget_reached);
   EXPECT_EQ(bytes_of(base + "/resumed/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
-  EXPECT_EQ(bytes_of(base + "/resumed/checkpoint.ckpt").size(), bytes_of(base + "/straight/checkpoint.ckpt").size());
+  EXPECT_EQ(bytes_of(base + "/resumed/checkpoint.ckpt").size(),
+            bytes_of(base + "/straight/checkpoint.ckpt").size());
 }
 
 TEST_P(DiscreteRun, EvaluatesThroughTheCommonPathWithActionsFromTheDiscreteSet) {
@@ -106,11 +109,13 @@ TEST(DiscreteTrainer, ACheckpointTakenMidEpisodeResumesExactly) {
   c.train.max_episodes = 100;
   const env::ScenarioSource source = fixed_source(*paper_scenario());
   auto trainer_on = [&](env::TrainingEnv& env) {
-    return rl::DiscreteTrainer(rl::make_dqn_agent(c.dqn, env.observation_size(),
-                                                  rl::ActionMap(env.action_low(), env.action_high())),
-                               c.dqn.epsilon, 5, c.train, env);
+    return rl::DiscreteTrainer(
+        rl::make_dqn_agent(c.dqn, env.observation_size(),
+                           rl::ActionMap(env.action_low(), env.action_high())),
+        c.dqn.epsilon, 5, c.train, env);
   };
-  env::TrainingEnv e1(c.vehicle, c.env, source), e2(c.vehicle, c.env, source), e3(c.vehicle, c.env, source);
+  env::TrainingEnv e1(c.vehicle, c.env, source), e2(c.vehicle, c.env, source),
+      e3(c.vehicle, c.env, source);
   rl::DiscreteTrainer straight = trainer_on(e1);
   straight.advance(100);
   rl::DiscreteTrainer first = trainer_on(e2);
@@ -133,7 +138,8 @@ TEST(DiscreteTrainer, ACheckpointTakenMidEpisodeResumesExactly) {
 TEST(DiscreteConfig, MethodSectionsAreCheckedWithFileLineAndKey) {
   const std::string base = "scenario: scenarios/paper_sim.yaml\nmethod: qlearning\n";
   try {
-    io::parse_config(base + "qlearning:\n  bins: [2, 2]\n  low: [0, 0]\n  high: [1, 1]\n", "q.yaml");
+    io::parse_config(base + "qlearning:\n  bins: [2, 2]\n  low: [0, 0]\n  high: [1, 1]\n",
+                     "q.yaml");
     FAIL() << "expected a refusal";
   } catch (const ConfigError& e) {
     EXPECT_THAT(e.what(), HasSubstr("qlearning.bins"));

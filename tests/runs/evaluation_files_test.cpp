@@ -35,7 +35,9 @@ struct Fixture {
       ep.seed = seed;
       ep.scenario = scenario.scenario;
       ep.buoy_names = scenario.buoy_names;
-      ep.log = env::rollout(e, seed, std::vector<Vec4>(6, Vec4(25.0, 0.0, 10.0, 2.0)), scenario.buoy_names).log;
+      ep.log = env::rollout(e, seed, std::vector<Vec4>(6, Vec4(25.0, 0.0, 10.0, 2.0)),
+                            scenario.buoy_names)
+                   .log;
       ev.episodes.push_back(std::move(ep));
     }
     ev.episodes[1].log = Table{};
@@ -51,8 +53,10 @@ TEST(EvaluationFiles, StemHasThreeDigits) {
 TEST(EvaluationFiles, WritesEachKeptEpisodeWithItsMetadataUnderItsIndex) {
   const Fixture f;
   const std::string dir = test::fresh_test_dir("evaluation_files") + "/eval";
-  const std::vector<std::string> written = write_evaluation_episodes(dir, f.ev, f.policy, f.scenario.channel);
-  ASSERT_EQ(written, (std::vector<std::string>{dir + "/episode_000.csv", dir + "/episode_002.csv"}));
+  const std::vector<std::string> written =
+      write_evaluation_episodes(dir, f.ev, f.policy, f.scenario.channel);
+  ASSERT_EQ(written,
+            (std::vector<std::string>{dir + "/episode_000.csv", dir + "/episode_002.csv"}));
   EXPECT_FALSE(fs::exists(dir + "/episode_001.csv"));
   EXPECT_FALSE(fs::exists(dir + "/episode_001.meta.yaml"));
   for (std::size_t i : {0u, 2u}) {
@@ -68,7 +72,8 @@ TEST(EvaluationFiles, WritesEachKeptEpisodeWithItsMetadataUnderItsIndex) {
     EXPECT_EQ(m.policy, "runs/p/policy.auvpol");
     EXPECT_EQ(m.config_yaml, f.policy.config_text);
     EXPECT_EQ(m.scenario_yaml,
-              io::to_yaml(io::ScenarioFile{"", f.scenario.scenario, f.scenario.buoy_names, f.scenario.channel}));
+              io::to_yaml(io::ScenarioFile{"", f.scenario.scenario, f.scenario.buoy_names,
+                                           f.scenario.channel}));
   }
 }
 

@@ -31,14 +31,17 @@ class OldFiles : public ::testing::TestWithParam<const char*> {
 TEST_P(OldFiles, AMidEpisodeCheckpointResumesAsAnUninterruptedRun) {
   const std::string dir = test::fresh_test_dir("old_files");
   fs::copy(kData + GetParam(), dir + "/old", fs::copy_options::recursive);
-  ASSERT_TRUE(io::read_rl_file(dir + "/old/checkpoint.ckpt", io::RlFileKind::checkpoint).header.version == 3);
+  ASSERT_TRUE(
+      io::read_rl_file(dir + "/old/checkpoint.ckpt", io::RlFileKind::checkpoint).header.version ==
+      3);
   io::RunConfig whole = config();
   whole.train.max_env_steps = 0;  // the old run stopped at 100 steps, inside episode 3
   TrainingRun resumed(whole, scenario(), dir + "/old");
   ASSERT_EQ(resumed.run(true).result.status, rl::TrainStatus::budget_reached);
   TrainingRun straight(whole, scenario(), dir + "/new");
   ASSERT_EQ(straight.run(false).result.status, rl::TrainStatus::budget_reached);
-  EXPECT_EQ(test::file_bytes(dir + "/old/policy.auvpol"), test::file_bytes(dir + "/new/policy.auvpol"));
+  EXPECT_EQ(test::file_bytes(dir + "/old/policy.auvpol"),
+            test::file_bytes(dir + "/new/policy.auvpol"));
   // The resumed log keeps the old run's episodes as they were written (wall times
   // included), so the second half really continued the old checkpoint.
   const std::string old_log = test::file_bytes(kData + GetParam() + "/train_log.csv");

@@ -11,8 +11,8 @@
 #include "auvplan/env/episode_log.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/files.hpp"
-#include "support/files.hpp"
 #include "auvplan/viz/scene_adapter.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -90,7 +90,8 @@ TEST(ReplayRecording, NamesAMissingMetadataFileAndPrefixesReplayErrorsWithTheCsv
 }
 
 /// The heat map as `auvplan replay` built it itself before it moved into the library.
-viz::HeatMap heat_map_as_the_app_built_it(const io::ScenarioFile& scenario, const env::AuvEnv& environment) {
+viz::HeatMap heat_map_as_the_app_built_it(const io::ScenarioFile& scenario,
+                                          const env::AuvEnv& environment) {
   const auto& b = scenario.scenario.bounds;
   channel::GridSpec grid;
   grid.x_min = b.min.x(), grid.x_max = b.max.x(), grid.y_min = b.min.y(), grid.y_max = b.max.y();
@@ -98,7 +99,8 @@ viz::HeatMap heat_map_as_the_app_built_it(const io::ScenarioFile& scenario, cons
   grid.resolution = 0.1;
   std::ostringstream z;
   z << grid.z;
-  return viz::heat_map(grid.x_min, grid.y_min, grid.resolution, channel::snr_map(grid, environment.predictor()),
+  return viz::heat_map(grid.x_min, grid.y_min, grid.resolution,
+                       channel::snr_map(grid, environment.predictor()),
                        "predicted SNR_max at z = " + z.str() + " m [dB]");
 }
 
@@ -122,12 +124,15 @@ TEST(ReplayHeatMap, IsThePredictorsMapAtTheTargetDepthAsTheAppDrewIt) {
   // Independently: 0.1 m nodes over the bounds, each the predictor's SNR_max there.
   const auto& b = scenario.scenario.bounds;
   const double z = scenario.scenario.target.position.z();
-  EXPECT_EQ(got.values.cols(), static_cast<Eigen::Index>(std::floor((b.max.x() - b.min.x()) / 0.1 + 1e-9)) + 1);
-  EXPECT_EQ(got.values.rows(), static_cast<Eigen::Index>(std::floor((b.max.y() - b.min.y()) / 0.1 + 1e-9)) + 1);
+  EXPECT_EQ(got.values.cols(),
+            static_cast<Eigen::Index>(std::floor((b.max.x() - b.min.x()) / 0.1 + 1e-9)) + 1);
+  EXPECT_EQ(got.values.rows(),
+            static_cast<Eigen::Index>(std::floor((b.max.y() - b.min.y()) / 0.1 + 1e-9)) + 1);
   EXPECT_EQ(got.x0, b.min.x());
   EXPECT_EQ(got.y0, b.min.y());
-  for (const auto& [r, c] : {std::pair{0, 0}, std::pair{7, 31}, std::pair{static_cast<int>(got.values.rows()) - 1,
-                                                                        static_cast<int>(got.values.cols()) - 1}}) {
+  for (const auto& [r, c] : {std::pair{0, 0}, std::pair{7, 31},
+                             std::pair{static_cast<int>(got.values.rows()) - 1,
+                                       static_cast<int>(got.values.cols()) - 1}}) {
     const Vec3 p(b.min.x() + c * 0.1, b.min.y() + r * 0.1, z);
     EXPECT_EQ(got.values(r, c), e.predictor().predict_max(p).snr_db) << r << ", " << c;
   }

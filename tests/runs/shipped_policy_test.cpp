@@ -15,7 +15,8 @@ const std::string kSource = AUVPLAN_SOURCE_DIR;
 
 TEST(ShippedPolicy, ReachesThePaperTargetWithoutCollisionAndEndsAboveTheSnrThreshold) {
   LoadedPolicy policy = load_policy(kSource + "/data/paper_policy.auvpol");
-  const io::ScenarioFile scenario = io::load_scenario(kSource + "/configs/scenarios/paper_sim.yaml");
+  const io::ScenarioFile scenario =
+      io::load_scenario(kSource + "/configs/scenarios/paper_sim.yaml");
   const Evaluation ev = evaluate_policy(policy, fixed_source(scenario), 5, 1, 0);
   const double threshold = policy.config.env.reward.snr_threshold_db;
   for (const EvaluatedEpisode& ep : ev.episodes) {
@@ -32,11 +33,13 @@ TEST(ShippedPolicy, ReachesThePaperTargetWithoutCollisionAndEndsAboveTheSnrThres
   EXPECT_DOUBLE_EQ(ev.aggregate.success_rate, 1.0);
 }
 
-TEST(ShippedPolicy, GeneralPolicyReachesNinetyPercentOfUnseenScenariosWithAtMostTwoPercentCollisions) {
+TEST(ShippedPolicy,
+     GeneralPolicyReachesNinetyPercentOfUnseenScenariosWithAtMostTwoPercentCollisions) {
   LoadedPolicy policy = load_policy(kSource + "/data/general_policy.auvpol");
   io::RunConfig config = io::load_config(kSource + "/configs/general.yaml");
   ASSERT_TRUE(config.generator.has_value());
-  config.generator->params.hull = policy.config.vehicle.hull;  // as `auvplan evaluate --generator` does
+  config.generator->params.hull =
+      policy.config.vehicle.hull;  // as `auvplan evaluate --generator` does
   // Seed 778: not the seed the snapshot was chosen on (777); data/README.md has both.
   const Evaluation ev = evaluate_policy(policy, generated_source(*config.generator), 200, 778, 0);
   EXPECT_GE(ev.aggregate.success_rate, 0.90);

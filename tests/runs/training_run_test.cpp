@@ -45,7 +45,9 @@ io::RunConfig small_config() {
   return c;
 }
 
-std::optional<io::ScenarioFile> paper_scenario() { return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml"); }
+std::optional<io::ScenarioFile> paper_scenario() {
+  return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
+}
 
 TEST(TrainingRun, WritesTheRunFolderAndOneLogRowPerEpisode) {
   const std::string dir = test_dir() + "/run";
@@ -60,14 +62,15 @@ TEST(TrainingRun, WritesTheRunFolderAndOneLogRowPerEpisode) {
   EXPECT_EQ(out.result.status, rl::TrainStatus::budget_reached);
   EXPECT_TRUE(out.policy_written);
   EXPECT_EQ(progress_calls, 4);
-  for (const std::string& f : {out.paths.config, out.paths.scenario, out.paths.log, out.paths.checkpoint,
-                               out.paths.policy, out.paths.curve})
+  for (const std::string& f : {out.paths.config, out.paths.scenario, out.paths.log,
+                               out.paths.checkpoint, out.paths.policy, out.paths.curve})
     EXPECT_TRUE(fs::exists(f)) << f;
   const Table log = io::read_csv(out.paths.log, true, true);
   EXPECT_EQ(log.header, train_log_header());
   ASSERT_EQ(log.rows.size(), 4u);
-  const int ret = log.column("return"), track = log.column("reward_track"), avoid = log.column("reward_avoid"),
-            comm = log.column("reward_comm"), term = log.column("reward_terminal"), steps = log.column("steps");
+  const int ret = log.column("return"), track = log.column("reward_track"),
+            avoid = log.column("reward_avoid"), comm = log.column("reward_comm"),
+            term = log.column("reward_terminal"), steps = log.column("steps");
   for (const auto& r : log.rows) {
     // The terms of (20) add up to the return the trainer saw.
     EXPECT_NEAR(r[ret], r[track] + r[avoid] + r[comm] + r[term], 1e-9 * std::abs(r[ret]) + 1e-9);
@@ -115,7 +118,8 @@ TEST(TrainingRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
   const int wall = a.column("wall_s");
   for (std::size_t i = 0; i < a.rows.size(); ++i) {
     for (std::size_t j = 0; j < a.header.size(); ++j) {
-      if (static_cast<int>(j) == wall || (std::isnan(a.rows[i][j]) && std::isnan(b.rows[i][j]))) continue;
+      if (static_cast<int>(j) == wall || (std::isnan(a.rows[i][j]) && std::isnan(b.rows[i][j])))
+        continue;
       EXPECT_EQ(a.rows[i][j], b.rows[i][j]) << "row " << i << " column " << a.header[j];
     }
   }

@@ -62,7 +62,8 @@ TEST(ThrusterAllocator, ForwardMapRoundTrip) {
     Vec6 f;
     for (int i = 0; i < 6; ++i) f(i) = rng.uniform(-20.0, 25.0);
     const Vec4 tau = fixed.wrench(f);
-    EXPECT_LT((tau - allocation_matrix(ThrusterLayout{}) * f).cwiseAbs().maxCoeff(), test::tol::kLongChain);
+    EXPECT_LT((tau - allocation_matrix(ThrusterLayout{}) * f).cwiseAbs().maxCoeff(),
+              test::tol::kLongChain);
     const AllocationResult r = alloc.allocate(tau);
     EXPECT_EQ(r.status, AllocationStatus::unconstrained);
     EXPECT_TRUE(r.exact);
@@ -213,7 +214,8 @@ TEST(ThrusterAllocator, UnreachableHeaveGetsNearestReachableWrench) {
     const AllocationResult r = alloc.allocate(tau);
     const AllocationResult alone = alloc.allocate(Vec4(30, -20, 0, 5));
     EXPECT_EQ(r.tau_achieved(2), 100.0);
-    for (int i : {0, 1, 3}) EXPECT_NEAR(r.tau_achieved(i), alone.tau_achieved(i), test::tol::kAccumulated) << i;
+    for (int i : {0, 1, 3})
+      EXPECT_NEAR(r.tau_achieved(i), alone.tau_achieved(i), test::tol::kAccumulated) << i;
     EXPECT_NEAR(r.wrench_error, 900.0, test::tol::kAccumulated);
     EXPECT_TRUE(satisfies_kkt(layout, r.thrust, tau));
   }

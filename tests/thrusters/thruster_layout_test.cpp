@@ -73,7 +73,8 @@ TEST(AllocationMatrix, YawRowIsMomentOfUnitLeverArms) {
     const Mat46 h = allocation_matrix(layout);
     for (int i = 0; i < 4; ++i) {
       EXPECT_NEAR(h(3, i), px[i] * h(1, i) - py[i] * h(0, i), test::tol::kShortChain);
-      EXPECT_NEAR(std::hypot(h(0, i), h(1, i)), 1.0, test::tol::kRoundoff);  // unit thrust direction
+      EXPECT_NEAR(std::hypot(h(0, i), h(1, i)), 1.0,
+                  test::tol::kRoundoff);  // unit thrust direction
     }
   }
 }

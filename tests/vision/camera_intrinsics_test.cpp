@@ -8,8 +8,8 @@
 #include <string>
 
 #include "auvplan/core/rng.hpp"
-#include "vision/opencv_projection.hpp"
 #include "support/tolerance.hpp"
+#include "vision/opencv_projection.hpp"
 
 namespace auvplan::vision {
 namespace {

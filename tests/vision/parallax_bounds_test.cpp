@@ -7,8 +7,8 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/vision/parallax.hpp"
-#include "vision/bounds_brute_force.hpp"
 #include "support/tolerance.hpp"
+#include "vision/bounds_brute_force.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -80,8 +80,9 @@ TEST(ParallaxBounds, PaperVersusExactNumbers) {
   EXPECT_NEAR(paper.p_min, 2.011982834703188, test::tol::kDouble);
   EXPECT_NEAR(range.p_min, 2.011982834703188, test::tol::kDouble);  // centred principal point: same
   EXPECT_NEAR(paper.p_max, 3.0976169280893133, test::tol::kDouble);
-  EXPECT_NEAR(range.p_max, 3.090112678032519, test::tol::kDouble);   // paper too loose by 7.5e-3 rad
-  EXPECT_NEAR(depth.p_max, 3.0998198051468564, test::tol::kDouble);  // paper too tight by 2.2e-3 rad (corners)
+  EXPECT_NEAR(range.p_max, 3.090112678032519, test::tol::kDouble);  // paper too loose by 7.5e-3 rad
+  EXPECT_NEAR(depth.p_max, 3.0998198051468564,
+              test::tol::kDouble);  // paper too tight by 2.2e-3 rad (corners)
   // Off-centre principal point (cx = 250): the paper's P_min is 0.198 rad too
   // high, so it zeroes the largest parallaxes (those above 52.7 deg); its P_max
   // (range reading) is 9.8e-4 rad too low.

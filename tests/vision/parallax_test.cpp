@@ -10,8 +10,8 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
 #include "auvplan/vision/sonar.hpp"
-#include "vision/surface_points.hpp"
 #include "support/tolerance.hpp"
+#include "vision/surface_points.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -78,7 +78,8 @@ TEST(ParallaxAngles, SignedAnglesAgreeWithEq13BetweenTheAxesOnly) {
   const PairAngles out = horizontal_angles(k, Vec2(300, 200), Vec2(250, 200));
   EXPECT_NEAR(out.first, kPi - std::atan(std::hypot(f, 40.0) / 20.0), test::tol::kShortChain);
   // On the principal column, eq. (13)'s "else pi/2".
-  EXPECT_NEAR(horizontal_angles(k, Vec2(320, 100), Vec2(300, 100)).first, 0.5 * kPi, test::tol::kRoundoff);
+  EXPECT_NEAR(horizontal_angles(k, Vec2(320, 100), Vec2(300, 100)).first, 0.5 * kPi,
+              test::tol::kRoundoff);
   // Vertical pair: C above D, baseline C -> D is +v (down).
   const PairAngles v = vertical_angles(k, Vec2(330, 260), Vec2(330, 230));
   EXPECT_NEAR(v.first, std::atan(std::hypot(f, 10.0) / 20.0), test::tol::kShortChain);
@@ -431,8 +432,10 @@ TEST(Corollary1, RowsAreAffineInVehicleDepthColumnsDoNotMove) {
              b0 = pixel(rig, eta0, Camera::b, p);
   for (double dz = -1.0; dz <= 1.0; dz += 0.25) {
     const Vec4 eta(0.0, 1.0, -2.0 + dz, 0.0);
-    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y() - c0.y(), 505.0 * dz / x, test::tol::kAccumulated);
-    EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y() - c0.y(), 505.0 * (dz - 0.2) / x, test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).y() - c0.y(), 505.0 * dz / x,
+                test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::d, p).y() - c0.y(), 505.0 * (dz - 0.2) / x,
+                test::tol::kAccumulated);
     EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x(), a0.x(), test::tol::kAccumulated);
     EXPECT_NEAR(pixel(rig, eta, Camera::a, p).x() - pixel(rig, eta, Camera::b, p).x(),
                 a0.x() - b0.x(), test::tol::kAccumulated);

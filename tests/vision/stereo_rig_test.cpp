@@ -8,8 +8,8 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
-#include "vision/opencv_projection.hpp"
 #include "support/tolerance.hpp"
+#include "vision/opencv_projection.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -121,8 +121,10 @@ TEST(StereoRig, KnownDepthGivesTheRightDisparity) {
     EXPECT_NEAR(dv, 505.0 * 0.2 / depth, test::tol::kAccumulated);
     EXPECT_NEAR(505.0 * 0.3 / dh, depth, 1e-9 * depth * depth);
     // Rows agree in A and B, columns in C and D.
-    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).y(), pixel(rig, eta, Camera::b, p).y(), test::tol::kAccumulated);
-    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).x(), pixel(rig, eta, Camera::d, p).x(), test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::a, p).y(), pixel(rig, eta, Camera::b, p).y(),
+                test::tol::kAccumulated);
+    EXPECT_NEAR(pixel(rig, eta, Camera::c, p).x(), pixel(rig, eta, Camera::d, p).x(),
+                test::tol::kAccumulated);
   }
 }
 
@@ -132,7 +134,8 @@ TEST(StereoRig, ProjectionIsInvariantToRotatingTheWholeScene) {
   const Vec2 ref = pixel(rig, Vec4(0, 0, 0, 0), Camera::b, from_rig(rig, Vec4(0, 0, 0, 0), r));
   for (const double psi : {-3.0, -1.0, 0.5, 2.9}) {
     const Vec4 eta(2.0, -1.0, -0.5, psi);
-    EXPECT_LT((pixel(rig, eta, Camera::b, from_rig(rig, eta, r)) - ref).norm(), test::tol::kAccumulated);
+    EXPECT_LT((pixel(rig, eta, Camera::b, from_rig(rig, eta, r)) - ref).norm(),
+              test::tol::kAccumulated);
   }
 }
 

@@ -70,8 +70,9 @@ TEST(WorldStress, NearSurfacePosesMatchClosedFormsWithoutFailures) {
                                    << p.transpose() << " yaw " << yaw;
               continue;
             }
-            ASSERT_NEAR(c, ref, test::tol::kAccumulated) << "seed " << seed << " obstacle " << k << " pose "
-                                      << p.transpose() << " yaw " << yaw;
+            ASSERT_NEAR(c, ref, test::tol::kAccumulated)
+                << "seed " << seed << " obstacle " << k << " pose " << p.transpose() << " yaw "
+                << yaw;
             ++checked;
           }
         }

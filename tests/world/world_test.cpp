@@ -106,13 +106,16 @@ TEST(WorldQuery, ColumnBoxGoldenCases) {
   EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHy + 0.5, 0, -3), kPi / 2), 0.5, test::tol::kAccumulated);
   // Above the top disc: vertical gap, whatever the yaw.
   for (double yaw : {0.0, 0.3, 1.2, -2.0})
-    EXPECT_NEAR(clearance_of(w, Vec3(0.3, 0.2, -2.0 + kHz + 0.4), yaw), 0.4, test::tol::kAccumulated);
+    EXPECT_NEAR(clearance_of(w, Vec3(0.3, 0.2, -2.0 + kHz + 0.4), yaw), 0.4,
+                test::tol::kAccumulated);
   // Beyond the top rim diagonally: bottom edge of the box to the rim, hypot(0.3, 0.4).
-  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHx + 0.3, 0, -2.0 + kHz + 0.4), 0.0), 0.5, test::tol::kAccumulated);
+  EXPECT_NEAR(clearance_of(w, Vec3(1.0 + kHx + 0.3, 0, -2.0 + kHz + 0.4), 0.0), 0.5,
+              test::tol::kAccumulated);
   // A vertical edge of the box pointing at the axis: corner at xy distance hypot(hx, hy).
   const double corner = std::hypot(kHx, kHy);
   const double yaw = -std::atan2(kHy, kHx);
-  EXPECT_NEAR(clearance_of(w, Vec3(-(1.0 + corner + 0.5), 0, -3), yaw), 0.5, test::tol::kAccumulated);
+  EXPECT_NEAR(clearance_of(w, Vec3(-(1.0 + corner + 0.5), 0, -3), yaw), 0.5,
+              test::tol::kAccumulated);
 }
 
 TEST(WorldQuery, ColumnBoxMatchesAlternatingProjectionsAtRandomPoses) {
@@ -202,7 +205,8 @@ TEST(WorldQuery, PenetrationDepthGoldenCases) {
   // Pushed 0.03 into the side at mid height.
   EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.03, 0.0, -3.0), 0.0), -0.03, test::tol::kDouble);
   // Over the rim: 0.02 radially and 0.05 vertically; the shallower one wins.
-  EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.02, 0.0, -2.0 + kHz - 0.05), 0.0), -0.02, test::tol::kDouble);
+  EXPECT_NEAR(clearance_of(col, Vec3(1.0 + kHx - 0.02, 0.0, -2.0 + kHz - 0.05), 0.0), -0.02,
+              test::tol::kDouble);
 }
 
 TEST(WorldQuery, ClearanceIsOneLipschitzAcrossContact) {
@@ -315,7 +319,8 @@ TEST(WorldQuery, PaperScenarioGoldenClearances) {
   w.query(p, 0.7, r);
   EXPECT_NEAR(r.clearance[4], 0.175, test::tol::kAccumulated);
   // S1 = (3, 7, -1.3), r 1: clamp formula.
-  EXPECT_NEAR(r.clearance[0], box_sphere_distance(p, 0.7, kHull.size, Vec3(3, 7, -1.3), 1.0), test::tol::kAccumulated);
+  EXPECT_NEAR(r.clearance[0], box_sphere_distance(p, 0.7, kHull.size, Vec3(3, 7, -1.3), 1.0),
+              test::tol::kAccumulated);
   EXPECT_EQ(r.nearest, 4);
   EXPECT_FALSE(r.collision);
 }

@@ -31,7 +31,8 @@ struct AmbientNoise {
 };
 
 /// Ambient-noise PSD at `frequency_khz` for shipping activity s in [0, 1] and wind speed w (m/s).
-AmbientNoise ambient_noise(double frequency_khz, double shipping_activity, double wind_speed) noexcept;
+AmbientNoise ambient_noise(double frequency_khz, double shipping_activity,
+                           double wind_speed) noexcept;
 
 /// N0_dB of eq. (2): `noise_db` in constant mode; in ambient mode the total PSD plus
 /// 10 log10(noise_bandwidth_hz).

@@ -39,26 +39,26 @@ struct AcousticParams {
   double spreading_exponent = 3.95;  // k#, dimensionless; [0, 10] (paper theta*[1])
   double frequency_khz = 25.0;       // carrier f, kHz; [0.1, 1000] (Thorp range)
   NoiseMode noise_mode = NoiseMode::constant;
-  double noise_db = -100.0;          // N0_dB in constant mode, dB; finite (paper epsilon)
-  double shipping_activity = 0.5;    // s in ambient mode, dimensionless; [0, 1]
-  double wind_speed = 0.0;           // w in ambient mode, m/s; [0, 100]
-  double noise_bandwidth_hz = 1.0;   // ambient mode: in-band noise = PSD * B, Hz; (0, 1e7]; 1 = PSD
-  double min_range = 0.1;            // range clamp d >= min_range, m; (0, 100]
+  double noise_db = -100.0;         // N0_dB in constant mode, dB; finite (paper epsilon)
+  double shipping_activity = 0.5;   // s in ambient mode, dimensionless; [0, 1]
+  double wind_speed = 0.0;          // w in ambient mode, m/s; [0, 100]
+  double noise_bandwidth_hz = 1.0;  // ambient mode: in-band noise = PSD * B, Hz; (0, 1e7]; 1 = PSD
+  double min_range = 0.1;           // range clamp d >= min_range, m; (0, 100]
 };
 
 /// Spatially correlated log-normal shadowing sigma_SH(P_A, j) of eq. (2): one independent
 /// zero-mean Gaussian field per buoy with covariance sigma_db^2 exp(-||x - x'|| / L).
 struct ShadowingParams {
-  double sigma_db = 3.3419;          // standard deviation, dB; [0, 50] (paper sigma_SH)
-  double correlation_length = 2.0;   // L, m; (0, 1e4]
-  int num_features = 256;            // random Fourier features per field; [16, 8192]
+  double sigma_db = 3.3419;         // standard deviation, dB; [0, 50] (paper sigma_SH)
+  double correlation_length = 2.0;  // L, m; (0, 1e4]
+  int num_features = 256;           // random Fourier features per field; [16, 8192]
 };
 
 /// Everything the simulated channel needs besides the buoy positions and the seed.
 struct ChannelParams {
   AcousticParams acoustic;
   ShadowingParams shadowing;
-  double multipath_sigma_db = 1.0;   // std of mu_MP per measurement, dB; [0, 50]
+  double multipath_sigma_db = 1.0;  // std of mu_MP per measurement, dB; [0, 50]
 };
 
 /// Collects every problem in `params`; paths are `prefix.field`, e.g.

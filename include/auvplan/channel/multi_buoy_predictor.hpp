@@ -29,7 +29,8 @@ struct SnrMeasurement {
 class MultiBuoyPredictor {
  public:
   /// Throws ConfigError on invalid params, non-finite buoys, no buoys or capacity < 1.
-  MultiBuoyPredictor(const PredictorParams& params, const std::vector<Vec3>& buoys, int capacity_per_buoy);
+  MultiBuoyPredictor(const PredictorParams& params, const std::vector<Vec3>& buoys,
+                     int capacity_per_buoy);
 
   /// Replaces all measurements and sets theta. Throws ConfigError for a buoy index out of
   /// range and auvplan::Error when theta is not identifiable (fewer than two distinct ranges,
@@ -40,7 +41,9 @@ class MultiBuoyPredictor {
   /// shared, every buoy's alpha (O(sum n_j^2)). Requires is_fitted(); a buoy index out of
   /// range is a programmer error (AUVPLAN_CHECK).
   AddStatus add_measurement(int buoy, const Vec3& pos, double snr_db);
-  AddStatus add_measurement(const SnrMeasurement& m) { return add_measurement(m.buoy, m.pos, m.snr_db); }
+  AddStatus add_measurement(const SnrMeasurement& m) {
+    return add_measurement(m.buoy, m.pos, m.snr_db);
+  }
 
   /// SNR_max(pos) = max_j predicted mean SNR_j (eq. (3)) and its argmax, dB.
   SnrMax predict_max(const Vec3& pos) const noexcept;
@@ -62,7 +65,9 @@ class MultiBuoyPredictor {
   const SnrPredictor& predictor(int buoy) const;
   /// Theta of buoy 0 (all buoys' when shared).
   const Vec2& theta() const noexcept { return preds_.front().theta(); }
-  const KrigingHyperparams& hyperparameters() const noexcept { return preds_.front().hyperparameters(); }
+  const KrigingHyperparams& hyperparameters() const noexcept {
+    return preds_.front().hyperparameters();
+  }
   const PredictorParams& params() const noexcept { return params_; }
 
  private:

@@ -36,15 +36,16 @@ struct KrigingHyperparams {
 
 /// Everything an SnrPredictor needs besides the buoy position and capacity.
 struct PredictorParams {
-  double epsilon_db = -100.0;           // epsilon of eq. (5), dB; finite (paper: -100 dBm)
+  double epsilon_db = -100.0;  // epsilon of eq. (5), dB; finite (paper: -100 dBm)
   TrendMode trend = TrendMode::gls;
-  Vec2 theta_fixed = Vec2(-50.0, 3.95); // [K_dB (dB), k# (-)] for trend = fixed; finite
-  KrigingHyperparams hyper;             // initial / current covariance hyperparameters
-  double min_range = 0.1;               // range clamp in h(x) of eq. (4), m; (0, 100]
-  bool share_theta = true;              // MultiBuoyPredictor: one theta for all buoys
-  double jitter_floor_rel = 1e-10;      // first jitter, times s^2 + m^2; (0, 1e-3]
-  double pivot_tol_rel = 1e-9;          // accept Cholesky if every pivot^2 >= this * (s^2 + m^2); (0, 1e-2]
-  double jitter_max_rel = 1e-2;         // give up beyond this jitter, times s^2 + m^2; [jitter_floor_rel, 1]
+  Vec2 theta_fixed = Vec2(-50.0, 3.95);  // [K_dB (dB), k# (-)] for trend = fixed; finite
+  KrigingHyperparams hyper;              // initial / current covariance hyperparameters
+  double min_range = 0.1;                // range clamp in h(x) of eq. (4), m; (0, 100]
+  bool share_theta = true;               // MultiBuoyPredictor: one theta for all buoys
+  double jitter_floor_rel = 1e-10;       // first jitter, times s^2 + m^2; (0, 1e-3]
+  double pivot_tol_rel = 1e-9;  // accept Cholesky if every pivot^2 >= this * (s^2 + m^2); (0, 1e-2]
+  double jitter_max_rel =
+      1e-2;  // give up beyond this jitter, times s^2 + m^2; [jitter_floor_rel, 1]
 };
 
 /// Objective maximised by the hyperparameter fit.
@@ -68,25 +69,26 @@ struct HyperFitOptions {
   double correlation_length_max = 100.0;  // bound, m; <= 1e4
   double sigma_mp_min_db = 0.01;          // bound, dB; (0, sigma_mp_max_db)
   double sigma_mp_max_db = 20.0;          // bound, dB; <= 50
-  int multistarts = 4;                    // starts: the current values, then seeded uniform in log-box; [1, 100]
-  std::uint64_t seed = 0;                 // multistart seed
-  int max_evaluations = 300;              // per start; [10, 100000]
-  double x_tol_rel = 1e-5;                // relative tolerance on the log-parameters; (0, 0.1]
+  int multistarts = 4;     // starts: the current values, then seeded uniform in log-box; [1, 100]
+  std::uint64_t seed = 0;  // multistart seed
+  int max_evaluations = 300;  // per start; [10, 100000]
+  double x_tol_rel = 1e-5;    // relative tolerance on the log-parameters; (0, 0.1]
 };
 
 /// Outcome of a hyperparameter fit. Non-convergence is reported here, never thrown.
 struct HyperFitResult {
-  KrigingHyperparams hyper;      ///< best hyperparameters found (now installed in the predictor)
-  Vec2 theta = Vec2::Zero();     ///< theta in use after the fit
-  double log_likelihood = 0.0;   ///< objective value at `hyper` (natural log)
+  KrigingHyperparams hyper;     ///< best hyperparameters found (now installed in the predictor)
+  Vec2 theta = Vec2::Zero();    ///< theta in use after the fit
+  double log_likelihood = 0.0;  ///< objective value at `hyper` (natural log)
   double initial_log_likelihood = 0.0;  ///< objective at the hyperparameters before the fit
-  int evaluations = 0;           ///< likelihood evaluations over all starts
-  int starts = 0;                ///< starts run
-  bool converged = false;        ///< at least one start ended on a tolerance criterion
-  std::string message;           ///< NLopt's result for the best start
+  int evaluations = 0;                  ///< likelihood evaluations over all starts
+  int starts = 0;                       ///< starts run
+  bool converged = false;               ///< at least one start ended on a tolerance criterion
+  std::string message;                  ///< NLopt's result for the best start
 };
 
-Issues validate(const KrigingHyperparams& params, const std::string& prefix = "channel.predictor.hyper");
+Issues validate(const KrigingHyperparams& params,
+                const std::string& prefix = "channel.predictor.hyper");
 Issues validate(const PredictorParams& params, const std::string& prefix = "channel.predictor");
 Issues validate(const HyperFitOptions& options, const std::string& prefix = "channel.hyper_fit");
 

@@ -18,12 +18,12 @@ namespace auvplan::channel {
 /// (x_min + c * resolution, y_min + r * resolution, z); the last column / row are the largest
 /// multiples of the resolution that do not pass x_max / y_max (within 1e-9 resolution).
 struct GridSpec {
-  double x_min = 0.0;        // m; finite
-  double x_max = 10.0;       // m; >= x_min
-  double y_min = 0.0;        // m; finite
-  double y_max = 10.0;       // m; >= y_min
-  double z = -1.0;           // m (z up, surface 0); finite
-  double resolution = 0.1;   // cell spacing, m; > 0, at most 1e7 cells in total
+  double x_min = 0.0;       // m; finite
+  double x_max = 10.0;      // m; >= x_min
+  double y_min = 0.0;       // m; finite
+  double y_max = 10.0;      // m; >= y_min
+  double z = -1.0;          // m (z up, surface 0); finite
+  double resolution = 0.1;  // cell spacing, m; > 0, at most 1e7 cells in total
 };
 
 Issues validate(const GridSpec& grid, const std::string& prefix = "snr_map");
@@ -41,7 +41,8 @@ Eigen::MatrixXd snr_map(const GridSpec& grid, const F& f) {
   Eigen::MatrixXd out(rows, cols);
   for (int c = 0; c < cols; ++c)
     for (int r = 0; r < rows; ++r)
-      out(r, c) = f(Vec3(grid.x_min + c * grid.resolution, grid.y_min + r * grid.resolution, grid.z));
+      out(r, c) =
+          f(Vec3(grid.x_min + c * grid.resolution, grid.y_min + r * grid.resolution, grid.z));
   return out;
 }
 

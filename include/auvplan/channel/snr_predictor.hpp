@@ -46,14 +46,14 @@ enum class AddStatus { added, rejected_non_finite };
 
 /// Numerical health of the factorisation, for logs and tests.
 struct SnrPredictorDiagnostics {
-  int size = 0;                  ///< measurements held, n
-  int capacity = 0;              ///< rows preallocated
-  double jitter = 0.0;           ///< absolute jitter on the diagonal of Omega, dB^2
-  double jitter_rel = 0.0;       ///< jitter / (s^2 + m^2)
-  int jitter_raises = 0;         ///< times the jitter ladder stepped up (cumulative)
-  int refactorizations = 0;      ///< O(n^3) factorisations (fits, jitter raises, new hyperparameters)
-  int reallocations = 0;         ///< times the capacity was exceeded and storage grew (allocates)
-  double min_pivot = 0.0;        ///< smallest diagonal entry of L, dB (0 when n = 0)
+  int size = 0;              ///< measurements held, n
+  int capacity = 0;          ///< rows preallocated
+  double jitter = 0.0;       ///< absolute jitter on the diagonal of Omega, dB^2
+  double jitter_rel = 0.0;   ///< jitter / (s^2 + m^2)
+  int jitter_raises = 0;     ///< times the jitter ladder stepped up (cumulative)
+  int refactorizations = 0;  ///< O(n^3) factorisations (fits, jitter raises, new hyperparameters)
+  int reallocations = 0;     ///< times the capacity was exceeded and storage grew (allocates)
+  double min_pivot = 0.0;    ///< smallest diagonal entry of L, dB (0 when n = 0)
   bool theta_identifiable = false;  ///< measurements span >= 2 distinct ranges
 };
 
@@ -152,20 +152,20 @@ class SnrPredictor {
   int cap_ = 0;
   bool fitted_ = false;
 
-  Eigen::Matrix<double, 3, Eigen::Dynamic> pos_;     // 3 x cap, measurement positions
-  Eigen::VectorXd y_;                                // cap, measured SNR (dB)
-  Eigen::Matrix<double, Eigen::Dynamic, 2> h_;       // cap x 2, rows h_i of eq. (4)
-  Eigen::MatrixXd chol_;                             // cap x cap, lower triangle = L
-  Eigen::Matrix<double, Eigen::Dynamic, 2> h_white_; // cap x 2, L^-1 H
-  Eigen::VectorXd z_white_;                          // cap, L^-1 (Y + epsilon)
-  Eigen::VectorXd alpha_;                            // cap, Omega^-1 (Y + epsilon - H theta)
-  Eigen::VectorXd scratch_;                          // cap, new row of L during append
+  Eigen::Matrix<double, 3, Eigen::Dynamic> pos_;      // 3 x cap, measurement positions
+  Eigen::VectorXd y_;                                 // cap, measured SNR (dB)
+  Eigen::Matrix<double, Eigen::Dynamic, 2> h_;        // cap x 2, rows h_i of eq. (4)
+  Eigen::MatrixXd chol_;                              // cap x cap, lower triangle = L
+  Eigen::Matrix<double, Eigen::Dynamic, 2> h_white_;  // cap x 2, L^-1 H
+  Eigen::VectorXd z_white_;                           // cap, L^-1 (Y + epsilon)
+  Eigen::VectorXd alpha_;                             // cap, Omega^-1 (Y + epsilon - H theta)
+  Eigen::VectorXd scratch_;                           // cap, new row of L during append
   mutable SnrPredictorWorkspace ws_;
 
-  Mat2 a_gls_ = Mat2::Zero();   // H~^T H~
-  Vec2 c_gls_ = Vec2::Zero();   // H~^T z~
-  Mat2 a_ols_ = Mat2::Zero();   // H^T H
-  Vec2 c_ols_ = Vec2::Zero();   // H^T (Y + epsilon)
+  Mat2 a_gls_ = Mat2::Zero();           // H~^T H~
+  Vec2 c_gls_ = Vec2::Zero();           // H~^T z~
+  Mat2 a_ols_ = Mat2::Zero();           // H^T H
+  Vec2 c_ols_ = Vec2::Zero();           // H^T (Y + epsilon)
   double h2_min_ = 0.0, h2_max_ = 0.0;  // range of -10 log10 d over the measurements
 
   Vec2 theta_ = Vec2::Zero();

@@ -97,11 +97,13 @@ class ByteReader {
   std::size_t count(std::string_view field, std::size_t max, std::size_t item_bytes) {
     const auto n = pod<CountT>(field);
     if constexpr (std::is_signed_v<CountT>)
-      if (n < 0) fail(std::string(field) + " is negative (" + std::to_string(n) + "); corrupt data");
+      if (n < 0)
+        fail(std::string(field) + " is negative (" + std::to_string(n) + "); corrupt data");
     return checked_count(static_cast<std::uint64_t>(n), field, max, item_bytes);
   }
   /// Checks that `n` items of `item_bytes` each fit both `max` and the bytes left.
-  std::size_t checked_count(std::uint64_t n, std::string_view field, std::size_t max, std::size_t item_bytes);
+  std::size_t checked_count(std::uint64_t n, std::string_view field, std::size_t max,
+                            std::size_t item_bytes);
   /// Fills `v` (already sized, contiguous) with as many values as it holds.
   template <class Derived>
   void values(Eigen::PlainObjectBase<Derived>& v, std::string_view field) {

@@ -68,19 +68,20 @@ using Issues = std::vector<Issue>;
 std::string format_issues(const Issues& issues);
 
 namespace detail {
-[[noreturn]] void check_failed(const char* file, int line, const char* cond, const std::string& msg);
+[[noreturn]] void check_failed(const char* file, int line, const char* cond,
+                               const std::string& msg);
 }  // namespace detail
 
 }  // namespace auvplan
 
 /// Always-on invariant check for programmer errors; aborts with file:line.
-#define AUVPLAN_CHECK(cond, msg)                                                     \
-  do {                                                                               \
-    if (!(cond)) {                                                                   \
-      std::ostringstream auvplan_check_os_;                                          \
-      auvplan_check_os_ << msg;                                                      \
+#define AUVPLAN_CHECK(cond, msg)                                                           \
+  do {                                                                                     \
+    if (!(cond)) {                                                                         \
+      std::ostringstream auvplan_check_os_;                                                \
+      auvplan_check_os_ << msg;                                                            \
       ::auvplan::detail::check_failed(__FILE__, __LINE__, #cond, auvplan_check_os_.str()); \
-    }                                                                                \
+    }                                                                                      \
   } while (0)
 
 #ifdef NDEBUG

@@ -25,8 +25,12 @@ struct ObstacleShape {
   double radius = 1.0;         // m, > 0
   double height = 0.0;         // m, > 0 for columns, unused for spheres
 
-  static ObstacleShape sphere(const Vec3& c, double rho) { return {ShapeKind::sphere, c, rho, 0.0}; }
-  static ObstacleShape column(const Vec3& base, double rho, double h) { return {ShapeKind::column, base, rho, h}; }
+  static ObstacleShape sphere(const Vec3& c, double rho) {
+    return {ShapeKind::sphere, c, rho, 0.0};
+  }
+  static ObstacleShape column(const Vec3& base, double rho, double h) {
+    return {ShapeKind::column, base, rho, h};
+  }
 
   /// Euclidean distance from a point to the solid (0 inside).
   double distance_to(const Vec3& p) const noexcept;

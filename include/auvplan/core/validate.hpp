@@ -14,7 +14,8 @@ namespace auvplan {
 /// Collects validation issues under a key-path prefix.
 class IssueSink {
  public:
-  explicit IssueSink(Issues& out, std::string prefix = {}) : out_(out), prefix_(std::move(prefix)) {}
+  explicit IssueSink(Issues& out, std::string prefix = {})
+      : out_(out), prefix_(std::move(prefix)) {}
 
   /// A sink whose paths are prefixed with `key` (joined with '.').
   IssueSink sub(const std::string& key) const { return IssueSink(out_, join(key)); }
@@ -38,7 +39,8 @@ class IssueSink {
   template <class Derived>
   void finite_all(const std::string& key, const Derived& m) const {
     for (Eigen::Index i = 0; i < m.size(); ++i)
-      if (!std::isfinite(m(i))) add(key + "[" + std::to_string(i) + "]", "must be a finite number, got " + num(m(i)));
+      if (!std::isfinite(m(i)))
+        add(key + "[" + std::to_string(i) + "]", "must be a finite number, got " + num(m(i)));
   }
 
   static std::string num(double v) {

@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/channel/channel.hpp"
 #include "auvplan/channel/multi_buoy_predictor.hpp"
 #include "auvplan/channel/predictor_params.hpp"
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/env/episode_schema.hpp"
 #include "auvplan/env/simulator.hpp"
 #include "auvplan/reward/reward.hpp"
@@ -36,9 +36,9 @@ int observation_size(const EnvParams& p) noexcept;
 
 /// How the vehicle learns the channel during an episode.
 struct SurveyParams {
-  int points_per_buoy = 20;    // measurements per buoy at reset, >= 2 (theta needs 2 ranges)
-  double radius = 2.0;         // m, > 0: survey points uniform in a disc this wide around the start
-  int sample_every = 10;       // steps between measurements along the path, >= 1
+  int points_per_buoy = 20;  // measurements per buoy at reset, >= 2 (theta needs 2 ranges)
+  double radius = 2.0;       // m, > 0: survey points uniform in a disc this wide around the start
+  int sample_every = 10;     // steps between measurements along the path, >= 1
   bool fit_hyperparameters = false;  // ML-fit (s, L, m) on the survey at reset (slower reset)
 };
 
@@ -46,7 +46,8 @@ struct SurveyParams {
 struct EnvParams {
   int max_steps = 800;  // k_m of Algorithm 1, >= 1
   ObservationPreset observation = ObservationPreset::paper;
-  Vec4 tau_max = Vec4(80.0, 80.0, 80.0, 40.0);  // N, N, N, N m: actions are tau in [-tau_max, tau_max], > 0
+  Vec4 tau_max =
+      Vec4(80.0, 80.0, 80.0, 40.0);  // N, N, N, N m: actions are tau in [-tau_max, tau_max], > 0
   bool terminate_on_collision = true;
   bool terminate_out_of_bounds = true;
   // s, >= 0; general preset only. 0: the four sector parallaxes are this step's
@@ -76,19 +77,21 @@ struct StepInfo {
   int step = 0;
   reward::RewardBreakdown reward;
   EpisodeEnd end = EpisodeEnd::running;
-  double snr_max_db = 0.0;            // predicted SNR_max, eq. (3) maximised over buoys
+  double snr_max_db = 0.0;  // predicted SNR_max, eq. (3) maximised over buoys
   int snr_max_buoy = -1;
-  std::vector<double> snr_pred_db;    // per buoy, predicted (eq. (3))
-  std::vector<double> snr_true_db;    // per buoy, the true channel's mean (eq. (2) without multipath)
+  std::vector<double> snr_pred_db;  // per buoy, predicted (eq. (3))
+  std::vector<double> snr_true_db;  // per buoy, the true channel's mean (eq. (2) without multipath)
   std::vector<vision::ObstacleParallax> parallax;  // per obstacle (zeros when out of range)
-  double parallax_h_sum = 0.0;        // sum over obstacles in range, eq. (18)
+  double parallax_h_sum = 0.0;                     // sum over obstacles in range, eq. (18)
   double parallax_v_sum = 0.0;
-  Vec4 parallax_sectors = Vec4::Zero();  // this step's max over obstacles: h left, h right, v up, v down
-  Vec4 parallax_held = Vec4::Zero();     // what the general observation sees (= sectors without a hold)
+  Vec4 parallax_sectors =
+      Vec4::Zero();  // this step's max over obstacles: h left, h right, v up, v down
+  Vec4 parallax_held =
+      Vec4::Zero();  // what the general observation sees (= sectors without a hold)
   vision::SonarReading sonar;
-  std::vector<double> proximity;      // m, per proximity sector, proximity_range when nothing is near
-  double distance_to_target = 0.0;    // m
-  double nearest_buoy_distance = 0.0; // m
+  std::vector<double> proximity;    // m, per proximity sector, proximity_range when nothing is near
+  double distance_to_target = 0.0;  // m
+  double nearest_buoy_distance = 0.0;  // m
 };
 
 class AuvEnv final : public rl::Env {

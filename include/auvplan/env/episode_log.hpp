@@ -26,7 +26,8 @@ namespace auvplan::env {
 /// or are numbered when empty.
 class EpisodeLog {
  public:
-  EpisodeLog(const AuvEnv& env, std::vector<std::string> buoy_names, std::vector<std::string> extra_columns = {});
+  EpisodeLog(const AuvEnv& env, std::vector<std::string> buoy_names,
+             std::vector<std::string> extra_columns = {});
 
   /// Appends the env's current step; `extra` must match the extra columns.
   void record(const AuvEnv& env, const std::vector<double>& extra = {});

@@ -32,7 +32,9 @@ std::string to_string(EpisodeEnd e);
 inline constexpr int kEpisodeEndCount = 6;
 
 /// The number stored in the `end` column for `e`.
-constexpr double end_code(EpisodeEnd e) noexcept { return static_cast<double>(static_cast<int>(e)); }
+constexpr double end_code(EpisodeEnd e) noexcept {
+  return static_cast<double>(static_cast<int>(e));
+}
 
 /// The EpisodeEnd that a stored `end` value codes. Throws ConfigError
 /// "episode table: row <row> column 'end': expected an EpisodeEnd code 0..5, got <v>"
@@ -44,19 +46,45 @@ EpisodeEnd episode_end_from_code(double v, std::size_t row);
 enum class EpisodeColumn : int {
   k,  // step index, 0 at reset
   t,  // s, k * dt
-  x, y, z, psi,  // pose eta, m and rad (inertial frame, z up)
-  u, v, w, r,    // velocity nu in body, m/s and rad/s
-  tau_cmd_u, tau_cmd_v, tau_cmd_w, tau_cmd_r,  // commanded wrench, N and N m
-  tau_u, tau_v, tau_w, tau_r,                  // achieved wrench H F, N and N m
-  thrust_1, thrust_2, thrust_3, thrust_4, thrust_5, thrust_6,  // F1..F6, N
-  sat_1, sat_2, sat_3, sat_4, sat_5, sat_6,                    // 1 when saturated
+  x,
+  y,
+  z,
+  psi,  // pose eta, m and rad (inertial frame, z up)
+  u,
+  v,
+  w,
+  r,  // velocity nu in body, m/s and rad/s
+  tau_cmd_u,
+  tau_cmd_v,
+  tau_cmd_w,
+  tau_cmd_r,  // commanded wrench, N and N m
+  tau_u,
+  tau_v,
+  tau_w,
+  tau_r,  // achieved wrench H F, N and N m
+  thrust_1,
+  thrust_2,
+  thrust_3,
+  thrust_4,
+  thrust_5,
+  thrust_6,  // F1..F6, N
+  sat_1,
+  sat_2,
+  sat_3,
+  sat_4,
+  sat_5,
+  sat_6,          // 1 when saturated
   min_clearance,  // m, +inf when nothing is in sensing range
   collision,      // 1 at a contact
   out_of_bounds,  // 1 outside the bounds
   snr_max,        // predicted SNR_max, dB
   sonar_range,    // m
-  reward_track, reward_avoid, reward_comm, reward_terminal, reward,  // reward terms (20) and total
-  end,            // EpisodeEnd code
+  reward_track,
+  reward_avoid,
+  reward_comm,
+  reward_terminal,
+  reward,  // reward terms (20) and total
+  end,     // EpisodeEnd code
 };
 inline constexpr std::size_t kEpisodeColumnCount = static_cast<std::size_t>(EpisodeColumn::end) + 1;
 
@@ -69,17 +97,52 @@ enum class EpisodeFamily : int {
   theta_v,    // per obstacle: vertical parallax, rad
   clearance,  // per obstacle: m, +inf when out of range
 };
-inline constexpr std::size_t kEpisodeFamilyCount = static_cast<std::size_t>(EpisodeFamily::clearance) + 1;
+inline constexpr std::size_t kEpisodeFamilyCount =
+    static_cast<std::size_t>(EpisodeFamily::clearance) + 1;
 
 /// Header name of each EpisodeColumn, indexed by its value.
 inline constexpr std::array<std::string_view, kEpisodeColumnCount> kEpisodeColumnNames = {
-    "k",         "t",         "x",         "y",         "z",             "psi",
-    "u",         "v",         "w",         "r",         "tau_cmd_u",     "tau_cmd_v",
-    "tau_cmd_w", "tau_cmd_r", "tau_u",     "tau_v",     "tau_w",         "tau_r",
-    "F1",        "F2",        "F3",        "F4",        "F5",            "F6",
-    "sat1",      "sat2",      "sat3",      "sat4",      "sat5",          "sat6",
-    "min_clearance", "collision", "out_of_bounds", "snr_max", "sonar_range", "reward_track",
-    "reward_avoid", "reward_comm", "reward_terminal", "reward", "end"};
+    "k",
+    "t",
+    "x",
+    "y",
+    "z",
+    "psi",
+    "u",
+    "v",
+    "w",
+    "r",
+    "tau_cmd_u",
+    "tau_cmd_v",
+    "tau_cmd_w",
+    "tau_cmd_r",
+    "tau_u",
+    "tau_v",
+    "tau_w",
+    "tau_r",
+    "F1",
+    "F2",
+    "F3",
+    "F4",
+    "F5",
+    "F6",
+    "sat1",
+    "sat2",
+    "sat3",
+    "sat4",
+    "sat5",
+    "sat6",
+    "min_clearance",
+    "collision",
+    "out_of_bounds",
+    "snr_max",
+    "sonar_range",
+    "reward_track",
+    "reward_avoid",
+    "reward_comm",
+    "reward_terminal",
+    "reward",
+    "end"};
 
 /// Name prefix of each EpisodeFamily, indexed by its value.
 inline constexpr std::array<std::string_view, kEpisodeFamilyCount> kEpisodeFamilyPrefixes = {
@@ -153,13 +216,16 @@ class EpisodeColumns {
 /// One row of an episode table, read through resolved columns.
 class EpisodeRow {
  public:
-  EpisodeRow(const std::vector<double>& values, const EpisodeColumns& columns, std::size_t row) noexcept
+  EpisodeRow(const std::vector<double>& values, const EpisodeColumns& columns,
+             std::size_t row) noexcept
       : values_(&values), columns_(&columns), row_(row) {}
 
   /// The value of `c`. Precondition: the table has `c` (EpisodeColumns::has).
   double operator[](EpisodeColumn c) const noexcept { return (*values_)[columns_->index(c)]; }
   /// The value of member `j` of family `f`. Precondition: j < family(f).size().
-  double member(EpisodeFamily f, std::size_t j) const noexcept { return (*values_)[columns_->family(f)[j]]; }
+  double member(EpisodeFamily f, std::size_t j) const noexcept {
+    return (*values_)[columns_->family(f)[j]];
+  }
   /// The row's `end`, decoded; throws ConfigError naming this row for a bad code.
   EpisodeEnd end() const { return episode_end_from_code((*this)[EpisodeColumn::end], row_); }
   std::size_t index() const noexcept { return row_; }

@@ -25,14 +25,14 @@ Issues validate(const VehicleConfig& config);
 
 /// What one simulator step did. Every field is written by Simulator::step.
 struct SimStep {
-  Vec4 tau_cmd = Vec4::Zero();       // commanded body wrench (N, N, N, N m)
-  Vec6 thrust = Vec6::Zero();        // allocated F_1..F_6 (N), within the limits
-  Vec4 tau = Vec4::Zero();           // achieved wrench H F actually applied (N, N, N, N m)
-  std::array<bool, 6> saturated{};   // F_i on a limit
+  Vec4 tau_cmd = Vec4::Zero();      // commanded body wrench (N, N, N, N m)
+  Vec6 thrust = Vec6::Zero();       // allocated F_1..F_6 (N), within the limits
+  Vec4 tau = Vec4::Zero();          // achieved wrench H F actually applied (N, N, N, N m)
+  std::array<bool, 6> saturated{};  // F_i on a limit
   thrusters::AllocationStatus allocation = thrusters::AllocationStatus::unconstrained;
-  bool collision = false;            // the hull touches or penetrates an obstacle
-  bool out_of_bounds = false;        // the vehicle centre left the scenario bounds
-  bool non_finite = false;           // the state became NaN/Inf (numerical trouble)
+  bool collision = false;      // the hull touches or penetrates an obstacle
+  bool out_of_bounds = false;  // the vehicle centre left the scenario bounds
+  bool non_finite = false;     // the state became NaN/Inf (numerical trouble)
 };
 
 /// Rolls the vehicle through a scenario's obstacle field. The scenario's hull is

@@ -18,7 +18,7 @@ namespace auvplan::env {
 /// Where each episode's water comes from: one scenario, or a generator that draws
 /// a new one from every episode's reset seed.
 struct ScenarioSource {
-  std::optional<world::ScenarioParams> fixed;      // set: every episode uses it
+  std::optional<world::ScenarioParams> fixed;       // set: every episode uses it
   std::optional<world::GeneratorParams> generator;  // set (and `fixed` not): drawn per episode
   channel::ChannelParams channel;                   // the true channel of eq. (2)
   std::vector<std::string> buoy_names;              // for logs, fixed scenarios only
@@ -34,10 +34,10 @@ struct EpisodeSummary {
   double episode_return = 0.0;
   reward::RewardBreakdown reward_sum;  // each term of (20) summed over the steps
   EpisodeEnd end = EpisodeEnd::running;
-  double min_clearance = 0.0;  // m, minimum over the steps (+inf when nothing was in range)
-  double snr_sum_db = 0.0;     // sum of SNR_max over the steps
-  double snr_final_db = 0.0;   // SNR_max after the last step
-  double final_distance = 0.0; // m, to the target after the last step
+  double min_clearance = 0.0;   // m, minimum over the steps (+inf when nothing was in range)
+  double snr_sum_db = 0.0;      // sum of SNR_max over the steps
+  double snr_final_db = 0.0;    // SNR_max after the last step
+  double final_distance = 0.0;  // m, to the target after the last step
   double snr_mean_db() const noexcept;  // NaN when no step was taken
 };
 

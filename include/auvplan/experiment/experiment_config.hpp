@@ -42,16 +42,16 @@ struct ScenarioSpec {
 
 /// How each trained policy is measured (runs::evaluate_policy).
 struct EvaluationSpec {
-  int episodes = 20;         // deterministic episodes on the run's scenario, >= 1
-  std::uint64_t seed = 1;    // master seed of their channels (and drawn scenarios)
-  int keep_episodes = 1;     // step logs written per run (eval/episode_NNN.csv), >= 0
+  int episodes = 20;       // deterministic episodes on the run's scenario, >= 1
+  std::uint64_t seed = 1;  // master seed of their channels (and drawn scenarios)
+  int keep_episodes = 1;   // step logs written per run (eval/episode_NNN.csv), >= 0
 };
 
 /// The held-out check: the policy on scenarios drawn from a generator it never saw.
 struct GeneralisationSpec {
-  std::string generator;      // resolved path of a config with a `generator` section
-  int episodes = 200;         // >= 1
-  std::uint64_t seed = 778;   // evaluation seed (other streams than any training episode)
+  std::string generator;     // resolved path of a config with a `generator` section
+  int episodes = 200;        // >= 1
+  std::uint64_t seed = 778;  // evaluation seed (other streams than any training episode)
 };
 
 /// A metric value the paper prints, or a number to compare with.
@@ -66,7 +66,7 @@ struct MethodSpec {
   // e.g. configs/paper_dqn.yaml for a baseline whose learner section the base lacks.
   std::string base_config;
   std::string base_config_text;
-  MetricValues paper;          // results.csv column (is_metric_key) -> the paper's figure
+  MetricValues paper;  // results.csv column (is_metric_key) -> the paper's figure
 };
 
 /// "The paper finds `metric` of `method` lower (or higher) than that of `than`".
@@ -113,7 +113,7 @@ io::RunConfig method_config(const ExperimentConfig& exp, const MethodSpec& metho
 /// The config one run trains with: method_config with `seed`, the experiment's
 /// train_episodes and the scenario (a file: `scenario` set and no generator; a
 /// generator: the generator config's section, collision-checked with this hull).
-io::RunConfig run_config(const ExperimentConfig& exp, const MethodSpec& method, const ScenarioSpec& scenario,
-                         std::uint64_t seed);
+io::RunConfig run_config(const ExperimentConfig& exp, const MethodSpec& method,
+                         const ScenarioSpec& scenario, std::uint64_t seed);
 
 }  // namespace auvplan::experiment

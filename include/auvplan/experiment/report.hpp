@@ -42,7 +42,8 @@ std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunR
 
 /// Writes results.csv, summary.md and the figures into `report_dir` (created);
 /// `out_dir` is the experiment folder whose runs/ hold the logs. Returns the files written.
-std::vector<std::string> write_report(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+std::vector<std::string> write_report(const ExperimentConfig& exp,
+                                      const std::vector<RunResult>& results,
                                       const std::string& out_dir, const std::string& report_dir);
 
 }  // namespace auvplan::experiment

@@ -20,15 +20,15 @@ using NamedValues = std::vector<std::pair<std::string, double>>;
 struct RunResult {
   std::string method, scenario;
   std::uint64_t seed = 0;
-  std::uint64_t config_hash = 0;  // runs::TrainingRun::config_hash of the run's config
-  std::string evaluation_key;     // what the evaluation was (episodes, seeds, generalisation)
+  std::uint64_t config_hash = 0;    // runs::TrainingRun::config_hash of the run's config
+  std::string evaluation_key;       // what the evaluation was (episodes, seeds, generalisation)
   std::int64_t train_budget = 0;    // train.max_episodes the run was asked for
   std::int64_t train_episodes = 0;  // episodes it trained
   std::int64_t env_steps = 0;
   std::int64_t updates = 0;
-  double train_wall_s = 0.0;      // wall time of training (all resumed parts), s
-  NamedValues metrics;            // aggregate_values() of the evaluation
-  NamedValues generalisation;     // aggregate_values() on held-out scenarios; empty = none
+  double train_wall_s = 0.0;   // wall time of training (all resumed parts), s
+  NamedValues metrics;         // aggregate_values() of the evaluation
+  NamedValues generalisation;  // aggregate_values() on held-out scenarios; empty = none
 };
 
 /// The aggregate of an evaluation as named values: success_rate, collision_rate,

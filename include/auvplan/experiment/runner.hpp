@@ -66,8 +66,9 @@ using RunCallback = std::function<void(const RunOutcome&)>;
 /// Runs worker `worker` of `workers`'s share of enumerate_runs(exp) on `threads`
 /// (>= 1) threads. A failed run is recorded and the others go on; the stop flag
 /// ends the share after the runs in progress stop. `on_run` gets every outcome.
-ShareSummary run_share(const ExperimentConfig& exp, const std::string& out_dir, int worker, int workers,
-                       int threads, const std::atomic<bool>* stop, const RunCallback& on_run);
+ShareSummary run_share(const ExperimentConfig& exp, const std::string& out_dir, int worker,
+                       int workers, int threads, const std::atomic<bool>* stop,
+                       const RunCallback& on_run);
 
 /// Every run's result from its result.json, in enumerate_runs order. Throws IoError
 /// naming the first run without a result.

@@ -29,7 +29,7 @@ namespace auvplan::io {
 
 /// The content of a scenario file.
 struct ScenarioFile {
-  std::string path;                     // where it was read from ("" when parsed from text)
+  std::string path;  // where it was read from ("" when parsed from text)
   world::ScenarioParams scenario;
   std::vector<std::string> buoy_names;  // one per scenario.buoys entry, may be empty strings
   channel::ChannelParams channel;       // the simulated channel of eq. (2)
@@ -49,10 +49,10 @@ struct RunConfig {
   std::string scenario_path;   // the same, resolved against the config file's folder
   std::uint64_t seed = 1;      // master seed of the run (initialisation, noise, episodes)
   env::VehicleConfig vehicle;  // `vehicle` (with `vehicle.hull`) and `thrusters`
-  env::EnvParams env;          // `env`, `cameras`, `sonar`, `surface_grid`, `predictor`, `survey`, `reward`
+  env::EnvParams env;  // `env`, `cameras`, `sonar`, `surface_grid`, `predictor`, `survey`, `reward`
   rl::Method method = rl::Method::ddpg;  // `method`: which learner trains (ddpg, dqn, qlearning)
-  rl::DdpgParams ddpg;         // `ddpg`: networks, optimiser, schedule, noise (seed comes from `seed`)
-  rl::DqnParams dqn;           // `dqn`, read and written when method is dqn
+  rl::DdpgParams ddpg;  // `ddpg`: networks, optimiser, schedule, noise (seed comes from `seed`)
+  rl::DqnParams dqn;    // `dqn`, read and written when method is dqn
   rl::QLearningParams qlearning;  // `qlearning`, read and written when method is qlearning
   // `train`: episode budget and checkpoint cadence. Its max_episode_steps is 0 (the
   // episode limit k_m is env.max_steps) unless a file written before says otherwise.
@@ -61,7 +61,8 @@ struct RunConfig {
     p.max_episode_steps = 0;
     return p;
   }();
-  std::optional<GeneratedScenarios> generator;  // `generator`, when present: train on random scenarios
+  std::optional<GeneratedScenarios>
+      generator;  // `generator`, when present: train on random scenarios
 };
 
 /// What kind of file a YAML document is: a scenario has a `start` key, an
@@ -76,8 +77,8 @@ RunConfig parse_config(const std::string& yaml, const std::string& name);
 /// `overrides_yaml` merged in (see merge_yaml), read and validated once. Issues at
 /// keys the overrides set name `overrides_name` as their file, with lines of
 /// `overrides_yaml`; the rest name `name` and its lines.
-RunConfig parse_config(const std::string& yaml, const std::string& name, const std::string& overrides_yaml,
-                       const std::string& overrides_name);
+RunConfig parse_config(const std::string& yaml, const std::string& name,
+                       const std::string& overrides_yaml, const std::string& overrides_name);
 FileKind detect_file_kind(const std::string& path);
 
 /// `base_yaml` with `overrides_yaml` merged in: mappings key by key (recursively),

@@ -5,9 +5,9 @@
 // codec (core/byte_codec.hpp).
 //
 // Layout, format version 3 (version 2, which had no method field and always an actor,
-// is still read: its files are DDPG policies). All integers little-endian, f64 IEEE-754 binary64, no
-// padding; a "str" is a u32 byte count followed by that many bytes (no terminator);
-// a "spec" is an MLP architecture:
+// is still read: its files are DDPG policies). All integers little-endian, f64 IEEE-754 binary64,
+// no padding; a "str" is a u32 byte count followed by that many bytes (no terminator); a "spec" is
+// an MLP architecture:
 //   i32 input, i32 output, u32 n_hidden, i32 hidden[n_hidden], u8 hidden_act,
 //   u8 output_act (0 relu, 1 tanh, 2 linear), f64 final_layer_init.
 //
@@ -94,8 +94,8 @@ struct RlFileHeader {
   double norm_clip = 0.0;
   double norm_eps = 0.0;
   double norm_count = 0.0;
-  Eigen::VectorXd norm_mean;  // S
-  Eigen::VectorXd norm_var;   // S
+  Eigen::VectorXd norm_mean;             // S
+  Eigen::VectorXd norm_var;              // S
   rl::Method method = rl::Method::ddpg;  // which learner made it
   std::optional<nn::MlpSpec> actor;      // the policy's network (see the layout), none for a table
   std::optional<nn::MlpSpec> critic;
@@ -137,24 +137,28 @@ RlFileHeader make_header(RlFileKind kind, const rl::Policy& policy, const std::s
 std::unique_ptr<rl::Policy> decode_policy(const RlFile& file, const std::string& source);
 
 /// Saves `policy` (any method) as a policy file at `path` (atomic). Throws auvplan::IoError.
-void save_policy_file(const std::string& path, const rl::Policy& policy, const std::string& obs_preset,
-                      std::uint64_t config_hash, const std::string& config_text = {});
+void save_policy_file(const std::string& path, const rl::Policy& policy,
+                      const std::string& obs_preset, std::uint64_t config_hash,
+                      const std::string& config_text = {});
 
 /// Loads a policy file and checks it against the caller's environment
 /// (check_compatible) and, when given, the method. Throws auvplan::IoError naming the file.
-std::unique_ptr<rl::Policy> load_policy_file(const std::string& path, const std::string& obs_preset, int obs_size,
-                                             int action_size, std::optional<rl::Method> expected = std::nullopt);
+std::unique_ptr<rl::Policy> load_policy_file(const std::string& path, const std::string& obs_preset,
+                                             int obs_size, int action_size,
+                                             std::optional<rl::Method> expected = std::nullopt);
 
 /// Saves the trainer's complete state as a checkpoint file at `path` (atomic). Throws
 /// auvplan::IoError (also mid-episode with an env that cannot snapshot its state).
-void save_checkpoint_file(const std::string& path, const rl::Trainer& trainer, const std::string& obs_preset,
-                          std::uint64_t config_hash, const std::string& config_text = {});
+void save_checkpoint_file(const std::string& path, const rl::Trainer& trainer,
+                          const std::string& obs_preset, std::uint64_t config_hash,
+                          const std::string& config_text = {});
 
 /// Loads a checkpoint file into `trainer` (built from the checkpoint's config). Checks
 /// the kind, the environment (check_compatible against trainer.env()), the config hash
 /// when `expected_config_hash` is given, the method and the network specs. Throws
 /// auvplan::IoError naming the file.
-void load_checkpoint_file(const std::string& path, rl::Trainer& trainer, const std::string& obs_preset,
+void load_checkpoint_file(const std::string& path, rl::Trainer& trainer,
+                          const std::string& obs_preset,
                           std::optional<std::uint64_t> expected_config_hash = std::nullopt);
 
 }  // namespace auvplan::io

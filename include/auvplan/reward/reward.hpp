@@ -31,16 +31,16 @@ bool parse_avoidance_mode(const std::string& s, AvoidanceMode& out);
 bool parse_comm_mode(const std::string& s, CommMode& out);
 
 struct RewardParams {
-  double k1 = 0.7;    // tracking weight K1, >= 0 (Fig. 12's cases use 0.6 and 0.7)
-  double k2 = 0.01;   // avoidance weight K2, >= 0
-  double k3 = 10.0;   // communication weight K3, >= 0 (Fig. 12: 26, 10, 0)
+  double k1 = 0.7;                 // tracking weight K1, >= 0 (Fig. 12's cases use 0.6 and 0.7)
+  double k2 = 0.01;                // avoidance weight K2, >= 0
+  double k3 = 10.0;                // communication weight K3, >= 0 (Fig. 12: 26, 10, 0)
   double snr_threshold_db = 25.0;  // SNR_th, dB (the paper does not print it; docs/MODEL.md)
   TrackingMode tracking = TrackingMode::state;
   AvoidanceMode avoidance = AvoidanceMode::parallax_hv;
   CommMode comm = CommMode::predictor;
-  double disk_range = 4.3;      // m, > 0: disk model's connection radius (SNR_th's range at defaults)
-  double sonar_scale = 0.3;     // m, > 0: sonar term is -K2 * sonar_scale / range, so that it
-                                // matches a parallax of baseline sonar_scale at the same range
+  double disk_range = 4.3;   // m, > 0: disk model's connection radius (SNR_th's range at defaults)
+  double sonar_scale = 0.3;  // m, > 0: sonar term is -K2 * sonar_scale / range, so that it
+                             // matches a parallax of baseline sonar_scale at the same range
   double collision_penalty = 50.0;  // >= 0, paid once when an episode ends in a collision
   double bounds_penalty = 50.0;     // >= 0, paid once when the vehicle leaves the workspace
   double goal_bonus = 0.0;          // >= 0, paid once when the target is reached
@@ -50,11 +50,11 @@ Issues validate(const RewardParams& p);
 
 /// What the environment measured at one step; the reward needs nothing else.
 struct RewardInputs {
-  Vec8 state_error = Vec8::Zero();  // X - X_target: position, wrapped yaw, body velocities
-  double parallax_h_sum = 0.0;      // sum over obstacles in range of theta_H,k (rad), eq. (18)
-  double parallax_v_sum = 0.0;      // sum over obstacles in range of theta_V,k (rad)
-  double sonar_range = 0.0;         // m, +inf when the sonar sees nothing
-  double snr_max_db = 0.0;          // predicted SNR_max over buoys, dB, eq. (3)
+  Vec8 state_error = Vec8::Zero();     // X - X_target: position, wrapped yaw, body velocities
+  double parallax_h_sum = 0.0;         // sum over obstacles in range of theta_H,k (rad), eq. (18)
+  double parallax_v_sum = 0.0;         // sum over obstacles in range of theta_V,k (rad)
+  double sonar_range = 0.0;            // m, +inf when the sonar sees nothing
+  double snr_max_db = 0.0;             // predicted SNR_max over buoys, dB, eq. (3)
   double nearest_buoy_distance = 0.0;  // m, for the disk model
   bool collided = false;
   bool left_bounds = false;

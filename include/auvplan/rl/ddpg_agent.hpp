@@ -182,7 +182,7 @@ class DdpgAgentT {
   nn::MlpWorkspaceT<T> wa_, wc_;
   Vec g_actor_, g_critic_;
   Mat y_, q_next_, dq_, da_, dq_actor_;
-  Mat target_noise_;     // act_dim x B, this update's target-smoothing draw (target_noise > 0)
+  Mat target_noise_;  // act_dim x B, this update's target-smoothing draw (target_noise > 0)
   Rng target_noise_rng_;
   // Converted batch for T = double (float batches are read in place).
   Mat s_d_, a_d_, r_d_, s2_d_, d_d_;

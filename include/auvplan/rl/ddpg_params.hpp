@@ -50,7 +50,8 @@ struct DdpgParams {
   // twin_critics: a second critic and its target; both regress to
   // y = r + gamma (1 - d) min(Q1', Q2')(s', pi'(s')), the actor ascends Q1.
   bool twin_critics = false;
-  int policy_delay = 1;  // >= 1: the actor step and its soft update run every policy_delay-th gradient step
+  int policy_delay =
+      1;  // >= 1: the actor step and its soft update run every policy_delay-th gradient step
   // Target policy smoothing (TD3's third part): the target action is
   // clip(pi'(s') + clip(N(0, target_noise^2), -target_noise_clip, target_noise_clip), -1, 1)
   // in actor units, the same draw for both critics, so that Q cannot exploit a narrow
@@ -68,7 +69,7 @@ struct DdpgParams {
   // constant leaves the optimal policy unchanged and keeps Q in a range where Adam's
   // default step sizes work (the AUV's returns run to -10^3). Logs show unscaled returns.
   double reward_scale = 1.0;  // > 0
-  double max_grad_norm = 0;  // clip each network's gradient to this global L2 norm, >= 0; 0 = off
+  double max_grad_norm = 0;   // clip each network's gradient to this global L2 norm, >= 0; 0 = off
   std::int64_t replay_capacity = 1'000'000;  // memory-pool size in transitions, >= 1
 
   // ---- schedule (Algorithm 1; see the struct comment) ----

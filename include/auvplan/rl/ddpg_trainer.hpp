@@ -28,9 +28,13 @@ class DdpgLearner final : public Learner {
 
   Method method() const noexcept override { return Method::ddpg; }
   void begin_episode(const TrainClock& clock, const Eigen::VectorXf& obs) override;
-  void explore(const Eigen::VectorXf& obs, const TrainClock& clock, Eigen::VectorXf& action) override;
-  bool learn(const Transition& step, const TrainClock& clock, LearnStats& stats, std::string& message) override;
-  double exploration(std::int64_t /*env_steps*/) const noexcept override { return agent_.noise().sigma(); }
+  void explore(const Eigen::VectorXf& obs, const TrainClock& clock,
+               Eigen::VectorXf& action) override;
+  bool learn(const Transition& step, const TrainClock& clock, LearnStats& stats,
+             std::string& message) override;
+  double exploration(std::int64_t /*env_steps*/) const noexcept override {
+    return agent_.noise().sigma();
+  }
   bool parameters_finite() const noexcept override { return agent_.parameters_finite(); }
   std::unique_ptr<Policy> make_policy() const override;
   std::optional<nn::MlpSpec> critic_spec() const override { return agent_.critic().spec(); }
@@ -72,7 +76,9 @@ class DdpgTrainer final : public Trainer {
   const ReplayBuffer& replay() const noexcept { return ddpg().replay(); }
   const DdpgParams& ddpg_params() const noexcept { return ddpg().params(); }
   /// True when gradient steps are allowed now (warmup over, pool holds a batch).
-  bool updates_allowed() const noexcept { return ddpg().updates_allowed({episodes(), env_steps(), updates()}); }
+  bool updates_allowed() const noexcept {
+    return ddpg().updates_allowed({episodes(), env_steps(), updates()});
+  }
 };
 
 }  // namespace auvplan::rl

@@ -26,7 +26,9 @@ class DiscreteActions {
   /// least significant.
   Eigen::Ref<const Eigen::VectorXf> units(int i) const noexcept { return units_.col(i); }
   /// Action i in env units (A); no allocation.
-  void to_env(int i, Eigen::Ref<Eigen::VectorXf> action) const noexcept { map_.to_env(units_.col(i), action); }
+  void to_env(int i, Eigen::Ref<Eigen::VectorXf> action) const noexcept {
+    map_.to_env(units_.col(i), action);
+  }
   /// The action with every dimension at 0 (no thrust).
   int zero_index() const noexcept { return zero_; }
 

@@ -29,8 +29,8 @@ class DiscreteAgent {
   /// Learns from (s, a, r, s', terminated) after env step number env_steps (counted after
   /// the step); adds what it did to `stats`. Returns false when an update went non-finite.
   virtual bool learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
-                     const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
-                     LearnStats& stats) = 0;
+                     const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated,
+                     std::int64_t env_steps, LearnStats& stats) = 0;
   /// Complete learner state (tables or networks, optimiser, memory pool, random streams).
   virtual void save(ByteWriter& out) const = 0;
   /// Restores what save() wrote into an agent built from the same params and env;
@@ -45,8 +45,9 @@ class DiscreteAgent {
 /// The learner `params` describes for an env with these sizes and action box. Throws
 /// auvplan::ConfigError listing every problem (including list sizes that do not fit the
 /// observation).
-std::unique_ptr<DiscreteAgent> make_dqn_agent(const DqnParams& params, int observation_size, const ActionMap& map);
-std::unique_ptr<DiscreteAgent> make_qlearning_agent(const QLearningParams& params, int observation_size,
-                                                    const ActionMap& map);
+std::unique_ptr<DiscreteAgent> make_dqn_agent(const DqnParams& params, int observation_size,
+                                              const ActionMap& map);
+std::unique_ptr<DiscreteAgent> make_qlearning_agent(const QLearningParams& params,
+                                                    int observation_size, const ActionMap& map);
 
 }  // namespace auvplan::rl

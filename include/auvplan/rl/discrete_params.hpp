@@ -33,20 +33,20 @@ struct DqnParams {
   std::vector<int> action_levels = {3, 3, 3, 3};
   std::vector<int> hidden = {128, 128};  // widths of the Q-network's hidden layers, each >= 1
   nn::Activation hidden_activation = nn::Activation::relu;
-  int batch_size = 64;      // >= 1
-  double gamma = 0.99;      // [0, 1]
-  double lr = 5e-4;         // Adam step size, (0, 1]
-  double tau = 0.005;       // soft target update per gradient step, (0, 1] (1 = hard copy)
-  bool double_q = true;     // the double-DQN target; false = max_a Q'(s', a)
-  double huber_delta = 1.0; // > 0
-  double reward_scale = 1.0;  // the memory pool stores reward_scale * r, > 0
+  int batch_size = 64;          // >= 1
+  double gamma = 0.99;          // [0, 1]
+  double lr = 5e-4;             // Adam step size, (0, 1]
+  double tau = 0.005;           // soft target update per gradient step, (0, 1] (1 = hard copy)
+  bool double_q = true;         // the double-DQN target; false = max_a Q'(s', a)
+  double huber_delta = 1.0;     // > 0
+  double reward_scale = 1.0;    // the memory pool stores reward_scale * r, > 0
   double max_grad_norm = 10.0;  // global gradient-norm clip, >= 0; 0 = off
   std::int64_t replay_capacity = 200000;  // >= 1
   std::int64_t warmup_steps = 2000;  // env steps of uniform random actions before any update, >= 0
-  int update_every = 1;     // env steps between blocks of gradient steps, >= 1
-  int gradient_steps = 1;   // gradient steps per block, >= 1
+  int update_every = 1;              // env steps between blocks of gradient steps, >= 1
+  int gradient_steps = 1;            // gradient steps per block, >= 1
   EpsilonParams epsilon;
-  std::uint64_t seed = 0;   // seeds initialisation, exploration and replay sampling
+  std::uint64_t seed = 0;  // seeds initialisation, exploration and replay sampling
 };
 
 /// Tabular Q-learning: Q(s, a) += alpha (r + gamma (1 - d) max_a' Q(s', a') - Q(s, a)),
@@ -56,23 +56,24 @@ struct DqnParams {
 /// checked when the learner is built for an environment.
 struct QLearningParams {
   std::vector<int> action_levels = {3, 3, 3, 3};  // as DqnParams::action_levels
-  double alpha = 0.1;       // learning rate, (0, 1]
-  double gamma = 0.99;      // [0, 1]
-  double reward_scale = 1.0;  // > 0
-  double initial_q = 0.0;   // value of a state-action pair never updated, finite
-  std::vector<int> bins;    // per observation entry, each >= 1
-  std::vector<double> low;  // per observation entry
-  std::vector<double> high; // per observation entry, each > low
+  double alpha = 0.1;                             // learning rate, (0, 1]
+  double gamma = 0.99;                            // [0, 1]
+  double reward_scale = 1.0;                      // > 0
+  double initial_q = 0.0;               // value of a state-action pair never updated, finite
+  std::vector<int> bins;                // per observation entry, each >= 1
+  std::vector<double> low;              // per observation entry
+  std::vector<double> high;             // per observation entry, each > low
   std::int64_t max_states = 2'000'000;  // visited cells the table may hold, >= 1
   EpsilonParams epsilon;
-  std::uint64_t seed = 0;   // seeds exploration
+  std::uint64_t seed = 0;  // seeds exploration
 };
 
 Issues validate(const EpsilonParams& p, const std::string& prefix);
 Issues validate(const DqnParams& p, const std::string& prefix = "dqn");
 Issues validate(const QLearningParams& p, const std::string& prefix = "qlearning");
 /// action_levels against the action size (the part validate() cannot know).
-Issues validate_for_actions(const std::vector<int>& action_levels, int action_size, const std::string& prefix);
+Issues validate_for_actions(const std::vector<int>& action_levels, int action_size,
+                            const std::string& prefix);
 /// The per-entry lists against the observation size (the part validate() cannot know).
 Issues validate_for_observation(const QLearningParams& p, int observation_size,
                                 const std::string& prefix = "qlearning");

@@ -19,7 +19,8 @@ class DqnPolicy final : public Policy {
   int observation_size() const noexcept override { return q_.input_size(); }
   int action_size() const noexcept override { return actions_.map().size(); }
   const ActionMap& actions() const noexcept override { return actions_.map(); }
-  void act(const Eigen::Ref<const Eigen::VectorXf>& obs, Eigen::Ref<Eigen::VectorXf> action) noexcept override;
+  void act(const Eigen::Ref<const Eigen::VectorXf>& obs,
+           Eigen::Ref<Eigen::VectorXf> action) noexcept override;
   /// The greedy action's index (ties: the lowest).
   int choose(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcept;
   const nn::Mlp& network() const noexcept { return q_; }
@@ -47,7 +48,8 @@ class QTablePolicy final : public Policy {
   int observation_size() const noexcept override { return grid_.dimensions(); }
   int action_size() const noexcept override { return actions_.map().size(); }
   const ActionMap& actions() const noexcept override { return actions_.map(); }
-  void act(const Eigen::Ref<const Eigen::VectorXf>& obs, Eigen::Ref<Eigen::VectorXf> action) noexcept override;
+  void act(const Eigen::Ref<const Eigen::VectorXf>& obs,
+           Eigen::Ref<Eigen::VectorXf> action) noexcept override;
   int choose(const Eigen::Ref<const Eigen::VectorXf>& obs) const noexcept;
   const StateGrid& grid() const noexcept { return grid_; }
   const QTable& table() const noexcept { return table_; }

@@ -21,13 +21,18 @@ namespace auvplan::rl {
 class DiscreteLearner final : public Learner {
  public:
   /// `agent` must not be null. Throws ConfigError when `epsilon` is invalid.
-  DiscreteLearner(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon, std::uint64_t seed);
+  DiscreteLearner(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
+                  std::uint64_t seed);
 
   Method method() const noexcept override { return agent_->method(); }
   void begin_episode(const TrainClock& /*clock*/, const Eigen::VectorXf& /*obs*/) override {}
-  void explore(const Eigen::VectorXf& obs, const TrainClock& clock, Eigen::VectorXf& action) override;
-  bool learn(const Transition& step, const TrainClock& clock, LearnStats& stats, std::string& message) override;
-  double exploration(std::int64_t env_steps) const noexcept override { return epsilon_at(epsilon_, env_steps); }
+  void explore(const Eigen::VectorXf& obs, const TrainClock& clock,
+               Eigen::VectorXf& action) override;
+  bool learn(const Transition& step, const TrainClock& clock, LearnStats& stats,
+             std::string& message) override;
+  double exploration(std::int64_t env_steps) const noexcept override {
+    return epsilon_at(epsilon_, env_steps);
+  }
   // A non-finite update is reported by learn() as it happens.
   bool parameters_finite() const noexcept override { return true; }
   std::unique_ptr<Policy> make_policy() const override { return agent_->make_policy(); }
@@ -56,8 +61,8 @@ class DiscreteTrainer final : public Trainer {
  public:
   /// `agent` must be built for `env`'s sizes and box (aborts otherwise); `env` must
   /// outlive the trainer. Throws ConfigError when `train` or `epsilon` is invalid.
-  DiscreteTrainer(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon, std::uint64_t seed,
-                  const TrainerParams& train, Env& env);
+  DiscreteTrainer(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
+                  std::uint64_t seed, const TrainerParams& train, Env& env);
 
   const DiscreteAgent& agent() const noexcept {
     return static_cast<const DiscreteLearner&>(learner()).agent();

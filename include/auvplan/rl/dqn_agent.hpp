@@ -29,10 +29,12 @@ class DqnAgent final : public DiscreteAgent {
   Method method() const noexcept override { return Method::dqn; }
   const DiscreteActions& actions() const noexcept override { return actions_; }
   int greedy(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcept override;
-  bool warming_up(std::int64_t env_steps) const noexcept override { return env_steps < params_.warmup_steps; }
+  bool warming_up(std::int64_t env_steps) const noexcept override {
+    return env_steps < params_.warmup_steps;
+  }
   bool learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
-             const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
-             LearnStats& stats) override;
+             const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated,
+             std::int64_t env_steps, LearnStats& stats) override;
   void save(ByteWriter& out) const override;
   void load(ByteReader& in) override;
   std::unique_ptr<Policy> make_policy() const override;
@@ -63,9 +65,9 @@ class DqnAgent final : public DiscreteAgent {
   Batch batch_;
   nn::MlpWorkspace ws_, ws_next_, ws_target_, ws_act_;
   nn::Mlp::Grad grad_;
-  Eigen::MatrixXf dq_;         // M x B, dL/dQ (non-zero at the taken actions only)
-  Eigen::VectorXf y_;          // B, TD targets
-  Eigen::VectorXf values_;     // M, one state's action values
+  Eigen::MatrixXf dq_;             // M x B, dL/dQ (non-zero at the taken actions only)
+  Eigen::VectorXf y_;              // B, TD targets
+  Eigen::VectorXf values_;         // M, one state's action values
   Eigen::VectorXf stored_action_;  // 1
   double last_mean_q_ = 0.0;
 };

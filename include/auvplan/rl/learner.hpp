@@ -50,11 +50,13 @@ class Learner {
   /// An episode begins at `obs` (just reset).
   virtual void begin_episode(const TrainClock& clock, const Eigen::VectorXf& obs) = 0;
   /// The exploring action for `obs` (env units); `clock` counts what came before this step.
-  virtual void explore(const Eigen::VectorXf& obs, const TrainClock& clock, Eigen::VectorXf& action) = 0;
+  virtual void explore(const Eigen::VectorXf& obs, const TrainClock& clock,
+                       Eigen::VectorXf& action) = 0;
   /// Learns from the step just taken (`clock` counts it, not the updates it makes),
   /// adding what it did to `stats`. Returns false, with a one-line `message`, when an
   /// update went non-finite.
-  virtual bool learn(const Transition& step, const TrainClock& clock, LearnStats& stats, std::string& message) = 0;
+  virtual bool learn(const Transition& step, const TrainClock& clock, LearnStats& stats,
+                     std::string& message) = 0;
   /// The exploration level in force after `env_steps` steps (noise sigma or epsilon).
   virtual double exploration(std::int64_t env_steps) const noexcept = 0;
   /// False when a network parameter is NaN/Inf (no checkpoint is written then).

@@ -34,7 +34,8 @@ class Policy {
   virtual const ActionMap& actions() const noexcept = 0;
   /// obs (observation_size()) -> action (action_size(), env units, inside the box).
   /// No heap allocation after the first call.
-  virtual void act(const Eigen::Ref<const Eigen::VectorXf>& obs, Eigen::Ref<Eigen::VectorXf> action) noexcept = 0;
+  virtual void act(const Eigen::Ref<const Eigen::VectorXf>& obs,
+                   Eigen::Ref<Eigen::VectorXf> action) noexcept = 0;
 
   virtual Method method() const noexcept = 0;
   virtual PolicyContract contract() const = 0;

@@ -19,8 +19,8 @@ class QLearningAgent final : public DiscreteAgent {
   int greedy(const Eigen::Ref<const Eigen::VectorXf>& obs) noexcept override;
   bool warming_up(std::int64_t) const noexcept override { return false; }
   bool learn(const Eigen::Ref<const Eigen::VectorXf>& obs, int action, double reward,
-             const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated, std::int64_t env_steps,
-             LearnStats& stats) override;
+             const Eigen::Ref<const Eigen::VectorXf>& next_obs, bool terminated,
+             std::int64_t env_steps, LearnStats& stats) override;
   void save(ByteWriter& out) const override;
   void load(ByteReader& in) override;
   std::unique_ptr<Policy> make_policy() const override;

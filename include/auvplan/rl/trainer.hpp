@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
-#include "auvplan/core/byte_codec.hpp"
 #include "auvplan/rl/env.hpp"
 #include "auvplan/rl/learner.hpp"
 #include "auvplan/rl/policy.hpp"
@@ -107,7 +107,8 @@ class Trainer {
 
   /// `env` must outlive the trainer and fit the learner. Throws auvplan::ConfigError
   /// when `train` is invalid.
-  Trainer(std::unique_ptr<Learner> learner, std::uint64_t seed, const TrainerParams& train, Env& env);
+  Trainer(std::unique_ptr<Learner> learner, std::uint64_t seed, const TrainerParams& train,
+          Env& env);
   virtual ~Trainer() = default;
   Trainer(Trainer&&) = default;
 

@@ -7,11 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <memory>
 #include "auvplan/core/table.hpp"
 #include "auvplan/env/training_env.hpp"
 #include "auvplan/eval/metrics.hpp"
 #include "auvplan/io/config.hpp"
-#include <memory>
 
 #include "auvplan/rl/policy.hpp"
 
@@ -21,20 +21,22 @@ namespace auvplan::runs {
 struct LoadedPolicy {
   std::string path;
   std::unique_ptr<rl::Policy> policy;  // DDPG's actor, or a DQN / Q-learning greedy policy
-  io::RunConfig config;  // parsed from the config text inside the file
+  io::RunConfig config;                // parsed from the config text inside the file
   std::string config_text;
 };
 
 /// Reads `path` (io::read_rl_file), parses its config text and loads the policy (of
-/// whichever method made it) for the environment that config describes. Throws IoError / ConfigError naming the file.
+/// whichever method made it) for the environment that config describes. Throws IoError /
+/// ConfigError naming the file.
 LoadedPolicy load_policy(const std::string& path);
 
 /// One evaluated episode.
 struct EvaluatedEpisode {
   std::uint64_t seed = 0;  // the env reset seed
   eval::EpisodeMetrics metrics;
-  Table log;  // env::EpisodeLog rows plus the policy's outputs u_1..u_4 in [-1, 1]; empty past keep_logs
-  world::ScenarioParams scenario;     // the water of this episode
+  Table log;  // env::EpisodeLog rows plus the policy's outputs u_1..u_4 in [-1, 1]; empty past
+              // keep_logs
+  world::ScenarioParams scenario;  // the water of this episode
   std::vector<std::string> buoy_names;
 };
 

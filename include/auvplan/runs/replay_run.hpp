@@ -19,11 +19,11 @@ namespace auvplan::runs {
 /// A recording and its re-run.
 struct ReplayRun {
   io::EpisodeMeta meta;
-  io::RunConfig config;               // parsed from meta.config_yaml
-  io::ScenarioFile scenario;          // parsed from meta.scenario_yaml
-  std::size_t recorded_rows = 0;      // rows of the recorded CSV
-  std::unique_ptr<env::AuvEnv> env;   // the environment as recorded, after the re-run
-  env::ReplayResult result;           // env::replay_episode against the recording
+  io::RunConfig config;              // parsed from meta.config_yaml
+  io::ScenarioFile scenario;         // parsed from meta.scenario_yaml
+  std::size_t recorded_rows = 0;     // rows of the recorded CSV
+  std::unique_ptr<env::AuvEnv> env;  // the environment as recorded, after the re-run
+  env::ReplayResult result;          // env::replay_episode against the recording
 };
 
 /// Loads `episode_csv` and its metadata (`meta_path`, or io::episode_meta_path of
@@ -34,7 +34,8 @@ struct ReplayRun {
 /// config or scenario text, and, prefixed with the CSV path, what
 /// env::replay_episode refuses (a CSV that is not an episode log of that
 /// scenario, a negative or NaN tolerance); IoError when the CSV cannot be read.
-ReplayRun replay_recording(const std::string& episode_csv, const std::string& meta_path, double tolerance);
+ReplayRun replay_recording(const std::string& episode_csv, const std::string& meta_path,
+                           double tolerance);
 
 /// The predictor's SNR_max (eq. (3), dB) over the scenario's x-y bounds on the
 /// plane z = target depth (the depth the vehicle travels to), in 0.1 m cells

@@ -1,8 +1,8 @@
 #pragma once
 // A training run as `auvplan train` does it: the config's learner (DDPG, Algorithm 1,
-// or a value-based baseline, `method`) on the environment a config describes, with a run folder holding the resolved config, the per-episode
-// log, checkpoints, the final policy and its learning curve. Files are written only
-// into the folder the caller names, each atomically.
+// or a value-based baseline, `method`) on the environment a config describes, with a run folder
+// holding the resolved config, the per-episode log, checkpoints, the final policy and its learning
+// curve. Files are written only into the folder the caller names, each atomically.
 //
 // Run folder:
 //   config.yaml       the resolved config (every key; `scenario: scenario.yaml`)
@@ -37,7 +37,8 @@ env::ScenarioSource generated_source(const io::GeneratedScenarios& generator);
 
 /// The water a config trains on: its generator when it has one, else `scenario`
 /// (throws ConfigError when neither is there).
-env::ScenarioSource scenario_source(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario);
+env::ScenarioSource scenario_source(const io::RunConfig& config,
+                                    const std::optional<io::ScenarioFile>& scenario);
 
 /// The text a run stores as its config (in config.yaml and in policy files): the
 /// resolved config with `scenario: scenario.yaml` when there is a scenario file.
@@ -46,7 +47,8 @@ std::string resolved_config_text(const io::RunConfig& config, bool has_scenario)
 /// The hash a run of `config` on `scenario` (none with a generator) records: FNV-1a of the
 /// resolved config without its budget (so a larger budget continues a run) and of the
 /// resolved scenario.
-std::uint64_t run_config_hash(const io::RunConfig& config, const std::optional<io::ScenarioFile>& scenario);
+std::uint64_t run_config_hash(const io::RunConfig& config,
+                              const std::optional<io::ScenarioFile>& scenario);
 
 /// run_config_hash of the config.yaml (and scenario.yaml) a run folder holds, read by this
 /// version of the library: a folder written before a release added keys with defaults gets
