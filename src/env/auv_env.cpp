@@ -24,24 +24,6 @@ bool parse_observation_preset(const std::string& s, ObservationPreset& out) {
   return true;
 }
 
-std::string to_string(EpisodeEnd e) {
-  switch (e) {
-    case EpisodeEnd::running:
-      return "running";
-    case EpisodeEnd::reached_target:
-      return "reached_target";
-    case EpisodeEnd::collision:
-      return "collision";
-    case EpisodeEnd::out_of_bounds:
-      return "out_of_bounds";
-    case EpisodeEnd::step_limit:
-      return "step_limit";
-    case EpisodeEnd::non_finite:
-      return "non_finite";
-  }
-  return "?";
-}
-
 namespace {
 
 void append_prefixed(Issues& to, const Issues& from, const std::string& prefix) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "auvplan/core/enum_table.hpp"
 #include "auvplan/core/error.hpp"
 
 namespace auvplan::env {
@@ -27,6 +28,20 @@ std::string member_or_default(const std::vector<std::string>& names, std::size_t
 }
 
 }  // namespace
+
+namespace {
+// In code order: a stored code is the index.
+constexpr EnumTable<EpisodeEnd, kEpisodeEndCount> kEnds({{
+    {EpisodeEnd::running, "running"},
+    {EpisodeEnd::reached_target, "reached_target"},
+    {EpisodeEnd::collision, "collision"},
+    {EpisodeEnd::out_of_bounds, "out_of_bounds"},
+    {EpisodeEnd::step_limit, "step_limit"},
+    {EpisodeEnd::non_finite, "non_finite"},
+}});
+}  // namespace
+
+std::string to_string(EpisodeEnd e) { return kEnds.name(e); }
 
 EpisodeEnd episode_end_from_code(double v, std::size_t row) {
   if (!(v >= 0.0 && v <= kEpisodeEndCount - 1) || v != std::floor(v)) {

@@ -1,51 +1,30 @@
 #include "auvplan/nn/activation.hpp"
 
-#include <array>
-#include <cstddef>
-#include <string_view>
+#include "auvplan/core/enum_table.hpp"
 
 namespace auvplan::nn {
 
 namespace {
-
-// The one table behind both names and binary codes: a stored code is the index.
-struct ActivationEntry {
-  Activation act;
-  std::string_view name;
-};
-constexpr std::array<ActivationEntry, 3> kActivations = {{
+// A stored code is the index: never reorder, only append.
+constexpr EnumTable<Activation, 3> kActivations({{
     {Activation::relu, "relu"},
     {Activation::tanh, "tanh"},
     {Activation::linear, "linear"},
-}};
-
+}});
 }  // namespace
 
-std::string to_string(Activation act) {
-  for (const ActivationEntry& e : kActivations)
-    if (e.act == act) return std::string(e.name);
-  return "unknown";
-}
+std::string to_string(Activation act) { return kActivations.name(act); }
 
 bool parse_activation(const std::string& text, Activation& out) {
-  for (const ActivationEntry& e : kActivations) {
-    if (text == e.name) {
-      out = e.act;
-      return true;
-    }
-  }
-  return false;
+  const std::optional<Activation> a = kActivations.parse(text);
+  if (a) out = *a;
+  return a.has_value();
 }
 
-std::uint8_t activation_code(Activation act) noexcept {
-  for (std::size_t i = 0; i < kActivations.size(); ++i)
-    if (kActivations[i].act == act) return static_cast<std::uint8_t>(i);
-  return 255;
-}
+std::uint8_t activation_code(Activation act) noexcept { return kActivations.code(act); }
 
 std::optional<Activation> activation_from_code(std::uint8_t code) noexcept {
-  if (code >= kActivations.size()) return std::nullopt;
-  return kActivations[code].act;
+  return kActivations.from_code(code);
 }
 
 }  // namespace auvplan::nn

@@ -12,14 +12,7 @@ namespace {
 
 TEST(NoAllocation, VehicleStepDoesNotAllocate) {
   if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
-  {
-    // The counter itself must see allocations, or a zero below would prove nothing.
-    test::AllocationCounter probe_counter;
-    void* volatile probe = std::malloc(64);
-    const std::size_t seen = probe_counter.count();
-    std::free(probe);
-    ASSERT_EQ(seen, 1u);
-  }
+  ASSERT_EQ(test::allocations_seen_by_probe(), 1u);
 
   for (Integrator integrator : {Integrator::euler, Integrator::rk4}) {
     VehicleParams p;

@@ -12,14 +12,7 @@ namespace {
 
 TEST(NoAllocation, AuvEnvStepsDoNotAllocate) {
   if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
-  {
-    // The counter must see allocations, or a zero below proves nothing.
-    test::AllocationCounter probe_counter;
-    void* volatile p = std::malloc(64);  // a volatile pointer, so the pair is not elided
-    const std::size_t seen = probe_counter.count();
-    std::free(p);
-    ASSERT_GT(seen, 0u);
-  }
+  ASSERT_GT(test::allocations_seen_by_probe(), 0u);
   EnvParams params;
   params.max_steps = 400;
   AuvEnv env(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, params);

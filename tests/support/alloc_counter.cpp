@@ -23,6 +23,15 @@ AllocationCounter::~AllocationCounter() { --t_depth; }
 std::size_t AllocationCounter::news() const noexcept { return t_news - news_start_; }
 std::size_t AllocationCounter::mallocs() const noexcept { return t_mallocs - mallocs_start_; }
 
+std::size_t allocations_seen_by_probe() {
+  AllocationCounter counter;
+  // volatile on the pointer, not the pointee, so the pair is not optimised away.
+  void* volatile probe = std::malloc(64);
+  const std::size_t seen = counter.count();
+  std::free(probe);
+  return seen;
+}
+
 }  // namespace auvplan::test
 
 #if AUVPLAN_TEST_COUNTS_ALLOCATIONS

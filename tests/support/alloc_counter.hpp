@@ -58,4 +58,8 @@ class AllocationCounter {
   std::size_t mallocs_start_;
 };
 
+/// Allocations a counter sees around one malloc/free pair: 1 when counting works. An
+/// allocation test asserts it first, or a zero count would prove nothing.
+std::size_t allocations_seen_by_probe();
+
 }  // namespace auvplan::test

@@ -20,14 +20,7 @@ std::size_t allocations_during(ThrusterAllocator& alloc, const Vec4& tau, int ca
 
 TEST(NoAllocation, ActiveSetAllocationDoesNotAllocateNloptDoes) {
   if (!test::kCountsAllocations) GTEST_SKIP() << test::kNoAllocationCounting;
-  {
-    // The counter itself must see allocations, or a zero below would prove nothing.
-    test::AllocationCounter probe_counter;
-    void* volatile probe = std::malloc(64);
-    const std::size_t seen = probe_counter.count();
-    std::free(probe);
-    ASSERT_EQ(seen, 1u);
-  }
+  ASSERT_EQ(test::allocations_seen_by_probe(), 1u);
 
   ThrusterLayout layout;
   ThrusterAllocator active(layout);
