@@ -25,21 +25,17 @@ rl::ActionMap action_box(const rl::Env& env) {
 
 // The training loop around the learner config.method names, seeded by config.seed.
 std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) {
+  auto discrete = [&](auto params, auto make_agent) {
+    params.seed = c.seed;
+    return std::make_unique<rl::DiscreteTrainer>(
+        make_agent(params, env.observation_size(), action_box(env)), params.epsilon, c.seed,
+        c.train, env);
+  };
   switch (c.method) {
-    case rl::Method::dqn: {
-      rl::DqnParams p = c.dqn;
-      p.seed = c.seed;
-      return std::make_unique<rl::DiscreteTrainer>(
-          rl::make_dqn_agent(p, env.observation_size(), action_box(env)), p.epsilon, c.seed,
-          c.train, env);
-    }
-    case rl::Method::qlearning: {
-      rl::QLearningParams p = c.qlearning;
-      p.seed = c.seed;
-      return std::make_unique<rl::DiscreteTrainer>(
-          rl::make_qlearning_agent(p, env.observation_size(), action_box(env)), p.epsilon, c.seed,
-          c.train, env);
-    }
+    case rl::Method::dqn:
+      return discrete(c.dqn, &rl::make_dqn_agent);
+    case rl::Method::qlearning:
+      return discrete(c.qlearning, &rl::make_qlearning_agent);
     case rl::Method::ddpg:
       break;
   }
