@@ -3,6 +3,8 @@
 # (1 m) and a wide (2 m) vehicle under both sensors. The width is the hull's
 # (vehicle.hull.size[1]) and the horizontal camera baseline (cameras.baseline_h,
 # cameras at the hull's sides); the sonar cannot see it (docs/MODEL.md, "Sonar").
+# Each method observes only the sensors its vehicle carries (env.sensors): the parallax
+# agents the two stereo pairs and no sonar, the sonar agents the sonar range and no camera.
 name: fig10_sensors
 title: "Fig. 10: sonar distance against binocular parallax, narrow and wide vehicles"
 base_config: ../paper.yaml
@@ -13,25 +15,29 @@ evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
 methods:
   - name: parallax
     label: "parallax H+V (paper's vehicle)"
-    overrides: {reward: {avoidance: parallax_hv, comm: off, k3: 0}}
+    overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv, comm: off, k3: 0}}
   - name: sonar
     label: "sonar distance (paper's vehicle)"
-    overrides: {reward: {avoidance: sonar, comm: off, k3: 0}}
+    overrides: {env: {sensors: {cameras_h: false, cameras_v: false, sonar: true}}, reward: {avoidance: sonar, comm: off, k3: 0}}
   - name: narrow_parallax
     label: "parallax, 1 m wide"
-    overrides: {reward: {avoidance: parallax_hv, comm: off, k3: 0}, vehicle: {hull: {size: [0.46, 1.0, 0.25]}},
+    overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv, comm: off, k3: 0},
+                vehicle: {hull: {size: [0.46, 1.0, 0.25]}},
                 cameras: {baseline_h: 1.0}}
   - name: narrow_sonar
     label: "sonar, 1 m wide"
-    overrides: {reward: {avoidance: sonar, comm: off, k3: 0}, vehicle: {hull: {size: [0.46, 1.0, 0.25]}},
+    overrides: {env: {sensors: {cameras_h: false, cameras_v: false, sonar: true}}, reward: {avoidance: sonar, comm: off, k3: 0},
+                vehicle: {hull: {size: [0.46, 1.0, 0.25]}},
                 cameras: {baseline_h: 1.0}}
   - name: wide_parallax
     label: "parallax, 2 m wide"
-    overrides: {reward: {avoidance: parallax_hv, comm: off, k3: 0}, vehicle: {hull: {size: [0.46, 2.0, 0.25]}},
+    overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv, comm: off, k3: 0},
+                vehicle: {hull: {size: [0.46, 2.0, 0.25]}},
                 cameras: {baseline_h: 2.0}}
   - name: wide_sonar
     label: "sonar, 2 m wide"
-    overrides: {reward: {avoidance: sonar, comm: off, k3: 0}, vehicle: {hull: {size: [0.46, 2.0, 0.25]}},
+    overrides: {env: {sensors: {cameras_h: false, cameras_v: false, sonar: true}}, reward: {avoidance: sonar, comm: off, k3: 0},
+                vehicle: {hull: {size: [0.46, 2.0, 0.25]}},
                 cameras: {baseline_h: 2.0}}
 claims:
   # Fig. 10(c)-(d): "the vision-based solution can safely avoid collision at a closer distance".

@@ -1,5 +1,6 @@
 # Fig. 11: three columns blocking the way; horizontal parallax only against both
 # pairs (the paper: 354 steps against 285, and a shorter path with H+V).
+# The H-only vehicle has no vertical pair: it observes no vertical parallax (env.sensors).
 name: fig11_columns
 title: "Fig. 11: three columns blocking the way, horizontal-only against H+V parallax"
 base_config: ../paper.yaml
@@ -10,11 +11,11 @@ evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
 methods:
   - name: ddpg_hv
     label: "DDPG, parallax H+V (paper)"
-    overrides: {reward: {avoidance: parallax_hv}}
+    overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv}}
     paper: {success_steps_mean: 285}   # Section IV-A-3: "Case 2 only runs 285 time steps"
   - name: ddpg_h
     label: "DDPG, horizontal parallax only"
-    overrides: {reward: {avoidance: parallax_h}}
+    overrides: {env: {sensors: {cameras_h: true, cameras_v: false, sonar: false}}, reward: {avoidance: parallax_h}}
     paper: {success_steps_mean: 354}   # "Case 1 runs 354 time steps"
 claims:
   - {metric: success_steps_mean, lower: ddpg_hv, than: ddpg_h, source: "Fig. 11(d)"}

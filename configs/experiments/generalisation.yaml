@@ -16,14 +16,21 @@ methods:
   - name: ddpg_hv
     label: "DDPG, parallax H+V (paper)"
     overrides:
-      env: &paper_vehicle {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40]}
+      env: {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40],
+            sensors: {cameras_h: true, cameras_v: true, sonar: false}}
       reward: {avoidance: parallax_hv}
   - name: ddpg_h
     label: "DDPG, horizontal parallax only"
-    overrides: {env: *paper_vehicle, reward: {avoidance: parallax_h}}
+    overrides:
+      env: {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40],
+            sensors: {cameras_h: true, cameras_v: false, sonar: false}}
+      reward: {avoidance: parallax_h}
   - name: ddpg_sonar
     label: "DDPG, sonar distance"
-    overrides: {env: *paper_vehicle, reward: {avoidance: sonar}}
+    overrides:
+      env: {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40],
+            sensors: {cameras_h: false, cameras_v: false, sonar: true}}
+      reward: {avoidance: sonar}
 claims:
   - {metric: gen_success_rate, higher: ddpg_hv, than: ddpg_sonar, source: "Section I (parallax reflects the sizes)"}
 notes: >

@@ -64,6 +64,34 @@ Rng::Snapshot read_padded_rng(ByteReader& in) {
   return snap;
 }
 
+// A reward term may only use what the vehicle measures.
+void check_reward_sensors(const EnvParams& p, Issues& issues) {
+  const SensorSuite& suite = p.sensors;
+  std::string missing;
+  switch (p.reward.avoidance) {
+    case reward::AvoidanceMode::parallax_hv:
+      if (!suite.cameras_h || !suite.cameras_v) missing = "env.sensors.cameras_h and cameras_v";
+      break;
+    case reward::AvoidanceMode::parallax_h:
+      if (!suite.cameras_h) missing = "env.sensors.cameras_h";
+      break;
+    case reward::AvoidanceMode::sonar:
+      if (!has_sonar(p)) missing = "env.sensors.sonar";
+      break;
+    case reward::AvoidanceMode::off:
+      break;
+  }
+  if (!missing.empty())
+    issues.push_back({"reward.avoidance", reward::to_string(p.reward.avoidance) + " needs " +
+                                              missing +
+                                              ", which this vehicle lacks; add the "
+                                              "sensor or choose another avoidance"});
+  if (p.parallax_hold_s > 0.0 && !suite.cameras_h && !suite.cameras_v)
+    issues.push_back({"env.parallax_hold_s",
+                      "holds camera parallax, but env.sensors has no "
+                      "cameras; set it to 0"});
+}
+
 }  // namespace
 
 Issues validate(const EnvParams& p) {
@@ -97,6 +125,7 @@ Issues validate(const EnvParams& p) {
   append_prefixed(issues, world::validate(p.surface), "surface_grid");
   append_prefixed(issues, channel::validate(p.predictor, "predictor"), "predictor");
   append_prefixed(issues, reward::validate(p.reward), "reward");
+  check_reward_sensors(p, issues);
   return issues;
 }
 
@@ -129,28 +158,41 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
 
 AuvEnv::~AuvEnv() = default;
 
+bool has_sonar(const EnvParams& p) noexcept {
+  return p.sensors.sonar.value_or(p.observation == ObservationPreset::general);
+}
+
 int observation_size(const EnvParams& p) noexcept {
-  return p.observation == ObservationPreset::paper ? 11 : 13 + p.proximity_sectors;
+  const SensorSuite& s = p.sensors;
+  // Per camera pair: one parallax sum (paper) or two sectors (general).
+  const int per_pair = p.observation == ObservationPreset::paper ? 1 : 2;
+  const int sensed = per_pair * (int{s.cameras_h} + int{s.cameras_v}) + int{has_sonar(p)};
+  if (p.observation == ObservationPreset::paper) return 8 + sensed + 1;
+  return 7 + sensed + 1 + p.proximity_sectors;
 }
 
 int AuvEnv::observation_size() const noexcept { return env::observation_size(params_); }
 
 std::vector<std::string> AuvEnv::observation_names() const {
-  if (params_.observation == ObservationPreset::paper)
-    return {"x", "y", "z", "psi", "u", "v", "w", "r", "theta_h_sum", "theta_v_sum", "snr_max_rel"};
-  std::vector<std::string> names = {"target_dx_body",
-                                    "target_dy_body",
-                                    "target_dz",
-                                    "u",
-                                    "v",
-                                    "w",
-                                    "r",
-                                    "theta_h_left",
-                                    "theta_h_right",
-                                    "theta_v_up",
-                                    "theta_v_down",
-                                    "sonar_range_rel",
-                                    "snr_max_rel"};
+  const SensorSuite& suite = params_.sensors;
+  const bool paper = params_.observation == ObservationPreset::paper;
+  std::vector<std::string> names;
+  if (paper)
+    names = {"x", "y", "z", "psi", "u", "v", "w", "r"};
+  else
+    names = {"target_dx_body", "target_dy_body", "target_dz", "u", "v", "w", "r"};
+  auto add = [&](bool present, std::initializer_list<const char*> entries) {
+    if (present) names.insert(names.end(), entries.begin(), entries.end());
+  };
+  if (paper) {
+    add(suite.cameras_h, {"theta_h_sum"});
+    add(suite.cameras_v, {"theta_v_sum"});
+  } else {
+    add(suite.cameras_h, {"theta_h_left", "theta_h_right"});
+    add(suite.cameras_v, {"theta_v_up", "theta_v_down"});
+  }
+  add(has_sonar(params_), {"sonar_range_rel"});
+  names.push_back("snr_max_rel");
   for (int k = 0; k < params_.proximity_sectors; ++k)
     names.push_back("proximity_" + std::to_string(k) + "_rel");
   return names;
@@ -273,30 +315,36 @@ void AuvEnv::sense() noexcept {
 
 void AuvEnv::write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept {
   const auto& st = sim_.state();
-  const double snr_rel = (info_.snr_max_db - params_.reward.snr_threshold_db) / kSnrOffsetScale;
-  if (params_.observation == ObservationPreset::paper) {
-    for (int i = 0; i < 4; ++i) obs(i) = static_cast<float>(st.eta(i));
-    for (int i = 0; i < 4; ++i) obs(4 + i) = static_cast<float>(st.nu(i));
-    obs(8) = static_cast<float>(info_.parallax_h_sum / kParallaxScale);
-    obs(9) = static_cast<float>(info_.parallax_v_sum / kParallaxScale);
-    obs(10) = static_cast<float>(snr_rel);
-    return;
+  const SensorSuite& suite = params_.sensors;
+  const bool paper = params_.observation == ObservationPreset::paper;
+  // Entries in observation_names()'s order; a sensor the vehicle lacks writes nothing.
+  Eigen::Index at = 0;
+  auto put = [&](double v) { obs(at++) = static_cast<float>(v); };
+  if (paper) {
+    for (int i = 0; i < 4; ++i) put(st.eta(i));
+  } else {
+    // The target in the body frame, so the policy is translation and yaw invariant.
+    const Vec3 d = sim_.scenario().target.position - st.eta.head<3>();
+    const double c = std::cos(st.eta(3)), s = std::sin(st.eta(3));
+    put(c * d.x() + s * d.y());
+    put(-s * d.x() + c * d.y());
+    put(d.z());
   }
-  // General preset: the target in the body frame, so the policy is translation
-  // and yaw invariant, and per-sector parallax so it knows which side is blocked.
-  const Vec3 d = sim_.scenario().target.position - st.eta.head<3>();
-  const double c = std::cos(st.eta(3)), s = std::sin(st.eta(3));
-  obs(0) = static_cast<float>(c * d.x() + s * d.y());
-  obs(1) = static_cast<float>(-s * d.x() + c * d.y());
-  obs(2) = static_cast<float>(d.z());
-  for (int i = 0; i < 4; ++i) obs(3 + i) = static_cast<float>(st.nu(i));
-  for (int i = 0; i < 4; ++i)
-    obs(7 + i) = static_cast<float>(info_.parallax_held(i) / kParallaxScale);
-  obs(11) = static_cast<float>(info_.sonar.range / params_.sonar.max_range);
-  obs(12) = static_cast<float>(snr_rel);
+  for (int i = 0; i < 4; ++i) put(st.nu(i));
+  if (paper) {
+    if (suite.cameras_h) put(info_.parallax_h_sum / kParallaxScale);
+    if (suite.cameras_v) put(info_.parallax_v_sum / kParallaxScale);
+  } else {
+    // Per-sector parallax, so the policy knows which side is blocked.
+    if (suite.cameras_h)
+      put(info_.parallax_held(0) / kParallaxScale), put(info_.parallax_held(1) / kParallaxScale);
+    if (suite.cameras_v)
+      put(info_.parallax_held(2) / kParallaxScale), put(info_.parallax_held(3) / kParallaxScale);
+  }
+  if (has_sonar(params_)) put(info_.sonar.range / params_.sonar.max_range);
+  put((info_.snr_max_db - params_.reward.snr_threshold_db) / kSnrOffsetScale);
   for (int k = 0; k < params_.proximity_sectors; ++k)
-    obs(13 + k) =
-        static_cast<float>(info_.proximity[static_cast<std::size_t>(k)] / params_.proximity_range);
+    put(info_.proximity[static_cast<std::size_t>(k)] / params_.proximity_range);
 }
 
 rl::StepOutcome AuvEnv::step(const Eigen::Ref<const Eigen::VectorXf>& action,

@@ -65,6 +65,16 @@ void describe(Visitor& v, env::EnvParams& p) {
     e.enumeration("observation", p.observation,
                   {env::ObservationPreset::paper, env::ObservationPreset::general}, env::to_string);
     e.vec("tau_max", p.tau_max);
+    e.section("sensors", [&](Visitor& sv) {
+      sv.boolean("cameras_h", p.sensors.cameras_h);
+      sv.boolean("cameras_v", p.sensors.cameras_v);
+      // Unset means the preset's own suite; written resolved, so a run's config is explicit.
+      bool sonar = env::has_sonar(p);
+      if (!sv.reading() || sv.has("sonar")) {
+        sv.boolean("sonar", sonar);
+        p.sensors.sonar = sonar;
+      }
+    });
     e.boolean("terminate_on_collision", p.terminate_on_collision);
     e.boolean("terminate_out_of_bounds", p.terminate_out_of_bounds);
     e.num("parallax_hold_s", p.parallax_hold_s);

@@ -21,7 +21,7 @@ LoadedPolicy load_policy(const std::string& path) {
                  {},
                  io::parse_config(file.header.config_text, path + " (embedded config)"),
                  file.header.config_text};
-  io::check_compatible(file.header, path, policy_preset_name(p.config.env.observation),
+  io::check_compatible(file.header, path, policy_preset_name(p.config.env),
                        env::observation_size(p.config.env), 4);
   p.policy = io::decode_policy(file, path);
   return p;

@@ -48,8 +48,22 @@ double nan_to(double v, double fallback) { return std::isnan(v) ? fallback : v; 
 
 }  // namespace
 
-std::string policy_preset_name(env::ObservationPreset preset) {
-  return "auv_" + env::to_string(preset);
+std::string policy_preset_name(const env::EnvParams& env) {
+  // The preset's own suite keeps the bare name, so files written before still match.
+  env::EnvParams preset_default;
+  preset_default.observation = env.observation;
+  const env::SensorSuite& s = env.sensors;
+  const bool sonar = env::has_sonar(env);
+  std::string name = "auv_" + env::to_string(env.observation);
+  if (s.cameras_h == preset_default.sensors.cameras_h &&
+      s.cameras_v == preset_default.sensors.cameras_v && sonar == env::has_sonar(preset_default))
+    return name;
+  name += "[";
+  if (s.cameras_h) name += "cameras_h,";
+  if (s.cameras_v) name += "cameras_v,";
+  if (sonar) name += "sonar,";
+  if (name.back() == ',') name.pop_back();
+  return name + "]";
 }
 
 env::ScenarioSource fixed_source(const io::ScenarioFile& scenario) {
@@ -194,13 +208,13 @@ void TrainingRun::write_log() const { io::write_csv(paths_.log, log_); }
 void TrainingRun::write_checkpoint() {
   // The log first: a checkpoint never refers to episodes its log lacks.
   write_log();
-  io::save_checkpoint_file(paths_.checkpoint, *trainer_,
-                           policy_preset_name(config_.env.observation), config_hash_, config_text_);
+  io::save_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env),
+                           config_hash_, config_text_);
 }
 
 void TrainingRun::write_policy(const std::string& path) const {
-  io::save_policy_file(path, *trainer_->learner().make_policy(),
-                       policy_preset_name(config_.env.observation), config_hash_, config_text_);
+  io::save_policy_file(path, *trainer_->learner().make_policy(), policy_preset_name(config_.env),
+                       config_hash_, config_text_);
 }
 
 void TrainingRun::write_snapshot() const {
@@ -251,8 +265,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
       throw IoError(paths_.config + ": written with another config (hash " +
                     std::to_string(folder_config_hash(paths_.dir).value_or(0)) + ", this one " +
                     std::to_string(config_hash_) + "); resume with the checkpoint's own config");
-    io::load_checkpoint_file(paths_.checkpoint, *trainer_,
-                             policy_preset_name(config_.env.observation));
+    io::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env));
     restore_log();
     io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {

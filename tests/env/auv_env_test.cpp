@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <sstream>
+#include <tuple>
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/env/episode_log.hpp"
@@ -360,6 +362,104 @@ TEST(AuvEnv, NoProximitySectorReadsLessThanTheDistanceToTheNearestSolid) {
     if (reading < 3.0) ++seen;
   }
   EXPECT_GT(seen, 20);  // the path passes obstacles within range
+}
+
+EnvParams with_suite(ObservationPreset preset, bool cameras_h, bool cameras_v, bool sonar) {
+  EnvParams p;
+  p.observation = preset;
+  p.sensors.cameras_h = cameras_h;
+  p.sensors.cameras_v = cameras_v;
+  p.sensors.sonar = sonar;
+  if (!cameras_h) p.reward.avoidance = reward::AvoidanceMode::sonar;
+  if (cameras_h && !cameras_v) p.reward.avoidance = reward::AvoidanceMode::parallax_h;
+  if (!sonar && p.reward.avoidance == reward::AvoidanceMode::sonar)
+    p.reward.avoidance = reward::AvoidanceMode::off;
+  return p;
+}
+
+bool named(const AuvEnv& env, const std::string& fragment) {
+  for (const std::string& n : env.observation_names())
+    if (n.find(fragment) != std::string::npos) return true;
+  return false;
+}
+
+Eigen::VectorXf first_observation(const world::ScenarioParams& water, const EnvParams& p) {
+  AuvEnv env(VehicleConfig{}, water, channel::ChannelParams{}, p);
+  Eigen::VectorXf obs(env.observation_size());
+  env.reset(1, obs);
+  return obs;
+}
+
+TEST(AuvEnv, AVehicleWithoutCamerasObservesNothingOnlyTheCamerasSee) {
+  // Ahead and 21.8 deg to port: in both cameras' window, outside the sonar's 15 deg cone
+  // (the sphere subtends asin(0.3 / 3.23) = 5.3 deg about its centre line).
+  const world::ScenarioParams seen =
+      open_water({{"S", ObstacleShape::sphere(Vec3(3.0, 1.2, -3.0), 0.3)}}, 0.0);
+  const world::ScenarioParams empty = open_water({}, 0.0);
+  for (ObservationPreset preset : {ObservationPreset::paper, ObservationPreset::general}) {
+    const EnvParams sonar_only = with_suite(preset, false, false, true);
+    const EnvParams full = with_suite(preset, true, true, true);
+    const AuvEnv env(VehicleConfig{}, seen, channel::ChannelParams{}, sonar_only);
+    EXPECT_FALSE(named(env, "theta")) << to_string(preset);
+    EXPECT_TRUE(named(env, "sonar_range_rel")) << to_string(preset);
+    EXPECT_EQ(env.observation_size(), static_cast<int>(env.observation_names().size()));
+    // The cameras see the sphere (the full suite's observation changes) ...
+    EXPECT_NE(first_observation(seen, full), first_observation(empty, full)) << to_string(preset);
+    // ... the sonar does not, so without cameras nothing changes, bit for bit.
+    const Eigen::VectorXf a = first_observation(seen, sonar_only),
+                          b = first_observation(empty, sonar_only);
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * static_cast<std::size_t>(a.size())),
+              0)
+        << to_string(preset);
+  }
+}
+
+TEST(AuvEnv, EachSuiteObservesExactlyItsSensorsEntriesOfTheFullObservation) {
+  // On the paper scenario, after a stretch of autopilot, every suite's observation is the
+  // full suite's with the missing sensors' entries taken out.
+  for (ObservationPreset preset : {ObservationPreset::paper, ObservationPreset::general}) {
+    AuvEnv full(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{},
+                with_suite(preset, true, true, true));
+    Eigen::VectorXf full_obs(full.observation_size());
+    full.reset(5, full_obs);
+    for (int k = 0; k < 60; ++k) full.step_tau(autopilot(full), full_obs);
+    const std::vector<std::string> full_names = full.observation_names();
+    for (const auto& [h, v, sonar] :
+         {std::tuple{true, false, false}, std::tuple{false, true, false},
+          std::tuple{false, false, true}, std::tuple{true, true, false}}) {
+      AuvEnv part(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{},
+                  with_suite(preset, h, v, sonar));
+      Eigen::VectorXf obs(part.observation_size());
+      part.reset(5, obs);
+      for (int k = 0; k < 60; ++k) part.step_tau(autopilot(part), obs);
+      const std::vector<std::string> names = part.observation_names();
+      ASSERT_EQ(static_cast<int>(names.size()), part.observation_size());
+      EXPECT_EQ(named(part, "theta_h"), h);
+      EXPECT_EQ(named(part, "theta_v"), v);
+      EXPECT_EQ(named(part, "sonar"), sonar);
+      for (std::size_t i = 0; i < names.size(); ++i) {
+        const auto at = std::find(full_names.begin(), full_names.end(), names[i]);
+        ASSERT_NE(at, full_names.end()) << names[i];
+        EXPECT_EQ(obs(static_cast<Eigen::Index>(i)), full_obs(at - full_names.begin())) << names[i];
+      }
+    }
+  }
+}
+
+TEST(AuvEnv, AnAvoidanceTermNeedsTheSensorItReads) {
+  EnvParams p = with_suite(ObservationPreset::paper, false, false, true);
+  p.reward.avoidance = reward::AvoidanceMode::parallax_hv;
+  std::string text = format_issues(validate(p));
+  EXPECT_NE(text.find("reward.avoidance: parallax_hv needs env.sensors.cameras_h and cameras_v"),
+            std::string::npos)
+      << text;
+  p = with_suite(ObservationPreset::general, true, false, false);
+  p.reward.avoidance = reward::AvoidanceMode::sonar;
+  text = format_issues(validate(p));
+  EXPECT_NE(text.find("reward.avoidance: sonar needs env.sensors.sonar"), std::string::npos)
+      << text;
+  p.reward.avoidance = reward::AvoidanceMode::parallax_h;
+  EXPECT_TRUE(validate(p).empty()) << format_issues(validate(p));
 }
 
 TEST(AuvEnv, BadParametersAreRejectedWithPaths) {

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,8 +31,22 @@ namespace auvplan::env {
 enum class ObservationPreset { paper, general };
 std::string to_string(ObservationPreset p);
 bool parse_observation_preset(const std::string& s, ObservationPreset& out);
+/// The sensors a vehicle carries: a method observes only these (env.sensors).
+struct SensorSuite {
+  bool cameras_h = true;  // the horizontal stereo pair A/B: theta_H, eq. (13)-(15)
+  bool cameras_v = true;  // the vertical stereo pair C/D: theta_V, eq. (16)-(17)
+  // The forward sonar's range. Unset: the preset's own suite (general has it, paper not).
+  std::optional<bool> sonar;
+};
+
 struct EnvParams;
-/// Entries of the observation vector: 11 (paper), or 13 plus one per proximity sector (general).
+/// Whether the vehicle carries the sonar (SensorSuite::sonar, else the preset's default).
+bool has_sonar(const EnvParams& p) noexcept;
+/// Entries of the observation vector. paper: x, y, z, psi, u, v, w, r, then theta_h_sum
+/// (cameras_h), theta_v_sum (cameras_v), sonar_range_rel (sonar), snr_max_rel: 11 with
+/// the default suite. general: the target in the body frame (3), u, v, w, r, theta_h
+/// left/right (cameras_h), theta_v up/down (cameras_v), sonar_range_rel (sonar),
+/// snr_max_rel, one per proximity sector: 13 plus the ring with the default suite.
 int observation_size(const EnvParams& p) noexcept;
 
 /// How the vehicle learns the channel during an episode.
@@ -46,6 +61,7 @@ struct SurveyParams {
 struct EnvParams {
   int max_steps = 800;  // k_m of Algorithm 1, >= 1
   ObservationPreset observation = ObservationPreset::paper;
+  SensorSuite sensors;  // what the observation holds besides the vehicle's own state
   Vec4 tau_max =
       Vec4(80.0, 80.0, 80.0, 40.0);  // N, N, N, N m: actions are tau in [-tau_max, tau_max], > 0
   bool terminate_on_collision = true;

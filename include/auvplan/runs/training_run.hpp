@@ -27,8 +27,9 @@
 
 namespace auvplan::runs {
 
-/// The observation preset name a policy file records: "auv_paper" or "auv_general".
-std::string policy_preset_name(env::ObservationPreset preset);
+/// The observation preset name a policy file records: "auv_paper" or "auv_general", with
+/// the sensor suite when it is not the preset's own, e.g. "auv_general[cameras_h,sonar]".
+std::string policy_preset_name(const env::EnvParams& env);
 
 /// Every episode on this scenario file's water.
 env::ScenarioSource fixed_source(const io::ScenarioFile& scenario);
