@@ -175,6 +175,28 @@ TEST(EpisodeLimit, IsEnvMaxStepsAloneAndAnOldSecondLimitIsReadButNeverWritten) {
   EXPECT_THROW(parse_config("train:\n  max_episode_steps: -1\n", "bad.yaml"), ConfigError);
 }
 
+TEST(SensorSuite, UnknownSensorsAndRewardsThatNeedAMissingSensorAreRefusedAtTheirKeys) {
+  try {
+    parse_config("env:\n  sensors: {cameras_h: true, lidar: true}\n", "s.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lidar"), std::string::npos) << e.what();
+  }
+  try {
+    parse_config("env:\n  sensors: {cameras_h: false, cameras_v: false, sonar: true}\n", "r.yaml");
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("reward.avoidance: parallax_hv needs"), std::string::npos)
+        << e.what();
+  }
+  // A suite is written out in full, so a run's config says what the vehicle had.
+  const RunConfig c = parse_config(
+      "env:\n  sensors: {cameras_v: false}\nreward: {avoidance: parallax_h}\n", "h.yaml");
+  EXPECT_FALSE(c.env.sensors.cameras_v);
+  EXPECT_NE(to_yaml(c).find("sonar: false"), std::string::npos) << to_yaml(c);
+}
+
 TEST(Files, UnreadableAndEmpty) {
   EXPECT_THROW(load_scenario("/no/such/file.yaml"), ConfigError);
   const std::string dir = std::string(AUVPLAN_TEST_TMP) + "/config_test";
