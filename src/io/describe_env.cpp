@@ -70,10 +70,9 @@ void describe(Visitor& v, env::EnvParams& p) {
       sv.boolean("cameras_v", p.sensors.cameras_v);
       // Unset means the preset's own suite; written resolved, so a run's config is explicit.
       bool sonar = env::has_sonar(p);
-      if (!sv.reading() || sv.has("sonar")) {
-        sv.boolean("sonar", sonar);
-        p.sensors.sonar = sonar;
-      }
+      const bool given = !sv.reading() || sv.has("sonar");
+      sv.boolean("sonar", sonar);  // visited either way, so it is a known key
+      if (given) p.sensors.sonar = sonar;
     });
     e.boolean("terminate_on_collision", p.terminate_on_collision);
     e.boolean("terminate_out_of_bounds", p.terminate_out_of_bounds);
