@@ -54,6 +54,10 @@ int run_evaluate(const EvaluateArgs& a) {
   const std::string json_path = (std::filesystem::path(a.out) / "metrics.json").string();
   io::write_file_atomic(json_path, eval::metrics_json(metrics, ev.aggregate, context));
   std::cout << eval::format_table(metrics, ev.aggregate);
+  std::vector<const Table*> logs;
+  for (const runs::EvaluatedEpisode& ep : ev.episodes)
+    if (!ep.log.rows.empty()) logs.push_back(&ep.log);
+  if (!logs.empty()) std::cout << eval::format_reward_magnitudes(eval::reward_magnitudes(logs));
   std::cout << "evaluate: wrote " << json_path << " and " << std::min(a.keep, a.episodes)
             << " episode logs in " << episodes_dir << '\n';
   return kExitOk;

@@ -207,4 +207,55 @@ AggregateMetrics aggregate(const std::vector<EpisodeMetrics>& episodes) {
   return a;
 }
 
+namespace {
+
+TermMagnitude magnitude_of(std::vector<double> abs_values) {
+  TermMagnitude m;
+  const std::size_t n = abs_values.size();
+  if (n == 0) return {kNaN, kNaN, kNaN, kNaN};
+  std::sort(abs_values.begin(), abs_values.end());
+  double sum = 0.0;
+  std::size_t nonzero = 0;
+  for (double v : abs_values) {
+    sum += v;
+    if (v != 0.0) ++nonzero;
+  }
+  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n)));
+  m.mean_abs = sum / static_cast<double>(n);
+  m.p95_abs = abs_values[std::max<std::size_t>(rank, 1) - 1];
+  m.max_abs = abs_values.back();
+  m.nonzero_fraction = static_cast<double>(nonzero) / static_cast<double>(n);
+  return m;
+}
+
+}  // namespace
+
+RewardMagnitudes reward_magnitudes(const std::vector<const Table*>& logs) {
+  using env::EpisodeColumn;
+  const std::vector<EpisodeColumn> kTerms = {
+      EpisodeColumn::reward_track, EpisodeColumn::reward_avoid, EpisodeColumn::reward_comm,
+      EpisodeColumn::reward_terminal};
+  std::vector<double> values[4];
+  RewardMagnitudes out;
+  for (const Table* log : logs) {
+    const env::EpisodeTableView view(*log);
+    if (const auto missing = view.columns().first_missing(kTerms))
+      throw ConfigError("episode table: no column '" + std::string(env::name(*missing)) + "'");
+    for (std::size_t i = 1; i < view.rows(); ++i) {
+      const env::EpisodeRow row = view.row(i);
+      ++out.steps;
+      for (int t = 0; t < 4; ++t) {
+        const double v = row[kTerms[static_cast<std::size_t>(t)]];
+        if (std::isfinite(v)) values[t].push_back(std::abs(v));  // NOLINT: t < 4
+      }
+    }
+  }
+  if (out.steps == 0) throw ConfigError("reward magnitudes: the episode logs hold no step row");
+  out.track = magnitude_of(std::move(values[0]));
+  out.avoid = magnitude_of(std::move(values[1]));
+  out.comm = magnitude_of(std::move(values[2]));
+  out.terminal = magnitude_of(std::move(values[3]));
+  return out;
+}
+
 }  // namespace auvplan::eval

@@ -177,4 +177,20 @@ std::string format_table(const std::vector<EpisodeMetrics>& episodes, const Aggr
   return os.str();
 }
 
+std::string format_reward_magnitudes(const RewardMagnitudes& m) {
+  std::ostringstream os;
+  os << "reward terms per step over " << m.steps << " steps (weighted, as in the reward):\n";
+  os << "  term         mean|.|      p95|.|      max|.|   nonzero   mean/track\n";
+  const std::pair<const char*, const TermMagnitude*> rows[] = {
+      {"track", &m.track}, {"avoid", &m.avoid}, {"comm", &m.comm}, {"terminal", &m.terminal}};
+  char line[128];
+  for (const auto& [name, t] : rows) {
+    std::snprintf(line, sizeof line, "  %-9s %10.4g  %10.4g  %10.4g  %8.3f  %11.3g\n", name,
+                  t->mean_abs, t->p95_abs, t->max_abs, t->nonzero_fraction,
+                  t->mean_abs / m.track.mean_abs);
+    os << line;
+  }
+  return os.str();
+}
+
 }  // namespace auvplan::eval

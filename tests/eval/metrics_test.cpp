@@ -87,6 +87,61 @@ std::string error_of(const Table& t) {
 
 // ---- path, time, effort ----------------------------------------------------
 
+// 20 step rows after row 0, with hand-chosen terms: track -1 .. -20, avoid 0.5 and -0.25 once
+// each, comm -0.1 everywhere but one NaN, terminal -1000 once.
+Table reward_terms_log() {
+  Table t;
+  t.header = {"reward_track", "reward_avoid", "reward_comm", "reward_terminal"};
+  t.rows.push_back({0.0, 0.0, 0.0, 0.0});
+  for (int k = 1; k <= 20; ++k)
+    t.rows.push_back({-static_cast<double>(k),
+                      k == 3   ? 0.5
+                      : k == 7 ? -0.25
+                               : 0.0,
+                      k == 9 ? std::numeric_limits<double>::quiet_NaN() : -0.1,
+                      k == 20 ? -1000.0 : 0.0});
+  return t;
+}
+
+TEST(RewardMagnitudes, MeanPercentileMaxAndNonzeroShareOfEachTermByHand) {
+  const Table log = reward_terms_log();
+  const RewardMagnitudes m = reward_magnitudes({&log});
+  EXPECT_EQ(m.steps, 20);
+  // |track| = 1..20: mean 10.5; nearest-rank p95 = the ceil(19)-th = 19.
+  EXPECT_DOUBLE_EQ(m.track.mean_abs, 10.5);
+  EXPECT_DOUBLE_EQ(m.track.p95_abs, 19.0);
+  EXPECT_DOUBLE_EQ(m.track.max_abs, 20.0);
+  EXPECT_DOUBLE_EQ(m.track.nonzero_fraction, 1.0);
+  // |avoid|: 18 zeros, 0.25, 0.5: mean 0.75 / 20, the 19th is 0.25.
+  EXPECT_DOUBLE_EQ(m.avoid.mean_abs, 0.75 / 20.0);
+  EXPECT_DOUBLE_EQ(m.avoid.p95_abs, 0.25);
+  EXPECT_DOUBLE_EQ(m.avoid.max_abs, 0.5);
+  EXPECT_DOUBLE_EQ(m.avoid.nonzero_fraction, 0.1);
+  // comm: the NaN is left out, 19 values of 0.1 (p95: the ceil(18.05)-th = 19th).
+  EXPECT_DOUBLE_EQ(m.comm.mean_abs, 0.1);
+  EXPECT_DOUBLE_EQ(m.comm.p95_abs, 0.1);
+  EXPECT_DOUBLE_EQ(m.comm.nonzero_fraction, 1.0);
+  // terminal: one 1000 among 20: mean 50, but the 19th value is still 0.
+  EXPECT_DOUBLE_EQ(m.terminal.mean_abs, 50.0);
+  EXPECT_DOUBLE_EQ(m.terminal.p95_abs, 0.0);
+  EXPECT_DOUBLE_EQ(m.terminal.max_abs, 1000.0);
+  EXPECT_DOUBLE_EQ(m.terminal.nonzero_fraction, 0.05);
+  // Two logs pool their steps.
+  const RewardMagnitudes twice = reward_magnitudes({&log, &log});
+  EXPECT_EQ(twice.steps, 40);
+  EXPECT_DOUBLE_EQ(twice.track.mean_abs, 10.5);
+  EXPECT_THAT(format_reward_magnitudes(m), ::testing::HasSubstr("over 20 steps"));
+}
+
+TEST(RewardMagnitudes, RefusesLogsWithoutTheTermsOrWithoutSteps) {
+  Table no_comm = reward_terms_log();
+  no_comm.header[2] = "other";
+  EXPECT_THROW(reward_magnitudes({&no_comm}), ConfigError);
+  Table only_reset = reward_terms_log();
+  only_reset.rows.resize(1);
+  EXPECT_THROW(reward_magnitudes({&only_reset}), ConfigError);
+}
+
 TEST(Metrics, StraightLineOf3_4_0StepsHasLength5PerStep) {
   Table t = episode(4);
   set_column(t, "x", {1, 4, 7, 10, 13});

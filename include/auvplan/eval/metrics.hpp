@@ -115,4 +115,25 @@ struct AggregateMetrics {
 /// and empty summaries).
 AggregateMetrics aggregate(const std::vector<EpisodeMetrics>& episodes);
 
+/// How large one term of the reward (20) is per step, as it enters the reward (weighted:
+/// reward_track is K1 times (7), reward_avoid K2 times (18), reward_comm K3 times (19)).
+struct TermMagnitude {
+  double mean_abs = 0.0;          // mean of |term| over the step rows
+  double p95_abs = 0.0;           // 95th percentile of |term| (nearest rank: the ceil(0.95 n)-th)
+  double max_abs = 0.0;           // largest |term|
+  double nonzero_fraction = 0.0;  // share of step rows where the term is not 0
+};
+
+/// The four terms of (20) over the step rows of a batch of episode logs; a term that
+/// cannot matter shows here as orders of magnitude below the others (docs/MODEL.md).
+struct RewardMagnitudes {
+  int steps = 0;  // step rows counted (rows 1..n of each log; row 0 has no reward)
+  TermMagnitude track, avoid, comm, terminal;
+};
+
+/// Reads reward_track, reward_avoid, reward_comm and reward_terminal of every step row of
+/// `logs` (env::EpisodeLog tables). Non-finite entries are left out. Throws ConfigError
+/// when a log lacks one of those columns or `logs` holds no step row.
+RewardMagnitudes reward_magnitudes(const std::vector<const Table*>& logs);
+
 }  // namespace auvplan::eval

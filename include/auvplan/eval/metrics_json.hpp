@@ -50,4 +50,9 @@ std::string metrics_json(const std::vector<EpisodeMetrics>& episodes, const Aggr
 std::string format_table(const std::vector<EpisodeMetrics>& episodes, const AggregateMetrics& agg,
                          int max_rows = 20);
 
+/// The reward terms' per-step magnitudes as a small table: one line per term of (20)
+/// with mean, 95th percentile and max of |term| and the share of steps it is not 0,
+/// then each term's mean as a fraction of the tracking term's. Lines end in '\n'.
+std::string format_reward_magnitudes(const RewardMagnitudes& m);
+
 }  // namespace auvplan::eval
