@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "auvplan/eval/metrics_json.hpp"
 #include "auvplan/io/files.hpp"
@@ -16,15 +17,29 @@ namespace {
 
 struct EvaluateArgs {
   std::string policy, scenario, generator, out = "out/evaluate";
+  std::optional<std::string> which;
   int episodes = 1;
   int keep = 10;
   std::uint64_t seed = 1;
 };
 
+// --policy names a policy file, or a run folder whose final or best policy --which picks.
+std::string policy_file(const EvaluateArgs& a) {
+  if (!std::filesystem::is_directory(a.policy)) {
+    if (a.which)
+      throw ConfigError("--which: applies to a run folder, but --policy " + a.policy +
+                        " is a file; give the run folder or drop --which");
+    return a.policy;
+  }
+  runs::PolicyChoice choice = runs::PolicyChoice::final;
+  if (a.which) runs::parse_policy_choice(*a.which, choice);
+  return runs::run_policy_path(a.policy, choice);
+}
+
 int run_evaluate(const EvaluateArgs& a) {
   if (a.scenario.empty() == a.generator.empty())
     throw ConfigError("evaluate: give exactly one of --scenario FILE and --generator CONFIG");
-  runs::LoadedPolicy policy = runs::load_policy(a.policy);
+  runs::LoadedPolicy policy = runs::load_policy(policy_file(a));
   env::ScenarioSource source;
   if (!a.scenario.empty()) {
     source = runs::fixed_source(io::load_scenario(a.scenario));
@@ -69,7 +84,12 @@ Command add_evaluate(CLI::App& parent) {
   auto* app = parent.add_subcommand("evaluate",
                                     "Run a saved policy without exploration noise and measure it");
   auto a = std::make_shared<EvaluateArgs>();
-  app->add_option("--policy", a->policy, "Policy file written by `auvplan train`")->required();
+  app->add_option("--policy", a->policy,
+                  "Policy file written by `auvplan train`, or its run folder (see --which)")
+      ->required();
+  app->add_option("--which", a->which,
+                  "With a run folder: its final policy (default) or the best on validation")
+      ->check(CLI::IsMember({"best", "final"}));
   app->add_option("--scenario", a->scenario, "Scenario YAML to evaluate on");
   app->add_option("--generator", a->generator,
                   "Config YAML whose `generator` section draws a new scenario per episode (instead "

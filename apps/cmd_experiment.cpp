@@ -11,6 +11,7 @@
 
 #include "auvplan/experiment/report.hpp"
 #include "auvplan/experiment/runner.hpp"
+#include "auvplan/runs/policy_choice.hpp"
 #include "command.hpp"
 #include "mpi_session.hpp"
 #include "progress.hpp"
@@ -27,6 +28,7 @@ struct ExperimentArgs {
   std::string config, out;
   std::optional<int> jobs, seeds;
   std::optional<std::int64_t> episodes;
+  std::optional<std::string> which;
 };
 
 std::string outcome_line(const experiment::ExperimentConfig& exp, const experiment::RunOutcome& o) {
@@ -51,6 +53,7 @@ int run_experiment(const ExperimentArgs& a) {
     for (int s = 1; s <= *a.seeds; ++s) exp.seeds.push_back(static_cast<std::uint64_t>(s));
   }
   if (a.episodes) exp.train_episodes = *a.episodes;
+  if (a.which) runs::parse_policy_choice(*a.which, exp.evaluation.which);
   const std::string out = a.out.empty() ? "experiments/" + exp.name : a.out;
 
   MpiSession mpi;
@@ -118,6 +121,10 @@ Command add_experiment(CLI::App& parent) {
   app->add_option("--episodes", a->episodes,
                   "Training episodes per run instead of the file's (quick runs)")
       ->check(CLI::PositiveNumber);
+  app->add_option("--which", a->which,
+                  "Evaluate each run's final policy or its best on validation instead of the "
+                  "file's evaluation.which (best needs train.eval_every_episodes > 0)")
+      ->check(CLI::IsMember({"best", "final"}));
   return {app, [a]() { return run_experiment(*a); }};
 }
 

@@ -96,6 +96,9 @@ int run_train(const TrainArgs& a) {
   if (r.checkpoint_written) std::cout << ", " << r.paths.checkpoint;
   if (r.policy_written) std::cout << ", " << r.paths.policy;
   std::cout << '\n';
+  if (r.best)
+    std::cout << "train: best on validation: success " << r.best->success << ", mean return "
+              << r.best->mean_return << " (" << r.paths.best_policy << ")\n";
   switch (res.status) {
     case rl::TrainStatus::budget_reached:
       return kExitOk;

@@ -1,4 +1,8 @@
-# The paper's vehicle and reward (Table II, Section IV-A) on its simulation scenario.
+# The `ours` preset: the paper's vehicle and reward (Table II, Section IV-A) on its
+# simulation scenario, trained by DDPG with the changes that make it learn (TD3-style
+# critics, terminal penalties, the general observation, best-on-validation snapshot);
+# each change is marked "ours" below and listed in docs/MODEL.md. Algorithm 1 exactly as
+# printed is configs/paper_literal.yaml.
 # Every key is optional except where noted; absent keys take the documented defaults
 # (auvplan check-config configs/paper.yaml prints them all). SI units, radians.
 scenario: scenarios/paper_sim.yaml   # relative to this file
@@ -73,3 +77,5 @@ ddpg:                    # Algorithm 1 with Table II's preset where it prints on
 train:
   max_episodes: 1500     # T_m
   checkpoint_every_episodes: 50
+  eval_every_episodes: 25  # ours: validate the deterministic policy and keep the best
+  eval_episodes: 10        # validation episodes (held-out channel seeds, never a test seed)

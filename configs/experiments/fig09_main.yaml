@@ -1,17 +1,18 @@
 # Fig. 9: the main result, DDPG with both stereo pairs and the SNR predictor on the
-# paper's simulation scenario (Section IV-A). Run with
-#   auvplan experiment configs/experiments/fig09_main.yaml --out experiments/fig09
+# paper's simulation scenario (Section IV-A), with the `ours` preset (configs/paper.yaml);
+# Algorithm 1 as printed is fig09_literal.yaml. Run with
+#   auvplan experiment configs/experiments/fig09_main.yaml --out experiments/fig09 --jobs 2
 name: fig09_main
 title: "Fig. 9: vision-based motion planning with SNR and DDPG"
 base_config: ../paper.yaml
-seeds: 5
+seeds: 10
 scenarios:
   - {name: paper_sim, file: ../scenarios/paper_sim.yaml}
-evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
+evaluation: {episodes: 20, seed: 1, keep_episodes: 1, which: best}
 generalisation: {generator: ../general.yaml, episodes: 200, seed: 778}
 methods:
   - name: ddpg
-    label: "DDPG, parallax H+V, SNR predictor (paper)"
+    label: "DDPG (ours: TD3 critics, terminal penalties, general observation, best on validation), parallax H+V, SNR predictor"
     overrides: {}
 notes: >
   The paper prints no number for Fig. 9 beyond "the reward converges within 1500

@@ -34,6 +34,8 @@ void describe(Visitor& v, EvaluationSpec& e) {
   v.integer("episodes", e.episodes);
   v.u64("seed", e.seed);
   v.integer("keep_episodes", e.keep_episodes);
+  v.enumeration("which", e.which, {runs::PolicyChoice::final, runs::PolicyChoice::best},
+                runs::to_string);
 }
 
 void describe(Visitor& v, GeneralisationSpec& g) {

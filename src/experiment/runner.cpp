@@ -35,6 +35,10 @@ RunSetup setup(const ExperimentConfig& exp, const RunSpec& run, const std::strin
   RunSetup r{run_config(exp, exp.methods.at(run.method), s, run.seed), std::nullopt,
              run_dir(out_dir, exp, run)};
   if (!s.file.empty()) r.scenario = io::load_scenario(s.file);
+  if (exp.evaluation.which == runs::PolicyChoice::best && r.config.train.eval_every_episodes <= 0)
+    throw ConfigError(exp.path + ": evaluation.which: best needs validation, but method '" +
+                      exp.methods.at(run.method).name +
+                      "' trains with train.eval_every_episodes: 0; set it or use which: final");
   return r;
 }
 
@@ -66,7 +70,7 @@ NamedValues generalise(const ExperimentConfig& exp, runs::LoadedPolicy& policy) 
 
 RunResult evaluate_run(const ExperimentConfig& exp, const RunSpec& run, const RunSetup& s,
                        const runs::TrainingRun& training, const runs::TrainOutcome& trained) {
-  runs::LoadedPolicy policy = runs::load_policy(trained.paths.policy);
+  runs::LoadedPolicy policy = runs::load_policy(runs::run_policy_path(s.dir, exp.evaluation.which));
   const env::ScenarioSource source = runs::scenario_source(s.config, s.scenario);
   const runs::Evaluation ev = runs::evaluate_policy(
       policy, source, exp.evaluation.episodes, exp.evaluation.seed, exp.evaluation.keep_episodes);
@@ -94,6 +98,9 @@ std::string evaluation_key(const ExperimentConfig& exp) {
   std::string key = "episodes=" + std::to_string(exp.evaluation.episodes) +
                     " seed=" + std::to_string(exp.evaluation.seed) +
                     " keep=" + std::to_string(exp.evaluation.keep_episodes);
+  // Keys of runs evaluated before `which` existed stay as they were.
+  if (exp.evaluation.which != runs::PolicyChoice::final)
+    key += " which=" + runs::to_string(exp.evaluation.which);
   if (exp.has_generalisation)
     key += " generalisation=" + fs::path(exp.generalisation.generator).filename().string() + ":" +
            std::to_string(exp.generalisation.episodes) + ":" +

@@ -61,6 +61,8 @@ void describe(Visitor& v, rl::TrainerParams& p) {
   v.i64("max_env_steps", p.max_env_steps);
   v.i64("checkpoint_every_steps", p.checkpoint_every_steps);
   v.i64("checkpoint_every_episodes", p.checkpoint_every_episodes);
+  v.i64("eval_every_episodes", p.eval_every_episodes);
+  v.integer("eval_episodes", p.eval_episodes);
 }
 
 void describe(Visitor& v, rl::EpsilonParams& p) {

@@ -34,6 +34,14 @@ std::string to_string(CommMode m) {
   return "?";
 }
 
+std::string to_string(AngleUnit u) { return u == AngleUnit::degrees ? "degrees" : "radians"; }
+
+bool parse_angle_unit(const std::string& s, AngleUnit& out) {
+  for (AngleUnit u : {AngleUnit::radians, AngleUnit::degrees})
+    if (s == to_string(u)) return out = u, true;
+  return false;
+}
+
 bool parse_tracking_mode(const std::string& s, TrackingMode& out) {
   if (s == "state")
     out = TrackingMode::state;
@@ -76,7 +84,9 @@ double tracking_term(const RewardParams& p, const Vec8& e) noexcept {
   return p.tracking == TrackingMode::state ? -e.norm() : -e.head<3>().norm();
 }
 
-double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept {
+namespace {
+
+double avoidance_radians(const RewardParams& p, const RewardInputs& in) noexcept {
   switch (p.avoidance) {
     case AvoidanceMode::parallax_hv:
       return -(in.parallax_h_sum + in.parallax_v_sum);
@@ -89,6 +99,14 @@ double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept {
       return 0.0;
   }
   return 0.0;
+}
+
+}  // namespace
+
+double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept {
+  constexpr double kDegreesPerRadian = 57.295779513082320876798;
+  const double r = avoidance_radians(p, in);
+  return p.angle_unit == AngleUnit::degrees ? r * kDegreesPerRadian : r;
 }
 
 double comm_term(const RewardParams& p, const RewardInputs& in) noexcept {

@@ -16,6 +16,9 @@ namespace {
 // The stream of episode reset seeds, derived from the run's seed (DDPG's agent owns
 // streams 1-5 of the same seed).
 constexpr std::uint64_t kEpisodeStream = 6;
+// Validation runs eval_episodes full episodes at each check; beyond this it would
+// cost more than the training it checks.
+constexpr int kMaxEvalEpisodes = 1000;
 
 void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::int64_t lo) {
   if (v < lo) s.add(key, "must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
@@ -65,6 +68,8 @@ Issues validate(const TrainerParams& p, const std::string& prefix) {
   at_least(s, "max_env_steps", p.max_env_steps, 0);
   at_least(s, "checkpoint_every_steps", p.checkpoint_every_steps, 0);
   at_least(s, "checkpoint_every_episodes", p.checkpoint_every_episodes, 0);
+  at_least(s, "eval_every_episodes", p.eval_every_episodes, 0);
+  s.in_range("eval_episodes", p.eval_episodes, 1, kMaxEvalEpisodes);
   return issues;
 }
 

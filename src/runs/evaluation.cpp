@@ -9,6 +9,7 @@ namespace auvplan::runs {
 
 namespace {
 constexpr std::uint64_t kEvaluationStream = 0xE7A1;
+constexpr std::uint64_t kValidationStream = 0x7A11D;
 }  // namespace
 
 LoadedPolicy load_policy(const std::string& path) {
@@ -32,9 +33,12 @@ std::uint64_t evaluation_seed(std::uint64_t seed, int episode) noexcept {
   return Rng::derived(base, static_cast<std::uint64_t>(episode)).next_u64();
 }
 
-namespace {
+std::uint64_t validation_seed(std::uint64_t seed, int episode) noexcept {
+  const std::uint64_t base = Rng::derived(seed, kValidationStream).next_u64();
+  return Rng::derived(base, static_cast<std::uint64_t>(episode)).next_u64();
+}
 
-EvaluatedEpisode run_one(rl::Policy& policy, env::TrainingEnv& env, std::uint64_t seed) {
+EvaluatedEpisode evaluate_episode(rl::Policy& policy, env::TrainingEnv& env, std::uint64_t seed) {
   EvaluatedEpisode ep;
   ep.seed = seed;
   Eigen::VectorXf obs(env.observation_size()), next(env.observation_size()),
@@ -62,8 +66,6 @@ EvaluatedEpisode run_one(rl::Policy& policy, env::TrainingEnv& env, std::uint64_
   return ep;
 }
 
-}  // namespace
-
 Evaluation evaluate_policy(LoadedPolicy& policy, const env::ScenarioSource& source, int episodes,
                            std::uint64_t seed, int keep_logs) {
   if (episodes < 1) throw ConfigError("episodes: must be >= 1, got " + std::to_string(episodes));
@@ -71,7 +73,7 @@ Evaluation evaluate_policy(LoadedPolicy& policy, const env::ScenarioSource& sour
   Evaluation result;
   std::vector<eval::EpisodeMetrics> metrics;
   for (int i = 0; i < episodes; ++i) {
-    result.episodes.push_back(run_one(*policy.policy, env, evaluation_seed(seed, i)));
+    result.episodes.push_back(evaluate_episode(*policy.policy, env, evaluation_seed(seed, i)));
     metrics.push_back(result.episodes.back().metrics);
     if (i >= keep_logs) result.episodes.back().log = Table{};
   }

@@ -10,6 +10,7 @@
 #include "auvplan/io/policy_file.hpp"
 #include "auvplan/rl/ddpg_trainer.hpp"
 #include "auvplan/rl/discrete_trainer.hpp"
+#include "auvplan/runs/evaluation.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/image.hpp"
 
@@ -18,6 +19,9 @@ namespace auvplan::runs {
 namespace {
 
 constexpr int kSuccessWindow = 50;
+constexpr std::size_t kValSuccessColumn = 20, kValReturnColumn = 21;
+// Logs written before validation existed end at wall_s; they resume with NaN there.
+constexpr std::size_t kColumnsBeforeValidation = 20;
 
 rl::ActionMap action_box(const rl::Env& env) {
   return rl::ActionMap(env.action_low(), env.action_high());
@@ -102,7 +106,24 @@ std::vector<std::string> train_log_header() {
           "reward_comm",    "reward_terminal", "steps",        "end",
           "success",        "min_clearance",   "snr_mean",     "snr_final",
           "final_distance", "critic_loss",     "actor_loss",   "mean_q",
-          "noise_sigma",    "env_steps",       "updates",      "wall_s"};
+          "noise_sigma",    "env_steps",       "updates",      "wall_s",
+          "val_success",    "val_return"};
+}
+
+std::string run_policy_path(const std::string& run_dir, PolicyChoice choice) {
+  const TrainPaths p = train_paths(run_dir);
+  const std::string& path = choice == PolicyChoice::best ? p.best_policy : p.policy;
+  if (std::filesystem::is_regular_file(path)) return path;
+  if (choice == PolicyChoice::best)
+    throw IoError(path +
+                  ": no best policy; the run was trained without validation "
+                  "(train.eval_every_episodes: 0), use the final one");
+  throw IoError(path + ": no final policy; the run has not finished training");
+}
+
+bool ValidationScore::better_than(const ValidationScore& other) const noexcept {
+  if (success != other.success) return success > other.success;
+  return mean_return > other.mean_return;
 }
 
 std::uint64_t run_config_hash(const io::RunConfig& config,
@@ -133,6 +154,7 @@ TrainPaths train_paths(const std::string& out_dir) {
           (d / "train_log.csv").string(),
           (d / "checkpoint.ckpt").string(),
           (d / "policy.auvpol").string(),
+          (d / "policy_best.auvpol").string(),
           (d / "learning_curve.png").string()};
 }
 
@@ -181,7 +203,11 @@ void TrainingRun::on_episode(const rl::EpisodeStats& s) {
                        s.noise_sigma,
                        static_cast<double>(s.env_steps),
                        static_cast<double>(s.updates),
-                       s.wall_seconds});
+                       s.wall_seconds,
+                       std::numeric_limits<double>::quiet_NaN(),
+                       std::numeric_limits<double>::quiet_NaN()});
+  const std::int64_t every = config_.train.eval_every_episodes;
+  if (every > 0 && (s.episode + 1) % every == 0) validate_policy(log_.rows.back());
   if (log_every_ > 0 && (s.episode + 1) % log_every_ == 0) write_log();
   if (!on_progress_) return;
   TrainProgress p;
@@ -201,6 +227,28 @@ void TrainingRun::on_episode(const rl::EpisodeStats& s) {
     p.eta_s = done > 0 ? wall / done * static_cast<double>(p.max_episodes - s.episode - 1) : 0.0;
   }
   on_progress_(p);
+}
+
+void TrainingRun::validate_policy(std::vector<double>& row) {
+  if (!validation_env_)
+    validation_env_ = std::make_unique<env::TrainingEnv>(config_.vehicle, config_.env,
+                                                         scenario_source(config_, scenario_));
+  const std::unique_ptr<rl::Policy> policy = trainer_->learner().make_policy();
+  const int n = config_.train.eval_episodes;
+  ValidationScore score;
+  for (int i = 0; i < n; ++i) {
+    const eval::EpisodeMetrics m =
+        evaluate_episode(*policy, *validation_env_, validation_seed(config_.seed, i)).metrics;
+    if (m.success && !m.collision) score.success += 1.0;
+    score.mean_return += m.episode_return;
+  }
+  score.success /= n;
+  score.mean_return /= n;
+  row[kValSuccessColumn] = score.success;
+  row[kValReturnColumn] = score.mean_return;
+  if (best_ && !score.better_than(*best_)) return;
+  best_ = score;
+  write_policy(paths_.best_policy);
 }
 
 void TrainingRun::write_log() const { io::write_csv(paths_.log, log_); }
@@ -243,7 +291,13 @@ void TrainingRun::write_curve() const {
 }
 
 void TrainingRun::restore_log() {
-  const Table old = io::read_csv(paths_.log, /*allow_infinite=*/true, /*allow_nan=*/true);
+  Table old = io::read_csv(paths_.log, /*allow_infinite=*/true, /*allow_nan=*/true);
+  const std::vector<std::string> before_validation(log_.header.begin(),
+                                                   log_.header.begin() + kColumnsBeforeValidation);
+  if (old.header == before_validation) {
+    for (auto& r : old.rows) r.resize(log_.header.size(), std::numeric_limits<double>::quiet_NaN());
+    old.header = log_.header;
+  }
   if (old.header != log_.header)
     throw IoError(paths_.log + ": its columns are not those of a train log; cannot resume");
   const auto episodes = static_cast<std::size_t>(trainer_->episodes());
@@ -251,6 +305,14 @@ void TrainingRun::restore_log() {
     throw IoError(paths_.log + ": has " + std::to_string(old.rows.size()) +
                   " episodes, the checkpoint " + std::to_string(episodes) + "; cannot resume");
   log_.rows.assign(old.rows.begin(), old.rows.begin() + static_cast<std::ptrdiff_t>(episodes));
+  // The best score so far is in the log; policy_best.auvpol on disk may be newer than the
+  // checkpoint, and the replayed episodes write it again, identically.
+  best_.reset();
+  for (const auto& r : log_.rows) {
+    if (std::isnan(r[kValSuccessColumn])) continue;
+    const ValidationScore s{r[kValSuccessColumn], r[kValReturnColumn]};
+    if (!best_ || s.better_than(*best_)) best_ = s;
+  }
 }
 
 TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
@@ -301,6 +363,7 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
       break;
   }
   write_curve();
+  out.best = best_;
   return out;
 }
 

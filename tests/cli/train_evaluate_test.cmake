@@ -93,5 +93,36 @@ expect(no_generator CODE 2 STREAM e EXPECT "generator: missing" COMMAND evaluate
   --generator ${CONFIG})
 expect(zero_episodes CODE 2 STREAM e EXPECT "--episodes" COMMAND evaluate --policy ${RUN}/policy.auvpol
   --scenario ${SCENARIO} --episodes 0)
+# Validation: a run with train.eval_every_episodes keeps policy_best.auvpol, and
+# evaluate takes the run folder with --which best|final.
+set(VALIDATED ${WORK_DIR}/validated)
+execute_process(COMMAND bash -c "sed -e 's|^scenario: .*|scenario: ${SCENARIO}|' -e 's|^train:|train:\\n  eval_every_episodes: 2\\n  eval_episodes: 2|' '${CONFIG}' > '${WORK_DIR}/validated.yaml'")
+expect(train_validated CODE 0 STREAM o EXPECT "best on validation" COMMAND train --config
+  ${WORK_DIR}/validated.yaml --out ${VALIDATED})
+if(NOT EXISTS ${VALIDATED}/policy_best.auvpol)
+  message(FATAL_ERROR "a validated run wrote no policy_best.auvpol")
+endif()
+expect(evaluate_best CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND evaluate --policy ${VALIDATED}
+  --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_best)
+expect(evaluate_folder_final CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND evaluate --policy ${VALIDATED}
+  --scenario ${SCENARIO} --out ${WORK_DIR}/eval_final)
+expect(which_other CODE 2 STREAM e EXPECT "--which" COMMAND evaluate --policy ${VALIDATED} --which newest
+  --scenario ${SCENARIO} --out ${WORK_DIR}/eval_other)
+expect(which_with_file CODE 2 STREAM e EXPECT "--which: applies to a run folder" COMMAND evaluate --policy
+  ${RUN}/policy.auvpol --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_file)
+expect(best_missing CODE 2 STREAM e EXPECT "eval_every_episodes: 0" COMMAND evaluate --policy ${RUN}
+  --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_missing)
+foreach(d eval_other eval_file eval_missing)
+  if(EXISTS ${WORK_DIR}/${d})
+    message(FATAL_ERROR "a refused evaluate wrote ${WORK_DIR}/${d}")
+  endif()
+endforeach()
+execute_process(COMMAND bash -c "sed -e 's|^scenario: .*|scenario: ${SCENARIO}|' -e 's|^train:|train:\\n  eval_every_episodes: -1|' '${CONFIG}' > '${WORK_DIR}/negative_eval.yaml'")
+expect(negative_eval CODE 2 STREAM e EXPECT "train.eval_every_episodes" ">= 0" COMMAND train --config
+  ${WORK_DIR}/negative_eval.yaml --out ${WORK_DIR}/negative_eval)
+if(EXISTS ${WORK_DIR}/negative_eval)
+  message(FATAL_ERROR "a refused train wrote ${WORK_DIR}/negative_eval")
+endif()
+
 expect(resume_nothing CODE 2 STREAM e EXPECT "no checkpoint to resume from" COMMAND train --config ${CONFIG}
   --out ${WORK_DIR}/empty --resume)

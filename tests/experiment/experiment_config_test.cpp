@@ -195,9 +195,16 @@ class ShippedExperiment : public ::testing::TestWithParam<std::string> {};
 TEST_P(ShippedExperiment, Loads) {
   const ExperimentConfig e =
       load_experiment(std::string(AUVPLAN_SOURCE_DIR) + "/configs/experiments/" + GetParam());
-  EXPECT_EQ(e.seeds.size(), 5u);
-  for (const MethodSpec& m : e.methods)
-    for (const ScenarioSpec& s : e.scenarios) EXPECT_NO_THROW(run_config(e, m, s, 1));
+  EXPECT_GE(e.seeds.size(), 5u);
+  for (const MethodSpec& m : e.methods) {
+    for (const ScenarioSpec& s : e.scenarios) {
+      EXPECT_NO_THROW(run_config(e, m, s, 1));
+      // Measuring the best snapshot needs runs that keep one.
+      if (e.evaluation.which == runs::PolicyChoice::best) {
+        EXPECT_GT(run_config(e, m, s, 1).train.eval_every_episodes, 0) << m.name;
+      }
+    }
+  }
 }
 
 TEST(ShippedExperiment, Fig13sBaselinesTrainTheirOwnMethodsFromTheirOwnConfigs) {
@@ -214,9 +221,10 @@ TEST(ShippedExperiment, Fig13sBaselinesTrainTheirOwnMethodsFromTheirOwnConfigs) 
 }
 
 INSTANTIATE_TEST_SUITE_P(Configs, ShippedExperiment,
-                         ::testing::Values("fig09_main.yaml", "fig10_sensors.yaml",
-                                           "fig11_columns.yaml", "fig12_weights.yaml",
-                                           "fig13_discrete.yaml", "generalisation.yaml"),
+                         ::testing::Values("fig09_main.yaml", "fig09_literal.yaml",
+                                           "fig10_sensors.yaml", "fig11_columns.yaml",
+                                           "fig12_weights.yaml", "fig13_discrete.yaml",
+                                           "generalisation.yaml"),
                          [](const auto& p) { return p.param.substr(0, p.param.find('.')); });
 
 }  // namespace

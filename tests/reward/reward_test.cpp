@@ -91,6 +91,30 @@ TEST(Reward, AvoidanceVariants) {
   EXPECT_EQ(avoidance_term(p, in), 0.0);
 }
 
+TEST(Reward, DegreesScaleTheAvoidanceTermAndNothingElse) {
+  RewardParams rad, deg;
+  deg.angle_unit = AngleUnit::degrees;
+  RewardInputs in;
+  in.state_error(0) = 2.0;
+  in.parallax_h_sum = 0.25;  // 14.32394... degrees
+  in.parallax_v_sum = 0.5;   // 28.64788... degrees
+  in.snr_max_db = 10.0;
+  EXPECT_NEAR(avoidance_term(deg, in), -42.971834634811, 1e-9);
+  const RewardBreakdown a = compute_reward(rad, in), b = compute_reward(deg, in);
+  EXPECT_EQ(a.track, b.track);
+  EXPECT_EQ(a.comm, b.comm);
+  EXPECT_NEAR(b.avoid, a.avoid * 180.0 / 3.14159265358979323846, 1e-12);
+  // The sonar term stands in for a parallax, so it takes the same unit.
+  rad.avoidance = deg.avoidance = AvoidanceMode::sonar;
+  in.sonar_range = 2.0;
+  EXPECT_NEAR(avoidance_term(deg, in), -rad.sonar_scale / 2.0 * 57.29577951308232, 1e-12);
+  AngleUnit u = AngleUnit::radians;
+  EXPECT_TRUE(parse_angle_unit("degrees", u));
+  EXPECT_EQ(u, AngleUnit::degrees);
+  EXPECT_FALSE(parse_angle_unit("deg", u));
+  EXPECT_EQ(to_string(AngleUnit::radians), "radians");
+}
+
 TEST(Reward, DiskModel) {
   RewardParams p;
   p.comm = CommMode::disk;

@@ -8,11 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/io/config.hpp"
+#include "auvplan/io/files.hpp"
 #include "auvplan/io/policy_file.hpp"
 #include "auvplan/rl/ddpg_policy.hpp"
 #include "auvplan/rl/discrete_policy.hpp"
@@ -84,10 +86,22 @@ TEST_P(OldFiles, AMidEpisodeCheckpointResumesAsAnUninterruptedRun) {
   LoadedPolicy b = load_policy(dir + "/new/policy.auvpol");
   expect_same_policy(*a.policy, *b.policy, kAcrossBuilds);
   // The resumed log keeps the old run's episodes as they were written (wall times
-  // included), so the second half really continued the old checkpoint.
-  const std::string old_log = test::file_bytes(kData + GetParam() + "/train_log.csv");
-  ASSERT_FALSE(old_log.empty());
-  EXPECT_EQ(test::file_bytes(dir + "/old/train_log.csv").rfind(old_log, 0), 0u);
+  // included), so the second half really continued the old checkpoint. The old log
+  // predates the validation columns; they come back NaN.
+  const Table old_log = io::read_csv(kData + GetParam() + "/train_log.csv", true, true);
+  const Table new_log = io::read_csv(dir + "/old/train_log.csv", true, true);
+  ASSERT_FALSE(old_log.rows.empty());
+  ASSERT_EQ(new_log.header, train_log_header());
+  ASSERT_GE(new_log.rows.size(), old_log.rows.size());
+  for (std::size_t i = 0; i < old_log.rows.size(); ++i) {
+    const std::vector<double>& was = old_log.rows[i];
+    const std::vector<double>& is = new_log.rows[i];
+    ASSERT_EQ(was.size() + 2, is.size());
+    for (std::size_t j = 0; j < was.size(); ++j)
+      EXPECT_TRUE(was[j] == is[j] || (std::isnan(was[j]) && std::isnan(is[j])))
+          << "row " << i << " column " << old_log.header[j];
+    EXPECT_TRUE(std::isnan(is[was.size()]));
+  }
 }
 
 TEST_P(OldFiles, APolicyFileReadsAndWritesBackByteForByte) {

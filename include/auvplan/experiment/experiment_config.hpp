@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "auvplan/io/config.hpp"
+#include "auvplan/runs/policy_choice.hpp"
 
 namespace auvplan::experiment {
 
@@ -45,6 +46,9 @@ struct EvaluationSpec {
   int episodes = 20;       // deterministic episodes on the run's scenario, >= 1
   std::uint64_t seed = 1;  // master seed of their channels (and drawn scenarios)
   int keep_episodes = 1;   // step logs written per run (eval/episode_NNN.csv), >= 0
+  // The policy measured: the final one, or the best on the run's validation set (needs
+  // train.eval_every_episodes > 0 in every method's config).
+  runs::PolicyChoice which = runs::PolicyChoice::final;
 };
 
 /// The held-out check: the policy on scenarios drawn from a generator it never saw.

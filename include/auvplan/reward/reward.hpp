@@ -22,13 +22,19 @@ enum class AvoidanceMode { parallax_hv, parallax_h, sonar, off };
 /// Where the communication term comes from: the SNR predictor (the paper), a
 /// disk model (connected iff within `disk_range` of a buoy), or nothing (K3 = 0).
 enum class CommMode { predictor, disk, off };
+/// The unit the parallax angles of (18) enter the reward in. The paper's formulas are
+/// unit-free and it reports its angles in degrees (Fig. 16); in radians K2 (18) is about
+/// 1/3000 of the tracking term on the paper scenario (docs/MODEL.md, "Reward terms").
+enum class AngleUnit { radians, degrees };
 
 std::string to_string(TrackingMode m);
 std::string to_string(AvoidanceMode m);
 std::string to_string(CommMode m);
+std::string to_string(AngleUnit u);
 bool parse_tracking_mode(const std::string& s, TrackingMode& out);
 bool parse_avoidance_mode(const std::string& s, AvoidanceMode& out);
 bool parse_comm_mode(const std::string& s, CommMode& out);
+bool parse_angle_unit(const std::string& s, AngleUnit& out);
 
 struct RewardParams {
   double k1 = 0.7;                 // tracking weight K1, >= 0 (Fig. 12's cases use 0.6 and 0.7)
@@ -38,6 +44,7 @@ struct RewardParams {
   TrackingMode tracking = TrackingMode::state;
   AvoidanceMode avoidance = AvoidanceMode::parallax_hv;
   CommMode comm = CommMode::predictor;
+  AngleUnit angle_unit = AngleUnit::radians;  // of (18), and of the sonar term that stands in
   double disk_range = 4.3;   // m, > 0: disk model's connection radius (SNR_th's range at defaults)
   double sonar_scale = 0.3;  // m, > 0: sonar term is -K2 * sonar_scale / range, so that it
                              // matches a parallax of baseline sonar_scale at the same range
@@ -72,8 +79,9 @@ struct RewardBreakdown {
 
 /// -||X - X_target|| under the chosen norm, eq. (7).
 double tracking_term(const RewardParams& p, const Vec8& state_error) noexcept;
-/// -(sum of parallaxes) for the chosen sensor, eq. (18); the sonar variant is
-/// -sonar_scale / range (0 when nothing is seen).
+/// -(sum of parallaxes) for the chosen sensor, eq. (18), in angle_unit; the sonar variant
+/// is -sonar_scale / range (0 when nothing is seen), the parallax of a baseline
+/// sonar_scale at that range in the small-angle limit, in the same unit.
 double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept;
 /// r_snr of eq. (19) (predictor), the disk model's 0 / -10^(-SNR_th/10), or 0.
 double comm_term(const RewardParams& p, const RewardInputs& in) noexcept;

@@ -33,6 +33,12 @@ struct TrainerParams {
   // checkpoint_every_episodes episodes; 0 turns either off.
   std::int64_t checkpoint_every_steps = 0;     // env steps, >= 0
   std::int64_t checkpoint_every_episodes = 0;  // episodes, >= 0
+  // Validation (the evaluation callback of SB3 and the like): after every
+  // eval_every_episodes-th episode the caller measures the deterministic policy on
+  // eval_episodes validation episodes and keeps the best snapshot (runs::TrainingRun).
+  // The trainer itself only carries the cadence.
+  std::int64_t eval_every_episodes = 0;  // episodes, >= 0; 0 = no validation
+  int eval_episodes = 10;                // validation episodes per check, in [1, 1000]
 };
 
 /// Checks every field; paths are "<prefix>.<field>". Returns all problems.

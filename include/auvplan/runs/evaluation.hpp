@@ -45,8 +45,17 @@ struct Evaluation {
   eval::AggregateMetrics aggregate;
 };
 
-/// The reset seed of evaluation episode i under master seed `seed`.
+/// The reset seed of evaluation (test) episode i under master seed `seed`.
 std::uint64_t evaluation_seed(std::uint64_t seed, int episode) noexcept;
+
+/// The reset seed of validation episode i of a run with master seed `seed`: a stream of
+/// its own, so that the validation set shares no episode with the run's training
+/// episodes (rl::training_episode_seed) nor with any test set (evaluation_seed).
+std::uint64_t validation_seed(std::uint64_t seed, int episode) noexcept;
+
+/// One deterministic episode of `policy` on `env` from reset seed `seed`, logged and
+/// measured.
+EvaluatedEpisode evaluate_episode(rl::Policy& policy, env::TrainingEnv& env, std::uint64_t seed);
 
 /// Runs `episodes` (>= 1) deterministic episodes of `policy` on `source` with the
 /// policy's own vehicle and environment settings. Each episode is capped by the

@@ -10,6 +10,8 @@
 //   train_log.csv     one row per episode (train_log_header())
 //   checkpoint.ckpt   the complete training state (io::save_checkpoint_file)
 //   policy.auvpol     the final deterministic policy, with the config text inside
+//   policy_best.auvpol   with train.eval_every_episodes > 0: the policy that scored best on
+//                        the validation set so far (validation_seed; never a test episode)
 //   policies/policy_eNNNNNN.auvpol   the policy at each periodic checkpoint (after NNNNNN episodes)
 //   learning_curve.png
 
@@ -24,6 +26,7 @@
 #include "auvplan/env/training_env.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/rl/trainer.hpp"
+#include "auvplan/runs/policy_choice.hpp"
 
 namespace auvplan::runs {
 
@@ -59,13 +62,26 @@ std::optional<std::uint64_t> folder_config_hash(const std::string& run_dir);
 /// Columns of train_log.csv: episode, return, reward_track, reward_avoid,
 /// reward_comm, reward_terminal, steps, end (env::EpisodeEnd as in episode logs),
 /// success, min_clearance, snr_mean, snr_final, final_distance, critic_loss,
-/// actor_loss, mean_q, noise_sigma, env_steps, updates, wall_s.
+/// actor_loss, mean_q, noise_sigma, env_steps, updates, wall_s, val_success, val_return.
+/// The last two are NaN except after a validation: the share of validation episodes that
+/// reached the target without touching an obstacle, and their mean return.
 std::vector<std::string> train_log_header();
 
 struct TrainPaths {
-  std::string dir, config, scenario, log, checkpoint, policy, curve;
+  std::string dir, config, scenario, log, checkpoint, policy, best_policy, curve;
 };
 TrainPaths train_paths(const std::string& out_dir);
+
+/// The policy file of a run folder for `choice`. Throws IoError naming the file when it
+/// is not there (for `best`: the run had no validation, train.eval_every_episodes: 0).
+std::string run_policy_path(const std::string& run_dir, PolicyChoice choice);
+
+/// A validation score: ordered by clean success, then by mean return.
+struct ValidationScore {
+  double success = 0.0;
+  double mean_return = 0.0;
+  bool better_than(const ValidationScore& other) const noexcept;
+};
 
 /// What the progress callback receives after every episode.
 struct TrainProgress {
@@ -82,8 +98,9 @@ struct TrainProgress {
 struct TrainOutcome {
   rl::TrainResult result;
   TrainPaths paths;
-  bool policy_written = false;      // the final policy (budget reached)
-  bool checkpoint_written = false;  // a checkpoint of the state at return
+  bool policy_written = false;          // the final policy (budget reached)
+  bool checkpoint_written = false;      // a checkpoint of the state at return
+  std::optional<ValidationScore> best;  // the best validation score, when validated
 };
 
 class TrainingRun {
@@ -117,6 +134,7 @@ class TrainingRun {
   void write_log() const;
   void write_curve() const;
   void restore_log();
+  void validate_policy(std::vector<double>& row);
 
   io::RunConfig config_;
   std::optional<io::ScenarioFile> scenario_;
@@ -125,6 +143,8 @@ class TrainingRun {
   std::uint64_t config_hash_ = 0;
   std::unique_ptr<env::TrainingEnv> env_;
   std::unique_ptr<rl::Trainer> trainer_;
+  std::unique_ptr<env::TrainingEnv> validation_env_;  // a second env: training's is untouched
+  std::optional<ValidationScore> best_;
   ProgressCallback on_progress_;
   Table log_;
   std::int64_t start_env_steps_ = 0, start_updates_ = 0, start_episodes_ = 0;
