@@ -65,6 +65,9 @@ ddpg:                    # Algorithm 1 with Table II's preset where it prints on
   warmup_episodes: 10    # T_e (ours: not printed)
   update_every: 50       # N_p: every 50 env steps ...
   gradient_steps: 50     # ... run 50 gradient steps (docs/MODEL.md)
+  shaping:               # ours: potential-based shaping of what is learned from (Ng et al. 1999):
+    scale: 70            # K1 / (1 - gamma), so the learned-from reward is 70 x progress to the target
+    entries: [0, 1, 2]   # Phi = -70 ||target in the body frame|| (the general observation's first 3)
   noise:                 # eq. (23): OU in actor units, decaying over episodes
     kind: ornstein_uhlenbeck
     theta: 0.15

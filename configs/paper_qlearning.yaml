@@ -34,3 +34,5 @@ qlearning:
 train:
   max_episodes: 1500
   checkpoint_every_episodes: 50
+  eval_every_episodes: 25  # ours: validate the greedy policy and keep the best, as for DDPG
+  eval_episodes: 10

@@ -1,23 +1,24 @@
 # Fig. 13: Q-learning and DQN (discretised actions) against DDPG on the paper
 # scenario: path length and time cost (b), time per step (c), energy (f).
 # The baselines start from their own configs (same vehicle, observation, reward and
-# budget as configs/paper.yaml; docs/MODEL.md, "The value-based baselines").
+# budget as configs/paper.yaml; docs/MODEL.md, "The value-based baselines"). Every
+# learner is measured on its best snapshot on validation (train.eval_every_episodes).
 name: fig13_discrete
 title: "Fig. 13: Q-learning and DQN against DDPG"
 base_config: ../paper.yaml
-seeds: 5
+seeds: 10
 scenarios:
   - {name: paper_sim, file: ../scenarios/paper_sim.yaml}
-evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
+evaluation: {episodes: 20, seed: 1, keep_episodes: 1, which: best}
 methods:
   - name: ddpg
-    label: "DDPG (paper)"
+    label: "DDPG (ours: TD3 critics, terminal penalties, general observation, best on validation)"
     overrides: {method: ddpg}
   - name: dqn
-    label: "DQN [20]"
+    label: "DQN [20] (ours: double-DQN target, Huber loss, best on validation)"
     base_config: ../paper_dqn.yaml
   - name: qlearning
-    label: "Q-learning [19]"
+    label: "Q-learning [19] (ours: grid over the general observation, best on validation)"
     base_config: ../paper_qlearning.yaml
 claims:
   - {metric: success_path_length_m_mean, lower: ddpg, than: dqn, source: "Fig. 13(b)"}

@@ -114,30 +114,47 @@ bool write_episode_page(const ExperimentConfig& exp, std::size_t method, std::si
   return true;
 }
 
-/// Mean over seeds of each seed's smoothed return, with the min-max band.
+/// Each seed's curve of a train-log column: the smoothed return of every episode, or the
+/// validation score at the episodes that were validated (NaN rows dropped).
+struct SeedCurve {
+  std::vector<double> x, y;
+};
+
+SeedCurve seed_curve(const Table& t, const std::string& name) {
+  SeedCurve c;
+  const std::vector<double> episode = column(t, "episode"), y = column(t, name);
+  if (name != "return") {
+    for (std::size_t i = 0; i < y.size(); ++i)
+      if (!std::isnan(y[i])) c.x.push_back(episode[i] + 1.0), c.y.push_back(y[i]);
+    return c;
+  }
+  const int window = std::clamp(static_cast<int>(y.size()) / 20, 1, 50);
+  c.y = viz::moving_average(y, window);
+  for (double e : episode) c.x.push_back(e + 1.0);
+  return c;
+}
+
+/// Mean over seeds of each seed's curve of `name`, with the min-max band.
 viz::Series learning_series(const ExperimentConfig& exp, std::size_t method, std::size_t scenario,
-                            const std::string& out_dir) {
-  std::vector<std::vector<double>> curves;
-  std::vector<double> episodes;
+                            const std::string& out_dir, const std::string& name) {
+  std::vector<SeedCurve> curves;
   for (std::uint64_t seed : exp.seeds) {
     const std::string log =
         (fs::path(run_dir(out_dir, exp, {method, scenario, seed})) / "train_log.csv").string();
     if (!fs::exists(log)) continue;
-    const Table t = io::read_csv(log, true, true);
-    const std::vector<double> y = column(t, "return");
-    const int window = std::clamp(static_cast<int>(y.size()) / 20, 1, 50);
-    curves.push_back(viz::moving_average(y, window));
-    if (episodes.empty() || column(t, "episode").size() < episodes.size())
-      episodes = column(t, "episode");
+    SeedCurve c = seed_curve(io::read_csv(log, true, true), name);
+    if (!c.y.empty()) curves.push_back(std::move(c));
   }
   viz::Series s;
   s.name = exp.methods[method].label;
-  std::size_t n = episodes.size();
-  for (const auto& c : curves) n = std::min(n, c.size());
+  if (curves.empty()) return s;
+  std::size_t n = curves.front().x.size();
+  for (const auto& c : curves) n = std::min(n, c.y.size());
   for (std::size_t i = 0; i < n; ++i) {
     double sum = 0.0, lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const auto& c : curves) sum += c[i], lo = std::min(lo, c[i]), hi = std::max(hi, c[i]);
-    s.x.push_back(episodes[i] + 1.0);
+    for (const auto& c : curves)
+      sum += c.y[i], lo = std::min(lo, c.y[i]), hi = std::max(hi, c.y[i]);
+    s.x.push_back(curves.front().x[i]);
     s.y.push_back(sum / static_cast<double>(curves.size()));
     s.band_lo.push_back(lo);
     s.band_hi.push_back(hi);
@@ -145,16 +162,24 @@ viz::Series learning_series(const ExperimentConfig& exp, std::size_t method, std
   return s;
 }
 
-void write_learning_curves(const ExperimentConfig& exp, std::size_t scenario,
-                           const std::string& out_dir, const std::string& png) {
+/// The learning curves (smoothed return), or with `validation` the validation scores.
+/// False (nothing written) when no run has the column's values.
+bool write_learning_curves(const ExperimentConfig& exp, std::size_t scenario,
+                           const std::string& out_dir, const std::string& png, bool validation) {
   std::vector<viz::Series> series;
-  for (std::size_t m = 0; m < exp.methods.size(); ++m)
-    series.push_back(learning_series(exp, m, scenario, out_dir));
+  bool any = false;
+  for (std::size_t m = 0; m < exp.methods.size(); ++m) {
+    series.push_back(
+        learning_series(exp, m, scenario, out_dir, validation ? "val_success" : "return"));
+    any = any || !series.back().x.empty();
+  }
+  if (!any) return false;
   viz::LearningCurveOptions opt;
   opt.title = exp.title + ": " + exp.scenarios[scenario].name +
-              ", smoothed return, mean and min-max over " + std::to_string(exp.seeds.size()) +
-              " seed(s)";
+              (validation ? ", validation success (target, no contact)" : ", smoothed return") +
+              ", mean and min-max over " + std::to_string(exp.seeds.size()) + " seed(s)";
   viz::write_png(png, viz::render_learning_curve(series, opt).image);
+  return true;
 }
 
 viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& results,
@@ -208,8 +233,9 @@ std::vector<std::string> write_report(const ExperimentConfig& exp,
     const std::string traj = (d / ("trajectories_" + exp.scenarios[s].name + ".png")).string();
     if (write_trajectories(exp, s, out_dir, traj)) files.push_back(traj);
     const std::string curves = (d / ("learning_curves_" + exp.scenarios[s].name + ".png")).string();
-    write_learning_curves(exp, s, out_dir, curves);
-    files.push_back(curves);
+    if (write_learning_curves(exp, s, out_dir, curves, false)) files.push_back(curves);
+    const std::string val = (d / ("validation_curves_" + exp.scenarios[s].name + ".png")).string();
+    if (write_learning_curves(exp, s, out_dir, val, true)) files.push_back(val);
     for (std::size_t m = 0; m < exp.methods.size(); ++m) {
       const std::string page =
           (d / ("episode_" + exp.methods[m].name + "_" + exp.scenarios[s].name + ".png")).string();

@@ -62,13 +62,17 @@ Issues validate_config(const RunConfig& c) {
   switch (c.method) {
     case rl::Method::ddpg:
       append(issues, rl::validate(c.ddpg, "ddpg"));
+      append(issues, rl::validate(c.ddpg.shaping, env::observation_size(c.env), "ddpg.shaping"));
       break;
     case rl::Method::dqn:
       append(issues, rl::validate(c.dqn, "dqn"));
+      append(issues, rl::validate(c.dqn.shaping, env::observation_size(c.env), "dqn.shaping"));
       append(issues, rl::validate_for_actions(c.dqn.action_levels, 4, "dqn"));
       break;
     case rl::Method::qlearning:
       append(issues, rl::validate(c.qlearning, "qlearning"));
+      append(issues,
+             rl::validate(c.qlearning.shaping, env::observation_size(c.env), "qlearning.shaping"));
       append(issues, rl::validate_for_observation(c.qlearning, env::observation_size(c.env)));
       append(issues, rl::validate_for_actions(c.qlearning.action_levels, 4, "qlearning"));
       break;

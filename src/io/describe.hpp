@@ -49,6 +49,7 @@ void describe(Visitor& v, env::EnvParams& p);
 
 namespace auvplan::io::detail {
 void describe(Visitor& v, rl::NoiseParams& p);
+void describe(Visitor& v, rl::ShapingParams& p);
 void describe(Visitor& v, rl::DdpgParams& p);
 void describe(Visitor& v, rl::TrainerParams& p);
 void describe(Visitor& v, rl::EpsilonParams& p);

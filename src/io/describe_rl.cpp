@@ -20,6 +20,11 @@ void describe(Visitor& v, rl::NoiseParams& p) {
   v.integer("decay_episodes", p.decay_episodes);
 }
 
+void describe(Visitor& v, rl::ShapingParams& p) {
+  v.num("scale", p.scale);
+  v.integers("entries", p.entries);
+}
+
 void describe(Visitor& v, rl::DdpgParams& p) {
   using nn::Activation;
   v.integers("actor_hidden", p.actor_hidden);
@@ -50,6 +55,7 @@ void describe(Visitor& v, rl::DdpgParams& p) {
   v.boolean("normalize_observations", p.normalize_observations);
   v.num("obs_clip", p.obs_clip);
   v.num("obs_eps", p.obs_eps);
+  v.section("shaping", [&](Visitor& sv) { describe(sv, p.shaping); });
 }
 
 void describe(Visitor& v, rl::TrainerParams& p) {
@@ -90,6 +96,7 @@ void describe(Visitor& v, rl::DqnParams& p) {
   v.integer("update_every", p.update_every);
   v.integer("gradient_steps", p.gradient_steps);
   v.section("epsilon", [&](Visitor& e) { describe(e, p.epsilon); });
+  v.section("shaping", [&](Visitor& sv) { describe(sv, p.shaping); });
 }
 
 void describe(Visitor& v, rl::QLearningParams& p) {
@@ -103,6 +110,7 @@ void describe(Visitor& v, rl::QLearningParams& p) {
   v.numbers("high", p.high, Need::required);
   v.i64("max_states", p.max_states);
   v.section("epsilon", [&](Visitor& e) { describe(e, p.epsilon); });
+  v.section("shaping", [&](Visitor& sv) { describe(sv, p.shaping); });
 }
 
 }  // namespace auvplan::io::detail

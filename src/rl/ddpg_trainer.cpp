@@ -32,6 +32,8 @@ DdpgLearner::DdpgLearner(const DdpgParams& ddpg, const Env& env)
       sample_rng_(Rng::derived(ddpg.seed, kSampleStream)),
       warmup_rng_(Rng::derived(ddpg.seed, kWarmupStream)) {
   batch_.resize(env.observation_size(), env.action_size(), ddpg.batch_size);
+  const Issues issues = validate(ddpg.shaping, env.observation_size(), "ddpg.shaping");
+  if (!issues.empty()) throw ConfigError(format_issues(issues));
 }
 
 bool DdpgLearner::updates_allowed(const TrainClock& clock) const noexcept {
@@ -61,8 +63,9 @@ bool DdpgLearner::learn(const Transition& step, const TrainClock& clock, LearnSt
                         std::string& message) {
   // Store (24) with done = terminated, unless non-finite.
   if (!step.non_finite) {
-    replay_.add(step.obs, step.action, ddpg_.reward_scale * step.reward, step.next_obs,
-                step.terminated);
+    const double shaped = step.reward + shaping_bonus(ddpg_.shaping, ddpg_.gamma, step.obs,
+                                                      step.next_obs, step.terminated);
+    replay_.add(step.obs, step.action, ddpg_.reward_scale * shaped, step.next_obs, step.terminated);
     agent_.observe(step.next_obs);
   }
   // A block of gradient steps every update_every env steps (Algorithm 1 line 10).

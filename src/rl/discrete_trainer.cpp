@@ -28,10 +28,12 @@ std::unique_ptr<DiscreteAgent> fitted(std::unique_ptr<DiscreteAgent> agent, cons
 }  // namespace
 
 DiscreteLearner::DiscreteLearner(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
-                                 std::uint64_t seed)
+                                 std::uint64_t seed, const ShapingParams& shaping, double gamma)
     : agent_(std::move(agent)),
       epsilon_(checked(epsilon, nullptr)),
-      explore_rng_(Rng::derived(seed, kExploreStream)) {
+      explore_rng_(Rng::derived(seed, kExploreStream)),
+      shaping_(shaping),
+      gamma_(gamma) {
   AUVPLAN_CHECK(agent_ != nullptr, "DiscreteLearner: no agent");
 }
 
@@ -50,7 +52,9 @@ void DiscreteLearner::explore(const Eigen::VectorXf& obs, const TrainClock& cloc
 bool DiscreteLearner::learn(const Transition& step, const TrainClock& clock, LearnStats& stats,
                             std::string& message) {
   if (step.non_finite) return true;
-  if (agent_->learn(step.obs, chosen_, step.reward, step.next_obs, step.terminated, clock.env_steps,
+  const double shaped =
+      step.reward + shaping_bonus(shaping_, gamma_, step.obs, step.next_obs, step.terminated);
+  if (agent_->learn(step.obs, chosen_, shaped, step.next_obs, step.terminated, clock.env_steps,
                     stats))
     return true;
   message = to_string(agent_->method()) + ": non-finite value at env step " +
@@ -81,9 +85,10 @@ LearnStats DiscreteLearner::load_episode_stats(ByteReader& in) const {
 }
 
 DiscreteTrainer::DiscreteTrainer(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
-                                 std::uint64_t seed, const TrainerParams& train, Env& env)
+                                 std::uint64_t seed, const TrainerParams& train, Env& env,
+                                 const ShapingParams& shaping, double gamma)
     : Trainer(std::make_unique<DiscreteLearner>(fitted(std::move(agent), env),
-                                                checked(epsilon, &train), seed),
+                                                checked(epsilon, &train), seed, shaping, gamma),
               seed, train, env) {}
 
 }  // namespace auvplan::rl

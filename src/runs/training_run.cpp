@@ -33,7 +33,7 @@ std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) 
     params.seed = c.seed;
     return std::make_unique<rl::DiscreteTrainer>(
         make_agent(params, env.observation_size(), action_box(env)), params.epsilon, c.seed,
-        c.train, env);
+        c.train, env, params.shaping, params.gamma);
   };
   switch (c.method) {
     case rl::Method::dqn:

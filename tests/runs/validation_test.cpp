@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <set>
 
+#include "auvplan/core/rng.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/runs/evaluation.hpp"
 #include "auvplan/runs/training_run.hpp"
@@ -125,8 +126,20 @@ TEST(Validation, AResumedRunKeepsTheSameBestPolicy) {
   TrainingRun second(validated_config(), paper_scenario(), base + "/resumed");
   const TrainOutcome out = second.run(true);
   ASSERT_TRUE(out.best.has_value());
-  EXPECT_EQ(test::file_bytes(base + "/resumed/policy_best.auvpol"),
-            test::file_bytes(base + "/straight/policy_best.auvpol"));
+  // The same policy; its embedded config may carry the smaller budget it was kept under.
+  LoadedPolicy a = load_policy(base + "/resumed/policy_best.auvpol");
+  LoadedPolicy b = load_policy(base + "/straight/policy_best.auvpol");
+  EXPECT_EQ(run_config_hash(a.config, paper_scenario()),
+            run_config_hash(b.config, paper_scenario()));
+  Rng rng(3);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXf obs(a.policy->observation_size()), ua(4), ub(4);
+    for (Eigen::Index i = 0; i < obs.size(); ++i)
+      obs(i) = static_cast<float>(4.0 * rng.uniform() - 2.0);
+    a.policy->act(obs, ua);
+    b.policy->act(obs, ub);
+    EXPECT_TRUE(ua == ub) << "trial " << trial;
+  }
 }
 
 TEST(Validation, ABestPolicyThatWasNeverKeptIsNamedAsSuch) {

@@ -9,6 +9,7 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/nn/activation.hpp"
 #include "auvplan/rl/exploration_noise.hpp"
+#include "auvplan/rl/potential_shaping.hpp"
 
 namespace auvplan::rl {
 
@@ -90,6 +91,9 @@ struct DdpgParams {
   bool normalize_observations = true;
   double obs_clip = 10.0;  // clip of the normalised observation, > 0
   double obs_eps = 1e-8;   // variance floor under the square root, > 0
+
+  // ---- potential-based shaping of what is learned from (off by default) ----
+  ShapingParams shaping;  // see potential_shaping.hpp; its gamma is `gamma` above
 
   std::uint64_t seed = 0;  // seeds init, noise, replay sampling, warmup actions, episode starts
 };

@@ -10,6 +10,7 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/nn/activation.hpp"
 #include "auvplan/rl/method.hpp"
+#include "auvplan/rl/potential_shaping.hpp"
 
 namespace auvplan::rl {
 
@@ -47,6 +48,7 @@ struct DqnParams {
   int gradient_steps = 1;            // gradient steps per block, >= 1
   EpsilonParams epsilon;
   std::uint64_t seed = 0;  // seeds initialisation, exploration and replay sampling
+  ShapingParams shaping;   // potential-based shaping of what is learned from (off by default)
 };
 
 /// Tabular Q-learning: Q(s, a) += alpha (r + gamma (1 - d) max_a' Q(s', a') - Q(s, a)),
@@ -66,6 +68,7 @@ struct QLearningParams {
   std::int64_t max_states = 2'000'000;  // visited cells the table may hold, >= 1
   EpsilonParams epsilon;
   std::uint64_t seed = 0;  // seeds exploration
+  ShapingParams shaping;   // potential-based shaping of what is learned from (off by default)
 };
 
 Issues validate(const EpsilonParams& p, const std::string& prefix);

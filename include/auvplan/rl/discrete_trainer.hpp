@@ -11,6 +11,7 @@
 #include "auvplan/rl/discrete_agent.hpp"
 #include "auvplan/rl/env.hpp"
 #include "auvplan/rl/learner.hpp"
+#include "auvplan/rl/potential_shaping.hpp"
 #include "auvplan/rl/trainer.hpp"
 
 namespace auvplan::rl {
@@ -21,8 +22,9 @@ namespace auvplan::rl {
 class DiscreteLearner final : public Learner {
  public:
   /// `agent` must not be null. Throws ConfigError when `epsilon` is invalid.
+  /// `shaping` (with the agent's discount `gamma`) shapes what the agent learns from.
   DiscreteLearner(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
-                  std::uint64_t seed);
+                  std::uint64_t seed, const ShapingParams& shaping = {}, double gamma = 0.0);
 
   Method method() const noexcept override { return agent_->method(); }
   void begin_episode(const TrainClock& /*clock*/, const Eigen::VectorXf& /*obs*/) override {}
@@ -53,6 +55,8 @@ class DiscreteLearner final : public Learner {
   EpsilonParams epsilon_;
   Rng explore_rng_;
   int chosen_ = 0;  // the discrete action explore() chose for the step learn() sees
+  ShapingParams shaping_;
+  double gamma_ = 0.0;
 };
 
 /// The training loop with a discrete learner; episode e starts from
@@ -62,7 +66,8 @@ class DiscreteTrainer final : public Trainer {
   /// `agent` must be built for `env`'s sizes and box (aborts otherwise); `env` must
   /// outlive the trainer. Throws ConfigError when `train` or `epsilon` is invalid.
   DiscreteTrainer(std::unique_ptr<DiscreteAgent> agent, const EpsilonParams& epsilon,
-                  std::uint64_t seed, const TrainerParams& train, Env& env);
+                  std::uint64_t seed, const TrainerParams& train, Env& env,
+                  const ShapingParams& shaping = {}, double gamma = 0.0);
 
   const DiscreteAgent& agent() const noexcept {
     return static_cast<const DiscreteLearner&>(learner()).agent();
