@@ -34,6 +34,7 @@ dqn:
   update_every: 1
   gradient_steps: 1
   epsilon: {start: 1.0, end: 0.05, decay_steps: 30000}
+  shaping: {scale: 70, entries: [0, 1, 2]}   # ours: as configs/paper.yaml's DDPG
 
 train:                   # Table II's budget, as for DDPG
   max_episodes: 1500

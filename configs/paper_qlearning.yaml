@@ -30,6 +30,7 @@ qlearning:
   low:  [0,  -3,  -1,   0,  -1, -0.3, -0.3, 0,   0,   0,   0,   0,  -1]
   high: [12,  3,   1,   1,   1,  0.3,  0.3, 1,   1,   1,   1,   1,   1]
   epsilon: {start: 1.0, end: 0.05, decay_steps: 30000}
+  shaping: {scale: 70, entries: [0, 1, 2]}   # ours: as configs/paper.yaml's DDPG
 
 train:
   max_episodes: 1500

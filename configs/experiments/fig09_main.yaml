@@ -12,7 +12,7 @@ evaluation: {episodes: 20, seed: 1, keep_episodes: 1, which: best}
 generalisation: {generator: ../general.yaml, episodes: 200, seed: 778}
 methods:
   - name: ddpg
-    label: "DDPG (ours: TD3 critics, terminal penalties, general observation, best on validation), parallax H+V, SNR predictor"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), parallax H+V, SNR predictor"
     overrides: {}
 notes: >
   The paper prints no number for Fig. 9 beyond "the reward converges within 1500

@@ -8,34 +8,34 @@
 name: fig10_sensors
 title: "Fig. 10: sonar distance against binocular parallax, narrow and wide vehicles"
 base_config: ../paper.yaml
-seeds: 5
+seeds: 10
 scenarios:
   - {name: paper_sim, file: ../scenarios/paper_sim.yaml}
-evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
+evaluation: {episodes: 20, seed: 1, keep_episodes: 1, which: best}
 methods:
   - name: parallax
-    label: "parallax H+V (paper's vehicle)"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), parallax H+V (paper's vehicle)"
     overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv, comm: off, k3: 0}}
   - name: sonar
-    label: "sonar distance (paper's vehicle)"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), sonar distance (paper's vehicle)"
     overrides: {env: {sensors: {cameras_h: false, cameras_v: false, sonar: true}}, reward: {avoidance: sonar, comm: off, k3: 0}}
   - name: narrow_parallax
-    label: "parallax, 1 m wide"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), parallax, 1 m wide"
     overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv, comm: off, k3: 0},
                 vehicle: {hull: {size: [0.46, 1.0, 0.25]}},
                 cameras: {baseline_h: 1.0}}
   - name: narrow_sonar
-    label: "sonar, 1 m wide"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), sonar, 1 m wide"
     overrides: {env: {sensors: {cameras_h: false, cameras_v: false, sonar: true}}, reward: {avoidance: sonar, comm: off, k3: 0},
                 vehicle: {hull: {size: [0.46, 1.0, 0.25]}},
                 cameras: {baseline_h: 1.0}}
   - name: wide_parallax
-    label: "parallax, 2 m wide"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), parallax, 2 m wide"
     overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv, comm: off, k3: 0},
                 vehicle: {hull: {size: [0.46, 2.0, 0.25]}},
                 cameras: {baseline_h: 2.0}}
   - name: wide_sonar
-    label: "sonar, 2 m wide"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), sonar, 2 m wide"
     overrides: {env: {sensors: {cameras_h: false, cameras_v: false, sonar: true}}, reward: {avoidance: sonar, comm: off, k3: 0},
                 vehicle: {hull: {size: [0.46, 2.0, 0.25]}},
                 cameras: {baseline_h: 2.0}}

@@ -4,17 +4,17 @@
 name: fig11_columns
 title: "Fig. 11: three columns blocking the way, horizontal-only against H+V parallax"
 base_config: ../paper.yaml
-seeds: 5
+seeds: 10
 scenarios:
   - {name: columns, file: ../scenarios/fig11_columns.yaml}
-evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
+evaluation: {episodes: 20, seed: 1, keep_episodes: 1, which: best}
 methods:
   - name: ddpg_hv
-    label: "DDPG, parallax H+V (paper)"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), parallax H+V"
     overrides: {env: {sensors: {cameras_h: true, cameras_v: true, sonar: false}}, reward: {avoidance: parallax_hv}}
     paper: {success_steps_mean: 285}   # Section IV-A-3: "Case 2 only runs 285 time steps"
   - name: ddpg_h
-    label: "DDPG, horizontal parallax only"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot), horizontal parallax only"
     overrides: {env: {sensors: {cameras_h: true, cameras_v: false, sonar: false}}, reward: {avoidance: parallax_h}}
     paper: {success_steps_mean: 354}   # "Case 1 runs 354 time steps"
 claims:

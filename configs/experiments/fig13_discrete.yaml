@@ -12,7 +12,7 @@ scenarios:
 evaluation: {episodes: 20, seed: 1, keep_episodes: 1, which: best}
 methods:
   - name: ddpg
-    label: "DDPG (ours: TD3 critics, terminal penalties, general observation, best on validation)"
+    label: "DDPG (ours: TD3, penalties, shaping, general obs., best snapshot)"
     overrides: {method: ddpg}
   - name: dqn
     label: "DQN [20] (ours: double-DQN target, Huber loss, best on validation)"

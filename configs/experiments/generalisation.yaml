@@ -6,7 +6,7 @@
 name: generalisation
 title: "Generalisation: 200 unseen generated scenarios"
 base_config: ../general.yaml
-seeds: 5
+seeds: 10
 train_episodes: 3000
 scenarios:
   - {name: generated, generator: ../general.yaml}
@@ -14,19 +14,19 @@ evaluation: {episodes: 20, seed: 1, keep_episodes: 1}
 generalisation: {generator: ../general.yaml, episodes: 200, seed: 778}
 methods:
   - name: ddpg_hv
-    label: "DDPG, parallax H+V (paper)"
+    label: "DDPG (ours: TD3, penalties, general obs.), parallax H+V"
     overrides:
       env: {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40],
             sensors: {cameras_h: true, cameras_v: true, sonar: false}}
       reward: {avoidance: parallax_hv}
   - name: ddpg_h
-    label: "DDPG, horizontal parallax only"
+    label: "DDPG (ours: TD3, penalties, general obs.), horizontal parallax only"
     overrides:
       env: {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40],
             sensors: {cameras_h: true, cameras_v: false, sonar: false}}
       reward: {avoidance: parallax_h}
   - name: ddpg_sonar
-    label: "DDPG, sonar distance"
+    label: "DDPG (ours: TD3, penalties, general obs.), sonar distance"
     overrides:
       env: {proximity_sectors: 0, parallax_hold_s: 0, tau_max: [80, 80, 80, 40],
             sensors: {cameras_h: false, cameras_v: false, sonar: true}}

@@ -263,7 +263,11 @@ void check_method_configs(const ExperimentConfig& e, Checks& c) {
     if ((m.base_config.empty() ? e.base_config_text : m.base_config_text).empty())
       continue;  // already reported
     try {
-      method_config(e, m);
+      const io::RunConfig config = method_config(e, m);
+      if (e.evaluation.which == runs::PolicyChoice::best && config.train.eval_every_episodes <= 0)
+        c.at("evaluation.which", "best needs validation, but method '" + m.name +
+                                     "' trains with train.eval_every_episodes: 0; set it or use "
+                                     "which: final");
     } catch (const ConfigError& err) {
       const std::string prefix = item_path("methods", i) + ".overrides";
       for (const LocatedIssue& issue : err.issues()) {

@@ -51,6 +51,26 @@ TEST(ExperimentConfig, ShippedTinyExperimentParses) {
   EXPECT_TRUE(e.claims[0].lower);
 }
 
+TEST(ExperimentConfig, WhichPolicyIsMeasured) {
+  EXPECT_EQ(parse_experiment(kBase + "methods: [{name: a}]\n", kName).evaluation.which,
+            runs::PolicyChoice::final);
+  const ExperimentConfig best =
+      parse_experiment(kBase +
+                           "evaluation: {which: best}\n"
+                           "methods: [{name: a, overrides: {train: {eval_every_episodes: 2}}}]\n",
+                       kName);
+  EXPECT_EQ(best.evaluation.which, runs::PolicyChoice::best);
+  // The best snapshot needs runs that validate: refused at the key, with the method named.
+  const std::string no_validation =
+      error_of(kBase + "evaluation: {which: best}\nmethods: [{name: a}]\n");
+  EXPECT_THAT(no_validation, HasSubstr("inline.yaml:5"));
+  EXPECT_THAT(no_validation, HasSubstr("evaluation.which"));
+  EXPECT_THAT(no_validation, HasSubstr("method 'a'"));
+  const std::string other = error_of(kBase + "evaluation: {which: newest}\nmethods: [{name: a}]\n");
+  EXPECT_THAT(other, HasSubstr("evaluation.which"));
+  EXPECT_THAT(other, HasSubstr("best"));
+}
+
 TEST(ExperimentConfig, DefaultsAndSeedList) {
   ExperimentConfig e = parse_experiment(kBase + "methods: [{name: a}]\n", kName);
   EXPECT_EQ(e.seeds.size(), 5u);
