@@ -23,23 +23,12 @@ struct EvaluateArgs {
   std::uint64_t seed = 1;
 };
 
-// --policy names a policy file, or a run folder whose final or best policy --which picks.
-std::string policy_file(const EvaluateArgs& a) {
-  if (!std::filesystem::is_directory(a.policy)) {
-    if (a.which)
-      throw ConfigError("--which: applies to a run folder, but --policy " + a.policy +
-                        " is a file; give the run folder or drop --which");
-    return a.policy;
-  }
-  runs::PolicyChoice choice = runs::PolicyChoice::final;
-  if (a.which) runs::parse_policy_choice(*a.which, choice);
-  return runs::run_policy_path(a.policy, choice);
-}
-
 int run_evaluate(const EvaluateArgs& a) {
   if (a.scenario.empty() == a.generator.empty())
     throw ConfigError("evaluate: give exactly one of --scenario FILE and --generator CONFIG");
-  runs::LoadedPolicy policy = runs::load_policy(policy_file(a));
+  std::optional<runs::PolicyChoice> which;
+  if (a.which) runs::parse_policy_choice(*a.which, which.emplace());
+  runs::LoadedPolicy policy = runs::load_policy(runs::policy_path(a.policy, which));
   env::ScenarioSource source;
   if (!a.scenario.empty()) {
     source = runs::fixed_source(io::load_scenario(a.scenario));

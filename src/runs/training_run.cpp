@@ -121,6 +121,16 @@ std::string run_policy_path(const std::string& run_dir, PolicyChoice choice) {
   throw IoError(path + ": no final policy; the run has not finished training");
 }
 
+std::string policy_path(const std::string& file_or_run_dir, std::optional<PolicyChoice> choice) {
+  if (!std::filesystem::is_directory(file_or_run_dir)) {
+    if (choice)
+      throw ConfigError("--which: applies to a run folder, but --policy " + file_or_run_dir +
+                        " is a file; give the run folder or drop --which");
+    return file_or_run_dir;
+  }
+  return run_policy_path(file_or_run_dir, choice.value_or(PolicyChoice::final));
+}
+
 bool ValidationScore::better_than(const ValidationScore& other) const noexcept {
   if (success != other.success) return success > other.success;
   return mean_return > other.mean_return;

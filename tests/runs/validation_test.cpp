@@ -151,6 +151,11 @@ TEST(Validation, ABestPolicyThatWasNeverKeptIsNamedAsSuch) {
     EXPECT_THAT(e.what(), HasSubstr("policy_best.auvpol"));
     EXPECT_THAT(e.what(), HasSubstr("train.eval_every_episodes: 0"));
   }
+  // A file is itself; a choice only applies to a run folder.
+  const std::string file = kConfigs + "/paper.yaml";
+  EXPECT_EQ(policy_path(file, std::nullopt), file);
+  EXPECT_THROW(policy_path(file, PolicyChoice::best), ConfigError);
+  EXPECT_THROW(policy_path(dir, std::nullopt), IoError);  // a folder without a final policy
   PolicyChoice choice = PolicyChoice::final;
   EXPECT_FALSE(parse_policy_choice("newest", choice));
   EXPECT_TRUE(parse_policy_choice("best", choice));

@@ -75,6 +75,9 @@ TrainPaths train_paths(const std::string& out_dir);
 /// The policy file of a run folder for `choice`. Throws IoError naming the file when it
 /// is not there (for `best`: the run had no validation, train.eval_every_episodes: 0).
 std::string run_policy_path(const std::string& run_dir, PolicyChoice choice);
+/// What a `--policy PATH [--which W]` pair names: PATH itself when it is a file (a choice is
+/// then refused: ConfigError), else run_policy_path(PATH, choice, final by default).
+std::string policy_path(const std::string& file_or_run_dir, std::optional<PolicyChoice> choice);
 
 /// A validation score: ordered by clean success, then by mean return.
 struct ValidationScore {
