@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "auvplan/eval/statistics.hpp"
+
 namespace auvplan::experiment {
 
 namespace {
@@ -36,9 +38,24 @@ std::string cell(double v) {
   return buf;
 }
 
-std::string mean_std(const SeedStats& s) {
-  if (s.n == 0) return "-";
-  return s.n == 1 ? cell(s.mean) : cell(s.mean) + " ± " + cell(s.std);
+/// "mean [low, high]", the 95% Student-t interval over seeds; "(n=k)" when fewer than
+/// `runs` seeds have a value (e.g. success_* metrics of seeds without a success).
+std::string mean_ci(const std::vector<double>& values, std::size_t runs) {
+  const eval::MeanInterval m = eval::mean_interval(values);
+  if (m.n == 0) return "-";
+  std::string out = cell(m.mean);
+  if (m.n > 1 && m.low != m.high) out += " [" + cell(m.low) + ", " + cell(m.high) + "]";
+  if (static_cast<std::size_t>(m.n) < runs) out += " (n=" + std::to_string(m.n) + ")";
+  return out;
+}
+
+std::string p_text(double p) {
+  char buf[32];
+  if (p < 1e-4)
+    std::snprintf(buf, sizeof buf, "p < 0.0001");
+  else
+    std::snprintf(buf, sizeof buf, "p = %.4f", p);
+  return buf;
 }
 
 bool any_generalisation(const std::vector<RunResult>& results) {
@@ -80,13 +97,13 @@ std::string header_text(const ExperimentConfig& exp, const std::vector<RunResult
   if (exp.has_generalisation)
     o << "; held out: " << exp.generalisation.episodes << " generated scenarios (seed "
       << exp.generalisation.seed << ") the policy never saw";
-  o << ".\n\nEach cell is the mean ± standard deviation over seeds (sample std, n - 1) of the "
-       "per-run mean over "
-       "its evaluation episodes; min clearance is the smallest over a run's episodes; `-` is no "
-       "value (e.g. "
-       "nothing ever in sensing range, or no successful episode). `train us/step` is training wall "
-       "time per "
-       "environment step (networks updates included). results.csv has every run and metric.\n";
+  o << ".\n\nEach cell is the mean over seeds of the per-run mean over its evaluation episodes, "
+       "with its 95% Student-t confidence interval [low, high] (n = the seeds with a value, shown "
+       "beside a method and in a cell that has fewer); min clearance is the smallest over a run's "
+       "episodes; `-` is no value (e.g. nothing ever in sensing range, or no successful episode). "
+       "`train us/step` is training wall time per environment step (network updates included). "
+       "A claim of the paper is decided by Welch's two-sided t-test on the per-seed values: we "
+       "agree or disagree only at p < 0.05. results.csv has every run and metric.\n";
   return o.str();
 }
 
@@ -110,9 +127,10 @@ std::string table_text(const ExperimentConfig& exp, const std::vector<RunResult>
   for (std::size_t i = 0; i < cols.size() + (main_table ? 1 : 0); ++i) o << "---|";
   o << '\n';
   for (const MethodSpec& m : exp.methods) {
-    o << "| " << m.label << " |";
+    const std::size_t runs = seed_values(results, m.name, scenario, "episodes").size();
+    o << "| " << m.label << " (n=" << runs << ") |";
     for (const MetricInfo* c : cols)
-      o << ' ' << mean_std(seed_stats(seed_values(results, m.name, scenario, c->key))) << " |";
+      o << ' ' << mean_ci(seed_values(results, m.name, scenario, c->key), runs) << " |";
     if (main_table) o << ' ' << paper_cell(m) << " |";
     o << '\n';
   }
@@ -131,43 +149,47 @@ std::string ratio_text(double ours, double theirs) {
   return buf;
 }
 
+}  // namespace
+
+std::string claim_verdict(const ClaimSpec& c, const std::vector<double>& a,
+                          const std::vector<double>& b) {
+  const eval::WelchTest w = eval::welch_t_test(a, b);
+  if (!w.valid) return "undecided (fewer than 2 seeds with a value on a side)";
+  char stats[96];
+  std::snprintf(stats, sizeof stats, "Welch's t = %.2f, df = %.1f, %s", w.t, w.df,
+                p_text(w.p).c_str());
+  if (w.p >= 0.05) return "not significant (" + std::string(stats) + ")";
+  const bool lower = w.t < 0;
+  return std::string(lower == c.lower ? "we agree" : "we disagree") + " (" + stats + ")";
+}
+
+namespace {
+
 std::string paper_sentences(const ExperimentConfig& exp, const std::vector<RunResult>& results,
                             const std::string& scenario) {
   std::ostringstream o;
   for (const MethodSpec& m : exp.methods)
     for (const auto& [key, theirs] : m.paper) {
-      const SeedStats s = seed_stats(seed_values(results, m.name, scenario, key));
+      const std::vector<double> values = seed_values(results, m.name, scenario, key);
+      const SeedStats s = seed_stats(values);
       o << "- " << m.label << ", " << metric_title(key) << ": ";
       if (s.n == 0)
         o << "no run gave a value (for success_* metrics: no successful episode), so there is "
              "nothing to compare with the paper's "
           << cell(theirs) << ".\n";
       else
-        o << "ours " << mean_std(s) << " (" << s.n << " seed(s)) against the paper's "
-          << cell(theirs) << " (" << ratio_text(s.mean, theirs) << ").\n";
+        o << "ours " << mean_ci(values, values.size()) << " (" << s.n
+          << " seed(s)) against the paper's " << cell(theirs) << " (" << ratio_text(s.mean, theirs)
+          << ").\n";
     }
   for (const ClaimSpec& c : exp.claims) {
-    const SeedStats a = seed_stats(seed_values(results, c.method, scenario, c.metric));
-    const SeedStats b = seed_stats(seed_values(results, c.than, scenario, c.metric));
+    const std::vector<double> av = seed_values(results, c.method, scenario, c.metric);
+    const std::vector<double> bv = seed_values(results, c.than, scenario, c.metric);
     o << "- " << (c.source.empty() ? "The paper" : c.source + ": the paper") << " finds "
       << metric_title(c.metric) << " of " << method_label(exp, c.method) << ' '
       << (c.lower ? "lower" : "higher") << " than of " << method_label(exp, c.than)
-      << ". Ours: " << mean_std(a) << " against " << mean_std(b);
-    if (a.n == 0 || b.n == 0) {
-      o << ": undecided (a method has no value).\n";
-      continue;
-    }
-    const bool agree = c.lower ? a.mean < b.mean : a.mean > b.mean;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, " (ratio %.2f)", a.mean / b.mean);
-    o << (std::isfinite(a.mean / b.mean) ? buf : "") << ": "
-      << (agree ? "we agree" : "we disagree");
-    const double spread =
-        std::max(std::isfinite(a.std) ? a.std : 0.0, std::isfinite(b.std) ? b.std : 0.0);
-    if (std::fabs(a.mean - b.mean) <= spread)
-      o << ", but the gap is within one standard deviation over seeds, so it is not a clear "
-           "difference";
-    o << ".\n";
+      << ". Ours: " << mean_ci(av, av.size()) << " against " << mean_ci(bv, bv.size()) << ": "
+      << claim_verdict(c, av, bv) << ".\n";
   }
   return o.str();
 }

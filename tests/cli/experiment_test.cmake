@@ -73,7 +73,7 @@ function(check_report dir)
     endforeach()
   endforeach()
   file(READ ${dir}/report/summary.md md)
-  foreach(want "# Tiny experiment (CLI test)" "| parallax H+V |" "| parallax H only |" "the paper's 285"
+  foreach(want "# Tiny experiment (CLI test)" "| parallax H+V (n=2) |" "| parallax H only (n=2) |" "the paper's 285"
           "Fig. 11(d): the paper finds" "## Notes")
     string(FIND "${md}" "${want}" at)
     if(at EQUAL -1)

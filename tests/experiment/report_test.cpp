@@ -141,15 +141,38 @@ TEST(Report, SummaryTablesPaperFiguresAndClaims) {
   const std::vector<RunResult> rs = {result("hv", 1, 280, 1), result("hv", 2, 300, 1),
                                      result("h", 1, 350, 0.25), result("h", 2, 370, 0.25)};
   const std::string md = summary_markdown(e, rs);
-  // hv: mean 290, sample std sqrt(200) = 14.1.
-  EXPECT_THAT(md, HasSubstr("| H+V | 1.00 ± 0.00 |"));
-  EXPECT_THAT(md, HasSubstr("290 ± 14.1"));
+  // hv: mean 290, s = sqrt(200), t_{0.975, 1} = 12.7062047: 290 +- 127.06.
+  EXPECT_THAT(md, HasSubstr("| H+V (n=2) | 1.00 |"));
+  EXPECT_THAT(md, HasSubstr("290 [163, 417]"));
   EXPECT_THAT(md, HasSubstr("steps_mean 285"));
   EXPECT_THAT(md, HasSubstr("against the paper's 285 (ratio 1.02: agrees within 10 %)"));
   EXPECT_THAT(
       md, HasSubstr("Fig. 11(d): the paper finds steps (steps_mean) of H+V lower than of H only"));
-  EXPECT_THAT(md, HasSubstr("(ratio 0.81): we agree."));
+  // 290 against 360, variances 200 and 200: t = -70 / sqrt(200) = -4.95 on df = 2, whose
+  // two-sided p is 1 - |t| / sqrt(2 + t^2) = 0.0385 in closed form.
+  EXPECT_THAT(md, HasSubstr("we agree (Welch's t = -4.95, df = 2.0, p = 0.0385)"));
   EXPECT_THAT(md, HasSubstr("H only reaches the target in 25.0 % of evaluation episodes"));
+}
+
+TEST(Report, EveryVerdictPath) {
+  const ClaimSpec lower{"steps_mean", "a", "b", true, ""};
+  const ClaimSpec higher{"steps_mean", "a", "b", false, ""};
+  // Significant (p = 0.0385, as above): agree when the direction matches, else disagree.
+  EXPECT_EQ(claim_verdict(lower, {280, 300}, {350, 370}),
+            "we agree (Welch's t = -4.95, df = 2.0, p = 0.0385)");
+  EXPECT_EQ(claim_verdict(higher, {280, 300}, {350, 370}),
+            "we disagree (Welch's t = -4.95, df = 2.0, p = 0.0385)");
+  // 290 against 305, variances 200 and 450: t = -15 / sqrt(325) = -0.832, df = 325^2 /
+  // (100^2 + 225^2) = 1.742; p = 0.5038 by quadrature of the t density.
+  EXPECT_EQ(claim_verdict(lower, {280, 300}, {290, 320}),
+            "not significant (Welch's t = -0.83, df = 1.7, p = 0.5038)");
+  EXPECT_EQ(claim_verdict(lower, {280}, {290, 320}),
+            "undecided (fewer than 2 seeds with a value on a side)");
+  EXPECT_EQ(claim_verdict(lower, {280, kNaN}, {290, 320}),
+            "undecided (fewer than 2 seeds with a value on a side)");
+  // Identical constant sides are no difference at all.
+  EXPECT_EQ(claim_verdict(lower, {1, 1}, {1, 1}),
+            "not significant (Welch's t = 0.00, df = 2.0, p = 1.0000)");
 }
 
 }  // namespace

@@ -37,6 +37,13 @@ std::vector<std::string> results_header(const std::vector<RunResult>& results);
 /// round-trip form, non-finite ones as "nan" / "inf".
 std::string results_csv(const std::vector<RunResult>& results);
 
+/// The verdict on a claim from the per-seed values of its two methods (`a` is
+/// claim.method's, `b` claim.than's), by Welch's two-sided t-test: "we agree" or "we
+/// disagree" (with t, df and p) only at p < 0.05, else "not significant (...)", and
+/// "undecided" when a side has fewer than 2 finite values.
+std::string claim_verdict(const ClaimSpec& claim, const std::vector<double>& a,
+                          const std::vector<double>& b);
+
 /// summary.md text.
 std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results);
 
