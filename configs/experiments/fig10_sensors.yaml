@@ -41,7 +41,7 @@ methods:
                 cameras: {baseline_h: 2.0}}
 claims:
   # Fig. 10(c)-(d): "the vision-based solution can safely avoid collision at a closer distance".
-  - {metric: min_clearance_m_min, lower: parallax, than: sonar, source: "Fig. 10(c)-(d)"}
+  - {metric: clean_min_clearance_m_min, lower: parallax, than: sonar, source: "Fig. 10(c)-(d)"}
   # Abstract and Section I: parallax improves "path lengths and control efforts" over distance.
   - {metric: success_path_length_m_mean, lower: parallax, than: sonar, source: "Abstract"}
   - {metric: success_energy_mean, lower: parallax, than: sonar, source: "Abstract"}

@@ -204,6 +204,9 @@ AggregateMetrics aggregate(const std::vector<EpisodeMetrics>& episodes) {
   a.success_steps = summarize_field(episodes, &EpisodeMetrics::steps, ok);
   a.success_path_length_m = summarize_field(episodes, &EpisodeMetrics::path_length_m, ok);
   a.success_energy = summarize_field(episodes, &EpisodeMetrics::energy, ok);
+  a.success_min_clearance_m = summarize_field(episodes, &EpisodeMetrics::min_clearance_m, ok);
+  const auto clean = [](const EpisodeMetrics& m) { return !m.collision; };
+  a.clean_min_clearance_m = summarize_field(episodes, &EpisodeMetrics::min_clearance_m, clean);
   return a;
 }
 

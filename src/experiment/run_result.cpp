@@ -63,6 +63,11 @@ NamedValues aggregate_values(const eval::AggregateMetrics& a) {
   add_summary(out, "success_steps", a.success_steps);
   add_summary(out, "success_path_length_m", a.success_path_length_m);
   add_summary(out, "success_energy", a.success_energy);
+  out.emplace_back("successes", static_cast<double>(a.success_steps.count));
+  add_summary(out, "success_min_clearance_m", a.success_min_clearance_m);
+  out.emplace_back("success_min_clearance_m_min", a.success_min_clearance_m.min);
+  add_summary(out, "clean_min_clearance_m", a.clean_min_clearance_m);
+  out.emplace_back("clean_min_clearance_m_min", a.clean_min_clearance_m.min);
   return out;
 }
 
@@ -82,10 +87,11 @@ const std::vector<MetricInfo>& summary_metrics() {
   static const std::vector<MetricInfo> kMetrics = {
       {"success_rate", "success", true},
       {"collision_rate", "collision", true},
+      {"out_of_bounds_rate", "out of bounds", true},
       {"steps_mean", "steps", true},
       {"path_length_m_mean", "path [m]", true},
       {"energy_mean", "energy E_total", true},
-      {"min_clearance_m_min", "min clearance [m]", true},
+      {"clean_min_clearance_m_min", "min clearance, no contact [m]", true},
       {"snr_fraction_above_mean", "SNR >= th", true},
       {"episode_return_mean", "return", true},
       {"compute_us_per_step", "train us/step", true},
@@ -93,6 +99,8 @@ const std::vector<MetricInfo>& summary_metrics() {
       {"success_steps_mean", "steps (successes)", false},
       {"success_path_length_m_mean", "path [m] (successes)", false},
       {"success_energy_mean", "energy (successes)", false},
+      {"successes", "successful episodes", false},
+      {"success_min_clearance_m_min", "closest pass (successes) [m]", false},
       {"gen_success_rate", "held-out success", false},
       {"gen_collision_rate", "held-out collision", false},
   };

@@ -417,6 +417,24 @@ std::vector<EpisodeMetrics> batch() {
   return b;
 }
 
+TEST(Metrics, ClearanceOfCleanAndOfSuccessfulEpisodesLeavesCrashesOut) {
+  std::vector<EpisodeMetrics> b = batch();
+  b[2].min_clearance_m = -0.1;  // the collided episode went into the obstacle
+  b[1].min_clearance_m = 0.4;
+  const AggregateMetrics a = aggregate(b);
+  EXPECT_DOUBLE_EQ(a.min_clearance_m.min, -0.1);  // a crash would pass for the closest pass
+  // Without contact: episodes 0, 1 (and 3, which saw nothing): clearances 1 and 0.4.
+  EXPECT_EQ(a.clean_min_clearance_m.count, 2);
+  EXPECT_DOUBLE_EQ(a.clean_min_clearance_m.min, 0.4);
+  EXPECT_DOUBLE_EQ(a.clean_min_clearance_m.mean, 0.7);
+  // The closest pass: the smallest clearance of a successful episode.
+  EXPECT_EQ(a.success_min_clearance_m.count, 2);
+  EXPECT_DOUBLE_EQ(a.success_min_clearance_m.min, 0.4);
+  b[0].collision = true;  // contact without ending the episode: no longer clean
+  EXPECT_DOUBLE_EQ(aggregate(b).clean_min_clearance_m.min, 0.4);
+  EXPECT_EQ(aggregate(b).clean_min_clearance_m.count, 1);
+}
+
 TEST(Metrics, AggregateRatesAndPopulationStd) {
   const AggregateMetrics a = aggregate(batch());
   EXPECT_EQ(a.episodes, 4);

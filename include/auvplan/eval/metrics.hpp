@@ -105,10 +105,15 @@ struct AggregateMetrics {
   Summary snr_mean_db;
   Summary episode_return;
 
-  // Over successful episodes only: the cost of getting there.
+  // Over successful episodes only: the cost of getting there. success_min_clearance_m.min is
+  // the closest pass of Fig. 14(d).
   Summary success_steps;
   Summary success_path_length_m;
   Summary success_energy;
+  Summary success_min_clearance_m;
+  // Over the episodes without a contact: a collided episode's clearance is 0 or below, which
+  // would count a crash as a close pass.
+  Summary clean_min_clearance_m;
 };
 
 /// Aggregates per-episode metrics (any order; an empty batch gives NaN rates
