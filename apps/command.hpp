@@ -30,5 +30,6 @@ Command add_train(CLI::App& parent);
 Command add_evaluate(CLI::App& parent);
 Command add_replay(CLI::App& parent);
 Command add_experiment(CLI::App& parent);
+Command add_report(CLI::App& parent);
 
 }  // namespace auvplan::cli

@@ -3,10 +3,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
 #include "auvplan/eval/statistics.hpp"
+#include "auvplan/io/files.hpp"
 
 namespace auvplan::experiment {
 
@@ -270,6 +272,88 @@ std::string results_csv(const std::vector<RunResult>& results) {
   return o.str();
 }
 
+namespace {
+
+constexpr std::size_t kMaxResultRows = 100'000;
+const char* const kTrailingColumns[] = {"train_budget", "train_episodes", "env_steps",
+                                        "updates",      "train_wall_s",   "compute_us_per_step"};
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> out(1);
+  for (char c : line) {
+    if (c == ',')
+      out.emplace_back();
+    else if (c != '\r')
+      out.back() += c;
+  }
+  return out;
+}
+
+double csv_value(const std::string& text, const std::string& where) {
+  if (text == "nan") return kNaN;
+  if (text == "inf") return std::numeric_limits<double>::infinity();
+  if (text == "-inf") return -std::numeric_limits<double>::infinity();
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size())
+    throw IoError(where + ": '" + text + "' is not a number; expected a number, nan or inf");
+  return v;
+}
+
+}  // namespace
+
+std::vector<RunResult> parse_results_csv(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw IoError(name + ": empty; expected a results.csv header");
+  const std::vector<std::string> header = split_csv_line(line);
+  const std::size_t trailing = std::size(kTrailingColumns);
+  if (header.size() < 3 + trailing || header[0] != "method" || header[1] != "scenario" ||
+      header[2] != "seed")
+    throw IoError(name + ":1: not a results.csv header; expected method,scenario,seed,...");
+  for (std::size_t i = 0; i < trailing; ++i)
+    if (header[header.size() - trailing + i] != kTrailingColumns[i])
+      throw IoError(name + ":1: column " + std::to_string(header.size() - trailing + i + 1) +
+                    " is '" + header[header.size() - trailing + i] + "', expected '" +
+                    kTrailingColumns[i] + "'");
+  std::vector<RunResult> results;
+  for (int number = 2; std::getline(in, line); ++number) {
+    if (line.empty() || line == "\r") continue;
+    const std::string where = name + ":" + std::to_string(number);
+    if (results.size() >= kMaxResultRows)
+      throw IoError(where + ": more than " + std::to_string(kMaxResultRows) + " rows");
+    const std::vector<std::string> f = split_csv_line(line);
+    if (f.size() != header.size())
+      throw IoError(where + ": " + std::to_string(f.size()) + " fields, the header has " +
+                    std::to_string(header.size()));
+    RunResult r;
+    r.method = f[0];
+    r.scenario = f[1];
+    const double seed = csv_value(f[2], where);
+    if (!(seed >= 0 && seed == std::floor(seed)))
+      throw IoError(where + ": seed '" + f[2] + "' is not a non-negative integer");
+    r.seed = static_cast<std::uint64_t>(seed);
+    const std::size_t metrics_end = header.size() - trailing;
+    for (std::size_t i = 3; i < metrics_end; ++i) {
+      const double v = csv_value(f[i], where);
+      if (header[i].rfind("gen_", 0) == 0)
+        r.generalisation.emplace_back(header[i].substr(4), v);
+      else
+        r.metrics.emplace_back(header[i], v);
+    }
+    const auto count = [&](std::size_t i) {
+      return static_cast<std::int64_t>(csv_value(f[metrics_end + i], where));
+    };
+    r.train_budget = count(0);
+    r.train_episodes = count(1);
+    r.env_steps = count(2);
+    r.updates = count(3);
+    r.train_wall_s = csv_value(f[metrics_end + 4], where);
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
 std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results) {
   std::ostringstream o;
   o << header_text(exp, results);
@@ -286,6 +370,14 @@ std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunR
   if (!exp.notes.empty())
     o << "\n## Notes\n\n" << exp.notes << (exp.notes.back() == '\n' ? "" : "\n");
   return o.str();
+}
+
+std::string rebuild_summary(const ExperimentConfig& exp, const std::string& results_dir) {
+  const std::string csv = results_dir + "/results.csv";
+  const std::vector<RunResult> results = parse_results_csv(io::read_file_bytes(csv), csv);
+  const std::string md = results_dir + "/summary.md";
+  io::write_file_atomic(md, summary_markdown(exp, results));
+  return md;
 }
 
 }  // namespace auvplan::experiment

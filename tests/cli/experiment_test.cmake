@@ -100,6 +100,17 @@ foreach(f result.json train_log.csv policy.auvpol eval/episode_000.csv eval/epis
   endif()
 endforeach()
 
+# The summary rebuilds from results.csv alone, byte for byte.
+file(MAKE_DIRECTORY ${WORK_DIR}/rebuilt)
+file(COPY ${SINGLE}/report/results.csv DESTINATION ${WORK_DIR}/rebuilt)
+expect(report CODE 0 STREAM o EXPECT "report: wrote" COMMAND report ${WORK_DIR}/rebuilt --experiment ${EXP})
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${SINGLE}/report/summary.md
+  ${WORK_DIR}/rebuilt/summary.md RESULT_VARIABLE same_summary)
+if(NOT same_summary EQUAL 0)
+  message(FATAL_ERROR "summary.md rebuilt from results.csv differs from the experiment's")
+endif()
+expect(report_missing CODE 2 STREAM e EXPECT "results.csv" COMMAND report ${WORK_DIR}/nothing --experiment ${EXP})
+
 # Again: every run is finished, so all are skipped and the report is the same.
 file(READ ${SINGLE}/report/results.csv before)
 expect(again CODE 0 STREAM o EXPECT "finished before; skipped" "4 runs (4 finished before)"

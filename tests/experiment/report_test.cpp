@@ -129,6 +129,49 @@ TEST(Report, CsvHasOneRowPerRunAndEveryColumn) {
   EXPECT_THAT(results_csv(gen), HasSubstr(",gen_success_rate,"));
 }
 
+TEST(Report, ResultsCsvReadsBackIntoTheSameResults) {
+  std::vector<RunResult> rs = {result("a", 1, 280.125, 1), result("b", 2, 1.0 / 3.0, 0.25)};
+  rs[1].generalisation = rs[1].metrics;
+  rs[0].train_wall_s = 12.5;
+  const std::string csv = results_csv(rs);
+  const std::vector<RunResult> back = parse_results_csv(csv, "results.csv");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].method, "b");
+  EXPECT_EQ(back[1].seed, 2u);
+  EXPECT_EQ(metric_value(back[1], "steps_mean"), 1.0 / 3.0);  // shortest round-trip digits
+  EXPECT_EQ(back[0].train_wall_s, 12.5);
+  EXPECT_EQ(compute_us_per_step(back[0]), compute_us_per_step(rs[0]));
+  EXPECT_EQ(results_csv(back), csv);
+  ExperimentConfig e;
+  e.title = "t";
+  e.seeds = {1, 2};
+  e.scenarios = {{"s", "f", ""}};
+  e.methods = {method("a", "A"), method("b", "B")};
+  EXPECT_EQ(summary_markdown(e, back), summary_markdown(e, rs));
+}
+
+TEST(Report, DamagedResultsCsvIsNamedAtItsLine) {
+  const std::string good = results_csv({result("a", 1, 280, 1)});
+  const auto error_of = [](const std::string& text) {
+    try {
+      parse_results_csv(text, "r.csv");
+    } catch (const IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_THAT(error_of(""), HasSubstr("r.csv: empty"));
+  EXPECT_THAT(error_of("a,b,c\n"), HasSubstr("r.csv:1: not a results.csv header"));
+  const std::string header = good.substr(0, good.find('\n') + 1);
+  EXPECT_THAT(error_of(header + "a,s,1\n"), HasSubstr("r.csv:2: 3 fields, the header has"));
+  std::string bad_number = good;
+  bad_number.replace(bad_number.find("a,s,1,2,1,"), 10, "a,s,1,2,x,");
+  EXPECT_THAT(error_of(bad_number), HasSubstr("r.csv:2: 'x' is not a number"));
+  std::string bad_seed = good;
+  bad_seed.replace(bad_seed.find("a,s,1,"), 6, "a,s,-1,");
+  EXPECT_THAT(error_of(bad_seed), HasSubstr("r.csv:2: seed '-1'"));
+}
+
 TEST(Report, SummaryTablesPaperFiguresAndClaims) {
   ExperimentConfig e;
   e.name = "fig11";

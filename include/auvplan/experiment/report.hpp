@@ -37,6 +37,12 @@ std::vector<std::string> results_header(const std::vector<RunResult>& results);
 /// round-trip form, non-finite ones as "nan" / "inf".
 std::string results_csv(const std::vector<RunResult>& results);
 
+/// Reads results.csv text (results_csv's layout; `name` for errors) back into run results:
+/// method, scenario, seed, the metric columns (gen_ ones into generalisation), budget,
+/// episodes, steps, updates and wall time; compute_us_per_step is derived again. Throws
+/// IoError naming the file and line of anything else. At most 100,000 rows.
+std::vector<RunResult> parse_results_csv(const std::string& text, const std::string& name);
+
 /// The verdict on a claim from the per-seed values of its two methods (`a` is
 /// claim.method's, `b` claim.than's), by Welch's two-sided t-test: "we agree" or "we
 /// disagree" (with t, df and p) only at p < 0.05, else "not significant (...)", and
@@ -46,6 +52,11 @@ std::string claim_verdict(const ClaimSpec& claim, const std::vector<double>& a,
 
 /// summary.md text.
 std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results);
+
+/// Rebuilds `results_dir`/summary.md from `results_dir`/results.csv alone (no run folders):
+/// the numbers, intervals and verdicts of write_report's summary for `exp`. Returns the
+/// path written. Throws IoError for a missing or damaged results.csv.
+std::string rebuild_summary(const ExperimentConfig& exp, const std::string& results_dir);
 
 /// Writes results.csv, summary.md and the figures into `report_dir` (created);
 /// `out_dir` is the experiment folder whose runs/ hold the logs. Returns the files written.
