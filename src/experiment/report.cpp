@@ -300,6 +300,17 @@ double csv_value(const std::string& text, const std::string& where) {
   return v;
 }
 
+// A count or seed: an integer in [0, 2^53], the range a double holds exactly (a cast of
+// anything larger, or of NaN, would be undefined).
+std::int64_t csv_count(const std::string& text, const char* column, const std::string& where) {
+  constexpr double kMax = 9007199254740992.0;  // 2^53
+  const double v = csv_value(text, where);
+  if (!(v >= 0 && v <= kMax && v == std::floor(v)))
+    throw IoError(where + ": " + column + " '" + text +
+                  "' is not an integer in [0, 2^53]; expected a count");
+  return static_cast<std::int64_t>(v);
+}
+
 }  // namespace
 
 std::vector<RunResult> parse_results_csv(const std::string& text, const std::string& name) {
@@ -329,10 +340,7 @@ std::vector<RunResult> parse_results_csv(const std::string& text, const std::str
     RunResult r;
     r.method = f[0];
     r.scenario = f[1];
-    const double seed = csv_value(f[2], where);
-    if (!(seed >= 0 && seed == std::floor(seed)))
-      throw IoError(where + ": seed '" + f[2] + "' is not a non-negative integer");
-    r.seed = static_cast<std::uint64_t>(seed);
+    r.seed = static_cast<std::uint64_t>(csv_count(f[2], "seed", where));
     const std::size_t metrics_end = header.size() - trailing;
     for (std::size_t i = 3; i < metrics_end; ++i) {
       const double v = csv_value(f[i], where);
@@ -342,7 +350,7 @@ std::vector<RunResult> parse_results_csv(const std::string& text, const std::str
         r.metrics.emplace_back(header[i], v);
     }
     const auto count = [&](std::size_t i) {
-      return static_cast<std::int64_t>(csv_value(f[metrics_end + i], where));
+      return csv_count(f[metrics_end + i], kTrailingColumns[i], where);
     };
     r.train_budget = count(0);
     r.train_episodes = count(1);

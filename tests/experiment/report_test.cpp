@@ -170,6 +170,14 @@ TEST(Report, DamagedResultsCsvIsNamedAtItsLine) {
   std::string bad_seed = good;
   bad_seed.replace(bad_seed.find("a,s,1,"), 6, "a,s,-1,");
   EXPECT_THAT(error_of(bad_seed), HasSubstr("r.csv:2: seed '-1'"));
+  for (const char* huge : {"1e30", "nan", "inf", "2.5"}) {
+    std::string bad = good;
+    bad.replace(bad.find("a,s,1,"), 6, std::string("a,s,") + huge + ",");
+    EXPECT_THAT(error_of(bad), HasSubstr("is not an integer in [0, 2^53]")) << huge;
+  }
+  std::string bad_budget = good;
+  bad_budget.replace(bad_budget.rfind(",10,10,"), 7, ",1e300,10,");
+  EXPECT_THAT(error_of(bad_budget), HasSubstr("train_budget '1e300'"));
 }
 
 TEST(Report, SummaryTablesPaperFiguresAndClaims) {
