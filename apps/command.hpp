@@ -31,5 +31,6 @@ Command add_evaluate(CLI::App& parent);
 Command add_replay(CLI::App& parent);
 Command add_experiment(CLI::App& parent);
 Command add_report(CLI::App& parent);
+Command add_docs(CLI::App& parent);
 
 }  // namespace auvplan::cli

@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
 
   std::vector<Command> commands = {add_simulate(app),   add_check_config(app), add_snr_map(app),
                                    add_train(app),      add_evaluate(app),     add_replay(app),
-                                   add_experiment(app), add_report(app)};
+                                   add_experiment(app), add_report(app),       add_docs(app)};
 
   try {
     app.parse(argc, argv);

@@ -5,7 +5,8 @@
 # - K2: with the terminal penalties off and contacts not ending the episode, (18) is the
 #   only thing that keeps the vehicle off the obstacles (the episode ends at the target
 #   or at k_m, so ending early on an obstacle cannot pay). K2 = 0 against K2 = 0.01 with
-#   the angles in degrees (the unit the paper reports them in, Fig. 16) and in radians.
+#   the angles in degrees (the unit the paper reports them in, Fig. 16), and K2 = 0.1 in
+#   degrees (ten times the paper's weight: can (18) keep the vehicle clear at any weight?).
 # - K3: K3 = 0 against K3 = 10 (Fig. 12 case 2) with the shipped terminal penalties.
 # Every run is measured on its final policy: the best-snapshot choice scores collisions,
 # which would hide what (18) does.
@@ -28,6 +29,11 @@ methods:
     overrides:
       env: {terminate_on_collision: false, terminate_out_of_bounds: false}
       reward: {k2: 0.01, angle_unit: degrees, collision_penalty: 0, bounds_penalty: 0}
+  - name: k2_degrees_x10
+    label: "DDPG (ours), K2 = 0.1 on degrees (10 x the paper's), no terminal penalty, contacts do not end episodes"
+    overrides:
+      env: {terminate_on_collision: false, terminate_out_of_bounds: false}
+      reward: {k2: 0.1, angle_unit: degrees, collision_penalty: 0, bounds_penalty: 0}
   - name: k3_off
     label: "DDPG (ours), K3 = 0"
     overrides: {reward: {k3: 0}}
@@ -36,7 +42,9 @@ methods:
     overrides: {reward: {k3: 10}}
 claims:
   - {metric: collision_rate, lower: k2_degrees, than: k2_off, source: "(18): K2 keeps the vehicle clear"}
-  - {metric: min_clearance_m_mean, higher: k2_degrees, than: k2_off, source: "(18)"}
+  - {metric: clean_min_clearance_m_mean, higher: k2_degrees, than: k2_off, source: "(18)"}
+  - {metric: collision_rate, lower: k2_degrees_x10, than: k2_off, source: "(18) at 10 x K2 (ours)"}
+  - {metric: clean_min_clearance_m_mean, higher: k2_degrees_x10, than: k2_off, source: "(18) at 10 x K2 (ours)"}
   - {metric: snr_fraction_above_mean, higher: k3_paper, than: k3_off, source: "(19), Fig. 12"}
 notes: >
   A term that cannot matter is a finding: docs/MODEL.md weighs every term of (20)
