@@ -198,6 +198,8 @@ AggregateMetrics aggregate(const std::vector<EpisodeMetrics>& episodes) {
   a.snr_fraction_above = summarize_field(episodes, &EpisodeMetrics::snr_fraction_above, all);
   a.snr_mean_db = summarize_field(episodes, &EpisodeMetrics::snr_mean_db, all);
   a.episode_return = summarize_field(episodes, &EpisodeMetrics::episode_return, all);
+  const auto settles = [](const EpisodeMetrics& m) { return m.snr_settle_step >= 0; };
+  a.snr_settle_step = summarize_field(episodes, &EpisodeMetrics::snr_settle_step, settles);
 
   // Summaries over the successful episodes.
   const auto ok = [](const EpisodeMetrics& m) { return m.success; };

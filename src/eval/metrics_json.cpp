@@ -73,6 +73,7 @@ Json aggregate_json(const AggregateMetrics& a) {
   j["snr_fraction_above"] = summary_json(a.snr_fraction_above);
   j["snr_mean_db"] = summary_json(a.snr_mean_db);
   j["episode_return"] = summary_json(a.episode_return);
+  j["snr_settle_step"] = summary_json(a.snr_settle_step);
   j["success_steps"] = summary_json(a.success_steps);
   j["success_path_length_m"] = summary_json(a.success_path_length_m);
   j["success_energy"] = summary_json(a.success_energy);

@@ -60,6 +60,7 @@ NamedValues aggregate_values(const eval::AggregateMetrics& a) {
   add_summary(out, "snr_fraction_above", a.snr_fraction_above);
   add_summary(out, "snr_mean_db", a.snr_mean_db);
   add_summary(out, "episode_return", a.episode_return);
+  add_summary(out, "snr_settle_step", a.snr_settle_step);
   add_summary(out, "success_steps", a.success_steps);
   add_summary(out, "success_path_length_m", a.success_path_length_m);
   add_summary(out, "success_energy", a.success_energy);
@@ -101,6 +102,8 @@ const std::vector<MetricInfo>& summary_metrics() {
       {"success_energy_mean", "energy (successes)", false},
       {"successes", "successful episodes", false},
       {"success_min_clearance_m_min", "closest pass (successes) [m]", false},
+      {"snr_mean_db_mean", "mean SNR_max [dB]", false},
+      {"snr_settle_step_mean", "SNR stays >= th from step", false},
       {"gen_success_rate", "held-out success", false},
       {"gen_collision_rate", "held-out collision", false},
   };

@@ -435,6 +435,17 @@ TEST(Metrics, ClearanceOfCleanAndOfSuccessfulEpisodesLeavesCrashesOut) {
   EXPECT_EQ(aggregate(b).clean_min_clearance_m.count, 1);
 }
 
+TEST(Metrics, SettleStepAveragesOnlyTheEpisodesThatSettle) {
+  std::vector<EpisodeMetrics> b = batch();
+  const int settle[] = {5, -1, 15, -1};  // episodes 1 and 3 end below the threshold
+  for (std::size_t i = 0; i < b.size(); ++i) b[i].snr_settle_step = settle[i];
+  const AggregateMetrics a = aggregate(b);
+  EXPECT_EQ(a.snr_settle_step.count, 2);
+  EXPECT_DOUBLE_EQ(a.snr_settle_step.mean, 10.0);
+  EXPECT_DOUBLE_EQ(a.snr_settle_step.min, 5.0);
+  EXPECT_DOUBLE_EQ(a.snr_settle_step.max, 15.0);
+}
+
 TEST(Metrics, AggregateRatesAndPopulationStd) {
   const AggregateMetrics a = aggregate(batch());
   EXPECT_EQ(a.episodes, 4);

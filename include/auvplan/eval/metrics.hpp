@@ -104,6 +104,9 @@ struct AggregateMetrics {
   Summary snr_fraction_above;
   Summary snr_mean_db;
   Summary episode_return;
+  // Over the episodes whose SNR ends above the threshold (snr_settle_step >= 0): the step
+  // from which it stays there; `count` of them is how many settle.
+  Summary snr_settle_step;
 
   // Over successful episodes only: the cost of getting there. success_min_clearance_m.min is
   // the closest pass of Fig. 14(d).
