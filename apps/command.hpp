@@ -32,5 +32,6 @@ Command add_replay(CLI::App& parent);
 Command add_experiment(CLI::App& parent);
 Command add_report(CLI::App& parent);
 Command add_docs(CLI::App& parent);
+Command add_sensor_sweep(CLI::App& parent);
 
 }  // namespace auvplan::cli
