@@ -71,3 +71,8 @@ file(WRITE ${WORK_DIR}/bad_upsilon.yaml "cameras:\n  max_visible_distance: -1\n"
 expect_bad(bad_upsilon "cameras.max_visible_distance" ${CLI} check-config ${WORK_DIR}/bad_upsilon.yaml)
 variant(bad_frequency "frequency_khz: 25 " "frequency_khz: 5000 ")
 expect_bad(bad_frequency "channel.acoustic.frequency_khz: must be in [0.1, 1000] kHz, got 5000" ${CLI} check-config ${WORK_DIR}/bad_frequency.yaml)
+expect_bad(sweep_width "widths[1]: must be > 0, got -1" ${CLI} sensor-sweep --widths 1,-1 --out ${WORK_DIR}/sweep)
+expect_bad(sweep_samples "samples: expected 2 to 10000, got 100000" ${CLI} sensor-sweep --samples 100000 --out ${WORK_DIR}/sweep)
+if(EXISTS ${WORK_DIR}/sweep)
+  message(FATAL_ERROR "a refused sensor-sweep wrote ${WORK_DIR}/sweep")
+endif()
