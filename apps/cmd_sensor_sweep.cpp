@@ -51,6 +51,11 @@ std::vector<viz::Series> series_of(const std::vector<eval::SensorReadingRow>& ro
   return out;
 }
 
+void write_figure(const std::string& stem, const viz::Figure& f) {
+  viz::write_png(stem + ".png", f.image);
+  io::write_file_atomic(stem + ".svg", f.svg);
+}
+
 int run_sweep(const SweepArgs& a) {
   io::RunConfig config;
   if (!a.config.empty()) config = io::load_config(a.config);
@@ -71,15 +76,15 @@ int run_sweep(const SweepArgs& a) {
   o.x_title = "distance from the cameras to the obstacle [m]";
   o.title = "Fig. 10(g)-(h): parallax of a sphere ahead grows with the vehicle's width";
   o.y_title = "theta_H [deg]";
-  viz::write_png(a.out + "/parallax_vs_distance.png",
-                 viz::render_learning_curve(series_of(rows, a.widths, true), o).image);
+  write_figure(a.out + "/parallax_vs_distance",
+               viz::render_learning_curve(series_of(rows, a.widths, true), o));
   o.title = "Fig. 10(e)-(f): the sonar reads the same for every width";
   o.y_title = "sonar range [m]";
-  viz::write_png(a.out + "/sonar_vs_distance.png",
-                 viz::render_learning_curve(series_of(rows, a.widths, false), o).image);
+  write_figure(a.out + "/sonar_vs_distance",
+               viz::render_learning_curve(series_of(rows, a.widths, false), o));
   std::cout << "sensor-sweep: " << rows.size() << " readings (" << a.widths.size() << " widths x "
             << a.samples << " distances); wrote " << a.out
-            << "/sensor_sweep.csv, parallax_vs_distance.png and sonar_vs_distance.png\n";
+            << "/sensor_sweep.csv, parallax_vs_distance.png/.svg and sonar_vs_distance.png/.svg\n";
   return kExitOk;
 }
 

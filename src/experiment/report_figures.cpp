@@ -25,6 +25,17 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+/// Where a figure's vector twin goes: beside its PNG, as .svg.
+std::string svg_twin(const std::string& png) {
+  return fs::path(png).replace_extension(".svg").string();
+}
+
+/// Every figure is written twice: pixels for a screen, vector shapes for a paper.
+void write_figure(const std::string& png, const viz::Figure& figure) {
+  viz::write_png(png, figure.image);
+  io::write_file_atomic(svg_twin(png), figure.svg);
+}
+
 std::string first_episode(const std::string& run_folder) {
   return (fs::path(run_folder) / "eval" / (runs::evaluation_episode_stem(0) + ".csv")).string();
 }
@@ -89,7 +100,7 @@ bool write_trajectories(const ExperimentConfig& exp, std::size_t scenario,
   viz::SceneTopOptions opt;
   opt.title =
       exp.title + ": " + exp.scenarios[scenario].name + ", first evaluation episode of each seed";
-  viz::write_png(png, viz::render_scene_top(*scene, nullptr, paths, opt).image);
+  write_figure(png, viz::render_scene_top(*scene, nullptr, paths, opt));
   return true;
 }
 
@@ -107,10 +118,9 @@ bool write_episode_page(const ExperimentConfig& exp, std::size_t method, std::si
   view.name = exp.methods[method].label + ", seed " + std::to_string(exp.seeds.front());
   viz::EpisodeOptions opt;
   opt.title = exp.title + ": " + view.name + ", evaluation episode 0";
-  viz::write_png(png,
-                 viz::render_episode(*scene, viz::episode_view(io::read_csv(csv, true, true), view),
-                                     nullptr, opt)
-                     .image);
+  write_figure(png,
+               viz::render_episode(*scene, viz::episode_view(io::read_csv(csv, true, true), view),
+                                   nullptr, opt));
   return true;
 }
 
@@ -178,12 +188,12 @@ bool write_learning_curves(const ExperimentConfig& exp, std::size_t scenario,
   opt.title = exp.title + ": " + exp.scenarios[scenario].name +
               (validation ? ", validation success (target, no contact)" : ", smoothed return") +
               ", mean and min-max over " + std::to_string(exp.seeds.size()) + " seed(s)";
-  viz::write_png(png, viz::render_learning_curve(series, opt).image);
+  write_figure(png, viz::render_learning_curve(series, opt));
   return true;
 }
 
-viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& results,
-                     const std::string& key, const std::string& title) {
+viz::Figure bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                      const std::string& key, const std::string& title) {
   std::vector<std::string> categories;
   for (const ScenarioSpec& s : exp.scenarios) categories.push_back(s.name);
   std::vector<viz::BarSeries> series;
@@ -201,7 +211,7 @@ viz::Image bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>& 
   opt.width = 800;
   opt.height = 520;
   opt.y_title = title;
-  return viz::render_bars(title + " (mean +- std over seeds)", categories, series, opt).image;
+  return viz::render_bars(title + " (mean +- std over seeds)", categories, series, opt);
 }
 
 /// Images of equal size side by side, `cols` per row, white where none is.
@@ -230,25 +240,39 @@ std::vector<std::string> write_report(const ExperimentConfig& exp,
   io::write_file_atomic(files[0], results_csv(results));
   io::write_file_atomic(files[1], summary_markdown(exp, results));
   for (std::size_t s = 0; s < exp.scenarios.size(); ++s) {
+    const auto written = [&](const std::string& png, bool ok) {
+      if (!ok) return;
+      files.push_back(png);
+      files.push_back(svg_twin(png));
+    };
     const std::string traj = (d / ("trajectories_" + exp.scenarios[s].name + ".png")).string();
-    if (write_trajectories(exp, s, out_dir, traj)) files.push_back(traj);
+    written(traj, write_trajectories(exp, s, out_dir, traj));
     const std::string curves = (d / ("learning_curves_" + exp.scenarios[s].name + ".png")).string();
-    if (write_learning_curves(exp, s, out_dir, curves, false)) files.push_back(curves);
+    written(curves, write_learning_curves(exp, s, out_dir, curves, false));
     const std::string val = (d / ("validation_curves_" + exp.scenarios[s].name + ".png")).string();
-    if (write_learning_curves(exp, s, out_dir, val, true)) files.push_back(val);
+    written(val, write_learning_curves(exp, s, out_dir, val, true));
     for (std::size_t m = 0; m < exp.methods.size(); ++m) {
       const std::string page =
           (d / ("episode_" + exp.methods[m].name + "_" + exp.scenarios[s].name + ".png")).string();
-      if (write_episode_page(exp, m, s, out_dir, page)) files.push_back(page);
+      written(page, write_episode_page(exp, m, s, out_dir, page));
     }
   }
-  const std::vector<viz::Image> bars = {
+  const std::vector<viz::Figure> bars = {
       bar_chart(exp, results, "path_length_m_mean", "path length [m]"),
       bar_chart(exp, results, "steps_mean", "steps"),
       bar_chart(exp, results, "energy_mean", "energy E_total"),
       bar_chart(exp, results, "compute_us_per_step", "training time per step [us]")};
+  std::vector<viz::Image> images;
+  std::vector<std::string> documents;
+  for (const viz::Figure& f : bars) {
+    images.push_back(f.image);
+    documents.push_back(f.svg);
+  }
   files.push_back((d / "bars.png").string());
-  viz::write_png(files.back(), tile(bars, 2));
+  viz::write_png(files.back(), tile(images, 2));
+  files.push_back((d / "bars.svg").string());
+  io::write_file_atomic(files.back(),
+                        viz::tile_svg(documents, images.front().width, images.front().height, 2));
   return files;
 }
 

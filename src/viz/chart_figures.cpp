@@ -12,6 +12,42 @@ namespace auvplan::viz {
 
 using detail::Range;
 
+std::string tile_svg(const std::vector<std::string>& documents, int cell_width, int cell_height,
+                     int cols) {
+  AUVPLAN_CHECK(cols >= 1 && cell_width > 0 && cell_height > 0,
+                "tile_svg: cols and cell sizes must be positive");
+  const int n = static_cast<int>(documents.size());
+  const int rows = (n + cols - 1) / cols;
+  const std::string w = std::to_string(cell_width * cols), h = std::to_string(cell_height * rows);
+  std::string out =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
+      w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
+  for (int i = 0; i < n; ++i) {
+    // Each document nests as an <svg> placed in its cell; its clip ids get a prefix so
+    // that the documents' ids stay apart.
+    std::string doc = documents[static_cast<std::size_t>(i)];
+    const std::size_t start = doc.find("<svg");
+    AUVPLAN_CHECK(start != std::string::npos, "tile_svg: document " << i << " is not SVG");
+    doc = doc.substr(start);
+    const std::string prefix = "t" + std::to_string(i) + "_";
+    for (const std::string key : {"id=\"clip", "url(#clip"}) {
+      std::string replaced;
+      std::size_t from = 0, at;
+      const std::string with = key.substr(0, key.size() - 4) + prefix + "clip";
+      while ((at = doc.find(key, from)) != std::string::npos) {
+        replaced += doc.substr(from, at - from) + with;
+        from = at + key.size();
+      }
+      doc = replaced + doc.substr(from);
+    }
+    const std::string pos = " x=\"" + std::to_string(i % cols * cell_width) + "\" y=\"" +
+                            std::to_string(i / cols * cell_height) + "\"";
+    out += doc.insert(4, pos);
+  }
+  return out + "</svg>\n";
+}
+
 std::vector<double> moving_average(const std::vector<double>& y, int window) {
   if (window <= 1) return y;
   std::vector<double> out(y.size(), std::numeric_limits<double>::quiet_NaN());
@@ -118,7 +154,7 @@ Figure render_learning_curve(const std::vector<Series>& series,
     legend.push_back(e);
   }
   p.legend(legend, Corner::best);
-  return Figure{canvas.image(), canvas.layouts()};
+  return Figure{canvas.image(), canvas.layouts(), canvas.svg()};
 }
 
 Figure render_bars(const std::string& title, const std::vector<std::string>& categories,
@@ -225,7 +261,7 @@ Figure render_bars(const std::string& title, const std::vector<std::string>& cat
     p.hline(0.0, zero);
   }
   p.legend(legend, Corner::best);
-  return Figure{canvas.image(), canvas.layouts()};
+  return Figure{canvas.image(), canvas.layouts(), canvas.svg()};
 }
 
 }  // namespace auvplan::viz

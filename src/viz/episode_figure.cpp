@@ -207,7 +207,7 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
     if (!any) p.note(ep.tau.size() == 0 ? "not logged" : "no finite values");
     p.legend(legend, Corner::best);
   }
-  return Figure{canvas.image(), canvas.layouts()};
+  return Figure{canvas.image(), canvas.layouts(), canvas.svg()};
 }
 
 }  // namespace auvplan::viz

@@ -74,17 +74,58 @@ bool clip_segment(Vector2d& a, Vector2d& b, double xmin, double ymin, double xma
 
 bool finite2(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
 
+// Where a drawing goes: a region of the raster (local pixel coordinates) and the
+// canvas's vector twin, which takes the same shapes in canvas coordinates.
+struct Painter {
+  cv::Mat roi;
+  detail::SvgDoc* svg = nullptr;
+  Vector2d origin = Vector2d::Zero();  // canvas pixel of the region's (0, 0)
+  std::string clip;                    // the region's clip path, "" for the whole canvas
+
+  // A raster coordinate is a pixel centre; in SVG that pixel spans [x, x + 1].
+  Vector2d vec(const Vector2d& local) const { return local + origin + Vector2d(0.5, 0.5); }
+  std::vector<Vector2d> vec(const std::vector<Vector2d>& local) const {
+    std::vector<Vector2d> out;
+    out.reserve(local.size());
+    for (const Vector2d& p : local) out.push_back(vec(p));
+    return out;
+  }
+};
+
+Painter whole_canvas(Canvas::Impl* impl) { return Painter{impl->img, &impl->svg, {0, 0}, ""}; }
+
 // One anti-aliased segment in local pixel coordinates of `roi`, clipped to it.
-void draw_segment(cv::Mat& roi, Vector2d a, Vector2d b, Color color, int width) {
+void raster_segment(cv::Mat& roi, Vector2d a, Vector2d b, Color color, int width) {
   const double m = 2.0 + width;
   if (!clip_segment(a, b, -m, -m, roi.cols - 1 + m, roi.rows - 1 + m)) return;
   cv::line(roi, detail::fixed(a.x(), a.y()), detail::fixed(b.x(), b.y()), detail::to_scalar(color),
            width, cv::LINE_AA, detail::kShift);
 }
 
+void draw_segment(Painter& p, const Vector2d& a, const Vector2d& b, Color color, int width) {
+  raster_segment(p.roi, a, b, color, width);
+  p.svg->polyline({p.vec(a), p.vec(b)}, LineStyle{color, width}, p.clip);
+}
+
+// A crisp one-pixel line between pixel centres (grid, frame, ticks).
+void hairline(Painter& p, cv::Point a, cv::Point b, Color color) {
+  cv::line(p.roi, a, b, detail::to_scalar(color), 1, cv::LINE_8);
+  p.svg->polyline({p.vec(Vector2d(a.x, a.y)), p.vec(Vector2d(b.x, b.y))}, LineStyle{color, 1},
+                  p.clip);
+}
+
+// Text on the raster and in the vector twin.
+void paint_text(Painter& p, double x, double y, const std::string& text, const TextStyle& style) {
+  if (text.empty() || !finite2(x, y)) return;
+  detail::put_text(p.roi, x, y, text, style);
+  const Vector2d v = p.vec(Vector2d(x, y));
+  const cv::Size size = detail::text_size(text, style.scale, style.thickness);
+  p.svg->text(v.x(), v.y(), text, style, size.height, size.width, false);
+}
+
 // A gap-free run of points with the style's dash pattern; the pattern runs on
 // across vertices so dashes keep their length around bends.
-void draw_run(cv::Mat& roi, const std::vector<Vector2d>& pts, const LineStyle& style) {
+void raster_run(cv::Mat& roi, const std::vector<Vector2d>& pts, const LineStyle& style) {
   if (style.width <= 0 || pts.empty()) return;
   if (pts.size() == 1) {
     cv::circle(roi, detail::fixed(pts[0].x(), pts[0].y()),
@@ -94,7 +135,7 @@ void draw_run(cv::Mat& roi, const std::vector<Vector2d>& pts, const LineStyle& s
   }
   if (style.dash == LineDash::solid) {
     for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-      draw_segment(roi, pts[i], pts[i + 1], style.color, style.width);
+      raster_segment(roi, pts[i], pts[i + 1], style.color, style.width);
     return;
   }
   const double w = std::max(1.0, 0.8 * style.width);
@@ -113,7 +154,7 @@ void draw_run(cv::Mat& roi, const std::vector<Vector2d>& pts, const LineStyle& s
     double pos = 0.0;
     while (pos < len) {
       const double step = std::min(remaining, len - pos);
-      if (on) draw_segment(roi, a + u * pos, a + u * (pos + step), style.color, style.width);
+      if (on) raster_segment(roi, a + u * pos, a + u * (pos + step), style.color, style.width);
       pos += step;
       remaining -= step;
       if (remaining <= 1e-9) {
@@ -122,6 +163,11 @@ void draw_run(cv::Mat& roi, const std::vector<Vector2d>& pts, const LineStyle& s
       }
     }
   }
+}
+
+void draw_run(Painter& p, const std::vector<Vector2d>& pts, const LineStyle& style) {
+  raster_run(p.roi, pts, style);
+  p.svg->polyline(p.vec(pts), style, p.clip);
 }
 
 // Mask-based fill for translucent shapes: `paint` draws the shape in 255 on a
@@ -162,8 +208,8 @@ std::vector<cv::Point> to_fixed(const std::vector<Vector2d>& pts, const Vector2d
 }
 
 // Fills a polygon (opaque directly, translucent through a mask) and strokes it.
-void draw_polygon(cv::Mat& roi, const std::vector<Vector2d>& pts, const FillStyle& fill,
-                  const LineStyle& edge) {
+void raster_polygon(cv::Mat& roi, const std::vector<Vector2d>& pts, const FillStyle& fill,
+                    const LineStyle& edge) {
   if (pts.size() < 3) return;
   if (fill.alpha >= 1.0) {
     const std::vector<std::vector<cv::Point>> poly{to_fixed(pts, Vector2d::Zero())};
@@ -178,8 +224,14 @@ void draw_polygon(cv::Mat& roi, const std::vector<Vector2d>& pts, const FillStyl
   if (edge.width > 0) {
     std::vector<Vector2d> closed = pts;
     closed.push_back(pts.front());
-    draw_run(roi, closed, edge);
+    raster_run(roi, closed, edge);
   }
+}
+
+void draw_polygon(Painter& p, const std::vector<Vector2d>& pts, const FillStyle& fill,
+                  const LineStyle& edge) {
+  raster_polygon(p.roi, pts, fill, edge);
+  p.svg->polygon(p.vec(pts), fill, edge, p.clip);
 }
 
 // Marker outline points around the centre p (pixels), for the polygonal kinds.
@@ -214,28 +266,29 @@ std::vector<Vector2d> marker_shape(Marker marker, const Vector2d& p, double r) {
   return pts;
 }
 
-void draw_marker(cv::Mat& roi, const Vector2d& p, Marker marker, double size, Color fill,
+void draw_marker(Painter& pt, const Vector2d& p, Marker marker, double size, Color fill,
                  Color edge) {
   const double r = 0.5 * size;
-  if (!(r > 0.0) || p.x() < -2 * r || p.y() < -2 * r || p.x() > roi.cols + 2 * r ||
-      p.y() > roi.rows + 2 * r)
+  if (!(r > 0.0) || p.x() < -2 * r || p.y() < -2 * r || p.x() > pt.roi.cols + 2 * r ||
+      p.y() > pt.roi.rows + 2 * r)
     return;
   const cv::Point c = detail::fixed(p.x(), p.y());
   switch (marker) {
     case Marker::circle: {
       const int rr = static_cast<int>(std::lround(r * detail::kScale));
-      cv::circle(roi, c, rr, detail::to_scalar(fill), -1, cv::LINE_AA, detail::kShift);
-      cv::circle(roi, c, rr, detail::to_scalar(edge), 1, cv::LINE_AA, detail::kShift);
+      cv::circle(pt.roi, c, rr, detail::to_scalar(fill), -1, cv::LINE_AA, detail::kShift);
+      cv::circle(pt.roi, c, rr, detail::to_scalar(edge), 1, cv::LINE_AA, detail::kShift);
+      pt.svg->circle(pt.vec(p), r, FillStyle{fill, 1.0}, LineStyle{edge, 1}, pt.clip);
       return;
     }
     case Marker::cross: {
       const double d = r * 0.85;
-      draw_segment(roi, p + Vector2d(-d, -d), p + Vector2d(d, d), fill, 2);
-      draw_segment(roi, p + Vector2d(-d, d), p + Vector2d(d, -d), fill, 2);
+      draw_segment(pt, p + Vector2d(-d, -d), p + Vector2d(d, d), fill, 2);
+      draw_segment(pt, p + Vector2d(-d, d), p + Vector2d(d, -d), fill, 2);
       return;
     }
     default:
-      draw_polygon(roi, marker_shape(marker, p, r), FillStyle{fill, 1.0}, LineStyle{edge, 1});
+      draw_polygon(pt, marker_shape(marker, p, r), FillStyle{fill, 1.0}, LineStyle{edge, 1});
   }
 }
 
@@ -362,6 +415,7 @@ Canvas::Canvas(int width, int height) : impl_(std::make_unique<Impl>()) {
 Canvas::Canvas(const Canvas& other) : impl_(std::make_unique<Impl>()) {
   impl_->img = other.impl_->img.clone();
   impl_->panels = other.impl_->panels;
+  impl_->svg = other.impl_->svg;
 }
 
 Canvas& Canvas::operator=(const Canvas& other) {
@@ -369,6 +423,7 @@ Canvas& Canvas::operator=(const Canvas& other) {
     if (!impl_) impl_ = std::make_unique<Impl>();
     impl_->img = other.impl_->img.clone();
     impl_->panels = other.impl_->panels;
+    impl_->svg = other.impl_->svg;
   }
   return *this;
 }
@@ -394,6 +449,8 @@ std::vector<PanelLayout> Canvas::layouts() const {
 }
 
 Image Canvas::image() const { return detail::to_image(impl_->img); }
+
+std::string Canvas::svg() const { return impl_->svg.document(width(), height()); }
 
 Panel Canvas::add_panel(const PanelSpec& spec) {
   cv::Mat& img = impl_->img;
@@ -461,6 +518,8 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
     plot.height = h;
   }
   L.plot = plot;
+  st.clip = impl_->svg.clip_rect(plot.x, plot.y, plot.width, plot.height);
+  Painter whole = whole_canvas(impl_.get());
   const cv::Rect clip(0, 0, img.cols, img.rows);
   AUVPLAN_CHECK(
       (cv::Rect(plot.x, plot.y, plot.width, plot.height) & clip).area() == plot.width * plot.height,
@@ -473,17 +532,19 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
   if (spec.x.grid)
     for (double v : st.xticks.values) {
       const int c = col(v);
-      if (c > plot.x && c < xr)
-        cv::line(img, {c, plot.y}, {c, yb}, detail::to_scalar(kGrid), 1, cv::LINE_8);
+      if (c > plot.x && c < xr) hairline(whole, {c, plot.y}, {c, yb}, kGrid);
     }
   if (spec.y.grid)
     for (double v : st.yticks.values) {
       const int r = row(v);
-      if (r > plot.y && r < yb)
-        cv::line(img, {plot.x, r}, {xr, r}, detail::to_scalar(kGrid), 1, cv::LINE_8);
+      if (r > plot.y && r < yb) hairline(whole, {plot.x, r}, {xr, r}, kGrid);
     }
   cv::rectangle(img, {plot.x - 1, plot.y - 1}, {xr + 1, yb + 1}, detail::to_scalar(kFrame), 1,
                 cv::LINE_8);
+  impl_->svg.polygon(
+      whole.vec(std::vector<Vector2d>{
+          {plot.x - 1, plot.y - 1}, {xr + 1, plot.y - 1}, {xr + 1, yb + 1}, {plot.x - 1, yb + 1}}),
+      FillStyle{kWhite, 0.0}, LineStyle{kFrame, 1}, "");
 
   // Ticks and tick labels; labels thin out when they would touch.
   const TextStyle tick_text{kText, kTickScale, 1, HAlign::center, VAlign::top};
@@ -498,12 +559,11 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
     for (std::size_t i = 0; i < st.xticks.values.size(); ++i) {
       const double v = st.xticks.values[i];
       const int c = col(v);
-      cv::line(img, {c, yb + 1}, {c, yb + 1 + kTickLen}, detail::to_scalar(kFrame), 1, cv::LINE_8);
+      hairline(whole, {c, yb + 1}, {c, yb + 1 + kTickLen}, kFrame);
       // Labels on multiples of `every` steps so that 0 keeps its label.
       const long k = std::lround(v / st.xticks.step);
       if (spec.x.tick_labels && k % every == 0)
-        detail::put_text(img, c, yb + kTickLen + 5, tick_label(spec.x, v, st.xticks.step),
-                         tick_text);
+        paint_text(whole, c, yb + kTickLen + 5, tick_label(spec.x, v, st.xticks.step), tick_text);
     }
   }
   {
@@ -514,11 +574,10 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
     ys.v = VAlign::middle;
     for (double v : st.yticks.values) {
       const int r = row(v);
-      cv::line(img, {plot.x - 1 - kTickLen, r}, {plot.x - 1, r}, detail::to_scalar(kFrame), 1,
-               cv::LINE_8);
+      hairline(whole, {plot.x - 1 - kTickLen, r}, {plot.x - 1, r}, kFrame);
       const long k = std::lround(v / st.yticks.step);
       if (spec.y.tick_labels && k % every == 0)
-        detail::put_text(img, plot.x - kTickLen - 5, r, tick_label(spec.y, v, st.yticks.step), ys);
+        paint_text(whole, plot.x - kTickLen - 5, r, tick_label(spec.y, v, st.yticks.step), ys);
     }
   }
 
@@ -526,8 +585,8 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
   const double cx = plot.x + 0.5 * (plot.width - 1);
   if (!spec.x.title.empty()) {
     const int base = yb + kTickLen + (spec.x.tick_labels ? 18 : 0) + 20;
-    detail::put_text(img, cx, base, spec.x.title,
-                     TextStyle{kText, kAxisTitleScale, 1, HAlign::center, VAlign::bottom});
+    paint_text(whole, cx, base, spec.x.title,
+               TextStyle{kText, kAxisTitleScale, 1, HAlign::center, VAlign::bottom});
   }
   st.base = img(cv::Rect(plot.x, plot.y, plot.width, plot.height)).clone();
   impl_->panels.push_back(st);
@@ -537,18 +596,20 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
                   TextStyle{kText, kAxisTitleScale, 1, HAlign::center, VAlign::middle});
   }
   if (!spec.title.empty())
-    detail::put_text(img, cx, plot.y - 11, spec.title,
-                     TextStyle{kText, kPanelTitleScale, 1, HAlign::center, VAlign::bottom});
+    paint_text(whole, cx, plot.y - 11, spec.title,
+               TextStyle{kText, kPanelTitleScale, 1, HAlign::center, VAlign::bottom});
   return Panel(impl_.get(), panel_count() - 1);
 }
 
 void Canvas::title(const std::string& text) {
-  detail::put_text(impl_->img, 0.5 * width(), 26, text,
-                   TextStyle{kText, kFigureTitleScale, 2, HAlign::center, VAlign::bottom});
+  Painter whole = whole_canvas(impl_.get());
+  paint_text(whole, 0.5 * width(), 26, text,
+             TextStyle{kText, kFigureTitleScale, 2, HAlign::center, VAlign::bottom});
 }
 
 void Canvas::text(double px, double py, const std::string& text, const TextStyle& style) {
-  detail::put_text(impl_->img, px, py, text, style);
+  Painter whole = whole_canvas(impl_.get());
+  paint_text(whole, px, py, text, style);
 }
 
 void Canvas::vertical_text(double px, double py, const std::string& text, const TextStyle& style) {
@@ -568,6 +629,10 @@ void Canvas::vertical_text(double px, double py, const std::string& text, const 
   cv::Mat d = impl_->img(vis);
   const cv::Mat m = rot(cv::Rect(vis.x - dst.x, vis.y - dst.y, vis.width, vis.height));
   detail::blend_mask(d, m, style.color, 1.0);
+  impl_->svg.text(
+      px + 0.5, py + 0.5, text,
+      TextStyle{style.color, style.scale, style.thickness, HAlign::center, VAlign::middle},
+      sz.height, sz.width, true);
 }
 
 void Canvas::colorbar(const PixelRect& area, Colormap map, double lo, double hi,
@@ -587,8 +652,16 @@ void Canvas::colorbar(const PixelRect& area, Colormap map, double lo, double hi,
     const cv::Vec3b c = detail::to_vec3b(viz::lighten(colormap(map, t), lighten));
     for (int k = 0; k < bar.width; ++k) img.at<cv::Vec3b>(bar.y + r, bar.x + k) = c;
   }
+  impl_->svg.image(bar.x, bar.y, bar.width, bar.height,
+                   encode_png(detail::to_image(img(bar).clone())), "");
   cv::rectangle(img, {bar.x - 1, bar.y - 1}, {bar.x + bar.width, bar.y + bar.height},
                 detail::to_scalar(kFrame), 1, cv::LINE_8);
+  Painter whole = whole_canvas(impl_.get());
+  impl_->svg.polygon(whole.vec(std::vector<Vector2d>{{bar.x - 1, bar.y - 1},
+                                                     {bar.x + bar.width, bar.y - 1},
+                                                     {bar.x + bar.width, bar.y + bar.height},
+                                                     {bar.x - 1, bar.y + bar.height}}),
+                     FillStyle{kWhite, 0.0}, LineStyle{kFrame, 1}, "");
   // Ticks inside the range only.
   const Ticks all = nice_ticks(lo, hi, std::clamp(bar.height / 50, 2, 10));
   const TextStyle ts{kText, kTickScale, 1, HAlign::left, VAlign::middle};
@@ -597,17 +670,17 @@ void Canvas::colorbar(const PixelRect& area, Colormap map, double lo, double hi,
   for (double v : all.values) {
     if (v < lo - 1e-9 * all.step || v > hi + 1e-9 * all.step) continue;
     const int r = bar.y + static_cast<int>(std::lround((hi - v) / (hi - lo) * (bar.height - 1)));
-    cv::line(img, {xr, r}, {xr + kTickLen, r}, detail::to_scalar(kFrame), 1, cv::LINE_8);
+    hairline(whole, {xr, r}, {xr + kTickLen, r}, kFrame);
     const std::string s = format_tick(v, all.step);
     widest = std::max(widest, detail::text_size(s, kTickScale, 1).width);
-    detail::put_text(img, xr + kTickLen + 3, r, s, ts);
+    paint_text(whole, xr + kTickLen + 3, r, s, ts);
   }
   vertical_text(xr + kTickLen + 3 + widest + 13, bar.y + 0.5 * bar.height, label,
                 TextStyle{kText, kAxisTitleScale, 1, HAlign::center, VAlign::middle});
 }
 
 void Canvas::fill_rect(const PixelRect& rect, const FillStyle& fill, const LineStyle& edge) {
-  cv::Mat whole = impl_->img;
+  Painter whole = whole_canvas(impl_.get());
   const std::vector<Vector2d> pts{{rect.x, rect.y},
                                   {rect.x + rect.width - 1, rect.y},
                                   {rect.x + rect.width - 1, rect.y + rect.height - 1},
@@ -620,17 +693,20 @@ void Canvas::fill_rect(const PixelRect& rect, const FillStyle& fill, const LineS
 namespace {
 
 struct Local {
-  cv::Mat roi;
+  Painter p;  // the plot area, clipped to it in both the raster and the vector twin
   PanelLayout L;
   Vector2d px(double x, double y) const {
-    const Vector2d p = L.to_pixel(x, y);
-    return {p.x() - L.plot.x, p.y() - L.plot.y};
+    const Vector2d q = L.to_pixel(x, y);
+    return {q.x() - L.plot.x, q.y() - L.plot.y};
   }
 };
 
 Local local(Canvas::Impl* impl, int index) {
-  const PanelLayout& L = impl->panels[static_cast<std::size_t>(index)].layout;
-  return Local{impl->img(cv::Rect(L.plot.x, L.plot.y, L.plot.width, L.plot.height)), L};
+  const PanelState& st = impl->panels[static_cast<std::size_t>(index)];
+  const PanelLayout& L = st.layout;
+  return Local{Painter{impl->img(cv::Rect(L.plot.x, L.plot.y, L.plot.width, L.plot.height)),
+                       &impl->svg, Vector2d(L.plot.x, L.plot.y), st.clip},
+               L};
 }
 
 // Splits the points into gap-free runs (in local pixels) at non-finite entries.
@@ -658,7 +734,7 @@ const PanelLayout& Panel::layout() const {
 
 void Panel::polyline(std::span<const double> x, std::span<const double> y, const LineStyle& style) {
   Local lc = local(impl_, index_);
-  for (const auto& run : runs(lc, x, y)) draw_run(lc.roi, run, style);
+  for (const auto& run : runs(lc, x, y)) draw_run(lc.p, run, style);
 }
 
 void Panel::colored_polyline(std::span<const double> x, std::span<const double> y,
@@ -669,12 +745,12 @@ void Panel::colored_polyline(std::span<const double> x, std::span<const double> 
   Local lc = local(impl_, index_);
   if (outline)
     for (const auto& run : runs(lc, x, y))
-      draw_run(lc.roi, run, LineStyle{Color{40, 40, 40}, width + 2});
+      draw_run(lc.p, run, LineStyle{Color{40, 40, 40}, width + 2});
   for (std::size_t i = 0; i + 1 < x.size(); ++i) {
     if (!finite2(x[i], y[i]) || !finite2(x[i + 1], y[i + 1])) continue;
     const double mid = 0.5 * (v[i] + v[i + 1]);
     const Color c = std::isfinite(mid) ? colormap(map, mid, lo, hi) : kNoData;
-    draw_segment(lc.roi, lc.px(x[i], y[i]), lc.px(x[i + 1], y[i + 1]), c, width);
+    draw_segment(lc.p, lc.px(x[i], y[i]), lc.px(x[i + 1], y[i + 1]), c, width);
   }
 }
 
@@ -684,13 +760,13 @@ void Panel::scatter(std::span<const double> x, std::span<const double> y, Marker
                 "x and y differ in length: " << x.size() << " vs " << y.size());
   Local lc = local(impl_, index_);
   for (std::size_t i = 0; i < x.size(); ++i)
-    if (finite2(x[i], y[i])) draw_marker(lc.roi, lc.px(x[i], y[i]), m, size, fill, edge);
+    if (finite2(x[i], y[i])) draw_marker(lc.p, lc.px(x[i], y[i]), m, size, fill, edge);
 }
 
 void Panel::marker(double x, double y, Marker m, double size, Color fill, Color edge) {
   if (!finite2(x, y)) return;
   Local lc = local(impl_, index_);
-  draw_marker(lc.roi, lc.px(x, y), m, size, fill, edge);
+  draw_marker(lc.p, lc.px(x, y), m, size, fill, edge);
 }
 
 void Panel::circle(double cx, double cy, double r, const FillStyle& fill, const LineStyle& edge) {
@@ -707,14 +783,14 @@ void Panel::circle(double cx, double cy, double r, const FillStyle& fill, const 
     const double a = 2.0 * kPi * i / n;
     pts.emplace_back(c.x() + rx * std::cos(a), c.y() - ry * std::sin(a));
   }
-  draw_polygon(lc.roi, pts, fill, edge);
+  draw_polygon(lc.p, pts, fill, edge);
 }
 
 void Panel::rect(double x0, double y0, double x1, double y1, const FillStyle& fill,
                  const LineStyle& edge) {
   if (!finite2(x0, y0) || !finite2(x1, y1)) return;
   Local lc = local(impl_, index_);
-  draw_polygon(lc.roi, {lc.px(x0, y0), lc.px(x1, y0), lc.px(x1, y1), lc.px(x0, y1)}, fill, edge);
+  draw_polygon(lc.p, {lc.px(x0, y0), lc.px(x1, y0), lc.px(x1, y1), lc.px(x0, y1)}, fill, edge);
 }
 
 void Panel::polygon(std::span<const double> x, std::span<const double> y, const FillStyle& fill,
@@ -725,7 +801,7 @@ void Panel::polygon(std::span<const double> x, std::span<const double> y, const 
   std::vector<Vector2d> pts;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (finite2(x[i], y[i])) pts.push_back(lc.px(x[i], y[i]));
-  draw_polygon(lc.roi, pts, fill, edge);
+  draw_polygon(lc.p, pts, fill, edge);
 }
 
 void Panel::band(std::span<const double> x, std::span<const double> lo, std::span<const double> hi,
@@ -744,7 +820,7 @@ void Panel::band(std::span<const double> x, std::span<const double> lo, std::spa
       std::vector<Vector2d> pts;
       for (std::size_t k = i; k < j; ++k) pts.push_back(lc.px(x[k], hi[k]));
       for (std::size_t k = j; k-- > i;) pts.push_back(lc.px(x[k], lo[k]));
-      draw_polygon(lc.roi, pts, fill, LineStyle{kBlack, 0});
+      draw_polygon(lc.p, pts, fill, LineStyle{kBlack, 0});
     }
     i = j;
   }
@@ -753,20 +829,21 @@ void Panel::band(std::span<const double> x, std::span<const double> lo, std::spa
 void Panel::hline(double y, const LineStyle& style) {
   if (!std::isfinite(y)) return;
   Local lc = local(impl_, index_);
-  draw_run(lc.roi, {lc.px(lc.L.x0, y), lc.px(lc.L.x1, y)}, style);
+  draw_run(lc.p, {lc.px(lc.L.x0, y), lc.px(lc.L.x1, y)}, style);
 }
 
 void Panel::vline(double x, const LineStyle& style) {
   if (!std::isfinite(x)) return;
   Local lc = local(impl_, index_);
-  draw_run(lc.roi, {lc.px(x, lc.L.y0), lc.px(x, lc.L.y1)}, style);
+  draw_run(lc.p, {lc.px(x, lc.L.y0), lc.px(x, lc.L.y1)}, style);
 }
 
 void Panel::text(double x, double y, const std::string& s, const TextStyle& style, double dx,
                  double dy) {
   if (!finite2(x, y)) return;
   const Vector2d p = layout().to_pixel(x, y);
-  detail::put_text(impl_->img, p.x() + dx, p.y() + dy, s, style);
+  Painter whole = whole_canvas(impl_);
+  paint_text(whole, p.x() + dx, p.y() + dy, s, style);
 }
 
 void Panel::heatmap(double x0, double x1, double y0, double y1, const Eigen::MatrixXd& values,
@@ -776,6 +853,7 @@ void Panel::heatmap(double x0, double x1, double y0, double y1, const Eigen::Mat
                     << values.rows() << " x " << values.cols());
   if (alpha <= 0.0) return;
   Local lc = local(impl_, index_);
+  cv::Mat& roi = lc.p.roi;
   widen(lo, hi);
   const double a = std::min(alpha, 1.0);
   std::array<cv::Vec3b, 256> lut;
@@ -784,14 +862,14 @@ void Panel::heatmap(double x0, double x1, double y0, double y1, const Eigen::Mat
   const cv::Vec3b nodata = detail::to_vec3b(kNoData);
   const Eigen::Index nx = values.cols(), ny = values.rows();
   // Per pixel: data point, fractional node index, bilinear value, colour.
-  for (int r = 0; r < lc.roi.rows; ++r) {
+  for (int r = 0; r < roi.rows; ++r) {
     const double y = lc.L.to_data(0, lc.L.plot.y + r).y();
     const double fy = (y - y0) / (y1 - y0) * static_cast<double>(ny - 1);
     if (fy < -1e-9 || fy > static_cast<double>(ny - 1) + 1e-9) continue;
     const Eigen::Index i = std::clamp<Eigen::Index>(static_cast<Eigen::Index>(fy), 0, ny - 2);
     const double wy = std::clamp(fy - static_cast<double>(i), 0.0, 1.0);
-    cv::Vec3b* row = lc.roi.ptr<cv::Vec3b>(r);
-    for (int k = 0; k < lc.roi.cols; ++k) {
+    cv::Vec3b* row = roi.ptr<cv::Vec3b>(r);
+    for (int k = 0; k < roi.cols; ++k) {
       const double x = lc.L.to_data(lc.L.plot.x + k, 0).x();
       const double fx = (x - x0) / (x1 - x0) * static_cast<double>(nx - 1);
       if (fx < -1e-9 || fx > static_cast<double>(nx - 1) + 1e-9) continue;
@@ -808,8 +886,10 @@ void Panel::heatmap(double x0, double x1, double y0, double y1, const Eigen::Mat
         row[k][ch] = cv::saturate_cast<std::uint8_t>(row[k][ch] + (c[ch] - row[k][ch]) * a);
     }
   }
-  // A heat map is background for legend placement.
-  impl_->panels[static_cast<std::size_t>(index_)].base = lc.roi.clone();
+  // A heat map is background for legend placement; the vector twin embeds its pixels.
+  impl_->panels[static_cast<std::size_t>(index_)].base = roi.clone();
+  impl_->svg.image(lc.L.plot.x, lc.L.plot.y, roi.cols, roi.rows,
+                   encode_png(detail::to_image(roi.clone())), lc.p.clip);
 }
 
 void Panel::contour(double x0, double x1, double y0, double y1, const Eigen::MatrixXd& values,
@@ -848,15 +928,15 @@ void Panel::contour(double x0, double x1, double y0, double y1, const Eigen::Mat
         int k0 = -1, k1 = -1;
         for (int k = 0; k < 4; ++k)
           if (has[static_cast<std::size_t>(k)]) (k0 < 0 ? k0 : k1) = k;
-        draw_segment(lc.roi, e[static_cast<std::size_t>(k0)], e[static_cast<std::size_t>(k1)],
+        draw_segment(lc.p, e[static_cast<std::size_t>(k0)], e[static_cast<std::size_t>(k1)],
                      style.color, style.width);
       } else if (count == 4) {
         // Saddle: cut off the corners lying on the other side from the cell mean.
         const bool centre = 0.25 * (v00 + v10 + v01 + v11) >= level;
-        if (a00 != centre) draw_segment(lc.roi, e[3], e[0], style.color, style.width);
-        if (a10 != centre) draw_segment(lc.roi, e[0], e[1], style.color, style.width);
-        if (a11 != centre) draw_segment(lc.roi, e[1], e[2], style.color, style.width);
-        if (a01 != centre) draw_segment(lc.roi, e[2], e[3], style.color, style.width);
+        if (a00 != centre) draw_segment(lc.p, e[3], e[0], style.color, style.width);
+        if (a10 != centre) draw_segment(lc.p, e[0], e[1], style.color, style.width);
+        if (a11 != centre) draw_segment(lc.p, e[1], e[2], style.color, style.width);
+        if (a01 != centre) draw_segment(lc.p, e[2], e[3], style.color, style.width);
       }
     }
   }
@@ -864,13 +944,15 @@ void Panel::contour(double x0, double x1, double y0, double y1, const Eigen::Mat
 
 void Panel::note(const std::string& s) {
   const PanelLayout& L = layout();
-  detail::put_text(impl_->img, L.plot.x + 0.5 * L.plot.width, L.plot.y + 0.5 * L.plot.height, s,
-                   TextStyle{kNote, 0.55, 1, HAlign::center, VAlign::middle});
+  Painter whole = whole_canvas(impl_);
+  paint_text(whole, L.plot.x + 0.5 * L.plot.width, L.plot.y + 0.5 * L.plot.height, s,
+             TextStyle{kNote, 0.55, 1, HAlign::center, VAlign::middle});
 }
 
 void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
   if (entries.empty()) return;
   Local lc = local(impl_, index_);
+  const cv::Mat& roi = lc.p.roi;
   constexpr int kRow = 18, kPad = 6, kSample = 26, kInset = 6;
   int widest = 0;
   for (const LegendEntry& e : entries)
@@ -880,8 +962,8 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
   const auto place = [&](Corner c) {
     const bool right = c == Corner::top_right || c == Corner::bottom_right;
     const bool bottom = c == Corner::bottom_left || c == Corner::bottom_right;
-    return cv::Rect(right ? lc.roi.cols - kInset - w : kInset,
-                    bottom ? lc.roi.rows - kInset - h : kInset, w, h);
+    return cv::Rect(right ? roi.cols - kInset - w : kInset, bottom ? roi.rows - kInset - h : kInset,
+                    w, h);
   };
   // `best`: the corner whose box hides the fewest pixels drawn since the panel's base.
   if (corner == Corner::best) {
@@ -889,11 +971,11 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
     long best_ink = std::numeric_limits<long>::max();
     for (Corner c :
          {Corner::top_right, Corner::top_left, Corner::bottom_right, Corner::bottom_left}) {
-      const cv::Rect box = place(c) & cv::Rect(0, 0, lc.roi.cols, lc.roi.rows);
+      const cv::Rect box = place(c) & cv::Rect(0, 0, roi.cols, roi.rows);
       long ink = 0;
       for (int r = box.y; r < box.y + box.height; ++r)
         for (int k = box.x; k < box.x + box.width; ++k)
-          if (lc.roi.at<cv::Vec3b>(r, k) != base.at<cv::Vec3b>(r, k)) ++ink;
+          if (roi.at<cv::Vec3b>(r, k) != base.at<cv::Vec3b>(r, k)) ++ink;
       if (ink < best_ink) {
         best_ink = ink;
         corner = c;
@@ -905,21 +987,21 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
                                     {box.x + box.width - 1, box.y},
                                     {box.x + box.width - 1, box.y + box.height - 1},
                                     {box.x, box.y + box.height - 1}};
-  draw_polygon(lc.roi, frame, FillStyle{kWhite, 0.88}, LineStyle{Color{190, 190, 190}, 1});
+  draw_polygon(lc.p, frame, FillStyle{kWhite, 0.88}, LineStyle{Color{190, 190, 190}, 1});
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
     const double cy = box.y + kPad + kRow * static_cast<double>(i) + 0.5 * kRow - 2;
     const double sx = box.x + kPad;
     switch (e.kind) {
       case LegendKind::line:
-        draw_run(lc.roi, {{sx, cy}, {sx + kSample, cy}},
+        draw_run(lc.p, {{sx, cy}, {sx + kSample, cy}},
                  LineStyle{e.color, std::max(1, e.width), e.dash});
         break;
       case LegendKind::marker:
-        draw_marker(lc.roi, {sx + 0.5 * kSample, cy}, e.marker, 10, e.color, Color{40, 40, 40});
+        draw_marker(lc.p, {sx + 0.5 * kSample, cy}, e.marker, 10, e.color, Color{40, 40, 40});
         break;
       case LegendKind::patch:
-        draw_polygon(lc.roi,
+        draw_polygon(lc.p,
                      {{sx + 3, cy - 5},
                       {sx + kSample - 3, cy - 5},
                       {sx + kSample - 3, cy + 5},
@@ -927,8 +1009,8 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
                      FillStyle{e.color, e.alpha}, LineStyle{e.color, 1});
         break;
     }
-    detail::put_text(lc.roi, sx + kSample + 6, cy, e.label,
-                     TextStyle{kText, kTickScale, 1, HAlign::left, VAlign::middle});
+    paint_text(lc.p, sx + kSample + 6, cy, e.label,
+               TextStyle{kText, kTickScale, 1, HAlign::left, VAlign::middle});
   }
 }
 

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "auvplan/viz/plot.hpp"
+#include "viz/svg_doc.hpp"
 
 namespace auvplan::viz {
 
@@ -20,11 +21,13 @@ struct PanelState {
   // heat map): legends placed at Corner::best avoid pixels that differ from it.
   // Replaced, never written in place, so canvas copies may share it.
   cv::Mat base;
+  std::string clip;  // id of the plot area's clip path in the vector twin
 };
 
 struct Canvas::Impl {
   cv::Mat img;  // CV_8UC3, BGR
   std::vector<PanelState> panels;
+  detail::SvgDoc svg;  // the same drawing as vector shapes
 };
 
 namespace detail {

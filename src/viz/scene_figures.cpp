@@ -96,7 +96,7 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat,
   detail::draw_start_target_top(top, scene);
   for (const LegendEntry& e : detail::start_target_legend()) legend.push_back(e);
   top.legend(legend, Corner::best);
-  return Figure{canvas.image(), canvas.layouts()};
+  return Figure{canvas.image(), canvas.layouts(), canvas.svg()};
 }
 
 Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapOptions& options) {
@@ -138,7 +138,7 @@ Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapO
   legend.push_back(LegendEntry{"buoy", categorical(0), LegendKind::marker, LineDash::solid,
                                Marker::triangle, 2, 1.0});
   map.legend(legend, Corner::top_left);
-  return Figure{canvas.image(), canvas.layouts()};
+  return Figure{canvas.image(), canvas.layouts(), canvas.svg()};
 }
 
 }  // namespace auvplan::viz

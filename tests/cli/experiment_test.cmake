@@ -44,7 +44,8 @@ endfunction()
 # Every report file is there and the numbers of every row are in range.
 function(check_report dir)
   foreach(f results.csv summary.md bars.png trajectories_paper.png learning_curves_paper.png episode_hv_paper.png
-           episode_h_paper.png)
+           episode_h_paper.png bars.svg trajectories_paper.svg learning_curves_paper.svg
+           episode_hv_paper.svg episode_h_paper.svg)
     if(NOT EXISTS ${dir}/report/${f})
       message(FATAL_ERROR "experiment wrote no ${dir}/report/${f}")
     endif()

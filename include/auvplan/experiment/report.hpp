@@ -7,7 +7,8 @@
 //                                    the scenario's top view
 //   bars.png                         path length, steps, energy and compute time per step
 //   learning_curves_<scenario>.png   smoothed episode return, mean over seeds, min-max band
-// Files are written only into the folder the caller names, atomically.
+// Each figure is written as PNG and, beside it with the same name, as SVG (vector shapes,
+// for papers). Files are written only into the folder the caller names, atomically.
 
 #include <string>
 #include <vector>

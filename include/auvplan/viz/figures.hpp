@@ -23,6 +23,7 @@ namespace auvplan::viz {
 struct Figure {
   Image image;
   std::vector<PanelLayout> panels;
+  std::string svg;  // the same figure as an SVG document (Canvas::svg)
 
   /// The panel with this id; throws Error when there is none.
   const PanelLayout& panel(std::string_view id) const;
@@ -126,6 +127,11 @@ struct BarOptions {
 /// for negative values). Panel id "bars".
 Figure render_bars(const std::string& title, const std::vector<std::string>& categories,
                    const std::vector<BarSeries>& series, const BarOptions& options = {});
+
+/// SVG documents of equal size (cell_width x cell_height px) side by side, `cols` per
+/// row, in one document: the vector form of tiling their images.
+std::string tile_svg(const std::vector<std::string>& documents, int cell_width, int cell_height,
+                     int cols);
 
 /// Trailing moving average of y over `window` points (the first points average
 /// what is there); window <= 1 returns y. Non-finite values are skipped.

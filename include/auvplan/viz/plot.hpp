@@ -1,7 +1,8 @@
 #pragma once
 // A small plotting layer: a white Canvas holding panels; each Panel maps data
 // coordinates to pixels and draws axes, grid, ticks, lines, markers, shapes in
-// data units, heat maps, contours and legends. All drawing is anti-aliased.
+// data units, heat maps, contours and legends. All drawing is anti-aliased, and every
+// shape is also kept as vector graphics (Canvas::svg).
 // The raster lives behind a pimpl (OpenCV in src/viz), so this header is std
 // and Eigen only.
 //
@@ -202,6 +203,9 @@ class Canvas {
 
   /// A copy of the pixels.
   Image image() const;
+  /// The same drawing as an SVG document (vector shapes; heat maps and colour bars as
+  /// embedded PNG patches), for papers.
+  std::string svg() const;
 
   /// The raster and layouts (src/viz/plot_impl.hpp).
   struct Impl;
