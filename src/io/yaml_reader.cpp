@@ -1,8 +1,11 @@
 #include "io/yaml_reader.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace auvplan::io::detail {
@@ -22,6 +25,53 @@ std::string node_kind(const YAML::Node& n) {
       return "an undefined node";
   }
 }
+
+// Integers are written in decimal digits: yaml-cpp would read "010" as octal 8 and
+// "0x10" as 16, which a reader of the file would not expect.
+template <class T>
+bool parse_decimal(const std::string& text, T& out) {
+  std::string_view t(text);
+  if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+  const std::string_view digits = !t.empty() && t.front() == '-' ? t.substr(1) : t;
+  if (digits.empty() || digits.find_first_not_of("0123456789") != std::string_view::npos)
+    return false;
+  if (digits.size() > 1 && digits.front() == '0') return false;
+  const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), out);
+  return ec == std::errc() && end == t.data() + t.size();
+}
+
+constexpr int kMaxNesting = 64;
+
+// Every mapping key is a plain scalar and appears once; nesting is bounded. yaml-cpp keeps
+// the first of two equal keys, so a repeated key would be silently ignored.
+void check_keys(const YAML::Node& node, const std::string& file, int depth) {
+  if (depth > kMaxNesting)
+    throw ConfigError({LocatedIssue{file, node.Mark().line + 1, node.Mark().column + 1, "",
+                                    "nested more than " + std::to_string(kMaxNesting) +
+                                        " levels deep; expected a config of a few levels"}});
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) check_keys(item, file, depth + 1);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const YAML::Mark m = kv.first.Mark();
+    if (!kv.first.IsScalar())
+      throw ConfigError(
+          {LocatedIssue{file, m.line + 1, m.column + 1, "",
+                        "a mapping key is " + node_kind(kv.first) + "; expected a plain name"}});
+    const std::string key = kv.first.Scalar();
+    const auto [it, fresh] = first_line.emplace(key, m.line + 1);
+    if (!fresh)
+      throw ConfigError(
+          {LocatedIssue{file, m.line + 1, m.column + 1, key,
+                        "duplicate key (first given at line " + std::to_string(it->second) +
+                            "); expected each key once"}});
+    check_keys(kv.second, file, depth + 1);
+  }
+}
+
 }  // namespace
 
 YAML::Mark SourceMap::find(const std::string& path) const {
@@ -211,31 +261,26 @@ void MapReader::read_value(const YAML::Node& n, const std::string& path, double&
 }
 
 void MapReader::read_value(const YAML::Node& n, const std::string& path, int& out) const {
-  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
-  try {
-    out = n.as<int>();
-  } catch (const YAML::Exception&) {
-    fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
-  }
+  if (!n.IsScalar() || !parse_decimal(n.Scalar(), out))
+    fail_at(n, path,
+            "is " + node_kind(n) +
+                "; expected a whole number in decimal digits (no leading zero, no 0x)");
 }
 
 void MapReader::read_value(const YAML::Node& n, const std::string& path, std::uint64_t& out) const {
-  if (!n.IsScalar() || (!n.Scalar().empty() && n.Scalar()[0] == '-'))
-    fail_at(n, path, "is " + node_kind(n) + "; expected a non-negative whole number");
-  try {
-    out = n.as<std::uint64_t>();
-  } catch (const YAML::Exception&) {
-    fail_at(n, path, "is " + node_kind(n) + "; expected a non-negative whole number");
-  }
+  if (!n.IsScalar() || (!n.Scalar().empty() && n.Scalar()[0] == '-') ||
+      !parse_decimal(n.Scalar(), out))
+    fail_at(n, path,
+            "is " + node_kind(n) +
+                "; expected a non-negative whole number in decimal digits (no leading zero, "
+                "no 0x)");
 }
 
 void MapReader::read_value(const YAML::Node& n, const std::string& path, std::int64_t& out) const {
-  if (!n.IsScalar()) fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
-  try {
-    out = n.as<std::int64_t>();
-  } catch (const YAML::Exception&) {
-    fail_at(n, path, "is " + node_kind(n) + "; expected a whole number");
-  }
+  if (!n.IsScalar() || !parse_decimal(n.Scalar(), out))
+    fail_at(n, path,
+            "is " + node_kind(n) +
+                "; expected a whole number in decimal digits (no leading zero, no 0x)");
 }
 
 void MapReader::read_value(const YAML::Node& n, const std::string& path, bool& out) const {
@@ -275,6 +320,7 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
     if (!root || root.IsNull())
       throw ConfigError(
           {LocatedIssue{file, 0, 0, "", "the file is empty; expected a YAML mapping"}});
+    check_keys(root, file, 0);
     return root;
   } catch (const YAML::ParserException& e) {
     throw ConfigError({LocatedIssue{file, e.mark.line + 1, e.mark.column + 1, "",
@@ -283,6 +329,9 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
 }
 
 std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError({LocatedIssue{path, 0, 0, "", "is a directory; expected a YAML file"}});
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw ConfigError(

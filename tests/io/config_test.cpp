@@ -113,7 +113,12 @@ TEST(ConfigErrors, EachClass) {
   EXPECT_EQ(config_error("vehicel:\n  dt: 0.1\n"),
             "c.yaml:1:1: vehicel: unknown key; did you mean 'vehicle'?");
   EXPECT_EQ(config_error("seed: -1\n"),
-            "c.yaml:1:7: seed: is '-1'; expected a non-negative whole number");
+            "c.yaml:1:7: seed: is '-1'; expected a non-negative whole number in decimal digits "
+            "(no leading zero, no 0x)");
+  // yaml-cpp alone reads these as 16 and 8.
+  EXPECT_THAT(config_error("seed: 0x10\n"), HasSubstr("c.yaml:1:7: seed: is '0x10'"));
+  EXPECT_THAT(config_error("env:\n  max_steps: 010\n"),
+              HasSubstr("c.yaml:2:14: env.max_steps: is '010'; expected a whole number"));
   EXPECT_THAT(config_error("thrusters:\n  f_max: [50, 50, 50, 50, 50]\n"),
               HasSubstr("c.yaml:2:10: thrusters.f_max: has 5 numbers; expected a list of 6"));
   EXPECT_THAT(config_error("thrusters:\n  alpha: [0, 0, 0, 0]\n"), HasSubstr("thrusters.alpha"));

@@ -77,7 +77,8 @@ TEST(MapReader, WrongTypeAndWrongLength) {
   EXPECT_EQ(error_of("body:\n  mass: 1\n  position: [1, 2]\n"),
             "toy.yaml:3:13: body.position: has 2 numbers; expected a list of 3");
   EXPECT_EQ(error_of("body: {mass: 1}\ncount: 2.5\n"),
-            "toy.yaml:2:8: count: is '2.5'; expected a whole number");
+            "toy.yaml:2:8: count: is '2.5'; expected a whole number in decimal digits (no "
+            "leading zero, no 0x)");
   EXPECT_EQ(error_of("body: {mass: 1}\nparts:\n  - {radius: x}\n"),
             "toy.yaml:3:14: parts[0].radius: is 'x'; expected a number");
 }
@@ -94,6 +95,48 @@ TEST(MapReader, SyntaxErrorAndEmptyFile) {
   EXPECT_EQ(error_of(""), "toy.yaml: the file is empty; expected a YAML mapping");
   EXPECT_EQ(error_of("- 1\n- 2\n"),
             "toy.yaml:1:1: (top level): is a list; expected a mapping of keys");
+}
+
+TEST(MapReader, DuplicateAndNonScalarKeysAreRefusedWhereTheyStand) {
+  // yaml-cpp alone keeps the first of two equal keys; the second would be ignored.
+  EXPECT_EQ(error_of("body:\n  mass: 1\n  mass: 2\n"),
+            "toy.yaml:3:3: mass: duplicate key (first given at line 2); expected each key once");
+  EXPECT_EQ(error_of("body: {mass: 1}\ncount: 2\ncount: 3\n"),
+            "toy.yaml:3:1: count: duplicate key (first given at line 2); expected each key once");
+  EXPECT_EQ(error_of("? [a, b]\n: 1\nbody: {mass: 1}\n"),
+            "toy.yaml:1:3: a mapping key is a list; expected a plain name");
+  EXPECT_EQ(error_of("parts:\n  - {radius: 1, radius: 2}\nbody: {mass: 1}\n"),
+            "toy.yaml:2:17: radius: duplicate key (first given at line 2); expected each key once");
+}
+
+TEST(MapReader, WholeNumbersAreDecimalOnly) {
+  // yaml-cpp would read these as octal 8 and hexadecimal 16.
+  EXPECT_EQ(error_of("body: {mass: 1}\ncount: 010\n"),
+            "toy.yaml:2:8: count: is '010'; expected a whole number in decimal digits (no "
+            "leading zero, no 0x)");
+  EXPECT_THAT(error_of("body: {mass: 1}\ncount: 0x10\n"), HasSubstr("is '0x10'; expected a whole"));
+  EXPECT_THAT(error_of("body: {mass: 1}\ncount: 99999999999\n"), HasSubstr("is '99999999999'"));
+  EXPECT_EQ(read_toy("body: {mass: 1}\ncount: 0\n").count, 0);
+  EXPECT_EQ(read_toy("body: {mass: 1}\ncount: -12\n").count, -12);
+  EXPECT_EQ(read_toy("body: {mass: 1}\ncount: +7\n").count, 7);
+}
+
+TEST(MapReader, DeepNestingIsRefusedBeforeItIsWalked) {
+  std::string deep = "body: {mass: 1}\nx: ";
+  for (int i = 0; i < 70; ++i) deep += "[";
+  for (int i = 0; i < 70; ++i) deep += "]";
+  EXPECT_THAT(error_of(deep + "\n"), HasSubstr("nested more than 64 levels deep"));
+}
+
+TEST(ReadTextFile, ADirectoryIsNotAnEmptyFile) {
+  const std::string dir = testing::TempDir() + "auvplan_yaml_dir";
+  std::filesystem::create_directories(dir);
+  try {
+    read_text_file(dir);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), dir + ": is a directory; expected a YAML file");
+  }
 }
 
 TEST(SourceMap, IssuesArePlacedAtTheirKeyOrNearestAncestor) {
