@@ -117,7 +117,7 @@ Command add_experiment(CLI::App& parent) {
                   "Worker threads per process (default: the core count, 1 under mpirun)")
       ->check(CLI::PositiveNumber);
   app->add_option("--seeds", a->seeds, "Use seeds 1..N instead of the file's (quick runs)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, experiment::kMaxSeeds));
   app->add_option("--episodes", a->episodes,
                   "Training episodes per run instead of the file's (quick runs)")
       ->check(CLI::PositiveNumber);

@@ -100,8 +100,10 @@ Issues validate(const EnvParams& p) {
   if (p.max_steps < 1) s.add("max_steps", "must be >= 1, got " + std::to_string(p.max_steps));
   for (int i = 0; i < 4; ++i) s.positive("tau_max[" + std::to_string(i) + "]", p.tau_max(i));
   IssueSink sv(issues, "survey");
-  if (p.survey.points_per_buoy < 2)
-    sv.add("points_per_buoy", "must be >= 2 (theta needs two ranges), got " +
+  if (p.survey.points_per_buoy < 2 || p.survey.points_per_buoy > kMaxSurveyPoints)
+    sv.add("points_per_buoy", "must be in [2, " + std::to_string(kMaxSurveyPoints) +
+                                  "] (theta needs two ranges; the fit holds an n x n matrix per "
+                                  "buoy), got " +
                                   std::to_string(p.survey.points_per_buoy));
   sv.positive("radius", p.survey.radius);
   s.non_negative("parallax_hold_s", p.parallax_hold_s);

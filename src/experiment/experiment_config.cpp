@@ -181,10 +181,11 @@ class Checks {
 
 void check_seeds(const WrittenSeeds& w, std::vector<std::uint64_t>& seeds, Checks& c) {
   if (!w.listed) {
-    if (w.count < 1)
-      c.at("seeds",
-           "must be >= 1, got " + std::to_string(w.count) + "; expected a count or a list");
-    for (int s = 1; s <= w.count; ++s) seeds.push_back(static_cast<std::uint64_t>(s));
+    if (w.count < 1 || w.count > kMaxSeeds)
+      c.at("seeds", "must be in [1, " + std::to_string(kMaxSeeds) + "], got " +
+                        std::to_string(w.count) + "; expected a count or a list");
+    for (int s = 1; s <= std::min(w.count, kMaxSeeds); ++s)
+      seeds.push_back(static_cast<std::uint64_t>(s));
     return;
   }
   for (int s : w.list) {
@@ -194,6 +195,9 @@ void check_seeds(const WrittenSeeds& w, std::vector<std::uint64_t>& seeds, Check
       seeds.push_back(static_cast<std::uint64_t>(s));
   }
   if (w.list.empty()) c.at("seeds", "is an empty list; expected at least one seed");
+  if (w.list.size() > static_cast<std::size_t>(kMaxSeeds))
+    c.at("seeds", "lists " + std::to_string(w.list.size()) + " seeds; expected at most " +
+                      std::to_string(kMaxSeeds));
   if (std::set<std::uint64_t>(seeds.begin(), seeds.end()).size() != seeds.size())
     c.at("seeds", "repeats a seed; expected distinct seeds");
 }

@@ -20,6 +20,13 @@ void at_least(const IssueSink& s, const std::string& key, std::int64_t v, std::i
   if (v < lo) s.add(key, "must be >= " + std::to_string(lo) + ", got " + std::to_string(v));
 }
 
+void between(const IssueSink& s, const std::string& key, std::int64_t v, std::int64_t lo,
+             std::int64_t hi) {
+  if (v < lo || v > hi)
+    s.add(key, "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                   std::to_string(v));
+}
+
 void check_levels(const IssueSink& s, const std::vector<int>& levels) {
   if (levels.empty())
     s.add("action_levels", "must list the levels of each action dimension, got none");
@@ -56,22 +63,17 @@ Issues validate(const DqnParams& p, const std::string& prefix) {
   Issues issues;
   const IssueSink s(issues, prefix);
   check_levels(s, p.action_levels);
-  if (p.hidden.empty()) s.add("hidden", "must list at least one hidden layer width, got none");
-  for (std::size_t i = 0; i < p.hidden.size(); ++i)
-    if (p.hidden[i] < 1 || p.hidden[i] > nn::kMaxLayerWidth)
-      s.add("hidden[" + std::to_string(i) + "]", "must be in [1, " +
-                                                     std::to_string(nn::kMaxLayerWidth) +
-                                                     "], got " + std::to_string(p.hidden[i]));
+  check_hidden_widths(s, "hidden", p.hidden);
   if (p.hidden_activation == nn::Activation::linear)
     s.add("hidden_activation", "must be relu or tanh, got linear (the network would be affine)");
-  at_least(s, "batch_size", p.batch_size, 1);
+  between(s, "batch_size", p.batch_size, 1, kMaxBatchSize);
   s.in_range("gamma", p.gamma, 0.0, 1.0);
   check_rate(s, "lr", p.lr);
   check_rate(s, "tau", p.tau);
   s.positive("huber_delta", p.huber_delta);
   s.positive("reward_scale", p.reward_scale);
   s.non_negative("max_grad_norm", p.max_grad_norm);
-  at_least(s, "replay_capacity", p.replay_capacity, 1);
+  between(s, "replay_capacity", p.replay_capacity, 1, kMaxReplayCapacity);
   at_least(s, "warmup_steps", p.warmup_steps, 0);
   at_least(s, "update_every", p.update_every, 1);
   at_least(s, "gradient_steps", p.gradient_steps, 1);
@@ -87,7 +89,14 @@ Issues validate(const QLearningParams& p, const std::string& prefix) {
   s.in_range("gamma", p.gamma, 0.0, 1.0);
   s.positive("reward_scale", p.reward_scale);
   s.finite("initial_q", p.initial_q);
-  at_least(s, "max_states", p.max_states, 1);
+  between(s, "max_states", p.max_states, 1, kMaxQStates);
+  std::int64_t actions = 1;
+  for (int l : p.action_levels) actions *= std::clamp(l, 1, 9);
+  if (p.max_states >= 1 && p.max_states <= kMaxQStates && p.max_states * actions > kMaxQValues)
+    s.add("max_states", "x " + std::to_string(actions) + " actions is " +
+                            std::to_string(p.max_states * actions) + " values, more than 2^30 (" +
+                            std::to_string(kMaxQValues) + "); lower it to at most " +
+                            std::to_string(kMaxQValues / actions));
   if (p.bins.size() != p.low.size() || p.bins.size() != p.high.size())
     s.add("bins", "bins, low and high must have one entry per observation entry each; got " +
                       std::to_string(p.bins.size()) + ", " + std::to_string(p.low.size()) +

@@ -22,6 +22,19 @@ Issues validate(const SurfaceGridParams& params) {
   at_least(sink, "column_n_theta", params.column_n_theta, 3);
   at_least(sink, "column_n_z", params.column_n_z, 2);
   at_least(sink, "column_cap_rings", params.column_cap_rings, 0);
+  // Bounded so that an obstacle's points (3 doubles each) stay below ~2.4 MB.
+  for (const auto& [key, v] : {std::pair<const char*, int>{"sphere_n_lat", params.sphere_n_lat},
+                               {"sphere_n_lon", params.sphere_n_lon},
+                               {"column_n_theta", params.column_n_theta},
+                               {"column_n_z", params.column_n_z},
+                               {"column_cap_rings", params.column_cap_rings}})
+    if (v > kMaxSurfaceGridSide)
+      sink.add(key,
+               "must be <= " + std::to_string(kMaxSurfaceGridSide) + ", got " + std::to_string(v));
+  if (issues.empty() && (surface_point_count(ShapeKind::sphere, params) > kMaxSurfacePoints ||
+                         surface_point_count(ShapeKind::column, params) > kMaxSurfacePoints))
+    sink.add("", "more than " + std::to_string(kMaxSurfacePoints) +
+                     " points per obstacle; use a coarser grid");
   return issues;
 }
 

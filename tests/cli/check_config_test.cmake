@@ -65,7 +65,7 @@ string(REPLACE "seeds: 2" "seeds: 0" exp "${exp}")
 set(E ${WORK_DIR}/bad_experiment.yaml)
 file(WRITE ${E} "${exp}")
 expect_lines(experiment_two_problems 2
-  LINES "${E}:7:8: seeds: must be >= 1"
+  LINES "${E}:7:8: seeds: must be in [1, 1000], got 0"
         "${E}:16:"
   ALSO "methods[0].overrides.reward.k1: must be >= 0"
   COMMAND check-config ${E})

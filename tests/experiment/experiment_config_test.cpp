@@ -83,6 +83,16 @@ TEST(ExperimentConfig, DefaultsAndSeedList) {
   EXPECT_EQ(e.seeds[1], 3u);
 }
 
+TEST(ExperimentConfig, SeedCountsAreBounded) {
+  // 2^31 - 1 seeds would overflow the seed loop and allocate without end.
+  EXPECT_THAT(error_of(kBase + "seeds: 2147483647\nmethods: [{name: a}]\n"),
+              HasSubstr("seeds: must be in [1, 1000], got 2147483647"));
+  std::string list = "seeds: [";
+  for (int i = 0; i < 1001; ++i) list += (i ? ", " : "") + std::to_string(i);
+  EXPECT_THAT(error_of(kBase + list + "]\nmethods: [{name: a}]\n"),
+              HasSubstr("seeds: lists 1001 seeds; expected at most 1000"));
+}
+
 TEST(ExperimentConfig, OverridesReachTheRunConfig) {
   const ExperimentConfig e = load_experiment(kDir + "tiny_experiment.yaml");
   const io::RunConfig hv = run_config(e, e.methods[0], e.scenarios[0], 2);

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "auvplan/io/files.hpp"
+#include "auvplan/rl/discrete_params.hpp"
 
 namespace auvplan::io {
 namespace {
@@ -47,6 +48,36 @@ std::string config_error(const std::string& text) {
     return e.what();
   }
   return "no error";
+}
+
+TEST(ConfigBounds, EverySizeHasAnUpperBoundNamedInItsMessage) {
+  // Each of these allocated or looped without end before it was checked.
+  EXPECT_THAT(config_error("survey:\n  points_per_buoy: 40000\n"),
+              HasSubstr("survey.points_per_buoy: must be in [2, 2000]"));
+  EXPECT_THAT(config_error("ddpg:\n  replay_capacity: 100000000000\n"),
+              HasSubstr("ddpg.replay_capacity: must be in [1, 10000000], got 100000000000"));
+  EXPECT_THAT(config_error("ddpg:\n  batch_size: 1000000\n"),
+              HasSubstr("ddpg.batch_size: must be in [1, 65536], got 1000000"));
+  EXPECT_THAT(config_error("ddpg:\n  critic_hidden: [100000, 100000]\n"),
+              HasSubstr("ddpg.critic_hidden[1]: layers of 100000 and 100000 units make "
+                        "10000000000 weights, more than 2^26"));
+  EXPECT_THAT(config_error("surface_grid:\n  sphere_n_lon: 100000\n"),
+              HasSubstr("surface_grid.sphere_n_lon: must be <= 1000, got 100000"));
+  EXPECT_THAT(config_error("surface_grid:\n  sphere_n_lat: 1000\n  sphere_n_lon: 1000\n"),
+              HasSubstr("more than 100000 points per obstacle"));
+  EXPECT_THAT(config_error("method: dqn\ndqn:\n  replay_capacity: 20000000\n"),
+              HasSubstr("dqn.replay_capacity: must be in [1, 10000000]"));
+  rl::QLearningParams q;
+  q.bins = {2};
+  q.low = {0};
+  q.high = {1};
+  q.max_states = 30'000'000;
+  EXPECT_THAT(format_issues(rl::validate(q, "qlearning")),
+              HasSubstr("qlearning.max_states: must be in [1, 20000000]"));
+  q.max_states = 20'000'000;
+  q.action_levels = {9, 9, 9, 9};  // 6561 actions: the table could grow to 500 GB
+  EXPECT_THAT(format_issues(rl::validate(q, "qlearning")),
+              HasSubstr("qlearning.max_states: x 6561 actions is 131220000000 values"));
 }
 
 TEST(PaperScenario, LoadsThePapersNumbers) {

@@ -25,6 +25,10 @@
 
 namespace auvplan::env {
 
+/// Upper bound of survey.points_per_buoy: the predictor's GLS fit holds an n x n
+/// covariance per buoy, 32 MB at n = 2000.
+inline constexpr int kMaxSurveyPoints = 2000;
+
 /// What the policy sees. `paper`: s(k) = {X(k), theta_H, theta_V, SNR_max} of
 /// Section III-B (11 entries), tied to one scenario's frame. `general`: body-frame
 /// quantities that transfer between scenarios (13 entries).
@@ -51,7 +55,7 @@ int observation_size(const EnvParams& p) noexcept;
 
 /// How the vehicle learns the channel during an episode.
 struct SurveyParams {
-  int points_per_buoy = 20;  // measurements per buoy at reset, >= 2 (theta needs 2 ranges)
+  int points_per_buoy = 20;  // measurements per buoy at reset, in [2, kMaxSurveyPoints]
   double radius = 2.0;       // m, > 0: survey points uniform in a disc this wide around the start
   int sample_every = 10;     // steps between measurements along the path, >= 1
   bool fit_hyperparameters = false;  // ML-fit (s, L, m) on the survey at reset (slower reset)

@@ -34,6 +34,9 @@
 
 namespace auvplan::experiment {
 
+/// Upper bound of an experiment's training seeds (a count or a list).
+inline constexpr int kMaxSeeds = 1000;
+
 /// The water runs train and are evaluated on: a scenario file or a generator.
 struct ScenarioSpec {
   std::string name;       // folder name of its runs, [A-Za-z0-9_-]+

@@ -7,11 +7,18 @@
 #include <vector>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/core/validate.hpp"
 #include "auvplan/nn/activation.hpp"
 #include "auvplan/rl/exploration_noise.hpp"
 #include "auvplan/rl/potential_shaping.hpp"
 
 namespace auvplan::rl {
+
+/// Upper bounds of the sizes a config may ask for (each is checked before anything is
+/// allocated): a replay pool of 10^7 transitions of the general observation is ~1.4 GB,
+/// and a batch beyond 65,536 transitions is no longer a minibatch.
+inline constexpr std::int64_t kMaxReplayCapacity = 10'000'000;
+inline constexpr int kMaxBatchSize = 65'536;
 
 /// What the agent does during the exploration phase (episodes < warmup_episodes or
 /// env steps < warmup_steps), when no gradient step is taken yet.
@@ -61,7 +68,7 @@ struct DdpgParams {
   double target_noise_clip = 0.5;  // > 0
 
   // ---- optimisation (Table II) ----
-  int batch_size = 128;     // N, transitions per gradient step, >= 1
+  int batch_size = 128;     // N, transitions per gradient step, in [1, kMaxBatchSize]
   double gamma = 0.99;      // discount gamma in (21) and (26), in [0, 1]
   double tau = 0.005;       // rho of (32)-(33), soft-update rate, in [0, 1] (0 freezes the targets)
   double actor_lr = 1e-3;   // gamma_2 of (31), Adam step size, in (0, 1]
@@ -71,7 +78,8 @@ struct DdpgParams {
   // default step sizes work (the AUV's returns run to -10^3). Logs show unscaled returns.
   double reward_scale = 1.0;  // > 0
   double max_grad_norm = 0;   // clip each network's gradient to this global L2 norm, >= 0; 0 = off
-  std::int64_t replay_capacity = 1'000'000;  // memory-pool size in transitions, >= 1
+  std::int64_t replay_capacity = 1'000'000;  // memory-pool size in transitions,
+                                             // in [1, kMaxReplayCapacity]
 
   // ---- schedule (Algorithm 1; see the struct comment) ----
   int warmup_episodes = 10;  // T_e, exploration-only episodes before any update, >= 0 (not printed)
@@ -97,6 +105,11 @@ struct DdpgParams {
 
   std::uint64_t seed = 0;  // seeds init, noise, replay sampling, warmup actions, episode starts
 };
+
+/// Hidden layer widths of a network: at least one layer, each in [1, nn::kMaxLayerWidth],
+/// and at most 2^26 weights between two adjacent layers (issues under `key`).
+void check_hidden_widths(const IssueSink& s, const std::string& key,
+                         const std::vector<int>& widths);
 
 /// Checks every field; paths are "<prefix>.<field>", e.g. "ddpg.batch_size: must be
 /// >= 1, got 0", "ddpg.actor_hidden[1]: must be >= 1, got 0", "ddpg.noise.theta: ...".

@@ -9,10 +9,17 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/nn/activation.hpp"
+#include "auvplan/rl/ddpg_params.hpp"
 #include "auvplan/rl/method.hpp"
 #include "auvplan/rl/potential_shaping.hpp"
 
 namespace auvplan::rl {
+
+/// Upper bounds of the tabular learner's table (checked before it is built; replay pools
+/// and batches share DDPG's kMaxReplayCapacity and kMaxBatchSize): at most 2 x 10^7 cells,
+/// and at most 2^30 stored values (cells x actions, 4 GiB of floats).
+inline constexpr std::int64_t kMaxQStates = 20'000'000;
+inline constexpr std::int64_t kMaxQValues = std::int64_t{1} << 30;
 
 /// epsilon-greedy exploration, annealed linearly over environment steps:
 /// eps(t) = end + (start - end) * max(0, 1 - t / decay_steps). Off at evaluation.
@@ -65,7 +72,7 @@ struct QLearningParams {
   std::vector<int> bins;                // per observation entry, each >= 1
   std::vector<double> low;              // per observation entry
   std::vector<double> high;             // per observation entry, each > low
-  std::int64_t max_states = 2'000'000;  // visited cells the table may hold, >= 1
+  std::int64_t max_states = 2'000'000;  // visited cells the table may hold, in [1, kMaxQStates]
   EpsilonParams epsilon;
   std::uint64_t seed = 0;  // seeds exploration
   ShapingParams shaping;   // potential-based shaping of what is learned from (off by default)

@@ -9,6 +9,11 @@
 
 namespace auvplan::world {
 
+/// Upper bounds of the grid: each count at most kMaxSurfaceGridSide, and at most
+/// kMaxSurfacePoints points per obstacle (the default grid has 242 for a sphere).
+inline constexpr int kMaxSurfaceGridSide = 1000;
+inline constexpr Eigen::Index kMaxSurfacePoints = 100'000;
+
 /// Grid resolution for surface_points().
 struct SurfaceGridParams {
   int sphere_n_lat = 12;     // latitude levels pole to pole, poles included, >= 3
