@@ -172,7 +172,7 @@ TEST(ExperimentConfig, EveryProblemIsReported) {
   } catch (const ConfigError& e) {
     ASSERT_EQ(e.issues().size(), 3u) << e.what();
     EXPECT_EQ(to_string(e.issues()[0]).substr(kName.size()),
-              ":5:8: seeds: must be >= 1, got 0; expected a count or a list");
+              ":5:8: seeds: must be in [1, 1000], got 0; expected a count or a list");
     EXPECT_EQ(e.issues()[1].path, "evaluation.episodes");
     EXPECT_EQ(e.issues()[1].line, 6);
     EXPECT_EQ(e.issues()[2].path, "methods[0].overrides.reward.k1");
@@ -190,7 +190,7 @@ TEST(ExperimentConfig, Errors) {
   EXPECT_THAT(error_of(kBase + "methods: []\n"), HasSubstr("methods: is empty"));
   EXPECT_THAT(error_of(kBase), HasSubstr("methods: is missing"));
   EXPECT_THAT(error_of(kBase + "seeds: 0\nmethods: [{name: a}]\n"),
-              HasSubstr("seeds: must be >= 1"));
+              HasSubstr("seeds: must be in [1, 1000], got 0"));
   EXPECT_THAT(error_of(kBase + "seeds: [1, 1]\nmethods: [{name: a}]\n"),
               HasSubstr("repeats a seed"));
   EXPECT_THAT(error_of(kBase + "evaluation: {episodes: 0}\nmethods: [{name: a}]\n"),

@@ -48,9 +48,9 @@ TEST(DdpgAgent, RejectsBadConfigWithEveryPath) {
   } catch (const ConfigError& e) {
     const std::string what = e.what();
     for (const char* s :
-         {"ddpg.batch_size: must be >= 1, got 0", "ddpg.actor_hidden[1]: must be >= 1, got 0",
-          "ddpg.tau: must be in [0, 1], got 1.5", "ddpg.noise.theta: must be > 0, got -1",
-          "ddpg.observation_size: must be >= 1, got 0"})
+         {"ddpg.batch_size: must be in [1, 65536], got 0",
+          "ddpg.actor_hidden[1]: must be >= 1, got 0", "ddpg.tau: must be in [0, 1], got 1.5",
+          "ddpg.noise.theta: must be > 0, got -1", "ddpg.observation_size: must be >= 1, got 0"})
       EXPECT_NE(what.find(s), std::string::npos) << "missing '" << s << "' in:\n" << what;
   }
   Eigen::VectorXd bad_high = high();

@@ -333,7 +333,8 @@ TEST(Trainer, RejectsBadConfigs) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("ddpg.batch_size: must be >= 1, got 0"), std::string::npos) << what;
+    EXPECT_NE(what.find("ddpg.batch_size: must be in [1, 65536], got 0"), std::string::npos)
+        << what;
     EXPECT_NE(what.find("train.max_episodes: must be >= 1, got 0"), std::string::npos) << what;
   }
 }
