@@ -185,9 +185,12 @@ bool write_learning_curves(const ExperimentConfig& exp, std::size_t scenario,
   }
   if (!any) return false;
   viz::LearningCurveOptions opt;
-  opt.title = exp.title + ": " + exp.scenarios[scenario].name +
-              (validation ? ", validation success (target, no contact)" : ", smoothed return") +
+  // The scenario, not the experiment's title: with it the title would not fit the width.
+  opt.width = 1280;
+  opt.title = exp.scenarios[scenario].name +
+              (validation ? ": validation success (target, no contact)" : ": smoothed return") +
               ", mean and min-max over " + std::to_string(exp.seeds.size()) + " seed(s)";
+  if (validation) opt.y_title = "validation success (fraction of episodes)";
   write_figure(png, viz::render_learning_curve(series, opt));
   return true;
 }
