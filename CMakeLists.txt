@@ -57,6 +57,13 @@ set_target_properties(auvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_options(auvplan INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:LINKER:--as-needed>)
 auvplan_set_warnings(auvplan)
 auvplan_set_optimisation(auvplan)
+# On AVX-512 machines GCC 12 also reports a false -Wuninitialized (not only the "maybe" one
+# AuvplanWarnings turns off) inside its own avx512fintrin.h where Eigen's JacobiSVD of the
+# 4x6 allocation matrix is inlined (GCC bug 105593); only these two files do that.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(src/thrusters/thruster_allocator.cpp src/thrusters/thruster_layout.cpp
+    PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+endif()
 
 # ---- CLI, tests, benchmarks ------------------------------------------------
 # The CLI needs every module up to `experiment` (its last command).

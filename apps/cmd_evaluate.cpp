@@ -40,6 +40,7 @@ int run_evaluate(const EvaluateArgs& a) {
     config.generator->params.hull = policy.config.vehicle.hull;
     source = runs::generated_source(*config.generator);
   }
+  io::check_writable_directory(a.out);  // before the work, not after it
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
 
   const std::string episodes_dir = (std::filesystem::path(a.out) / "episodes").string();

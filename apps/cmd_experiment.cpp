@@ -11,6 +11,7 @@
 
 #include "auvplan/experiment/report.hpp"
 #include "auvplan/experiment/runner.hpp"
+#include "auvplan/io/files.hpp"
 #include "auvplan/runs/policy_choice.hpp"
 #include "command.hpp"
 #include "mpi_session.hpp"
@@ -65,6 +66,13 @@ int run_experiment(const ExperimentArgs& a) {
               << mpi.size() << " process(es) x " << jobs << " thread(s)\n"
               << std::flush;
 
+  // One experiment per folder (under mpirun rank 0 holds it for the job); each run's
+  // folder is locked again by its training.
+  std::optional<io::FolderLock> lock;
+  if (mpi.rank() == 0) {
+    lock.emplace(out);
+    io::remove_stale_temporaries((std::filesystem::path(out) / "report").string());
+  }
   std::signal(SIGINT, request_experiment_stop);
   std::signal(SIGTERM, request_experiment_stop);
   const experiment::ShareSummary share = experiment::run_share(

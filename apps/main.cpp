@@ -1,6 +1,7 @@
 // auvplan: one CLI, a subcommand per job. Exceptions from the library become
 // one line on stderr and an exit code; nothing else happens here.
 
+#include <filesystem>
 #include <iostream>
 
 #include "auvplan/core/error.hpp"
@@ -37,6 +38,12 @@ int main(int argc, char** argv) {
       return kExitBadInput;
     } catch (const auvplan::IoError& e) {
       std::cerr << "auvplan " << c.app->get_name() << ": " << e.what() << '\n';
+      return kExitBadInput;
+    } catch (const std::filesystem::filesystem_error& e) {
+      // A path the user named that cannot be read or written (permissions, a file where a
+      // folder is expected): their input, not our failure.
+      std::cerr << "auvplan " << c.app->get_name() << ": " << e.path1().string() << ": "
+                << e.code().message() << '\n';
       return kExitBadInput;
     } catch (const std::exception& e) {
       std::cerr << "auvplan " << c.app->get_name() << ": error: " << e.what() << '\n';

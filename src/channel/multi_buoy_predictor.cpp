@@ -8,6 +8,18 @@
 
 namespace auvplan::channel {
 
+namespace {
+
+// validate(PredictorParams) makes this unreachable short of rounding beyond the jitter
+// ladder's margin; it is a numerical failure of the run, not a bug.
+[[noreturn]] void throw_not_positive_definite(const char* where) {
+  throw Error(std::string("MultiBuoyPredictor::") + where +
+              ": Omega not positive definite even with the maximum jitter; raise "
+              "channel.predictor.jitter_max_rel");
+}
+
+}  // namespace
+
 MultiBuoyPredictor::MultiBuoyPredictor(const PredictorParams& params,
                                        const std::vector<Vec3>& buoys, int capacity_per_buoy)
     : params_(params) {
@@ -54,9 +66,7 @@ AddStatus MultiBuoyPredictor::add_measurement(int buoy, const Vec3& pos, double 
   if (!pos.allFinite() || !std::isfinite(snr_db)) return AddStatus::rejected_non_finite;
   SnrPredictor& p = preds_[static_cast<std::size_t>(buoy)];
   const bool ok = detail::PredictorAccess::append(p, pos, snr_db);
-  AUVPLAN_CHECK(
-      ok,
-      "MultiBuoyPredictor::add_measurement: Omega not positive definite even with maximum jitter");
+  if (!ok) throw_not_positive_definite("add_measurement");
   if (params_.share_theta)
     detail::assign_theta(preds_, true, "MultiBuoyPredictor::add_measurement");
   else
@@ -91,9 +101,7 @@ void MultiBuoyPredictor::set_hyperparameters(const KrigingHyperparams& hyper) {
     throw ConfigError("MultiBuoyPredictor::set_hyperparameters: " + format_issues(issues));
   for (SnrPredictor& p : preds_) {
     const bool ok = detail::PredictorAccess::refactor(p, hyper);
-    AUVPLAN_CHECK(ok,
-                  "MultiBuoyPredictor::set_hyperparameters: Omega not positive definite even with "
-                  "maximum jitter");
+    if (!ok) throw_not_positive_definite("set_hyperparameters");
   }
   if (fitted_)
     detail::assign_theta(preds_, params_.share_theta, "MultiBuoyPredictor::set_hyperparameters");

@@ -90,6 +90,15 @@ Issues validate(const PredictorParams& p, const std::string& prefix) {
   positive_at_most(s, "pivot_tol_rel", p.pivot_tol_rel, 1e-2, "");
   if (std::isfinite(p.jitter_floor_rel) && p.jitter_floor_rel > 0)
     in_range_unit(s, "jitter_max_rel", p.jitter_max_rel, p.jitter_floor_rel, 1.0, "");
+  // Every pivot^2 of Omega + jI is >= m^2 + j, so a ladder that may climb to 100 x the pivot
+  // tolerance always ends on a jitter the pivots clear (with room for rounding): the
+  // factorisation cannot give up on a validated config.
+  if (std::isfinite(p.pivot_tol_rel) && p.pivot_tol_rel > 0 &&
+      p.jitter_max_rel < kJitterOverPivot * p.pivot_tol_rel)
+    s.add("jitter_max_rel",
+          "must be at least " + IssueSink::num(kJitterOverPivot) +
+              " x pivot_tol_rel = " + IssueSink::num(kJitterOverPivot * p.pivot_tol_rel) +
+              ", or the jitter ladder can give up; got " + IssueSink::num(p.jitter_max_rel));
   return issues;
 }
 

@@ -97,8 +97,14 @@ void SnrPredictor::load_(std::span<const Vec3> positions, std::span<const double
   fitted_ = false;
   jitter_ = 0.0;
   const bool ok = refactor_(0.0);
-  AUVPLAN_CHECK(ok, who << ": Omega is not positive definite even with jitter "
-                        << params_.jitter_max_rel * scale_() << " dB^2 (finite data was checked)");
+  // validate() makes this unreachable short of rounding beyond the ladder's 10x margin.
+  if (!ok) {
+    std::ostringstream os;
+    os << who << ": Omega is not positive definite even with jitter "
+       << params_.jitter_max_rel * scale_()
+       << " dB^2 (finite data was checked); raise channel.predictor.jitter_max_rel";
+    throw Error(os.str());
+  }
 }
 
 bool SnrPredictor::refactor_(double start_jitter) {

@@ -63,7 +63,7 @@ const char* ByteReader::take(std::size_t n, std::string_view field) {
 bool ByteReader::boolean(std::string_view field) {
   const auto v = pod<std::uint8_t>(field);
   if (v > 1)
-    fail(std::string(field) + " flag is " + std::to_string(v) + ", expected 0 or 1; corrupt data");
+    fail(std::string(field) + " is " + std::to_string(v) + ", expected 0 or 1; corrupt data");
   return v == 1;
 }
 

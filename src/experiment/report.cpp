@@ -1,5 +1,6 @@
 #include "auvplan/experiment/report.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -40,11 +41,25 @@ std::string cell(double v) {
   return buf;
 }
 
+/// Rates and fractions (`*_rate`, `*fraction*`) are shares of episodes or steps.
+bool is_share_metric(const std::string& key) {
+  const std::string rate = "_rate";
+  return key.find("fraction") != std::string::npos ||
+         (key.size() > rate.size() &&
+          key.compare(key.size() - rate.size(), rate.size(), rate) == 0);
+}
+
 /// "mean [low, high]", the 95% Student-t interval over seeds; "(n=k)" when fewer than
-/// `runs` seeds have a value (e.g. success_* metrics of seeds without a success).
-std::string mean_ci(const std::vector<double>& values, std::size_t runs) {
-  const eval::MeanInterval m = eval::mean_interval(values);
+/// `runs` seeds have a value (e.g. success_* metrics of seeds without a success). A share's
+/// interval is clipped to [0, 1], where it lives: near 0 or 1 the t-interval of a few seeds
+/// otherwise reaches past the ends.
+std::string mean_ci(const std::vector<double>& values, std::size_t runs, const std::string& key) {
+  eval::MeanInterval m = eval::mean_interval(values);
   if (m.n == 0) return "-";
+  if (is_share_metric(key)) {
+    m.low = std::max(m.low, 0.0);
+    m.high = std::min(m.high, 1.0);
+  }
   std::string out = cell(m.mean);
   if (m.n > 1 && m.low != m.high) out += " [" + cell(m.low) + ", " + cell(m.high) + "]";
   if (static_cast<std::size_t>(m.n) < runs) out += " (n=" + std::to_string(m.n) + ")";
@@ -100,7 +115,8 @@ std::string header_text(const ExperimentConfig& exp, const std::vector<RunResult
     o << "; held out: " << exp.generalisation.episodes << " generated scenarios (seed "
       << exp.generalisation.seed << ") the policy never saw";
   o << ".\n\nEach cell is the mean over seeds of the per-run mean over its evaluation episodes, "
-       "with its 95% Student-t confidence interval [low, high] (n = the seeds with a value, shown "
+       "with its 95% Student-t confidence interval [low, high] (clipped to [0, 1] for rates and "
+       "fractions; n = the seeds with a value, shown "
        "beside a method and in a cell that has fewer); min clearance is the smallest over a run's "
        "episodes; `-` is no value (e.g. nothing ever in sensing range, or no successful episode). "
        "`train us/step` is training wall time per environment step (network updates included). "
@@ -132,7 +148,7 @@ std::string table_text(const ExperimentConfig& exp, const std::vector<RunResult>
     const std::size_t runs = seed_values(results, m.name, scenario, "episodes").size();
     o << "| " << m.label << " (n=" << runs << ") |";
     for (const MetricInfo* c : cols)
-      o << ' ' << mean_ci(seed_values(results, m.name, scenario, c->key), runs) << " |";
+      o << ' ' << mean_ci(seed_values(results, m.name, scenario, c->key), runs, c->key) << " |";
     if (main_table) o << ' ' << paper_cell(m) << " |";
     o << '\n';
   }
@@ -180,7 +196,7 @@ std::string paper_sentences(const ExperimentConfig& exp, const std::vector<RunRe
              "nothing to compare with the paper's "
           << cell(theirs) << ".\n";
       else
-        o << "ours " << mean_ci(values, values.size()) << " (" << s.n
+        o << "ours " << mean_ci(values, values.size(), key) << " (" << s.n
           << " seed(s)) against the paper's " << cell(theirs) << " (" << ratio_text(s.mean, theirs)
           << ").\n";
     }
@@ -190,8 +206,8 @@ std::string paper_sentences(const ExperimentConfig& exp, const std::vector<RunRe
     o << "- " << (c.source.empty() ? "The paper" : c.source + ": the paper") << " finds "
       << metric_title(c.metric) << " of " << method_label(exp, c.method) << ' '
       << (c.lower ? "lower" : "higher") << " than of " << method_label(exp, c.than)
-      << ". Ours: " << mean_ci(av, av.size()) << " against " << mean_ci(bv, bv.size()) << ": "
-      << claim_verdict(c, av, bv) << ".\n";
+      << ". Ours: " << mean_ci(av, av.size(), c.metric) << " against "
+      << mean_ci(bv, bv.size(), c.metric) << ": " << claim_verdict(c, av, bv) << ".\n";
   }
   return o.str();
 }
@@ -380,9 +396,64 @@ std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunR
   return o.str();
 }
 
+namespace {
+
+bool has_metric(const RunResult& r, const std::string& key) {
+  if (key == "train_wall_s" || key == "compute_us_per_step" || key == "env_steps") return true;
+  const bool gen = key.rfind("gen_", 0) == 0;
+  const NamedValues& values = gen ? r.generalisation : r.metrics;
+  const std::string name = gen ? key.substr(4) : key;
+  return std::any_of(values.begin(), values.end(), [&](const auto& v) { return v.first == name; });
+}
+
+std::string method_names(const ExperimentConfig& exp) {
+  std::string names;
+  for (const MethodSpec& m : exp.methods) names += (names.empty() ? "" : ", ") + m.name;
+  return names;
+}
+
+}  // namespace
+
+void check_results_fit(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                       const std::string& source) {
+  for (const RunResult& r : results) {
+    const std::string row = "the run of method '" + r.method + "', scenario '" + r.scenario +
+                            "', seed " + std::to_string(r.seed);
+    if (std::none_of(exp.methods.begin(), exp.methods.end(),
+                     [&](const MethodSpec& m) { return m.name == r.method; }))
+      throw IoError(source + ": " + row + ": " + exp.path + " names no such method (it has " +
+                    method_names(exp) + ")");
+    if (std::none_of(exp.scenarios.begin(), exp.scenarios.end(),
+                     [&](const ScenarioSpec& s) { return s.name == r.scenario; }))
+      throw IoError(source + ": " + row + ": " + exp.path + " names no such scenario");
+  }
+  std::vector<std::string> needed;
+  for (const MethodSpec& m : exp.methods)
+    for (const auto& [key, value] : m.paper) needed.push_back(key);
+  for (const ClaimSpec& c : exp.claims) needed.push_back(c.metric);
+  for (const std::string& key : needed)
+    for (const RunResult& r : results)
+      if (!has_metric(r, key))
+        throw IoError(source + ": no column '" + key + "', which " + exp.path +
+                      " compares (a claim or a paper figure); the file is from another version "
+                      "or experiment");
+  for (const ClaimSpec& c : exp.claims)
+    for (const std::string& method : {c.method, c.than})
+      for (const ScenarioSpec& s : exp.scenarios) {
+        const auto seeds = std::count_if(results.begin(), results.end(), [&](const RunResult& r) {
+          return r.method == method && r.scenario == s.name;
+        });
+        if (seeds < 2)
+          throw IoError(source + ": method '" + method + "' has " + std::to_string(seeds) +
+                        " seed(s) on scenario '" + s.name + "'; the claim on " + c.metric +
+                        " needs at least 2 to be tested");
+      }
+}
+
 std::string rebuild_summary(const ExperimentConfig& exp, const std::string& results_dir) {
   const std::string csv = results_dir + "/results.csv";
   const std::vector<RunResult> results = parse_results_csv(io::read_file_bytes(csv), csv);
+  check_results_fit(exp, results, csv);
   const std::string md = results_dir + "/summary.md";
   io::write_file_atomic(md, summary_markdown(exp, results));
   return md;

@@ -83,6 +83,7 @@ ResultsIndex read_results_index(const std::string& experiments_dir,
     }
     CommittedResults c;
     c.results = parse_results_csv(io::read_file_bytes(csv), csv);
+    check_results_fit(exp, c.results, csv);
     c.notes_md = io::read_file_bytes(dir + "/README.md");
     c.exp = std::move(exp);
     index.sections.push_back(std::move(c));

@@ -1,5 +1,7 @@
 #include "auvplan/io/files.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -32,12 +34,24 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::commit() {
   out_.flush();
-  const bool ok = static_cast<bool>(out_);
+  bool ok = static_cast<bool>(out_);
+  // The failed write's reason (ENOSPC, EFBIG, EIO): the stream's last system call set it,
+  // here or while the caller wrote, and close() may set another.
+  int err = ok ? 0 : errno;
   out_.close();
-  if (!ok || out_.fail()) {
+  if (ok && out_.fail()) {
+    ok = false;
+    err = errno;
+  }
+  if (!ok) {
     std::remove(tmp_.c_str());
     committed_ = true;
-    throw IoError(path_ + ": write failed (disk full or not writable?)");
+    // The target is untouched: the last good file survives a full disk.
+    throw IoError(path_ + ": write failed (" +
+                  (err == ENOSPC ? std::string("disk full: ") + std::strerror(err)
+                   : err != 0    ? std::string(std::strerror(err))
+                                 : std::string("disk full or not writable?")) +
+                  "); the previous file, if any, is unchanged");
   }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const std::string why = std::strerror(errno);
@@ -64,6 +78,64 @@ std::string read_file_bytes(const std::string& path) {
   buf << in.rdbuf();
   if (in.bad()) throw IoError(path + ": reading the file failed (" + std::strerror(errno) + ")");
   return std::move(buf).str();
+}
+
+FolderLock::FolderLock(const std::string& folder) {
+  make_directories(folder);
+  const std::string path = (fs::path(folder) / ".lock").string();
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw IoError(path + ": cannot open the lock file (" + std::strerror(errno) + ")");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int err = errno;
+    char pid[32] = {};
+    const ssize_t n = ::pread(fd_, pid, sizeof pid - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    if (err != EWOULDBLOCK)
+      throw IoError(path + ": cannot lock the folder (" + std::strerror(err) + ")");
+    const std::string holder =
+        n > 0 ? "process " + std::string(pid, static_cast<std::size_t>(n)) : "another process";
+    throw IoError(folder + ": in use by " + holder + " (it holds " + path +
+                  "); wait for it to end or choose another folder");
+  }
+  const std::string me = std::to_string(::getpid());
+  // The pid is only for the message: a failed write leaves the lock itself intact.
+  if (::ftruncate(fd_, 0) == 0) (void)!::pwrite(fd_, me.data(), me.size(), 0);
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing drops the flock
+}
+
+namespace {
+
+// AtomicFile's temporaries are `NAME.tmp.PID`.
+bool is_temporary_name(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0 || at + 5 == name.size()) return false;
+  return name.find_first_not_of("0123456789", at + 5) == std::string::npos;
+}
+
+}  // namespace
+
+int remove_stale_temporaries(const std::string& folder) {
+  std::error_code ec;
+  int removed = 0;
+  for (fs::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec) && is_temporary_name(it->path().filename().string()) &&
+        fs::remove(it->path(), ec))
+      ++removed;
+  return removed;
+}
+
+void check_writable_directory(const std::string& folder) {
+  make_directories(folder);
+  const std::string probe =
+      (fs::path(folder) / (".write-probe.tmp." + std::to_string(::getpid()))).string();
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw IoError(folder + ": cannot write in the folder (" + std::strerror(errno) + ")");
+  ::close(fd);
+  std::remove(probe.c_str());
 }
 
 void make_directories(const std::string& path) {

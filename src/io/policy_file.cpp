@@ -296,7 +296,13 @@ void save_checkpoint_file(const std::string& path, const rl::Trainer& trainer,
 void load_checkpoint_file(const std::string& path, rl::Trainer& trainer,
                           const std::string& obs_preset,
                           std::optional<std::uint64_t> expected_config_hash) {
-  const RlFile file = read_rl_file(path, RlFileKind::checkpoint);
+  restore_checkpoint(read_rl_file(path, RlFileKind::checkpoint), path, trainer, obs_preset,
+                     expected_config_hash);
+}
+
+void restore_checkpoint(const RlFile& file, const std::string& path, rl::Trainer& trainer,
+                        const std::string& obs_preset,
+                        std::optional<std::uint64_t> expected_config_hash) {
   const RlFileHeader& h = file.header;
   const rl::Env& env = trainer.env();
   check_compatible(h, path, obs_preset, env.observation_size(), env.action_size());

@@ -72,12 +72,19 @@ MlpT<T> MlpT<T>::load(ByteReader& in) {
   const auto scalar_bytes = in.pod<std::uint32_t>("the scalar size");
   if (scalar_bytes != 4 && scalar_bytes != 8)
     in.fail("bytes per parameter must be 4 or 8, got " + std::to_string(scalar_bytes));
-  MlpT net;
-  net.build(load_spec(in, "network"));
+  const MlpSpec spec = load_spec(in, "network");
+  const std::uint64_t needed = parameter_count(spec);
   const auto count = in.pod<std::uint64_t>("the parameter count");
-  if (count != static_cast<std::uint64_t>(net.params_.size()))
-    in.fail("the spec needs " + std::to_string(net.params_.size()) + " parameters, the blob has " +
+  if (count != needed)
+    in.fail("the spec needs " + std::to_string(needed) + " parameters, the blob has " +
             std::to_string(count));
+  // Checked before building: a spec with huge widths must not allocate what the blob lacks.
+  if (in.remaining() / scalar_bytes < count)
+    in.fail("truncated in the parameters: expected " + std::to_string(count) + " values of " +
+            std::to_string(scalar_bytes) + " bytes, " + std::to_string(in.remaining()) +
+            " bytes are left");
+  MlpT net;
+  net.build(spec);
   // Same scalar type: the round trip is bit-exact.
   if (scalar_bytes == 4)
     read_parameters<float>(in, count, net.params_);

@@ -37,6 +37,19 @@ Issues validate(const MlpSpec& spec) {
   return issues;
 }
 
+std::uint64_t parameter_count(const MlpSpec& spec) {
+  std::uint64_t count = 0;
+  std::uint64_t fan_in = static_cast<std::uint64_t>(spec.input);
+  auto add_layer = [&](int width) {
+    const auto w = static_cast<std::uint64_t>(width);
+    count += (fan_in + 1) * w;
+    fan_in = w;
+  };
+  for (int w : spec.hidden) add_layer(w);
+  add_layer(spec.output);
+  return count;
+}
+
 void save_spec(ByteWriter& out, const MlpSpec& spec) {
   out.pod<std::int32_t>(spec.input);
   out.pod<std::int32_t>(spec.output);

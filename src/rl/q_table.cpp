@@ -5,6 +5,7 @@
 
 #include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/error.hpp"
+#include "auvplan/rl/discrete_params.hpp"
 
 namespace auvplan::rl {
 
@@ -77,7 +78,14 @@ void QTable::load(ByteReader& in) {
   initial_q_ = in.pod<float>("initial value");
   max_states_ = in.pod<std::int64_t>("table capacity");
   const auto n = in.pod<std::int64_t>("table size");
-  if (n < 0 || n > max_states_ || max_states_ < 1)
+  // The capacity bounds what training may grow the table to: it obeys the config's bounds.
+  if (max_states_ < 1 || max_states_ > kMaxQStates ||
+      max_states_ > kMaxQValues / std::max(actions_, 1))
+    in.fail(
+        "table capacity " + std::to_string(max_states_) + " is not in [1, " +
+        std::to_string(std::min<std::int64_t>(kMaxQStates, kMaxQValues / std::max(actions_, 1))) +
+        "] (qlearning.max_states' bounds); corrupt file");
+  if (n < 0 || n > max_states_)
     in.fail("table size " + std::to_string(n) + " is not in [0, " + std::to_string(max_states_) +
             "]; corrupt file");
   // Each cell is its key and one value per action: the bytes left bound the size.

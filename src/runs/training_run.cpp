@@ -325,8 +325,24 @@ void TrainingRun::restore_log() {
   }
 }
 
+void TrainingRun::check_checkpoint_config(const io::RlFileHeader& header) const {
+  if (header.config_hash == config_hash_) return;
+  // A checkpoint of an earlier version hashed its config as that version wrote it: its own
+  // config text, read by this version, decides (as for the folder's config).
+  const std::uint64_t own = run_config_hash(
+      io::parse_config(header.config_text, paths_.checkpoint + " (its config)"), scenario_);
+  if (own != config_hash_)
+    throw IoError(paths_.checkpoint + ": a checkpoint of another config (hash " +
+                  std::to_string(own) + ", this folder's " + std::to_string(config_hash_) +
+                  "); was it copied from another run folder? Resume a checkpoint in its own "
+                  "folder");
+}
+
 TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
   namespace fs = std::filesystem;
+  // Held to the end of training: a second train or experiment on this folder is refused.
+  const io::FolderLock lock(paths_.dir);
+  io::remove_stale_temporaries(paths_.dir);
   if (resume) {
     if (!fs::exists(paths_.checkpoint))
       throw IoError(paths_.checkpoint +
@@ -337,7 +353,10 @@ TrainOutcome TrainingRun::run(bool resume, const std::atomic<bool>* stop) {
       throw IoError(paths_.config + ": written with another config (hash " +
                     std::to_string(folder_config_hash(paths_.dir).value_or(0)) + ", this one " +
                     std::to_string(config_hash_) + "); resume with the checkpoint's own config");
-    io::load_checkpoint_file(paths_.checkpoint, *trainer_, policy_preset_name(config_.env));
+    const io::RlFile checkpoint = io::read_rl_file(paths_.checkpoint, io::RlFileKind::checkpoint);
+    check_checkpoint_config(checkpoint.header);
+    io::restore_checkpoint(checkpoint, paths_.checkpoint, *trainer_,
+                           policy_preset_name(config_.env));
     restore_log();
     io::write_file_atomic(paths_.config, config_text_);  // the budget may have grown
   } else {

@@ -99,15 +99,26 @@ TEST(PredictorParams, CatchesBadHyperparametersAndJitterPolicy) {
   p.theta_fixed(1) = std::numeric_limits<double>::quiet_NaN();
   p.min_range = 0.0;
   p.jitter_floor_rel = 1e-6;
-  p.jitter_max_rel = 1e-8;  // below the floor
+  p.jitter_max_rel = 1e-8;  // below the floor and below 100 x pivot_tol_rel: two issues
   const Issues issues = validate(p);
-  EXPECT_EQ(issues.size(), 7u) << format_issues(issues);
+  EXPECT_EQ(issues.size(), 8u) << format_issues(issues);
   for (const char* path :
        {"channel.predictor.hyper.sigma_sh_db", "channel.predictor.hyper.correlation_length",
         "channel.predictor.hyper.sigma_mp_db", "channel.predictor.epsilon_db",
         "channel.predictor.theta_fixed[1]", "channel.predictor.min_range",
         "channel.predictor.jitter_max_rel"})
     EXPECT_TRUE(has_path(issues, path)) << path;
+  PredictorParams short_ladder;  // could give up before any jitter the pivots clear
+  short_ladder.pivot_tol_rel = 1e-4;
+  short_ladder.jitter_max_rel = 5e-3;
+  const Issues ladder = validate(short_ladder, "channel.predictor");
+  ASSERT_EQ(ladder.size(), 1u) << format_issues(ladder);
+  EXPECT_TRUE(has_path(ladder, "channel.predictor.jitter_max_rel"));
+  EXPECT_NE(format_issues(ladder).find("must be at least 100 x pivot_tol_rel = 0.01"),
+            std::string::npos)
+      << format_issues(ladder);
+  short_ladder.jitter_max_rel = 1e-2;
+  EXPECT_TRUE(validate(short_ladder, "channel.predictor").empty());
   KrigingHyperparams zero_mp;
   zero_mp.sigma_mp_db = 0.0;  // no multipath is allowed
   EXPECT_TRUE(validate(zero_mp).empty());

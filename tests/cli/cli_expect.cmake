@@ -1,10 +1,11 @@
 # Shared by the CLI test scripts.
-# expect(name CODE c STREAM o|e EXPECT substrings... COMMAND args...): runs the CLI,
+# expect(name CODE c STREAM o|e EXPECT substrings... [COMMAND_PREFIX wrapper...] COMMAND args...):
+# runs the CLI (under the wrapper, e.g. flock, when given),
 # checks the exit code, that the stream contains every substring and, on failure,
 # that stderr is one line.
 function(expect name)
-  cmake_parse_arguments(PARSE_ARGV 1 A "" "CODE;STREAM" "EXPECT;COMMAND")
-  execute_process(COMMAND ${CLI} ${A_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  cmake_parse_arguments(PARSE_ARGV 1 A "" "CODE;STREAM" "EXPECT;COMMAND_PREFIX;COMMAND")
+  execute_process(COMMAND ${A_COMMAND_PREFIX} ${CLI} ${A_COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
   if(NOT rc EQUAL ${A_CODE})
     message(FATAL_ERROR "${name}: exit code ${rc}, expected ${A_CODE}\n${o}\n${e}")
   endif()

@@ -111,6 +111,23 @@ if(NOT same_summary EQUAL 0)
   message(FATAL_ERROR "summary.md rebuilt from results.csv differs from the experiment's")
 endif()
 expect(report_missing CODE 2 STREAM e EXPECT "results.csv" COMMAND report ${WORK_DIR}/nothing --experiment ${EXP})
+# A results.csv that does not fit the experiment file: one line, exit 2, no summary written.
+file(READ ${SINGLE}/report/results.csv csv_text)
+function(expect_unfit name text fragment)
+  file(MAKE_DIRECTORY ${WORK_DIR}/${name})
+  file(WRITE ${WORK_DIR}/${name}/results.csv "${text}")
+  expect(${name} CODE 2 STREAM e EXPECT "${name}/results.csv" "${fragment}" COMMAND report
+    ${WORK_DIR}/${name} --experiment ${EXP})
+  if(EXISTS ${WORK_DIR}/${name}/summary.md)
+    message(FATAL_ERROR "${name}: wrote a summary")
+  endif()
+endfunction()
+string(REGEX REPLACE "\nh,paper,2," "\nzz,paper,2," unknown_method "${csv_text}")
+expect_unfit(unfit_method "${unknown_method}" "method 'zz'")
+string(REPLACE ",steps_mean," ",steps_meen," no_column "${csv_text}")
+expect_unfit(unfit_column "${no_column}" "no column 'steps_mean'")
+string(REGEX REPLACE "\nh,paper,2,[^\n]*" "" one_seed "${csv_text}")
+expect_unfit(unfit_seeds "${one_seed}" "method 'h' has 1 seed(s)")
 
 # Again: every run is finished, so all are skipped and the report is the same.
 file(READ ${SINGLE}/report/results.csv before)

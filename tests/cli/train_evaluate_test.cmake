@@ -25,6 +25,15 @@ if(NOT n EQUAL 5)
 endif()
 expect(train_again CODE 2 STREAM e EXPECT "holds a training run already" COMMAND train --config ${CONFIG} --out ${RUN})
 
+# A folder another process holds (flock(1) on its lock file) is refused, nothing written.
+set(HELD ${WORK_DIR}/held)
+file(MAKE_DIRECTORY ${HELD})
+expect(train_held CODE 2 STREAM e EXPECT "in use by another process" COMMAND_PREFIX flock ${HELD}/.lock
+  COMMAND train --config ${CONFIG} --out ${HELD})
+if(EXISTS ${HELD}/config.yaml)
+  message(FATAL_ERROR "train into a held folder wrote ${HELD}/config.yaml")
+endif()
+
 # The saved config is itself a config to train from.
 expect(check_saved CODE 0 STREAM o EXPECT "actor_hidden: [16, 16]" COMMAND check-config ${RUN}/config.yaml)
 
@@ -93,6 +102,14 @@ expect(no_generator CODE 2 STREAM e EXPECT "generator: missing" COMMAND evaluate
   --generator ${CONFIG})
 expect(zero_episodes CODE 2 STREAM e EXPECT "--episodes" COMMAND evaluate --policy ${RUN}/policy.auvpol
   --scenario ${SCENARIO} --episodes 0)
+# An output folder that cannot be made is refused before the evaluation, not after it.
+file(WRITE ${WORK_DIR}/a_file "")
+expect(unwritable_out CODE 2 STREAM e EXPECT "a_file/out: cannot create the directory" COMMAND evaluate
+  --policy ${RUN}/policy.auvpol --scenario ${SCENARIO} --episodes 100000 --out ${WORK_DIR}/a_file/out)
+# A path the system refuses outright (a name over 255 bytes): one line naming it, exit 2.
+string(REPEAT "x" 300 long_name)
+expect(name_too_long CODE 2 STREAM e EXPECT "File name too long" COMMAND evaluate
+  --policy ${WORK_DIR}/${long_name}/policy.auvpol --scenario ${SCENARIO})
 # Validation: a run with train.eval_every_episodes keeps policy_best.auvpol, and
 # evaluate takes the run folder with --which best|final.
 set(VALIDATED ${WORK_DIR}/validated)

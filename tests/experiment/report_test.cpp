@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <set>
@@ -203,6 +204,58 @@ TEST(Report, SummaryTablesPaperFiguresAndClaims) {
   // two-sided p is 1 - |t| / sqrt(2 + t^2) = 0.0385 in closed form.
   EXPECT_THAT(md, HasSubstr("we agree (Welch's t = -4.95, df = 2.0, p = 0.0385)"));
   EXPECT_THAT(md, HasSubstr("H only reaches the target in 25.0 % of evaluation episodes"));
+}
+
+TEST(Report, ARatesIntervalIsClippedToZeroOne) {
+  ExperimentConfig e;
+  e.name = "rates";
+  e.title = "rates";
+  e.seeds = {1, 2};
+  e.scenarios = {{"s", "f", ""}};
+  e.methods = {method("a", "A", {}), method("b", "B", {})};
+  // a: success 1.0 and 0.8, mean 0.9, s = sqrt(0.02), t_{0.975, 1} = 12.7062047: +- 1.27,
+  // so [-0.37, 2.17] unclipped; b: 0.1 and 0.0, [-0.59, 0.69]. Steps are not a share.
+  const std::vector<RunResult> rs = {result("a", 1, 280, 1.0), result("a", 2, 300, 0.8),
+                                     result("b", 1, 350, 0.1), result("b", 2, 370, 0.0)};
+  const std::string md = summary_markdown(e, rs);
+  EXPECT_THAT(md, HasSubstr("| A (n=2) | 0.90 [0.00, 1.00] |"));
+  EXPECT_THAT(md, HasSubstr("| B (n=2) | 0.05 [0.00, 0.69] |"));
+  EXPECT_THAT(md, HasSubstr("290 [163, 417]")) << "not clipped";
+}
+
+TEST(Report, ResultsThatDoNotFitTheExperimentAreRefused) {
+  ExperimentConfig e;
+  e.path = "e.yaml";
+  e.seeds = {1, 2};
+  e.scenarios = {{"s", "f", ""}};
+  e.methods = {method("a", "A", {{"steps_mean", 285.0}}), method("b", "B", {})};
+  e.claims = {{"success_rate", "a", "b", true, ""}};
+  const std::vector<RunResult> fit = {result("a", 1, 280, 1), result("a", 2, 300, 1),
+                                      result("b", 1, 350, 0.5), result("b", 2, 370, 0.5)};
+  EXPECT_NO_THROW(check_results_fit(e, fit, "r.csv"));
+  auto refusal = [&](const std::vector<RunResult>& rs) {
+    try {
+      check_results_fit(e, rs, "r.csv");
+    } catch (const IoError& err) {
+      return std::string(err.what());
+    }
+    return std::string();
+  };
+  std::vector<RunResult> rs = fit;
+  rs[3].method = "c";
+  EXPECT_THAT(refusal(rs), HasSubstr("r.csv: the run of method 'c', scenario 's', seed 2: e.yaml "
+                                     "names no such method (it has a, b)"));
+  rs = fit;
+  rs[0].scenario = "t";
+  EXPECT_THAT(refusal(rs), HasSubstr("e.yaml names no such scenario"));
+  rs = fit;
+  rs[1].metrics.erase(std::find_if(rs[1].metrics.begin(), rs[1].metrics.end(),
+                                   [](const auto& v) { return v.first == "steps_mean"; }));
+  EXPECT_THAT(refusal(rs), HasSubstr("r.csv: no column 'steps_mean', which e.yaml compares"));
+  rs = fit;
+  rs.pop_back();
+  EXPECT_THAT(refusal(rs), HasSubstr("method 'b' has 1 seed(s) on scenario 's'; the claim on "
+                                     "success_rate needs at least 2 to be tested"));
 }
 
 TEST(Report, EveryVerdictPath) {

@@ -108,6 +108,45 @@ TEST(PaperScenario, LoadsThePapersNumbers) {
   }
 }
 
+// README's scenario example is paper_sim.yaml with some of its buoys and obstacles left out:
+// every value it shows must be the shipped file's.
+TEST(PaperScenario, TheReadmeExampleShowsTheShippedFilesValues) {
+  const std::string readme = read_file(std::string(AUVPLAN_SOURCE_DIR) + "/README.md");
+  const std::size_t section = readme.find("## Scenario files");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t open = readme.find("```yaml\n", section);
+  ASSERT_NE(open, std::string::npos);
+  const std::size_t from = open + 8, close = readme.find("```", from);
+  ASSERT_NE(close, std::string::npos);
+  ScenarioFile example = parse_scenario(readme.substr(from, close - from), "README.md");
+  const ScenarioFile shipped = load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
+  ASSERT_FALSE(example.scenario.buoys.empty());
+  for (std::size_t i = 0; i < example.scenario.buoys.size(); ++i) {
+    const auto it =
+        std::find(shipped.buoy_names.begin(), shipped.buoy_names.end(), example.buoy_names[i]);
+    ASSERT_NE(it, shipped.buoy_names.end()) << example.buoy_names[i];
+    EXPECT_EQ(example.scenario.buoys[i],
+              shipped.scenario.buoys[static_cast<std::size_t>(it - shipped.buoy_names.begin())]);
+  }
+  ASSERT_FALSE(example.scenario.obstacles.empty());
+  for (const world::Obstacle& o : example.scenario.obstacles) {
+    const auto it =
+        std::find_if(shipped.scenario.obstacles.begin(), shipped.scenario.obstacles.end(),
+                     [&](const world::Obstacle& s) { return s.name == o.name; });
+    ASSERT_NE(it, shipped.scenario.obstacles.end()) << o.name;
+    EXPECT_EQ(o.shape.kind, it->shape.kind) << o.name;
+    EXPECT_EQ(o.shape.center, it->shape.center) << o.name;
+    EXPECT_EQ(o.shape.radius, it->shape.radius) << o.name;
+    EXPECT_EQ(o.shape.height, it->shape.height) << o.name;
+  }
+  // With the lists and the free text made the shipped file's, the rest must match exactly.
+  example.scenario.buoys = shipped.scenario.buoys;
+  example.buoy_names = shipped.buoy_names;
+  example.scenario.obstacles = shipped.scenario.obstacles;
+  example.scenario.description = shipped.scenario.description;
+  EXPECT_EQ(to_yaml(example), to_yaml(shipped));
+}
+
 TEST(ScenarioErrors, EachClassNamesFileLineKeyAndExpectation) {
   EXPECT_EQ(scenario_error("tolerance: 0.5", "tolerence: 0.5"),
             "s.yaml:15:3: target.tolerence: unknown key; did you mean 'tolerance'?");

@@ -201,6 +201,67 @@ TEST(PolicyFile, EverySingleByteFlipIsRefused) {
   EXPECT_NO_THROW(decode_rl_file(good, "mem", RlFileKind::policy));
 }
 
+// The checksum is easy to recompute, so each field must be checked on its own: a field
+// changed and the checksum made valid again reaches that field's check, and its message.
+std::string with_valid_checksum(std::string bytes) {
+  const std::uint64_t sum = fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8));
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, 8);
+  return bytes;
+}
+
+template <class T>
+std::string patched(const std::string& good, std::size_t at, T value) {
+  std::string bad = good;
+  std::memcpy(bad.data() + at, &value, sizeof value);
+  return with_valid_checksum(std::move(bad));
+}
+
+TEST(PolicyFile, EveryFieldIsCheckedBehindAValidChecksum) {
+  const DdpgPolicy policy = trained_policy();
+  const std::string good = encoded_policy(policy);
+  const RlFileHeader h = decode_rl_file(good, "mem", RlFileKind::policy).header;
+  const std::size_t obs_at = 36 + h.obs_preset.size(), act_at = obs_at + 4, low_at = act_at + 4;
+  const std::size_t norm_flag_at = low_at + 16 * static_cast<std::size_t>(h.action_size);
+  const std::size_t method_at =
+      norm_flag_at + 1 + (h.has_normalizer ? 24 + 16 * static_cast<std::size_t>(h.obs_size) : 0);
+  const std::size_t spec_at = method_at + 2;  // method code, network flag
+  const std::size_t hidden_count_at = spec_at + 8;
+  const std::size_t act_codes_at = hidden_count_at + 4 + 4 * h.actor->hidden.size();
+  const std::size_t critic_flag_at = act_codes_at + 2 + 8;
+  const std::size_t config_at = critic_flag_at + 1;
+  const std::size_t payload_size_at = config_at + 4 + h.config_text.size();
+  // The payload is the actor's blob: magic, version, scalar size, the spec again, the count.
+  const std::size_t blob_count_at = payload_size_at + 8 + 16 + (critic_flag_at - spec_at);
+  auto refused = [&](const std::string& bytes, const std::string& needle) {
+    expect_refusal(
+        [&] {
+          const RlFile f = decode_rl_file(bytes, "f.auvpol", RlFileKind::policy);
+          (void)decode_policy(f, "f.auvpol");
+        },
+        "f.auvpol", needle);
+  };
+  refused(patched<std::int32_t>(good, obs_at, 0), "implausible observation size 0");
+  refused(patched<std::int32_t>(good, act_at, (1 << 20) + 1), "or action size 1048577");
+  refused(patched<double>(good, low_at, 5.0), "action bounds are not finite with low < high");
+  refused(patched<double>(good, low_at, std::nan("")), "action bounds are not finite");
+  refused(patched<std::uint8_t>(good, norm_flag_at, 2), "normaliser flag is 2, expected 0 or 1");
+  if (h.has_normalizer)
+    refused(patched<double>(good, norm_flag_at + 1, -1.0), "normaliser statistics are invalid");
+  refused(patched<std::uint8_t>(good, method_at, 9), "unknown method code 9");
+  refused(patched<std::uint8_t>(good, method_at + 1, 0), "a ddpg file without a network");
+  refused(patched<std::int32_t>(good, spec_at, kObs + 1), "the network maps 5 -> 2");
+  refused(patched<std::uint32_t>(good, hidden_count_at, 65),
+          "hidden-layer count is 65, more than the bound 64");
+  refused(patched<std::int32_t>(good, hidden_count_at + 4, 0), "hidden[0]: must be an integer");
+  refused(patched<std::uint8_t>(good, act_codes_at, 7), "activation codes must be 0 (relu)");
+  refused(patched<std::uint8_t>(good, critic_flag_at, 3), "critic flag is 3, expected 0 or 1");
+  refused(patched<std::uint32_t>(good, config_at, 1u << 30), "config text");
+  refused(patched<std::uint64_t>(good, payload_size_at, 1), "payload size 1 does not match");
+  refused(patched<std::uint64_t>(good, blob_count_at, 7), "parameters, the blob has 7");
+  // The control: the unpatched file passes every check.
+  EXPECT_NO_THROW((void)decode_policy(decode_rl_file(good, "f", RlFileKind::policy), "f"));
+}
+
 TEST(PolicyFile, RefusesAnotherKindAndAnotherEnvironment) {
   const DdpgPolicy policy = trained_policy();
   const std::string path = tmp_path("kinds.policy");

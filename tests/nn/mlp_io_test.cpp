@@ -138,5 +138,32 @@ TEST(MlpIo, CorruptBlobsAreRejectedWithAReason) {
   expect_io_error("", "bad magic");
 }
 
+// A spec of 2^40 weights whose blob holds none must fail on the bytes left, before the
+// network is built (which would allocate terabytes).
+TEST(MlpIo, HugeWidthsWithoutTheirBytesFailBeforeAllocating) {
+  MlpSpec huge;
+  huge.input = kMaxLayerWidth;
+  huge.hidden = {kMaxLayerWidth};
+  huge.output = 1;
+  ByteWriter w;
+  w.raw("AUVNNMLP", 8);
+  w.pod<std::uint32_t>(1);
+  w.pod<std::uint32_t>(4);
+  save_spec(w, huge);
+  w.pod<std::uint64_t>(parameter_count(huge));
+  w.pod<float>(0.0f);
+  expect_io_error(std::move(w).take(), "truncated in the parameters: expected 1099513724929");
+}
+
+TEST(MlpIo, ParameterCountMatchesTheBuiltNetwork) {
+  for (const MlpSpec& spec : {sample_spec(), MlpSpec{}}) {
+    const Mlp net(spec, 1);
+    EXPECT_EQ(parameter_count(spec), static_cast<std::uint64_t>(net.parameters().size()));
+  }
+  MlpSpec none = sample_spec();
+  none.hidden.clear();
+  EXPECT_EQ(parameter_count(none), (11u + 1u) * 4u);
+}
+
 }  // namespace
 }  // namespace auvplan::nn

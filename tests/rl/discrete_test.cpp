@@ -8,6 +8,7 @@
 
 #include "auvplan/io/policy_file.hpp"
 #include "auvplan/rl/discrete_actions.hpp"
+#include "auvplan/rl/discrete_params.hpp"
 #include "auvplan/rl/discrete_policy.hpp"
 #include "auvplan/rl/discrete_trainer.hpp"
 #include "auvplan/rl/dqn_agent.hpp"
@@ -87,6 +88,31 @@ TEST(QTable, AddsRowsInFirstVisitOrderStopsWhenFullAndRoundTrips) {
   t.save(again);
   QTable wrong(4, 0.0f, 1);
   EXPECT_THROW(wrong.load(again), IoError);
+}
+
+// The capacity in a file bounds how far training may grow the table: it obeys the config's
+// bounds, whatever the file says.
+TEST(QTable, ACapacityBeyondTheConfigBoundsIsRefused) {
+  for (const std::int64_t capacity : {std::int64_t{0}, kMaxQStates + 1}) {
+    ByteWriter w;
+    w.tag("QTABLE");
+    w.pod<std::int32_t>(3);
+    w.pod<float>(0.0f);
+    w.pod<std::int64_t>(capacity);
+    w.pod<std::int64_t>(0);
+    const std::string bytes = std::move(w).take();
+    ByteReader r(bytes, "q.bin");
+    QTable t(3, 0.0f, 1);
+    try {
+      t.load(r);
+      FAIL() << "capacity " << capacity << " accepted";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("table capacity " + std::to_string(capacity) +
+                                           " is not in [1, 20000000]"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 /// A corridor of n cells: the action's sign moves the agent one cell (0 stays), every

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/policy_file.hpp"
 #include "auvplan/runs/evaluation.hpp"
@@ -152,6 +154,55 @@ TEST(TrainingRun, ResumeRefusesAnotherConfig) {
   } catch (const IoError& e) {
     EXPECT_THAT(e.what(), HasSubstr("written with another config"));
   }
+}
+
+TEST(TrainingRun, ResumeRefusesACheckpointCopiedFromAnotherRun) {
+  const std::string base = test_dir();
+  io::RunConfig other = small_config();
+  other.ddpg.gamma = 0.95;
+  TrainingRun(other, paper_scenario(), base + "/other").run(false);
+  TrainingRun(small_config(), paper_scenario(), base + "/mine").run(false);
+  fs::copy_file(base + "/other/checkpoint.ckpt", base + "/mine/checkpoint.ckpt",
+                fs::copy_options::overwrite_existing);
+  const std::string before = bytes_of(base + "/mine/train_log.csv");
+  TrainingRun resumed(small_config(), paper_scenario(), base + "/mine");
+  try {
+    resumed.run(true);
+    FAIL() << "expected a refusal";
+  } catch (const IoError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("checkpoint.ckpt: a checkpoint of another config"));
+  }
+  EXPECT_EQ(bytes_of(base + "/mine/train_log.csv"), before) << "nothing written";
+}
+
+TEST(TrainingRun, ASecondRunOnAHeldFolderIsRefusedWithTheHoldersPid) {
+  const std::string dir = test_dir() + "/run";
+  {
+    const io::FolderLock held(dir);
+    TrainingRun run(small_config(), paper_scenario(), dir);
+    try {
+      run.run(false);
+      FAIL() << "expected a refusal";
+    } catch (const IoError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("in use by process " + std::to_string(::getpid())));
+    }
+    EXPECT_FALSE(fs::exists(dir + "/config.yaml")) << "nothing written";
+  }
+  TrainingRun after(small_config(), paper_scenario(), dir);
+  EXPECT_EQ(after.run(false).result.status, rl::TrainStatus::budget_reached) << "lock released";
+}
+
+TEST(TrainingRun, TemporariesOfAKilledWriterAreRemovedOnTheNextStart) {
+  const std::string dir = test_dir() + "/run";
+  fs::create_directories(dir + "/eval");
+  for (const std::string& f :
+       {"/checkpoint.ckpt.tmp.4242", "/eval/episodes.csv.tmp.7", "/notes.tmp.txt", "/eval/.tmp.5"})
+    std::ofstream(dir + f) << "x";
+  TrainingRun(small_config(), paper_scenario(), dir).run(false);
+  EXPECT_FALSE(fs::exists(dir + "/checkpoint.ckpt.tmp.4242"));
+  EXPECT_FALSE(fs::exists(dir + "/eval/episodes.csv.tmp.7"));
+  EXPECT_TRUE(fs::exists(dir + "/notes.tmp.txt")) << "not an AtomicFile temporary";
+  EXPECT_TRUE(fs::exists(dir + "/eval/.tmp.5")) << "no target name";
 }
 
 TEST(TrainingRun, ResumesAFolderWhoseConfigLacksKeysAddedSinceWithTheirDefaults) {

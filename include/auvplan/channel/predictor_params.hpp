@@ -44,9 +44,13 @@ struct PredictorParams {
   bool share_theta = true;               // MultiBuoyPredictor: one theta for all buoys
   double jitter_floor_rel = 1e-10;       // first jitter, times s^2 + m^2; (0, 1e-3]
   double pivot_tol_rel = 1e-9;  // accept Cholesky if every pivot^2 >= this * (s^2 + m^2); (0, 1e-2]
-  double jitter_max_rel =
-      1e-2;  // give up beyond this jitter, times s^2 + m^2; [jitter_floor_rel, 1]
+  // Give up beyond this jitter, times s^2 + m^2;
+  // [max(jitter_floor_rel, kJitterOverPivot * pivot_tol_rel), 1].
+  double jitter_max_rel = 1e-2;
 };
+
+/// jitter_max_rel must be at least this times pivot_tol_rel (validate explains why).
+inline constexpr double kJitterOverPivot = 100.0;
 
 /// Objective maximised by the hyperparameter fit.
 enum class HyperObjective {

@@ -54,9 +54,17 @@ std::string claim_verdict(const ClaimSpec& claim, const std::vector<double>& a,
 /// summary.md text.
 std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results);
 
+/// Checks that results read from `source` (a results.csv) belong to `exp` before a summary is
+/// built from them: every row's method and scenario are the experiment file's, every metric
+/// a claim or a paper figure names is a column, and each method a claim compares has at
+/// least 2 seeds (a test needs them). Throws IoError naming the file and the first problem.
+void check_results_fit(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                       const std::string& source);
+
 /// Rebuilds `results_dir`/summary.md from `results_dir`/results.csv alone (no run folders):
 /// the numbers, intervals and verdicts of write_report's summary for `exp`. Returns the
-/// path written. Throws IoError for a missing or damaged results.csv.
+/// path written. Throws IoError for a missing or damaged results.csv, or one that does not
+/// fit `exp` (check_results_fit).
 std::string rebuild_summary(const ExperimentConfig& exp, const std::string& results_dir);
 
 /// Writes results.csv, summary.md and the figures into `report_dir` (created);

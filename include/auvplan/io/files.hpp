@@ -37,6 +37,32 @@ void write_file_atomic(const std::string& path, const std::string& content);
 /// it cannot be opened or read, or is a directory.
 std::string read_file_bytes(const std::string& path);
 
+/// An exclusive advisory lock (flock) on `<folder>/.lock`, held for the object's lifetime,
+/// so that two processes never write one run or experiment folder at once. The kernel drops
+/// it when the holder exits or is killed, so no stale lock survives a crash; the file keeps
+/// the holder's pid for the refusal message.
+class FolderLock {
+ public:
+  /// Creates `folder` if needed; throws IoError naming the holder's pid when another open
+  /// lock holds it, or why the lock file cannot be opened.
+  explicit FolderLock(const std::string& folder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Removes the temporaries (`NAME.tmp.PID`, see AtomicFile) a killed writer left anywhere
+/// under `folder`; call it only while holding the folder's FolderLock. Returns how many.
+int remove_stale_temporaries(const std::string& folder);
+
+/// Creates `folder` and checks that a file can be written in it (a probe temporary, removed
+/// at once), so an unwritable output folder is refused before any work is done. Throws
+/// IoError with the system's reason.
+void check_writable_directory(const std::string& folder);
+
 /// Creates a directory and its parents; throws IoError when that fails.
 void make_directories(const std::string& path);
 

@@ -161,4 +161,10 @@ void load_checkpoint_file(const std::string& path, rl::Trainer& trainer,
                           const std::string& obs_preset,
                           std::optional<std::uint64_t> expected_config_hash = std::nullopt);
 
+/// load_checkpoint_file on a checkpoint already read (read_rl_file), so a caller can check
+/// its header first without reading a large file twice; `path` names it in errors.
+void restore_checkpoint(const RlFile& file, const std::string& path, rl::Trainer& trainer,
+                        const std::string& obs_preset,
+                        std::optional<std::uint64_t> expected_config_hash = std::nullopt);
+
 }  // namespace auvplan::io

@@ -1,6 +1,7 @@
 #pragma once
 // The shape of a multilayer perceptron: layer widths, activations, final-layer init range.
 
+#include <cstdint>
 #include <vector>
 
 #include "auvplan/core/byte_codec.hpp"
@@ -32,6 +33,11 @@ struct MlpSpec {
 
 /// Collects every problem of `spec`, with key paths such as "hidden[1]".
 Issues validate(const MlpSpec& spec);
+
+/// Weights and biases of the network `spec` describes, counted without building it (so a
+/// stored spec can be checked against the bytes that carry its parameters first). Widths
+/// within kMaxLayerWidth and at most kMaxStoredHiddenLayers + 1 layers keep it below 2^47.
+std::uint64_t parameter_count(const MlpSpec& spec);
 
 /// Writes `spec` in the layout every binary format uses: i32 input, i32 output,
 /// u32 n_hidden, i32 hidden[n_hidden], u8 hidden_act, u8 output_act (activation_code),

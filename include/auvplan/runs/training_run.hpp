@@ -28,6 +28,10 @@
 #include "auvplan/rl/trainer.hpp"
 #include "auvplan/runs/policy_choice.hpp"
 
+namespace auvplan::io {
+struct RlFileHeader;
+}  // namespace auvplan::io
+
 namespace auvplan::runs {
 
 /// The observation preset name a policy file records: "auv_paper" or "auv_general", with
@@ -137,6 +141,7 @@ class TrainingRun {
   void write_log() const;
   void write_curve() const;
   void restore_log();
+  void check_checkpoint_config(const io::RlFileHeader& header) const;
   void validate_policy(std::vector<double>& row);
 
   io::RunConfig config_;

@@ -1,0 +1,72 @@
+# Faults. SIGKILL at 20 random moments of a training run, each followed by a restart (with --resume
+# once a checkpoint exists). SIGKILL gives the process no chance to clean up, so a kill may
+# land in the middle of a log, checkpoint or snapshot write. The finished run's policy must
+# equal an uninterrupted run's bit for bit, and no temporary may be left behind.
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(CONFIG ${SOURCE_DIR}/tests/cli/data/tiny_train.yaml)
+set(EPISODES 1000)
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+
+expect(straight CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
+  --out ${WORK_DIR}/straight --episodes ${EPISODES})
+
+set(KILLED ${WORK_DIR}/killed)
+execute_process(COMMAND bash -c "
+RANDOM=11; kills=0; resumed=0
+while [ $kills -lt 20 ] && [ ! -e '${KILLED}/policy.auvpol' ]; do
+  flag=; if [ -e '${KILLED}/checkpoint.ckpt' ]; then flag=--resume; resumed=$((resumed+1)); fi
+  '${CLI}' train --config '${CONFIG}' --out '${KILLED}' --episodes ${EPISODES} $flag > /dev/null 2>&1 &
+  pid=$!
+  sleep 0.$((RANDOM % 9 + 1))$((RANDOM % 10))
+  if kill -KILL $pid 2>/dev/null; then kills=$((kills+1)); fi
+  wait $pid 2>/dev/null
+done
+echo kills=$kills resumed=$resumed"
+  OUTPUT_VARIABLE kill_out)
+message(STATUS "kill loop: ${kill_out}")
+if(NOT kill_out MATCHES "kills=20 ")
+  message(FATAL_ERROR "expected 20 kills before the run finished: ${kill_out}")
+endif()
+if(EXISTS ${KILLED}/policy.auvpol)
+  message(FATAL_ERROR "the run finished under the kills; nothing left to resume")
+endif()
+expect(finish CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
+  --out ${KILLED} --episodes ${EPISODES} --resume)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/straight/policy.auvpol
+  ${KILLED}/policy.auvpol RESULT_VARIABLE same)
+if(NOT same EQUAL 0)
+  message(FATAL_ERROR "after 20 kills and resumes the policy differs from the uninterrupted run's")
+endif()
+file(GLOB_RECURSE leftovers ${KILLED}/*.tmp.*)
+if(leftovers)
+  message(FATAL_ERROR "temporaries left behind: ${leftovers}")
+endif()
+
+# A full disk, as RLIMIT_FSIZE (ulimit -f, 1 KiB blocks) makes it with SIGXFSZ ignored: the
+# checkpoint outgrows 100 KiB after a few dozen episodes and its write fails with EFBIG. The
+# error names the file and the reason on one line, exit 2; the last good checkpoint survives,
+# and resuming it without the limit ends on the uninterrupted run's policy.
+set(FULL ${WORK_DIR}/full)
+expect(full_start CODE 0 STREAM o EXPECT "train: 4 episodes" COMMAND train --config ${CONFIG} --out ${FULL})
+execute_process(COMMAND bash -c "trap '' XFSZ; ulimit -f 100; exec '${CLI}' train --config '${CONFIG}' \
+--out '${FULL}' --episodes ${EPISODES} --resume"
+  RESULT_VARIABLE full_rc OUTPUT_VARIABLE full_out ERROR_VARIABLE full_err)
+string(STRIP "${full_err}" full_err)
+if(NOT full_rc EQUAL 2 OR NOT full_err MATCHES "checkpoint.ckpt: write failed \\(File too large\\)"
+   OR full_err MATCHES "\n")
+  message(FATAL_ERROR "a full disk: expected exit 2 and one line naming checkpoint.ckpt and "
+                      "'File too large', got ${full_rc}:\n${full_err}")
+endif()
+message(STATUS "full disk: ${full_err}")
+file(GLOB_RECURSE full_leftovers ${FULL}/*.tmp.*)
+if(full_leftovers)
+  message(FATAL_ERROR "the failed write left ${full_leftovers}")
+endif()
+expect(full_resume CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
+  --out ${FULL} --episodes ${EPISODES} --resume)
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/straight/policy.auvpol
+  ${FULL}/policy.auvpol RESULT_VARIABLE same_full)
+if(NOT same_full EQUAL 0)
+  message(FATAL_ERROR "resumed after the full disk, the policy differs from the uninterrupted run's")
+endif()
