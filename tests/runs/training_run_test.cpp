@@ -195,7 +195,7 @@ TEST(TrainingRun, ASecondRunOnAHeldFolderIsRefusedWithTheHoldersPid) {
 TEST(TrainingRun, TemporariesOfAKilledWriterAreRemovedOnTheNextStart) {
   const std::string dir = test_dir() + "/run";
   fs::create_directories(dir + "/eval");
-  for (const std::string& f :
+  for (const char* f :
        {"/checkpoint.ckpt.tmp.4242", "/eval/episodes.csv.tmp.7", "/notes.tmp.txt", "/eval/.tmp.5"})
     std::ofstream(dir + f) << "x";
   TrainingRun(small_config(), paper_scenario(), dir).run(false);
