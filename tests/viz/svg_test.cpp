@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <cctype>
 #include <stack>
 #include <string>
 
@@ -17,21 +17,36 @@ namespace {
 using ::testing::HasSubstr;
 
 // Tags open and close in order (no XML parser in the dependencies; this is the part of
-// well-formedness our writer could get wrong).
+// well-formedness our writer could get wrong). A scan, not std::regex: libstdc++'s regex
+// recurses once per character and overflows the stack on a tag that holds an embedded PNG
+// (seen under ASan).
 bool balanced(const std::string& doc) {
   std::stack<std::string> open;
-  const std::regex tag("<(/?)([a-zA-Z]+)[^>]*?(/?)>");
-  for (std::sregex_iterator it(doc.begin(), doc.end(), tag), end; it != end; ++it) {
-    const std::smatch& m = *it;
-    if (m[3] == "/") continue;
-    if (m[1] == "/") {
-      if (open.empty() || open.top() != m[2]) return false;
-      open.pop();
+  for (std::size_t at = doc.find('<'); at != std::string::npos; at = doc.find('<', at + 1)) {
+    const std::size_t close = doc.find('>', at);
+    if (close == std::string::npos) return false;
+    const bool closing = doc[at + 1] == '/';
+    const std::size_t name_at = at + (closing ? 2 : 1);
+    std::size_t name_end = name_at;
+    while (name_end < close && std::isalpha(static_cast<unsigned char>(doc[name_end]))) ++name_end;
+    if (name_end == name_at || doc[close - 1] == '/') continue;  // <?xml, <!--, or self-closing
+    const std::string name = doc.substr(name_at, name_end - name_at);
+    if (!closing) {
+      open.push(name);
     } else {
-      open.push(m[2]);
+      if (open.empty() || open.top() != name) return false;
+      open.pop();
     }
+    at = close;
   }
   return open.empty();
+}
+
+TEST(Svg, TheBalanceCheckItselfRefusesMisnestedTags) {
+  EXPECT_TRUE(balanced("<?xml v?><svg><g><rect x=\"1\"/></g><!-- c --></svg>"));
+  EXPECT_FALSE(balanced("<svg><g></svg></g>"));
+  EXPECT_FALSE(balanced("<svg><g>"));
+  EXPECT_FALSE(balanced("<svg"));
 }
 
 int count(const std::string& doc, const std::string& what) {
