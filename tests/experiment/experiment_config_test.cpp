@@ -250,12 +250,14 @@ TEST(ShippedExperiment, Fig13sBaselinesTrainTheirOwnMethodsFromTheirOwnConfigs) 
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Configs, ShippedExperiment,
-                         ::testing::Values("fig09_main.yaml", "fig09_literal.yaml",
-                                           "fig10_sensors.yaml", "fig11_columns.yaml",
-                                           "fig12_weights.yaml", "fig13_discrete.yaml",
-                                           "generalisation.yaml"),
-                         [](const auto& p) { return p.param.substr(0, p.param.find('.')); });
+INSTANTIATE_TEST_SUITE_P(
+    Configs, ShippedExperiment,
+    ::testing::Values("fig09_main.yaml", "fig09_literal.yaml", "fig09_no_shaping.yaml",
+                      "fig10_sensors.yaml", "fig11_columns.yaml", "fig12_weights.yaml",
+                      "fig13_discrete.yaml", "fig14_pool_sparse.yaml", "fig15_pool_sparse_snr.yaml",
+                      "fig17_pool_dense.yaml", "fig18_pool_dense_snr.yaml", "generalisation.yaml",
+                      "disk_model.yaml", "reward_terms.yaml", "comm_term.yaml"),
+    [](const auto& p) { return p.param.substr(0, p.param.find('.')); });
 
 }  // namespace
 }  // namespace auvplan::experiment
