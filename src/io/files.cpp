@@ -18,9 +18,24 @@ namespace auvplan::io {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// `NAME.tmp.PID`: the pid keeps two processes writing the same target from sharing a
+// temporary, and is_temporary_name recognises what a killed writer left.
+std::string temporary_name(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+std::string write_error_reason(int err) {
+  if (err == ENOSPC) return std::string("disk full: ") + std::strerror(err);
+  if (err != 0) return std::strerror(err);
+  return "disk full or not writable?";
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  // The pid keeps two processes writing the same target from sharing a temporary.
-  tmp_ = path_ + ".tmp." + std::to_string(::getpid());
+  tmp_ = temporary_name(path_);
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw IoError(path_ + ": cannot create the file (" + std::strerror(errno) + ")");
 }
@@ -47,10 +62,7 @@ void AtomicFile::commit() {
     std::remove(tmp_.c_str());
     committed_ = true;
     // The target is untouched: the last good file survives a full disk.
-    throw IoError(path_ + ": write failed (" +
-                  (err == ENOSPC ? std::string("disk full: ") + std::strerror(err)
-                   : err != 0    ? std::string(std::strerror(err))
-                                 : std::string("disk full or not writable?")) +
+    throw IoError(path_ + ": write failed (" + write_error_reason(err) +
                   "); the previous file, if any, is unchanged");
   }
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0) {
@@ -109,7 +121,7 @@ FolderLock::~FolderLock() {
 
 namespace {
 
-// AtomicFile's temporaries are `NAME.tmp.PID`.
+// What temporary_name makes.
 bool is_temporary_name(const std::string& name) {
   const std::size_t at = name.rfind(".tmp.");
   if (at == std::string::npos || at == 0 || at + 5 == name.size()) return false;
@@ -130,8 +142,7 @@ int remove_stale_temporaries(const std::string& folder) {
 
 void check_writable_directory(const std::string& folder) {
   make_directories(folder);
-  const std::string probe =
-      (fs::path(folder) / (".write-probe.tmp." + std::to_string(::getpid()))).string();
+  const std::string probe = temporary_name((fs::path(folder) / ".write-probe").string());
   const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) throw IoError(folder + ": cannot write in the folder (" + std::strerror(errno) + ")");
   ::close(fd);

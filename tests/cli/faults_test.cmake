@@ -11,6 +11,17 @@ include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 expect(straight CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
   --out ${WORK_DIR}/straight --episodes ${EPISODES})
 
+# Resumes the run in `dir` to the end; its policy must be the uninterrupted run's, byte for byte.
+function(finish_like_straight name dir what)
+  expect(${name} CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
+    --out ${dir} --episodes ${EPISODES} --resume)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/straight/policy.auvpol
+    ${dir}/policy.auvpol RESULT_VARIABLE same)
+  if(NOT same EQUAL 0)
+    message(FATAL_ERROR "${what}, the policy differs from the uninterrupted run's")
+  endif()
+endfunction()
+
 set(KILLED ${WORK_DIR}/killed)
 execute_process(COMMAND bash -c "
 RANDOM=11; kills=0; resumed=0
@@ -31,13 +42,7 @@ endif()
 if(EXISTS ${KILLED}/policy.auvpol)
   message(FATAL_ERROR "the run finished under the kills; nothing left to resume")
 endif()
-expect(finish CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
-  --out ${KILLED} --episodes ${EPISODES} --resume)
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/straight/policy.auvpol
-  ${KILLED}/policy.auvpol RESULT_VARIABLE same)
-if(NOT same EQUAL 0)
-  message(FATAL_ERROR "after 20 kills and resumes the policy differs from the uninterrupted run's")
-endif()
+finish_like_straight(killed_finish ${KILLED} "after 20 kills and resumes")
 file(GLOB_RECURSE leftovers ${KILLED}/*.tmp.*)
 if(leftovers)
   message(FATAL_ERROR "temporaries left behind: ${leftovers}")
@@ -63,10 +68,4 @@ file(GLOB_RECURSE full_leftovers ${FULL}/*.tmp.*)
 if(full_leftovers)
   message(FATAL_ERROR "the failed write left ${full_leftovers}")
 endif()
-expect(full_resume CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
-  --out ${FULL} --episodes ${EPISODES} --resume)
-execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${WORK_DIR}/straight/policy.auvpol
-  ${FULL}/policy.auvpol RESULT_VARIABLE same_full)
-if(NOT same_full EQUAL 0)
-  message(FATAL_ERROR "resumed after the full disk, the policy differs from the uninterrupted run's")
-endif()
+finish_like_straight(full_finish ${FULL} "resumed after the full disk")

@@ -181,14 +181,22 @@ TEST(Report, DamagedResultsCsvIsNamedAtItsLine) {
   EXPECT_THAT(error_of(bad_budget), HasSubstr("train_budget '1e300'"));
 }
 
-TEST(Report, SummaryTablesPaperFiguresAndClaims) {
+/// An experiment `name` of two seeds on one scenario "s" with these methods.
+ExperimentConfig two_seed_experiment(const std::string& name, std::vector<MethodSpec> methods) {
   ExperimentConfig e;
-  e.name = "fig11";
-  e.title = "Fig. 11";
+  e.name = name;
+  e.title = name;
   e.seeds = {1, 2};
   e.scenarios = {{"s", "f", ""}};
-  e.methods = {method("hv", "H+V", {{"steps_mean", 285.0}}),
-               method("h", "H only", {{"steps_mean", 354.0}})};
+  e.methods = std::move(methods);
+  return e;
+}
+
+TEST(Report, SummaryTablesPaperFiguresAndClaims) {
+  ExperimentConfig e =
+      two_seed_experiment("fig11", {method("hv", "H+V", {{"steps_mean", 285.0}}),
+                                    method("h", "H only", {{"steps_mean", 354.0}})});
+  e.title = "Fig. 11";
   e.claims = {{"steps_mean", "hv", "h", true, "Fig. 11(d)"}};
   const std::vector<RunResult> rs = {result("hv", 1, 280, 1), result("hv", 2, 300, 1),
                                      result("h", 1, 350, 0.25), result("h", 2, 370, 0.25)};
@@ -207,12 +215,7 @@ TEST(Report, SummaryTablesPaperFiguresAndClaims) {
 }
 
 TEST(Report, ARatesIntervalIsClippedToZeroOne) {
-  ExperimentConfig e;
-  e.name = "rates";
-  e.title = "rates";
-  e.seeds = {1, 2};
-  e.scenarios = {{"s", "f", ""}};
-  e.methods = {method("a", "A", {}), method("b", "B", {})};
+  const ExperimentConfig e = two_seed_experiment("rates", {method("a", "A"), method("b", "B")});
   // a: success 1.0 and 0.8, mean 0.9, s = sqrt(0.02), t_{0.975, 1} = 12.7062047: +- 1.27,
   // so [-0.37, 2.17] unclipped; b: 0.1 and 0.0, [-0.59, 0.69]. Steps are not a share.
   const std::vector<RunResult> rs = {result("a", 1, 280, 1.0), result("a", 2, 300, 0.8),
@@ -224,11 +227,9 @@ TEST(Report, ARatesIntervalIsClippedToZeroOne) {
 }
 
 TEST(Report, ResultsThatDoNotFitTheExperimentAreRefused) {
-  ExperimentConfig e;
+  ExperimentConfig e =
+      two_seed_experiment("fit", {method("a", "A", {{"steps_mean", 285.0}}), method("b", "B")});
   e.path = "e.yaml";
-  e.seeds = {1, 2};
-  e.scenarios = {{"s", "f", ""}};
-  e.methods = {method("a", "A", {{"steps_mean", 285.0}}), method("b", "B", {})};
   e.claims = {{"success_rate", "a", "b", true, ""}};
   const std::vector<RunResult> fit = {result("a", 1, 280, 1), result("a", 2, 300, 1),
                                       result("b", 1, 350, 0.5), result("b", 2, 370, 0.5)};
