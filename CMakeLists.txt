@@ -15,6 +15,9 @@ option(AUVPLAN_BUILD_APPS "Build the auvplan CLI" ON)
 option(AUVPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AUVPLAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
+# Off, the fuzz targets (tests/fuzz) still build, with a corpus-replay driver, and CI runs
+# them; on, they link libFuzzer for real fuzzing (clang only; see tests/fuzz/README.md).
+option(AUVPLAN_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.
 set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io runs experiment)
@@ -57,6 +60,13 @@ set_target_properties(auvplan PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_options(auvplan INTERFACE $<$<CXX_COMPILER_ID:GNU,Clang>:LINKER:--as-needed>)
 auvplan_set_warnings(auvplan)
 auvplan_set_optimisation(auvplan)
+if(AUVPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AUVPLAN_FUZZ=ON needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for libFuzzer's guidance in the library; the targets link the fuzzer itself.
+  target_compile_options(auvplan PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 # On AVX-512 machines GCC 12 also reports a false -Wuninitialized (not only the "maybe" one
 # AuvplanWarnings turns off) inside its own avx512fintrin.h where Eigen's JacobiSVD of the
 # 4x6 allocation matrix is inlined (GCC bug 105593); only these two files do that.

@@ -2,7 +2,6 @@
 // evaluated and reported; spread over threads, or over MPI ranks under mpirun.
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -16,14 +15,11 @@
 #include "command.hpp"
 #include "mpi_session.hpp"
 #include "progress.hpp"
+#include "stop_signals.hpp"
 
 namespace auvplan::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void request_experiment_stop(int) { g_stop.store(true); }
 
 struct ExperimentArgs {
   std::string config, out;
@@ -58,6 +54,7 @@ int run_experiment(const ExperimentArgs& a) {
   const std::string out = a.out.empty() ? "experiments/" + exp.name : a.out;
 
   MpiSession mpi;
+  const StopSignals signals;  // from here on a signal ends in a clean stop
   const int jobs = a.jobs.value_or(
       mpi.active() ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
   const std::size_t total = experiment::enumerate_runs(exp).size();
@@ -73,20 +70,17 @@ int run_experiment(const ExperimentArgs& a) {
     lock.emplace(out);
     io::remove_stale_temporaries((std::filesystem::path(out) / "report").string());
   }
-  std::signal(SIGINT, request_experiment_stop);
-  std::signal(SIGTERM, request_experiment_stop);
   const experiment::ShareSummary share = experiment::run_share(
-      exp, out, mpi.rank(), mpi.size(), jobs, &g_stop, [&](const experiment::RunOutcome& o) {
+      exp, out, mpi.rank(), mpi.size(), jobs, &StopSignals::requested(),
+      [&](const experiment::RunOutcome& o) {
         std::cout << mpi.prefix() << outcome_line(exp, o) << '\n' << std::flush;
       });
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   for (const std::string& f : share.failures)
     std::cerr << "auvplan experiment: " << mpi.prefix() << f << '\n';
 
   // Every rank learns the totals; rank 0 writes the report once all runs are in.
   const long long failed = mpi.sum(static_cast<long long>(share.failures.size()));
-  const long long stopped = mpi.sum(share.stopped + (g_stop.load() ? 1 : 0));
+  const long long stopped = mpi.sum(share.stopped + (StopSignals::requested().load() ? 1 : 0));
   const long long skipped = mpi.sum(share.skipped);
   if (stopped > 0) {
     if (mpi.rank() == 0)

@@ -4,21 +4,17 @@
 
 #include <atomic>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 
 #include "auvplan/runs/training_run.hpp"
 #include "command.hpp"
 #include "progress.hpp"
+#include "stop_signals.hpp"
 
 namespace auvplan::cli {
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-
-extern "C" void request_stop(int) { g_stop.store(true); }
 
 struct TrainArgs {
   std::string config, out;
@@ -68,6 +64,7 @@ class ProgressPrinter {
 };
 
 int run_train(const TrainArgs& a) {
+  const StopSignals signals;
   io::RunConfig config = io::load_config(a.config);
   if (a.seed) config.seed = *a.seed;
   if (a.episodes) config.train.max_episodes = *a.episodes;
@@ -83,11 +80,7 @@ int run_train(const TrainArgs& a) {
   ProgressPrinter printer(a.print_every);
   run.set_progress_callback([&](const runs::TrainProgress& p) { printer(p); });
 
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  const runs::TrainOutcome r = run.run(a.resume, &g_stop);
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  const runs::TrainOutcome r = run.run(a.resume, &StopSignals::requested());
   printer.finish();
 
   const auto& res = r.result;

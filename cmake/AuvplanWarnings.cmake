@@ -2,9 +2,9 @@ function(auvplan_set_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
   # GCC 12 reports a false "maybe uninitialized" inside its own avx512fintrin.h
   # when Eigen's AVX-512 kernels are inlined (GCC bug 105593); nothing of ours is involved.
-  target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   # Likewise a false -Wrestrict on std::string concatenation at -O3 (GCC bug 105329).
-  target_compile_options(${target} PRIVATE -Wno-restrict)
+  target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   if(AUVPLAN_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -52,6 +52,10 @@ foreach(m IN LISTS AUVPLAN_MODULES)
   endforeach()
 endforeach()
 
+if("experiment" IN_LIST AUVPLAN_MODULES)
+  add_subdirectory(fuzz)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt AND TARGET auvplan_cli)
   add_subdirectory(cli)
 endif()

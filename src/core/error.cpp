@@ -3,6 +3,27 @@
 namespace auvplan {
 
 namespace {
+std::string one_line(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 && c != '\t') {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 std::string first_line(const std::vector<LocatedIssue>& issues) {
   if (issues.empty()) return "invalid input";
   std::string line = to_string(issues.front());
@@ -13,12 +34,14 @@ std::string first_line(const std::vector<LocatedIssue>& issues) {
 }
 }  // namespace
 
+Error::Error(const std::string& what) : std::runtime_error(one_line(what)) {}
+
 std::string to_string(const LocatedIssue& issue) {
   std::string out = issue.file;
   if (issue.line > 0) out += ":" + std::to_string(issue.line) + ":" + std::to_string(issue.column);
   if (!out.empty()) out += ": ";
   if (!issue.path.empty()) out += issue.path + ": ";
-  return out + issue.message;
+  return one_line(out + issue.message);
 }
 
 ConfigError::ConfigError(const std::string& message)
@@ -35,7 +58,7 @@ ConfigError::ConfigError(std::vector<LocatedIssue> issues)
 std::string format_issues(const Issues& issues) {
   std::string out;
   for (const Issue& issue : issues) {
-    if (!out.empty()) out += '\n';
+    if (!out.empty()) out += "; ";
     out += issue.path + ": " + issue.message;
   }
   return out;

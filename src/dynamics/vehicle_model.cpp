@@ -10,7 +10,7 @@ namespace {
 
 const VehicleParams& checked(const VehicleParams& params) {
   const Issues issues = validate(params);
-  if (!issues.empty()) throw ConfigError("invalid vehicle parameters:\n" + format_issues(issues));
+  if (!issues.empty()) throw ConfigError("invalid vehicle parameters: " + format_issues(issues));
   return params;
 }
 

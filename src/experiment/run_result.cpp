@@ -3,12 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/io/files.hpp"
 
 namespace auvplan::experiment {
 
@@ -169,11 +168,7 @@ RunResult parse_run_result(const std::string& json, const std::string& name) {
 
 std::optional<RunResult> read_run_result(const std::string& path) {
   if (!std::filesystem::exists(path)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot be read");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_run_result(text.str(), path);
+  return parse_run_result(io::read_file_bytes(path, io::kMaxTextFileBytes), path);
 }
 
 }  // namespace auvplan::experiment

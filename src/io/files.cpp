@@ -80,16 +80,36 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   f.commit();
 }
 
-std::string read_file_bytes(const std::string& path) {
+std::string input_file_problem(const std::string& path, std::uintmax_t max_bytes) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) throw IoError(path + ": is a directory, expected a file");
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) return "cannot open the file for reading (" + ec.message() + ")";
+  if (fs::is_directory(st)) return "is a directory, expected a file";
+  if (!fs::is_regular_file(st))
+    return "is not a regular file (a device, pipe or socket); expected a file";
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return "cannot read the file size (" + ec.message() + ")";
+  if (size > max_bytes)
+    return "is " + std::to_string(size) + " bytes; at most " + std::to_string(max_bytes) +
+           " are read";
+  return {};
+}
+
+std::string read_file_bytes(const std::string& path, std::uintmax_t max_bytes) {
+  if (const std::string why = input_file_problem(path, max_bytes); !why.empty())
+    throw IoError(path + ": " + why);
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw IoError(path + ": cannot open the file for reading (" + std::strerror(errno) + ")");
   std::ostringstream buf;
   buf << in.rdbuf();
   if (in.bad()) throw IoError(path + ": reading the file failed (" + std::strerror(errno) + ")");
-  return std::move(buf).str();
+  std::string bytes = std::move(buf).str();
+  // The file may have grown since it was measured.
+  if (bytes.size() > max_bytes)
+    throw IoError(path + ": grew past " + std::to_string(max_bytes) +
+                  " bytes while being read; at most that many are read");
+  return bytes;
 }
 
 FolderLock::FolderLock(const std::string& folder) {
@@ -176,8 +196,14 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }  // namespace
 
 CsvTable read_csv(const std::string& path, bool allow_infinite, bool allow_nan) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path + ": cannot open the file for reading; check the path");
+  if (const std::string why = input_file_problem(path, kMaxCsvFileBytes); !why.empty())
+    throw ConfigError(path + ": " + why);
+  return parse_csv(read_file_bytes(path, kMaxCsvFileBytes), path, allow_infinite, allow_nan);
+}
+
+CsvTable parse_csv(const std::string& text, const std::string& path, bool allow_infinite,
+                   bool allow_nan) {
+  std::istringstream in(text);
   CsvTable t;
   std::string line;
   int lineno = 0;

@@ -4,9 +4,9 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
+
+#include "auvplan/io/files.hpp"
 
 namespace auvplan::io::detail {
 
@@ -332,14 +332,17 @@ std::string read_text_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw ConfigError({LocatedIssue{path, 0, 0, "", "is a directory; expected a YAML file"}});
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  if (!std::filesystem::exists(path, ec))
     throw ConfigError(
         {LocatedIssue{path, 0, 0, "", "cannot open the file for reading; check the path"}});
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw ConfigError({LocatedIssue{path, 0, 0, "", "read error"}});
-  std::string text = ss.str();
+  if (std::string why = input_file_problem(path, kMaxTextFileBytes); !why.empty())
+    throw ConfigError({LocatedIssue{path, 0, 0, "", std::move(why)}});
+  std::string text;
+  try {
+    text = read_file_bytes(path, kMaxTextFileBytes);
+  } catch (const IoError& e) {
+    throw ConfigError(e.what());
+  }
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw ConfigError({LocatedIssue{path, 0, 0, "", "the file is empty; expected a YAML mapping"}});
   return text;

@@ -90,6 +90,8 @@ MlpT<T> MlpT<T>::load(ByteReader& in) {
     read_parameters<float>(in, count, net.params_);
   else
     read_parameters<double>(in, count, net.params_);
+  // A NaN weight passes every size check and then turns every action into NaN.
+  if (!net.params_.allFinite()) in.fail("non-finite parameters (NaN or infinity); corrupt file");
   return net;
 }
 

@@ -96,6 +96,10 @@ void QTable::load(ByteReader& in) {
   values_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(actions_));
   in.raw(keys_.data(), keys_.size() * sizeof(std::uint64_t), "table cells");
   in.raw(values_.data(), values_.size() * sizeof(float), "table values");
+  if (!std::isfinite(initial_q_) ||
+      !Eigen::Map<const Eigen::VectorXf>(values_.data(), static_cast<Eigen::Index>(values_.size()))
+           .allFinite())
+    in.fail("non-finite table values (NaN or infinity); corrupt file");
   index_.clear();
   for (std::size_t r = 0; r < keys_.size(); ++r)
     if (!index_.emplace(keys_[r], static_cast<std::int64_t>(r)).second)

@@ -27,7 +27,10 @@ rl::ActionMap action_box(const rl::Env& env) {
   return rl::ActionMap(env.action_low(), env.action_high());
 }
 
-// The training loop around the learner config.method names, seeded by config.seed.
+double nan_to(double v, double fallback) { return std::isnan(v) ? fallback : v; }
+
+}  // namespace
+
 std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) {
   auto discrete = [&](auto params, auto make_agent) {
     params.seed = c.seed;
@@ -47,10 +50,6 @@ std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& c, rl::Env& env) 
   p.seed = c.seed;
   return std::make_unique<rl::DdpgTrainer>(p, c.train, env);
 }
-
-double nan_to(double v, double fallback) { return std::isnan(v) ? fallback : v; }
-
-}  // namespace
 
 std::string policy_preset_name(const env::EnvParams& env) {
   // The preset's own suite keeps the bare name, so files written before still match.

@@ -83,3 +83,10 @@ expect_bad(list_key "list_key.yaml:1:3: a mapping key is a list" ${CLI} check-co
 file(WRITE ${WORK_DIR}/octal.yaml "env:\n  max_steps: 010\n")
 expect_bad(octal_steps "env.max_steps: is '010'; expected a whole number in decimal digits" ${CLI} check-config ${WORK_DIR}/octal.yaml)
 expect_bad(directory_as_file "is a directory; expected a YAML file" ${CLI} check-config ${WORK_DIR})
+# A device streams without end: refused before it is read, for configs and policy files alike.
+expect_bad(device_as_config "/dev/zero: is not a regular file" ${CLI} check-config /dev/zero)
+expect_bad(device_as_policy "/dev/zero: is not a regular file" ${CLI} evaluate
+  --policy /dev/zero --scenario ${SOURCE_DIR}/configs/scenarios/paper_sim.yaml --episodes 1)
+# A key with a line break is quoted escaped: the message stays one line.
+file(WRITE ${WORK_DIR}/break_key.yaml "\"vehi\\ncle\": 1\n")
+expect_bad(line_break_key "vehi\\ncle: unknown key" ${CLI} check-config ${WORK_DIR}/break_key.yaml)

@@ -168,7 +168,10 @@ endif()
 set(MPI_OUT ${WORK_DIR}/mpi)
 string(TIMESTAMP t0 "%s")
 # Root in CI containers, no shared-memory single-copy there, more ranks than cores allowed.
+# Under the sanitizers (CI), Open MPI's own allocations at MPI_Init are reported as leaks
+# at exit; ours are checked by every other run of this test.
 execute_process(COMMAND ${CMAKE_COMMAND} -E env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+    "ASAN_OPTIONS=$ENV{ASAN_OPTIONS}:detect_leaks=0"
     OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
     ${MPIRUN} -n 2 --bind-to none ${CLI} experiment ${EXP} --out ${MPI_OUT}
   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)

@@ -48,6 +48,38 @@ if(leftovers)
   message(FATAL_ERROR "temporaries left behind: ${leftovers}")
 endif()
 
+# SIGTERM and SIGINT, 10 of each at random moments of a started run (once its first progress
+# line is out, so the handlers are in: before main() the default action is all a program
+# has, and nothing is written then). The first signal asks the run to stop, which writes a
+# checkpoint; a second one 1-9 ms later lands while that checkpoint (or a periodic one, every
+# 2 episodes) is being written. Each stop must exit 130 with its "interrupted" line and leave
+# no temporary; the run then resumes to the uninterrupted run's policy.
+foreach(sig TERM INT)
+  set(STOPPED ${WORK_DIR}/stopped_${sig})
+  execute_process(COMMAND bash -c "
+RANDOM=7; stops=0; bad=
+while [ $stops -lt 10 ] && [ ! -e '${STOPPED}/policy.auvpol' ]; do
+  flag=; if [ -e '${STOPPED}/checkpoint.ckpt' ]; then flag=--resume; fi
+  '${CLI}' train --config '${CONFIG}' --out '${STOPPED}' --episodes ${EPISODES} --print-every 1 $flag > '${STOPPED}.out' 2>&1 &
+  pid=$!
+  for i in $(seq 3000); do grep -q '^episode' '${STOPPED}.out' && break; sleep 0.01; done
+  sleep 0.$((RANDOM % 5))$((RANDOM % 10))
+  kill -${sig} $pid 2>/dev/null && sleep 0.00$((RANDOM % 9 + 1)) && kill -${sig} $pid 2>/dev/null
+  wait $pid; rc=$?
+  if [ -e '${STOPPED}/policy.auvpol' ]; then break; fi
+  stops=$((stops+1))
+  if [ $rc -ne 130 ] || ! grep -q 'train: interrupted' '${STOPPED}.out'; then bad=\"$bad rc=$rc\"; fi
+  if ls '${STOPPED}'/*.tmp.* > /dev/null 2>&1; then bad=\"$bad temporaries\"; fi
+done
+echo stops=$stops bad=$bad"
+    OUTPUT_VARIABLE stop_out)
+  message(STATUS "SIG${sig} loop: ${stop_out}")
+  if(NOT stop_out MATCHES "stops=10 bad=\n")
+    message(FATAL_ERROR "SIG${sig}: expected 10 clean stops (exit 130, no temporaries): ${stop_out}")
+  endif()
+  finish_like_straight(stopped_${sig}_finish ${STOPPED} "after 10 SIG${sig} stops and resumes")
+endforeach()
+
 # A full disk, as RLIMIT_FSIZE (ulimit -f, 1 KiB blocks) makes it with SIGXFSZ ignored: the
 # checkpoint outgrows 100 KiB after a few dozen episodes and its write fails with EFBIG. The
 # error names the file and the reason on one line, exit 2; the last good checkpoint survives,

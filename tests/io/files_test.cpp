@@ -1,5 +1,5 @@
-// The file helpers at the library's boundary: folder locks, stale temporaries, and the
-// early check that an output folder can be written.
+// The file helpers at the library's boundary: bounded input reads, folder locks, stale
+// temporaries, and the early check that an output folder can be written.
 
 #include "auvplan/io/files.hpp"
 
@@ -21,6 +21,56 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 std::string test_dir() { return test::fresh_test_dir("files"); }
+
+std::string read_refusal(const std::string& path, std::uintmax_t max_bytes) {
+  try {
+    (void)read_file_bytes(path, max_bytes);
+  } catch (const IoError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(BoundedRead, AFileOfExactlyTheBoundIsReadOneByteMoreIsRefusedByName) {
+  const std::string dir = test_dir();
+  const std::string path = dir + "/ten.bin";
+  std::ofstream(path, std::ios::binary) << "0123456789";
+  EXPECT_EQ(read_file_bytes(path, 10), "0123456789");
+  EXPECT_EQ(read_refusal(path, 9), path + ": is 10 bytes; at most 9 are read");
+  EXPECT_EQ(input_file_problem(path, 10), "");
+}
+
+TEST(BoundedRead, DevicesDirectoriesAndMissingFilesAreRefusedWithoutReading) {
+  // /dev/zero would stream without end: it must be refused before the first byte.
+  EXPECT_EQ(read_refusal("/dev/zero", kMaxInputFileBytes),
+            "/dev/zero: is not a regular file (a device, pipe or socket); expected a file");
+  const std::string dir = test_dir();
+  EXPECT_EQ(read_refusal(dir, kMaxInputFileBytes), dir + ": is a directory, expected a file");
+  EXPECT_THAT(read_refusal(dir + "/none", kMaxInputFileBytes),
+              HasSubstr("none: cannot open the file for reading (No such file or directory)"));
+}
+
+TEST(BoundedRead, ACsvAboveItsBoundIsAConfigErrorNamingTheBound) {
+  EXPECT_GT(kMaxInputFileBytes, kMaxCsvFileBytes);
+  EXPECT_GT(kMaxCsvFileBytes, kMaxTextFileBytes);
+  try {
+    (void)read_csv("/dev/zero");
+    FAIL() << "read /dev/zero as CSV";
+  } catch (const ConfigError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/dev/zero: is not a regular file"));
+  }
+}
+
+TEST(OneLineErrors, LineBreaksAndControlCharactersInAMessageAreEscaped) {
+  EXPECT_STREQ(IoError("a\nb\rc\x01"
+                       "d\te")
+                   .what(),
+               "a\\nb\\rc\\x01d\te");
+  const ConfigError located({LocatedIssue{"f.yaml", 2, 1, "k\ney", "unknown key"}});
+  EXPECT_STREQ(located.what(), "f.yaml:2:1: k\\ney: unknown key");
+  EXPECT_EQ(to_string(located.issues().front()), "f.yaml:2:1: k\\ney: unknown key");
+  EXPECT_EQ(format_issues({{"a", "x"}, {"b", "y"}}), "a: x; b: y");
+}
 
 std::string refusal_of(const std::string& folder) {
   try {

@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "auvplan/core/error.hpp"
@@ -258,6 +260,10 @@ TEST(PolicyFile, EveryFieldIsCheckedBehindAValidChecksum) {
   refused(patched<std::uint32_t>(good, config_at, 1u << 30), "config text");
   refused(patched<std::uint64_t>(good, payload_size_at, 1), "payload size 1 does not match");
   refused(patched<std::uint64_t>(good, blob_count_at, 7), "parameters, the blob has 7");
+  // Found by fuzz_policy: a NaN weight passed every size check and made every action NaN.
+  refused(patched<float>(good, blob_count_at + 8, std::nanf("")), "non-finite parameters");
+  refused(patched<float>(good, blob_count_at + 8, std::numeric_limits<float>::infinity()),
+          "non-finite parameters");
   // The control: the unpatched file passes every check.
   EXPECT_NO_THROW((void)decode_policy(decode_rl_file(good, "f", RlFileKind::policy), "f"));
 }

@@ -37,8 +37,8 @@ void check_round_trip() {
   auto p = net.mutable_parameters();
   p[0] = T(-0.0);
   p[1] = std::numeric_limits<T>::denorm_min();
-  p[2] = std::numeric_limits<T>::quiet_NaN();
-  p[3] = std::numeric_limits<T>::infinity();
+  p[2] = std::numeric_limits<T>::min();
+  p[3] = -std::numeric_limits<T>::max();
   p[4] = std::nextafter(T(1), T(2));
   ::auvplan::test::ByteStream ss;
   net.save(ss);
@@ -48,9 +48,32 @@ void check_round_trip() {
   EXPECT_EQ(ss.unread(), 0u);  // consumed exactly the blob
 }
 
+// Training never saves a non-finite network (a non-finite step keeps the last good
+// checkpoint), so one in a file is corruption: it would turn every action into NaN.
+template <class T>
+void check_non_finite_refused(T bad) {
+  MlpT<T> net(sample_spec(), 3);
+  net.mutable_parameters()[7] = bad;
+  ::auvplan::test::ByteStream ss;
+  net.save(ss);
+  try {
+    (void)MlpT<T>::load(ss);
+    ADD_FAILURE() << "a network with " << bad << " was loaded";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite parameters"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MlpIo, RoundTripIsBitExact) {
   check_round_trip<float>();
   check_round_trip<double>();
+}
+
+TEST(MlpIo, NonFiniteParametersAreRefused) {
+  check_non_finite_refused(std::numeric_limits<float>::quiet_NaN());
+  check_non_finite_refused(-std::numeric_limits<float>::infinity());
+  check_non_finite_refused(std::numeric_limits<double>::quiet_NaN());
+  check_non_finite_refused(std::numeric_limits<double>::infinity());
 }
 
 TEST(MlpIo, LayoutMatchesTheDocumentedHeader) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "auvplan/io/policy_file.hpp"
@@ -88,6 +89,31 @@ TEST(QTable, AddsRowsInFirstVisitOrderStopsWhenFullAndRoundTrips) {
   t.save(again);
   QTable wrong(4, 0.0f, 1);
   EXPECT_THROW(wrong.load(again), IoError);
+}
+
+// A NaN value would make every greedy choice of its cell arbitrary (NaN compares false).
+TEST(QTable, NonFiniteValuesOrInitialValueAreRefused) {
+  for (const bool in_initial : {false, true}) {
+    ByteWriter w;
+    w.tag("QTABLE");
+    w.pod<std::int32_t>(2);
+    w.pod<float>(in_initial ? std::nanf("") : 0.0f);
+    w.pod<std::int64_t>(4);  // capacity
+    w.pod<std::int64_t>(1);  // one cell
+    w.pod<std::uint64_t>(42);
+    w.pod<float>(1.0f);
+    w.pod<float>(in_initial ? 2.0f : std::numeric_limits<float>::infinity());
+    const std::string bytes = std::move(w).take();
+    ByteReader r(bytes, "q.bin");
+    QTable t(2, 0.0f, 1);
+    try {
+      t.load(r);
+      FAIL() << "a non-finite " << (in_initial ? "initial value" : "value") << " accepted";
+    } catch (const IoError& e) {
+      EXPECT_NE(std::string(e.what()).find("non-finite table values"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 // The capacity in a file bounds how far training may grow the table: it obeys the config's

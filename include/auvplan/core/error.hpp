@@ -12,10 +12,12 @@
 
 namespace auvplan {
 
-/// Base of every exception auvplan throws on bad input.
+/// Base of every exception auvplan throws on bad input. what() is one line: line breaks and
+/// other control characters in `what` (a key or value quoted from the input may hold
+/// them) are escaped as \n, \r and \xHH.
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& what);
 };
 
 /// One problem in an input and where it is, e.g.
@@ -64,7 +66,7 @@ struct Issue {
 
 using Issues = std::vector<Issue>;
 
-/// Joins issues into one line each, "path: message".
+/// Joins issues into one line, "path: message; path: message".
 std::string format_issues(const Issues& issues);
 
 namespace detail {

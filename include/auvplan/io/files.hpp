@@ -2,6 +2,7 @@
 // File helpers for the boundary of the library: atomic writes and small CSV tables.
 // Only these functions (and the loaders) touch the file system, and only when called.
 
+#include <cstdint>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -33,9 +34,21 @@ class AtomicFile {
 /// Writes `content` (text or binary) to `path` atomically.
 void write_file_atomic(const std::string& path, const std::string& content);
 
-/// Reads the whole of `path` as bytes. Throws IoError naming the path (and why) when
-/// it cannot be opened or read, or is a directory.
-std::string read_file_bytes(const std::string& path);
+/// The largest input file any reader reads whole (a checkpoint of a full replay memory is
+/// the largest kind; a config or scenario is bounded lower, kMaxTextFileBytes).
+inline constexpr std::uintmax_t kMaxInputFileBytes = std::uintmax_t{4} << 30;  // 4 GiB
+/// The largest text file read (a YAML config, scenario, experiment or episode metadata file,
+/// a run's result.json): 16 MiB, the bound of a config text embedded in a policy file.
+inline constexpr std::uintmax_t kMaxTextFileBytes = std::uintmax_t{16} << 20;
+
+/// Why `path` cannot be read whole as an input file of at most `max_bytes`: not there or not
+/// openable (the system's reason), a directory, not a regular file (a device or pipe, which
+/// could stream without end), or too large; "" when it can.
+std::string input_file_problem(const std::string& path, std::uintmax_t max_bytes);
+
+/// Reads the whole of `path` as bytes. Throws IoError "<path>: <input_file_problem>" when it
+/// is not a readable regular file of at most `max_bytes`, or when reading fails.
+std::string read_file_bytes(const std::string& path, std::uintmax_t max_bytes = kMaxInputFileBytes);
 
 /// An exclusive advisory lock (flock) on `<folder>/.lock`, held for the object's lifetime,
 /// so that two processes never write one run or experiment folder at once. The kernel drops
@@ -75,8 +88,13 @@ using CsvTable = Table;
 /// Reads a numeric CSV with a header. Every row must have the header's width and
 /// only numbers, finite unless `allow_infinite` ("inf", "-inf") and not NaN unless
 /// `allow_nan` ("nan": a train log's loss before the first update); errors name the
-/// file, line and column (ConfigError).
+/// file, line and column (ConfigError). At most kMaxCsvFileBytes.
 CsvTable read_csv(const std::string& path, bool allow_infinite = false, bool allow_nan = false);
+/// read_csv of text already read; `source` names it in errors.
+CsvTable parse_csv(const std::string& text, const std::string& source, bool allow_infinite = false,
+                   bool allow_nan = false);
+/// The largest CSV read_csv reads (an episode log of 10^6 steps is about 300 MiB).
+inline constexpr std::uintmax_t kMaxCsvFileBytes = std::uintmax_t{1} << 30;  // 1 GiB
 
 /// Path of `relative` interpreted against the folder holding `base_file`
 /// (absolute paths are returned unchanged).

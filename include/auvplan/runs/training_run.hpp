@@ -48,6 +48,10 @@ env::ScenarioSource generated_source(const io::GeneratedScenarios& generator);
 env::ScenarioSource scenario_source(const io::RunConfig& config,
                                     const std::optional<io::ScenarioFile>& scenario);
 
+/// The training loop of the learner `config.method` names, seeded by config.seed, on `env`:
+/// what TrainingRun trains with, for a caller that drives (or restores) one itself.
+std::unique_ptr<rl::Trainer> make_trainer(const io::RunConfig& config, rl::Env& env);
+
 /// The text a run stores as its config (in config.yaml and in policy files): the
 /// resolved config with `scenario: scenario.yaml` when there is a scenario file.
 std::string resolved_config_text(const io::RunConfig& config, bool has_scenario);

@@ -1,0 +1,3 @@
+scenario: scenarios/paper_sim.yaml
+? [a, b]
+: 1

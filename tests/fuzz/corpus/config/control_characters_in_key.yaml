@@ -1,0 +1,2 @@
+scenario: scenarios/paper_sim.yaml
+"unknown\nkey\r\x01": 1

@@ -1,0 +1,3 @@
+scenario: scenarios/paper_sim.yaml
+seed: 1
+seed: 2
