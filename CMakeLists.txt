@@ -16,7 +16,7 @@ option(AUVPLAN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(AUVPLAN_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;undefined")
 # Off, the fuzz targets (tests/fuzz) still build, with a corpus-replay driver, and CI runs
-# them; on, they link libFuzzer for real fuzzing (clang only; see tests/fuzz/README.md).
+# them; on, they link libFuzzer for real fuzzing (clang only; see docs/FUZZING.md).
 option(AUVPLAN_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.

@@ -1,4 +1,4 @@
-# Fuzz targets of every reader of outside input (README.md here). Each is one program; with
+# Fuzz targets of every reader of outside input (docs/FUZZING.md). Each is one program; with
 # AUVPLAN_FUZZ=ON it is a libFuzzer binary, otherwise replay_main.cpp drives it, and ctest
 # replays its seed corpus (the shipped files plus corpus/<target>/, which keeps every
 # input a finding was fixed for) with seeded mutations, label unit.
