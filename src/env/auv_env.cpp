@@ -457,6 +457,16 @@ void AuvEnv::load_state(ByteReader& in) {
   const Vec4 held = has_hold ? read_vec<4>(in, "held parallax") : Vec4::Zero();
   if (survey < 0 || static_cast<std::uint64_t>(survey) > n || steps < 0)
     in.fail("inconsistent survey size or step count");
+  // Checked before anything changes: the predictor aborts on a buoy it does not have
+  // (found by fuzz_checkpoint), and only finite measurements are ever stored.
+  const int buoys = static_cast<int>(sim_.scenario().buoys.size());
+  for (const channel::SnrMeasurement& m : ms) {
+    if (m.buoy < 0 || m.buoy >= buoys)
+      in.fail("measurement of buoy " + std::to_string(m.buoy) + ", the scenario has " +
+              std::to_string(buoys) + "; corrupt data");
+    if (!m.pos.allFinite() || !std::isfinite(m.snr_db))
+      in.fail("a non-finite measurement; corrupt data");
+  }
   // Replay the predictor's history in the order it happened, so its factorisation
   // is bit-identical to the one the saved run had.
   seed_ = seed;

@@ -196,6 +196,12 @@ RlFile decode_rl_file(std::string_view bytes, const std::string& source, RlFileK
   if (!(h.action_low.allFinite() && h.action_high.allFinite() &&
         (h.action_low.array() < h.action_high.array()).all()))
     r.fail("action bounds are not finite with low < high; corrupt file");
+  // The policy maps actions in float: a finite double bound beyond float's range would
+  // become infinite there and every action NaN (found by fuzz_policy).
+  if (h.action_low.cwiseAbs().maxCoeff() > kMaxActionBound ||
+      h.action_high.cwiseAbs().maxCoeff() > kMaxActionBound)
+    r.fail("action bounds beyond +-" + std::to_string(static_cast<long long>(kMaxActionBound)) +
+           " (env units); corrupt file");
   read_normalizer(r, h);
   read_method_and_network(r, version, h);
   if (r.boolean("critic flag")) h.critic = nn::load_spec(r, "critic");

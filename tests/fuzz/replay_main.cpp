@@ -85,20 +85,22 @@ std::string mutate(std::string s, const std::vector<std::string>& inputs, std::m
   return s;
 }
 
-// The input being run, written to ./crash-input by the handler of a finding's signal (as
+// The input being run, written to ./crash-<program> by the handler of a finding's signal (as
 // libFuzzer writes crash-<sha1>), so a finding of a mutation can be replayed and kept.
 const std::string* g_current = nullptr;
+std::string g_crash_file = "crash-input";  // set once in main, read by the handler
 
 extern "C" void save_current_input(int sig) {
   if (g_current != nullptr) {
-    const int fd = ::open("crash-input", O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = ::open(g_crash_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       const ssize_t written = ::write(fd, g_current->data(), g_current->size());
       (void)written;
       ::close(fd);
     }
-    static const char msg[] = "replay: the input is in ./crash-input\n";
-    const ssize_t said = ::write(2, msg, sizeof msg - 1);
+    static const char msg[] = "replay: the input is in ./";
+    const ssize_t said = ::write(2, msg, sizeof msg - 1) +
+                         ::write(2, g_crash_file.data(), g_crash_file.size()) + ::write(2, "\n", 1);
     (void)said;
   }
   std::signal(sig, SIG_DFL);
@@ -131,6 +133,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s [-mutations=N] [-seed=S] FILE_OR_FOLDER...\n", argv[0]);
     return 2;
   }
+  g_crash_file = "crash-" + fs::path(argv[0]).filename().string();
   for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL})
     std::signal(sig, save_current_input);
   const std::vector<std::string> inputs = read_inputs(paths);

@@ -246,6 +246,8 @@ TEST(PolicyFile, EveryFieldIsCheckedBehindAValidChecksum) {
   refused(patched<std::int32_t>(good, act_at, (1 << 20) + 1), "or action size 1048577");
   refused(patched<double>(good, low_at, 5.0), "action bounds are not finite with low < high");
   refused(patched<double>(good, low_at, std::nan("")), "action bounds are not finite");
+  // Found by fuzz_policy: finite as a double, infinite as the float the policy maps it in.
+  refused(patched<double>(good, low_at, -1e153), "action bounds beyond +-1000000000");
   refused(patched<std::uint8_t>(good, norm_flag_at, 2), "normaliser flag is 2, expected 0 or 1");
   if (h.has_normalizer)
     refused(patched<double>(good, norm_flag_at + 1, -1.0), "normaliser statistics are invalid");

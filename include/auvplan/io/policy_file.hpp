@@ -52,7 +52,8 @@
 // file and a crash leaves the previous file intact.
 //
 // Bounds checked before anything is allocated: the preset name is at most 4 KiB, the
-// config text at most 16 MiB, observation and action sizes at most 2^20, a network
+// config text at most 16 MiB, observation and action sizes at most 2^20, |action bounds| at
+// most kMaxActionBound, a network
 // spec at most 64 hidden layers; every vector and the payload must fit the bytes left.
 
 #include <Eigen/Core>
@@ -73,6 +74,9 @@ namespace auvplan::io {
 inline constexpr std::uint32_t kPolicyFileVersion = 3;
 /// The oldest version this build still reads.
 inline constexpr std::uint32_t kOldestPolicyFileVersion = 2;
+/// The largest |action bound| a file may hold (env units: forces in N, moments in N m); a
+/// policy computes its actions in float.
+inline constexpr double kMaxActionBound = 1e9;
 
 /// What a file holds.
 enum class RlFileKind : std::uint32_t { policy = 1, checkpoint = 2 };
