@@ -196,9 +196,13 @@ std::vector<std::string> split_csv_line(const std::string& line) {
 }  // namespace
 
 CsvTable read_csv(const std::string& path, bool allow_infinite, bool allow_nan) {
-  if (const std::string why = input_file_problem(path, kMaxCsvFileBytes); !why.empty())
-    throw ConfigError(path + ": " + why);
-  return parse_csv(read_file_bytes(path, kMaxCsvFileBytes), path, allow_infinite, allow_nan);
+  std::string text;
+  try {
+    text = read_file_bytes(path, kMaxCsvFileBytes);
+  } catch (const IoError& e) {
+    throw ConfigError(e.what());
+  }
+  return parse_csv(text, path, allow_infinite, allow_nan);
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& path, bool allow_infinite,

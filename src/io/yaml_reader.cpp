@@ -335,8 +335,6 @@ std::string read_text_file(const std::string& path) {
   if (!std::filesystem::exists(path, ec))
     throw ConfigError(
         {LocatedIssue{path, 0, 0, "", "cannot open the file for reading; check the path"}});
-  if (std::string why = input_file_problem(path, kMaxTextFileBytes); !why.empty())
-    throw ConfigError({LocatedIssue{path, 0, 0, "", std::move(why)}});
   std::string text;
   try {
     text = read_file_bytes(path, kMaxTextFileBytes);
