@@ -66,6 +66,39 @@ TEST_F(RunnerTest, TrainsOnceThenSkips) {
   EXPECT_THROW(collect_results(exp_, out_ + "/nothing"), IoError);
 }
 
+// Runs share nothing but the summary and the callback, so two threads give every run the
+// result one thread gives it, bit for bit. CI runs this under ThreadSanitizer.
+TEST_F(RunnerTest, TwoThreadsGiveTheResultsOfOne) {
+  exp_.seeds = {1, 2, 3};
+  const std::string serial = out_ + "/serial";
+  const std::string parallel = out_ + "/parallel";
+  const ShareSummary one = run_share(exp_, serial, 0, 1, 1, nullptr, nullptr);
+  int callbacks = 0;
+  const ShareSummary two =
+      run_share(exp_, parallel, 0, 1, 2, nullptr, [&](const RunOutcome&) { ++callbacks; });
+  EXPECT_EQ(one.finished, 3);
+  EXPECT_EQ(two.finished, 3);
+  EXPECT_TRUE(two.failures.empty());
+  EXPECT_EQ(callbacks, 3);
+  const std::vector<RunResult> a = collect_results(exp_, serial);
+  const std::vector<RunResult> b = collect_results(exp_, parallel);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    RunResult bi = b[i];
+    bi.train_wall_s = a[i].train_wall_s;  // the one field that measures the machine
+    EXPECT_EQ(to_json(bi), to_json(a[i])) << "run " << i;
+  }
+}
+
+// A stop raised before the share starts ends it with no run begun.
+TEST_F(RunnerTest, AStopRaisedBeforehandStartsNoRun) {
+  exp_.seeds = {1, 2};
+  const std::atomic<bool> stop{true};
+  const ShareSummary sum = run_share(exp_, out_, 0, 1, 2, &stop, nullptr);
+  EXPECT_EQ(sum.finished + sum.stopped, 0);
+  EXPECT_TRUE(sum.failures.empty());
+}
+
 // A folder written by an earlier version: its config.yaml lacks keys added since (with
 // defaults that keep the old behaviour) and its result.json records that version's hash.
 TEST_F(RunnerTest, AFolderFromAnEarlierVersionWithTheSameConfigCountsAsFinished) {
