@@ -1,9 +1,12 @@
 # Precompiled third-party headers. Eigen, GoogleTest and CLI11 are most of what the compiler
 # reads in each of our translation units (a test file spends about a third of its compile
 # time parsing gtest, gmock and Eigen); parsing them once per target cuts a cold build by a
-# large part, which is what keeps CI inside its time limit. Only third-party and standard
-# headers go in: a header of ours there would hide a missing #include.
-option(AUVPLAN_PCH "Precompile the third-party headers (Eigen, GoogleTest, CLI11)" ON)
+# large part, which is what keeps CI's sanitizer builds inside its time limit. Only
+# third-party and standard headers go in: a header of ours there would hide a missing
+# #include. Off by default: GCC 12 forgets that a precompiled header's contents are system
+# headers, so libstdc++'s false -O3 middle-end warnings (-Wstringop-overflow on string
+# concatenation, GCC bug 105329) surface in our files and -Werror fails.
+option(AUVPLAN_PCH "Precompile the third-party headers (Eigen, GoogleTest, CLI11)" OFF)
 
 set(AUVPLAN_PCH_COMMON <Eigen/Dense> <algorithm> <cmath> <cstdint> <filesystem> <functional>
   <limits> <optional> <sstream> <string> <vector>)
