@@ -53,8 +53,14 @@ foreach(m IN LISTS AUVPLAN_MODULES)
       target_link_libraries(${_exe} PRIVATE ${OpenCV_LIBS})
       target_include_directories(${_exe} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
     endif()
-    # Every test has a time limit, so a hang fails CI instead of hanging it.
-    gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} TIMEOUT ${_timeout}
+    # Every test has a time limit, so a hang fails CI instead of hanging it. The long ones
+    # cost more, so ctest -j starts them first instead of ending on one with a core idle.
+    if(_label STREQUAL "unit")
+      set(_cost 1)
+    else()
+      set(_cost 50)
+    endif()
+    gtest_discover_tests(${_exe} PROPERTIES LABELS ${_label} TIMEOUT ${_timeout} COST ${_cost}
       DISCOVERY_TIMEOUT 60)
   endforeach()
 endforeach()

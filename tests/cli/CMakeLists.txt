@@ -4,7 +4,7 @@ add_test(NAME package.install_and_build_consumer
     -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_test.cmake)
-set_tests_properties(package.install_and_build_consumer PROPERTIES LABELS slow TIMEOUT 1200)
+set_tests_properties(package.install_and_build_consumer PROPERTIES LABELS slow TIMEOUT 1200 COST 50)
 
 # auvplan_cli_test(NAME SCRIPT FOLDER TIMEOUT): a CMake script run against the CLI in its
 # own work folder (ctest -j must not let two tests share one), label unit.
@@ -12,7 +12,9 @@ function(auvplan_cli_test name script folder timeout)
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:auvplan_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/${folder} -P ${CMAKE_CURRENT_SOURCE_DIR}/${script})
-  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT ${timeout})
+  # Each takes seconds to a minute, far above a unit test: started first, they overlap the
+  # rest instead of running alone at the end (ctest -j orders by COST).
+  set_tests_properties(${name} PROPERTIES LABELS unit TIMEOUT ${timeout} COST 20)
 endfunction()
 
 auvplan_cli_test(cli.bad_input bad_input_test.cmake bad_input 300)
@@ -23,5 +25,5 @@ auvplan_cli_test(cli.train_evaluate train_evaluate_test.cmake train_evaluate 600
 auvplan_cli_test(cli.experiment experiment_test.cmake experiment 600)
 auvplan_cli_test(cli.docs docs_test.cmake docs 300)
 auvplan_cli_test(cli.faults faults_test.cmake faults 900)
-set_tests_properties(cli.faults PROPERTIES LABELS slow)
+set_tests_properties(cli.faults PROPERTIES LABELS slow COST 100)
 set_tests_properties(cli.experiment PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED-MPI")

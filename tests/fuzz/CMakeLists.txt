@@ -36,7 +36,7 @@ function(auvplan_fuzz_target name)
   if(NOT AUVPLAN_FUZZ)
     add_test(NAME fuzz.${name}
       COMMAND ${exe} -mutations=${mutations} -seed=1 ${corpus})
-    set_tests_properties(fuzz.${name} PROPERTIES LABELS unit TIMEOUT 600
+    set_tests_properties(fuzz.${name} PROPERTIES LABELS unit TIMEOUT 600 COST 10
       # Under ASan, an allocation above the cap is a finding, as libFuzzer's -malloc_limit_mb.
       ENVIRONMENT "ASAN_OPTIONS=max_allocation_size_mb=1024:allocator_may_return_null=0:detect_leaks=1:abort_on_error=1")
   endif()
