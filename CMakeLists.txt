@@ -20,6 +20,11 @@ set(AUVPLAN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address;und
 # Off, the fuzz targets (tests/fuzz) still build, with a corpus-replay driver, and CI runs
 # them; on, they link libFuzzer for real fuzzing (clang only; see docs/FUZZING.md).
 option(AUVPLAN_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
+# Each test program and the CLI compile as unity translation units of up to 8 files (the
+# library does not): GoogleTest, gmock, CLI11 and Eigen are then parsed and instantiated
+# once per batch instead of once per file, 2-3 times less compile time for the tests.
+# Off recompiles only the edited file, for a developer iterating on one test.
+option(AUVPLAN_UNITY "Compile the tests and the CLI as unity batches" ON)
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.
 set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io runs experiment)

@@ -7,6 +7,8 @@ include(GoogleTest)
 # support/*.cpp go into every executable; alloc_counter.cpp among them replaces the
 # allocation functions, so each program has exactly one copy of the replacements.
 file(GLOB AUVPLAN_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+# The allocation replacements stay a translation unit of their own, out of the unity batches.
+set_source_files_properties(${AUVPLAN_TEST_SUPPORT} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 foreach(m IN LISTS AUVPLAN_MODULES)
   file(GLOB _all CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_test.cpp)
   file(GLOB _slow CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_slow_test.cpp)
@@ -44,6 +46,7 @@ foreach(m IN LISTS AUVPLAN_MODULES)
     target_compile_definitions(${_exe} PRIVATE
       AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}" AUVPLAN_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
     auvplan_set_warnings(${_exe})
+    set_target_properties(${_exe} PROPERTIES UNITY_BUILD ${AUVPLAN_UNITY} UNITY_BUILD_BATCH_SIZE 8)
     # Every test program has the same flags, so the first one's precompiled header serves all.
     if(NOT _pch_owner)
       set(_pch_owner ${_exe})

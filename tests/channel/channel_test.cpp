@@ -4,13 +4,14 @@
 
 #include "auvplan/channel/acoustics.hpp"
 #include "auvplan/channel/channel.hpp"
+#include "support/paper.hpp"
 #include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
 
 // Section IV-A: start (0, 0, -3), buoys (5, 2, 0), (4, 7.5, 0), (10, 9.5, 0), target (10, 9.5, -1).
-const std::vector<Vec3> kPaperBuoys = {Vec3(5, 2, 0), Vec3(4, 7.5, 0), Vec3(10, 9.5, 0)};
+using test::kPaperBuoys;
 const Vec3 kStart(0, 0, -3);
 const Vec3 kTarget(10, 9.5, -1);
 

@@ -7,12 +7,13 @@
 #include "auvplan/channel/multi_buoy_predictor.hpp"
 #include "channel/synthetic.hpp"
 #include "support/numeric.hpp"
+#include "support/paper.hpp"
 #include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
 
-const std::vector<Vec3> kPaperBuoys = {Vec3(5, 2, 0), Vec3(4, 7.5, 0), Vec3(10, 9.5, 0)};
+using test::kPaperBuoys;
 
 std::vector<SnrMeasurement> survey(const Channel& ch, Rng& rng, int per_buoy) {
   std::vector<SnrMeasurement> out;

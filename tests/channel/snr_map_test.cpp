@@ -4,12 +4,13 @@
 #include <string>
 
 #include "auvplan/channel/snr_map.hpp"
+#include "support/paper.hpp"
 #include "support/tolerance.hpp"
 
 namespace auvplan::channel {
 namespace {
 
-const std::vector<Vec3> kPaperBuoys = {Vec3(5, 2, 0), Vec3(4, 7.5, 0), Vec3(10, 9.5, 0)};
+using test::kPaperBuoys;
 
 TEST(SnrMap, GridShapeAndCellPositions) {
   const GridSpec g;  // 0..10 x 0..10 at 0.1 m

@@ -13,7 +13,12 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/core/types.hpp"
 
+// This namespace shadows auvplan::test inside auvplan::channel; the using-directive keeps the
+// shared support (test::tol, test::AllocationCounter, ...) reachable as test:: from there,
+// also when the module's test files are compiled as one unity translation unit.
+namespace auvplan::test {}
 namespace auvplan::channel::test {
+using namespace auvplan::test;
 
 struct Data {
   std::vector<Vec3> pos;

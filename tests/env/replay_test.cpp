@@ -22,7 +22,7 @@ constexpr double kTolerance = 1e-9;
 constexpr std::uint64_t kSeed = 5;
 const std::vector<std::string> kBuoys = {"B1", "B2", "B3"};
 
-AuvEnv make_env() {
+AuvEnv paper_env() {
   return AuvEnv(VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, EnvParams{});
 }
 
@@ -49,14 +49,14 @@ class Replay : public ::testing::Test {
   }
   /// A rollout written as simulate writes it and read back as replay reads it.
   Table recorded(const std::vector<Vec4>& a, bool through_contact = false) {
-    AuvEnv env = make_env();
+    AuvEnv env = paper_env();
     const RolloutResult r = rollout(env, kSeed, a, kBuoys, through_contact);
     const std::string path = (dir_ / "ep.csv").string();
     io::write_csv(path, r.log);
     return io::read_csv(path, /*allow_infinite=*/true);
   }
   ReplayResult replay(const Table& t, bool through_contact = false) {
-    AuvEnv env = make_env();
+    AuvEnv env = paper_env();
     return replay_episode(env, t, kSeed, kBuoys, through_contact, kTolerance);
   }
   fs::path dir_;
@@ -107,7 +107,7 @@ TEST_F(Replay, APerturbedValueIsFoundAtItsRowAndColumn) {
   EXPECT_TRUE(r.same_end);
   EXPECT_FALSE(r.reproduces);
   // Within a looser tolerance it reproduces.
-  AuvEnv env = make_env();
+  AuvEnv env = paper_env();
   EXPECT_TRUE(replay_episode(env, t, kSeed, kBuoys, false, 2e-3).reproduces);
 }
 
@@ -176,7 +176,7 @@ TEST_F(Replay, MissingColumnsAreNamed) {
   Table empty = t;
   empty.rows.clear();
   EXPECT_THROW(replay(empty), ConfigError);
-  AuvEnv env = make_env();
+  AuvEnv env = paper_env();
   EXPECT_THROW(replay_episode(env, t, kSeed, kBuoys, false, -1.0), ConfigError);
 }
 

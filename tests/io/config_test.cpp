@@ -9,6 +9,7 @@
 
 #include "auvplan/io/files.hpp"
 #include "auvplan/rl/discrete_params.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::io {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path);

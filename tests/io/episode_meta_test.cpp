@@ -9,6 +9,7 @@
 
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/files.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::io {
 namespace {
@@ -16,7 +17,7 @@ namespace {
 using ::testing::HasSubstr;
 namespace fs = std::filesystem;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
 /// One folder per test: ctest -j runs the tests in parallel processes.
 class EpisodeMetaFiles : public ::testing::Test {

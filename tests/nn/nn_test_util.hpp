@@ -7,7 +7,12 @@
 
 #include "auvplan/core/rng.hpp"
 
+// This namespace shadows auvplan::test inside auvplan::nn; the using-directive keeps the
+// shared support (test::tol, test::AllocationCounter, ...) reachable as test:: from there,
+// also when the module's test files are compiled as one unity translation unit.
+namespace auvplan::test {}
 namespace auvplan::nn::test {
+using namespace auvplan::test;
 
 /// rows x cols with entries ~ U(lo, hi) from `rng`, in column-major order.
 template <class T = double>

@@ -8,7 +8,12 @@
 #include "auvplan/rl/ddpg_params.hpp"
 #include "auvplan/rl/replay_buffer.hpp"
 
+// This namespace shadows auvplan::test inside auvplan::rl; the using-directive keeps the
+// shared support (test::tol, test::AllocationCounter, ...) reachable as test:: from there,
+// also when the module's test files are compiled as one unity translation unit.
+namespace auvplan::test {}
 namespace auvplan::rl::test {
+using namespace auvplan::test;
 
 /// A small, fast configuration: one gradient step per env step, no warmup.
 inline DdpgParams small_params(std::uint64_t seed = 7) {

@@ -14,6 +14,7 @@
 #include "auvplan/runs/training_run.hpp"
 #include "support/byte_stream.hpp"
 #include "support/files.hpp"
+#include "support/paper.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -21,11 +22,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
-std::string test_dir() { return test::fresh_test_dir("discrete_run"); }
-
-std::string bytes_of(const std::string& path) { return test::file_bytes(path); }
+std::string discrete_run_dir() { return test::fresh_test_dir("discrete_run"); }
 
 /// The shipped baseline config with a small network, short warmup and a few short
 /// episodes (bookkeeping, not learning, is under test here).
@@ -46,14 +45,12 @@ io::RunConfig small(const std::string& method) {
   return c;
 }
 
-std::optional<io::ScenarioFile> paper_scenario() {
-  return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
-}
+using test::paper_scenario;
 
 class DiscreteRun : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DiscreteRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
-  const std::string base = test_dir();
+  const std::string base = discrete_run_dir();
   TrainingRun straight(small(GetParam()), paper_scenario(), base + "/straight");
   const TrainOutcome done = straight.run(false);
   ASSERT_EQ(done.result.status, rl::TrainStatus::budget_reached);
@@ -68,13 +65,14 @@ TEST_P(DiscreteRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
   }
   TrainingRun second(small(GetParam()), paper_scenario(), base + "/resumed");
   ASSERT_EQ(second.run(true).result.status, rl::TrainStatus::budget_reached);
-  EXPECT_EQ(bytes_of(base + "/resumed/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
-  EXPECT_EQ(bytes_of(base + "/resumed/checkpoint.ckpt").size(),
-            bytes_of(base + "/straight/checkpoint.ckpt").size());
+  EXPECT_EQ(test::file_bytes(base + "/resumed/policy.auvpol"),
+            test::file_bytes(base + "/straight/policy.auvpol"));
+  EXPECT_EQ(test::file_bytes(base + "/resumed/checkpoint.ckpt").size(),
+            test::file_bytes(base + "/straight/checkpoint.ckpt").size());
 }
 
 TEST_P(DiscreteRun, EvaluatesThroughTheCommonPathWithActionsFromTheDiscreteSet) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = discrete_run_dir() + "/run";
   TrainingRun(small(GetParam()), paper_scenario(), dir).run(false);
   LoadedPolicy policy = load_policy(dir + "/policy.auvpol");
   EXPECT_EQ(rl::to_string(policy.config.method), GetParam());
@@ -93,7 +91,7 @@ TEST_P(DiscreteRun, EvaluatesThroughTheCommonPathWithActionsFromTheDiscreteSet) 
 }
 
 TEST_P(DiscreteRun, ResumeRefusesAnotherMethodsCheckpoint) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = discrete_run_dir() + "/run";
   TrainingRun(small(GetParam()), paper_scenario(), dir).run(false);
   io::RunConfig ddpg = io::load_config(kConfigs + "/paper.yaml");
   ddpg.train = small(GetParam()).train;

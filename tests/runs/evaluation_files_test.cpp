@@ -16,7 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
 /// An evaluation of three episodes on the paper scenario whose middle log was not
 /// kept: two short open-loop rollouts stand in for the policy's episodes.

@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
 /// A 25-step open-loop episode written as simulate writes it: DIR/ep.csv and DIR/ep.meta.yaml.
 std::string record(const std::string& dir) {

@@ -10,11 +10,12 @@
 #include "auvplan/io/config.hpp"
 #include "auvplan/runs/evaluation.hpp"
 #include "auvplan/runs/training_run.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::runs {
 namespace {
 
-const std::string kSource = AUVPLAN_SOURCE_DIR;
+using test::kSource;
 
 class ShippedPolicyConfig : public ::testing::TestWithParam<std::pair<std::string, std::string>> {};
 

@@ -7,11 +7,12 @@
 #include "auvplan/io/config.hpp"
 #include "auvplan/runs/evaluation.hpp"
 #include "auvplan/runs/training_run.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::runs {
 namespace {
 
-const std::string kSource = AUVPLAN_SOURCE_DIR;
+using test::kSource;
 
 TEST(ShippedPolicy, ReachesThePaperTargetWithoutCollisionAndEndsAboveTheSnrThreshold) {
   LoadedPolicy policy = load_policy(kSource + "/data/paper_policy.auvpol");

@@ -13,6 +13,7 @@
 #include "auvplan/io/policy_file.hpp"
 #include "auvplan/runs/evaluation.hpp"
 #include "support/files.hpp"
+#include "support/paper.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -20,11 +21,9 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
-std::string test_dir() { return test::fresh_test_dir("training_run"); }
-
-std::string bytes_of(const std::string& path) { return test::file_bytes(path); }
+std::string training_run_dir() { return test::fresh_test_dir("training_run"); }
 
 /// The paper config with tiny networks and a budget of a few short episodes, so the
 /// whole run takes well under a second.
@@ -47,12 +46,10 @@ io::RunConfig small_config() {
   return c;
 }
 
-std::optional<io::ScenarioFile> paper_scenario() {
-  return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
-}
+using test::paper_scenario;
 
 TEST(TrainingRun, WritesTheRunFolderAndOneLogRowPerEpisode) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = training_run_dir() + "/run";
   TrainingRun run(small_config(), paper_scenario(), dir);
   int progress_calls = 0;
   run.set_progress_callback([&](const TrainProgress& p) {
@@ -94,7 +91,7 @@ TEST(TrainingRun, WritesTheRunFolderAndOneLogRowPerEpisode) {
 }
 
 TEST(TrainingRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
-  const std::string base = test_dir();
+  const std::string base = training_run_dir();
   TrainingRun straight(small_config(), paper_scenario(), base + "/straight");
   ASSERT_EQ(straight.run(false).result.status, rl::TrainStatus::budget_reached);
 
@@ -113,7 +110,8 @@ TEST(TrainingRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
   TrainingRun second(small_config(), paper_scenario(), base + "/resumed");
   ASSERT_EQ(second.run(true).result.status, rl::TrainStatus::budget_reached);
 
-  EXPECT_EQ(bytes_of(base + "/resumed/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
+  EXPECT_EQ(test::file_bytes(base + "/resumed/policy.auvpol"),
+            test::file_bytes(base + "/straight/policy.auvpol"));
   const Table a = io::read_csv(base + "/straight/train_log.csv", true, true);
   const Table b = io::read_csv(base + "/resumed/train_log.csv", true, true);
   ASSERT_EQ(a.rows.size(), b.rows.size());
@@ -128,7 +126,7 @@ TEST(TrainingRun, InterruptedAndResumedEqualsUninterruptedBitForBit) {
 }
 
 TEST(TrainingRun, ALargerBudgetExtendsAFinishedRunExactly) {
-  const std::string base = test_dir();
+  const std::string base = training_run_dir();
   TrainingRun straight(small_config(), paper_scenario(), base + "/straight");
   straight.run(false);
   io::RunConfig shorter = small_config();
@@ -138,11 +136,12 @@ TEST(TrainingRun, ALargerBudgetExtendsAFinishedRunExactly) {
   TrainingRun second(small_config(), paper_scenario(), base + "/extended");
   const TrainOutcome out = second.run(true);
   EXPECT_EQ(out.result.episodes, 4);
-  EXPECT_EQ(bytes_of(base + "/extended/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
+  EXPECT_EQ(test::file_bytes(base + "/extended/policy.auvpol"),
+            test::file_bytes(base + "/straight/policy.auvpol"));
 }
 
 TEST(TrainingRun, ResumeRefusesAnotherConfig) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = training_run_dir() + "/run";
   TrainingRun run(small_config(), paper_scenario(), dir);
   run.run(false);
   io::RunConfig other = small_config();
@@ -157,14 +156,14 @@ TEST(TrainingRun, ResumeRefusesAnotherConfig) {
 }
 
 TEST(TrainingRun, ResumeRefusesACheckpointCopiedFromAnotherRun) {
-  const std::string base = test_dir();
+  const std::string base = training_run_dir();
   io::RunConfig other = small_config();
   other.ddpg.gamma = 0.95;
   TrainingRun(other, paper_scenario(), base + "/other").run(false);
   TrainingRun(small_config(), paper_scenario(), base + "/mine").run(false);
   fs::copy_file(base + "/other/checkpoint.ckpt", base + "/mine/checkpoint.ckpt",
                 fs::copy_options::overwrite_existing);
-  const std::string before = bytes_of(base + "/mine/train_log.csv");
+  const std::string before = test::file_bytes(base + "/mine/train_log.csv");
   TrainingRun resumed(small_config(), paper_scenario(), base + "/mine");
   try {
     resumed.run(true);
@@ -172,11 +171,11 @@ TEST(TrainingRun, ResumeRefusesACheckpointCopiedFromAnotherRun) {
   } catch (const IoError& e) {
     EXPECT_THAT(e.what(), HasSubstr("checkpoint.ckpt: a checkpoint of another config"));
   }
-  EXPECT_EQ(bytes_of(base + "/mine/train_log.csv"), before) << "nothing written";
+  EXPECT_EQ(test::file_bytes(base + "/mine/train_log.csv"), before) << "nothing written";
 }
 
 TEST(TrainingRun, ASecondRunOnAHeldFolderIsRefusedWithTheHoldersPid) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = training_run_dir() + "/run";
   {
     const io::FolderLock held(dir);
     TrainingRun run(small_config(), paper_scenario(), dir);
@@ -193,7 +192,7 @@ TEST(TrainingRun, ASecondRunOnAHeldFolderIsRefusedWithTheHoldersPid) {
 }
 
 TEST(TrainingRun, TemporariesOfAKilledWriterAreRemovedOnTheNextStart) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = training_run_dir() + "/run";
   fs::create_directories(dir + "/eval");
   for (const char* f :
        {"/checkpoint.ckpt.tmp.4242", "/eval/episodes.csv.tmp.7", "/notes.tmp.txt", "/eval/.tmp.5"})
@@ -206,7 +205,7 @@ TEST(TrainingRun, TemporariesOfAKilledWriterAreRemovedOnTheNextStart) {
 }
 
 TEST(TrainingRun, ResumesAFolderWhoseConfigLacksKeysAddedSinceWithTheirDefaults) {
-  const std::string base = test_dir();
+  const std::string base = training_run_dir();
   TrainingRun straight(small_config(), paper_scenario(), base + "/straight");
   straight.run(false);
   io::RunConfig shorter = small_config();
@@ -228,11 +227,12 @@ TEST(TrainingRun, ResumesAFolderWhoseConfigLacksKeysAddedSinceWithTheirDefaults)
   io::write_file_atomic(ckpt, io::encode_rl_file(file.header, file.payload));
   TrainingRun resumed(small_config(), paper_scenario(), base + "/old");
   ASSERT_EQ(resumed.run(true).result.status, rl::TrainStatus::budget_reached);
-  EXPECT_EQ(bytes_of(base + "/old/policy.auvpol"), bytes_of(base + "/straight/policy.auvpol"));
+  EXPECT_EQ(test::file_bytes(base + "/old/policy.auvpol"),
+            test::file_bytes(base + "/straight/policy.auvpol"));
 }
 
 TEST(Evaluation, IsDeterministicAndItsMetricsMatchItsLog) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = training_run_dir() + "/run";
   TrainingRun run(small_config(), paper_scenario(), dir);
   run.run(false);
   LoadedPolicy policy = load_policy(dir + "/policy.auvpol");
@@ -259,7 +259,7 @@ TEST(Evaluation, IsDeterministicAndItsMetricsMatchItsLog) {
 }
 
 TEST(Evaluation, GeneratedScenariosDifferPerEpisodeAndRepeatPerSeed) {
-  const std::string dir = test_dir() + "/run";
+  const std::string dir = training_run_dir() + "/run";
   io::RunConfig c = small_config();
   c.env.observation = env::ObservationPreset::general;
   c.generator.emplace();

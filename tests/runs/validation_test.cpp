@@ -13,6 +13,7 @@
 #include "auvplan/runs/evaluation.hpp"
 #include "auvplan/runs/training_run.hpp"
 #include "support/files.hpp"
+#include "support/paper.hpp"
 
 namespace auvplan::runs {
 namespace {
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-const std::string kConfigs = std::string(AUVPLAN_SOURCE_DIR) + "/configs";
+using test::kConfigs;
 
 /// A run of a few short episodes with tiny networks and a validation after each.
 io::RunConfig validated_config() {
@@ -44,9 +45,7 @@ io::RunConfig validated_config() {
   return c;
 }
 
-std::optional<io::ScenarioFile> paper_scenario() {
-  return io::load_scenario(kConfigs + "/scenarios/paper_sim.yaml");
-}
+using test::paper_scenario;
 
 TEST(Validation, ItsEpisodesAreNeitherTrainingNorTestEpisodes) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {

@@ -8,16 +8,14 @@
 #include <string>
 
 #include "auvplan/core/rng.hpp"
+#include "support/issues.hpp"
 #include "support/tolerance.hpp"
 #include "vision/opencv_projection.hpp"
 
 namespace auvplan::vision {
 namespace {
 
-bool has_issue(const Issues& issues, const std::string& path) {
-  return std::any_of(issues.begin(), issues.end(), [&](const Issue& i) { return i.path == path; });
-}
-
+using test::has_issue;
 CameraIntrinsics distorted() {
   CameraIntrinsics k;
   k.k1 = -0.21;

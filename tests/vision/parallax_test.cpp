@@ -11,20 +11,17 @@
 #include "auvplan/core/rng.hpp"
 #include "auvplan/vision/sonar.hpp"
 #include "support/tolerance.hpp"
+#include "vision/rig_geometry.hpp"
 #include "vision/surface_points.hpp"
 
 namespace auvplan::vision {
 namespace {
 
+using test::from_rig;
+using test::pixel;
 Vec3 camera_world(const StereoRig& rig, const Vec4& eta, Camera cam) {
   const Vec3 b = rig.camera_position_body(cam);
   const double c = std::cos(eta(3)), s = std::sin(eta(3));
-  return Vec3(eta(0) + c * b.x() - s * b.y(), eta(1) + s * b.x() + c * b.y(), eta(2) + b.z());
-}
-
-Vec3 from_rig(const StereoRig& rig, const Vec4& eta, const Vec3& r) {
-  const double c = std::cos(eta(3)), s = std::sin(eta(3));
-  const Vec3 b = r + Vec3(rig.params().mount_x, 0, 0);
   return Vec3(eta(0) + c * b.x() - s * b.y(), eta(1) + s * b.x() + c * b.y(), eta(2) + b.z());
 }
 
@@ -32,12 +29,6 @@ Vec3 from_rig(const StereoRig& rig, const Vec4& eta, const Vec3& r) {
 double vergence(const Vec3& p, const Vec3& cam1, const Vec3& cam2) {
   const Vec3 a = cam1 - p, b = cam2 - p;
   return std::atan2(a.cross(b).norm(), a.dot(b));
-}
-
-Vec2 pixel(const StereoRig& rig, const Vec4& eta, Camera cam, const Vec3& p) {
-  Eigen::Matrix3Xd out(3, 1);
-  rig.project(eta, cam, p, out);
-  return out.block<2, 1>(0, 0);
 }
 
 ObstacleParallax parallax_of(const StereoRig& rig, const Vec4& eta, const Eigen::Matrix3Xd& pts) {

@@ -9,16 +9,14 @@
 #include <vector>
 
 #include "auvplan/core/rng.hpp"
+#include "support/issues.hpp"
 #include "support/tolerance.hpp"
 
 namespace auvplan::vision {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-bool has_issue(const Issues& issues, const std::string& path) {
-  return std::any_of(issues.begin(), issues.end(), [&](const Issue& i) { return i.path == path; });
-}
+using test::has_issue;
 
 // First hit of the ray apex + t d (|d| = 1) with a solid; +inf when it misses.
 double ray_hit(const ObstacleShape& s, const Vec3& o, const Vec3& d) {

@@ -8,29 +8,17 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
+#include "support/issues.hpp"
 #include "support/tolerance.hpp"
 #include "vision/opencv_projection.hpp"
+#include "vision/rig_geometry.hpp"
 
 namespace auvplan::vision {
 namespace {
 
-bool has_issue(const Issues& issues, const std::string& path) {
-  return std::any_of(issues.begin(), issues.end(), [&](const Issue& i) { return i.path == path; });
-}
-
-Vec2 pixel(const StereoRig& rig, const Vec4& eta, Camera cam, const Vec3& p) {
-  Eigen::Matrix3Xd out(3, 1);
-  rig.project(eta, cam, p, out);
-  return out.block<2, 1>(0, 0);
-}
-
-// A world point given in the rig frame of pose eta.
-Vec3 from_rig(const StereoRig& rig, const Vec4& eta, const Vec3& r) {
-  const double c = std::cos(eta(3)), s = std::sin(eta(3));
-  const Vec3 b = r + Vec3(rig.params().mount_x, 0, 0);
-  return Vec3(eta(0) + c * b.x() - s * b.y(), eta(1) + s * b.x() + c * b.y(), eta(2) + b.z());
-}
-
+using test::from_rig;
+using test::has_issue;
+using test::pixel;
 TEST(StereoRigParams, DefaultsAreValid) { EXPECT_TRUE(validate(StereoRigParams{}).empty()); }
 
 TEST(StereoRigParams, ValidateCollectsEveryProblemWithItsPath) {

@@ -12,9 +12,8 @@
 namespace auvplan::viz {
 namespace {
 
+using test::kInf;
 using ::testing::HasSubstr;
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// A log with the columns env::EpisodeLog writes for two buoys and two
 /// obstacles (plus a policy output), in its column order.

@@ -14,17 +14,10 @@
 namespace auvplan::viz {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-// A colour blended over white is one 8-bit rounding off the exact mix.
-constexpr int kBlendRounding = 1;
-
-int channel_distance(Color a, Color b) {
-  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-}
-
-Color pixel(const Image& img, const Eigen::Vector2d& p) {
-  return img.at(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
-}
+using test::channel_distance;
+using test::kBlendRounding;
+using test::kInf;
+using test::pixel;
 
 // Fraction of the plot area's pixels that are not white.
 double ink(const Image& img, const PanelLayout& L) {

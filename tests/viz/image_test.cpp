@@ -10,11 +10,13 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
+#include "support/files.hpp"
 
 namespace auvplan::viz {
 namespace {
 
 namespace fs = std::filesystem;
+using test::has_temporary;
 
 Image random_image(int w, int h, std::uint64_t seed) {
   Rng rng(seed);
@@ -24,20 +26,6 @@ Image random_image(int w, int h, std::uint64_t seed) {
   img.bgr.resize(3 * static_cast<std::size_t>(w * h));
   for (auto& b : img.bgr) b = static_cast<std::uint8_t>(rng.below(256));
   return img;
-}
-
-// A fresh, empty directory for one test.
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(AUVPLAN_TEST_TMP) / "viz" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-bool has_temporary(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) return true;
-  return false;
 }
 
 std::vector<std::uint8_t> read_bytes(const fs::path& p) {
@@ -81,7 +69,7 @@ TEST(Png, MalformedInputIsReported) {
 }
 
 TEST(WritePng, WritesTheFileAndLeavesNoTemporary) {
-  const fs::path dir = scratch("write_ok");
+  const fs::path dir = test::scratch_dir("viz", "write_ok");
   const Image img = random_image(16, 9, 6);
   const fs::path target = dir / "figure.png";
   write_png(target.string(), img);
@@ -96,7 +84,7 @@ TEST(WritePng, WritesTheFileAndLeavesNoTemporary) {
 }
 
 TEST(WritePng, MissingDirectoryIsAnIoErrorNamingThePath) {
-  const fs::path dir = scratch("write_missing");
+  const fs::path dir = test::scratch_dir("viz", "write_missing");
   const std::string target = (dir / "no_such_dir" / "figure.png").string();
   try {
     write_png(target, random_image(4, 4, 1));
@@ -110,7 +98,7 @@ TEST(WritePng, MissingDirectoryIsAnIoErrorNamingThePath) {
 TEST(WritePng, FailedRenameRemovesTheTemporary) {
   // The target is a non-empty directory: the temporary is written beside it,
   // then the rename fails and the temporary must go.
-  const fs::path dir = scratch("write_rename");
+  const fs::path dir = test::scratch_dir("viz", "write_rename");
   const fs::path target = dir / "figure.png";
   fs::create_directories(target / "occupied");
   EXPECT_THROW(write_png(target.string(), random_image(4, 4, 2)), IoError);

@@ -11,19 +11,15 @@
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
 #include "support/tolerance.hpp"
+#include "viz/synthetic.hpp"
 
 namespace auvplan::viz {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-int channel_distance(Color a, Color b) {
-  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
-}
-
-Color pixel(const Image& img, const Eigen::Vector2d& p) {
-  return img.at(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
-}
+using test::channel_distance;
+using test::kBlendRounding;
+using test::pixel;
 
 // A 400 x 300 canvas with one panel over [0, 10] x [0, 5], no titles.
 struct OnePanel {
@@ -223,7 +219,6 @@ TEST(Panel, TranslucentFillBlendsWithWhite) {
   const Color want{static_cast<std::uint8_t>(std::lround(255 + (100 - 255) * 0.25)),
                    static_cast<std::uint8_t>(std::lround(255 * 0.75)),
                    static_cast<std::uint8_t>(std::lround(255 + (200 - 255) * 0.25))};
-  constexpr int kBlendRounding = 1;  // one 8-bit rounding of the alpha blend
   EXPECT_LE(channel_distance(got, want), kBlendRounding);
 }
 

@@ -1,16 +1,24 @@
 #pragma once
 // Synthetic inputs for the viz tests: the paper's Section IV scene, a made-up
 // SNR field and an episode that winds from the start to the target. None of it
-// comes from the other modules; the numbers only need to look plausible.
+// comes from the other modules; the numbers only need to look plausible. Plus the
+// pixel probes the image tests share.
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
+#include "auvplan/viz/image.hpp"
 #include "auvplan/viz/views.hpp"
 
+// This namespace shadows auvplan::test inside auvplan::viz; the using-directive keeps the
+// shared support (test::tol, test::AllocationCounter, ...) reachable as test:: from there,
+// also when the module's test files are compiled as one unity translation unit.
+namespace auvplan::test {}
 namespace auvplan::viz::test {
+using namespace auvplan::test;
 
 /// Scene of Section IV: buoys B1..B3, spheres S1, S2 and columns C1..C5 ([x, y,
 /// rho, h], standing on the floor at z = -4).
@@ -125,6 +133,20 @@ inline EpisodeView synthetic_episode(const SceneView& s, int n = 300, double ran
                    e.x[static_cast<std::size_t>(b)] - e.x[static_cast<std::size_t>(a)]));
   }
   return e;
+}
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A colour blended over white is one 8-bit rounding off the exact mix.
+inline constexpr int kBlendRounding = 1;
+
+inline int channel_distance(Color a, Color b) {
+  return std::max({std::abs(a.r - b.r), std::abs(a.g - b.g), std::abs(a.b - b.b)});
+}
+
+/// The pixel nearest to image point p.
+inline Color pixel(const Image& img, const Eigen::Vector2d& p) {
+  return img.at(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
 }
 
 }  // namespace auvplan::viz::test

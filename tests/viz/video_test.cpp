@@ -7,25 +7,14 @@
 #include <filesystem>
 
 #include "auvplan/core/error.hpp"
+#include "support/files.hpp"
 #include "viz/synthetic.hpp"
 
 namespace auvplan::viz {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(AUVPLAN_TEST_TMP) / "viz" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-bool has_temporary(const fs::path& dir) {
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().find(".tmp.") != std::string::npos) return true;
-  return false;
-}
+using test::has_temporary;
 
 VideoOptions small(int stride) {
   VideoOptions o;
@@ -46,7 +35,7 @@ TEST(VideoFrameCount, StrideAndTheLastStep) {
 }
 
 TEST(Video, MjpegAviHasTheRightFramesAndSize) {
-  const fs::path dir = scratch("video_avi");
+  const fs::path dir = test::scratch_dir("viz", "video_avi");
   const SceneView s = test::paper_scene();
   const HeatMap h = test::synthetic_heat(s, 21, 21);
   const EpisodeView e = test::synthetic_episode(s, 23);
@@ -66,7 +55,7 @@ TEST(Video, MjpegAviHasTheRightFramesAndSize) {
 }
 
 TEST(Video, Mp4UsesMp4vOrFallsBackToAvi) {
-  const fs::path dir = scratch("video_mp4");
+  const fs::path dir = test::scratch_dir("viz", "video_mp4");
   const SceneView s = test::paper_scene();
   const EpisodeView e = test::synthetic_episode(s, 12);
   const std::string path = (dir / "episode.mp4").string();
@@ -83,7 +72,7 @@ TEST(Video, Mp4UsesMp4vOrFallsBackToAvi) {
 }
 
 TEST(Video, UnwritablePathIsAnIoErrorNamingIt) {
-  const fs::path dir = scratch("video_bad");
+  const fs::path dir = test::scratch_dir("viz", "video_bad");
   const SceneView s = test::paper_scene();
   const EpisodeView e = test::synthetic_episode(s, 5);
   const std::string path = (dir / "missing" / "episode.mp4").string();
@@ -97,7 +86,7 @@ TEST(Video, UnwritablePathIsAnIoErrorNamingIt) {
 }
 
 TEST(Video, BadInputsAreConfigErrors) {
-  const fs::path dir = scratch("video_config");
+  const fs::path dir = test::scratch_dir("viz", "video_config");
   const SceneView s = test::paper_scene();
   const EpisodeView e = test::synthetic_episode(s, 5);
   EXPECT_THROW(write_episode_video((dir / "a.gif").string(), s, e, nullptr, small(1)), ConfigError);
