@@ -84,15 +84,14 @@ Command add_evaluate(CLI::App& parent) {
   app->add_option("--generator", a->generator,
                   "Config YAML whose `generator` section draws a new scenario per episode (instead "
                   "of --scenario)");
-  app->add_option("--episodes", a->episodes, "Episodes to run (default 1)")
-      ->check(CLI::PositiveNumber);
+  app->add_option("--episodes", a->episodes, "Episodes to run (default 1)")->check(count_in(1));
   app->add_option("--seed", a->seed,
                   "Master seed of the episodes' channels and scenarios (default 1)");
   app->add_option("--out", a->out,
                   "Output folder for metrics.json and episode logs (default out/evaluate)");
   app->add_option("--keep-episodes", a->keep,
                   "Write the step logs of this many episodes (default 10)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(count_in(0));
   return {app, [a]() { return run_evaluate(*a); }};
 }
 

@@ -116,13 +116,14 @@ Command add_experiment(CLI::App& parent) {
       "--out", a->out,
       "Experiment folder (default experiments/<name>); finished runs in it are skipped");
   app->add_option("--jobs", a->jobs,
-                  "Worker threads per process (default: the core count, 1 under mpirun)")
-      ->check(CLI::PositiveNumber);
+                  "Worker threads per process, 1 to 1024 (default: the core count, 1 under "
+                  "mpirun)")
+      ->check(count_in(1, kMaxJobs));
   app->add_option("--seeds", a->seeds, "Use seeds 1..N instead of the file's (quick runs)")
       ->check(CLI::Range(1, experiment::kMaxSeeds));
   app->add_option("--episodes", a->episodes,
                   "Training episodes per run instead of the file's (quick runs)")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1));
   app->add_option("--which", a->which,
                   "Evaluate each run's final policy or its best on validation instead of the "
                   "file's evaluation.which (best needs train.eval_every_episodes > 0)")

@@ -119,11 +119,11 @@ Command add_train(CLI::App& parent) {
   app->add_option("--out", a->out, "Run folder (default runs/<config name>)");
   app->add_option("--seed", a->seed, "Master seed; overrides the config's `seed`");
   app->add_option("--episodes", a->episodes, "Episode budget T_m; overrides train.max_episodes")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1));
   app->add_flag("--resume", a->resume, "Continue the run folder's checkpoint exactly");
   app->add_option("--print-every", a->print_every,
                   "Episodes between progress lines when not on a terminal")
-      ->check(CLI::PositiveNumber);
+      ->check(count_in(1));
   return {app, [a]() { return run_train(*a); }};
 }
 

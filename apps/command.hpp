@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,16 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;
+
+/// A count flag's check. CLI11's PositiveNumber would report 0 as "not in range 0.000000 to
+/// 1.79769e+308"; this names the real interval (an int's range at most).
+inline CLI::Range count_in(int lo, int hi = std::numeric_limits<int>::max()) {
+  return CLI::Range(lo, hi);
+}
+
+/// Threads per process of `experiment --jobs`: far above any machine it runs on, and small
+/// enough that a typo cannot start a million threads.
+inline constexpr int kMaxJobs = 1024;
 
 struct Command {
   CLI::App* app = nullptr;

@@ -90,3 +90,9 @@ expect_bad(device_as_policy "/dev/zero: is not a regular file" ${CLI} evaluate
 # A key with a line break is quoted escaped: the message stays one line.
 file(WRITE ${WORK_DIR}/break_key.yaml "\"vehi\\ncle\": 1\n")
 expect_bad(line_break_key "vehi\\ncle: unknown key" ${CLI} check-config ${WORK_DIR}/break_key.yaml)
+
+# A count flag names its interval (not CLI11's "0.000000 to 1.79769e+308").
+expect_bad(zero_episodes "--episodes: Value 0 not in range 1 to 2147483647" ${CLI} evaluate
+  --policy ${SOURCE_DIR}/data/paper_policy.auvpol --scenario ${S} --episodes 0 --out ${WORK_DIR}/ev)
+expect_bad(negative_keep "--keep-episodes: Value -1 not in range 0 to 2147483647" ${CLI} evaluate
+  --policy ${SOURCE_DIR}/data/paper_policy.auvpol --scenario ${S} --keep-episodes -1 --out ${WORK_DIR}/ev)

@@ -157,9 +157,15 @@ file(WRITE ${WORK_DIR}/bad.yaml "name: bad\nbase_config: ${SOURCE_DIR}/tests/cli
 expect(bad_override CODE 2 STREAM e EXPECT "bad.yaml:6:" "methods[0].overrides.reward.avoidanc: unknown key"
   COMMAND experiment ${WORK_DIR}/bad.yaml --out ${WORK_DIR}/bad)
 expect(missing CODE 2 STREAM e EXPECT "missing.yaml" COMMAND experiment ${WORK_DIR}/missing.yaml)
-expect(zero_jobs CODE 2 STREAM e EXPECT "--jobs" COMMAND experiment ${EXP} --jobs 0)
+expect(zero_jobs CODE 2 STREAM e EXPECT "--jobs" "not in range 1 to 1024" COMMAND experiment ${EXP} --jobs 0)
+expect(many_jobs CODE 2 STREAM e EXPECT "--jobs" "not in range 1 to 1024" COMMAND experiment ${EXP} --jobs 1025)
 
-# Two MPI ranks on this machine into another folder: the same results.
+# Two MPI ranks on this machine into another folder: the same results. CI's ThreadSanitizer
+# stage runs the threaded half only (AUVPLAN_TEST_NO_MPI): OpenMPI's own threads are not ours.
+if(DEFINED ENV{AUVPLAN_TEST_NO_MPI})
+  message(STATUS "AUVPLAN_TEST_NO_MPI is set: the two-rank half of the test did not run")
+  return()
+endif()
 find_program(MPIRUN NAMES mpirun mpiexec)
 if(NOT MPIRUN)
   message(STATUS "SKIPPED-MPI: no mpirun on this machine; the two-rank half of the test did not run")
