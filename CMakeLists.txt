@@ -27,7 +27,7 @@ option(AUVPLAN_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
 option(AUVPLAN_UNITY "Compile the tests and the CLI as unity batches" ON)
 # Modules in dependency order. A developer may build a prefix of this list while
 # other modules are still in pieces; the default builds everything.
-set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision reward nn rl env eval viz io runs experiment)
+set(AUVPLAN_ALL_MODULES core dynamics thrusters world channel vision perception reward nn rl env eval viz io runs experiment)
 set(AUVPLAN_ONLY_MODULES "" CACHE STRING "Build only these modules, a prefix of the list above (developer option; empty = all)")
 if(AUVPLAN_ONLY_MODULES)
   set(AUVPLAN_MODULES ${AUVPLAN_ONLY_MODULES})

@@ -44,5 +44,7 @@ Command add_experiment(CLI::App& parent);
 Command add_report(CLI::App& parent);
 Command add_docs(CLI::App& parent);
 Command add_sensor_sweep(CLI::App& parent);
+Command add_render(CLI::App& parent);
+Command add_parallax(CLI::App& parent);
 
 }  // namespace auvplan::cli

@@ -218,11 +218,11 @@ viz::Figure bar_chart(const ExperimentConfig& exp, const std::vector<RunResult>&
 }
 
 /// Images of equal size side by side, `cols` per row, white where none is.
-viz::Image tile(const std::vector<viz::Image>& images, int cols) {
+Image tile(const std::vector<Image>& images, int cols) {
   const int w = images.front().width, h = images.front().height;
   const int rows = (static_cast<int>(images.size()) + cols - 1) / cols;
-  viz::Image out{w * cols, h * rows,
-                 std::vector<std::uint8_t>(static_cast<std::size_t>(3 * w * cols * h * rows), 255)};
+  Image out{w * cols, h * rows,
+            std::vector<std::uint8_t>(static_cast<std::size_t>(3 * w * cols * h * rows), 255)};
   for (std::size_t i = 0; i < images.size(); ++i) {
     const int ox = static_cast<int>(i) % cols * w, oy = static_cast<int>(i) / cols * h;
     for (int y = 0; y < h; ++y)
@@ -265,7 +265,7 @@ std::vector<std::string> write_report(const ExperimentConfig& exp,
       bar_chart(exp, results, "steps_mean", "steps"),
       bar_chart(exp, results, "energy_mean", "energy E_total"),
       bar_chart(exp, results, "compute_us_per_step", "training time per step [us]")};
-  std::vector<viz::Image> images;
+  std::vector<Image> images;
   std::vector<std::string> documents;
   for (const viz::Figure& f : bars) {
     images.push_back(f.image);

@@ -18,6 +18,10 @@ void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), 
 void describe_scenario_file(Visitor& v, ScenarioFile& f) {
   detail::describe(v, f.scenario, f.buoy_names);
   v.section("channel", [&](Visitor& cv) { detail::describe(cv, f.channel); });
+  if (v.reading() ? v.has("water") : f.water.has_value()) {
+    if (!f.water) f.water.emplace();
+    v.section("water", [&](Visitor& wv) { detail::describe(wv, *f.water); });
+  }
 }
 
 void describe_config(Visitor& v, RunConfig& c) {
@@ -88,6 +92,7 @@ Issues validate_config(const RunConfig& c) {
 Issues validate_scenario_file(const ScenarioFile& f) {
   Issues issues = world::validate(f.scenario);
   append(issues, channel::validate(f.channel));
+  if (f.water) append(issues, prefixed(perception::validate(*f.water), "water"));
   return issues;
 }
 

@@ -34,6 +34,16 @@ void describe(Visitor& v, vision::SonarParams& p) {
   v.num("mount_x", p.mount_x);
 }
 
+void describe(Visitor& v, perception::WaterParams& p) {
+  v.vec("attenuation", p.attenuation);
+  v.vec("backscatter", p.backscatter);
+  v.vec("obstacle_albedo", p.obstacle_albedo);
+  v.vec("floor_albedo", p.floor_albedo);
+  v.vec("surface_radiance", p.surface_radiance);
+  v.num("ambient", p.ambient);
+  v.num("noise_sigma", p.noise_sigma);
+}
+
 void describe(Visitor& v, channel::PredictorParams& p) {
   using namespace channel;
   v.num("epsilon_db", p.epsilon_db);

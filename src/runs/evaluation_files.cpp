@@ -35,7 +35,8 @@ std::vector<std::string> write_evaluation_episodes(const std::string& dir, const
     meta.through_contact = false;
     meta.policy = policy.path;
     meta.config_yaml = policy.config_text;
-    meta.scenario_yaml = io::to_yaml(io::ScenarioFile{"", ep.scenario, ep.buoy_names, channel});
+    meta.scenario_yaml =
+        io::to_yaml(io::ScenarioFile{"", ep.scenario, ep.buoy_names, channel, std::nullopt});
     io::write_episode_meta(io::episode_meta_path(csv), meta);
     written.push_back(csv);
   }

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -14,20 +15,6 @@
 #include "viz/cv_adapter.hpp"
 
 namespace auvplan::viz {
-
-Color Image::at(int x, int y) const {
-  AUVPLAN_CHECK(
-      x >= 0 && x < width && y >= 0 && y < height,
-      "pixel (" << x << ", " << y << ") outside a " << width << " x " << height << " image");
-  const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                             static_cast<std::size_t>(x));
-  return Color{bgr[i + 2], bgr[i + 1], bgr[i]};
-}
-
-bool Image::well_formed() const noexcept {
-  return width >= 0 && height >= 0 &&
-         bgr.size() == 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-}
 
 std::vector<std::uint8_t> encode_png(const Image& image) {
   if (!image.well_formed() || image.width == 0 || image.height == 0)
@@ -52,9 +39,74 @@ Image decode_png(const std::vector<std::uint8_t>& bytes) {
   return detail::to_image(mat);
 }
 
+namespace {
+
+std::int64_t big_endian(const std::vector<std::uint8_t>& b, std::size_t at, int bytes) {
+  std::int64_t v = 0;
+  for (int i = 0; i < bytes; ++i) v = (v << 8) | b[at + static_cast<std::size_t>(i)];
+  return v;
+}
+
+/// Width and height from a PNG's IHDR or a JPEG's first start-of-frame marker; false when
+/// the bytes are neither or the header is cut short.
+bool declared_size(const std::vector<std::uint8_t>& b, std::int64_t& w, std::int64_t& h) {
+  static constexpr std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  if (b.size() >= 24 && std::equal(kPng, kPng + 8, b.begin())) {
+    w = big_endian(b, 16, 4), h = big_endian(b, 20, 4);
+    return true;
+  }
+  if (b.size() < 4 || b[0] != 0xFF || b[1] != 0xD8) return false;
+  for (std::size_t i = 2; i + 9 < b.size();) {
+    if (b[i] != 0xFF) return false;
+    const std::uint8_t marker = b[i + 1];
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
+    if (sof) {
+      h = big_endian(b, i + 5, 2), w = big_endian(b, i + 7, 2);
+      return true;
+    }
+    i += 2 + static_cast<std::size_t>(big_endian(b, i + 2, 2));
+  }
+  return false;
+}
+
+}  // namespace
+
+Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+  std::int64_t w = 0, h = 0;
+  if (!declared_size(bytes, w, h))
+    throw IoError(name + ": not a PNG or JPEG picture (or its header is cut short)");
+  if (w <= 0 || h <= 0 || w > kMaxImagePixels / h)
+    throw IoError(name + ": the header declares " + std::to_string(w) + " x " + std::to_string(h) +
+                  " pixels; expected at most " + std::to_string(kMaxImagePixels) + " in all");
+  try {
+    return decode_png(bytes);
+  } catch (const IoError& e) {
+    throw IoError(name + ": " + e.what());
+  }
+}
+
 void write_png(const std::string& path, const Image& image) {
   const std::vector<std::uint8_t> bytes = encode_png(image);
   detail::write_bytes_atomic(path, bytes);
+}
+
+std::vector<std::uint8_t> encode_label_png(const LabelImage& labels) {
+  if (!labels.well_formed() || labels.width == 0 || labels.height == 0)
+    throw ConfigError(
+        "encode_label_png: the label image must be non-empty with width * height "
+        "labels; got " +
+        std::to_string(labels.width) + " x " + std::to_string(labels.height) + " and " +
+        std::to_string(labels.ids.size()) + " labels");
+  const cv::Mat mat(labels.height, labels.width, CV_16UC1,
+                    const_cast<std::uint16_t*>(labels.ids.data()));
+  std::vector<std::uint8_t> out;
+  if (!cv::imencode(".png", mat, out)) throw Error("encode_label_png: the PNG encoder failed");
+  return out;
+}
+
+void write_label_png(const std::string& path, const LabelImage& labels) {
+  detail::write_bytes_atomic(path, encode_label_png(labels));
 }
 
 namespace detail {

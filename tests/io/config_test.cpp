@@ -173,6 +173,31 @@ TEST(ScenarioErrors, EachClassNamesFileLineKeyAndExpectation) {
       "s.yaml:4:1: target: is missing; it is required here");
 }
 
+// The optional `water` section (perception/render.hpp): absent, it stays absent (and the
+// shipped scenarios' text, embedded in every run, is unchanged); present, it is read, checked at
+// its keys and written back.
+TEST(ScenarioWater, IsOptionalReadCheckedAndWrittenBack) {
+  const ScenarioFile plain = parse_scenario(paper_scenario_text(), "s.yaml");
+  EXPECT_FALSE(plain.water.has_value());
+  EXPECT_EQ(to_yaml(plain).find("water"), std::string::npos);
+
+  const std::string with_water =
+      paper_scenario_text() + "\nwater: {attenuation: [0.5, 0.2, 0.1], noise_sigma: 0}\n";
+  const ScenarioFile w = parse_scenario(with_water, "s.yaml");
+  ASSERT_TRUE(w.water.has_value());
+  EXPECT_EQ(w.water->attenuation, Vec3(0.5, 0.2, 0.1));
+  EXPECT_EQ(w.water->noise_sigma, 0.0);
+  EXPECT_EQ(w.water->ambient, perception::WaterParams{}.ambient);
+  const ScenarioFile back = parse_scenario(to_yaml(w), "back.yaml");
+  ASSERT_TRUE(back.water.has_value());
+  EXPECT_EQ(back.water->attenuation, w.water->attenuation);
+
+  EXPECT_THAT(scenario_error("floor_z: -4 ", "water: {attenuation: [-1, 0, 0]}\nfloor_z: -4 "),
+              HasSubstr("water.attenuation[0]: must be in [0, 10], got -1"));
+  EXPECT_THAT(scenario_error("floor_z: -4 ", "water: {haze: 1}\nfloor_z: -4 "),
+              HasSubstr("water.haze: unknown key"));
+}
+
 TEST(ConfigErrors, EachClass) {
   EXPECT_EQ(config_error("vehicle:\n  dt: 0\n"),
             "c.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");

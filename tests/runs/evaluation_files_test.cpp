@@ -73,7 +73,7 @@ TEST(EvaluationFiles, WritesEachKeptEpisodeWithItsMetadataUnderItsIndex) {
     EXPECT_EQ(m.config_yaml, f.policy.config_text);
     EXPECT_EQ(m.scenario_yaml,
               io::to_yaml(io::ScenarioFile{"", f.scenario.scenario, f.scenario.buoy_names,
-                                           f.scenario.channel}));
+                                           f.scenario.channel, std::nullopt}));
   }
 }
 

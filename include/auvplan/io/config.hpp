@@ -17,6 +17,7 @@
 #include "auvplan/channel/channel_params.hpp"
 #include "auvplan/env/auv_env.hpp"
 #include "auvplan/env/simulator.hpp"
+#include "auvplan/perception/render.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/ddpg_params.hpp"
 #include "auvplan/rl/discrete_params.hpp"
@@ -33,6 +34,9 @@ struct ScenarioFile {
   world::ScenarioParams scenario;
   std::vector<std::string> buoy_names;  // one per scenario.buoys entry, may be empty strings
   channel::ChannelParams channel;       // the simulated channel of eq. (2)
+  /// `water`: what the rendered cameras see through (perception/render.hpp); absent = the
+  /// WaterParams defaults, and then not written back either.
+  std::optional<perception::WaterParams> water;
 };
 
 /// A distribution of random scenarios (the `generator` section): each training

@@ -1,0 +1,66 @@
+// Benchmarks of the perception module: the four cameras' pictures of the paper scenario
+// (Sec. IV-A), obstacle detection in one picture, and a pair's detection and matching, at the
+// rig's 640 x 480 and at 320 x 240 (issue 15's speed target is render + detect + match of all
+// four cameras at 320 x 240 in 2 ms). Run:
+//   build/bench/bench_perception --benchmark_min_time=0.5
+#include <benchmark/benchmark.h>
+
+#include <array>
+
+#include "auvplan/io/config.hpp"
+#include "auvplan/perception/detect.hpp"
+#include "auvplan/perception/render.hpp"
+
+namespace {
+
+namespace perception = auvplan::perception;
+namespace vision = auvplan::vision;
+
+const auvplan::Vec4 kPose(2.0, 6.0, -2.0, 0.0);
+
+vision::StereoRig rig_of_width(int width) {
+  vision::StereoRigParams p;
+  const double scale = width / 640.0;
+  p.intrinsics.width = width;
+  p.intrinsics.height = static_cast<int>(480 * scale);
+  p.intrinsics.f_px *= scale;
+  p.intrinsics.cx *= scale;
+  p.intrinsics.cy *= scale;
+  return vision::StereoRig(p);
+}
+
+const auvplan::world::ScenarioParams& paper_scene() {
+  static const auvplan::io::ScenarioFile f =
+      auvplan::io::load_scenario(AUVPLAN_SOURCE_DIR "/configs/scenarios/paper_sim.yaml");
+  return f.scenario;
+}
+
+void BM_RenderFourCameras(benchmark::State& state) {
+  const perception::Renderer renderer(rig_of_width(static_cast<int>(state.range(0))));
+  for (auto _ : state) {
+    auto views = perception::render_rig(renderer, paper_scene(), kPose, 1);
+    benchmark::DoNotOptimize(views);
+  }
+  state.SetItemsProcessed(state.iterations() * 4);  // pictures
+}
+BENCHMARK(BM_RenderFourCameras)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+
+void BM_DetectAndMatchBothPairs(benchmark::State& state) {
+  const vision::StereoRig rig = rig_of_width(static_cast<int>(state.range(0)));
+  const perception::Renderer renderer(rig);
+  const auto views = perception::render_rig(renderer, paper_scene(), kPose, 1);
+  for (auto _ : state) {
+    auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
+                                      views[1].image);
+    auto v =
+        perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(v);
+  }
+  state.SetItemsProcessed(state.iterations() * 4);
+}
+BENCHMARK(BM_DetectAndMatchBothPairs)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,97 @@
+#pragma once
+// Obstacles found in one camera picture, from the picture alone (no labels, no geometry), and
+// matched across a stereo pair; then the parallax of each matched obstacle through the signed
+// eqs. (13)-(17) of vision/parallax.hpp (paper Sec. IV-B: the obstacle's centre pixel in the
+// left and the right picture gives theta_A, theta_B and theta_H, Fig. 16).
+//
+// Segmentation. The vehicle only yaws (eq. (1)), so the cameras stay level and the water, the
+// floor and the surface change along an image column but little along a row. The background of
+// a row is its per-channel median; a pixel is an obstacle when a channel departs from it by more
+// than a threshold (the larger of min_contrast and noise_factor robust standard deviations of
+// the whole picture's departures). A 3 x 3 opening removes single noisy pixels, and each
+// 8-connected blob of at least min_area_px pixels is one detection. An obstacle that fills more
+// than half of every row it is on becomes the row's background and is not found: at the
+// defaults that is one nearer than about its own diameter (docs/MODEL.md, "Perception").
+
+#include <vector>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/core/image.hpp"
+#include "auvplan/core/types.hpp"
+#include "auvplan/vision/parallax.hpp"
+
+namespace auvplan::perception {
+
+struct DetectorParams {
+  double min_contrast = 12.0;  // grey levels, smallest departure from the row background, [1, 255]
+  double noise_factor = 5.0;   // robust standard deviations above which a pixel departs, [0, 100]
+  int min_area_px = 50;        // px, smallest blob kept, [1, 10^8]
+};
+
+/// All problems of `p`, paths like "min_area_px".
+Issues validate(const DetectorParams& p);
+
+/// One blob. Pixel coordinates are continuous, as vision::in_image has them: pixel (i, j)
+/// covers [i, i + 1) x [j, j + 1), so its centre is (i + 0.5, j + 0.5).
+struct Detection {
+  Vec2 centre = Vec2::Zero();  // px, mean of the blob's pixel centres
+  // The extreme points: the mean of the pixel centres on the blob's first column (left),
+  // last column (right), first row (top) and last row (bottom).
+  Vec2 left = Vec2::Zero();      // px
+  Vec2 right = Vec2::Zero();     // px
+  Vec2 top = Vec2::Zero();       // px
+  Vec2 bottom = Vec2::Zero();    // px
+  int area_px = 0;               // px, pixels in the blob
+  Vec3 mean_rgb = Vec3::Zero();  // grey levels, mean colour (for matching by appearance)
+};
+
+/// The obstacles in `image`, largest first. Throws ConfigError for an invalid `p` or an
+/// image whose buffer does not match its size.
+std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p = {});
+
+struct MatchParams {
+  /// px, largest difference of the centres across the epipolar direction (rows for the
+  /// horizontal pair, columns for the vertical), beyond the blobs' own size difference, [0, 10^4]
+  double epipolar_tolerance_px = 4.0;
+  /// false: the pair is not rectified (Fig. 16's pair is not: its centres differ by 47 rows),
+  /// so only the order of the blobs along the baseline is used, and a single blob in each
+  /// picture always matches.
+  bool rectified = true;
+};
+
+/// All problems of `p`.
+Issues validate(const MatchParams& p);
+
+/// One obstacle seen by both cameras of a pair: its detections and its parallax.
+struct MatchedObstacle {
+  int first = 0;                // index into the first camera's detections (A or C)
+  int second = 0;               // index into the second camera's (B or D)
+  vision::PairAngles angles;    // rad, (theta_A, theta_B) or (theta_C, theta_D) of the centres
+  double theta = 0.0;           // rad, pi - P of the centres, P = theta_A + theta_B
+  double theta_windowed = 0.0;  // rad, eq. (17): the largest pi - P of the centre and the four
+                                // extreme points that lies inside the rig's window, else 0
+};
+
+/// Matches the detections of a pair's first camera (A of the horizontal pair, C of the
+/// vertical) with the second's (B or D) and measures each match. A point is seen further
+/// along the baseline in the first camera than in the second (u_A > u_B, v_C > v_D), so a
+/// candidate must have a positive disparity; rectified pairs must also agree across it. Each
+/// detection matches at most once, nearest first (rows, colour).
+std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::StereoPair pair,
+                                        const std::vector<Detection>& first,
+                                        const std::vector<Detection>& second,
+                                        const MatchParams& p = {});
+
+/// Detection in both pictures of a pair and their matches (what `auvplan parallax` prints).
+struct PairMeasurement {
+  std::vector<Detection> first, second;  // A and B, or C and D
+  std::vector<MatchedObstacle> matches;
+};
+
+/// detect_obstacles on each picture, then match_pair. Throws ConfigError when a picture's
+/// size is not the rig's image size (naming the camera), or for invalid parameters.
+PairMeasurement measure_pair(const vision::StereoRig& rig, vision::StereoPair pair,
+                             const Image& first, const Image& second,
+                             const DetectorParams& detector = {}, const MatchParams& match = {});
+
+}  // namespace auvplan::perception

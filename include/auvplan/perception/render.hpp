@@ -1,0 +1,83 @@
+#pragma once
+// Pictures of the four cameras (paper Sec. II-A, Fig. 2; Sec. IV-B, Fig. 16) without a GPU:
+// each pixel's ray is cast analytically against the scene's spheres, floor-standing columns,
+// the floor and the surface, shaded (Lambert, light from the surface) and seen through water
+// that absorbs and scatters (a per-channel Beer-Lambert path with backscatter), plus seeded
+// sensor noise. A label image says which obstacle each pixel shows, the ground truth the
+// detector (detect.hpp) is measured against and never reads.
+//
+// Why ray casting and not rasterised silhouettes: a ray per pixel is exact for every shape,
+// through lens distortion (each pixel's undistorted ray is tabulated once), and with occlusion,
+// and it is the reference the tests compare with the rig's analytic projections.
+
+#include <array>
+#include <cstdint>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/core/image.hpp"
+#include "auvplan/core/rng.hpp"
+#include "auvplan/core/types.hpp"
+#include "auvplan/vision/stereo_rig.hpp"
+#include "auvplan/world/scenario.hpp"
+
+namespace auvplan::perception {
+
+/// The water between the camera and what it sees, and the colours of the scene. Colours are
+/// linear RGB in [0, 1]; an 8-bit pixel is 255 times the radiance. The defaults are clear
+/// coastal water (red absorbed ten times faster than blue, Jerlov type I-II) over sand, with
+/// orange obstacles as in the paper's pool (Fig. 16).
+struct WaterParams {
+  Vec3 attenuation = Vec3(0.40, 0.10, 0.06);       // 1/m, c per channel (R, G, B), in [0, 10]
+  Vec3 backscatter = Vec3(0.04, 0.30, 0.40);       // -, colour of infinitely deep water, [0, 1]
+  Vec3 obstacle_albedo = Vec3(0.95, 0.55, 0.20);   // -, obstacle surfaces, [0, 1]
+  Vec3 floor_albedo = Vec3(0.60, 0.55, 0.45);      // -, the sea floor, [0, 1]
+  Vec3 surface_radiance = Vec3(0.80, 0.95, 1.00);  // -, the surface seen from below, [0, 1]
+  double ambient =
+      0.35;  // -, share of the light that is diffuse (the rest from straight above), [0, 1]
+  double noise_sigma = 2.0;  // grey levels, standard deviation of Gaussian sensor noise, [0, 64]
+};
+
+/// All problems of `w`, paths like "attenuation[0]" or "noise_sigma".
+Issues validate(const WaterParams& w);
+
+/// One camera's picture and its labels (LabelImage: 0 background, k + 1 obstacle k).
+struct RenderedView {
+  Image image;
+  LabelImage labels;
+};
+
+/// Renders the rig's cameras. Builds each pixel's undistorted ray once (the four cameras share
+/// their intrinsics); render() then allocates nothing when `out` already has the image size.
+class Renderer {
+ public:
+  /// Validates `water`; throws ConfigError listing every issue.
+  Renderer(const vision::StereoRig& rig, const WaterParams& water = {});
+
+  /// The picture camera `cam` takes at pose eta = (x, y, z, psi) of `scene` (its obstacles,
+  /// floor_z and surface_z). Noise is drawn from `rng` pixel by pixel in row-major order, so a
+  /// seed gives one picture.
+  /// Throws ConfigError when the scene has more than kMaxLabel obstacles.
+  void render(const world::ScenarioParams& scene, const Vec4& eta, vision::Camera cam, Rng& rng,
+              RenderedView& out) const;
+
+  /// The largest obstacle count a label image can name.
+  static constexpr std::size_t kMaxLabel = 65535;
+
+  const vision::StereoRig& rig() const noexcept { return rig_; }
+  const WaterParams& water() const noexcept { return water_; }
+
+ private:
+  vision::StereoRig rig_;
+  WaterParams water_;
+  // Undistorted normalised coordinates (x, y) of each pixel centre, row-major; NaN where the
+  // lens model folds (beyond monotone_radius_sq) and the pixel sees nothing defined.
+  Eigen::Matrix2Xd rays_;
+};
+
+/// The four cameras' pictures at pose eta, in the order A, B, C, D, their noise drawn from one
+/// Rng(seed) in that order. Throws ConfigError when eta is not finite or not inside the
+/// scenario's bounds (a picture from outside the water the scenario describes means nothing).
+std::array<RenderedView, 4> render_rig(const Renderer& renderer, const world::ScenarioParams& scene,
+                                       const Vec4& eta, std::uint64_t seed);
+
+}  // namespace auvplan::perception

@@ -1,0 +1,34 @@
+#include "auvplan/core/image.hpp"
+
+#include "auvplan/core/error.hpp"
+
+namespace auvplan {
+
+Color Image::at(int x, int y) const {
+  AUVPLAN_CHECK(
+      x >= 0 && x < width && y >= 0 && y < height,
+      "pixel (" << x << ", " << y << ") outside a " << width << " x " << height << " image");
+  const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                             static_cast<std::size_t>(x));
+  return Color{bgr[i + 2], bgr[i + 1], bgr[i]};
+}
+
+bool Image::well_formed() const noexcept {
+  return width >= 0 && height >= 0 &&
+         bgr.size() == 3 * static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+
+std::uint16_t LabelImage::at(int x, int y) const {
+  AUVPLAN_CHECK(
+      x >= 0 && x < width && y >= 0 && y < height,
+      "pixel (" << x << ", " << y << ") outside a " << width << " x " << height << " label image");
+  return ids[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+             static_cast<std::size_t>(x)];
+}
+
+bool LabelImage::well_formed() const noexcept {
+  return width >= 0 && height >= 0 &&
+         ids.size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+}
+
+}  // namespace auvplan

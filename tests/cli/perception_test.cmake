@@ -1,0 +1,74 @@
+# auvplan render and auvplan parallax: the paper's Fig. 16 pair gives its printed angles from
+# the pictures alone; rendered pictures go back through parallax; and bad input (missing or
+# unreadable pictures, pictures of another size than the camera file's, a camera file without
+# intrinsics, a pose outside the bounds) gives exit code 2, one line, and writes nothing.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(D ${SOURCE_DIR}/tests/data/perception)
+set(S ${SOURCE_DIR}/configs/scenarios/paper_sim.yaml)
+
+# Sec. IV-B: theta_A = 94.7, theta_B = 74.9, theta_H = 10.4 degrees (the signed angles give
+# 94.69, 74.86 and 10.45 from the centres (278, 158) and (183, 205)).
+expect(fig16 CODE 0 STREAM o
+  EXPECT "1 matched" "A centre (278.0, 158.0) px" "B centre (183.0, 205.0) px"
+         "theta_A = 94.69 deg" "theta_B = 74.86 deg" "theta_H = 10.45 deg"
+  COMMAND parallax --left ${D}/fig16_left.png --right ${D}/fig16_right.png --camera ${D}/camera.yaml)
+
+expect(render CODE 0 STREAM o EXPECT "pictures of cameras A, B, C, D"
+  COMMAND render --scenario ${S} --pose 2,6,-2,0 --out ${WORK_DIR}/view)
+foreach(f A B C D A_labels B_labels C_labels D_labels)
+  if(NOT EXISTS ${WORK_DIR}/view/${f}.png)
+    message(FATAL_ERROR "render wrote no ${f}.png")
+  endif()
+endforeach()
+set(V ${WORK_DIR}/view)
+expect(rendered_parallax CODE 0 STREAM o EXPECT "horizontal pair:" "vertical pair:" "theta_H = "
+  COMMAND parallax --left ${V}/A.png --right ${V}/B.png --up ${V}/C.png --down ${V}/D.png
+          --camera ${D}/camera.yaml --rectified)
+
+# A camera file of half the size renders 320 x 240 pictures, which the 640 x 480 file refuses.
+file(READ ${D}/camera.yaml cam)
+string(REPLACE "image_width: 640" "image_width: 320" small "${cam}")
+string(REPLACE "image_height: 480" "image_height: 240" small "${small}")
+string(REPLACE "320., 0., 505., 240." "160., 0., 505., 120." small "${small}")
+file(WRITE ${WORK_DIR}/small.yaml "${small}")
+expect(render_small CODE 0 STREAM o EXPECT "320 x 240 px pictures"
+  COMMAND render --scenario ${S} --pose 2,6,-2,0 --camera ${WORK_DIR}/small.yaml --out ${WORK_DIR}/small)
+expect(other_size CODE 2 STREAM e EXPECT "camera B's picture is 320 x 240 px" "640 x 480"
+  COMMAND parallax --left ${V}/A.png --right ${WORK_DIR}/small/B.png --camera ${D}/camera.yaml)
+
+expect(missing_picture CODE 2 STREAM e EXPECT "${WORK_DIR}/nothing.png"
+  COMMAND parallax --left ${WORK_DIR}/nothing.png --right ${V}/B.png --camera ${D}/camera.yaml)
+expect(not_a_picture CODE 2 STREAM e EXPECT "${S}: not a PNG or JPEG picture"
+  COMMAND parallax --left ${S} --right ${V}/B.png --camera ${D}/camera.yaml)
+expect(folder_picture CODE 2 STREAM e EXPECT "${WORK_DIR}"
+  COMMAND parallax --left ${WORK_DIR} --right ${V}/B.png --camera ${D}/camera.yaml)
+# A PNG header declaring 100000 x 100000 pixels is refused before anything is decoded.
+expect(huge_picture CODE 2 STREAM e EXPECT "declares 100000 x 100000 pixels"
+  COMMAND parallax --left ${D}/huge_header.png --right ${V}/B.png --camera ${D}/camera.yaml)
+
+string(REGEX REPLACE "camera_matrix:[^]]*]" "" no_k "${cam}")
+file(WRITE ${WORK_DIR}/no_intrinsics.yaml "${no_k}")
+expect(no_intrinsics CODE 2 STREAM e EXPECT "no_intrinsics.yaml: camera_matrix: is missing"
+  COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/no_intrinsics.yaml)
+string(REPLACE "505., 0., 320., 0., 505." "505., 0., 320., 0., 520." stretched "${cam}")
+file(WRITE ${WORK_DIR}/stretched.yaml "${stretched}")
+expect(non_square CODE 2 STREAM e EXPECT "stretched.yaml: camera_matrix: has fx = 505" "square pixels"
+  COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/stretched.yaml)
+file(WRITE ${WORK_DIR}/garbage.yaml "%YAML:1.0\n---\nimage_width: [\n")
+expect(garbage_camera CODE 2 STREAM e EXPECT "garbage.yaml: line 3: Missing , between the elements"
+  COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/garbage.yaml)
+file(WRITE ${WORK_DIR}/plain.yaml "image_width: 640\n")
+expect(plain_yaml_camera CODE 2 STREAM e EXPECT "plain.yaml: is not in OpenCV's calibration file layout"
+  COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/plain.yaml)
+expect(up_without_down CODE 2 STREAM e EXPECT "--down"
+  COMMAND parallax --left ${V}/A.png --right ${V}/B.png --up ${V}/C.png --camera ${D}/camera.yaml)
+
+expect(outside CODE 2 STREAM e EXPECT "outside the scenario's bounds"
+  COMMAND render --scenario ${S} --pose 50,0,-2,0 --out ${WORK_DIR}/outside)
+expect(pose_count CODE 2 STREAM e EXPECT "--pose"
+  COMMAND render --scenario ${S} --pose 1,2,3 --out ${WORK_DIR}/outside)
+if(EXISTS ${WORK_DIR}/outside)
+  message(FATAL_ERROR "a refused render wrote ${WORK_DIR}/outside")
+endif()

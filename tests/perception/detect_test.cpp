@@ -1,0 +1,166 @@
+#include "auvplan/perception/detect.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "auvplan/core/angles.hpp"
+#include "perception/scenes.hpp"
+
+namespace auvplan::perception {
+namespace {
+
+using test::camera_world;
+using test::open_water;
+using vision::Camera;
+using vision::StereoPair;
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// A 640 x 480 picture of water that darkens with depth (row), with an orange disc of
+// radius r px centred at (u, v): the pixels whose centres are within r.
+Image picture_with_disc(double u, double v, double r) {
+  Image img{640, 480, std::vector<std::uint8_t>(3 * 640 * 480)};
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      const bool in = std::hypot(x + 0.5 - u, y + 0.5 - v) <= r;
+      const std::size_t i = 3 * (static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(x));
+      const auto water = static_cast<std::uint8_t>(200 - y / 4);
+      img.bgr[i] = in ? 40 : water;                                       // B
+      img.bgr[i + 1] = in ? 120 : static_cast<std::uint8_t>(water - 60);  // G
+      img.bgr[i + 2] = in ? 230 : 20;                                     // R
+    }
+  return img;
+}
+
+// The paper's pool experiment (Sec. IV-B, Fig. 16): the obstacle's centre at (278, 158) in
+// the left picture and (183, 205) in the right, f = 505 px, centre (320, 240), give
+// theta_A = 94.7, theta_B = 74.9 and theta_H = 10.4 degrees. The pair is not rectified (the
+// centres are 47 rows apart), so the single blobs match without an epipolar test.
+TEST(DetectTest, RecoversFig16ParallaxFromThePicturesAlone) {
+  const std::vector<Detection> left = detect_obstacles(picture_with_disc(278, 158, 40));
+  const std::vector<Detection> right = detect_obstacles(picture_with_disc(183, 205, 40));
+  ASSERT_EQ(left.size(), 1u);
+  ASSERT_EQ(right.size(), 1u);
+  EXPECT_NEAR(left[0].centre.x(), 278.0, 0.05);
+  EXPECT_NEAR(left[0].centre.y(), 158.0, 0.05);
+  EXPECT_NEAR(right[0].centre.x(), 183.0, 0.05);
+  EXPECT_NEAR(right[0].centre.y(), 205.0, 0.05);
+  EXPECT_NEAR(left[0].left.x(), 278.0 - 39.5, 0.01);
+  EXPECT_NEAR(left[0].left.y(), 158.0, 0.01);
+  MatchParams unrectified;
+  unrectified.rectified = false;
+  const std::vector<MatchedObstacle> m =
+      match_pair(vision::StereoRig(), StereoPair::horizontal, left, right, unrectified);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_NEAR(m[0].angles.first * kDeg, 94.7, 0.2);
+  EXPECT_NEAR(m[0].angles.second * kDeg, 74.9, 0.2);
+  EXPECT_NEAR(m[0].theta * kDeg, 10.4, 0.2);
+  // A rectified pair refuses it: 47 rows apart is not one epipolar line.
+  EXPECT_TRUE(match_pair(vision::StereoRig(), StereoPair::horizontal, left, right).empty());
+}
+
+TEST(DetectTest, SmallBlobsAndFlatWaterGiveNothing) {
+  EXPECT_TRUE(detect_obstacles(picture_with_disc(300, 200, 3.0)).empty());  // 28 px < 50
+  EXPECT_TRUE(detect_obstacles(picture_with_disc(-100, -100, 1.0)).empty());
+}
+
+struct RenderedPair {
+  RenderedView first, second;
+};
+RenderedPair render_pair(const world::ScenarioParams& scene, const Vec4& eta, StereoPair pair,
+                         const WaterParams& water = {}, std::uint64_t seed = 3) {
+  const vision::StereoRig rig;
+  const Renderer renderer(rig, water);
+  Rng rng(seed);
+  RenderedPair out;
+  renderer.render(scene, eta, pair == StereoPair::horizontal ? Camera::a : Camera::c, rng,
+                  out.first);
+  renderer.render(scene, eta, pair == StereoPair::horizontal ? Camera::b : Camera::d, rng,
+                  out.second);
+  return out;
+}
+
+// Through the default water (attenuation, backscatter, noise), a sphere ahead is found in
+// both pictures of each pair, matched, and its parallax is the geometric one of its centre:
+// within 0.4 deg, since a sphere's silhouette is an ellipse whose centroid lies outward of
+// the centre's projection (0.31 deg at 1.5 m for this 0.25 m sphere, 0.1 deg at 4 m).
+TEST(DetectTest, RenderedSphereGivesTheGeometricParallaxOfItsCentre) {
+  const vision::StereoRig rig;
+  const Vec4 eta(0.0, 0.0, -2.0, 0.3);
+  const Vec3 ahead(std::cos(0.3), std::sin(0.3), 0.0);
+  for (const double distance : {1.5, 2.5, 4.0}) {
+    const Vec3 centre = eta.head<3>() + (0.23 + distance) * ahead + Vec3(0.0, 0.0, 0.15);
+    const world::ScenarioParams scene = open_water({ObstacleShape::sphere(centre, 0.25)});
+    const vision::PointParallax truth = vision::point_parallax(rig, eta, centre);
+    for (const StereoPair pair : {StereoPair::horizontal, StereoPair::vertical}) {
+      const RenderedPair pics = render_pair(scene, eta, pair);
+      const auto a = detect_obstacles(pics.first.image), b = detect_obstacles(pics.second.image);
+      ASSERT_EQ(a.size(), 1u) << distance;
+      ASSERT_EQ(b.size(), 1u) << distance;
+      const auto m = match_pair(rig, pair, a, b);
+      ASSERT_EQ(m.size(), 1u) << distance;
+      const double geometric =
+          std::numbers::pi - (pair == StereoPair::horizontal ? truth.p_h : truth.p_v);
+      EXPECT_NEAR(m[0].theta * kDeg, geometric * kDeg, 0.4) << distance;
+    }
+  }
+}
+
+// Two spheres side by side on one row and a third higher up: each detection in A is matched
+// with the detection in B of the same obstacle (read off the label images).
+TEST(DetectTest, MatchesSeveralObstaclesOfARectifiedPair) {
+  const vision::StereoRig rig;
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(3.5, 0.6, -2.0), 0.25),
+                  ObstacleShape::sphere(Vec3(3.0, -0.5, -2.0), 0.25),
+                  ObstacleShape::sphere(Vec3(4.0, 0.0, -1.2), 0.3)});
+  const RenderedPair pics = render_pair(scene, eta, StereoPair::horizontal);
+  const auto a = detect_obstacles(pics.first.image), b = detect_obstacles(pics.second.image);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  const auto m = match_pair(rig, StereoPair::horizontal, a, b);
+  ASSERT_EQ(m.size(), 3u);
+  const auto label = [](const RenderedView& v, const Detection& d) {
+    return v.labels.at(static_cast<int>(d.centre.x()), static_cast<int>(d.centre.y()));
+  };
+  for (const MatchedObstacle& o : m) {
+    const std::uint16_t id = label(pics.first, a[static_cast<std::size_t>(o.first)]);
+    EXPECT_NE(id, 0);
+    EXPECT_EQ(id, label(pics.second, b[static_cast<std::size_t>(o.second)]));
+  }
+}
+
+TEST(DetectTest, NoFalseDetectionsInOpenWater) {
+  const world::ScenarioParams scene = open_water({});
+  for (const double z : {-0.5, -2.0, -3.5})
+    for (const StereoPair pair : {StereoPair::horizontal, StereoPair::vertical}) {
+      const RenderedPair pics = render_pair(scene, Vec4(0, 0, z, 0.0), pair, {}, 11);
+      EXPECT_TRUE(detect_obstacles(pics.first.image).empty()) << z;
+      EXPECT_TRUE(detect_obstacles(pics.second.image).empty()) << z;
+    }
+}
+
+TEST(DetectTest, BadParametersAndImagesAreRefused) {
+  DetectorParams p;
+  p.min_area_px = 0;
+  p.min_contrast = 0.0;
+  try {
+    detect_obstacles(picture_with_disc(300, 200, 30), p);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("min_area_px"), std::string::npos) << m;
+    EXPECT_NE(m.find("min_contrast"), std::string::npos) << m;
+  }
+  Image broken{10, 10, std::vector<std::uint8_t>(5)};
+  EXPECT_THROW(detect_obstacles(broken), ConfigError);
+  MatchParams mp;
+  mp.epipolar_tolerance_px = -1.0;
+  EXPECT_THROW(match_pair(vision::StereoRig(), StereoPair::horizontal, {}, {}, mp), ConfigError);
+}
+
+}  // namespace
+}  // namespace auvplan::perception

@@ -1,0 +1,197 @@
+#include "auvplan/perception/render.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "perception/scenes.hpp"
+#include "support/issues.hpp"
+
+namespace auvplan::perception {
+namespace {
+
+using test::camera_world;
+using test::clear_water;
+using test::open_water;
+using test::silhouette;
+using vision::Camera;
+
+const Vec4 kPose(0.0, 0.0, -2.0, 0.0);  // heading +x: camera z = world x
+
+RenderedView render_one(const world::ScenarioParams& scene, const WaterParams& water,
+                        Camera cam = Camera::a, const Vec4& eta = kPose, std::uint64_t seed = 1) {
+  const vision::StereoRig rig;
+  const Renderer renderer(rig, water);
+  Rng rng(seed);
+  RenderedView view;
+  renderer.render(scene, eta, cam, rng, view);
+  return view;
+}
+
+// A sphere on camera A's optical axis images as a disc of radius f tan(asin(rho / D)) about
+// the principal point (a pinhole has no distortion by default).
+TEST(RendererTest, SphereOnTheAxisIsADiscOfTheClosedFormRadius) {
+  const vision::StereoRig rig;
+  const double distance = 3.0, rho = 0.5;
+  const Vec3 centre = camera_world(rig, kPose, Camera::a) + Vec3(distance, 0.0, 0.0);
+  const RenderedView view =
+      render_one(open_water({ObstacleShape::sphere(centre, rho)}), clear_water());
+  const test::Silhouette s = silhouette(view.labels, 1);
+  const double radius = rig.intrinsics().f_px * std::tan(std::asin(rho / distance));
+  EXPECT_NEAR(s.centre.x(), rig.intrinsics().cx, 0.05);
+  EXPECT_NEAR(s.centre.y(), rig.intrinsics().cy, 0.05);
+  // Area within one pixel of radius: |area - pi r^2| <= 2 pi r.
+  EXPECT_NEAR(s.area, std::numbers::pi * radius * radius, 2.0 * std::numbers::pi * radius);
+  EXPECT_NEAR(0.5 * (s.u_max + 1 - s.u_min), radius, 1.0);
+}
+
+// Off the axis the silhouette is an ellipse whose extent along the offset is bounded by the
+// two tangent rays at angles alpha -/+ beta from the axis, beta = asin(rho / D).
+TEST(RendererTest, OffAxisSphereSpansTheTangentRays) {
+  const vision::StereoRig rig;
+  const double distance = 4.0, rho = 0.4, alpha = 0.35;  // rad, towards starboard (+u)
+  const Vec3 cam = camera_world(rig, kPose, Camera::a);
+  const Vec3 centre = cam + distance * Vec3(std::cos(alpha), -std::sin(alpha), 0.0);
+  const RenderedView view =
+      render_one(open_water({ObstacleShape::sphere(centre, rho)}), clear_water());
+  const test::Silhouette s = silhouette(view.labels, 1);
+  const double f = rig.intrinsics().f_px, cx = rig.intrinsics().cx,
+               beta = std::asin(rho / distance);
+  EXPECT_NEAR(s.u_min, cx + f * std::tan(alpha - beta), 1.0);
+  EXPECT_NEAR(s.u_max + 1, cx + f * std::tan(alpha + beta), 1.0);
+  EXPECT_NEAR(s.centre.y(), rig.intrinsics().cy, 0.05);  // level with the camera
+  // The centre's own projection is inside the silhouette.
+  Eigen::Matrix3Xd out(3, 1);
+  rig.project(kPose, Camera::a, centre, out);
+  EXPECT_EQ(view.labels.at(static_cast<int>(out(0, 0)), static_cast<int>(out(1, 0))), 1);
+}
+
+// A column standing on the floor straight ahead: its edges are the tangent rays in the
+// horizontal plane, and its top edge is the near rim of the top disc.
+TEST(RendererTest, ColumnEdgesAndTopMatchTheGeometry) {
+  const vision::StereoRig rig;
+  const double distance = 3.0, rho = 0.3, height = 3.0;  // top at z = -1, above the camera
+  const Vec3 cam = camera_world(rig, kPose, Camera::a);
+  const Vec3 base(cam.x() + distance, cam.y(), -4.0);
+  const RenderedView view =
+      render_one(open_water({ObstacleShape::column(base, rho, height)}), clear_water());
+  const test::Silhouette s = silhouette(view.labels, 1);
+  const double f = rig.intrinsics().f_px, cx = rig.intrinsics().cx, cy = rig.intrinsics().cy;
+  const double half = std::asin(rho / distance);
+  EXPECT_NEAR(s.u_min, cx - f * std::tan(half), 1.0);
+  EXPECT_NEAR(s.u_max + 1, cx + f * std::tan(half), 1.0);
+  // The top rim nearest the camera, (distance - rho) ahead and (top - z) above it.
+  EXPECT_NEAR(s.v_min, cy - f * (-1.0 - cam.z()) / (distance - rho), 1.0);
+  EXPECT_EQ(s.v_max,
+            rig.intrinsics().height - 1);  // down to the bottom row: it stands on the floor
+}
+
+TEST(RendererTest, NearerObstacleHidesTheFartherOne) {
+  const vision::StereoRig rig;
+  const Vec3 cam = camera_world(rig, kPose, Camera::a);
+  const RenderedView view =
+      render_one(open_water({ObstacleShape::sphere(cam + Vec3(5, 0, 0), 1.0),
+                             ObstacleShape::sphere(cam + Vec3(2, 0, 0), 0.3)}),
+                 clear_water());
+  EXPECT_EQ(view.labels.at(320, 240), 2);
+  EXPECT_GT(silhouette(view.labels, 1).area, 0);  // the far one still shows around the near one
+}
+
+TEST(RendererTest, ClearWaterShowsEachAlbedoExactly) {
+  const vision::StereoRig rig;
+  const WaterParams w = clear_water();
+  const Vec3 cam = camera_world(rig, kPose, Camera::a);
+  const RenderedView view =
+      render_one(open_water({ObstacleShape::sphere(cam + Vec3(3, 0, 0), 0.5)}), w);
+  const auto rgb = [&](int u, int v) {
+    const Color c = view.image.at(u, v);
+    return Vec3(c.r, c.g, c.b);
+  };
+  EXPECT_TRUE(rgb(320, 240).isApprox((255.0 * w.obstacle_albedo).array().round().matrix()));
+  EXPECT_TRUE(rgb(320, 470).isApprox((255.0 * w.floor_albedo).array().round().matrix()));
+  EXPECT_TRUE(rgb(320, 5).isApprox((255.0 * w.surface_radiance).array().round().matrix()));
+  EXPECT_EQ(view.labels.at(320, 470), 0);
+}
+
+// Beer-Lambert with backscatter, checked on the floor pixel straight below the horizon of
+// column u = cx: L = rho E(z_floor) e^(-c s) + B (1 - e^(-c s)), s the ray's path length.
+TEST(RendererTest, FloorPixelFollowsBeerLambertWithBackscatter) {
+  const vision::StereoRig rig;
+  WaterParams w;
+  w.noise_sigma = 0.0;
+  w.ambient = 0.5;
+  const RenderedView view = render_one(open_water({}), w);
+  const int u = 320, v = 400;
+  const Vec2 xn = vision::pixel_to_normalized(rig.intrinsics(), Vec2(u + 0.5, v + 0.5));
+  const Vec3 ray(1.0, -xn.x(), -xn.y());  // body axes: cam (x, y, z) = (-y_b, -z_b, x_b)
+  const double depth_below = -4.0 - kPose(2);
+  const double s = depth_below / ray.z() * ray.norm();
+  const Color c = view.image.at(u, v);
+  const Vec3 got(c.r, c.g, c.b);
+  for (int ch = 0; ch < 3; ++ch) {
+    const double through = std::exp(-w.attenuation(ch) * s);
+    const double lit = w.floor_albedo(ch) * std::exp(-w.attenuation(ch) * 4.0);  // surface to floor
+    EXPECT_NEAR(got(ch), 255.0 * (lit * through + w.backscatter(ch) * (1.0 - through)), 0.5) << ch;
+  }
+}
+
+TEST(RendererTest, NoiseIsSeededAndHasItsStandardDeviation) {
+  WaterParams w = clear_water();
+  w.noise_sigma = 4.0;
+  const world::ScenarioParams scene = open_water({});
+  const RenderedView a = render_one(scene, w, Camera::a, kPose, 7);
+  const RenderedView b = render_one(scene, w, Camera::a, kPose, 7);
+  const RenderedView c = render_one(scene, w, Camera::a, kPose, 8);
+  EXPECT_EQ(a.image.bgr, b.image.bgr);
+  EXPECT_NE(a.image.bgr, c.image.bgr);
+  // The floor rows are a flat 255 * albedo without noise: the residual's spread is sigma.
+  double sum = 0, sum_sq = 0;
+  int n = 0;
+  const RenderedView clean = render_one(scene, clear_water());
+  for (int v = 300; v < 480; ++v)
+    for (int u = 0; u < 640; ++u) {
+      const double d = a.image.at(u, v).g - clean.image.at(u, v).g;
+      sum += d, sum_sq += d * d, ++n;
+    }
+  const double sd = std::sqrt(sum_sq / n - (sum / n) * (sum / n));
+  EXPECT_NEAR(sd, 4.0, 0.1);
+}
+
+TEST(RendererTest, EachCameraSeesFromItsOwnPlace) {
+  // A sphere 3 m ahead of the rig centre is right of centre in A (the left camera), left of
+  // centre in B, below centre in C (upper) and above in D, by f B / 2 / D.
+  const vision::StereoRig rig;
+  const Vec3 centre(0.23 + 3.0, 0.0, -2.0);
+  const world::ScenarioParams scene = open_water({ObstacleShape::sphere(centre, 0.2)});
+  const double f = rig.intrinsics().f_px;
+  const double dh = f * 0.5 * rig.params().baseline_h / 3.0,
+               dv = f * 0.5 * rig.params().baseline_v / 3.0;
+  EXPECT_NEAR(silhouette(render_one(scene, clear_water(), Camera::a).labels, 1).centre.x(),
+              320 + dh, 0.2);
+  EXPECT_NEAR(silhouette(render_one(scene, clear_water(), Camera::b).labels, 1).centre.x(),
+              320 - dh, 0.2);
+  EXPECT_NEAR(silhouette(render_one(scene, clear_water(), Camera::c).labels, 1).centre.y(),
+              240 + dv, 0.2);
+  EXPECT_NEAR(silhouette(render_one(scene, clear_water(), Camera::d).labels, 1).centre.y(),
+              240 - dv, 0.2);
+}
+
+TEST(RendererTest, InvalidWaterIsRefusedWithEveryKey) {
+  WaterParams w;
+  w.attenuation(1) = -0.1;
+  w.noise_sigma = 100.0;
+  w.ambient = std::nan("");
+  try {
+    const Renderer r(vision::StereoRig(), w);
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("attenuation[1]"), std::string::npos) << m;
+    EXPECT_NE(m.find("noise_sigma"), std::string::npos) << m;
+    EXPECT_NE(m.find("ambient"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace auvplan::perception
