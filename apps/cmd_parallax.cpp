@@ -79,7 +79,7 @@ Command add_parallax(CLI::App& parent) {
   auto* app = parent.add_subcommand(
       "parallax", "Detect obstacles in stereo pictures and print their parallax (Fig. 16)");
   auto a = std::make_shared<ParallaxArgs>();
-  app->add_option("--left", a->left, "Picture of camera A (left), PNG or JPEG")->required();
+  app->add_option("--left", a->left, "Picture of camera A (left), PNG")->required();
   app->add_option("--right", a->right, "Picture of camera B (right)")->required();
   auto* up = app->add_option("--up", a->up, "Picture of camera C (upper)");
   auto* down = app->add_option("--down", a->down, "Picture of camera D (lower)");

@@ -1,86 +1,118 @@
 #include "auvplan/io/camera_file.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <cmath>
-#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
 
 #include "auvplan/core/error.hpp"
 #include "io/document.hpp"
+#include "io/yaml_reader.hpp"
 
 namespace auvplan::io {
 
 namespace {
 
+/// OpenCV writes "%YAML:1.0" where YAML has "%YAML 1.0"; the line is blanked (not removed, so
+/// every line keeps its number in messages). The !!opencv-matrix tags are valid YAML.
+std::string without_opencv_directive(std::string text) {
+  if (text.rfind("%YAML:", 0) == 0) text.replace(0, text.find('\n'), "");
+  return text;
+}
+
 class CameraFile {
  public:
-  CameraFile(const std::string& text, const std::string& name) : name_(name) {
-    try {
-      fs_.open(text,
-               cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_AUTO);
-    } catch (const cv::Exception& e) {
-      // OpenCV's parsers put "(line): what" in the function field of their exception.
-      if (e.code == cv::Error::StsParseError && e.func.size() > 1 && e.func[0] == '(') {
-        const std::size_t close = e.func.find("): ");
-        if (close != std::string::npos)
-          fail("line " + e.func.substr(1, close - 1), e.func.substr(close + 3));
-      }
-      fail("",
-           "is not in OpenCV's calibration file layout; expected a first line '%YAML:1.0' "
-           "(or OpenCV XML or JSON)");
-    }
-    if (!fs_.isOpened()) fail("", "cannot be read as an OpenCV calibration file");
+  CameraFile(const std::string& text, const std::string& name)
+      : name_(name), root_(detail::parse_yaml(without_opencv_directive(text), name)) {
+    if (!root_.IsMap()) fail(root_, "", "expected a mapping of calibration keys");
   }
 
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ConfigError(name_ + (key.empty() ? "" : ": " + key) + ": " + what);
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
+                         const std::string& what) const {
+    const YAML::Mark m = at.Mark();
+    throw ConfigError(
+        {LocatedIssue{name_, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, key, what}});
   }
 
-  /// The matrix at `key` as one row of doubles; empty when absent and not `required`.
-  cv::Mat matrix(const std::string& key, bool required) const {
-    const cv::FileNode node = fs_[key];
-    if (node.empty()) {
-      if (required) fail(key, "is missing; expected an !!opencv-matrix");
-      return {};
-    }
-    cv::Mat m;
-    try {
-      node >> m;
-    } catch (const cv::Exception& e) {
-      fail(key, "is not an !!opencv-matrix (" + std::string(e.err) + ")");
-    }
-    if (m.empty() || m.channels() != 1) fail(key, "is not an !!opencv-matrix of numbers");
-    m.convertTo(m, CV_64F);
-    return m.reshape(1, 1);
-  }
+  YAML::Node node(const std::string& key) const { return root_[key]; }
 
-  /// `m` (from matrix(key)) has shape rows x cols, in either orientation for a vector.
-  void expect_shape(const std::string& key, const cv::Mat& m, int rows, int cols) const {
-    const cv::FileNode node = fs_[key];
-    const int r = static_cast<int>(node["rows"]), c = static_cast<int>(node["cols"]);
-    if (!((r == rows && c == cols) || (r == cols && c == rows)) ||
-        m.total() != static_cast<std::size_t>(rows * cols))
-      fail(key, "is " + std::to_string(r) + " x " + std::to_string(c) + "; expected " +
-                    std::to_string(rows) + " x " + std::to_string(cols));
+  double number(const YAML::Node& n, const std::string& key) const {
+    double v = 0.0;
+    if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+      fail(n, key, "expected a finite number");
+    return v;
   }
 
   int integer(const std::string& key) const {
-    const cv::FileNode node = fs_[key];
-    if (!node.isInt())
-      fail(key, node.empty() ? "is missing; expected an integer" : "must be an integer");
-    return static_cast<int>(node);
+    const YAML::Node n = node(key);
+    if (!n) fail(root_, key, "is missing; expected the image size in pixels");
+    const double v = number(n, key);
+    if (v != std::floor(v) || v < 1 || v > 65536) fail(n, key, "expected an integer in [1, 65536]");
+    return static_cast<int>(v);
   }
 
-  /// The number at `key`, or `fallback` when it is absent.
-  double number(const std::string& key, double fallback) const {
-    const cv::FileNode node = fs_[key];
-    if (node.empty()) return fallback;
-    if (!node.isReal() && !node.isInt()) fail(key, "must be a number (m)");
-    return static_cast<double>(node);
+  /// The `data` of the !!opencv-matrix at `key`, checked against its rows x cols (a vector in
+  /// either orientation); empty when absent and not required.
+  std::vector<double> matrix(const std::string& key, bool required) const {
+    const YAML::Node n = node(key);
+    if (!n) {
+      if (required) fail(root_, key, "is missing; expected an !!opencv-matrix");
+      return {};
+    }
+    if (!n.IsMap() || !n["rows"] || !n["cols"] || !n["data"] || !n["data"].IsSequence())
+      fail(n, key, "expected an !!opencv-matrix (rows, cols, dt, data)");
+    const double rows = number(n["rows"], key + ".rows"), cols = number(n["cols"], key + ".cols");
+    const YAML::Node data = n["data"];
+    if (rows < 1 || cols < 1 || rows * cols != static_cast<double>(data.size()))
+      fail(data, key + ".data", "has " + std::to_string(data.size()) + " numbers; rows x cols is " +
+                                    std::to_string(static_cast<long long>(rows)) + " x " +
+                                    std::to_string(static_cast<long long>(cols)));
+    std::vector<double> out;
+    for (std::size_t i = 0; i < data.size(); ++i)
+      out.push_back(number(data[i], key + ".data[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  /// The number at `key`, or `fallback` when absent.
+  double number_or(const std::string& key, double fallback) const {
+    const YAML::Node n = node(key);
+    return n ? number(n, key) : fallback;
   }
 
  private:
   std::string name_;
-  cv::FileStorage fs_;
+  YAML::Node root_;
 };
+
+void read_intrinsics(const CameraFile& file, vision::CameraIntrinsics& k) {
+  k.width = file.integer("image_width");
+  k.height = file.integer("image_height");
+  const std::vector<double> km = file.matrix("camera_matrix", true);
+  const YAML::Node at = file.node("camera_matrix");
+  if (km.size() != 9) file.fail(at, "camera_matrix", "expected 3 x 3 numbers");
+  const double fx = km[0], fy = km[4];
+  if (!(std::abs(fx - fy) <= 1e-3 * std::abs(fx)))
+    file.fail(at, "camera_matrix",
+              "has fx = " + std::to_string(fx) + " and fy = " + std::to_string(fy) +
+                  "; expected square pixels (fx = fy to 1e-3)");
+  if (km[1] != 0.0) file.fail(at, "camera_matrix", "has a skew term; expected 0");
+  k.f_px = fx;
+  k.cx = km[2];
+  k.cy = km[5];
+  const std::vector<double> d = file.matrix("distortion_coefficients", false);
+  if (d.empty()) return;
+  const YAML::Node dat = file.node("distortion_coefficients");
+  // auvplan's lens model is k1, k2, p1, p2 (vision/camera_intrinsics.hpp); a k3 of 0 is fine.
+  if (d.size() != 4 && d.size() != 5)
+    file.fail(dat, "distortion_coefficients",
+              "has " + std::to_string(d.size()) +
+                  " coefficients; expected 4 or 5 (k1, k2, p1, p2[, k3 = 0])");
+  if (d.size() == 5 && d[4] != 0.0)
+    file.fail(dat, "distortion_coefficients",
+              "has k3 = " + std::to_string(d[4]) + "; auvplan's lens model has no k3, expected 0");
+  k.k1 = d[0], k.k2 = d[1], k.p1 = d[2], k.p2 = d[3];
+}
 
 }  // namespace
 
@@ -88,34 +120,9 @@ vision::StereoRigParams parse_camera_file(const std::string& text, const std::st
                                           const vision::StereoRigParams& base) {
   const CameraFile file(text, name);
   vision::StereoRigParams rig = base;
-  vision::CameraIntrinsics& k = rig.intrinsics;
-  k.width = file.integer("image_width");
-  k.height = file.integer("image_height");
-  const cv::Mat km = file.matrix("camera_matrix", true);
-  file.expect_shape("camera_matrix", km, 3, 3);
-  const double fx = km.at<double>(0), fy = km.at<double>(4);
-  if (!(std::abs(fx - fy) <= 1e-3 * std::abs(fx)))
-    file.fail("camera_matrix", "has fx = " + std::to_string(fx) +
-                                   " and fy = " + std::to_string(fy) +
-                                   "; expected square pixels (fx = fy to 1e-3)");
-  if (km.at<double>(1) != 0.0) file.fail("camera_matrix", "has a skew term; expected 0");
-  k.f_px = fx;
-  k.cx = km.at<double>(2);
-  k.cy = km.at<double>(5);
-  const cv::Mat d = file.matrix("distortion_coefficients", false);
-  if (!d.empty()) {
-    // auvplan's lens model is k1, k2, p1, p2 (vision/camera_intrinsics.hpp); a k3 of 0 is fine.
-    if (d.total() != 4 && d.total() != 5)
-      file.fail("distortion_coefficients",
-                "has " + std::to_string(d.total()) +
-                    " coefficients; expected 4 or 5 (k1, k2, p1, p2[, k3 = 0])");
-    if (d.total() == 5 && d.at<double>(4) != 0.0)
-      file.fail("distortion_coefficients", "has k3 = " + std::to_string(d.at<double>(4)) +
-                                               "; auvplan's lens model has no k3, expected 0");
-    k.k1 = d.at<double>(0), k.k2 = d.at<double>(1), k.p1 = d.at<double>(2), k.p2 = d.at<double>(3);
-  }
-  rig.baseline_h = file.number("baseline_h", rig.baseline_h);
-  rig.baseline_v = file.number("baseline_v", rig.baseline_v);
+  read_intrinsics(file, rig.intrinsics);
+  rig.baseline_h = file.number_or("baseline_h", rig.baseline_h);
+  rig.baseline_v = file.number_or("baseline_v", rig.baseline_v);
   const Issues issues = vision::validate(rig);
   if (!issues.empty()) throw ConfigError(name + ": " + format_issues(issues));
   return rig;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -47,27 +48,48 @@ std::int64_t big_endian(const std::vector<std::uint8_t>& b, std::size_t at, int 
   return v;
 }
 
-/// Width and height from a PNG's IHDR or a JPEG's first start-of-frame marker; false when
-/// the bytes are neither or the header is cut short.
+/// CRC-32 (ISO 3309, as PNG chunks use it) of `n` bytes.
+std::uint32_t crc32(const std::uint8_t* p, std::size_t n) {
+  static const auto table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (std::size_t i = 0; i < n; ++i) c = table[(c ^ p[i]) & 0xFF] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
+}
+
+/// Why a PNG's chunk structure is broken (a length past the end, a CRC that does not match,
+/// no IDAT or no IEND), or "" when it is whole. libpng prints such errors to stderr itself
+/// before OpenCV's decoder fails, so they are caught here first.
+std::string png_structure_problem(const std::vector<std::uint8_t>& b) {
+  bool idat = false;
+  for (std::size_t at = 8; at + 12 <= b.size();) {
+    const auto length = static_cast<std::size_t>(big_endian(b, at, 4));
+    if (length > b.size() - at - 12) return "a chunk runs past the end of the file";
+    const std::string type(b.begin() + static_cast<std::ptrdiff_t>(at + 4),
+                           b.begin() + static_cast<std::ptrdiff_t>(at + 8));
+    if (crc32(b.data() + at + 4, length + 4) !=
+        static_cast<std::uint32_t>(big_endian(b, at + 8 + length, 4)))
+      return "the CRC of its " + type + " chunk does not match (the file is damaged)";
+    if (type == "IDAT") idat = true;
+    if (type == "IEND") return idat ? "" : "it has no IDAT chunk (no pixels)";
+    at += 12 + length;
+  }
+  return "it ends before its IEND chunk (the file is cut short)";
+}
+
+/// Width and height from a PNG's IHDR; false when the bytes are not a PNG or are cut short.
 bool declared_size(const std::vector<std::uint8_t>& b, std::int64_t& w, std::int64_t& h) {
   static constexpr std::uint8_t kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  if (b.size() >= 24 && std::equal(kPng, kPng + 8, b.begin())) {
-    w = big_endian(b, 16, 4), h = big_endian(b, 20, 4);
-    return true;
-  }
-  if (b.size() < 4 || b[0] != 0xFF || b[1] != 0xD8) return false;
-  for (std::size_t i = 2; i + 9 < b.size();) {
-    if (b[i] != 0xFF) return false;
-    const std::uint8_t marker = b[i + 1];
-    const bool sof =
-        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
-    if (sof) {
-      h = big_endian(b, i + 5, 2), w = big_endian(b, i + 7, 2);
-      return true;
-    }
-    i += 2 + static_cast<std::size_t>(big_endian(b, i + 2, 2));
-  }
-  return false;
+  if (b.size() < 24 || !std::equal(kPng, kPng + 8, b.begin())) return false;
+  w = big_endian(b, 16, 4), h = big_endian(b, 20, 4);
+  return true;
 }
 
 }  // namespace
@@ -75,10 +97,12 @@ bool declared_size(const std::vector<std::uint8_t>& b, std::int64_t& w, std::int
 Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name) {
   std::int64_t w = 0, h = 0;
   if (!declared_size(bytes, w, h))
-    throw IoError(name + ": not a PNG or JPEG picture (or its header is cut short)");
+    throw IoError(name + ": not a PNG picture (or its header is cut short); expected PNG");
   if (w <= 0 || h <= 0 || w > kMaxImagePixels / h)
     throw IoError(name + ": the header declares " + std::to_string(w) + " x " + std::to_string(h) +
                   " pixels; expected at most " + std::to_string(kMaxImagePixels) + " in all");
+  if (const std::string why = png_structure_problem(bytes); !why.empty())
+    throw IoError(name + ": not a valid PNG: " + why);
   try {
     return decode_png(bytes);
   } catch (const IoError& e) {

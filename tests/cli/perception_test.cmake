@@ -40,27 +40,31 @@ expect(other_size CODE 2 STREAM e EXPECT "camera B's picture is 320 x 240 px" "6
 
 expect(missing_picture CODE 2 STREAM e EXPECT "${WORK_DIR}/nothing.png"
   COMMAND parallax --left ${WORK_DIR}/nothing.png --right ${V}/B.png --camera ${D}/camera.yaml)
-expect(not_a_picture CODE 2 STREAM e EXPECT "${S}: not a PNG or JPEG picture"
+expect(not_a_picture CODE 2 STREAM e EXPECT "${S}: not a PNG picture"
   COMMAND parallax --left ${S} --right ${V}/B.png --camera ${D}/camera.yaml)
 expect(folder_picture CODE 2 STREAM e EXPECT "${WORK_DIR}"
   COMMAND parallax --left ${WORK_DIR} --right ${V}/B.png --camera ${D}/camera.yaml)
+expect(damaged_picture CODE 2 STREAM e EXPECT "damaged.png: not a valid PNG: the CRC of its IDAT chunk does not match"
+  COMMAND parallax --left ${D}/damaged.png --right ${V}/B.png --camera ${D}/camera.yaml)
+expect(truncated_picture CODE 2 STREAM e EXPECT "truncated.png: not a valid PNG:"
+  COMMAND parallax --left ${D}/truncated.png --right ${V}/B.png --camera ${D}/camera.yaml)
 # A PNG header declaring 100000 x 100000 pixels is refused before anything is decoded.
 expect(huge_picture CODE 2 STREAM e EXPECT "declares 100000 x 100000 pixels"
   COMMAND parallax --left ${D}/huge_header.png --right ${V}/B.png --camera ${D}/camera.yaml)
 
 string(REGEX REPLACE "camera_matrix:[^]]*]" "" no_k "${cam}")
 file(WRITE ${WORK_DIR}/no_intrinsics.yaml "${no_k}")
-expect(no_intrinsics CODE 2 STREAM e EXPECT "no_intrinsics.yaml: camera_matrix: is missing"
+expect(no_intrinsics CODE 2 STREAM e EXPECT "no_intrinsics.yaml:" "camera_matrix: is missing; expected an !!opencv-matrix"
   COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/no_intrinsics.yaml)
 string(REPLACE "505., 0., 320., 0., 505." "505., 0., 320., 0., 520." stretched "${cam}")
 file(WRITE ${WORK_DIR}/stretched.yaml "${stretched}")
-expect(non_square CODE 2 STREAM e EXPECT "stretched.yaml: camera_matrix: has fx = 505" "square pixels"
+expect(non_square CODE 2 STREAM e EXPECT "stretched.yaml:" "camera_matrix: has fx = 505" "square pixels"
   COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/stretched.yaml)
 file(WRITE ${WORK_DIR}/garbage.yaml "%YAML:1.0\n---\nimage_width: [\n")
-expect(garbage_camera CODE 2 STREAM e EXPECT "garbage.yaml: line 3: Missing , between the elements"
+expect(garbage_camera CODE 2 STREAM e EXPECT "garbage.yaml:" "YAML syntax error"
   COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/garbage.yaml)
 file(WRITE ${WORK_DIR}/plain.yaml "image_width: 640\n")
-expect(plain_yaml_camera CODE 2 STREAM e EXPECT "plain.yaml: is not in OpenCV's calibration file layout"
+expect(no_height CODE 2 STREAM e EXPECT "plain.yaml:" "image_height: is missing"
   COMMAND parallax --left ${V}/A.png --right ${V}/B.png --camera ${WORK_DIR}/plain.yaml)
 expect(up_without_down CODE 2 STREAM e EXPECT "--down"
   COMMAND parallax --left ${V}/A.png --right ${V}/B.png --up ${V}/C.png --camera ${D}/camera.yaml)

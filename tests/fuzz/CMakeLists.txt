@@ -56,3 +56,6 @@ auvplan_fuzz_target(policy data/paper_policy.auvpol data/general_policy.auvpol
   tests/data/format_v3/qlearning/policy.auvpol)
 auvplan_fuzz_target(checkpoint tests/data/format_v3/ddpg/checkpoint.ckpt
   tests/data/format_v3/dqn/checkpoint.ckpt tests/data/format_v3/qlearning/checkpoint.ckpt)
+auvplan_fuzz_target(camera tests/data/perception/camera.yaml)
+auvplan_fuzz_target(picture SLOW tests/data/perception/fig16_left.png tests/data/perception/huge_header.png
+  tests/data/perception/damaged.png tests/data/perception/truncated.png)

@@ -11,10 +11,14 @@
 //   baseline_h: 0.3    # m, camera A to B (auvplan's key; a stereo calibration's |T|)
 //   baseline_v: 0.2    # m, camera C to D
 //
-// It is read by OpenCV's own reader, not the project's YAML front end, because the layout is
-// OpenCV's (its %YAML:1.0 directive and !!opencv-matrix tags are not plain YAML). The four
-// cameras share these intrinsics (vision/camera_intrinsics.hpp): square pixels (fx = fy to
-// 1e-3) and k3 = 0, else the file is refused rather than approximated.
+// It is read by the project's YAML front end (yaml-cpp), not by cv::FileStorage: OpenCV 4.6's
+// parser hangs and throws std::length_error on some malformed files (found by fuzz_camera),
+// and a reader of outside input must refuse those with one line. OpenCV's "%YAML:1.0" first
+// line (YAML spells it "%YAML 1.0") is blanked; its !!opencv-matrix tags are plain YAML tags.
+// Keys other than these are ignored: calibration tools write many (calibration_time,
+// avg_reprojection_error, ...). OpenCV's XML layout is not read. The four cameras share these
+// intrinsics (vision/camera_intrinsics.hpp): square pixels (fx = fy to 1e-3) and k3 = 0, else
+// the file is refused rather than approximated.
 
 #include <string>
 
@@ -24,8 +28,8 @@ namespace auvplan::io {
 
 /// The rig of the calibration text `text` (`name` for messages), starting from `base` for
 /// everything the file does not set (baselines are optional, intrinsics are required).
-/// Throws ConfigError naming the file and key: a missing camera_matrix, image size or a matrix
-/// of the wrong shape, fx != fy, k3 != 0, or a rig that fails vision::validate.
+/// Throws ConfigError naming the file, line and key: a missing camera_matrix or image size, a
+/// matrix of the wrong shape, fx != fy, k3 != 0, or a rig that fails vision::validate.
 vision::StereoRigParams parse_camera_file(const std::string& text, const std::string& name,
                                           const vision::StereoRigParams& base = {});
 

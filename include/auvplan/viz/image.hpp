@@ -23,10 +23,12 @@ Image decode_png(const std::vector<std::uint8_t>& bytes);
 /// decoded).
 inline constexpr std::int64_t kMaxImagePixels = std::int64_t{8192} * 8192;
 
-/// A camera picture from PNG or JPEG bytes (`name` for messages), as 8-bit BGR. The size its
-/// header declares is checked against kMaxImagePixels before anything is decoded, so a hostile
-/// header cannot make the decoder allocate. Throws IoError naming `name` for other formats,
-/// truncated headers, sizes above the bound and undecodable bytes.
+/// A camera picture from PNG bytes (`name` for messages), as 8-bit BGR. The size its header
+/// declares is checked against kMaxImagePixels before anything is decoded, so a hostile header
+/// cannot make the decoder allocate, and the chunk structure and every chunk's CRC are checked
+/// first too, since libpng prints its own complaints to stderr. (JPEG is not read: libjpeg
+/// prints warnings about damaged files to stderr that no caller can suppress.) Throws IoError
+/// naming `name` for other formats, damaged files, sizes above the bound and undecodable bytes.
 Image decode_image(const std::vector<std::uint8_t>& bytes, const std::string& name);
 
 /// Writes the image as a PNG file at `path`, atomically: the bytes go to

@@ -1,0 +1,3 @@
+%YAML:1.0
+--
+# e default rig of auvplan (vision/camerwidth: [
