@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <vector>
 
 #include "auvplan/core/validate.hpp"
 
@@ -65,6 +66,44 @@ void hit_column(const ObstacleShape& sh, const Vec3& o, const Vec3& d, Hit& best
   }
 }
 
+/// The rectangle of normalised image coordinates (x/z, y/z) outside which no ray can meet an
+/// obstacle: the exact per-axis bounds of its bounding sphere's projection. `all` when the
+/// camera is within the sphere's reach along an axis, `none` when it is wholly behind.
+struct ScreenBounds {
+  bool none = false, all = false;
+  double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+
+  bool may_hit(const Vec2& xn) const {
+    return all || (!none && xn.x() >= x0 && xn.x() <= x1 && xn.y() >= y0 && xn.y() <= y1);
+  }
+};
+
+/// One axis: tan(a -/+ b), a = atan2(offset, z), b = asin(R / hypot(offset, z)).
+void axis_bounds(double offset, double z, double radius, double& lo, double& hi) {
+  const double a = std::atan2(offset, z), b = std::asin(radius / std::hypot(offset, z));
+  constexpr double kQuarter = 1.5707963267948966;
+  lo = a - b <= -kQuarter ? -kNoHit : std::tan(a - b);
+  hi = a + b >= kQuarter ? kNoHit : std::tan(a + b);
+}
+
+ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& pose) {
+  const bool sphere = sh.kind == ShapeKind::sphere;
+  const Vec3 centre = sphere ? sh.center : sh.center + Vec3(0.0, 0.0, 0.5 * sh.height);
+  const double radius = sphere ? sh.radius : std::hypot(sh.radius, 0.5 * sh.height);
+  const Vec3 c = pose.rotation * centre + pose.translation;
+  ScreenBounds b;
+  if (c.z() < -radius) {
+    b.none = true;
+  } else if (c.z() <= radius || std::hypot(c.x(), c.z()) <= radius ||
+             std::hypot(c.y(), c.z()) <= radius) {
+    b.all = true;
+  } else {
+    axis_bounds(c.x(), c.z(), radius, b.x0, b.x1);
+    axis_bounds(c.y(), c.z(), radius, b.y0, b.y1);
+  }
+  return b;
+}
+
 }  // namespace
 
 Issues validate(const WaterParams& w) {
@@ -109,6 +148,10 @@ void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, visio
   out.labels.ids.resize(n);
 
   const vision::CameraPose pose = rig_.camera_pose(eta, cam);
+  // Reused across calls, so a render allocates nothing once it has seen its largest scene.
+  thread_local std::vector<ScreenBounds> bounds;
+  bounds.clear();
+  for (const world::Obstacle& o : scene.obstacles) bounds.push_back(screen_bounds(o.shape, pose));
   const Mat3 to_world = pose.rotation.transpose();
   const Vec3 origin = -to_world * pose.translation;
   const WaterParams& w = water_;
@@ -126,6 +169,7 @@ void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, visio
       Hit hit;
       std::size_t hit_obstacle = scene.obstacles.size();
       for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
+        if (!bounds[j].may_hit(xn)) continue;
         const double before = hit.s;
         const ObstacleShape& sh = scene.obstacles[j].shape;
         if (sh.kind == ShapeKind::sphere)

@@ -47,7 +47,9 @@ struct RenderedView {
 };
 
 /// Renders the rig's cameras. Builds each pixel's undistorted ray once (the four cameras share
-/// their intrinsics); render() then allocates nothing when `out` already has the image size.
+/// their intrinsics); render() then allocates nothing when `out` already has the image size and
+/// its thread has rendered a scene with as many obstacles. Each obstacle is tested only on the
+/// pixels inside the exact per-axis bounds of its bounding sphere's projection.
 class Renderer {
  public:
   /// Validates `water`; throws ConfigError listing every issue.
