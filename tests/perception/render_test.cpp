@@ -67,6 +67,34 @@ TEST(RendererTest, OffAxisSphereSpansTheTangentRays) {
   EXPECT_EQ(view.labels.at(static_cast<int>(out(0, 0)), static_cast<int>(out(1, 0))), 1);
 }
 
+// Through a barrel lens (k1 < 0) the tangent rays land where the lens model puts them: the
+// renderer's per-pixel rays are the inverse of vision::normalized_to_pixel.
+TEST(RendererTest, DistortedLensPutsTheSilhouetteWhereTheLensModelProjects) {
+  vision::StereoRigParams p;
+  p.intrinsics.k1 = -0.2;
+  p.intrinsics.k2 = 0.03;
+  const vision::StereoRig rig(p);
+  const Renderer renderer(rig, clear_water());
+  const double distance = 4.0, rho = 0.4, alpha = 0.4;
+  const Vec3 cam = camera_world(rig, kPose, Camera::a);
+  const Vec3 centre = cam + distance * Vec3(std::cos(alpha), -std::sin(alpha), 0.0);
+  Rng rng(1);
+  RenderedView view;
+  renderer.render(open_water({ObstacleShape::sphere(centre, rho)}), kPose, Camera::a, rng, view);
+  const test::Silhouette s = silhouette(view.labels, 1);
+  const double beta = std::asin(rho / distance);
+  const auto u_of = [&](double angle) {
+    return vision::normalized_to_pixel(rig.intrinsics(), Vec2(std::tan(angle), 0.0)).x();
+  };
+  EXPECT_NEAR(s.u_min, u_of(alpha - beta), 1.0);
+  EXPECT_NEAR(s.u_max + 1, u_of(alpha + beta), 1.0);
+  // Barrel distortion pulls the far edge in by more than a pixel: the test can tell the lenses
+  // apart.
+  EXPECT_GT(
+      rig.intrinsics().cx + rig.intrinsics().f_px * std::tan(alpha + beta) - u_of(alpha + beta),
+      5.0);
+}
+
 // A column standing on the floor straight ahead: its edges are the tangent rays in the
 // horizontal plane, and its top edge is the near rim of the top disc.
 TEST(RendererTest, ColumnEdgesAndTopMatchTheGeometry) {
