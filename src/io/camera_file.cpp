@@ -31,8 +31,8 @@ class CameraFile {
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const {
     const YAML::Mark m = at.Mark();
-    throw ConfigError(
-        {LocatedIssue{name_, m.is_null() ? 0 : m.line + 1, m.is_null() ? 0 : m.column + 1, key, what}});
+    throw ConfigError({LocatedIssue{name_, m.is_null() ? 0 : m.line + 1,
+                                    m.is_null() ? 0 : m.column + 1, key, what}});
   }
 
   YAML::Node node(const std::string& key) const { return root_[key]; }
@@ -44,12 +44,17 @@ class CameraFile {
     return v;
   }
 
-  int integer(const std::string& key) const {
-    const YAML::Node n = node(key);
-    if (!n) fail(root_, key, "is missing; expected the image size in pixels");
+  /// A whole number in [1, 65536] (image sizes, matrix shapes).
+  int count(const YAML::Node& n, const std::string& key) const {
     const double v = number(n, key);
     if (v != std::floor(v) || v < 1 || v > 65536) fail(n, key, "expected an integer in [1, 65536]");
     return static_cast<int>(v);
+  }
+
+  int integer(const std::string& key) const {
+    const YAML::Node n = node(key);
+    if (!n) fail(root_, key, "is missing; expected the image size in pixels");
+    return count(n, key);
   }
 
   /// The `data` of the !!opencv-matrix at `key`, checked against its rows x cols (a vector in
@@ -62,12 +67,12 @@ class CameraFile {
     }
     if (!n.IsMap() || !n["rows"] || !n["cols"] || !n["data"] || !n["data"].IsSequence())
       fail(n, key, "expected an !!opencv-matrix (rows, cols, dt, data)");
-    const double rows = number(n["rows"], key + ".rows"), cols = number(n["cols"], key + ".cols");
+    const int rows = count(n["rows"], key + ".rows"), cols = count(n["cols"], key + ".cols");
     const YAML::Node data = n["data"];
-    if (rows < 1 || cols < 1 || rows * cols != static_cast<double>(data.size()))
-      fail(data, key + ".data", "has " + std::to_string(data.size()) + " numbers; rows x cols is " +
-                                    std::to_string(static_cast<long long>(rows)) + " x " +
-                                    std::to_string(static_cast<long long>(cols)));
+    if (static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols) != data.size())
+      fail(data, key + ".data",
+           "has " + std::to_string(data.size()) + " numbers; rows x cols is " +
+               std::to_string(rows) + " x " + std::to_string(cols));
     std::vector<double> out;
     for (std::size_t i = 0; i < data.size(); ++i)
       out.push_back(number(data[i], key + ".data[" + std::to_string(i) + "]"));
