@@ -144,12 +144,7 @@ Issues validate(const MatchParams& p) {
 std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p) {
   if (Issues issues = validate(p); !issues.empty())
     throw ConfigError("perception: " + format_issues(issues));
-  if (!image.well_formed() || image.width == 0 || image.height == 0)
-    throw ConfigError(
-        "detect_obstacles: the image must be non-empty with 3 * width * height "
-        "bytes; got " +
-        std::to_string(image.width) + " x " + std::to_string(image.height) + " and " +
-        std::to_string(image.bgr.size()) + " bytes");
+  require_nonempty(image, "detect_obstacles");
   // The Mat header shares the buffer; nothing below writes to it.
   const cv::Mat bgr(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.bgr.data()));

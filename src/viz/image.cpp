@@ -18,11 +18,7 @@
 namespace auvplan::viz {
 
 std::vector<std::uint8_t> encode_png(const Image& image) {
-  if (!image.well_formed() || image.width == 0 || image.height == 0)
-    throw ConfigError(
-        "encode_png: the image must be non-empty with 3 * width * height bytes; got " +
-        std::to_string(image.width) + " x " + std::to_string(image.height) + " and " +
-        std::to_string(image.bgr.size()) + " bytes");
+  require_nonempty(image, "encode_png");
   // The Mat header shares the buffer; imencode only reads it.
   const cv::Mat mat(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.bgr.data()));
@@ -116,12 +112,7 @@ void write_png(const std::string& path, const Image& image) {
 }
 
 std::vector<std::uint8_t> encode_label_png(const LabelImage& labels) {
-  if (!labels.well_formed() || labels.width == 0 || labels.height == 0)
-    throw ConfigError(
-        "encode_label_png: the label image must be non-empty with width * height "
-        "labels; got " +
-        std::to_string(labels.width) + " x " + std::to_string(labels.height) + " and " +
-        std::to_string(labels.ids.size()) + " labels");
+  require_nonempty(labels, "encode_label_png");
   const cv::Mat mat(labels.height, labels.width, CV_16UC1,
                     const_cast<std::uint16_t*>(labels.ids.data()));
   std::vector<std::uint8_t> out;

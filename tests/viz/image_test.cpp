@@ -45,6 +45,29 @@ TEST(Image, AtReadsBgrBytesAsRgb) {
   EXPECT_FALSE(img.well_formed());
 }
 
+TEST(Image, RequireNonemptyNamesTheCallerAndTheSizes) {
+  Image short_buffer;
+  short_buffer.width = 4;
+  short_buffer.height = 3;
+  short_buffer.bgr.resize(35);
+  try {
+    require_nonempty(short_buffer, "caller");
+    FAIL() << "a 35-byte buffer for 4 x 3 pixels was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "caller: the image must be non-empty with 3 * width * height bytes; got 4 x 3 and "
+              "35 bytes");
+  }
+  short_buffer.bgr.resize(36);
+  EXPECT_NO_THROW(require_nonempty(short_buffer, "caller"));
+  LabelImage empty_labels;
+  EXPECT_THROW(require_nonempty(empty_labels, "caller"), ConfigError);
+  empty_labels.width = 1;
+  empty_labels.height = 1;
+  empty_labels.ids = {7};
+  EXPECT_NO_THROW(require_nonempty(empty_labels, "caller"));
+}
+
 TEST(Png, RoundTripIsLosslessAndKeepsTheSize) {
   const Image img = random_image(37, 23, 5);
   const std::vector<std::uint8_t> png = encode_png(img);

@@ -4,6 +4,7 @@
 // encodes them as PNG; OpenCV stays behind those functions.
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 namespace auvplan {
@@ -47,5 +48,11 @@ struct LabelImage {
   /// True when the buffer matches the size.
   bool well_formed() const noexcept;
 };
+
+/// Throws ConfigError naming `who` unless the image is non-empty and well formed: the
+/// one check every consumer of an image (encoders, detector) starts with.
+void require_nonempty(const Image& image, std::string_view who);
+/// As above for a label image.
+void require_nonempty(const LabelImage& labels, std::string_view who);
 
 }  // namespace auvplan
