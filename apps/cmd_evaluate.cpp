@@ -29,17 +29,7 @@ int run_evaluate(const EvaluateArgs& a) {
   std::optional<runs::PolicyChoice> which;
   if (a.which) runs::parse_policy_choice(*a.which, which.emplace());
   runs::LoadedPolicy policy = runs::load_policy(runs::policy_path(a.policy, which));
-  env::ScenarioSource source;
-  if (!a.scenario.empty()) {
-    source = runs::fixed_source(io::load_scenario(a.scenario));
-  } else {
-    io::RunConfig config = io::load_config(a.generator);
-    if (!config.generator)
-      throw ConfigError(a.generator +
-                        ": generator: missing; expected a config with a generator section");
-    config.generator->params.hull = policy.config.vehicle.hull;
-    source = runs::generated_source(*config.generator);
-  }
+  const env::ScenarioSource source = runs::evaluation_source(policy, a.scenario, a.generator);
   io::check_writable_directory(a.out);  // before the work, not after it
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
 

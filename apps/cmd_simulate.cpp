@@ -2,13 +2,13 @@
 // of commanded wrenches and write one row per step, plus the episode metadata
 // (io/episode_meta.hpp) that lets `auvplan replay` re-run it from the CSV alone.
 
-#include <algorithm>
 #include <iostream>
 
 #include "auvplan/env/episode_log.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/episode_meta.hpp"
 #include "auvplan/io/files.hpp"
+#include "auvplan/runs/simulation_run.hpp"
 #include "command.hpp"
 
 namespace auvplan::cli {
@@ -45,35 +45,13 @@ int run_simulate(const SimulateArgs& a) {
   if (!a.config.empty()) config = io::load_config(a.config);
   const std::vector<Vec4> actions = read_actions(a.actions);
 
-  // An open-loop run is not bound by a training episode's step limit.
-  const int max_steps = std::max<int>(config.env.max_steps, static_cast<int>(actions.size()));
-
-  // The metadata that makes the output replayable. The config's `scenario:` key
-  // is dropped: --scenario is the scenario, and the metadata embeds it.
-  io::EpisodeMeta meta;
-  meta.source = "simulate";
-  meta.seed = a.seed;
-  meta.max_steps = max_steps;
-  meta.through_contact = a.through_contact;
-  io::RunConfig embedded = config;
-  embedded.scenario.clear();
-  meta.config_yaml = io::to_yaml(embedded);
-  meta.scenario_yaml = io::to_yaml(scenario);
-  // Run on the values exactly as recorded (the YAML writer rounds numbers), so
-  // that a replay from the metadata reproduces this run bit for bit.
   const std::string meta_path = io::episode_meta_path(a.out);
-  const io::RunConfig run_config = io::parse_config(meta.config_yaml, meta_path + ":config");
-  const io::ScenarioFile run_scenario =
-      io::parse_scenario(meta.scenario_yaml, meta_path + ":scenario");
-
-  env::EnvParams params = run_config.env;
-  params.max_steps = max_steps;
-  env::AuvEnv environment(run_config.vehicle, run_scenario.scenario, run_scenario.channel, params);
-  const env::RolloutResult r =
-      env::rollout(environment, a.seed, actions, run_scenario.buoy_names, a.through_contact);
+  const runs::SimulationRun run =
+      runs::simulate_actions(config, scenario, actions, a.seed, a.through_contact, meta_path);
+  const env::RolloutResult& r = run.rollout;
   io::make_parent_directories(a.out);
   io::write_csv(a.out, r.log);
-  io::write_episode_meta(meta_path, meta);
+  io::write_episode_meta(meta_path, run.meta);
   const std::string why = r.end == env::EpisodeEnd::running ? "the last action" : to_string(r.end);
   std::cout << "simulate: " << r.steps << " of " << actions.size() << " steps, ended by " << why
             << "; wrote " << r.log.rows.size() << " rows to " << a.out << " and its metadata to "

@@ -175,9 +175,9 @@ int observation_size(const EnvParams& p) noexcept {
 
 int AuvEnv::observation_size() const noexcept { return env::observation_size(params_); }
 
-std::vector<std::string> AuvEnv::observation_names() const {
-  const SensorSuite& suite = params_.sensors;
-  const bool paper = params_.observation == ObservationPreset::paper;
+std::vector<std::string> observation_names(const EnvParams& p) {
+  const SensorSuite& suite = p.sensors;
+  const bool paper = p.observation == ObservationPreset::paper;
   std::vector<std::string> names;
   if (paper)
     names = {"x", "y", "z", "psi", "u", "v", "w", "r"};
@@ -193,11 +193,15 @@ std::vector<std::string> AuvEnv::observation_names() const {
     add(suite.cameras_h, {"theta_h_left", "theta_h_right"});
     add(suite.cameras_v, {"theta_v_up", "theta_v_down"});
   }
-  add(has_sonar(params_), {"sonar_range_rel"});
+  add(has_sonar(p), {"sonar_range_rel"});
   names.push_back("snr_max_rel");
-  for (int k = 0; k < params_.proximity_sectors; ++k)
+  for (int k = 0; k < p.proximity_sectors; ++k)
     names.push_back("proximity_" + std::to_string(k) + "_rel");
   return names;
+}
+
+std::vector<std::string> AuvEnv::observation_names() const {
+  return env::observation_names(params_);
 }
 
 void AuvEnv::rebuild_predictor(std::uint64_t seed) {

@@ -28,6 +28,19 @@ LoadedPolicy load_policy(const std::string& path) {
   return p;
 }
 
+env::ScenarioSource evaluation_source(const LoadedPolicy& policy, const std::string& scenario_path,
+                                      const std::string& generator_config_path) {
+  if (scenario_path.empty() == generator_config_path.empty())
+    throw ConfigError("evaluate: give exactly one of a scenario file and a generator config");
+  if (!scenario_path.empty()) return fixed_source(io::load_scenario(scenario_path));
+  io::RunConfig config = io::load_config(generator_config_path);
+  if (!config.generator)
+    throw ConfigError(generator_config_path +
+                      ": generator: missing; expected a config with a generator section");
+  config.generator->params.hull = policy.config.vehicle.hull;
+  return generated_source(*config.generator);
+}
+
 std::uint64_t evaluation_seed(std::uint64_t seed, int episode) noexcept {
   const std::uint64_t base = Rng::derived(seed, kEvaluationStream).next_u64();
   return Rng::derived(base, static_cast<std::uint64_t>(episode)).next_u64();

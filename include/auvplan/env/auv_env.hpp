@@ -52,6 +52,8 @@ bool has_sonar(const EnvParams& p) noexcept;
 /// left/right (cameras_h), theta_v up/down (cameras_v), sonar_range_rel (sonar),
 /// snr_max_rel, one per proximity sector: 13 plus the ring with the default suite.
 int observation_size(const EnvParams& p) noexcept;
+/// The names of those entries, in order (what AuvEnv::observation_names returns).
+std::vector<std::string> observation_names(const EnvParams& p);
 
 /// How the vehicle learns the channel during an episode.
 struct SurveyParams {

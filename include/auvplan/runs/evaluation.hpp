@@ -30,6 +30,12 @@ struct LoadedPolicy {
 /// ConfigError naming the file.
 LoadedPolicy load_policy(const std::string& path);
 
+/// The water `evaluate` runs a policy on: exactly one of a scenario file and a config file
+/// with a generator section (whose drawn scenarios get the policy's own hull). Throws
+/// ConfigError when both or neither are given, or the config has no generator.
+env::ScenarioSource evaluation_source(const LoadedPolicy& policy, const std::string& scenario_path,
+                                      const std::string& generator_config_path);
+
 /// One evaluated episode.
 struct EvaluatedEpisode {
   std::uint64_t seed = 0;  // the env reset seed
