@@ -114,3 +114,6 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/auvplanConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/auvplan)
+
+# ---- the Python module (README, "From Python") -------------------------------
+add_subdirectory(python)
