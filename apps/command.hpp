@@ -46,5 +46,6 @@ Command add_docs(CLI::App& parent);
 Command add_sensor_sweep(CLI::App& parent);
 Command add_render(CLI::App& parent);
 Command add_parallax(CLI::App& parent);
+Command add_perception_accuracy(CLI::App& parent);
 
 }  // namespace auvplan::cli

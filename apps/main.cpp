@@ -13,10 +13,19 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Help for every subcommand");
 
-  std::vector<Command> commands = {add_simulate(app),     add_check_config(app), add_snr_map(app),
-                                   add_train(app),        add_evaluate(app),     add_replay(app),
-                                   add_experiment(app),   add_report(app),       add_docs(app),
-                                   add_sensor_sweep(app), add_render(app),       add_parallax(app)};
+  std::vector<Command> commands = {add_simulate(app),
+                                   add_check_config(app),
+                                   add_snr_map(app),
+                                   add_train(app),
+                                   add_evaluate(app),
+                                   add_replay(app),
+                                   add_experiment(app),
+                                   add_report(app),
+                                   add_docs(app),
+                                   add_sensor_sweep(app),
+                                   add_render(app),
+                                   add_parallax(app),
+                                   add_perception_accuracy(app)};
 
   try {
     app.parse(argc, argv);

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/eval/statistics.hpp"
 
 namespace auvplan::eval {
 
@@ -225,9 +226,8 @@ TermMagnitude magnitude_of(std::vector<double> abs_values) {
     sum += v;
     if (v != 0.0) ++nonzero;
   }
-  const auto rank = static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n)));
   m.mean_abs = sum / static_cast<double>(n);
-  m.p95_abs = abs_values[std::max<std::size_t>(rank, 1) - 1];
+  m.p95_abs = nearest_rank_quantile(abs_values, 0.95);
   m.max_abs = abs_values.back();
   m.nonzero_fraction = static_cast<double>(nonzero) / static_cast<double>(n);
   return m;

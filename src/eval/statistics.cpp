@@ -1,5 +1,6 @@
 #include "auvplan/eval/statistics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -124,6 +125,13 @@ WelchTest welch_t_test(const std::vector<double>& a, const std::vector<double>& 
   w.df = se2 * se2 / (va * va / (x.n - 1) + vb * vb / (y.n - 1));
   w.p = 2.0 * student_t_cdf(-std::fabs(w.t), w.df);
   return w;
+}
+
+double nearest_rank_quantile(std::vector<double> values, double q) {
+  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
 }
 
 }  // namespace auvplan::eval

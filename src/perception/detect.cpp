@@ -124,6 +124,27 @@ MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, i
   return m;
 }
 
+/// blobs(pixel) = k + 1 for the pixels of the k-th detection in the returned order, else 0.
+void write_blob_labels(const cv::Mat& components, const std::vector<int>& ids,
+                       const std::vector<std::size_t>& order, LabelImage& blobs) {
+  int largest = 0;
+  for (int id : ids) largest = std::max(largest, id);
+  std::vector<std::uint16_t> rank(static_cast<std::size_t>(largest) + 1, 0);
+  constexpr std::size_t kMaxLabelled = 65535;
+  for (std::size_t k = 0; k < order.size() && k < kMaxLabelled; ++k)
+    rank[static_cast<std::size_t>(ids[order[k]])] = static_cast<std::uint16_t>(k + 1);
+  blobs.width = components.cols;
+  blobs.height = components.rows;
+  blobs.ids.assign(static_cast<std::size_t>(components.cols) * components.rows, 0);
+  for (int r = 0; r < components.rows; ++r)
+    for (int c = 0; c < components.cols; ++c) {
+      const int id = components.at<int>(r, c);
+      if (id > 0 && id <= largest)
+        blobs.ids[static_cast<std::size_t>(r) * components.cols + c] =
+            rank[static_cast<std::size_t>(id)];
+    }
+}
+
 }  // namespace
 
 Issues validate(const DetectorParams& p) {
@@ -141,7 +162,8 @@ Issues validate(const MatchParams& p) {
   return issues;
 }
 
-std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p) {
+std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p,
+                                        LabelImage* blobs) {
   if (Issues issues = validate(p); !issues.empty())
     throw ConfigError("perception: " + format_issues(issues));
   require_nonempty(image, "detect_obstacles");
@@ -155,15 +177,23 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   cv::Mat labels, stats, centroids;
   const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
   std::vector<Detection> out;
+  std::vector<int> ids;
   for (int id = 1; id < n; ++id) {
     if (stats.at<int>(id, cv::CC_STAT_AREA) < p.min_area_px) continue;
     const cv::Rect box(stats.at<int>(id, cv::CC_STAT_LEFT), stats.at<int>(id, cv::CC_STAT_TOP),
                        stats.at<int>(id, cv::CC_STAT_WIDTH), stats.at<int>(id, cv::CC_STAT_HEIGHT));
     out.push_back(describe_blob(labels, id, box, bgr));
+    ids.push_back(id);
   }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const Detection& a, const Detection& b) { return a.area_px > b.area_px; });
-  return out;
+  std::vector<std::size_t> order(out.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return out[a].area_px > out[b].area_px; });
+  std::vector<Detection> sorted;
+  sorted.reserve(out.size());
+  for (std::size_t k : order) sorted.push_back(out[k]);
+  if (blobs) write_blob_labels(labels, ids, order, *blobs);
+  return sorted;
 }
 
 std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::StereoPair pair,

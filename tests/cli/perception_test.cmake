@@ -76,3 +76,20 @@ expect(pose_count CODE 2 STREAM e EXPECT "--pose"
 if(EXISTS ${WORK_DIR}/outside)
   message(FATAL_ERROR "a refused render wrote ${WORK_DIR}/outside")
 endif()
+
+# perception-accuracy: a short measurement writes its table; the two sources exclude each other.
+expect(accuracy CODE 0 STREAM o EXPECT "attenuation x1.000: 3 poses" "attenuation x2.000: 3 poses"
+       "|theta_H error| median"
+  COMMAND perception-accuracy --scenario ${S} --poses 3 --attenuation-scale 1,2
+          --out ${WORK_DIR}/accuracy.csv)
+file(STRINGS ${WORK_DIR}/accuracy.csv rows)
+list(LENGTH rows n)
+if(NOT n EQUAL 3)
+  message(FATAL_ERROR "accuracy.csv has ${n} lines; expected the header and two rows")
+endif()
+expect(accuracy_two_sources CODE 2 STREAM e EXPECT "exactly one of --scenario FILE and --generator CONFIG"
+  COMMAND perception-accuracy --scenario ${S} --generator ${SOURCE_DIR}/configs/general.yaml)
+expect(accuracy_no_generator CODE 2 STREAM e EXPECT "paper.yaml: generator: missing"
+  COMMAND perception-accuracy --generator ${SOURCE_DIR}/configs/paper.yaml --poses 2)
+expect(accuracy_zero_poses CODE 2 STREAM e EXPECT "--poses"
+  COMMAND perception-accuracy --scenario ${S} --poses 0)

@@ -32,6 +32,17 @@ TEST(Statistics, StudentTQuantileInvertsTheCdf) {
       EXPECT_NEAR(student_t_cdf(student_t_quantile(q, df), df), q, 1e-11) << df << " " << q;
 }
 
+TEST(Statistics, NearestRankQuantileIsTheCeilQnthSmallest) {
+  const std::vector<double> v = {5, 1, 4, 2, 3, 10, 9, 8, 7, 6};  // 1..10 shuffled
+  EXPECT_EQ(nearest_rank_quantile(v, 0.5), 5.0);                  // ceil(5) = 5th
+  EXPECT_EQ(nearest_rank_quantile(v, 0.95), 10.0);                // ceil(9.5) = 10th
+  EXPECT_EQ(nearest_rank_quantile(v, 0.91), 10.0);                // ceil(9.1) = 10th
+  EXPECT_EQ(nearest_rank_quantile(v, 0.9), 9.0);                  // ceil(9) = 9th
+  EXPECT_EQ(nearest_rank_quantile(v, 0.01), 1.0);                 // ceil(0.1) = 1st
+  EXPECT_EQ(nearest_rank_quantile({7.5}, 0.5), 7.5);
+  EXPECT_TRUE(std::isnan(nearest_rank_quantile({}, 0.5)));
+}
+
 TEST(Statistics, MeanIntervalIsTheStudentTInterval) {
   // {1, 2, 3, 4, 5}: mean 3, s = sqrt(2.5), t_{0.975, 4} = 2.776445105197793.
   const MeanInterval m = mean_interval({1, 2, 3, 4, 5, std::nan("")});

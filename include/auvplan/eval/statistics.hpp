@@ -15,6 +15,10 @@ double student_t_cdf(double t, double df);
 /// The q-quantile of Student's t with `df` > 0, q in (0, 1).
 double student_t_quantile(double q, double df);
 
+/// The nearest-rank q-quantile of `values` (the ceil(q n)-th smallest, the smallest for
+/// q n <= 1), q in (0, 1]; NaN for no values.
+double nearest_rank_quantile(std::vector<double> values, double q);
+
 /// Mean of the finite values, with the two-sided 95% Student-t interval
 /// mean +- t_{0.975, n-1} s / sqrt(n). n counts the finite values; with n == 1 the interval
 /// is the point itself, with n == 0 everything is NaN.

@@ -45,9 +45,12 @@ struct Detection {
   Vec3 mean_rgb = Vec3::Zero();  // grey levels, mean colour (for matching by appearance)
 };
 
-/// The obstacles in `image`, largest first. Throws ConfigError for an invalid `p` or an
-/// image whose buffer does not match its size.
-std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p = {});
+/// The obstacles in `image`, largest first. With `blobs`, also which pixels each one is made
+/// of: blobs->at(x, y) = k + 1 for detection k, 0 elsewhere (what the accuracy measurement
+/// scores against the renderer's labels). Throws ConfigError for an invalid `p` or an image
+/// whose buffer does not match its size. At most 65,535 detections are labelled.
+std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p = {},
+                                        LabelImage* blobs = nullptr);
 
 struct MatchParams {
   /// px, largest difference of the centres across the epipolar direction (rows for the

@@ -1,0 +1,155 @@
+// auvplan perception-accuracy: how well the detector finds and measures what the renderer
+// draws (perception/accuracy.hpp), over random poses of a scenario or of generated scenes, at
+// one or more turbidities (the water's attenuation scaled), as a table and a CSV.
+
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "auvplan/core/table.hpp"
+#include "auvplan/eval/statistics.hpp"
+#include "auvplan/io/config.hpp"
+#include "auvplan/io/files.hpp"
+#include "auvplan/perception/accuracy.hpp"
+#include "auvplan/world/scenario_generator.hpp"
+#include "auvplan/world/surface_grid.hpp"
+#include "command.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct AccuracyArgs {
+  std::string scenario, generator, config, out;
+  int poses = 1000;
+  int scenes = 50;
+  std::vector<double> scales = {1.0};
+  std::uint64_t seed = 1;
+};
+
+std::vector<Eigen::Matrix3Xd> surfaces_of(const world::ScenarioParams& scene,
+                                          const world::SurfaceGridParams& grid) {
+  std::vector<Eigen::Matrix3Xd> out;
+  for (const world::Obstacle& o : scene.obstacles)
+    out.push_back(world::surface_points(o.shape, grid));
+  return out;
+}
+
+/// The poses spread over `scenes` scenes drawn from the generator (seeded per scene).
+perception::AccuracySummary measure_generated(const perception::Renderer& renderer,
+                                              const io::GeneratedScenarios& g,
+                                              const world::SurfaceGridParams& grid,
+                                              const AccuracyArgs& a) {
+  perception::AccuracySummary total;
+  for (int s = 0; s < a.scenes; ++s) {
+    const int poses = a.poses * (s + 1) / a.scenes - a.poses * s / a.scenes;
+    if (poses == 0) continue;
+    const std::uint64_t seed = Rng::derived(a.seed, static_cast<std::uint64_t>(s)).next_u64();
+    const world::ScenarioParams scene = world::generate_scenario(g.params, seed);
+    total.add(
+        perception::measure_accuracy(renderer, scene, surfaces_of(scene, grid), poses, seed, {}));
+  }
+  return total;
+}
+
+std::vector<double> summary_row(double scale, const perception::AccuracySummary& s) {
+  using eval::nearest_rank_quantile;
+  return {scale,
+          static_cast<double>(s.poses),
+          static_cast<double>(s.visible),
+          static_cast<double>(s.found),
+          s.detection_rate(),
+          s.false_picture_rate(),
+          static_cast<double>(s.mismatched),
+          static_cast<double>(s.error_h_deg.size()),
+          nearest_rank_quantile(s.error_h_deg, 0.5),
+          nearest_rank_quantile(s.error_h_deg, 0.95),
+          static_cast<double>(s.error_v_deg.size()),
+          nearest_rank_quantile(s.error_v_deg, 0.5),
+          nearest_rank_quantile(s.error_v_deg, 0.95)};
+}
+
+int run_accuracy(const AccuracyArgs& a) {
+  if (a.scenario.empty() == a.generator.empty())
+    throw ConfigError(
+        "perception-accuracy: give exactly one of --scenario FILE and --generator CONFIG");
+  const io::RunConfig config = a.config.empty() ? io::RunConfig() : io::load_config(a.config);
+  std::optional<io::ScenarioFile> scenario;
+  std::optional<io::GeneratedScenarios> generator;
+  if (!a.scenario.empty()) {
+    scenario = io::load_scenario(a.scenario);
+  } else {
+    const io::RunConfig g = io::load_config(a.generator);
+    if (!g.generator)
+      throw ConfigError(a.generator + ": generator: missing; expected a generator section");
+    generator = g.generator;
+  }
+  const perception::WaterParams base =
+      scenario && scenario->water ? *scenario->water : perception::WaterParams{};
+  Table table;
+  table.header = {"attenuation_scale",
+                  "poses",
+                  "visible",
+                  "found",
+                  "detection_rate",
+                  "false_picture_rate",
+                  "mismatched",
+                  "samples_h",
+                  "median_error_h_deg",
+                  "p95_error_h_deg",
+                  "samples_v",
+                  "median_error_v_deg",
+                  "p95_error_v_deg"};
+  for (double scale : a.scales) {
+    perception::WaterParams water = base;
+    water.attenuation *= scale;
+    const perception::Renderer renderer(vision::StereoRig(config.env.cameras), water);
+    const perception::AccuracySummary s =
+        scenario ? perception::measure_accuracy(renderer, scenario->scenario,
+                                                surfaces_of(scenario->scenario, config.env.surface),
+                                                a.poses, a.seed, {})
+                 : measure_generated(renderer, *generator, config.env.surface, a);
+    table.rows.push_back(summary_row(scale, s));
+    const auto& r = table.rows.back();
+    std::cout << std::fixed << std::setprecision(3) << "attenuation x" << scale << ": " << s.poses
+              << " poses, " << s.visible << " obstacles visible (>= 50 px) in " << s.pictures
+              << " pictures, found " << r[4] * 100 << "%, pictures with a false detection "
+              << r[5] * 100 << "%, mismatched pairs " << s.mismatched << "; |theta_H error| median "
+              << r[8] << " deg, p95 " << r[9] << " deg (" << s.error_h_deg.size()
+              << "); |theta_V error| median " << r[11] << " deg, p95 " << r[12] << " deg ("
+              << s.error_v_deg.size() << ")\n";
+  }
+  if (!a.out.empty()) {
+    io::make_parent_directories(a.out);
+    io::write_csv(a.out, table);
+    std::cout << "perception-accuracy: wrote " << a.out << '\n';
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_perception_accuracy(CLI::App& parent) {
+  auto* app = parent.add_subcommand(
+      "perception-accuracy",
+      "Detection rate and parallax error of the picture pipeline over random poses");
+  auto a = std::make_shared<AccuracyArgs>();
+  app->add_option("--scenario", a->scenario, "Scenario YAML file (its `water` section, if any)");
+  app->add_option("--generator", a->generator,
+                  "Config YAML with a generator section: poses spread over generated scenes");
+  app->add_option("--scenes", a->scenes, "Generated scenes (with --generator; default 50)")
+      ->check(CLI::Range(1, 100000));
+  app->add_option("--poses", a->poses, "Random poses (default 1000)")
+      ->check(CLI::Range(1, perception::kMaxAccuracyPoses));
+  app->add_option("--attenuation-scale", a->scales,
+                  "Factors on the water's attenuation, one measurement each (default 1)")
+      ->delimiter(',')
+      ->check(CLI::Range(0.0, 100.0));
+  app->add_option("--config", a->config,
+                  "Config YAML whose env.cameras rig and surface grid to use");
+  app->add_option("--seed", a->seed, "Seed of the poses and the sensor noise (default 1)");
+  app->add_option("--out", a->out, "CSV file for the table (one row per attenuation scale)");
+  return {app, [a]() { return run_accuracy(*a); }};
+}
+
+}  // namespace auvplan::cli

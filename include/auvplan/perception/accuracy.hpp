@@ -1,0 +1,104 @@
+#pragma once
+// How well the detector (detect.hpp) finds what the renderer (render.hpp) drew, pose by pose:
+// each picture's blobs scored against the renderer's label image (the ground truth, used here
+// and nowhere in the detector), and each pair's matched parallax against the geometric
+// parallax of vision/parallax.hpp, the value the environment observes. Issue 15's targets:
+// >= 98% of the obstacles that cover >= 50 px found, false detections in <= 1% of the
+// pictures, |theta error| median <= 0.5 deg and 95th percentile <= 2 deg.
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/core/image.hpp"
+#include "auvplan/core/rng.hpp"
+#include "auvplan/core/types.hpp"
+#include "auvplan/perception/detect.hpp"
+#include "auvplan/perception/render.hpp"
+#include "auvplan/world/scenario.hpp"
+
+namespace auvplan::perception {
+
+/// Upper bound of the poses of one accuracy measurement.
+inline constexpr int kMaxAccuracyPoses = 1'000'000;
+
+struct AccuracyParams {
+  int min_visible_px = 50;  // px: an obstacle counts as visible in a picture from here, [1, 10^8]
+  DetectorParams detector;
+  MatchParams match;
+};
+
+/// All problems of `p`.
+Issues validate(const AccuracyParams& p);
+
+/// The obstacle (scenario index) each of the `detections` blobs of `blobs` mostly shows, by
+/// the majority of its pixels in `truth`; -1 when most of them show no obstacle. Throws
+/// ConfigError when the two label images differ in size.
+std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, int detections);
+
+/// One picture: the obstacles visible in it, those some blob mostly shows, and the blobs
+/// that mostly show no obstacle (false detections).
+struct PictureScore {
+  int visible = 0;
+  int found = 0;
+  int false_blobs = 0;
+};
+
+/// Scores `sources` (blob_sources of the picture's detections) against `truth`, whose labels
+/// name obstacles 0 .. obstacles - 1 as 1 .. obstacles.
+PictureScore score_picture(const LabelImage& truth, const std::vector<int>& sources, int obstacles,
+                           int min_visible_px);
+
+/// A matched obstacle of a pair whose two blobs show the same obstacle.
+struct ParallaxSample {
+  int obstacle = 0;
+  vision::StereoPair pair = vision::StereoPair::horizontal;
+  double geometric = 0.0;  // rad, theta_H (or theta_V) of eq. (17) by compute_parallax
+  double detected = 0.0;   // rad, MatchedObstacle::theta_windowed from the pictures
+};
+
+struct PoseAccuracy {
+  std::array<PictureScore, 4> pictures;  // cameras A, B, C, D
+  std::vector<ParallaxSample> parallax;
+  int mismatched = 0;  // matches whose blobs show different obstacles, or none
+};
+
+/// Renders the rig at `eta` (noise from `seed`), detects, matches and scores. `surfaces`
+/// holds each scenario obstacle's surface points (world::surface_points).
+PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams& scene,
+                          const std::vector<Eigen::Matrix3Xd>& surfaces, const Vec4& eta,
+                          std::uint64_t seed, const AccuracyParams& p);
+
+/// Totals over poses.
+struct AccuracySummary {
+  int poses = 0;
+  int pictures = 0;
+  int visible = 0;
+  int found = 0;
+  int pictures_with_false = 0;
+  int false_blobs = 0;
+  int mismatched = 0;
+  std::vector<double> error_h_deg;  // |detected - geometric| of the horizontal samples, deg
+  std::vector<double> error_v_deg;  // the vertical ones
+
+  double detection_rate() const noexcept;      // found / visible (NaN when nothing was visible)
+  double false_picture_rate() const noexcept;  // pictures_with_false / pictures
+  void add(const PoseAccuracy& pose);
+  void add(const AccuracySummary& other);
+};
+
+/// measure_pose at `poses` (in [1, kMaxAccuracyPoses]) poses of `scene` drawn by
+/// random_free_pose (margin 0.5 m) from Rng(seed), pose i's sensor noise from
+/// Rng::derived(seed, i + 1): the same poses and noise for every renderer, so a sweep over
+/// the water compares like with like.
+AccuracySummary measure_accuracy(const Renderer& renderer, const world::ScenarioParams& scene,
+                                 const std::vector<Eigen::Matrix3Xd>& surfaces, int poses,
+                                 std::uint64_t seed, const AccuracyParams& p);
+
+/// A uniform pose in the scenario's bounds, heading uniform in (-pi, pi], whose cameras' centre
+/// is at least `margin` m from every obstacle, the floor and the surface (redrawn otherwise;
+/// throws Error after 10^5 draws).
+Vec4 random_free_pose(const world::ScenarioParams& scene, double margin, Rng& rng);
+
+}  // namespace auvplan::perception

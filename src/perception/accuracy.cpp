@@ -1,0 +1,196 @@
+#include "auvplan/perception/accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "auvplan/core/validate.hpp"
+#include "auvplan/vision/parallax.hpp"
+
+namespace auvplan::perception {
+
+namespace {
+
+constexpr double kDeg = 57.29577951308232;
+
+/// Distance from p to the shape's surface, negative inside.
+double distance_to(const ObstacleShape& s, const Vec3& p) {
+  if (s.kind == ShapeKind::sphere) return (p - s.center).norm() - s.radius;
+  const double radial = std::hypot(p.x() - s.center.x(), p.y() - s.center.y()) - s.radius;
+  const double above = p.z() - (s.center.z() + s.height);
+  const double below = s.center.z() - p.z();
+  const double vertical = std::max(above, below);
+  if (radial <= 0.0 && vertical <= 0.0) return std::max(radial, vertical);
+  return std::hypot(std::max(radial, 0.0), std::max(vertical, 0.0));
+}
+
+}  // namespace
+
+Issues validate(const AccuracyParams& p) {
+  Issues issues;
+  const IssueSink sink(issues);
+  for (const auto& [key, part] :
+       {std::pair{"detector", validate(p.detector)}, std::pair{"match", validate(p.match)}})
+    for (const Issue& i : part) sink.sub(key).add(i.path, i.message);
+  sink.in_range("min_visible_px", p.min_visible_px, 1.0, 1e8);
+  return issues;
+}
+
+std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, int detections) {
+  if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
+      !blobs.well_formed())
+    throw ConfigError("blob_sources: the truth and blob label images differ in size");
+  int labels = 0;
+  for (std::uint16_t v : truth.ids) labels = std::max(labels, static_cast<int>(v));
+  // counts(k, l): pixels of blob k showing label l (0 = no obstacle).
+  std::vector<int> counts(static_cast<std::size_t>(detections) * (labels + 1), 0);
+  for (std::size_t i = 0; i < blobs.ids.size(); ++i) {
+    const int k = blobs.ids[i];
+    if (k == 0 || k > detections) continue;
+    ++counts[static_cast<std::size_t>(k - 1) * (labels + 1) + truth.ids[i]];
+  }
+  std::vector<int> sources(static_cast<std::size_t>(detections), -1);
+  for (int k = 0; k < detections; ++k) {
+    const auto row = counts.begin() + static_cast<std::ptrdiff_t>(k) * (labels + 1);
+    const auto best = std::max_element(row, row + labels + 1);
+    sources[static_cast<std::size_t>(k)] = static_cast<int>(best - row) - 1;
+  }
+  return sources;
+}
+
+PictureScore score_picture(const LabelImage& truth, const std::vector<int>& sources, int obstacles,
+                           int min_visible_px) {
+  std::vector<int> area(static_cast<std::size_t>(obstacles) + 1, 0);
+  for (std::uint16_t v : truth.ids)
+    if (v <= obstacles) ++area[v];
+  std::vector<bool> found(static_cast<std::size_t>(obstacles), false);
+  PictureScore s;
+  for (int src : sources) {
+    if (src < 0)
+      ++s.false_blobs;
+    else if (src < obstacles)
+      found[static_cast<std::size_t>(src)] = true;
+  }
+  for (int j = 0; j < obstacles; ++j) {
+    if (area[static_cast<std::size_t>(j) + 1] < min_visible_px) continue;
+    ++s.visible;
+    if (found[static_cast<std::size_t>(j)]) ++s.found;
+  }
+  return s;
+}
+
+PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams& scene,
+                          const std::vector<Eigen::Matrix3Xd>& surfaces, const Vec4& eta,
+                          std::uint64_t seed, const AccuracyParams& p) {
+  if (Issues issues = validate(p); !issues.empty())
+    throw ConfigError("perception: " + format_issues(issues));
+  if (surfaces.size() != scene.obstacles.size())
+    throw ConfigError("measure_pose: " + std::to_string(surfaces.size()) +
+                      " surface point sets for " + std::to_string(scene.obstacles.size()) +
+                      " obstacles; expected one per obstacle");
+  const vision::StereoRig& rig = renderer.rig();
+  const auto views = render_rig(renderer, scene, eta, seed);
+  const int obstacles = static_cast<int>(scene.obstacles.size());
+  std::array<std::vector<Detection>, 4> detections;
+  std::array<std::vector<int>, 4> sources;
+  PoseAccuracy out;
+  for (std::size_t c = 0; c < 4; ++c) {
+    LabelImage blobs;
+    detections[c] = detect_obstacles(views[c].image, p.detector, &blobs);
+    sources[c] = blob_sources(views[c].labels, blobs, static_cast<int>(detections[c].size()));
+    out.pictures[c] = score_picture(views[c].labels, sources[c], obstacles, p.min_visible_px);
+  }
+  vision::ParallaxWorkspace ws;
+  std::vector<vision::ObstacleParallax> geometric(scene.obstacles.size());
+  for (std::size_t j = 0; j < surfaces.size(); ++j)
+    vision::compute_parallax(rig, eta, surfaces[j], ws, geometric[j]);
+  for (const vision::StereoPair pair :
+       {vision::StereoPair::horizontal, vision::StereoPair::vertical}) {
+    const std::size_t a = pair == vision::StereoPair::horizontal ? 0 : 2;
+    for (const MatchedObstacle& m :
+         match_pair(rig, pair, detections[a], detections[a + 1], p.match)) {
+      const int j = sources[a][static_cast<std::size_t>(m.first)];
+      if (j < 0 || j != sources[a + 1][static_cast<std::size_t>(m.second)]) {
+        ++out.mismatched;
+        continue;
+      }
+      const vision::ObstacleParallax& g = geometric[static_cast<std::size_t>(j)];
+      out.parallax.push_back({j, pair,
+                              pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
+                              m.theta_windowed});
+    }
+  }
+  return out;
+}
+
+double AccuracySummary::detection_rate() const noexcept {
+  return visible > 0 ? static_cast<double>(found) / visible
+                     : std::numeric_limits<double>::quiet_NaN();
+}
+
+double AccuracySummary::false_picture_rate() const noexcept {
+  return pictures > 0 ? static_cast<double>(pictures_with_false) / pictures
+                      : std::numeric_limits<double>::quiet_NaN();
+}
+
+void AccuracySummary::add(const PoseAccuracy& pose) {
+  ++poses;
+  for (const PictureScore& s : pose.pictures) {
+    ++pictures;
+    visible += s.visible;
+    found += s.found;
+    false_blobs += s.false_blobs;
+    if (s.false_blobs > 0) ++pictures_with_false;
+  }
+  mismatched += pose.mismatched;
+  for (const ParallaxSample& s : pose.parallax)
+    (s.pair == vision::StereoPair::horizontal ? error_h_deg : error_v_deg)
+        .push_back(std::abs(s.detected - s.geometric) * kDeg);
+}
+
+void AccuracySummary::add(const AccuracySummary& o) {
+  poses += o.poses;
+  pictures += o.pictures;
+  visible += o.visible;
+  found += o.found;
+  pictures_with_false += o.pictures_with_false;
+  false_blobs += o.false_blobs;
+  mismatched += o.mismatched;
+  error_h_deg.insert(error_h_deg.end(), o.error_h_deg.begin(), o.error_h_deg.end());
+  error_v_deg.insert(error_v_deg.end(), o.error_v_deg.begin(), o.error_v_deg.end());
+}
+
+AccuracySummary measure_accuracy(const Renderer& renderer, const world::ScenarioParams& scene,
+                                 const std::vector<Eigen::Matrix3Xd>& surfaces, int poses,
+                                 std::uint64_t seed, const AccuracyParams& p) {
+  if (poses < 1 || poses > kMaxAccuracyPoses)
+    throw ConfigError("measure_accuracy: " + std::to_string(poses) + " poses; expected 1.." +
+                      std::to_string(kMaxAccuracyPoses));
+  Rng rng(seed);
+  AccuracySummary summary;
+  for (int i = 0; i < poses; ++i) {
+    const Vec4 eta = random_free_pose(scene, 0.5, rng);
+    summary.add(measure_pose(renderer, scene, surfaces, eta,
+                             Rng::derived(seed, static_cast<std::uint64_t>(i) + 1).next_u64(), p));
+  }
+  return summary;
+}
+
+Vec4 random_free_pose(const world::ScenarioParams& scene, double margin, Rng& rng) {
+  const Vec3& lo = scene.bounds.min;
+  const Vec3& hi = scene.bounds.max;
+  for (int attempt = 0; attempt < 100000; ++attempt) {
+    const Vec3 p(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()),
+                 rng.uniform(lo.z(), hi.z()));
+    const double psi = rng.uniform(-M_PI, M_PI);
+    bool free = p.z() - scene.floor_z >= margin && scene.surface_z - p.z() >= margin;
+    for (const world::Obstacle& o : scene.obstacles)
+      free = free && distance_to(o.shape, p) >= margin;
+    if (free) return Vec4(p.x(), p.y(), p.z(), psi);
+  }
+  throw Error("random_free_pose: no pose " + std::to_string(margin) +
+              " m clear of every obstacle in 10^5 draws");
+}
+
+}  // namespace auvplan::perception

@@ -1,0 +1,119 @@
+#include "auvplan/perception/accuracy.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "auvplan/world/surface_grid.hpp"
+#include "perception/scenes.hpp"
+
+namespace auvplan::perception {
+namespace {
+
+using test::open_water;
+
+LabelImage labels(int w, int h) {
+  return LabelImage{w, h, std::vector<std::uint16_t>(static_cast<std::size_t>(w) * h, 0)};
+}
+void fill(LabelImage& img, int u0, int u1, int v0, int v1, std::uint16_t id) {
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u) img.ids[static_cast<std::size_t>(v) * img.width + u] = id;
+}
+
+// Truth: obstacle 0 (label 1) in a 10 x 10 square, obstacle 1 (label 2) in a 10 x 6 strip,
+// obstacle 2 (label 3) in 4 pixels. Blob 1 covers the strip and 40 background pixels
+// (60 of 100 show obstacle 1); blob 2 covers only background.
+TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
+  LabelImage truth = labels(40, 20), blobs = labels(40, 20);
+  fill(truth, 0, 10, 0, 10, 1);
+  fill(truth, 20, 30, 0, 6, 2);
+  fill(truth, 35, 37, 15, 17, 3);
+  fill(blobs, 20, 30, 0, 10, 1);
+  fill(blobs, 0, 10, 12, 20, 2);
+  const std::vector<int> sources = blob_sources(truth, blobs, 2);
+  EXPECT_EQ(sources, (std::vector<int>{1, -1}));
+  // Visible from 50 px: obstacles 0 (100 px) and 1 (60 px), not 2 (4 px); 1 is found.
+  const PictureScore s = score_picture(truth, sources, 3, 50);
+  EXPECT_EQ(s.visible, 2);
+  EXPECT_EQ(s.found, 1);
+  EXPECT_EQ(s.false_blobs, 1);
+  EXPECT_THROW(blob_sources(truth, labels(39, 20), 2), ConfigError);
+}
+
+// Two spheres in clear, noiseless water ahead of the vehicle, apart: every picture shows both,
+// the detector finds both without a false blob, both pairs match them, and the detected
+// parallax is the geometric one of eq. (17) within the centre-versus-nearest-point
+// difference (the detector measures blob centres and extremes, the geometry the nearest
+// surface point), under a degree at these ranges.
+TEST(AccuracyTest, SeparateSpheresAreFoundAndMeasured) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(3.0, 0.5, -2.0), 0.25),
+                  ObstacleShape::sphere(Vec3(3.5, -0.6, -1.6), 0.3)});
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  std::vector<Eigen::Matrix3Xd> surfaces;
+  for (const world::Obstacle& o : scene.obstacles)
+    surfaces.push_back(world::surface_points(o.shape, {}));
+  const PoseAccuracy pose =
+      measure_pose(renderer, scene, surfaces, Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
+  for (const PictureScore& s : pose.pictures) {
+    EXPECT_EQ(s.visible, 2);
+    EXPECT_EQ(s.found, 2);
+    EXPECT_EQ(s.false_blobs, 0);
+  }
+  EXPECT_EQ(pose.mismatched, 0);
+  ASSERT_EQ(pose.parallax.size(), 4u);
+  AccuracySummary sum;
+  sum.add(pose);
+  EXPECT_EQ(sum.detection_rate(), 1.0);
+  EXPECT_EQ(sum.false_picture_rate(), 0.0);
+  ASSERT_EQ(sum.error_h_deg.size(), 2u);
+  for (double e : sum.error_h_deg) EXPECT_LT(e, 1.0);
+  for (double e : sum.error_v_deg) EXPECT_LT(e, 1.0);
+  EXPECT_THROW(measure_pose(renderer, scene, {}, Vec4(0.0, 0.0, -2.0, 0.0), 1, {}), ConfigError);
+}
+
+// An obstacle hidden behind a nearer one is not visible; one whose picture the detector
+// merges with its neighbour's is visible but not found: the measurement tells them apart.
+TEST(AccuracyTest, OcclusionIsNotCountedAsAMiss) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(2.0, 0.0, -2.0), 0.5),
+                  ObstacleShape::sphere(Vec3(5.0, 0.0, -2.0), 0.2)});
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  std::vector<Eigen::Matrix3Xd> surfaces;
+  for (const world::Obstacle& o : scene.obstacles)
+    surfaces.push_back(world::surface_points(o.shape, {}));
+  const PoseAccuracy pose =
+      measure_pose(renderer, scene, surfaces, Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
+  for (const PictureScore& s : pose.pictures) {
+    EXPECT_EQ(s.visible, 1);
+    EXPECT_EQ(s.found, 1);
+  }
+}
+
+TEST(AccuracyTest, RandomPosesKeepTheirMargin) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(0.0, 0.0, -2.0), 1.0),
+                  ObstacleShape::column(Vec3(2.0, 2.0, -4.0), 0.5, 2.0)});
+  world::ScenarioParams s = scene;
+  s.bounds.min = Vec3(-3.0, -3.0, -3.5);
+  s.bounds.max = Vec3(3.0, 3.0, -0.5);
+  Rng rng(4);
+  for (int i = 0; i < 500; ++i) {
+    const Vec4 eta = random_free_pose(s, 0.4, rng);
+    EXPECT_GE((eta.head<3>() - Vec3(0.0, 0.0, -2.0)).norm(), 1.4);
+    // The column (radius 0.5, top at z = -2): beside it, above it, or off its top rim.
+    const double beyond_side = std::hypot(eta.x() - 2.0, eta.y() - 2.0) - 0.5;
+    const double above_top = eta.z() + 2.0;
+    const double to_column = beyond_side <= 0.0 ? above_top
+                             : above_top <= 0.0 ? beyond_side
+                                                : std::hypot(beyond_side, above_top);
+    EXPECT_GE(to_column, 0.4 - 1e-12) << eta.transpose();
+    EXPECT_GE(eta.z(), -3.6);
+    EXPECT_LE(eta.z(), -0.4);
+    EXPECT_GT(eta[3], -M_PI - 1e-12);
+    EXPECT_LE(eta[3], M_PI);
+  }
+}
+
+}  // namespace
+}  // namespace auvplan::perception
