@@ -279,6 +279,11 @@ class Env {
   double dt() const { return env_->current().simulator().dt(); }
   std::uint64_t config_seed() const { return spec_.config.seed; }
   std::uint64_t episode_seed() const { return episode_seed_; }
+  /// (eta, nu) of the vehicle now.
+  py::tuple state() const {
+    const dynamics::VehicleState& s = env_->current().simulator().state();
+    return py::make_tuple(vec4_tuple(s.eta), vec4_tuple(s.nu));
+  }
   std::string config_text() const { return io::to_yaml(spec_.config); }
 
  private:
@@ -461,6 +466,7 @@ void bind_env(py::module_& m) {
       .def_property_readonly("dt", &Env::dt)
       .def_property_readonly("config_seed", &Env::config_seed)
       .def_property_readonly("episode_seed", &Env::episode_seed)
+      .def_property_readonly("state", &Env::state)
       .def_property_readonly("config_text", &Env::config_text);
 
   py::class_<VecEnv>(m, "VecEnv", "n environments stepped on C++ threads (see auvplan.VecAuvEnv)")

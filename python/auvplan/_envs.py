@@ -52,7 +52,8 @@ class AuvEnv(EnvBase):
     def reset(self, *, seed=None, options=None):
         episode_seed = None if options is None else options.get("episode_seed")
         obs = self._env.reset(seed, episode_seed)
-        return obs, {"episode_seed": self._env.episode_seed}
+        eta, nu = self._env.state
+        return obs, {"episode_seed": self._env.episode_seed, "eta": eta, "nu": nu}
 
     def step(self, action):
         return self._env.step(action)

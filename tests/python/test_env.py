@@ -29,6 +29,8 @@ def test_spaces_describe_the_observation_and_action(env):
 def test_reset_and_step_have_the_gymnasium_signatures(env):
     obs, info = env.reset(seed=3)
     assert isinstance(info, dict) and "episode_seed" in info
+    # configs/scenarios/paper_sim.yaml starts at rest at (0, 0, -3) heading 0.
+    assert info["eta"] == (0.0, 0.0, -3.0, 0.0) and info["nu"] == (0.0, 0.0, 0.0, 0.0)
     assert obs.dtype == np.float32 and obs.shape == env.observation_space.shape
     out = env.step(np.zeros(4, np.float32))
     assert len(out) == 5

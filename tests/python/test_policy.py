@@ -38,25 +38,22 @@ def test_python_loop_reproduces_evaluate(policy):
     report = auvplan.evaluate(PAPER_POLICY, scenario=PAPER_SCENARIO, episodes=2, seed=1)
     env = auvplan.AuvEnv(PAPER_CONFIG, scenario=PAPER_SCENARIO)
     for i, episode in enumerate(report["episodes"]):
-        obs, _ = env.reset(options={"episode_seed": auvplan.evaluation_seed(1, i)})
+        obs, info = env.reset(options={"episode_seed": auvplan.evaluation_seed(1, i)})
         steps, episode_return, length = 0, 0.0, 0.0
-        position = None
+        position = np.array(info["eta"][:3])
         while True:
             obs, reward, terminated, truncated, info = env.step(policy.act(obs))
             steps += 1
             episode_return += reward
             here = np.array(info["eta"][:3])
-            if position is not None:
-                length += float(np.linalg.norm(here - position))
+            length += float(np.linalg.norm(here - position))
             position = here
             if terminated or truncated:
                 break
         assert episode["end"] == info["end"]
         assert episode["steps"] == steps
         assert episode["episode_return"] == pytest.approx(episode_return, rel=1e-12)
-        # evaluate measures the path from the start pose; the loop from the first step.
-        assert episode["path_length_m"] >= length
-        assert episode["path_length_m"] == pytest.approx(length, abs=0.2)
+        assert episode["path_length_m"] == pytest.approx(length, rel=1e-9)
 
 
 def test_evaluate_equals_the_cli(tmp_path, cli):
