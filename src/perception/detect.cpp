@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
@@ -23,34 +24,290 @@ int histogram_median(const std::array<int, 256>& hist, int count) {
   return 255;
 }
 
-/// Per pixel, the largest departure of a channel from its row's median (grey levels).
-cv::Mat row_departures(const cv::Mat& bgr) {
+using Colour = std::array<int, 3>;
+
+// Times the sensor noise's standard deviation below which a gradient of the smoothed picture is
+// not a depth edge: a 5 x 5 Gaussian of sigma 1.2 and a Sobel pair leave noise of about 2.2 s
+// in |dx| + |dy|, so 2.5 s keeps the cut off all but a few noise pixels, which the opening
+// then removes.
+constexpr double kEdgeNoiseFactor = 2.5;
+// Rounds of regrowth after the cut: the 5 x 5 blur and the Sobel pair mark about 3 px on each
+// side of a jump.
+constexpr int kRegrowSteps = 4;
+// Below this share of the largest part of its blob, a part the cut made is a fragment.
+constexpr double kFragmentShare = 0.05;
+
+/// The per-channel lower median of the row's pixels that `keep` accepts, and how many it kept.
+template <typename Keep>
+std::pair<Colour, int> row_median(const std::uint8_t* row, int cols, Keep keep) {
+  std::array<std::array<int, 256>, 3> hist{};
+  int kept = 0;
+  for (int c = 0; c < cols; ++c) {
+    if (!keep(row + 3 * c)) continue;
+    ++kept;
+    for (int ch = 0; ch < 3; ++ch) ++hist[static_cast<std::size_t>(ch)][row[3 * c + ch]];
+  }
+  Colour m{};
+  if (kept > 0)
+    for (std::size_t ch = 0; ch < 3; ++ch) m[ch] = histogram_median(hist[ch], kept);
+  return {m, kept};
+}
+
+int departure(const std::uint8_t* px, const Colour& b) {
+  int d = 0;
+  for (std::size_t ch = 0; ch < 3; ++ch) d = std::max(d, std::abs(px[ch] - b[ch]));
+  return d;
+}
+
+/// The sensor noise's standard deviation, from the differences of horizontally adjacent pixels
+/// (1.4826 MAD / sqrt 2 of the green channel): edges are few among them, so obstacles barely
+/// move it.
+double neighbour_noise(const cv::Mat& bgr) {
+  std::array<int, 256> hist{};
+  int n = 0;
+  for (int r = 0; r < bgr.rows; ++r) {
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(r);
+    for (int c = 1; c < bgr.cols; ++c, ++n) ++hist[std::abs(row[3 * c + 1] - row[3 * c - 2])];
+  }
+  return n > 0 ? 1.4826 * histogram_median(hist, n) / std::sqrt(2.0) : 0.0;
+}
+
+/// Each row's background colour. The water (and floor and surface) change smoothly down the
+/// picture and not along a row, so the background is tracked from the most uniform row up and
+/// down: a row's background is the median of its pixels within `tolerance` of the neighbouring
+/// row's background, or that row's when fewer than 1/20 of the row are. A near obstacle that
+/// covers most of a row therefore stays foreground as long as some water shows beside it.
+/// The background tracked from row `seed` (see tracked_background), the rows on which the
+/// tracking held, and the pixels it explained there.
+struct Track {
+  std::vector<Colour> background;
+  int held = 0;
+  long inliers = 0;
+  bool better_than(const Track& o) const {
+    return held != o.held ? held > o.held : inliers > o.inliers;
+  }
+};
+
+Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed, int tolerance) {
+  const int rows = bgr.rows, cols = bgr.cols;
+  const int min_kept = std::max(8, cols / 20);
+  Track t;
+  t.background.resize(static_cast<std::size_t>(rows));
+  t.background[static_cast<std::size_t>(seed)] = plain[static_cast<std::size_t>(seed)];
+  for (const int step : {-1, 1})
+    for (int r = seed + step; r >= 0 && r < rows; r += step) {
+      const Colour& before = t.background[static_cast<std::size_t>(r - step)];
+      const auto [m, kept] =
+          row_median(bgr.ptr<std::uint8_t>(r), cols,
+                     [&](const std::uint8_t* px) { return departure(px, before) <= tolerance; });
+      const bool held = kept >= min_kept;
+      // Too little of the row near the last background: the background itself jumped (the
+      // horizon in clear water), or an obstacle fills the row; start again from the row.
+      t.background[static_cast<std::size_t>(r)] = held ? m : plain[static_cast<std::size_t>(r)];
+      t.held += held;
+      t.inliers += held ? kept : 0;
+    }
+  return t;
+}
+
+std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
+  const int rows = bgr.rows, cols = bgr.cols;
+  std::vector<Colour> plain(static_cast<std::size_t>(rows));
+  int uniform = 0, best_spread = std::numeric_limits<int>::max();
+  for (int r = 0; r < rows; ++r) {
+    const std::uint8_t* row = bgr.ptr<std::uint8_t>(r);
+    plain[static_cast<std::size_t>(r)] =
+        row_median(row, cols, [](const std::uint8_t*) { return true; }).first;
+    std::array<int, 256> hist{};
+    for (int c = 0; c < cols; ++c)
+      ++hist[static_cast<std::size_t>(departure(row + 3 * c, plain[static_cast<std::size_t>(r)]))];
+    const int spread = histogram_median(hist, cols);
+    if (spread < best_spread) best_spread = spread, uniform = r;
+  }
+  // Water shows on (nearly) every row, an obstacle only on the rows it spans: the seed whose
+  // track holds on the most rows is on the water.
+  Track best = track_from(bgr, plain, uniform, tolerance);
+  for (const int seed : {0, rows - 1}) {
+    Track t = track_from(bgr, plain, seed, tolerance);
+    if (t.better_than(best)) best = std::move(t);
+  }
+  return best.background;
+}
+
+/// Where the colour jumps: the largest channel's |dx| + |dy| (Sobel) of the smoothed picture
+/// above max(edge_contrast, kEdgeNoiseFactor noise sigmas). Two obstacles that overlap in the
+/// picture lie at different distances, so the water between them and the camera differs and
+/// their colours meet in such a jump; cutting the mask there splits their blobs.
+cv::Mat depth_edges(const cv::Mat& bgr, const DetectorParams& p) {
+  // Scratch kept per thread: fresh pictures' worth of buffers each call cost more in page
+  // faults than the filtering itself.
+  thread_local cv::Mat smooth, dx, dy, mag;
+  thread_local std::vector<cv::Mat> channels;
+  cv::GaussianBlur(bgr, smooth, {5, 5}, 1.2);
+  cv::Sobel(smooth, dx, CV_16S, 1, 0);
+  cv::Sobel(smooth, dy, CV_16S, 0, 1);
+  cv::absdiff(dx, cv::Scalar::all(0), dx);
+  cv::absdiff(dy, cv::Scalar::all(0), dy);
+  cv::add(dx, dy, mag);
+  cv::split(mag, channels);
+  cv::max(channels[0], channels[1], channels[0]);
+  cv::max(channels[0], channels[2], channels[0]);
+  const double floor = std::max(p.edge_contrast, kEdgeNoiseFactor * neighbour_noise(bgr));
+  cv::Mat edges;
+  cv::compare(channels[0], floor, edges, cv::CMP_GT);
+  return edges;
+}
+
+/// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
+/// separates blobs without shrinking them: `steps` rounds of growing each label into the
+/// unlabelled 4-neighbours that `mask` holds (a round reads the previous round's labels).
+void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
+  thread_local cv::Mat next;
+  for (int s = 0; s < steps; ++s) {
+    labels.copyTo(next);
+    bool grew = false;
+    for (int r = 0; r < labels.rows; ++r) {
+      const int* row = labels.ptr<int>(r);
+      const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
+      int* out = next.ptr<int>(r);
+      for (int c = 0; c < labels.cols; ++c) {
+        if (row[c] != 0 || in[c] == 0) continue;
+        int id = 0;
+        if (c > 0) id = row[c - 1];
+        if (id == 0 && c + 1 < labels.cols) id = row[c + 1];
+        if (id == 0 && r > 0) id = labels.ptr<int>(r - 1)[c];
+        if (id == 0 && r + 1 < labels.rows) id = labels.ptr<int>(r + 1)[c];
+        if (id != 0) out[c] = id, grew = true;
+      }
+    }
+    std::swap(labels, next);
+    if (!grew) break;
+  }
+}
+
+/// Joins the blobs that the depth-edge cut separated but that meet without a jump in colour:
+/// a shading ramp across a lit sphere triggers the cut as a depth edge does, but the two sides
+/// of its cut line have nearly the same colour (after regrow, they touch along the line).
+/// Blobs whose touching pixels differ by less than `tolerance` grey levels in every channel on
+/// average are one blob.
+void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolerance) {
+  struct Border {
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+    int count = 0;
+  };
+  std::map<std::pair<int, int>, Border> borders;
+  const auto colour = [&](int r, int c) {
+    const cv::Vec3b& v = bgr.at<cv::Vec3b>(r, c);
+    return Vec3(v[0], v[1], v[2]);
+  };
+  const auto touch = [&](int r0, int c0, int r1, int c1) {
+    const int a = labels.at<int>(r0, c0), b = labels.at<int>(r1, c1);
+    if (a == 0 || b == 0 || a == b) return;
+    const bool ordered = a < b;
+    Border& border = borders[ordered ? std::pair{a, b} : std::pair{b, a}];
+    border.a += ordered ? colour(r0, c0) : colour(r1, c1);
+    border.b += ordered ? colour(r1, c1) : colour(r0, c0);
+    ++border.count;
+  };
+  for (int r = 0; r < labels.rows; ++r)
+    for (int c = 0; c < labels.cols; ++c) {
+      if (c + 1 < labels.cols) touch(r, c, r, c + 1);
+      if (r + 1 < labels.rows) touch(r, c, r + 1, c);
+    }
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
+  const auto root = [&](int i) {
+    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
+    return i;
+  };
+  for (const auto& [pair, border] : borders)
+    if (((border.a - border.b) / border.count).cwiseAbs().maxCoeff() < tolerance)
+      parent[static_cast<std::size_t>(root(pair.second))] = root(pair.first);
+  for (int r = 0; r < labels.rows; ++r) {
+    int* row = labels.ptr<int>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (row[c] != 0) row[c] = root(row[c]);
+  }
+}
+
+/// A part that the cut split off a blob and that is under kFragmentShare of the blob's largest
+/// part goes back to that part: the lit cap of a near sphere or a column's rim, not a second
+/// obstacle (a far obstacle showing only such a sliver beside a near one is lost with it).
+void absorb_fragments(cv::Mat& labels, int n, const cv::Mat& mask) {
+  cv::Mat whole;
+  const int m = cv::connectedComponents(mask, whole, 8, CV_32S);
+  std::vector<int> area(static_cast<std::size_t>(n), 0), owner(static_cast<std::size_t>(n), 0);
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const int* w = whole.ptr<int>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (row[c] != 0)
+        ++area[static_cast<std::size_t>(row[c])], owner[static_cast<std::size_t>(row[c])] = w[c];
+  }
+  std::vector<int> largest(static_cast<std::size_t>(m), 0);
+  for (int id = 1; id < n; ++id) {
+    int& best = largest[static_cast<std::size_t>(owner[static_cast<std::size_t>(id)])];
+    if (area[static_cast<std::size_t>(id)] > area[static_cast<std::size_t>(best)]) best = id;
+  }
+  std::vector<int> target(static_cast<std::size_t>(n));
+  for (int id = 0; id < n; ++id) {
+    const int best = largest[static_cast<std::size_t>(owner[static_cast<std::size_t>(id)])];
+    target[static_cast<std::size_t>(id)] =
+        id != 0 && area[static_cast<std::size_t>(id)] <
+                       kFragmentShare * area[static_cast<std::size_t>(best)]
+            ? best
+            : id;
+  }
+  for (int r = 0; r < labels.rows; ++r) {
+    int* row = labels.ptr<int>(r);
+    for (int c = 0; c < labels.cols; ++c) row[c] = target[static_cast<std::size_t>(row[c])];
+  }
+}
+
+/// Each label's bounding box (empty for a label no pixel has).
+std::vector<cv::Rect> bounding_boxes(const cv::Mat& labels, int n) {
+  const auto size = static_cast<std::size_t>(n);
+  std::vector<int> x0(size, labels.cols), y0(size, labels.rows), x1(size, -1), y1(size, -1);
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      const auto id = static_cast<std::size_t>(row[c]);
+      if (id == 0) continue;
+      x0[id] = std::min(x0[id], c), x1[id] = std::max(x1[id], c);
+      y0[id] = std::min(y0[id], r), y1[id] = std::max(y1[id], r);
+    }
+  }
+  std::vector<cv::Rect> boxes(size);
+  for (std::size_t id = 1; id < size; ++id)
+    if (x1[id] >= 0) boxes[id] = cv::Rect(x0[id], y0[id], x1[id] - x0[id] + 1, y1[id] - y0[id] + 1);
+  return boxes;
+}
+
+/// Per pixel, the largest departure of a channel from its row's background (grey levels).
+cv::Mat row_departures(const cv::Mat& bgr, int tolerance) {
+  const std::vector<Colour> background = tracked_background(bgr, tolerance);
   cv::Mat dev(bgr.rows, bgr.cols, CV_8UC1);
   for (int r = 0; r < bgr.rows; ++r) {
-    std::array<std::array<int, 256>, 3> hist{};
     const std::uint8_t* row = bgr.ptr<std::uint8_t>(r);
-    for (int c = 0; c < bgr.cols; ++c)
-      for (int ch = 0; ch < 3; ++ch) ++hist[static_cast<std::size_t>(ch)][row[3 * c + ch]];
-    std::array<int, 3> median{};
-    for (std::size_t ch = 0; ch < 3; ++ch) median[ch] = histogram_median(hist[ch], bgr.cols);
     std::uint8_t* out = dev.ptr<std::uint8_t>(r);
-    for (int c = 0; c < bgr.cols; ++c) {
-      int d = 0;
-      for (int ch = 0; ch < 3; ++ch)
-        d = std::max(d, std::abs(row[3 * c + ch] - median[static_cast<std::size_t>(ch)]));
-      out[c] = static_cast<std::uint8_t>(d);
-    }
+    for (int c = 0; c < bgr.cols; ++c)
+      out[c] = static_cast<std::uint8_t>(
+          departure(row + 3 * c, background[static_cast<std::size_t>(r)]));
   }
   return dev;
 }
 
 /// The threshold of the file comment: max(min_contrast, noise_factor * 1.4826 * median
-/// departure), the median departure being the picture's median absolute deviation.
-double departure_threshold(const cv::Mat& dev, const DetectorParams& p) {
+/// departure) over the background's pixels (those within `tolerance` of it), so that a
+/// picture mostly filled by obstacles does not raise its own threshold above them.
+double departure_threshold(const cv::Mat& dev, int tolerance, const DetectorParams& p) {
   std::array<int, 256> hist{};
+  int n = 0;
   for (int r = 0; r < dev.rows; ++r)
-    for (int c = 0; c < dev.cols; ++c) ++hist[dev.at<std::uint8_t>(r, c)];
-  const double sigma = 1.4826 * histogram_median(hist, dev.rows * dev.cols);
+    for (int c = 0; c < dev.cols; ++c)
+      if (const int d = dev.at<std::uint8_t>(r, c); d <= tolerance)
+        ++hist[static_cast<std::size_t>(d)], ++n;
+  const double sigma = n > 0 ? 1.4826 * histogram_median(hist, n) : 0.0;
   return std::max(p.min_contrast, p.noise_factor * sigma);
 }
 
@@ -153,6 +410,7 @@ Issues validate(const DetectorParams& p) {
   sink.in_range("min_contrast", p.min_contrast, 1.0, 255.0);
   sink.in_range("noise_factor", p.noise_factor, 0.0, 100.0);
   sink.in_range("min_area_px", p.min_area_px, 1.0, 1e8);
+  sink.in_range("edge_contrast", p.edge_contrast, 0.0, 2040.0);
   return issues;
 }
 
@@ -170,19 +428,35 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   // The Mat header shares the buffer; nothing below writes to it.
   const cv::Mat bgr(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.bgr.data()));
-  const cv::Mat dev = row_departures(bgr);
+  const int tolerance = static_cast<int>(
+      std::lround(std::max(p.min_contrast, p.noise_factor * neighbour_noise(bgr))));
+  const cv::Mat dev = row_departures(bgr, tolerance);
   cv::Mat mask;
-  cv::threshold(dev, mask, departure_threshold(dev, p), 255, cv::THRESH_BINARY);
-  cv::morphologyEx(mask, mask, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(mask, labels, stats, centroids, 8, CV_32S);
+  cv::threshold(dev, mask, departure_threshold(dev, tolerance, p), 255, cv::THRESH_BINARY);
+  const cv::Mat open3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open3);
+  cv::Mat labels;
+  int n = 0;
+  if (p.edge_contrast > 0.0) {
+    cv::Mat cut = mask.clone();
+    cut.setTo(0, depth_edges(bgr, p));
+    cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
+    n = cv::connectedComponents(cut, labels, 8, CV_32S);
+    regrow(labels, mask, kRegrowSteps);
+    join_across_ramps(labels, n, bgr, 0.5 * p.edge_contrast);
+    absorb_fragments(labels, n, mask);
+  } else {
+    n = cv::connectedComponents(mask, labels, 8, CV_32S);
+  }
   std::vector<Detection> out;
   std::vector<int> ids;
+  const std::vector<cv::Rect> boxes = bounding_boxes(labels, n);
   for (int id = 1; id < n; ++id) {
-    if (stats.at<int>(id, cv::CC_STAT_AREA) < p.min_area_px) continue;
-    const cv::Rect box(stats.at<int>(id, cv::CC_STAT_LEFT), stats.at<int>(id, cv::CC_STAT_TOP),
-                       stats.at<int>(id, cv::CC_STAT_WIDTH), stats.at<int>(id, cv::CC_STAT_HEIGHT));
-    out.push_back(describe_blob(labels, id, box, bgr));
+    const cv::Rect& box = boxes[static_cast<std::size_t>(id)];
+    if (box.area() == 0) continue;
+    Detection d = describe_blob(labels, id, box, bgr);
+    if (d.area_px < p.min_area_px) continue;
+    out.push_back(d);
     ids.push_back(id);
   }
   std::vector<std::size_t> order(out.size());

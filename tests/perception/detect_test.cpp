@@ -2,10 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
 #include "auvplan/core/angles.hpp"
+#include "auvplan/core/rng.hpp"
 #include "perception/scenes.hpp"
 
 namespace auvplan::perception {
@@ -160,6 +163,83 @@ TEST(DetectTest, BadParametersAndImagesAreRefused) {
   MatchParams mp;
   mp.epipolar_tolerance_px = -1.0;
   EXPECT_THROW(match_pair(vision::StereoRig(), StereoPair::horizontal, {}, {}, mp), ConfigError);
+}
+
+}  // namespace
+}  // namespace auvplan::perception
+
+namespace auvplan::perception {
+namespace {
+
+// A 640 x 480 picture of water that darkens with depth (row) plus seeded noise of sigma 3 grey
+// levels, painted over by `paint(x, y, bgr)` where it returns true.
+template <typename Paint>
+Image painted_water(Paint paint) {
+  Image img{640, 480, std::vector<std::uint8_t>(3 * 640 * 480)};
+  Rng rng(11);
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      std::array<double, 3> bgr = {200.0 - y / 4.0, 140.0 - y / 4.0, 20.0};
+      paint(x, y, bgr);
+      const std::size_t i = 3 * (static_cast<std::size_t>(y) * 640 + static_cast<std::size_t>(x));
+      for (int c = 0; c < 3; ++c)
+        img.bgr[i + static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::clamp(
+            std::lround(bgr[static_cast<std::size_t>(c)] + 3.0 * rng.normal()), 0L, 255L));
+    }
+  return img;
+}
+
+// A near obstacle covering 70% of every row it is on (x in [40, 488), y in [150, 330)): a
+// row's median is then the obstacle's colour, but the background tracked down the picture
+// stays the water's, so the obstacle is found with its true extent.
+TEST(DetectTest, ObstacleWiderThanHalfThePictureIsFound) {
+  const Image img = painted_water([](int x, int y, std::array<double, 3>& bgr) {
+    if (x < 40 || x >= 488 || y < 150 || y >= 330) return;
+    bgr = {40.0, 90.0, 60.0};
+  });
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d[0].area_px, 448 * 180, 448 * 180 / 100);
+  EXPECT_NEAR(d[0].left.x(), 40.5, 1.0);
+  EXPECT_NEAR(d[0].right.x(), 487.5, 1.0);
+  EXPECT_NEAR(d[0].top.y(), 150.5, 1.0);
+  EXPECT_NEAR(d[0].bottom.y(), 329.5, 1.0);
+}
+
+// A near disc in front of a farther one, overlapping: their colours differ (the farther one is
+// seen through more water), so the depth-edge cut splits them into two detections, each with
+// its own centre; without the cut (edge_contrast = 0) they are one blob.
+TEST(DetectTest, OverlappingObstaclesAtDifferentDistancesAreSeparated) {
+  const auto inside = [](int x, int y, double u, double v, double r) {
+    return std::hypot(x + 0.5 - u, y + 0.5 - v) <= r;
+  };
+  const Image img = painted_water([&](int x, int y, std::array<double, 3>& bgr) {
+    if (inside(x, y, 300, 240, 80))
+      bgr = {30.0, 80.0, 40.0};  // near
+    else if (inside(x, y, 400, 220, 70))
+      bgr = {90.0, 110.0, 45.0};  // far, hazier
+  });
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0].centre.x(), 300.0, 2.0);  // the near disc, whole: the larger blob
+  EXPECT_NEAR(d[0].centre.y(), 240.0, 2.0);
+  EXPECT_GT(d[1].centre.x(), 410.0);  // the far disc's visible part lies right of the near one
+  DetectorParams no_cut;
+  no_cut.edge_contrast = 0.0;
+  EXPECT_EQ(detect_obstacles(img, no_cut).size(), 1u);
+}
+
+// A disc shaded from bright on top to dark below (a lit sphere) changes colour steeply but
+// without a jump: the cut marks it, and the parts join again across the ramp.
+TEST(DetectTest, ShadingRampDoesNotSplitAnObstacle) {
+  const Image img = painted_water([](int x, int y, std::array<double, 3>& bgr) {
+    if (std::hypot(x + 0.5 - 320.0, y + 0.5 - 240.0) > 90.0) return;
+    const double lit = (330.0 - y) / 180.0;  // 1 at the top, 0 at the bottom
+    bgr = {20.0 + 60.0 * lit, 60.0 + 150.0 * lit, 40.0 + 60.0 * lit};
+  });
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_NEAR(d[0].centre.x(), 320.0, 1.0);
 }
 
 }  // namespace

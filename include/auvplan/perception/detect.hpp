@@ -5,13 +5,18 @@
 // left and the right picture gives theta_A, theta_B and theta_H, Fig. 16).
 //
 // Segmentation. The vehicle only yaws (eq. (1)), so the cameras stay level and the water, the
-// floor and the surface change along an image column but little along a row. The background of
-// a row is its per-channel median; a pixel is an obstacle when a channel departs from it by more
-// than a threshold (the larger of min_contrast and noise_factor robust standard deviations of
-// the whole picture's departures). A 3 x 3 opening removes single noisy pixels, and each
-// 8-connected blob of at least min_area_px pixels is one detection. An obstacle that fills more
-// than half of every row it is on becomes the row's background and is not found: at the
-// defaults that is one nearer than about its own diameter (docs/MODEL.md, "Perception").
+// floor and the surface change down the picture but not along a row. Each row's background
+// colour is tracked from a seed row up and down the picture: the median of the row's pixels
+// near the neighbouring row's background, so an obstacle that covers most of a row stays
+// foreground while some water shows beside it. A pixel is an obstacle when a channel departs
+// from its row's background by more than a threshold (the larger of min_contrast and
+// noise_factor robust standard deviations of the background pixels' departures). Depth edges
+// (jumps of the smoothed colour, where two obstacles at different distances meet) cut the
+// mask; the parts grow back to their rims, parts that meet without a jump in colour (a shading
+// ramp) join again, and slivers under 5% of their blob's largest part rejoin it. A 3 x 3
+// opening removes single noisy pixels, and each 8-connected blob of at least min_area_px pixels
+// is one detection. An obstacle that fills every row it is on, or that the water has coloured
+// like itself, is not found (docs/MODEL.md, "Perception"; docs/perception/README.md).
 
 #include <vector>
 
@@ -26,6 +31,10 @@ struct DetectorParams {
   double min_contrast = 12.0;  // grey levels, smallest departure from the row background, [1, 255]
   double noise_factor = 5.0;   // robust standard deviations above which a pixel departs, [0, 100]
   int min_area_px = 50;        // px, smallest blob kept, [1, 10^8]
+  // Smallest |dx| + |dy| (Sobel, grey levels, on the picture smoothed by a 5 x 5 Gaussian)
+  // that cuts the mask as a depth edge, so that overlapping obstacles give separate blobs;
+  // never below 2.5 noise sigmas. [0, 2040]; 0 = no cut.
+  double edge_contrast = 10.0;
 };
 
 /// All problems of `p`, paths like "min_area_px".
