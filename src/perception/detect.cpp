@@ -31,9 +31,9 @@ using Colour = std::array<int, 3>;
 // in |dx| + |dy|, so 2.5 s keeps the cut off all but a few noise pixels, which the opening
 // then removes.
 constexpr double kEdgeNoiseFactor = 2.5;
-// Rounds of regrowth after the cut: the 5 x 5 blur and the Sobel pair mark about 3 px on each
-// side of a jump.
-constexpr int kRegrowSteps = 4;
+// Rounds of regrowth after the cut: the 5 x 5 blur and the Sobel pair mark up to about 4 px
+// across a jump, and growing through 4-neighbours takes up to twice that to fill a corner.
+constexpr int kRegrowSteps = 8;
 // Below this share of the largest part of its blob, a part the cut made is a fragment.
 constexpr double kFragmentShare = 0.05;
 
