@@ -31,7 +31,7 @@ message(STATUS "auvplan: Python module for ${Python3_EXECUTABLE} (${Python3_VERS
 
 set(AUVPLAN_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/auvplan)
 pybind11_add_module(auvplan_python MODULE NO_EXTRAS
-  module.cpp env_bindings.cpp policy_bindings.cpp worker_pool.cpp)
+  module.cpp env_bindings.cpp policy_bindings.cpp)
 set_target_properties(auvplan_python PROPERTIES
   OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${AUVPLAN_PYTHON_PACKAGE_DIR})

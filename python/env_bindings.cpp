@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/core/worker_pool.hpp"
 #include "auvplan/env/training_env.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/rl/trainer.hpp"
@@ -22,7 +23,6 @@
 #include "auvplan/viz/figures.hpp"
 #include "auvplan/viz/scene_adapter.hpp"
 #include "bindings.hpp"
-#include "worker_pool.hpp"
 
 namespace py = pybind11;
 

@@ -1,9 +1,9 @@
-#include "worker_pool.hpp"
+#include "auvplan/core/worker_pool.hpp"
 
 #include <algorithm>
 #include <utility>
 
-namespace auvplan::python {
+namespace auvplan {
 
 namespace {
 
@@ -42,11 +42,13 @@ void WorkerPool::run_block(int thread) noexcept {
   const int t = threads();
   const int begin = n_ * thread / t;
   const int end = n_ * (thread + 1) / t;
-  try {
-    for (int i = begin; i < end; ++i) (*job_)(i);
-  } catch (...) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (!error_) error_ = std::current_exception();
+  for (int i = begin; i < end; ++i) {
+    try {
+      (*job_)(i);
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!error_) error_ = std::current_exception();
+    }
   }
 }
 
@@ -92,4 +94,4 @@ void WorkerPool::work(int thread) {
   }
 }
 
-}  // namespace auvplan::python
+}  // namespace auvplan

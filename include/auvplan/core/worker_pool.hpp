@@ -1,8 +1,8 @@
 #pragma once
-// A fixed set of threads that run one indexed job at a time: VecAuvEnv steps its
-// environments on them. Threads are made once, so a step costs a wake-up, not a spawn;
-// and a thread spins for a short while before it sleeps, because a vector step comes
-// every few tens of microseconds and a futex wake-up costs about as much as an env step.
+// A fixed set of threads that run one indexed job at a time: the Python module's VecAuvEnv
+// steps its environments on them (python/env_bindings.cpp). Threads are made once, so a step costs
+// a wake-up, not a spawn; and a thread spins for a short while before it sleeps, because a vector
+// step comes every few tens of microseconds and a futex wake-up costs about as much as an env step.
 
 #include <atomic>
 #include <condition_variable>
@@ -13,7 +13,7 @@
 #include <thread>
 #include <vector>
 
-namespace auvplan::python {
+namespace auvplan {
 
 class WorkerPool {
  public:
@@ -27,7 +27,8 @@ class WorkerPool {
 
   /// Calls job(i) for every i in [0, n) and returns when all are done. Thread t takes the
   /// contiguous block t of the range, so which thread runs an index is fixed by n alone.
-  /// The first exception a job throws is rethrown here after every job has finished.
+  /// Every job runs even when others throw; the first exception caught is rethrown here once
+  /// all have finished.
   void run(int n, const std::function<void(int)>& job);
 
  private:
@@ -46,4 +47,4 @@ class WorkerPool {
   std::exception_ptr error_;
 };
 
-}  // namespace auvplan::python
+}  // namespace auvplan
