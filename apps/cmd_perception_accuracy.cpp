@@ -27,14 +27,6 @@ struct AccuracyArgs {
   std::uint64_t seed = 1;
 };
 
-std::vector<Eigen::Matrix3Xd> surfaces_of(const world::ScenarioParams& scene,
-                                          const world::SurfaceGridParams& grid) {
-  std::vector<Eigen::Matrix3Xd> out;
-  for (const world::Obstacle& o : scene.obstacles)
-    out.push_back(world::surface_points(o.shape, grid));
-  return out;
-}
-
 /// The poses spread over `scenes` scenes drawn from the generator (seeded per scene).
 perception::AccuracySummary measure_generated(const perception::Renderer& renderer,
                                               const io::GeneratedScenarios& g,
@@ -46,8 +38,8 @@ perception::AccuracySummary measure_generated(const perception::Renderer& render
     if (poses == 0) continue;
     const std::uint64_t seed = Rng::derived(a.seed, static_cast<std::uint64_t>(s)).next_u64();
     const world::ScenarioParams scene = world::generate_scenario(g.params, seed);
-    total.add(
-        perception::measure_accuracy(renderer, scene, surfaces_of(scene, grid), poses, seed, {}));
+    total.add(perception::measure_accuracy(
+        renderer, scene, world::surface_points(scene.obstacles, grid), poses, seed, {}));
   }
   return total;
 }
@@ -105,9 +97,10 @@ int run_accuracy(const AccuracyArgs& a) {
     water.attenuation *= scale;
     const perception::Renderer renderer(vision::StereoRig(config.env.cameras), water);
     const perception::AccuracySummary s =
-        scenario ? perception::measure_accuracy(renderer, scenario->scenario,
-                                                surfaces_of(scenario->scenario, config.env.surface),
-                                                a.poses, a.seed, {})
+        scenario ? perception::measure_accuracy(
+                       renderer, scenario->scenario,
+                       world::surface_points(scenario->scenario.obstacles, config.env.surface),
+                       a.poses, a.seed, {})
                  : measure_generated(renderer, *generator, config.env.surface, a);
     table.rows.push_back(summary_row(scale, s));
     const auto& r = table.rows.back();

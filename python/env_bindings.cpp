@@ -272,10 +272,8 @@ class Env {
     return rgb;
   }
 
-  py::array_t<float> action_low() const { return float_array(env_->action_low()); }
-  py::array_t<float> action_high() const { return float_array(env_->action_high()); }
-  std::vector<std::string> observation_names() const { return env_->observation_names(); }
-  int max_steps() const { return spec_.config.env.max_steps; }
+  const env::TrainingEnv& first() const { return *env_; }
+  const EnvSpec& spec() const { return spec_; }
   double dt() const { return env_->current().simulator().dt(); }
   std::uint64_t config_seed() const { return spec_.config.seed; }
   std::uint64_t episode_seed() const { return episode_seed_; }
@@ -328,10 +326,8 @@ class VecEnv {
   int threads() const { return pool_.threads(); }
   int observation_size() const { return envs_.front()->observation_size(); }
   int action_size() const { return envs_.front()->action_size(); }
-  py::array_t<float> action_low() const { return float_array(envs_.front()->action_low()); }
-  py::array_t<float> action_high() const { return float_array(envs_.front()->action_high()); }
-  std::vector<std::string> observation_names() const { return envs_.front()->observation_names(); }
-  int max_steps() const { return spec_.config.env.max_steps; }
+  const env::TrainingEnv& first() const { return *envs_.front(); }
+  const EnvSpec& spec() const { return spec_; }
 
   /// Environment i starts from master seed seed + i (config seed + i when none is given
   /// and none was before; otherwise its stream continues).
@@ -447,43 +443,49 @@ class VecEnv {
   bool started_ = false;
 };
 
+/// What Env and VecEnv both report: the spaces of one of their environments and the config's
+/// step limit.
+template <class T>
+void def_spaces(py::class_<T>& cls) {
+  cls.def_property_readonly("observation_size", &T::observation_size)
+      .def_property_readonly("action_size", &T::action_size)
+      .def_property_readonly("action_low",
+                             [](const T& t) { return float_array(t.first().action_low()); })
+      .def_property_readonly("action_high",
+                             [](const T& t) { return float_array(t.first().action_high()); })
+      .def_property_readonly("observation_names",
+                             [](const T& t) { return t.first().observation_names(); })
+      .def_property_readonly("max_steps", [](const T& t) { return t.spec().config.env.max_steps; });
+}
+
 }  // namespace
 
 void bind_env(py::module_& m) {
-  py::class_<Env>(m, "Env", "One environment of a config file (see auvplan.AuvEnv)")
-      .def(py::init<const std::string&, const std::optional<std::string>&, bool>(),
-           py::arg("config"), py::arg("scenario") = py::none(), py::arg("generator") = false)
+  py::class_<Env> env(m, "Env", "One environment of a config file (see auvplan.AuvEnv)");
+  def_spaces(env);
+  env.def(py::init<const std::string&, const std::optional<std::string>&, bool>(),
+          py::arg("config"), py::arg("scenario") = py::none(), py::arg("generator") = false)
       .def("reset", &Env::reset, py::arg("seed") = py::none(), py::arg("episode_seed") = py::none())
       .def("step", &Env::step, py::arg("action"))
       .def("rollout", &Env::rollout, py::arg("actions"), py::arg("episode_seed"))
       .def("render", &Env::render, py::arg("width") = 640, py::arg("height") = 600)
-      .def_property_readonly("observation_size", &Env::observation_size)
-      .def_property_readonly("action_size", &Env::action_size)
-      .def_property_readonly("action_low", &Env::action_low)
-      .def_property_readonly("action_high", &Env::action_high)
-      .def_property_readonly("observation_names", &Env::observation_names)
-      .def_property_readonly("max_steps", &Env::max_steps)
       .def_property_readonly("dt", &Env::dt)
       .def_property_readonly("config_seed", &Env::config_seed)
       .def_property_readonly("episode_seed", &Env::episode_seed)
       .def_property_readonly("state", &Env::state)
       .def_property_readonly("config_text", &Env::config_text);
 
-  py::class_<VecEnv>(m, "VecEnv", "n environments stepped on C++ threads (see auvplan.VecAuvEnv)")
-      .def(py::init<int, const std::string&, const std::optional<std::string>&, bool,
-                    std::optional<int>>(),
-           py::arg("n"), py::arg("config"), py::arg("scenario") = py::none(),
-           py::arg("generator") = false, py::arg("threads") = py::none())
+  py::class_<VecEnv> vec(m, "VecEnv",
+                         "n environments stepped on C++ threads (see auvplan.VecAuvEnv)");
+  def_spaces(vec);
+  vec.def(py::init<int, const std::string&, const std::optional<std::string>&, bool,
+                   std::optional<int>>(),
+          py::arg("n"), py::arg("config"), py::arg("scenario") = py::none(),
+          py::arg("generator") = false, py::arg("threads") = py::none())
       .def("reset", &VecEnv::reset, py::arg("seed") = py::none())
       .def("step", &VecEnv::step, py::arg("actions"))
       .def_property_readonly("num_envs", &VecEnv::num_envs)
-      .def_property_readonly("threads", &VecEnv::threads)
-      .def_property_readonly("observation_size", &VecEnv::observation_size)
-      .def_property_readonly("action_size", &VecEnv::action_size)
-      .def_property_readonly("action_low", &VecEnv::action_low)
-      .def_property_readonly("action_high", &VecEnv::action_high)
-      .def_property_readonly("observation_names", &VecEnv::observation_names)
-      .def_property_readonly("max_steps", &VecEnv::max_steps);
+      .def_property_readonly("threads", &VecEnv::threads);
 }
 
 }  // namespace auvplan::python

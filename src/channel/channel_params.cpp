@@ -66,7 +66,7 @@ Issues validate(const ShadowingParams& p, const std::string& prefix) {
 Issues validate(const ChannelParams& p, const std::string& prefix) {
   Issues issues = validate(p.acoustic, prefix.empty() ? "acoustic" : prefix + ".acoustic");
   const Issues sh = validate(p.shadowing, prefix.empty() ? "shadowing" : prefix + ".shadowing");
-  issues.insert(issues.end(), sh.begin(), sh.end());
+  append(issues, sh);
   const IssueSink s(issues, prefix);
   in_range_unit(s, "multipath_sigma_db", p.multipath_sigma_db, 0.0, 50.0, "dB");
   return issues;

@@ -26,11 +26,6 @@ bool parse_observation_preset(const std::string& s, ObservationPreset& out) {
 
 namespace {
 
-void append_prefixed(Issues& to, const Issues& from, const std::string& prefix) {
-  for (const Issue& i : from)
-    to.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
-}
-
 // Scales that bring each observation entry to order one before the trainer's
 // own running normalisation takes over.
 constexpr double kParallaxScale = 1.0;    // rad
@@ -122,11 +117,12 @@ Issues validate(const EnvParams& p) {
   s.positive("proximity_range", p.proximity_range);
   if (p.survey.sample_every < 1)
     sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
-  append_prefixed(issues, vision::validate(p.cameras), "cameras");
-  append_prefixed(issues, vision::validate(p.sonar), "sonar");
-  append_prefixed(issues, world::validate(p.surface), "surface_grid");
-  append_prefixed(issues, channel::validate(p.predictor, "predictor"), "predictor");
-  append_prefixed(issues, reward::validate(p.reward), "reward");
+  const IssueSink sections(issues);  // these are top-level sections of a config file
+  sections.include("cameras", vision::validate(p.cameras));
+  sections.include("sonar", vision::validate(p.sonar));
+  sections.include("surface_grid", world::validate(p.surface));
+  sections.include("predictor", channel::validate(p.predictor, ""));
+  append(issues, reward::validate(p.reward));  // keyed "reward." already
   check_reward_sensors(p, issues);
   return issues;
 }
@@ -143,10 +139,8 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
   const Issues ci = channel::validate(channel);
   if (!ci.empty()) throw ConfigError(format_issues(ci));
   const auto& obstacles = sim_.scenario().obstacles;
-  for (const auto& o : obstacles) {
-    surfaces_.push_back(world::surface_points(o.shape, params.surface));
-    shapes_.push_back(o.shape);
-  }
+  surfaces_ = world::surface_points(obstacles, params.surface);
+  for (const auto& o : obstacles) shapes_.push_back(o.shape);
   in_range_.resize(obstacles.size());
   const std::size_t nb = sim_.scenario().buoys.size();
   info_.snr_pred_db.assign(nb, 0.0);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "auvplan/core/validate.hpp"
+
 namespace auvplan::env {
 
 namespace {
@@ -10,20 +12,12 @@ world::ScenarioParams with_hull(world::ScenarioParams s, const world::HullParams
   return s;
 }
 
-Issues prefixed(const Issues& in, const std::string& prefix) {
-  Issues out;
-  for (const Issue& i : in)
-    out.push_back({i.path.rfind(prefix, 0) == 0 ? i.path : prefix + "." + i.path, i.message});
-  return out;
-}
-
-void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
 }  // namespace
 
 Issues validate(const VehicleConfig& config) {
   Issues issues = dynamics::validate(config.dynamics);
   append(issues, thrusters::validate(config.thrusters));
-  append(issues, prefixed(world::validate(config.hull), "vehicle.hull"));
+  IssueSink(issues).include("vehicle.hull", world::validate(config.hull));
   return issues;
 }
 

@@ -10,10 +10,6 @@ namespace {
 constexpr std::size_t kMaxWidths = 16;
 constexpr int kMaxSamples = 10000;
 
-void append_prefixed(Issues& to, const Issues& from, const std::string& prefix) {
-  for (const Issue& i : from) to.push_back({prefix + "." + i.path, i.message});
-}
-
 vision::StereoRigParams rig_of_width(const SensorSweepParams& p, double width) {
   vision::StereoRigParams rig = p.cameras;
   rig.baseline_h = width;
@@ -30,11 +26,10 @@ Issues validate(const SensorSweepParams& p) {
                         std::to_string(p.widths.size()));
   for (std::size_t i = 0; i < p.widths.size(); ++i) {
     s.positive("widths[" + std::to_string(i) + "]", p.widths[i]);
-    if (p.widths[i] > 0.0)
-      append_prefixed(issues, vision::validate(rig_of_width(p, p.widths[i])), "cameras");
+    if (p.widths[i] > 0.0) s.include("cameras", vision::validate(rig_of_width(p, p.widths[i])));
   }
-  append_prefixed(issues, vision::validate(p.sonar), "sonar");
-  append_prefixed(issues, world::validate(p.surface), "surface");
+  s.include("sonar", vision::validate(p.sonar));
+  s.include("surface", world::validate(p.surface));
   s.positive("obstacle_radius", p.obstacle_radius);
   s.positive("distance_min", p.distance_min);
   if (!(p.distance_max > p.distance_min))

@@ -2,6 +2,7 @@
 
 #include <set>
 
+#include "auvplan/core/validate.hpp"
 #include "auvplan/io/files.hpp"
 #include "io/describe.hpp"
 #include "io/yaml_visitors.hpp"
@@ -12,8 +13,6 @@ using detail::Need;
 using detail::Visitor;
 
 namespace {
-
-void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
 
 void describe_scenario_file(Visitor& v, ScenarioFile& f) {
   detail::describe(v, f.scenario, f.buoy_names);
@@ -54,12 +53,6 @@ void describe_config(Visitor& v, RunConfig& c) {
   }
 }
 
-Issues prefixed(const Issues& issues, const std::string& prefix) {
-  Issues out;
-  for (const Issue& i : issues) out.push_back({prefix + "." + i.path, i.message});
-  return out;
-}
-
 Issues validate_config(const RunConfig& c) {
   Issues issues = env::validate(c.vehicle);
   append(issues, env::validate(c.env));
@@ -83,7 +76,7 @@ Issues validate_config(const RunConfig& c) {
   }
   append(issues, rl::validate(c.train, "train"));
   if (c.generator) {
-    append(issues, prefixed(world::validate(c.generator->params), "generator"));
+    IssueSink(issues).include("generator", world::validate(c.generator->params));
     append(issues, channel::validate(c.generator->channel, "generator.channel"));
   }
   return issues;
@@ -92,7 +85,7 @@ Issues validate_config(const RunConfig& c) {
 Issues validate_scenario_file(const ScenarioFile& f) {
   Issues issues = world::validate(f.scenario);
   append(issues, channel::validate(f.channel));
-  if (f.water) append(issues, prefixed(perception::validate(*f.water), "water"));
+  if (f.water) IssueSink(issues).include("water", perception::validate(*f.water));
   return issues;
 }
 

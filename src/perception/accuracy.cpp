@@ -30,9 +30,8 @@ double distance_to(const ObstacleShape& s, const Vec3& p) {
 Issues validate(const AccuracyParams& p) {
   Issues issues;
   const IssueSink sink(issues);
-  for (const auto& [key, part] :
-       {std::pair{"detector", validate(p.detector)}, std::pair{"match", validate(p.match)}})
-    for (const Issue& i : part) sink.sub(key).add(i.path, i.message);
+  sink.include("detector", validate(p.detector));
+  sink.include("match", validate(p.match));
   sink.in_range("min_visible_px", p.min_visible_px, 1.0, 1e8);
   return issues;
 }

@@ -128,6 +128,7 @@ std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
   // track holds on the most rows is on the water.
   Track best = track_from(bgr, plain, uniform, tolerance);
   for (const int seed : {0, rows - 1}) {
+    if (seed == uniform) continue;  // that track is `best` already
     Track t = track_from(bgr, plain, seed, tolerance);
     if (t.better_than(best)) best = std::move(t);
   }
@@ -135,10 +136,11 @@ std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
 }
 
 /// Where the colour jumps: the largest channel's |dx| + |dy| (Sobel) of the smoothed picture
-/// above max(edge_contrast, kEdgeNoiseFactor noise sigmas). Two obstacles that overlap in the
-/// picture lie at different distances, so the water between them and the camera differs and
-/// their colours meet in such a jump; cutting the mask there splits their blobs.
-cv::Mat depth_edges(const cv::Mat& bgr, const DetectorParams& p) {
+/// above max(edge_contrast, kEdgeNoiseFactor noise sigmas), `noise` the picture's sigma. Two
+/// obstacles that overlap in the picture lie at different distances, so the water between them and
+/// the camera differs and their colours meet in such a jump; cutting the mask there splits their
+/// blobs.
+cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
   // Scratch kept per thread: fresh pictures' worth of buffers each call cost more in page
   // faults than the filtering itself.
   thread_local cv::Mat smooth, dx, dy, mag;
@@ -152,7 +154,7 @@ cv::Mat depth_edges(const cv::Mat& bgr, const DetectorParams& p) {
   cv::split(mag, channels);
   cv::max(channels[0], channels[1], channels[0]);
   cv::max(channels[0], channels[2], channels[0]);
-  const double floor = std::max(p.edge_contrast, kEdgeNoiseFactor * neighbour_noise(bgr));
+  const double floor = std::max(p.edge_contrast, kEdgeNoiseFactor * noise);
   cv::Mat edges;
   cv::compare(channels[0], floor, edges, cv::CMP_GT);
   return edges;
@@ -428,8 +430,9 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   // The Mat header shares the buffer; nothing below writes to it.
   const cv::Mat bgr(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.bgr.data()));
-  const int tolerance = static_cast<int>(
-      std::lround(std::max(p.min_contrast, p.noise_factor * neighbour_noise(bgr))));
+  const double noise = neighbour_noise(bgr);
+  const int tolerance =
+      static_cast<int>(std::lround(std::max(p.min_contrast, p.noise_factor * noise)));
   const cv::Mat dev = row_departures(bgr, tolerance);
   cv::Mat mask;
   cv::threshold(dev, mask, departure_threshold(dev, tolerance, p), 255, cv::THRESH_BINARY);
@@ -439,7 +442,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   int n = 0;
   if (p.edge_contrast > 0.0) {
     cv::Mat cut = mask.clone();
-    cut.setTo(0, depth_edges(bgr, p));
+    cut.setTo(0, depth_edges(bgr, noise, p));
     cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
     n = cv::connectedComponents(cut, labels, 8, CV_32S);
     regrow(labels, mask, kRegrowSteps);

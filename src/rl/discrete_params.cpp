@@ -46,8 +46,6 @@ void check_rate(const IssueSink& s, const std::string& key, double v) {
     s.add(key, "must be in (0, 1], got " + IssueSink::num(v));
 }
 
-void append(Issues& to, const Issues& from) { to.insert(to.end(), from.begin(), from.end()); }
-
 }  // namespace
 
 Issues validate(const EpsilonParams& p, const std::string& prefix) {

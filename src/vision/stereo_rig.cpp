@@ -83,9 +83,8 @@ bool parse_parallax_window(const std::string& text, ParallaxWindow& out) {
 
 Issues validate(const StereoRigParams& p) {
   Issues issues;
-  const Issues intrinsic_issues = validate(p.intrinsics);
-  for (const Issue& i : intrinsic_issues) issues.push_back({"intrinsics." + i.path, i.message});
   IssueSink sink(issues);
+  sink.include("intrinsics", validate(p.intrinsics));
   sink.positive("baseline_h", p.baseline_h);
   sink.positive("baseline_v", p.baseline_v);
   sink.positive("max_visible_distance", p.max_visible_distance);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/core/validate.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "viz/episode_data.hpp"
 #include "viz/scene_draw.hpp"
@@ -38,10 +39,10 @@ Figure render_episode(const SceneView& scene, const EpisodeView& ep, const HeatM
   const std::string what = "render_episode";
   // Inputs.
   Issues issues;
-  for (Issue& i : validate(scene)) issues.push_back({"scene." + i.path, i.message});
-  for (Issue& i : validate(ep)) issues.push_back({"episode." + i.path, i.message});
-  if (heat)
-    for (Issue& i : validate(*heat)) issues.push_back({"heat." + i.path, i.message});
+  const IssueSink sink(issues);
+  sink.include("scene", validate(scene));
+  sink.include("episode", validate(ep));
+  if (heat) sink.include("heat", validate(*heat));
   if (!(options.heat_lighten >= 0.0 && options.heat_lighten <= 1.0))
     issues.push_back(
         {"options.heat_lighten", "must be in [0, 1], got " + std::to_string(options.heat_lighten)});

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "auvplan/core/error.hpp"
+#include "auvplan/core/validate.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "viz/scene_draw.hpp"
 
@@ -21,8 +22,7 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat,
   const std::string what = "render_scene_top";
   // Inputs.
   Issues issues = validate(scene);
-  if (heat)
-    for (Issue& i : validate(*heat)) issues.push_back({"heat." + i.path, i.message});
+  if (heat) IssueSink(issues).include("heat", validate(*heat));
   Range values;
   for (std::size_t p = 0; p < paths.size(); ++p) {
     const PathView& path = paths[p];
@@ -102,7 +102,7 @@ Figure render_scene_top(const SceneView& scene, const HeatMap* heat,
 Figure render_snr_map(const SceneView& scene, const HeatMap& heat, const SnrMapOptions& options) {
   const std::string what = "render_snr_map";
   Issues issues = validate(scene);
-  for (Issue& i : validate(heat)) issues.push_back({"heat." + i.path, i.message});
+  IssueSink(issues).include("heat", validate(heat));
   if (!std::isnan(options.threshold_db) && !std::isfinite(options.threshold_db))
     issues.push_back({"options.threshold_db", "must be finite or NaN (none)"});
   detail::throw_if(issues, what);

@@ -10,6 +10,7 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/error.hpp"
+#include "auvplan/core/validate.hpp"
 #include "auvplan/viz/figures.hpp"
 #include "viz/cv_adapter.hpp"
 #include "viz/episode_data.hpp"
@@ -73,10 +74,10 @@ VideoResult write_episode_video(const std::string& path, const SceneView& scene,
   const std::string what = "write_episode_video(" + path + ")";
   // Inputs.
   Issues issues;
-  for (Issue& i : validate(scene)) issues.push_back({"scene." + i.path, i.message});
-  for (Issue& i : validate(ep)) issues.push_back({"episode." + i.path, i.message});
-  if (heat)
-    for (Issue& i : validate(*heat)) issues.push_back({"heat." + i.path, i.message});
+  const IssueSink sink(issues);
+  sink.include("scene", validate(scene));
+  sink.include("episode", validate(ep));
+  if (heat) sink.include("heat", validate(*heat));
   if (!(options.fps > 0.0 && options.fps <= 240.0))
     issues.push_back({"options.fps", "must be in (0, 240], got " + std::to_string(options.fps)});
   if (options.stride < 1)

@@ -73,8 +73,7 @@ Issues validate(const ScenarioParams& s) {
                             IssueSink::num(s.floor_z));
   sink.positive("sensing_range", s.sensing_range);
   sink.positive("target.tolerance", s.target.tolerance);
-  IssueSink hull_sink = sink.sub("hull");
-  for (const Issue& issue : validate(s.hull)) hull_sink.add(issue.path, issue.message);
+  sink.include("hull", validate(s.hull));
 
   // Bounds: a non-empty box inside the water column.
   IssueSink bounds = sink.sub("bounds");
@@ -106,7 +105,7 @@ Issues validate(const ScenarioParams& s) {
     const Obstacle& o = s.obstacles[i];
     const std::string idx = detail::bracket(i);
     const Issues shape_issues = validate(o);
-    for (const Issue& issue : shape_issues) obstacles.add(idx + "." + issue.path, issue.message);
+    obstacles.include(idx, shape_issues);
     obstacle_ok[i] = shape_issues.empty();
     if (obstacle_ok[i] && water_ok) {
       const double z = o.shape.center.z();

@@ -151,8 +151,7 @@ Issues validate(const GeneratorParams& p) {
   sink.non_negative("buoy_min_separation", p.buoy_min_separation);
   sink.non_negative("clearance_margin", p.clearance_margin);
   sink.positive("sensing_range", p.sensing_range);
-  IssueSink hull_sink = sink.sub("hull");
-  for (const Issue& issue : validate(p.hull)) hull_sink.add(issue.path, issue.message);
+  sink.include("hull", validate(p.hull));
   count_at_least(sink, "max_attempts", p.max_attempts, 1);
   return issues;
 }

@@ -96,4 +96,12 @@ Eigen::Matrix3Xd surface_points(const ObstacleShape& shape, const SurfaceGridPar
   return pts;
 }
 
+std::vector<Eigen::Matrix3Xd> surface_points(std::span<const Obstacle> obstacles,
+                                             const SurfaceGridParams& params) {
+  std::vector<Eigen::Matrix3Xd> out;
+  out.reserve(obstacles.size());
+  for (const Obstacle& o : obstacles) out.push_back(surface_points(o.shape, params));
+  return out;
+}
+
 }  // namespace auvplan::world

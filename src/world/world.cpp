@@ -106,10 +106,8 @@ World::World(std::vector<Obstacle> obstacles, const HullParams& hull, double sen
   IssueSink sink(issues);
   IssueSink obstacle_sink = sink.sub("obstacles");
   for (std::size_t i = 0; i < obstacles.size(); ++i)
-    for (const Issue& issue : validate(obstacles[i]))
-      obstacle_sink.add(detail::bracket(i) + "." + issue.path, issue.message);
-  IssueSink hull_sink = sink.sub("hull");
-  for (const Issue& issue : validate(hull)) hull_sink.add(issue.path, issue.message);
+    obstacle_sink.include(detail::bracket(i), validate(obstacles[i]));
+  sink.include("hull", validate(hull));
   sink.positive("sensing_range", sensing_range);
   if (!issues.empty()) throw ConfigError("World: " + format_issues(issues));
 

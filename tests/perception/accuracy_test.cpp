@@ -50,11 +50,9 @@ TEST(AccuracyTest, SeparateSpheresAreFoundAndMeasured) {
       open_water({ObstacleShape::sphere(Vec3(3.0, 0.5, -2.0), 0.25),
                   ObstacleShape::sphere(Vec3(3.5, -0.6, -1.6), 0.3)});
   const Renderer renderer(vision::StereoRig{}, test::clear_water());
-  std::vector<Eigen::Matrix3Xd> surfaces;
-  for (const world::Obstacle& o : scene.obstacles)
-    surfaces.push_back(world::surface_points(o.shape, {}));
   const PoseAccuracy pose =
-      measure_pose(renderer, scene, surfaces, Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
+      measure_pose(renderer, scene, world::surface_points(scene.obstacles, {}),
+                   Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
   for (const PictureScore& s : pose.pictures) {
     EXPECT_EQ(s.visible, 2);
     EXPECT_EQ(s.found, 2);
@@ -79,11 +77,9 @@ TEST(AccuracyTest, OcclusionIsNotCountedAsAMiss) {
       open_water({ObstacleShape::sphere(Vec3(2.0, 0.0, -2.0), 0.5),
                   ObstacleShape::sphere(Vec3(5.0, 0.0, -2.0), 0.2)});
   const Renderer renderer(vision::StereoRig{}, test::clear_water());
-  std::vector<Eigen::Matrix3Xd> surfaces;
-  for (const world::Obstacle& o : scene.obstacles)
-    surfaces.push_back(world::surface_points(o.shape, {}));
   const PoseAccuracy pose =
-      measure_pose(renderer, scene, surfaces, Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
+      measure_pose(renderer, scene, world::surface_points(scene.obstacles, {}),
+                   Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
   for (const PictureScore& s : pose.pictures) {
     EXPECT_EQ(s.visible, 1);
     EXPECT_EQ(s.found, 1);

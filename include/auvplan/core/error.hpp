@@ -66,6 +66,11 @@ struct Issue {
 
 using Issues = std::vector<Issue>;
 
+/// Appends `from` (another validate()'s issues, already keyed) to `to`.
+inline void append(Issues& to, const Issues& from) {
+  to.insert(to.end(), from.begin(), from.end());
+}
+
 /// Joins issues into one line, "path: message; path: message".
 std::string format_issues(const Issues& issues);
 

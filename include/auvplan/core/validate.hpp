@@ -23,6 +23,11 @@ class IssueSink {
   void add(const std::string& key, const std::string& message) const {
     out_.push_back({join(key), message});
   }
+  /// Adds the issues of a nested part's validate() under `key`.
+  void include(const std::string& key, const Issues& part) const {
+    const IssueSink nested = sub(key);
+    for (const Issue& i : part) nested.add(i.path, i.message);
+  }
   void finite(const std::string& key, double v) const {
     if (!std::isfinite(v)) add(key, "must be a finite number, got " + num(v));
   }

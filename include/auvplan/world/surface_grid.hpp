@@ -2,10 +2,14 @@
 // Surface discretisation of an obstacle (Step 1 of Section III-A): the points
 // P_ij that the cameras project to compute parallax angles.
 
+#include <span>
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/shapes.hpp"
+#include "auvplan/world/obstacle.hpp"
 
 namespace auvplan::world {
 
@@ -43,5 +47,9 @@ Eigen::Index surface_point_count(ShapeKind kind, const SurfaceGridParams& params
 /// Column order is row-major: all of row 0, then row 1, ..., matching the paper's
 /// P_ij (row i, column j). Throws ConfigError if the params are invalid.
 Eigen::Matrix3Xd surface_points(const ObstacleShape& shape, const SurfaceGridParams& params);
+
+/// surface_points() of each obstacle, in their order.
+std::vector<Eigen::Matrix3Xd> surface_points(std::span<const Obstacle> obstacles,
+                                             const SurfaceGridParams& params);
 
 }  // namespace auvplan::world
