@@ -58,7 +58,13 @@ std::vector<double> summary_row(double scale, const perception::AccuracySummary&
           nearest_rank_quantile(s.error_h_deg, 0.95),
           static_cast<double>(s.error_v_deg.size()),
           nearest_rank_quantile(s.error_v_deg, 0.5),
-          nearest_rank_quantile(s.error_v_deg, 0.95)};
+          nearest_rank_quantile(s.error_v_deg, 0.95),
+          static_cast<double>(s.window_error_h_deg.size()),
+          nearest_rank_quantile(s.window_error_h_deg, 0.5),
+          nearest_rank_quantile(s.window_error_h_deg, 0.95),
+          static_cast<double>(s.window_error_v_deg.size()),
+          nearest_rank_quantile(s.window_error_v_deg, 0.5),
+          nearest_rank_quantile(s.window_error_v_deg, 0.95)};
 }
 
 int run_accuracy(const AccuracyArgs& a) {
@@ -91,7 +97,13 @@ int run_accuracy(const AccuracyArgs& a) {
                   "p95_error_h_deg",
                   "samples_v",
                   "median_error_v_deg",
-                  "p95_error_v_deg"};
+                  "p95_error_v_deg",
+                  "samples_window_h",
+                  "median_window_error_h_deg",
+                  "p95_window_error_h_deg",
+                  "samples_window_v",
+                  "median_window_error_v_deg",
+                  "p95_window_error_v_deg"};
   for (double scale : a.scales) {
     perception::WaterParams water = base;
     water.attenuation *= scale;
@@ -110,7 +122,9 @@ int run_accuracy(const AccuracyArgs& a) {
               << r[5] * 100 << "%, mismatched pairs " << s.mismatched << "; |theta_H error| median "
               << r[8] << " deg, p95 " << r[9] << " deg (" << s.error_h_deg.size()
               << "); |theta_V error| median " << r[11] << " deg, p95 " << r[12] << " deg ("
-              << s.error_v_deg.size() << ")\n";
+              << s.error_v_deg.size() << "); inside the window theta_H " << r[14] << " / " << r[15]
+              << " deg (" << s.window_error_h_deg.size() << "), theta_V " << r[17] << " / " << r[18]
+              << " deg (" << s.window_error_v_deg.size() << ")\n";
   }
   if (!a.out.empty()) {
     io::make_parent_directories(a.out);

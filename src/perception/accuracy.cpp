@@ -143,9 +143,13 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
     if (s.false_blobs > 0) ++pictures_with_false;
   }
   mismatched += pose.mismatched;
-  for (const ParallaxSample& s : pose.parallax)
-    (s.pair == vision::StereoPair::horizontal ? error_h_deg : error_v_deg)
-        .push_back(std::abs(s.detected - s.geometric) * kDeg);
+  for (const ParallaxSample& s : pose.parallax) {
+    const bool h = s.pair == vision::StereoPair::horizontal;
+    const double error = std::abs(s.detected - s.geometric) * kDeg;
+    (h ? error_h_deg : error_v_deg).push_back(error);
+    if (s.detected != 0.0 || s.geometric != 0.0)
+      (h ? window_error_h_deg : window_error_v_deg).push_back(error);
+  }
 }
 
 void AccuracySummary::add(const AccuracySummary& o) {
@@ -158,6 +162,10 @@ void AccuracySummary::add(const AccuracySummary& o) {
   mismatched += o.mismatched;
   error_h_deg.insert(error_h_deg.end(), o.error_h_deg.begin(), o.error_h_deg.end());
   error_v_deg.insert(error_v_deg.end(), o.error_v_deg.begin(), o.error_v_deg.end());
+  window_error_h_deg.insert(window_error_h_deg.end(), o.window_error_h_deg.begin(),
+                            o.window_error_h_deg.end());
+  window_error_v_deg.insert(window_error_v_deg.end(), o.window_error_v_deg.begin(),
+                            o.window_error_v_deg.end());
 }
 
 AccuracySummary measure_accuracy(const Renderer& renderer, const world::ScenarioParams& scene,

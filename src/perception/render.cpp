@@ -86,8 +86,30 @@ void axis_bounds(double offset, double z, double radius, double& lo, double& hi)
   hi = a + b >= kQuarter ? kNoHit : std::tan(a + b);
 }
 
+/// A column's bounds from the eight corners of its bounding box when all are in front of the
+/// camera (the box's picture lies within their projections' hull): much tighter than its
+/// bounding sphere's, whose radius a tall column makes large.
+bool column_box_bounds(const ObstacleShape& sh, const vision::CameraPose& pose, ScreenBounds& b) {
+  constexpr double kMinDepth = 1e-3;  // m
+  b.x0 = b.y0 = kNoHit;
+  b.x1 = b.y1 = -kNoHit;
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 p(sh.center.x() + ((corner & 1) ? sh.radius : -sh.radius),
+                 sh.center.y() + ((corner & 2) ? sh.radius : -sh.radius),
+                 sh.center.z() + ((corner & 4) ? sh.height : 0.0));
+    const Vec3 c = pose.rotation * p + pose.translation;
+    if (c.z() < kMinDepth) return false;
+    b.x0 = std::min(b.x0, c.x() / c.z());
+    b.x1 = std::max(b.x1, c.x() / c.z());
+    b.y0 = std::min(b.y0, c.y() / c.z());
+    b.y1 = std::max(b.y1, c.y() / c.z());
+  }
+  return true;
+}
+
 ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& pose) {
   const bool sphere = sh.kind == ShapeKind::sphere;
+  if (ScreenBounds box; !sphere && column_box_bounds(sh, pose, box)) return box;
   const Vec3 centre = sphere ? sh.center : sh.center + Vec3(0.0, 0.0, 0.5 * sh.height);
   const double radius = sphere ? sh.radius : std::hypot(sh.radius, 0.5 * sh.height);
   const Vec3 c = pose.rotation * centre + pose.translation;
@@ -124,15 +146,215 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
   if (Issues issues = validate(water); !issues.empty())
     throw ConfigError("perception: " + format_issues(issues));
   const vision::CameraIntrinsics& k = rig_.intrinsics();
-  rays_.resize(2, static_cast<Eigen::Index>(k.width) * k.height);
+  if (k.width > kMaxImageSide || k.height > kMaxImageSide)
+    throw ConfigError("perception: a " + std::to_string(k.width) + " x " +
+                      std::to_string(k.height) + " picture; the renderer takes sides of at most " +
+                      std::to_string(kMaxImageSide) + " px");
+  const Eigen::Index n = static_cast<Eigen::Index>(k.width) * k.height;
+  rays_.resize(2, n);
+  ray_x_.resize(n);
+  ray_y_.resize(n);
+  ray_norm_.resize(n);
+  row_y_.assign(static_cast<std::size_t>(k.height), {std::numeric_limits<double>::infinity(),
+                                                     -std::numeric_limits<double>::infinity()});
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u) {
       // Pixel u covers [u, u + 1) (vision::in_image), so its ray goes through u + 0.5.
       const Vec2 xn = vision::pixel_to_normalized(k, Vec2(u + 0.5, v + 0.5));
-      const bool folds = xn.squaredNorm() > rig_.monotone_radius_sq();
-      rays_.col(static_cast<Eigen::Index>(v) * k.width + u) =
-          folds ? Vec2::Constant(std::numeric_limits<double>::quiet_NaN()) : xn;
+      const Eigen::Index i = static_cast<Eigen::Index>(v) * k.width + u;
+      if (xn.squaredNorm() > rig_.monotone_radius_sq()) {
+        rays_.col(i) = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+        folded_.push_back(i);
+        ray_x_(i) = ray_y_(i) = 0.0f;
+      } else {
+        rays_.col(i) = xn;
+        ray_x_(i) = static_cast<float>(xn.x());
+        ray_y_(i) = static_cast<float>(xn.y());
+        auto& [lo, hi] = row_y_[static_cast<std::size_t>(v)];
+        lo = std::min(lo, xn.y());
+        hi = std::max(hi, xn.y());
+      }
+      ray_norm_(i) = std::sqrt(ray_x_(i) * ray_x_(i) + ray_y_(i) * ray_y_(i) + 1.0f);
     }
+}
+
+namespace {
+
+/// Standard normal deviates in units of 1/kNoiseUnit, drawn once from a fixed seed: a picture's
+/// noise is a run of them from a seeded offset (see render.hpp).
+constexpr std::size_t kNoiseTable = std::size_t{1} << 22;
+constexpr float kNoiseUnit = 4096.0f;
+
+const std::vector<std::int16_t>& noise_table() {
+  static const std::vector<std::int16_t> table = [] {
+    std::vector<std::int16_t> t(kNoiseTable);
+    Rng rng(0x6e6f697365ULL);
+    for (std::int16_t& z : t)
+      z = static_cast<std::int16_t>(
+          std::lround(std::clamp(rng.normal(), -7.99, 7.99) * kNoiseUnit));
+    return t;
+  }();
+  return table;
+}
+
+Vec3 downwelling(const WaterParams& w, const world::ScenarioParams& scene, double z) {
+  return (-w.attenuation * std::max(0.0, scene.surface_z - z)).array().exp().matrix();
+}
+
+}  // namespace
+
+/// Per-thread scratch of one picture: the radiance per channel (planar), the path length of
+/// each pixel's ray to the floor or surface, and the nearest obstacle hit of every pixel an
+/// obstacle covers (`touched`, their depths in `depth`).
+struct Renderer::Scratch {
+  Eigen::ArrayXf dz, path, floor_weight, radiance[3];
+  std::vector<double> depth;
+  std::vector<float> normal_z;
+  std::vector<Eigen::Index> touched;
+  // The obstacle pixels that stay obstacle, shaded together: index, path length through the
+  // water, depth of the hit below the surface, Lambert factor.
+  std::vector<Eigen::Index> lit;
+  Eigen::ArrayXf lit_path, lit_below, lit_shade, lit_radiance;
+  std::vector<float> interleaved;
+  std::vector<ScreenBounds> bounds;
+};
+
+void Renderer::shade_background(const world::ScenarioParams& scene, const Mat3& to_world,
+                                const Vec3& origin, Scratch& sc) const {
+  const WaterParams& w = water_;
+  // Under yaw-only motion a ray's world z (and so where it meets the floor or the surface)
+  // needs only the last row of the rotation; one pass over all pixels, in float.
+  const float a = static_cast<float>(to_world(2, 0)), b = static_cast<float>(to_world(2, 1)),
+              c = static_cast<float>(to_world(2, 2));
+  sc.dz = a * ray_x_ + b * ray_y_ + c;
+  const float below = static_cast<float>(scene.floor_z - origin.z());
+  const float above = static_cast<float>(scene.surface_z - origin.z());
+  // Written with min/max only (Eigen 3.4 does not vectorise select): below < 0 < above, so
+  // the larger of below / dz and above / dz is the distance to the plane the ray meets. A
+  // horizontal ray (dz = 0) sees the water as far as kFar; floor_weight is 1 exactly for the
+  // rays that go down.
+  constexpr float kFar = 1e6f;  // m
+  sc.path = (below / sc.dz).max(above / sc.dz).min(kFar) * ray_norm_;
+  sc.floor_weight = (sc.dz * -1e30f).max(0.0f).min(1.0f);
+  const Vec3 floor_lit = w.floor_albedo.cwiseProduct(downwelling(w, scene, scene.floor_z));
+  for (int ch = 0; ch < 3; ++ch) {
+    const float back = static_cast<float>(w.backscatter(ch));
+    const float floor_gap = static_cast<float>(floor_lit(ch)) - back;
+    const float surface_gap = static_cast<float>(w.surface_radiance(ch)) - back;
+    sc.radiance[ch] = back + (sc.floor_weight * (floor_gap - surface_gap) + surface_gap) *
+                                 (-static_cast<float>(w.attenuation(ch)) * sc.path).exp();
+    for (const Eigen::Index i : folded_) sc.radiance[ch](i) = back;
+  }
+}
+
+void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
+                               const Mat3& to_world, const Vec3& origin, Scratch& sc,
+                               LabelImage& labels) const {
+  sc.bounds.clear();
+  for (const world::Obstacle& o : scene.obstacles)
+    sc.bounds.push_back(screen_bounds(o.shape, pose));
+  sc.depth.resize(static_cast<std::size_t>(ray_x_.size()));
+  sc.normal_z.resize(sc.depth.size());
+  sc.depth.resize(static_cast<std::size_t>(ray_x_.size()));
+  sc.touched.clear();
+  const int width = rig_.intrinsics().width;
+  for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
+    const ScreenBounds& bounds = sc.bounds[j];
+    if (bounds.none) continue;
+    const ObstacleShape& sh = scene.obstacles[j].shape;
+    for (std::size_t v = 0; v < row_y_.size(); ++v) {
+      if (!bounds.all && (row_y_[v].second < bounds.y0 || row_y_[v].first > bounds.y1)) continue;
+      const Eigen::Index row = static_cast<Eigen::Index>(v) * width;
+      for (Eigen::Index i = row; i < row + width; ++i) {
+        const Vec2 xn = rays_.col(i);
+        if (!bounds.may_hit(xn)) continue;  // false for a folded pixel's NaN ray
+        std::uint16_t& label = labels.ids[static_cast<std::size_t>(i)];
+        double& depth = sc.depth[static_cast<std::size_t>(i)];
+        Hit hit;
+        if (label != 0) hit.s = depth;
+        const Vec3 d = to_world * Vec3(xn.x(), xn.y(), 1.0);
+        if (sh.kind == ShapeKind::sphere)
+          hit_sphere(sh, origin, d, hit);
+        else
+          hit_column(sh, origin, d, hit);
+        if (hit.s == kNoHit || (label != 0 && hit.s >= depth)) continue;
+        if (label == 0) sc.touched.push_back(i);
+        label = static_cast<std::uint16_t>(j + 1);
+        depth = hit.s;
+        sc.normal_z[static_cast<std::size_t>(i)] = static_cast<float>(hit.normal.z());
+      }
+    }
+  }
+  shade_obstacle_pixels(scene, to_world, origin, sc, labels);
+}
+
+void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const Mat3& to_world,
+                                     const Vec3& origin, Scratch& sc, LabelImage& labels) const {
+  const WaterParams& w = water_;
+  sc.lit.clear();
+  const Eigen::Index most = static_cast<Eigen::Index>(sc.touched.size());
+  sc.lit_path.resize(most);
+  sc.lit_below.resize(most);
+  sc.lit_shade.resize(most);
+  for (const Eigen::Index i : sc.touched) {
+    const std::size_t at = static_cast<std::size_t>(i);
+    const Vec2 xn = rays_.col(i);
+    const Vec3 d = to_world * Vec3(xn.x(), xn.y(), 1.0);
+    const double plane = d.z() < 0.0   ? (scene.floor_z - origin.z()) / d.z()
+                         : d.z() > 0.0 ? (scene.surface_z - origin.z()) / d.z()
+                                       : kNoHit;
+    if (plane < sc.depth[at]) {  // the floor or the surface is nearer
+      labels.ids[at] = 0;
+      continue;
+    }
+    const Eigen::Index m = static_cast<Eigen::Index>(sc.lit.size());
+    sc.lit.push_back(i);
+    sc.lit_path(m) = static_cast<float>(sc.depth[at] * d.norm());
+    sc.lit_below(m) =
+        static_cast<float>(std::max(0.0, scene.surface_z - (origin.z() + sc.depth[at] * d.z())));
+    sc.lit_shade(m) =
+        static_cast<float>(w.ambient + (1.0 - w.ambient) * std::max(0.0f, sc.normal_z[at]));
+  }
+  // albedo shade e^(-c (below + path)) + backscatter (1 - e^(-c path)): the light comes down
+  // `below` metres to the hit, then `path` metres to the camera.
+  const Eigen::Index n = static_cast<Eigen::Index>(sc.lit.size());
+  for (int ch = 0; ch < 3; ++ch) {
+    const float c = static_cast<float>(w.attenuation(ch));
+    const float back = static_cast<float>(w.backscatter(ch));
+    const float albedo = static_cast<float>(w.obstacle_albedo(ch));
+    const auto path = sc.lit_path.head(n);
+    sc.lit_radiance = albedo * sc.lit_shade.head(n) * (-c * (sc.lit_below.head(n) + path)).exp() +
+                      back * (1.0f - (-c * path).exp());
+    for (Eigen::Index m = 0; m < n; ++m)
+      sc.radiance[ch](sc.lit[static_cast<std::size_t>(m)]) = sc.lit_radiance(m);
+  }
+}
+
+void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
+  const std::size_t n = static_cast<std::size_t>(ray_x_.size()), samples = 3 * n;
+  sc.interleaved.resize(samples);
+  for (std::size_t i = 0; i < n; ++i)  // radiance is R, G, B; the image B, G, R
+    for (std::size_t c = 0; c < 3; ++c)
+      sc.interleaved[3 * i + c] = 255.0f * sc.radiance[2 - c](static_cast<Eigen::Index>(i));
+  if (water_.noise_sigma > 0.0) {
+    const std::vector<std::int16_t>& table = noise_table();
+    const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
+    const std::size_t offset = rng.below(kNoiseTable);
+    // Two runs, so each loop reads the table contiguously (and vectorises).
+    const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
+      for (std::size_t k = from; k < to; ++k) sc.interleaved[k] += scale * table[at + (k - from)];
+    };
+    std::size_t done = 0;
+    for (std::size_t at = offset; done < samples; at = 0) {
+      const std::size_t run = std::min(samples - done, kNoiseTable - at);
+      add(done, done + run, at);
+      done += run;
+    }
+  }
+  std::uint8_t* px = image.bgr.data();
+  // max(0, NaN) is 0: no NaN reaches the cast.
+  for (std::size_t k = 0; k < samples; ++k)
+    px[k] = static_cast<std::uint8_t>(std::min(255.0f, std::max(0.0f, sc.interleaved[k])) + 0.5f);
 }
 
 void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, vision::Camera cam,
@@ -141,77 +363,20 @@ void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, visio
     throw ConfigError("render: " + std::to_string(scene.obstacles.size()) +
                       " obstacles; a label image names at most " + std::to_string(kMaxLabel));
   const vision::CameraIntrinsics& k = rig_.intrinsics();
-  const std::size_t n = static_cast<std::size_t>(k.width) * static_cast<std::size_t>(k.height);
+  const Eigen::Index n = ray_x_.size();
   out.image.width = out.labels.width = k.width;
   out.image.height = out.labels.height = k.height;
-  out.image.bgr.resize(3 * n);
-  out.labels.ids.resize(n);
+  out.image.bgr.resize(3 * static_cast<std::size_t>(n));
+  out.labels.ids.assign(static_cast<std::size_t>(n), 0);
 
   const vision::CameraPose pose = rig_.camera_pose(eta, cam);
-  // Reused across calls, so a render allocates nothing once it has seen its largest scene.
-  thread_local std::vector<ScreenBounds> bounds;
-  bounds.clear();
-  for (const world::Obstacle& o : scene.obstacles) bounds.push_back(screen_bounds(o.shape, pose));
   const Mat3 to_world = pose.rotation.transpose();
   const Vec3 origin = -to_world * pose.translation;
-  const WaterParams& w = water_;
-  // Light reaching depth z from the surface, per channel (R, G, B).
-  const auto downwelling = [&](double z) {
-    return (-w.attenuation * std::max(0.0, scene.surface_z - z)).array().exp().matrix();
-  };
-
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 xn = rays_.col(static_cast<Eigen::Index>(i));
-    Vec3 radiance = w.backscatter;
-    std::uint16_t label = 0;
-    if (std::isfinite(xn.x())) {
-      const Vec3 d = to_world * Vec3(xn.x(), xn.y(), 1.0);
-      Hit hit;
-      std::size_t hit_obstacle = scene.obstacles.size();
-      for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
-        if (!bounds[j].may_hit(xn)) continue;
-        const double before = hit.s;
-        const ObstacleShape& sh = scene.obstacles[j].shape;
-        if (sh.kind == ShapeKind::sphere)
-          hit_sphere(sh, origin, d, hit);
-        else
-          hit_column(sh, origin, d, hit);
-        if (hit.s < before) hit_obstacle = j;
-      }
-      Vec3 albedo = w.obstacle_albedo, source = Vec3::Zero();
-      if (d.z() < 0.0 && (scene.floor_z - origin.z()) / d.z() < hit.s) {
-        hit.s = (scene.floor_z - origin.z()) / d.z();
-        hit.normal = Vec3::UnitZ();
-        albedo = w.floor_albedo;
-        hit_obstacle = scene.obstacles.size();
-      } else if (d.z() > 0.0 && (scene.surface_z - origin.z()) / d.z() < hit.s) {
-        hit.s = (scene.surface_z - origin.z()) / d.z();
-        source = w.surface_radiance;
-        hit_obstacle = scene.obstacles.size();
-      }
-      if (hit.s < kNoHit) {
-        const Vec3 p = origin + hit.s * d;
-        if (source.isZero()) {
-          const double shade = w.ambient + (1.0 - w.ambient) * std::max(0.0, hit.normal.z());
-          source = albedo.cwiseProduct(downwelling(p.z())) * shade;
-        }
-        const Vec3 through = (-w.attenuation * (hit.s * d.norm())).array().exp().matrix();
-        radiance =
-            source.cwiseProduct(through) + w.backscatter.cwiseProduct(Vec3::Ones() - through);
-        if (hit_obstacle < scene.obstacles.size())
-          label = static_cast<std::uint16_t>(hit_obstacle + 1);
-      }
-    }
-    out.labels.ids[i] = label;
-    for (int c = 0; c < 3; ++c) {  // radiance is R, G, B; the image B, G, R
-      const double value =
-          255.0 * radiance(2 - c) + (w.noise_sigma > 0 ? w.noise_sigma * rng.normal() : 0.0);
-      out.image.bgr[3 * i + static_cast<std::size_t>(c)] =
-          static_cast<std::uint8_t>(std::clamp(std::lround(value), 0L, 255L));
-    }
-  }
+  thread_local Scratch sc;
+  shade_background(scene, to_world, origin, sc);
+  shade_obstacles(scene, pose, to_world, origin, sc, out.labels);
+  write_pixels(rng, sc, out.image);
 }
-
 std::array<RenderedView, 4> render_rig(const Renderer& renderer, const world::ScenarioParams& scene,
                                        const Vec4& eta, std::uint64_t seed) {
   const Vec3 p = eta.head<3>();

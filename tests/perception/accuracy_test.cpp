@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <numbers>
 
 #include "auvplan/world/surface_grid.hpp"
 #include "perception/scenes.hpp"
@@ -38,6 +39,29 @@ TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
   EXPECT_EQ(s.found, 1);
   EXPECT_EQ(s.false_blobs, 1);
   EXPECT_THROW(blob_sources(truth, labels(39, 20), 2), ConfigError);
+}
+
+// A sample outside Corollary 2's window (both values 0) is in the overall errors, not in the
+// window's; a sample with either value nonzero is in both.
+TEST(AccuracyTest, WindowErrorsLeaveOutTheSamplesOutsideTheWindow) {
+  PoseAccuracy pose;
+  const double deg = std::numbers::pi / 180.0;
+  pose.parallax = {{0, vision::StereoPair::horizontal, 0.0, 0.0},
+                   {1, vision::StereoPair::horizontal, 10.0 * deg, 9.0 * deg},
+                   {2, vision::StereoPair::horizontal, 0.0, 2.0 * deg},
+                   {0, vision::StereoPair::vertical, 0.0, 0.0}};
+  AccuracySummary s;
+  s.add(pose);
+  ASSERT_EQ(s.error_h_deg.size(), 3u);
+  ASSERT_EQ(s.window_error_h_deg.size(), 2u);
+  EXPECT_NEAR(s.window_error_h_deg[0], 1.0, 1e-12);
+  EXPECT_NEAR(s.window_error_h_deg[1], 2.0, 1e-12);
+  EXPECT_EQ(s.error_v_deg.size(), 1u);
+  EXPECT_TRUE(s.window_error_v_deg.empty());
+  AccuracySummary total;
+  total.add(s);
+  total.add(s);
+  EXPECT_EQ(total.window_error_h_deg.size(), 4u);
 }
 
 // Two spheres in clear, noiseless water ahead of the vehicle, apart: every picture shows both,

@@ -112,7 +112,10 @@ TEST(DetectTest, RenderedSphereGivesTheGeometricParallaxOfItsCentre) {
 }
 
 // Two spheres side by side on one row and a third higher up: each detection in A is matched
-// with the detection in B of the same obstacle (read off the label images).
+// with the detection in B of the same obstacle (read off the label images). The upper
+// sphere's lit half lies where the water brightens towards the surface; before the depth-edge
+// cut looked for steps rather than gradients (kStepWindow), it shredded that half and 24 of
+// 60 noise seeds gave a fourth blob.
 TEST(DetectTest, MatchesSeveralObstaclesOfARectifiedPair) {
   const vision::StereoRig rig;
   const Vec4 eta(0.0, 0.0, -2.0, 0.0);
@@ -126,6 +129,11 @@ TEST(DetectTest, MatchesSeveralObstaclesOfARectifiedPair) {
   ASSERT_EQ(b.size(), 3u);
   const auto m = match_pair(rig, StereoPair::horizontal, a, b);
   ASSERT_EQ(m.size(), 3u);
+  for (std::uint64_t seed = 10; seed < 30; ++seed) {
+    const RenderedPair noisy = render_pair(scene, eta, StereoPair::horizontal, {}, seed);
+    EXPECT_EQ(detect_obstacles(noisy.first.image).size(), 3u) << seed;
+    EXPECT_EQ(detect_obstacles(noisy.second.image).size(), 3u) << seed;
+  }
   const auto label = [](const RenderedView& v, const Detection& d) {
     return v.labels.at(static_cast<int>(d.centre.x()), static_cast<int>(d.centre.y()));
   };

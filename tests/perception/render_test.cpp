@@ -205,6 +205,31 @@ TEST(RendererTest, EachCameraSeesFromItsOwnPlace) {
               240 - dv, 0.2);
 }
 
+// A camera file or config can name any size; the renderer holds a few arrays of that many
+// pixels, so it refuses sides above kMaxImageSide before allocating.
+TEST(RendererTest, OversizedPicturesAreRefusedBeforeAllocating) {
+  vision::StereoRigParams p;
+  p.intrinsics.width = Renderer::kMaxImageSide + 1;
+  p.intrinsics.cx = 0.5 * p.intrinsics.width;
+  try {
+    const Renderer r{vision::StereoRig(p)};
+    FAIL() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("at most 8192 px"), std::string::npos) << e.what();
+  }
+}
+
+// With the noise on, a horizontal ray (the horizon row of a level camera) and rays that meet
+// the floor or the surface stay finite: the picture has no pixel that came from a NaN.
+TEST(RendererTest, EveryPixelOfAPictureWithNoiseIsFromItsScene) {
+  WaterParams w;
+  w.attenuation.setZero();  // no attenuation: an endless horizontal ray must not give NaN
+  const RenderedView view = render_one(open_water({}), w);
+  int black = 0;
+  for (std::size_t i = 0; i < view.image.bgr.size(); ++i) black += view.image.bgr[i] == 0;
+  EXPECT_LT(black, 50);  // a black pixel would be a NaN clamped; noise gives a few zeros at most
+}
+
 TEST(RendererTest, InvalidWaterIsRefusedWithEveryKey) {
   WaterParams w;
   w.attenuation(1) = -0.1;

@@ -81,6 +81,10 @@ struct AccuracySummary {
   int mismatched = 0;
   std::vector<double> error_h_deg;  // |detected - geometric| of the horizontal samples, deg
   std::vector<double> error_v_deg;  // the vertical ones
+  // The same over the samples inside Corollary 2's window (geometric or detected value not
+  // 0): outside it both are 0 and the error is exact, which pulls the median of all to 0.
+  std::vector<double> window_error_h_deg;
+  std::vector<double> window_error_v_deg;
 
   double detection_rate() const noexcept;      // found / visible (NaN when nothing was visible)
   double false_picture_rate() const noexcept;  // pictures_with_false / pictures

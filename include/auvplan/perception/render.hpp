@@ -12,6 +12,8 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/image.hpp"
@@ -48,32 +50,57 @@ struct RenderedView {
 
 /// Renders the rig's cameras. Builds each pixel's undistorted ray once (the four cameras share
 /// their intrinsics); render() then allocates nothing when `out` already has the image size and
-/// its thread has rendered a scene with as many obstacles. Each obstacle is tested only on the
-/// pixels inside the exact per-axis bounds of its bounding sphere's projection.
+/// its thread has rendered a scene with as many obstacles. The floor and the surface are shaded
+/// for all pixels at once (float arrays); each obstacle is ray-cast, in double, only on the
+/// rows and pixels inside the exact per-axis bounds of its bounding sphere's projection.
+///
+/// Sensor noise: a picture's noise is a run of standard normal deviates (in steps of 1/4096,
+/// clipped at 8 sigma) from a table of 2^22 drawn once from a fixed seed, starting at an
+/// offset drawn from the caller's Rng, times noise_sigma. Drawing a normal deviate per pixel
+/// and channel cost 20 times the rest of the picture. Each picture's noise is white and
+/// Gaussian; two pictures' noise fields are shifted runs of one sequence, which is nothing a
+/// single-picture detector can see.
 class Renderer {
  public:
   /// Validates `water`; throws ConfigError listing every issue.
   Renderer(const vision::StereoRig& rig, const WaterParams& water = {});
 
   /// The picture camera `cam` takes at pose eta = (x, y, z, psi) of `scene` (its obstacles,
-  /// floor_z and surface_z). Noise is drawn from `rng` pixel by pixel in row-major order, so a
-  /// seed gives one picture.
+  /// floor_z and surface_z). The noise's offset is the one draw from `rng`, so a seed gives
+  /// one picture.
   /// Throws ConfigError when the scene has more than kMaxLabel obstacles.
   void render(const world::ScenarioParams& scene, const Vec4& eta, vision::Camera cam, Rng& rng,
               RenderedView& out) const;
 
   /// The largest obstacle count a label image can name.
   static constexpr std::size_t kMaxLabel = 65535;
+  /// The largest picture side the renderer takes, px (the constructor refuses larger).
+  static constexpr int kMaxImageSide = 8192;
 
   const vision::StereoRig& rig() const noexcept { return rig_; }
   const WaterParams& water() const noexcept { return water_; }
 
  private:
+  struct Scratch;
+  void shade_background(const world::ScenarioParams& scene, const Mat3& to_world,
+                        const Vec3& origin, Scratch& sc) const;
+  void shade_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
+                       const Mat3& to_world, const Vec3& origin, Scratch& sc,
+                       LabelImage& labels) const;
+  void shade_obstacle_pixels(const world::ScenarioParams& scene, const Mat3& to_world,
+                             const Vec3& origin, Scratch& sc, LabelImage& labels) const;
+  void write_pixels(Rng& rng, Scratch& sc, Image& image) const;
+
   vision::StereoRig rig_;
   WaterParams water_;
   // Undistorted normalised coordinates (x, y) of each pixel centre, row-major; NaN where the
   // lens model folds (beyond monotone_radius_sq) and the pixel sees nothing defined.
   Eigen::Matrix2Xd rays_;
+  // The same in float (0 where folded) and |(x, y, 1)|, for the background pass.
+  Eigen::ArrayXf ray_x_, ray_y_, ray_norm_;
+  std::vector<Eigen::Index> folded_;
+  // Per row, the range of the rays' y: rows outside an obstacle's bounds are skipped whole.
+  std::vector<std::pair<double, double>> row_y_;
 };
 
 /// The four cameras' pictures at pose eta, in the order A, B, C, D, their noise drawn from one
