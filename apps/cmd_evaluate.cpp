@@ -17,7 +17,7 @@ namespace {
 
 struct EvaluateArgs {
   std::string policy, scenario, generator, out = "out/evaluate";
-  std::optional<std::string> which;
+  std::optional<std::string> which, cameras;
   int episodes = 1;
   int keep = 10;
   std::uint64_t seed = 1;
@@ -29,6 +29,8 @@ int run_evaluate(const EvaluateArgs& a) {
   std::optional<runs::PolicyChoice> which;
   if (a.which) runs::parse_policy_choice(*a.which, which.emplace());
   runs::LoadedPolicy policy = runs::load_policy(runs::policy_path(a.policy, which));
+  if (a.cameras && !env::parse_camera_source(*a.cameras, policy.config.env.camera_source))
+    throw ConfigError("evaluate: --cameras " + *a.cameras + "; expected geometric or rendered");
   const env::ScenarioSource source = runs::evaluation_source(policy, a.scenario, a.generator);
   io::check_writable_directory(a.out);  // before the work, not after it
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
@@ -42,6 +44,7 @@ int run_evaluate(const EvaluateArgs& a) {
       {a.scenario.empty() ? "generator" : "scenario",
        a.scenario.empty() ? a.generator : a.scenario},
       {"seed", std::to_string(a.seed)},
+      {"cameras", env::to_string(policy.config.env.camera_source)},
       {"episodes", std::to_string(a.episodes)},
       {"snr_threshold_db", std::to_string(policy.config.env.reward.snr_threshold_db)},
       {"episode_logs",
@@ -70,6 +73,10 @@ Command add_evaluate(CLI::App& parent) {
   app->add_option("--which", a->which,
                   "With a run folder: its final policy (default) or the best on validation")
       ->check(CLI::IsMember({"best", "final"}));
+  app->add_option("--cameras", a->cameras,
+                  "Where the parallax comes from: the policy's own setting (default), "
+                  "geometric, or rendered (pictures, detector and matcher each step)")
+      ->check(CLI::IsMember({"geometric", "rendered"}));
   app->add_option("--scenario", a->scenario, "Scenario YAML to evaluate on");
   app->add_option("--generator", a->generator,
                   "Config YAML whose `generator` section draws a new scenario per episode (instead "

@@ -14,6 +14,19 @@ std::string to_string(ObservationPreset p) {
   return p == ObservationPreset::paper ? "paper" : "general";
 }
 
+std::string to_string(CameraSource s) {
+  return s == CameraSource::geometric ? "geometric" : "rendered";
+}
+
+bool parse_camera_source(const std::string& s, CameraSource& out) {
+  for (const CameraSource c : {CameraSource::geometric, CameraSource::rendered})
+    if (s == to_string(c)) {
+      out = c;
+      return true;
+    }
+  return false;
+}
+
 bool parse_observation_preset(const std::string& s, ObservationPreset& out) {
   if (s == "paper")
     out = ObservationPreset::paper;
@@ -25,6 +38,10 @@ bool parse_observation_preset(const std::string& s, ObservationPreset& out) {
 }
 
 namespace {
+
+// The rendered cameras' noise stream: picture noise of step k comes from
+// Rng::derived(episode seed ^ kPictureStream, k), so a step's pictures need no saved state.
+constexpr std::uint64_t kPictureStream = 0x7069637475726573ULL;
 
 // Scales that bring each observation entry to order one before the trainer's
 // own running normalisation takes over.
@@ -128,7 +145,8 @@ Issues validate(const EnvParams& p) {
 }
 
 AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenario,
-               const channel::ChannelParams& channel, const EnvParams& params)
+               const channel::ChannelParams& channel, const EnvParams& params,
+               const perception::WaterParams& water)
     : params_(params),
       channel_params_(channel),
       sim_(vehicle, scenario),
@@ -148,6 +166,8 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
   info_.parallax.assign(obstacles.size(), vision::ObstacleParallax{});
   info_.proximity.assign(static_cast<std::size_t>(params.proximity_sectors),
                          params.proximity_range);
+  if (params.camera_source == CameraSource::rendered)
+    renderer_ = std::make_unique<perception::Renderer>(rig_, water);
   Eigen::VectorXf obs(observation_size());
   reset(0, obs);
 }
@@ -277,18 +297,13 @@ void AuvEnv::measure_along_path() noexcept {
   }
 }
 
-void AuvEnv::sense() noexcept {
-  const auto& st = sim_.state();
-  const Vec3 p = st.eta.head<3>();
-  const auto& scen = sim_.scenario();
-  info_.step = sim_.steps();
-  // Cameras: parallax of each obstacle within sensing range (Definition 1's Omega_k).
+void AuvEnv::sense_cameras_geometric(const Vec4& eta, std::size_t n_in_range) noexcept {
+  // Parallax of each obstacle within sensing range (Definition 1's Omega_k).
   for (auto& px : info_.parallax) px = vision::ObstacleParallax{};
-  const std::size_t n_in = sim_.world().in_range(p, in_range_);
   info_.parallax_h_sum = info_.parallax_v_sum = 0.0;
-  for (std::size_t k = 0; k < n_in; ++k) {
+  for (std::size_t k = 0; k < n_in_range; ++k) {
     const std::size_t i = in_range_[k];
-    vision::compute_parallax(rig_, st.eta, surfaces_[i], parallax_ws_, info_.parallax[i]);
+    vision::compute_parallax(rig_, eta, surfaces_[i], parallax_ws_, info_.parallax[i]);
     info_.parallax_h_sum += info_.parallax[i].theta_h;
     info_.parallax_v_sum += info_.parallax[i].theta_v;
   }
@@ -296,6 +311,54 @@ void AuvEnv::sense() noexcept {
   sec.setZero();
   for (const auto& px : info_.parallax)
     sec = sec.cwiseMax(Vec4(px.theta_h_left, px.theta_h_right, px.theta_v_up, px.theta_v_down));
+}
+
+void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
+  // The pictures alone: which obstacle a match shows is unknown, so the per-obstacle
+  // parallax (episode logs) stays 0; (18)'s sums and the sectors come from the matches. A
+  // match is on the port side when its two centres' mean column is left of the principal
+  // point (image x is starboard), above when the mean row is above it.
+  for (auto& px : info_.parallax) px = vision::ObstacleParallax{};
+  info_.parallax_h_sum = info_.parallax_v_sum = 0.0;
+  Vec4& sec = info_.parallax_sectors;
+  sec.setZero();
+  Rng noise = Rng::derived(seed_ ^ kPictureStream, static_cast<std::uint64_t>(sim_.steps()));
+  const vision::CameraIntrinsics& k = rig_.intrinsics();
+  const auto measure = [&](vision::StereoPair pair, std::size_t first) {
+    const vision::Camera cams[] = {vision::Camera::a, vision::Camera::b, vision::Camera::c,
+                                   vision::Camera::d};
+    for (std::size_t c = first; c < first + 2; ++c)
+      renderer_->render(sim_.scenario(), eta, cams[c], noise, views_[c]);
+    const perception::PairMeasurement m =
+        perception::measure_pair(rig_, pair, views_[first].image, views_[first + 1].image);
+    for (const perception::MatchedObstacle& o : m.matches) {
+      const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
+                                 m.second[static_cast<std::size_t>(o.second)].centre);
+      if (pair == vision::StereoPair::horizontal) {
+        info_.parallax_h_sum += o.theta_windowed;
+        double& side = centre.x() < k.cx ? sec(0) : sec(1);
+        side = std::max(side, o.theta_windowed);
+      } else {
+        info_.parallax_v_sum += o.theta_windowed;
+        double& side = centre.y() < k.cy ? sec(2) : sec(3);
+        side = std::max(side, o.theta_windowed);
+      }
+    }
+  };
+  if (params_.sensors.cameras_h) measure(vision::StereoPair::horizontal, 0);
+  if (params_.sensors.cameras_v) measure(vision::StereoPair::vertical, 2);
+}
+
+void AuvEnv::sense() noexcept {
+  const auto& st = sim_.state();
+  const Vec3 p = st.eta.head<3>();
+  const auto& scen = sim_.scenario();
+  info_.step = sim_.steps();
+  const std::size_t n_in = sim_.world().in_range(p, in_range_);
+  if (renderer_)
+    sense_cameras_rendered(st.eta);
+  else
+    sense_cameras_geometric(st.eta, n_in);
   info_.sonar = sonar_.measure(st.eta, shapes_);
   sense_proximity(st.eta, n_in);
   // Communication: predicted SNR per buoy (what the vehicle believes) and the truth.

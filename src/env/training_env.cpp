@@ -37,7 +37,7 @@ TrainingEnv::TrainingEnv(const VehicleConfig& vehicle, const EnvParams& params,
 }
 
 void TrainingEnv::build(const world::ScenarioParams& scenario) {
-  env_ = std::make_unique<AuvEnv>(vehicle_, scenario, source_.channel, params_);
+  env_ = std::make_unique<AuvEnv>(vehicle_, scenario, source_.channel, params_, source_.water);
 }
 
 std::vector<std::string> TrainingEnv::buoy_names() const {

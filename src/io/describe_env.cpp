@@ -90,7 +90,11 @@ void describe(Visitor& v, env::EnvParams& p) {
     e.integer("proximity_sectors", p.proximity_sectors);
     e.num("proximity_range", p.proximity_range);
   });
-  v.section("cameras", [&](Visitor& c) { describe(c, p.cameras); });
+  v.section("cameras", [&](Visitor& c) {
+    describe(c, p.cameras);
+    c.enumeration("source", p.camera_source,
+                  {env::CameraSource::geometric, env::CameraSource::rendered}, env::to_string);
+  });
   v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });
   v.section("surface_grid", [&](Visitor& s) { describe(s, p.surface); });
   v.section("predictor", [&](Visitor& s) { describe(s, p.predictor); });

@@ -74,6 +74,7 @@ env::ScenarioSource fixed_source(const io::ScenarioFile& scenario) {
   src.fixed = scenario.scenario;
   src.channel = scenario.channel;
   src.buoy_names = scenario.buoy_names;
+  src.water = scenario.water.value_or(perception::WaterParams{});
   return src;
 }
 

@@ -125,6 +125,14 @@ expect(evaluate_folder_final CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND ev
   --scenario ${SCENARIO} --out ${WORK_DIR}/eval_final)
 expect(which_other CODE 2 STREAM e EXPECT "--which" COMMAND evaluate --policy ${VALIDATED} --which newest
   --scenario ${SCENARIO} --out ${WORK_DIR}/eval_other)
+expect(cameras_other CODE 2 STREAM e EXPECT "--cameras" COMMAND evaluate --policy ${VALIDATED}
+  --cameras photos --scenario ${SCENARIO} --out ${WORK_DIR}/eval_cameras)
+expect(evaluate_rendered CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND evaluate --policy ${VALIDATED}
+  --cameras rendered --scenario ${SCENARIO} --out ${WORK_DIR}/eval_rendered)
+file(READ ${WORK_DIR}/eval_rendered/metrics.json rendered_json)
+if(NOT rendered_json MATCHES "\"cameras\": \"rendered\"")
+  message(FATAL_ERROR "evaluate --cameras rendered: metrics.json does not say so")
+endif()
 expect(which_with_file CODE 2 STREAM e EXPECT "--which: applies to a run folder" COMMAND evaluate --policy
   ${RUN}/policy.auvpol --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_file)
 expect(best_missing CODE 2 STREAM e EXPECT "eval_every_episodes: 0" COMMAND evaluate --policy ${RUN}

@@ -311,6 +311,63 @@ TEST(AuvEnv, AParallaxHoldNeedsTheGeneralObservation) {
   EXPECT_NE(format_issues(validate(q)).find("general observation only"), std::string::npos);
 }
 
+/// The general preset at 320 x 240 (the rig scaled, so a picture is cheap), cameras `source`.
+EnvParams small_cameras(CameraSource source) {
+  EnvParams p;
+  p.observation = ObservationPreset::general;
+  p.cameras.intrinsics.width = 320;
+  p.cameras.intrinsics.height = 240;
+  p.cameras.intrinsics.f_px *= 0.5;
+  p.cameras.intrinsics.cx *= 0.5;
+  p.cameras.intrinsics.cy *= 0.5;
+  p.camera_source = source;
+  return p;
+}
+
+// Two spheres ahead, a near one to port and below the rig, a far one to starboard and above,
+// in water that does not absorb (so the detector sees them whole): the pictures give each
+// sector's parallax within 1 deg of the geometric value (the near and far values differ by
+// more than 2 deg, so a swapped side would fail), and the same sums in (18); the per-obstacle
+// readings, which the pictures cannot attribute, stay 0.
+TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
+  const std::vector<world::Obstacle> obstacles = {
+      {"port_low", ObstacleShape::sphere(Vec3(2.5, 0.5, -3.3), 0.25)},
+      {"starboard_high", ObstacleShape::sphere(Vec3(4.5, -0.9, -2.5), 0.3)}};
+  perception::WaterParams clear;
+  clear.attenuation.setZero();
+  clear.backscatter = Vec3(0.1, 0.3, 0.4);
+  clear.ambient = 1.0;
+  clear.noise_sigma = 1.0;
+  const world::ScenarioParams water = open_water(obstacles, 0.0);
+  AuvEnv geometric(VehicleConfig{}, water, channel::ChannelParams{},
+                   small_cameras(CameraSource::geometric));
+  AuvEnv rendered(VehicleConfig{}, water, channel::ChannelParams{},
+                  small_cameras(CameraSource::rendered), clear);
+  Eigen::VectorXf obs_g(geometric.observation_size()), obs_r(rendered.observation_size());
+  geometric.reset(1, obs_g);
+  rendered.reset(1, obs_r);
+  const StepInfo& g = geometric.info();
+  const StepInfo& r = rendered.info();
+  const double deg = kPi / 180.0;
+  ASSERT_GT(g.parallax_sectors.minCoeff(), 1.0 * deg);  // each sector sees one sphere
+  ASSERT_GT(std::abs(g.parallax_sectors(0) - g.parallax_sectors(1)), 2.0 * deg);
+  ASSERT_GT(std::abs(g.parallax_sectors(2) - g.parallax_sectors(3)), 2.0 * deg);
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(r.parallax_sectors(k) / deg, g.parallax_sectors(k) / deg, 1.0) << k;
+  EXPECT_NEAR(r.parallax_h_sum / deg, g.parallax_h_sum / deg, 2.0);
+  EXPECT_NEAR(r.parallax_v_sum / deg, g.parallax_v_sum / deg, 2.0);
+  for (const vision::ObstacleParallax& px : r.parallax) EXPECT_EQ(px.theta_h, 0.0);
+  // The pictures' noise is seeded by the episode: the same seed, the same observation.
+  AuvEnv again(VehicleConfig{}, water, channel::ChannelParams{},
+               small_cameras(CameraSource::rendered), clear);
+  Eigen::VectorXf obs_again(again.observation_size());
+  again.reset(1, obs_again);
+  EXPECT_TRUE((obs_again.array() == obs_r.array()).all());
+  rendered.step_tau(Vec4(10, 0, 0, 0), obs_r);
+  again.step_tau(Vec4(10, 0, 0, 0), obs_again);
+  EXPECT_TRUE((obs_again.array() == obs_r.array()).all());
+}
+
 TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {
   // A sphere 2 m to port (+y), a column 2 m astern (-x): both outside the cameras' view.
   const std::vector<world::Obstacle> obstacles = {

@@ -198,6 +198,17 @@ TEST(ScenarioWater, IsOptionalReadCheckedAndWrittenBack) {
               HasSubstr("water.haze: unknown key"));
 }
 
+// cameras.source picks the parallax's origin; it round-trips, and a typo is one line.
+TEST(Config, CameraSourceIsReadWrittenAndChecked) {
+  EXPECT_EQ(parse_config("seed: 1\n", "c.yaml").env.camera_source, env::CameraSource::geometric);
+  const RunConfig c = parse_config("cameras:\n  source: rendered\n", "c.yaml");
+  EXPECT_EQ(c.env.camera_source, env::CameraSource::rendered);
+  EXPECT_EQ(parse_config(to_yaml(c), "round.yaml").env.camera_source, env::CameraSource::rendered);
+  EXPECT_EQ(config_error("cameras:\n  source: pictures\n"),
+            "c.yaml:2:11: cameras.source: unknown value 'pictures'; expected one of geometric, "
+            "rendered");
+}
+
 TEST(ConfigErrors, EachClass) {
   EXPECT_EQ(config_error("vehicle:\n  dt: 0\n"),
             "c.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");

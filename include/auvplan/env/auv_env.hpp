@@ -16,6 +16,8 @@
 #include "auvplan/core/byte_codec.hpp"
 #include "auvplan/env/episode_schema.hpp"
 #include "auvplan/env/simulator.hpp"
+#include "auvplan/perception/detect.hpp"
+#include "auvplan/perception/render.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/env.hpp"
 #include "auvplan/vision/parallax.hpp"
@@ -42,6 +44,16 @@ struct SensorSuite {
   // The forward sonar's range. Unset: the preset's own suite (general has it, paper not).
   std::optional<bool> sonar;
 };
+
+/// Where the cameras' parallax comes from (cameras.source). `geometric`: the obstacles'
+/// surface points projected through the rig (eqs. (8)-(17), vision/parallax.hpp).
+/// `rendered`: the four cameras' pictures rendered each step (perception/render.hpp) and the
+/// detector and matcher run on them alone (perception/detect.hpp): what a real vehicle's
+/// cameras give, with its misses, false detections and errors. About 16 ms per step at
+/// 320 x 240 (docs/perception/README.md), and it allocates per step (OpenCV).
+enum class CameraSource { geometric, rendered };
+std::string to_string(CameraSource s);
+bool parse_camera_source(const std::string& s, CameraSource& out);
 
 struct EnvParams;
 /// Whether the vehicle carries the sonar (SensorSuite::sonar, else the preset's default).
@@ -85,6 +97,7 @@ struct EnvParams {
   int proximity_sectors = 0;
   double proximity_range = 3.0;  // m, > 0
   vision::StereoRigParams cameras;
+  CameraSource camera_source = CameraSource::geometric;  // cameras.source
   vision::SonarParams sonar;
   world::SurfaceGridParams surface;
   channel::PredictorParams predictor;
@@ -119,9 +132,11 @@ struct StepInfo {
 class AuvEnv final : public rl::Env {
  public:
   /// Builds every model; throws ConfigError naming each invalid field.
-  /// `channel` describes the true channel of eq. (2) for this scenario.
+  /// `channel` describes the true channel of eq. (2) for this scenario, `water` what the
+  /// rendered cameras see through (used only with cameras.source: rendered).
   AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenario,
-         const channel::ChannelParams& channel, const EnvParams& params);
+         const channel::ChannelParams& channel, const EnvParams& params,
+         const perception::WaterParams& water = {});
   ~AuvEnv() override;
 
   // rl::Env
@@ -157,6 +172,8 @@ class AuvEnv final : public rl::Env {
   void measure_along_path() noexcept;
   void hold_parallax(bool new_episode) noexcept;
   void sense_proximity(const Vec4& eta, std::size_t n_in_range) noexcept;
+  void sense_cameras_geometric(const Vec4& eta, std::size_t n_in_range) noexcept;
+  void sense_cameras_rendered(const Vec4& eta) noexcept;
   void write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept;
   rl::StepOutcome finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;
   void rebuild_predictor(std::uint64_t seed);
@@ -175,6 +192,8 @@ class AuvEnv final : public rl::Env {
   vision::ParallaxWorkspace parallax_ws_;
   std::vector<std::size_t> in_range_;
   Rng multipath_rng_;
+  std::unique_ptr<perception::Renderer> renderer_;  // cameras.source: rendered only
+  std::array<perception::RenderedView, 4> views_;   // A, B, C, D, reused each step
   std::uint64_t seed_ = 0;
   StepInfo info_;
 };

@@ -21,7 +21,8 @@ struct ScenarioSource {
   std::optional<world::ScenarioParams> fixed;       // set: every episode uses it
   std::optional<world::GeneratorParams> generator;  // set (and `fixed` not): drawn per episode
   channel::ChannelParams channel;                   // the true channel of eq. (2)
-  std::vector<std::string> buoy_names;              // for logs, fixed scenarios only
+  perception::WaterParams water;        // what rendered cameras see through (the scenario's water)
+  std::vector<std::string> buoy_names;  // for logs, fixed scenarios only
 };
 
 /// The scenario seed of an episode started with reset seed `seed`: a stream of its
