@@ -34,8 +34,6 @@ constexpr double kEdgeNoiseFactor = 2.5;
 // Rounds of regrowth after the cut: the 5 x 5 blur and the Sobel pair mark up to about 4 px
 // across a jump, and growing through 4-neighbours takes up to twice that to fill a corner.
 constexpr int kRegrowSteps = 8;
-// px: the window whose mean gradient a depth edge must stand above (depth_edges).
-constexpr int kStepWindow = 9;
 // Below this share of the largest part of its blob, a part the cut made is a fragment.
 constexpr double kFragmentShare = 0.05;
 
@@ -156,12 +154,6 @@ cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
   cv::split(mag, channels);
   cv::max(channels[0], channels[1], channels[0]);
   cv::max(channels[0], channels[2], channels[0]);
-  // A depth edge is a step: its gradient peaks on a line a few pixels wide. A shading ramp or
-  // the water's own brightening towards the surface is a slope: its gradient is as large all
-  // around. So the gradient counts by how far it stands above its kStepWindow-square mean.
-  thread_local cv::Mat around;
-  cv::blur(channels[0], around, {kStepWindow, kStepWindow});
-  cv::subtract(channels[0], around, channels[0]);
   const double floor = std::max(p.edge_contrast, kEdgeNoiseFactor * noise);
   cv::Mat edges;
   cv::compare(channels[0], floor, edges, cv::CMP_GT);
@@ -196,17 +188,13 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
 }
 
 /// Joins the blobs that the depth-edge cut separated but that meet without a jump in colour:
-/// a shading ramp across a lit sphere triggers the cut as a depth edge does, but across its
-/// cut line the colour goes on changing as it did on either side, where a depth edge steps.
-/// For each pair of touching pixels x0 (one blob) and x1 = x0 + e (the other) the step is the
-/// colour difference across, x1 - x0, less the mean of the differences beside it,
-/// x0 - (x0 - e) and (x1 + e) - x1 (signed, so the noise averages out along the line). Blobs
-/// whose mean step is under `tolerance` grey levels in every channel are one blob. (The plain
-/// difference x1 - x0 left a steep ramp, a near sphere's lit cap, split for 40% of the noise
-/// seeds of the three-sphere test.)
+/// a shading ramp across a lit sphere triggers the cut as a depth edge does, but the two sides
+/// of its cut line have nearly the same colour (after regrow, they touch along the line).
+/// Blobs whose touching pixels differ by less than `tolerance` grey levels in every channel on
+/// average are one blob.
 void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolerance) {
   struct Border {
-    Vec3 step = Vec3::Zero();  // summed, oriented from the lower label to the higher
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
     int count = 0;
   };
   std::map<std::pair<int, int>, Border> borders;
@@ -214,25 +202,19 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
     const cv::Vec3b& v = bgr.at<cv::Vec3b>(r, c);
     return Vec3(v[0], v[1], v[2]);
   };
-  const auto label_at = [&](int r, int c) {
-    return r >= 0 && r < labels.rows && c >= 0 && c < labels.cols ? labels.at<int>(r, c) : -1;
-  };
-  const auto touch = [&](int r0, int c0, int dr, int dc) {
-    const int r1 = r0 + dr, c1 = c0 + dc;
+  const auto touch = [&](int r0, int c0, int r1, int c1) {
     const int a = labels.at<int>(r0, c0), b = labels.at<int>(r1, c1);
     if (a == 0 || b == 0 || a == b) return;
-    // Both outer pixels must be on their blobs, or the slope beside the line is not theirs.
-    if (label_at(r0 - dr, c0 - dc) != a || label_at(r1 + dr, c1 + dc) != b) return;
-    const Vec3 x0 = colour(r0, c0), x1 = colour(r1, c1);
-    const Vec3 beside = 0.5 * ((x0 - colour(r0 - dr, c0 - dc)) + (colour(r1 + dr, c1 + dc) - x1));
-    Border& border = borders[a < b ? std::pair{a, b} : std::pair{b, a}];
-    border.step += (a < b ? 1.0 : -1.0) * ((x1 - x0) - beside);
+    const bool ordered = a < b;
+    Border& border = borders[ordered ? std::pair{a, b} : std::pair{b, a}];
+    border.a += ordered ? colour(r0, c0) : colour(r1, c1);
+    border.b += ordered ? colour(r1, c1) : colour(r0, c0);
     ++border.count;
   };
   for (int r = 0; r < labels.rows; ++r)
     for (int c = 0; c < labels.cols; ++c) {
-      if (c + 1 < labels.cols) touch(r, c, 0, 1);
-      if (r + 1 < labels.rows) touch(r, c, 1, 0);
+      if (c + 1 < labels.cols) touch(r, c, r, c + 1);
+      if (r + 1 < labels.rows) touch(r, c, r + 1, c);
     }
   std::vector<int> parent(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
@@ -241,7 +223,7 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
     return i;
   };
   for (const auto& [pair, border] : borders)
-    if ((border.step / border.count).cwiseAbs().maxCoeff() < tolerance)
+    if (((border.a - border.b) / border.count).cwiseAbs().maxCoeff() < tolerance)
       parent[static_cast<std::size_t>(root(pair.second))] = root(pair.first);
   for (int r = 0; r < labels.rows; ++r) {
     int* row = labels.ptr<int>(r);
