@@ -1,6 +1,7 @@
 // One environment step on the paper scenario: allocation, dynamics, collision
-// and clearance, parallax of the obstacles in range, sonar, SNR prediction for
-// three buoys (with a measurement every sample_every steps) and the reward.
+// and clearance, parallax of the obstacles in range (geometric, or from rendered pictures),
+// sonar, SNR prediction for three buoys (with a measurement every sample_every steps) and
+// the reward.
 #include <benchmark/benchmark.h>
 
 #include "auvplan/env/auv_env.hpp"
@@ -25,8 +26,19 @@ void BM_SimulatorStep(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulatorStep)->Unit(benchmark::kMicrosecond);
 
+// Arg: 0 the geometric parallax, else cameras.source: rendered at Arg x (Arg * 3 / 4) px (the
+// rig scaled), so the two run side by side (issue 15, point 5).
 void BM_EnvStep(benchmark::State& state) {
   env::EnvParams params;
+  if (const int width = static_cast<int>(state.range(0)); width > 0) {
+    const double scale = width / 640.0;
+    params.cameras.intrinsics.width = width;
+    params.cameras.intrinsics.height = width * 3 / 4;
+    params.cameras.intrinsics.f_px *= scale;
+    params.cameras.intrinsics.cx *= scale;
+    params.cameras.intrinsics.cy *= scale;
+    params.camera_source = env::CameraSource::rendered;
+  }
   params.max_steps = 1 << 30;  // never truncate inside the timing loop
   params.terminate_on_collision = params.terminate_out_of_bounds = false;
   env::AuvEnv e(env::VehicleConfig{}, world::paper_scenario(), channel::ChannelParams{}, params);
@@ -51,7 +63,7 @@ void BM_EnvStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["surface_points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_EnvStep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvStep)->Arg(0)->Arg(320)->Arg(640)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
