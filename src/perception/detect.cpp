@@ -164,26 +164,40 @@ cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
 /// separates blobs without shrinking them: `steps` rounds of growing each label into the
 /// unlabelled 4-neighbours that `mask` holds (a round reads the previous round's labels).
 void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
-  thread_local cv::Mat next;
-  for (int s = 0; s < steps; ++s) {
-    labels.copyTo(next);
-    bool grew = false;
-    for (int r = 0; r < labels.rows; ++r) {
-      const int* row = labels.ptr<int>(r);
-      const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
-      int* out = next.ptr<int>(r);
-      for (int c = 0; c < labels.cols; ++c) {
-        if (row[c] != 0 || in[c] == 0) continue;
-        int id = 0;
-        if (c > 0) id = row[c - 1];
-        if (id == 0 && c + 1 < labels.cols) id = row[c + 1];
-        if (id == 0 && r > 0) id = labels.ptr<int>(r - 1)[c];
-        if (id == 0 && r + 1 < labels.rows) id = labels.ptr<int>(r + 1)[c];
-        if (id != 0) out[c] = id, grew = true;
-      }
+  // Only the unlabelled pixels of the mask can change: a list of them, shrinking as they are
+  // claimed, instead of `steps` passes over the whole picture (this was most of detection's
+  // time). Each round decides from the previous round's labels, then writes.
+  thread_local std::vector<int> open, claim;
+  open.clear();
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (row[c] == 0 && in[c] != 0) open.push_back(r * labels.cols + c);
+  }
+  if (!labels.isContinuous()) labels = labels.clone();
+  int* const at = labels.ptr<int>(0);
+  const int cols = labels.cols, rows = labels.rows;
+  for (int s = 0; s < steps && !open.empty(); ++s) {
+    claim.assign(open.size(), 0);
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      const int i = open[k], r = i / cols, c = i % cols;
+      int id = 0;
+      if (c > 0) id = at[i - 1];
+      if (id == 0 && c + 1 < cols) id = at[i + 1];
+      if (id == 0 && r > 0) id = at[i - cols];
+      if (id == 0 && r + 1 < rows) id = at[i + cols];
+      claim[k] = id;
     }
-    std::swap(labels, next);
-    if (!grew) break;
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      if (claim[k] != 0)
+        at[open[k]] = claim[k];
+      else
+        open[kept++] = open[k];
+    }
+    if (kept == open.size()) break;
+    open.resize(kept);
   }
 }
 
@@ -211,11 +225,15 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
     border.b += ordered ? colour(r1, c1) : colour(r0, c0);
     ++border.count;
   };
-  for (int r = 0; r < labels.rows; ++r)
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const int* below = r + 1 < labels.rows ? labels.ptr<int>(r + 1) : nullptr;
     for (int c = 0; c < labels.cols; ++c) {
-      if (c + 1 < labels.cols) touch(r, c, r, c + 1);
-      if (r + 1 < labels.rows) touch(r, c, r + 1, c);
+      if (row[c] == 0) continue;  // the common case, without a call
+      if (c + 1 < labels.cols && row[c + 1] != row[c]) touch(r, c, r, c + 1);
+      if (below && below[c] != row[c]) touch(r, c, r + 1, c);
     }
+  }
   std::vector<int> parent(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
   const auto root = [&](int i) {
