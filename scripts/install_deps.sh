@@ -9,7 +9,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libopenmpi-dev openmpi-bin
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-torch
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-torch python3-yaml
 )
 
 missing=()
