@@ -222,8 +222,8 @@ struct Renderer::Scratch {
 void Renderer::shade_background(const world::ScenarioParams& scene, const Mat3& to_world,
                                 const Vec3& origin, Scratch& sc) const {
   const WaterParams& w = water_;
-  // Under yaw-only motion a ray's world z (and so where it meets the floor or the surface)
-  // needs only the last row of the rotation; one pass over all pixels, in float.
+  // Where a ray meets the floor or the surface needs only its world z, the last row of the
+  // rotation applied to (x, y, 1): one pass over all pixels, in float.
   const float a = static_cast<float>(to_world(2, 0)), b = static_cast<float>(to_world(2, 1)),
               c = static_cast<float>(to_world(2, 2));
   sc.dz = a * ray_x_ + b * ray_y_ + c;
@@ -255,7 +255,6 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
     sc.bounds.push_back(screen_bounds(o.shape, pose));
   sc.depth.resize(static_cast<std::size_t>(ray_x_.size()));
   sc.normal_z.resize(sc.depth.size());
-  sc.depth.resize(static_cast<std::size_t>(ray_x_.size()));
   sc.touched.clear();
   const int width = rig_.intrinsics().width;
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
