@@ -51,7 +51,7 @@ def wrap(a):
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def fly(env, waypoints, target, gamma, snr_threshold_db):
+def fly(env, waypoints, target, gamma, snr_threshold_db, speed):
     """Pilot: body-frame PD on the next waypoint, yaw facing it; returns the path's sums."""
     low, high = env.action_space.low, env.action_space.high
     sums = dict(track=0.0, avoid=0.0, track_disc=0.0, avoid_disc=0.0, steps=0, contact_steps=0,
@@ -70,8 +70,8 @@ def fly(env, waypoints, target, gamma, snr_threshold_db):
         c, s = math.cos(psi), math.sin(psi)
         e_body = np.array([c * err[0] + s * err[1], -s * err[0] + c * err[1], err[2]])
         yaw_err = wrap(math.atan2(err[1], err[0]) - psi) if np.linalg.norm(err[:2]) > 0.3 else 0.0
-        # Speed limited to about 0.5 m/s so every path is flown alike.
-        v_des = e_body * min(1.0, 0.5 / max(np.linalg.norm(e_body), 1e-9))
+        # Speed limited to `speed` so every path is flown alike.
+        v_des = e_body * min(1.0, speed / max(np.linalg.norm(e_body), 1e-9))
         tau = np.array([40 * (v_des[0] - nu[0]), 40 * (v_des[1] - nu[1]),
                         40 * (v_des[2] - nu[2]), 30 * yaw_err - 20 * nu[3]])
         obs, r, term, trunc, info = env.step(np.clip(tau, low, high).astype(np.float32))
@@ -104,6 +104,7 @@ def main():
                     help="m: horizontal offsets of the detours' waypoint from --via, each side")
     ap.add_argument("--over", type=float, help="z of a path over the obstacle")
     ap.add_argument("--gamma", type=float, default=0.99)
+    ap.add_argument("--speed", type=float, default=0.5, help="m/s: the pilot's cruise speed")
     args = ap.parse_args()
     cfg = analysis_config(args.config)
     try:
@@ -123,7 +124,7 @@ def main():
             paths.append((f"{side} of it, {offset} m off", [via + sign * offset * normal, target]))
     if args.over is not None:
         paths.append((f"over it (z = {args.over})", [np.array([via[0], via[1], args.over]), target]))
-    rows = [(name, fly(env, wps, target, args.gamma, snr_threshold)) for name, wps in paths]
+    rows = [(name, fly(env, wps, target, args.gamma, snr_threshold, args.speed)) for name, wps in paths]
     through = rows[0][1]
     print("| path | steps | length [m] | contact steps | min clearance [m] | sum K1 (7) |"
           " sum (18) [deg] | discounted: K1 (7) | (18) [deg] | break-even K2 | discounted |"
