@@ -36,7 +36,7 @@ int run_evaluate(const EvaluateArgs& a) {
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
 
   const std::string episodes_dir = (std::filesystem::path(a.out) / "episodes").string();
-  runs::write_evaluation_episodes(episodes_dir, ev, policy, source.channel);
+  runs::write_evaluation_episodes(episodes_dir, ev, policy, source);
   std::vector<eval::EpisodeMetrics> metrics;
   for (const runs::EvaluatedEpisode& ep : ev.episodes) metrics.push_back(ep.metrics);
   const std::vector<std::pair<std::string, std::string>> context = {

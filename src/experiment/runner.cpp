@@ -74,7 +74,7 @@ RunResult evaluate_run(const ExperimentConfig& exp, const RunSpec& run, const Ru
   const env::ScenarioSource source = runs::scenario_source(s.config, s.scenario);
   const runs::Evaluation ev = runs::evaluate_policy(
       policy, source, exp.evaluation.episodes, exp.evaluation.seed, exp.evaluation.keep_episodes);
-  runs::write_evaluation_episodes((fs::path(s.dir) / "eval").string(), ev, policy, source.channel);
+  runs::write_evaluation_episodes((fs::path(s.dir) / "eval").string(), ev, policy, source);
   RunResult r;
   r.method = exp.methods[run.method].name;
   r.scenario = exp.scenarios[run.scenario].name;

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/episode_meta.hpp"
@@ -17,7 +18,9 @@ std::string evaluation_episode_stem(int i) {
 
 std::vector<std::string> write_evaluation_episodes(const std::string& dir, const Evaluation& ev,
                                                    const LoadedPolicy& policy,
-                                                   const channel::ChannelParams& channel) {
+                                                   const env::ScenarioSource& source) {
+  std::optional<perception::WaterParams> water;
+  if (policy.config.env.camera_source == env::CameraSource::rendered) water = source.water;
   io::make_directories(dir);
   std::vector<std::string> written;
   for (std::size_t i = 0; i < ev.episodes.size(); ++i) {
@@ -34,9 +37,9 @@ std::vector<std::string> write_evaluation_episodes(const std::string& dir, const
     meta.max_steps = policy.config.env.max_steps;
     meta.through_contact = false;
     meta.policy = policy.path;
-    meta.config_yaml = policy.config_text;
+    meta.config_yaml = io::to_yaml(policy.config);
     meta.scenario_yaml =
-        io::to_yaml(io::ScenarioFile{"", ep.scenario, ep.buoy_names, channel, std::nullopt});
+        io::to_yaml(io::ScenarioFile{"", ep.scenario, ep.buoy_names, source.channel, water});
     io::write_episode_meta(io::episode_meta_path(csv), meta);
     written.push_back(csv);
   }

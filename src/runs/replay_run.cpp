@@ -38,8 +38,9 @@ ReplayRun replay_recording(const std::string& episode_csv, const std::string& me
   // The environment as it was: the step limit in force is the recorded one.
   env::EnvParams params = run.config.env;
   params.max_steps = run.meta.max_steps;
-  run.env = std::make_unique<env::AuvEnv>(run.config.vehicle, run.scenario.scenario,
-                                          run.scenario.channel, params);
+  run.env =
+      std::make_unique<env::AuvEnv>(run.config.vehicle, run.scenario.scenario, run.scenario.channel,
+                                    params, run.scenario.water.value_or(perception::WaterParams{}));
   try {
     run.result = env::replay_episode(*run.env, recorded, run.meta.seed, run.scenario.buoy_names,
                                      run.meta.through_contact, tolerance);

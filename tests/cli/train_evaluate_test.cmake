@@ -133,6 +133,9 @@ file(READ ${WORK_DIR}/eval_rendered/metrics.json rendered_json)
 if(NOT rendered_json MATCHES "\"cameras\": \"rendered\"")
   message(FATAL_ERROR "evaluate --cameras rendered: metrics.json does not say so")
 endif()
+# Its episodes replay as they ran: the metadata carries the rendered cameras and the water.
+expect(replay_rendered CODE 0 STREAM o EXPECT "largest deviation 0; reproduces" COMMAND replay
+  --episode ${WORK_DIR}/eval_rendered/episodes/episode_000.csv)
 expect(which_with_file CODE 2 STREAM e EXPECT "--which: applies to a run folder" COMMAND evaluate --policy
   ${RUN}/policy.auvpol --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_file)
 expect(best_missing CODE 2 STREAM e EXPECT "eval_every_episodes: 0" COMMAND evaluate --policy ${RUN}

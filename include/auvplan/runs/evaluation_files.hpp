@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "auvplan/channel/channel_params.hpp"
+#include "auvplan/env/training_env.hpp"
 #include "auvplan/runs/evaluation.hpp"
 
 namespace auvplan::runs {
@@ -18,11 +18,13 @@ std::string evaluation_episode_stem(int i);
 /// rows) as DIR/episode_NNN.csv (NNN = its index in ev.episodes, io::write_csv)
 /// and DIR/episode_NNN.meta.yaml (io::EpisodeMeta: source evaluate, the
 /// episode's reset seed, the policy's env.max_steps, no through-contact, the
-/// policy path, its embedded config text, and the episode's scenario with
-/// `channel`). Creates DIR. Returns the CSV paths written, in episode order.
-/// Throws IoError when a file cannot be written.
+/// policy path, the config it ran with (policy.config, so an override such as
+/// evaluate --cameras replays as it ran), and the episode's scenario with the
+/// source's channel, and its water when the cameras are rendered). Creates DIR.
+/// Returns the CSV paths written, in episode order. Throws IoError when a file
+/// cannot be written.
 std::vector<std::string> write_evaluation_episodes(const std::string& dir, const Evaluation& ev,
                                                    const LoadedPolicy& policy,
-                                                   const channel::ChannelParams& channel);
+                                                   const env::ScenarioSource& source);
 
 }  // namespace auvplan::runs
