@@ -165,8 +165,8 @@ cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
 /// unlabelled 4-neighbours that `mask` holds (a round reads the previous round's labels).
 void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
   // Only the unlabelled pixels of the mask can change: a list of them, shrinking as they are
-  // claimed, instead of `steps` passes over the whole picture (this was most of detection's
-  // time). Each round decides from the previous round's labels, then writes.
+  // claimed, instead of `steps` passes over the whole picture. Each round decides from the
+  // previous round's labels, then writes.
   thread_local std::vector<int> open, claim;
   open.clear();
   for (int r = 0; r < labels.rows; ++r) {
