@@ -339,7 +339,7 @@ void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
     const std::vector<std::int16_t>& table = noise_table();
     const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
     const std::size_t offset = rng.below(kNoiseTable);
-    // Two runs, so each loop reads the table contiguously (and vectorises).
+    // In runs that wrap round the table, so each loop reads it contiguously (and vectorises).
     const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
       for (std::size_t k = from; k < to; ++k) sc.interleaved[k] += scale * table[at + (k - from)];
     };
