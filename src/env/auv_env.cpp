@@ -7,6 +7,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/validate.hpp"
+#include "auvplan/perception/detect.hpp"
 
 namespace auvplan::env {
 

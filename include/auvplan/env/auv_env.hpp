@@ -16,7 +16,6 @@
 #include "auvplan/core/byte_codec.hpp"
 #include "auvplan/env/episode_schema.hpp"
 #include "auvplan/env/simulator.hpp"
-#include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/env.hpp"
