@@ -55,7 +55,8 @@ void print_pair(const vision::StereoRig& rig, vision::StereoPair pair, const Ima
               << a.area_px << " px), " << c2 << " centre " << px(b.centre) << " px (" << b.area_px
               << " px); theta_" << c1 << " = " << o.angles.first * kDeg << " deg, theta_" << c2
               << " = " << o.angles.second * kDeg << " deg, theta_" << t << " = " << o.theta * kDeg
-              << " deg (eq. (17) window: " << o.theta_windowed * kDeg << " deg)\n";
+              << " deg (eq. (17) window: " << o.theta_windowed * kDeg << " deg), triangulated "
+              << o.centre_rig.norm() << " m from the rig\n";
   }
 }
 

@@ -44,6 +44,19 @@ namespace {
 // Rng::derived(episode seed ^ kPictureStream, k), so a step's pictures need no saved state.
 constexpr std::uint64_t kPictureStream = 0x7069637475726573ULL;
 
+/// True when a match's nearest face is where the geometric cameras would count it: the
+/// triangulated centre less the obstacle's apparent radius along the ray, within Upsilon of
+/// the rig (they test surface points) and within the sensing range of the vehicle's
+/// position (World::in_range tests the obstacle's surface distance).
+bool in_camera_range(const vision::StereoRig& rig, double sensing_range,
+                     const perception::MatchedObstacle& m) noexcept {
+  const Vec3& c = m.centre_rig;
+  if (!c.allFinite()) return false;
+  const Vec3 face = c * std::max(0.0, 1.0 - m.half_width_m / c.norm());
+  const Vec3 from_vehicle = face + Vec3(rig.params().mount_x, 0.0, 0.0);
+  return rig.within_visible_distance(face) && from_vehicle.norm() <= sensing_range;
+}
+
 // Scales that bring each observation entry to order one before the trainer's
 // own running normalisation takes over.
 constexpr double kParallaxScale = 1.0;    // rad
@@ -318,7 +331,10 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
   // The pictures alone: which obstacle a match shows is unknown, so the per-obstacle
   // parallax (episode logs) stays 0; (18)'s sums and the sectors come from the matches. A
   // match is on the port side when its two centres' mean column is left of the principal
-  // point (image x is starboard), above when the mean row is above it.
+  // point (image x is starboard), above when the mean row is above it. A picture shows
+  // obstacles at any distance; what the geometric cameras count (surface points within
+  // Upsilon of obstacles within the sensing range) the pictures can only tell by stereo
+  // depth, so a match counts when its triangulated centre passes both tests.
   for (auto& px : info_.parallax) px = vision::ObstacleParallax{};
   info_.parallax_h_sum = info_.parallax_v_sum = 0.0;
   Vec4& sec = info_.parallax_sectors;
@@ -333,6 +349,7 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
     const perception::PairMeasurement m =
         perception::measure_pair(rig_, pair, views_[first].image, views_[first + 1].image);
     for (const perception::MatchedObstacle& o : m.matches) {
+      if (!in_camera_range(rig_, sim_.scenario().sensing_range, o)) continue;
       const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
                                  m.second[static_cast<std::size_t>(o.second)].centre);
       if (pair == vision::StereoPair::horizontal) {

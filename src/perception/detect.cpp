@@ -393,6 +393,8 @@ MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, i
   m.second = j;
   m.angles = angles(a.centre, b.centre);
   m.theta = std::numbers::pi - m.angles.first - m.angles.second;
+  m.centre_rig = vision::triangulate(rig, pair, a.centre, b.centre);
+  m.half_width_m = 0.5 * (a.right.x() - a.left.x()) * m.centre_rig.x() / rig.intrinsics().f_px;
   for (const auto& [pa, pb] :
        {std::pair{a.centre, b.centre}, std::pair{a.left, b.left}, std::pair{a.right, b.right},
         std::pair{a.top, b.top}, std::pair{a.bottom, b.bottom}})

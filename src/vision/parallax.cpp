@@ -127,6 +127,22 @@ PairAngles vertical_angles(const CameraIntrinsics& k, const Vec2& px_c, const Ve
           std::atan2(std::sqrt(f2 + d.x() * d.x()), -d.y())};
 }
 
+Vec3 triangulate(const StereoRig& rig, StereoPair pair, const Vec2& px_first,
+                 const Vec2& px_second) noexcept {
+  const StereoRigParams& p = rig.params();
+  const Vec2 n1 = pixel_to_normalized(p.intrinsics, px_first);
+  const Vec2 n2 = pixel_to_normalized(p.intrinsics, px_second);
+  const bool h = pair == StereoPair::horizontal;
+  // A -> B is +x of A's camera frame, C -> D is +y of C's (stereo_rig.hpp).
+  const double disparity = h ? n1.x() - n2.x() : n1.y() - n2.y();
+  if (!(disparity > 0.0)) return Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  const double z = (h ? p.baseline_h : p.baseline_v) / disparity;
+  const Vec3 cam(z * n1.x(), z * n1.y(), z);  // in the first camera's frame
+  // Camera axes to body axes: body = (z_cam, -x_cam, -y_cam), plus the camera's offset.
+  const Vec3 first_body = rig.camera_position_body(h ? Camera::a : Camera::c);
+  return Vec3(cam.z(), -cam.x(), -cam.y()) + first_body - Vec3(p.mount_x, 0.0, 0.0);
+}
+
 double windowed_parallax(const PairAngles& angles, const PairBounds& bounds) noexcept {
   const double p = angles.first + angles.second;
   return (p >= bounds.p_min && p <= bounds.p_max) ? kPi - p : 0.0;

@@ -10,6 +10,8 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/env/episode_log.hpp"
+#include "auvplan/perception/detect.hpp"
+#include "auvplan/perception/render.hpp"
 #include "auvplan/world/scenario.hpp"
 #include "support/byte_stream.hpp"
 #include "support/tolerance.hpp"
@@ -366,6 +368,51 @@ TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
   rendered.step_tau(Vec4(10, 0, 0, 0), obs_r);
   again.step_tau(Vec4(10, 0, 0, 0), obs_again);
   EXPECT_TRUE((obs_again.array() == obs_r.array()).all());
+}
+
+// A picture shows a sphere at any distance; the rendered cameras count it only where the
+// geometric ones do (its stereo depth within Upsilon = 5 m and the sensing range), so a
+// sphere 3.2 m away counts at a sensing range of 5 m and not at 2.5 m (what the range test
+// decides: without it the pictures give 5.4 deg), and one 6.7 m away (beyond Upsilon, which
+// Corollary 2's window also rejects) counts at neither source with a sensing range of 10 m.
+TEST(AuvEnv, RenderedCamerasCountOnlyMatchesWithinTheGeometricRange) {
+  perception::WaterParams clear;
+  clear.attenuation.setZero();
+  clear.backscatter = Vec3(0.1, 0.3, 0.4);
+  clear.ambient = 1.0;
+  clear.noise_sigma = 1.0;
+  const auto h_sum = [&](double x, double sensing_range, CameraSource source) {
+    world::ScenarioParams water =
+        open_water({{"S", ObstacleShape::sphere(Vec3(x, 0.3, -3.2), 0.3)}}, 0.0);
+    water.sensing_range = sensing_range;
+    AuvEnv env(VehicleConfig{}, water, channel::ChannelParams{}, small_cameras(source), clear);
+    Eigen::VectorXf obs(env.observation_size());
+    env.reset(1, obs);
+    return env.info().parallax_h_sum * 180.0 / kPi;
+  };
+  for (const CameraSource source : {CameraSource::geometric, CameraSource::rendered}) {
+    const std::string name = to_string(source);
+    EXPECT_GT(h_sum(3.5, 5.0, source), 3.0) << name;
+    EXPECT_EQ(h_sum(3.5, 2.5, source), 0.0) << name;
+    EXPECT_EQ(h_sum(7.0, 10.0, source), 0.0) << name;
+  }
+  // The far sphere is in the pictures and matched, its centre 6.78 m from the rig by stereo
+  // depth (7 - 0.23 m ahead, 0.3 m to port, 0.2 m down) and its radius from the blob's
+  // width: the range test, not the detector, leaves it out.
+  const world::ScenarioParams far =
+      open_water({{"S", ObstacleShape::sphere(Vec3(7.0, 0.3, -3.2), 0.3)}}, 0.0);
+  const vision::StereoRig rig(small_cameras(CameraSource::rendered).cameras);
+  const perception::Renderer renderer(rig, clear);
+  perception::RenderedView a, b;
+  Rng rng(1);
+  renderer.render(far, far.start.eta, vision::Camera::a, rng, a);
+  renderer.render(far, far.start.eta, vision::Camera::b, rng, b);
+  const perception::PairMeasurement m =
+      perception::measure_pair(rig, vision::StereoPair::horizontal, a.image, b.image);
+  ASSERT_EQ(m.matches.size(), 1u);
+  EXPECT_NEAR(m.matches[0].centre_rig.norm(), 6.78, 0.2);  // the sphere's centre
+  EXPECT_NEAR(m.matches[0].half_width_m, 0.3, 0.05);        // its radius
+
 }
 
 TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {

@@ -129,6 +129,33 @@ TEST(PointParallax, EqualsTheVergenceAngleFromGeometry) {
   }
 }
 
+TEST(Triangulate, RecoversTheRigFramePointFromItsTwoPixels) {
+  // Property: a random point's pixels in A and B (C and D), distorted, triangulate back to
+  // the point in the rig frame; pixels swapped across the baseline meet behind the rig.
+  StereoRigParams params;
+  params.intrinsics.k1 = -0.1;
+  params.intrinsics.k2 = 0.02;
+  params.intrinsics.p1 = 1e-3;
+  const StereoRig rig(params);
+  Rng rng(7);
+  const Vec4 eta(1.0, -2.0, -3.0, 0.4);
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 r(rng.uniform(0.5, 6.0), rng.uniform(-1.5, 1.5), rng.uniform(-1.0, 1.0));
+    const Vec3 p = from_rig(rig, eta, r);
+    const Vec2 a = pixel(rig, eta, Camera::a, p), b = pixel(rig, eta, Camera::b, p);
+    const Vec2 c = pixel(rig, eta, Camera::c, p), d = pixel(rig, eta, Camera::d, p);
+    const Vec3 from_h = triangulate(rig, StereoPair::horizontal, a, b);
+    const Vec3 from_v = triangulate(rig, StereoPair::vertical, c, d);
+    // The undistortion iterates, so a few micrometres per metre of range.
+    EXPECT_LT((from_h - r).norm(), 1e-5 * r.squaredNorm()) << r.transpose();
+    EXPECT_LT((from_v - r).norm(), 1e-5 * r.squaredNorm()) << r.transpose();
+    EXPECT_TRUE(triangulate(rig, StereoPair::horizontal, b, a).hasNaN());
+    EXPECT_TRUE(triangulate(rig, StereoPair::vertical, d, c).hasNaN());
+  }
+  // The same pixel in both cameras: zero disparity, a point at infinity.
+  EXPECT_TRUE(triangulate(rig, StereoPair::horizontal, Vec2(160, 120), Vec2(160, 120)).hasNaN());
+}
+
 TEST(PointParallax, FallsWithDistanceAndTendsToBaselineOverRange) {
   const StereoRig rig([] {
     StereoRigParams p;

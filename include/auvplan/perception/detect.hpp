@@ -82,6 +82,12 @@ struct MatchedObstacle {
   double theta = 0.0;           // rad, pi - P of the centres, P = theta_A + theta_B
   double theta_windowed = 0.0;  // rad, eq. (17): the largest pi - P of the centre and the four
                                 // extreme points that lies inside the rig's window, else 0
+  Vec3 centre_rig = Vec3::Zero();  // m, the centres triangulated (vision::triangulate), rig
+                                   // frame; NaN when their disparity is not positive. For a
+                                   // sphere or a column this is near its centre or axis.
+  double half_width_m = 0.0;       // m, half the first blob's width at that depth: the
+                                   // radius of a sphere or column, so |centre_rig| minus
+                                   // it is the range of the nearest face
 };
 
 /// Matches the detections of a pair's first camera (A of the horizontal pair, C of the

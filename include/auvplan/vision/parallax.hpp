@@ -40,6 +40,14 @@ PairAngles horizontal_angles(const CameraIntrinsics& k, const Vec2& px_a,
 /// Signed eqs. (15)-(16) from the pixels of one point in C and D (see above).
 PairAngles vertical_angles(const CameraIntrinsics& k, const Vec2& px_c, const Vec2& px_d) noexcept;
 
+/// The rig-frame point (body axes, origin at the mount point, m) whose pixels are
+/// `px_first` in A (or C) and `px_second` in B (or D), as measured (undistorted first).
+/// The cameras of a pair share their axes, so the depth is the baseline over the
+/// disparity of the normalized coordinates along it; NaN when that disparity is not
+/// positive (the rays do not meet in front of the rig).
+Vec3 triangulate(const StereoRig& rig, StereoPair pair, const Vec2& px_first,
+                 const Vec2& px_second) noexcept;
+
 /// Eq. (17): pi - P when bounds.p_min <= P <= bounds.p_max, else 0, with
 /// P = first + second. Result in [0, pi).
 double windowed_parallax(const PairAngles& angles, const PairBounds& bounds) noexcept;
