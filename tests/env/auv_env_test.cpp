@@ -411,8 +411,7 @@ TEST(AuvEnv, RenderedCamerasCountOnlyMatchesWithinTheGeometricRange) {
       perception::measure_pair(rig, vision::StereoPair::horizontal, a.image, b.image);
   ASSERT_EQ(m.matches.size(), 1u);
   EXPECT_NEAR(m.matches[0].centre_rig.norm(), 6.78, 0.2);  // the sphere's centre
-  EXPECT_NEAR(m.matches[0].half_width_m, 0.3, 0.05);        // its radius
-
+  EXPECT_NEAR(m.matches[0].half_width_m, 0.3, 0.05);       // its radius
 }
 
 TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {

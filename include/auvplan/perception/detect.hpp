@@ -76,12 +76,12 @@ Issues validate(const MatchParams& p);
 
 /// One obstacle seen by both cameras of a pair: its detections and its parallax.
 struct MatchedObstacle {
-  int first = 0;                // index into the first camera's detections (A or C)
-  int second = 0;               // index into the second camera's (B or D)
-  vision::PairAngles angles;    // rad, (theta_A, theta_B) or (theta_C, theta_D) of the centres
-  double theta = 0.0;           // rad, pi - P of the centres, P = theta_A + theta_B
-  double theta_windowed = 0.0;  // rad, eq. (17): the largest pi - P of the centre and the four
-                                // extreme points that lies inside the rig's window, else 0
+  int first = 0;                   // index into the first camera's detections (A or C)
+  int second = 0;                  // index into the second camera's (B or D)
+  vision::PairAngles angles;       // rad, (theta_A, theta_B) or (theta_C, theta_D) of the centres
+  double theta = 0.0;              // rad, pi - P of the centres, P = theta_A + theta_B
+  double theta_windowed = 0.0;     // rad, eq. (17): the largest pi - P of the centre and the four
+                                   // extreme points that lies inside the rig's window, else 0
   Vec3 centre_rig = Vec3::Zero();  // m, the centres triangulated (vision::triangulate), rig
                                    // frame; NaN when their disparity is not positive. For a
                                    // sphere or a column this is near its centre or axis.
