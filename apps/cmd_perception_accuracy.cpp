@@ -44,27 +44,57 @@ perception::AccuracySummary measure_generated(const perception::Renderer& render
   return total;
 }
 
-std::vector<double> summary_row(double scale, const perception::AccuracySummary& s) {
-  using eval::nearest_rank_quantile;
-  return {scale,
-          static_cast<double>(s.poses),
-          static_cast<double>(s.visible),
-          static_cast<double>(s.found),
-          s.detection_rate(),
-          s.false_picture_rate(),
-          static_cast<double>(s.mismatched),
-          static_cast<double>(s.error_h_deg.size()),
-          nearest_rank_quantile(s.error_h_deg, 0.5),
-          nearest_rank_quantile(s.error_h_deg, 0.95),
-          static_cast<double>(s.error_v_deg.size()),
-          nearest_rank_quantile(s.error_v_deg, 0.5),
-          nearest_rank_quantile(s.error_v_deg, 0.95),
-          static_cast<double>(s.window_error_h_deg.size()),
-          nearest_rank_quantile(s.window_error_h_deg, 0.5),
-          nearest_rank_quantile(s.window_error_h_deg, 0.95),
-          static_cast<double>(s.window_error_v_deg.size()),
-          nearest_rank_quantile(s.window_error_v_deg, 0.5),
-          nearest_rank_quantile(s.window_error_v_deg, 0.95)};
+/// Sample count, median and 95th percentile of absolute errors (deg).
+struct ErrorStats {
+  std::size_t samples = 0;
+  double median = 0.0, p95 = 0.0;
+};
+
+ErrorStats error_stats(const std::vector<double>& errors_deg) {
+  return {errors_deg.size(), eval::nearest_rank_quantile(errors_deg, 0.5),
+          eval::nearest_rank_quantile(errors_deg, 0.95)};
+}
+
+/// What one attenuation scale measured, in the CSV's column order.
+struct ScaleSummary {
+  double scale = 1.0;
+  const perception::AccuracySummary& s;
+  ErrorStats h, v, window_h, window_v;
+
+  ScaleSummary(double scale_, const perception::AccuracySummary& summary)
+      : scale(scale_),
+        s(summary),
+        h(error_stats(summary.error_h_deg)),
+        v(error_stats(summary.error_v_deg)),
+        window_h(error_stats(summary.window_error_h_deg)),
+        window_v(error_stats(summary.window_error_v_deg)) {}
+
+  std::vector<double> row() const {
+    std::vector<double> r = {scale,
+                             static_cast<double>(s.poses),
+                             static_cast<double>(s.visible),
+                             static_cast<double>(s.found),
+                             s.detection_rate(),
+                             s.false_picture_rate(),
+                             static_cast<double>(s.mismatched)};
+    for (const ErrorStats& e : {h, v, window_h, window_v})
+      r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
+    return r;
+  }
+};
+
+void print_summary(const ScaleSummary& m) {
+  const perception::AccuracySummary& s = m.s;
+  std::cout << std::fixed << std::setprecision(3) << "attenuation x" << m.scale << ": " << s.poses
+            << " poses, " << s.visible << " obstacles visible (>= 50 px) in " << s.pictures
+            << " pictures, found " << s.detection_rate() * 100
+            << "%, pictures with a false detection " << s.false_picture_rate() * 100
+            << "%, mismatched pairs " << s.mismatched << "; |theta_H error| median " << m.h.median
+            << " deg, p95 " << m.h.p95 << " deg (" << m.h.samples << "); |theta_V error| median "
+            << m.v.median << " deg, p95 " << m.v.p95 << " deg (" << m.v.samples
+            << "); inside the window theta_H " << m.window_h.median << " / " << m.window_h.p95
+            << " deg (" << m.window_h.samples << "), theta_V " << m.window_v.median << " / "
+            << m.window_v.p95 << " deg (" << m.window_v.samples << ")\n";
 }
 
 int run_accuracy(const AccuracyArgs& a) {
@@ -114,17 +144,9 @@ int run_accuracy(const AccuracyArgs& a) {
                        world::surface_points(scenario->scenario.obstacles, config.env.surface),
                        a.poses, a.seed, {})
                  : measure_generated(renderer, *generator, config.env.surface, a);
-    table.rows.push_back(summary_row(scale, s));
-    const auto& r = table.rows.back();
-    std::cout << std::fixed << std::setprecision(3) << "attenuation x" << scale << ": " << s.poses
-              << " poses, " << s.visible << " obstacles visible (>= 50 px) in " << s.pictures
-              << " pictures, found " << r[4] * 100 << "%, pictures with a false detection "
-              << r[5] * 100 << "%, mismatched pairs " << s.mismatched << "; |theta_H error| median "
-              << r[8] << " deg, p95 " << r[9] << " deg (" << s.error_h_deg.size()
-              << "); |theta_V error| median " << r[11] << " deg, p95 " << r[12] << " deg ("
-              << s.error_v_deg.size() << "); inside the window theta_H " << r[14] << " / " << r[15]
-              << " deg (" << s.window_error_h_deg.size() << "), theta_V " << r[17] << " / " << r[18]
-              << " deg (" << s.window_error_v_deg.size() << ")\n";
+    const ScaleSummary m(scale, s);
+    table.rows.push_back(m.row());
+    print_summary(m);
   }
   if (!a.out.empty()) {
     io::make_parent_directories(a.out);
