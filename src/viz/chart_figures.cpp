@@ -203,16 +203,29 @@ Figure render_bars(const std::string& title, const std::vector<std::string>& cat
   spec.x.grid = false;
   spec.x.categories = categories;
   spec.y.title = options.y_title;
-  // Headroom above the tallest bar for its value label.
+  // Headroom above the tallest bar for its value label, and above that for the legend:
+  // every corner of a bar chart holds a bar, so the legend needs room of its own.
+  std::vector<LegendEntry> legend;
+  for (std::size_t s = 0; s < series.size(); ++s) {
+    LegendEntry e;
+    e.label = series[s].name;
+    e.color = categorical(static_cast<int>(s));
+    e.kind = LegendKind::patch;
+    legend.push_back(e);
+  }
+  constexpr int kAxisMargins = 90;  // about what the panel's top and bottom margins take, px
+  const int plot_h = spec.cell.height - kAxisMargins;
+  const double legend_share =
+      std::min(0.6, (legend_height(legend, options.width) + 14.0) / std::max(1, plot_h));
   const double span = yr.hi - yr.lo;
   spec.y.lo = yr.lo < 0.0 ? yr.lo - 0.08 * span : 0.0;
   spec.y.hi = yr.hi > 0.0 ? yr.hi + 0.08 * span : 0.0;
+  if (yr.hi > 0.0) spec.y.hi += (spec.y.hi - spec.y.lo) * legend_share / (1.0 - legend_share);
   Panel p = canvas.add_panel(spec);
   const PanelLayout& L = p.layout();
 
   // Bars of group c fill 80 % of the unit around c.
   const double group = 0.8, bw = group / static_cast<double>(series.size());
-  std::vector<LegendEntry> legend;
   for (std::size_t s = 0; s < series.size(); ++s) {
     const BarSeries& b = series[s];
     const Color c = categorical(static_cast<int>(s));
@@ -249,18 +262,13 @@ Figure render_bars(const std::string& title, const std::vector<std::string>& cat
                  0, v >= 0 ? -7 : 7);
       }
     }
-    LegendEntry e;
-    e.label = b.name;
-    e.color = c;
-    e.kind = LegendKind::patch;
-    legend.push_back(e);
   }
   if (yr.lo < 0.0) {
     LineStyle zero;
     zero.color = Color{40, 40, 40};
     p.hline(0.0, zero);
   }
-  p.legend(legend, Corner::best);
+  p.legend(legend, Corner::top_right);
   return Figure{canvas.image(), canvas.layouts(), canvas.svg()};
 }
 

@@ -368,6 +368,39 @@ cv::Size text_size(const std::string& text, double scale, int thickness, int* ba
   return sz;
 }
 
+std::vector<std::string> wrap_text(const std::string& text, double scale, int thickness,
+                                   int max_width) {
+  std::vector<std::string> lines;
+  std::string line;
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t space = text.find(' ', at);
+    const std::size_t end = space == std::string::npos ? text.size() : space;
+    const std::string word = text.substr(at, end - at);
+    at = end + 1;
+    if (word.empty()) continue;
+    const std::string joined = line.empty() ? word : line + ' ' + word;
+    if (line.empty() || text_size(joined, scale, thickness).width <= max_width) {
+      line = joined;
+    } else {
+      lines.push_back(line);
+      line = word;
+    }
+  }
+  if (!line.empty() || lines.empty()) lines.push_back(line);
+  return lines;
+}
+
+double fitting_scale(const std::string& text, double scale, int thickness, int max_width,
+                     double min_fraction) {
+  const int width = text_size(text, scale, thickness).width;
+  if (width <= max_width || width <= 0) return scale;
+  // Text width is close to proportional to the scale; step down until it fits.
+  double s = scale * max_width / width;
+  while (s > min_fraction * scale && text_size(text, s, thickness).width > max_width) s *= 0.97;
+  return std::max(s, min_fraction * scale);
+}
+
 void blend_mask(cv::Mat& dst, const cv::Mat& mask, Color color, double alpha) {
   const double c[3] = {static_cast<double>(color.b), static_cast<double>(color.g),
                        static_cast<double>(color.r)};
@@ -595,16 +628,25 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
     vertical_text(x, plot.y + 0.5 * (plot.height - 1), spec.y.title,
                   TextStyle{kText, kAxisTitleScale, 1, HAlign::center, VAlign::middle});
   }
-  if (!spec.title.empty())
+  if (!spec.title.empty()) {
+    // Centred on the plot, so it fits twice the plot's narrower distance to a cell edge.
+    const double room = 2.0 * std::min(cx - spec.cell.x, spec.cell.x + spec.cell.width - cx) - 8;
+    const double scale =
+        detail::fitting_scale(spec.title, kPanelTitleScale, 1, static_cast<int>(room));
     paint_text(whole, cx, plot.y - 11, spec.title,
-               TextStyle{kText, kPanelTitleScale, 1, HAlign::center, VAlign::bottom});
+               TextStyle{kText, scale, 1, HAlign::center, VAlign::bottom});
+  }
   return Panel(impl_.get(), panel_count() - 1);
 }
 
 void Canvas::title(const std::string& text) {
   Painter whole = whole_canvas(impl_.get());
+  // Shrunk to fit, a bold stroke fills the letters in, so a long title is drawn thin.
+  const bool fits = detail::text_size(text, kFigureTitleScale, 2).width <= width() - 16;
+  const int thickness = fits ? 2 : 1;
+  const double scale = detail::fitting_scale(text, kFigureTitleScale, thickness, width() - 16);
   paint_text(whole, 0.5 * width(), 26, text,
-             TextStyle{kText, kFigureTitleScale, 2, HAlign::center, VAlign::bottom});
+             TextStyle{kText, scale, thickness, HAlign::center, VAlign::bottom});
 }
 
 void Canvas::text(double px, double py, const std::string& text, const TextStyle& style) {
@@ -949,16 +991,48 @@ void Panel::note(const std::string& s) {
              TextStyle{kNote, 0.55, 1, HAlign::center, VAlign::middle});
 }
 
+namespace {
+
+constexpr int kLegendRow = 18, kLegendPad = 6, kLegendSample = 26, kLegendInset = 6;
+constexpr int kLegendFrame = kLegendPad + kLegendSample + 6 + kLegendPad + 2;  // less the text
+
+/// A legend's labels broken into lines that fit a plot area, and its box size.
+struct LegendLayout {
+  std::vector<std::vector<std::string>> lines;  // per entry
+  int width = 0, height = 0;
+};
+
+LegendLayout layout_legend(const std::vector<LegendEntry>& entries, int plot_width) {
+  const int max_text = std::max(40, plot_width - 2 * kLegendInset - kLegendFrame);
+  LegendLayout out;
+  int widest = 0, rows = 0;
+  for (const LegendEntry& e : entries) {
+    out.lines.push_back(detail::wrap_text(e.label, kTickScale, 1, max_text));
+    for (const std::string& l : out.lines.back())
+      widest = std::max(widest, detail::text_size(l, kTickScale, 1).width);
+    rows += static_cast<int>(out.lines.back().size());
+  }
+  out.width = kLegendFrame + widest;
+  out.height = kLegendPad + kLegendRow * rows + 2;
+  return out;
+}
+
+}  // namespace
+
+int legend_height(const std::vector<LegendEntry>& entries, int plot_width) {
+  return entries.empty() ? 0 : layout_legend(entries, plot_width).height;
+}
+
 void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
   if (entries.empty()) return;
   Local lc = local(impl_, index_);
   const cv::Mat& roi = lc.p.roi;
-  constexpr int kRow = 18, kPad = 6, kSample = 26, kInset = 6;
-  int widest = 0;
-  for (const LegendEntry& e : entries)
-    widest = std::max(widest, detail::text_size(e.label, kTickScale, 1).width);
-  const int w = kPad + kSample + 6 + widest + kPad + 2;
-  const int h = kPad + kRow * static_cast<int>(entries.size()) + 2;
+  constexpr int kRow = kLegendRow, kPad = kLegendPad, kSample = kLegendSample,
+                kInset = kLegendInset;
+  // Labels wider than the panel allows wrap at spaces, one row per line.
+  const LegendLayout legend = layout_legend(entries, roi.cols);
+  const std::vector<std::vector<std::string>>& lines = legend.lines;
+  const int w = legend.width, h = legend.height;
   const auto place = [&](Corner c) {
     const bool right = c == Corner::top_right || c == Corner::bottom_right;
     const bool bottom = c == Corner::bottom_left || c == Corner::bottom_right;
@@ -988,9 +1062,11 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
                                     {box.x + box.width - 1, box.y + box.height - 1},
                                     {box.x, box.y + box.height - 1}};
   draw_polygon(lc.p, frame, FillStyle{kWhite, 0.88}, LineStyle{Color{190, 190, 190}, 1});
+  const auto row_y = [&](int r) { return box.y + kPad + kRow * (r + 0.5) - 2; };
+  int row = 0;
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
-    const double cy = box.y + kPad + kRow * static_cast<double>(i) + 0.5 * kRow - 2;
+    const double cy = row_y(row);  // the sample sits on the label's first line
     const double sx = box.x + kPad;
     switch (e.kind) {
       case LegendKind::line:
@@ -1009,8 +1085,9 @@ void Panel::legend(const std::vector<LegendEntry>& entries, Corner corner) {
                      FillStyle{e.color, e.alpha}, LineStyle{e.color, 1});
         break;
     }
-    paint_text(lc.p, sx + kSample + 6, cy, e.label,
-               TextStyle{kText, kTickScale, 1, HAlign::left, VAlign::middle});
+    for (const std::string& l : lines[i])
+      paint_text(lc.p, sx + kSample + 6, row_y(row++), l,
+                 TextStyle{kText, kTickScale, 1, HAlign::left, VAlign::middle});
   }
 }
 

@@ -52,6 +52,16 @@ inline cv::Point fixed(double px, double py) {
 /// Width and height (above the baseline) of text, and the descent below it.
 cv::Size text_size(const std::string& text, double scale, int thickness, int* baseline = nullptr);
 
+/// `text` broken at spaces into lines no wider than max_width px (greedy); a word wider
+/// than max_width stays whole on its own line.
+std::vector<std::string> wrap_text(const std::string& text, double scale, int thickness,
+                                   int max_width);
+
+/// The largest scale <= `scale` at which `text` is at most max_width px wide, but no less
+/// than min_fraction * scale (below that it would be unreadable; it overflows instead).
+double fitting_scale(const std::string& text, double scale, int thickness, int max_width,
+                     double min_fraction = 0.55);
+
 /// Blends `color` into dst with opacity alpha * mask / 255 per pixel.
 /// dst is CV_8UC3, mask CV_8U of the same size.
 void blend_mask(cv::Mat& dst, const cv::Mat& mask, Color color, double alpha);

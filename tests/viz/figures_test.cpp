@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -327,11 +328,21 @@ TEST(Bars, GroupedBarsWithErrorBars) {
   // Group 0 spans [-0.4, 0.4]: series A in the left half, B in the right.
   EXPECT_EQ(pixel(f.image, L.to_pixel(-0.2, 5)), categorical(0));
   EXPECT_EQ(pixel(f.image, L.to_pixel(0.2, 7)), categorical(1));
-  EXPECT_EQ(pixel(f.image, L.to_pixel(0.2, 16)), kWhite);  // above B's 15
+  const Color above_b = pixel(f.image, L.to_pixel(0.2, 16));    // above B's 15: background
+  EXPECT_GT(std::min({above_b.r, above_b.g, above_b.b}), 240);  // (white or a grid line)
   // A's error bar in group 1 reaches 22: a dark whisker above the bar top at 20.
   const Color w = pixel(f.image, L.to_pixel(0.8, 21.2));
   EXPECT_LT(w.r + w.g + w.b, 200);
   EXPECT_EQ(pixel(f.image, L.to_pixel(0.8, 23.5)).r > 200, true);
+  // Every corner holds a bar, so the legend gets room above the tallest whisker (22): both
+  // its colour samples lie above it.
+  const double above_data = L.to_pixel(0, 22.5).y();
+  for (const Color c : {categorical(0), categorical(1)}) {
+    int samples = 0;
+    for (int y = L.plot.y; y < above_data; ++y)
+      for (int x = L.plot.x; x < L.plot.x + L.plot.width; ++x) samples += f.image.at(x, y) == c;
+    EXPECT_GT(samples, 50);
+  }
   EXPECT_THROW(render_bars("x", {}, series), ConfigError);
   EXPECT_THROW(render_bars("x", {"one"}, series), ConfigError);
 }

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -340,6 +341,51 @@ TEST(Panel, BestLegendCornerAvoidsDrawnData) {
   for (int y = L.plot.y; y < L.plot.y + 40; ++y)
     for (int x = L.plot.x; x < L.plot.x + 60; ++x) red += img.at(x, y) == e.color;
   EXPECT_GT(red, 20);
+}
+
+TEST(Panel, ALegendLabelWiderThanThePlotWrapsInsideIt) {
+  LegendEntry e;
+  e.label = "a label of many words that cannot fit on one line of a four hundred pixel panel";
+  e.color = Color{255, 0, 0};
+  // One row of 18 px plus 8 px of frame when there is room, more rows when there is not.
+  EXPECT_EQ(legend_height({e}, 4000), 6 + 18 + 2);
+  const int rows = (legend_height({e}, 340) - 8) / 18;
+  EXPECT_GE(rows, 2);
+  EXPECT_EQ(legend_height({e}, 340), 6 + 18 * rows + 2);
+  OnePanel p;
+  const Image before = p.canvas.image();
+  p.panel.legend({e}, Corner::top_left);
+  const Image after = p.canvas.image();
+  const PanelLayout& L = p.panel.layout();
+  // Ink only inside the plot area: nothing spills over the axes or off the canvas.
+  int changed = 0;
+  for (int y = 0; y < after.height; ++y)
+    for (int x = 0; x < after.width; ++x) {
+      if (after.at(x, y) == before.at(x, y)) continue;
+      ++changed;
+      ASSERT_GE(x, L.plot.x);
+      ASSERT_LT(x, L.plot.x + L.plot.width);
+      ASSERT_GE(y, L.plot.y);
+      ASSERT_LT(y, L.plot.y + L.plot.height);
+    }
+  EXPECT_GT(changed, 500);
+}
+
+TEST(Canvas, ATitleWiderThanTheCanvasIsShrunkToFit) {
+  Canvas c(400, 100);
+  const Image blank = c.image();
+  c.title("a title too long for this canvas at full size");
+  const Image img = c.image();
+  int left = img.width, right = -1;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < img.width; ++x)
+      if (img.at(x, y) != blank.at(x, y)) {
+        left = std::min(left, x);
+        right = std::max(right, x);
+      }
+  EXPECT_GE(left, 4);
+  EXPECT_LE(right, img.width - 5);
+  EXPECT_GT(right - left, 300);  // it still spans most of the width
 }
 
 TEST(Panel, MarkersAndSkippedNonFinitePoints) {

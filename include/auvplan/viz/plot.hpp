@@ -153,6 +153,10 @@ struct LegendEntry {
 /// counts as background); ties go to top right, top left, bottom right, bottom left.
 enum class Corner { best, top_left, top_right, bottom_left, bottom_right };
 
+/// Height in px of the legend box Panel::legend draws for `entries` in a plot area
+/// `plot_width` px wide (labels wider than the area wrap onto more rows).
+int legend_height(const std::vector<LegendEntry>& entries, int plot_width);
+
 // ---- canvas and panels ---------------------------------------------------
 
 class Panel;
