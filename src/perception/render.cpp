@@ -155,8 +155,10 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
   ray_x_.resize(n);
   ray_y_.resize(n);
   ray_norm_.resize(n);
-  row_y_.assign(static_cast<std::size_t>(k.height), {std::numeric_limits<double>::infinity(),
-                                                     -std::numeric_limits<double>::infinity()});
+  const std::pair<double, double> empty = {std::numeric_limits<double>::infinity(),
+                                           -std::numeric_limits<double>::infinity()};
+  row_y_.assign(static_cast<std::size_t>(k.height), empty);
+  col_x_.assign(static_cast<std::size_t>(k.width), empty);
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u) {
       // Pixel u covers [u, u + 1) (vision::in_image), so its ray goes through u + 0.5.
@@ -173,6 +175,9 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
         auto& [lo, hi] = row_y_[static_cast<std::size_t>(v)];
         lo = std::min(lo, xn.y());
         hi = std::max(hi, xn.y());
+        auto& [left, right] = col_x_[static_cast<std::size_t>(u)];
+        left = std::min(left, xn.x());
+        right = std::max(right, xn.x());
       }
       ray_norm_(i) = std::sqrt(ray_x_(i) * ray_x_(i) + ray_y_(i) * ray_y_(i) + 1.0f);
     }
@@ -261,10 +266,19 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
     const ScreenBounds& bounds = sc.bounds[j];
     if (bounds.none) continue;
     const ObstacleShape& sh = scene.obstacles[j].shape;
-    for (std::size_t v = 0; v < row_y_.size(); ++v) {
+    // The columns whose rays may reach into the bounds' x range.
+    Eigen::Index u0 = width, u1 = -1;
+    for (Eigen::Index u = 0; u < width; ++u) {
+      const auto& [left, right] = col_x_[static_cast<std::size_t>(u)];
+      if (bounds.all || (right >= bounds.x0 && left <= bounds.x1)) {
+        u0 = std::min(u0, u);
+        u1 = u;
+      }
+    }
+    for (std::size_t v = 0; v < row_y_.size() && u0 <= u1; ++v) {
       if (!bounds.all && (row_y_[v].second < bounds.y0 || row_y_[v].first > bounds.y1)) continue;
       const Eigen::Index row = static_cast<Eigen::Index>(v) * width;
-      for (Eigen::Index i = row; i < row + width; ++i) {
+      for (Eigen::Index i = row + u0; i <= row + u1; ++i) {
         const Vec2 xn = rays_.col(i);
         if (!bounds.may_hit(xn)) continue;  // false for a folded pixel's NaN ray
         std::uint16_t& label = labels.ids[static_cast<std::size_t>(i)];

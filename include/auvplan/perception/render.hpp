@@ -99,8 +99,9 @@ class Renderer {
   // The same in float (0 where folded) and |(x, y, 1)|, for the background pass.
   Eigen::ArrayXf ray_x_, ray_y_, ray_norm_;
   std::vector<Eigen::Index> folded_;
-  // Per row, the range of the rays' y: rows outside an obstacle's bounds are skipped whole.
-  std::vector<std::pair<double, double>> row_y_;
+  // Per row, the range of the rays' y: rows outside an obstacle's bounds are skipped whole;
+  // per column the range of their x, which bounds the pixels of a row worth a ray cast.
+  std::vector<std::pair<double, double>> row_y_, col_x_;
 };
 
 /// The four cameras' pictures at pose eta, in the order A, B, C, D, their noise drawn from one
