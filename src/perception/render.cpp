@@ -18,51 +18,114 @@ void in_unit_box(const IssueSink& sink, const std::string& key, const Vec3& v, d
   for (int i = 0; i < 3; ++i) sink.in_range(key + "[" + std::to_string(i) + "]", v(i), 0.0, hi);
 }
 
-/// The nearest hit of a ray o + s d (s > 0) with one obstacle, and the outward normal there.
-struct Hit {
-  double s = kNoHit;
-  Vec3 normal = Vec3::UnitZ();
+/// The rays o + s d, d = to_world (x, y, 1), of n pixels of one row: the rotation's entries
+/// and the origin as plain scalars, so that a loop over the row keeps them in registers.
+struct RowRays {
+  const double* x;
+  const double* y;
+  int n;
+  double m00, m01, m02, m10, m11, m12, m20, m21, m22;
+  double ox, oy, oz;
+
+  RowRays(const double* x_, const double* y_, int n_, const Mat3& m, const Vec3& o)
+      : x(x_),
+        y(y_),
+        n(n_),
+        m00(m(0, 0)),
+        m01(m(0, 1)),
+        m02(m(0, 2)),
+        m10(m(1, 0)),
+        m11(m(1, 1)),
+        m12(m(1, 2)),
+        m20(m(2, 0)),
+        m21(m(2, 1)),
+        m22(m(2, 2)),
+        ox(o.x()),
+        oy(o.y()),
+        oz(o.z()) {}
 };
 
-void hit_sphere(const ObstacleShape& sh, const Vec3& o, const Vec3& d, Hit& best) {
-  const Vec3 oc = o - sh.center;
-  const double a = d.squaredNorm(), b = oc.dot(d), c = oc.squaredNorm() - sh.radius * sh.radius;
-  const double disc = b * b - a * c;
-  if (disc < 0.0) return;
-  const double root = std::sqrt(disc);
-  double s = (-b - root) / a;
-  if (s <= 0.0) s = (-b + root) / a;  // the camera is inside: it sees the inner wall
-  if (s <= 0.0 || s >= best.s) return;
-  best.s = s;
-  best.normal = (o + s * d - sh.center) / sh.radius;
+/// root[k] = sqrt(max(disc[k], 0)) in place, in Eigen's vector sqrt: a loop calling std::sqrt
+/// does not vectorise, since std::sqrt may set errno.
+void clamped_sqrt(double* v, int n) {
+  Eigen::Map<Eigen::ArrayXd> a(v, n);
+  a = a.max(0.0).sqrt();
 }
 
-void hit_column(const ObstacleShape& sh, const Vec3& o, const Vec3& d, Hit& best) {
-  const double top = sh.center.z() + sh.height;
-  const double ox = o.x() - sh.center.x(), oy = o.y() - sh.center.y();
-  const double a = d.x() * d.x() + d.y() * d.y(), b = ox * d.x() + oy * d.y();
-  const double c = ox * ox + oy * oy - sh.radius * sh.radius;
-  if (a > 0.0) {
-    const double disc = b * b - a * c;
-    if (disc >= 0.0) {
-      const double root = std::sqrt(disc);
-      for (const double s : {(-b - root) / a, (-b + root) / a}) {
-        const double z = o.z() + s * d.z();
-        if (s > 0.0 && s < best.s && z >= sh.center.z() && z <= top) {
-          best.s = s;
-          best.normal = Vec3(ox + s * d.x(), oy + s * d.y(), 0.0) / sh.radius;
-          break;
-        }
-      }
-    }
+/// The nearest hit (s > 0) of each ray of a row with a sphere, s[k] (kNoHit for none), and
+/// nz[k] the outward normal's z there. Two branch-free passes round the square root, so
+/// that the compiler vectorises them; the second recomputes the ray (cheaper than storing it).
+void cast_sphere(const ObstacleShape& sh, const RowRays r, double* __restrict s,
+                 float* __restrict nz) {
+  const double cx = r.ox - sh.center.x(), cy = r.oy - sh.center.y(), cz = r.oz - sh.center.z();
+  const double c = cx * cx + cy * cy + cz * cz - sh.radius * sh.radius, inv_r = 1.0 / sh.radius;
+  const double* __restrict x = r.x;
+  const double* __restrict y = r.y;
+  const auto quadratic = [&](int k, double& a, double& b, double& dz) {
+    const double dx = r.m00 * x[k] + r.m01 * y[k] + r.m02;
+    const double dy = r.m10 * x[k] + r.m11 * y[k] + r.m12;
+    dz = r.m20 * x[k] + r.m21 * y[k] + r.m22;
+    a = dx * dx + dy * dy + dz * dz;
+    b = cx * dx + cy * dy + cz * dz;
+  };
+  for (int k = 0; k < r.n; ++k) {
+    double a, b, dz;
+    quadratic(k, a, b, dz);
+    s[k] = b * b - a * c;
   }
-  if (d.z() != 0.0) {  // the top disc
-    const double s = (top - o.z()) / d.z();
-    const double px = ox + s * d.x(), py = oy + s * d.y();
-    if (s > 0.0 && s < best.s && px * px + py * py <= sh.radius * sh.radius) {
-      best.s = s;
-      best.normal = Vec3(0.0, 0.0, d.z() < 0.0 ? 1.0 : -1.0);
-    }
+  clamped_sqrt(s, r.n);
+  for (int k = 0; k < r.n; ++k) {
+    double a, b, dz;
+    quadratic(k, a, b, dz);
+    const double disc = b * b - a * c, root = s[k];
+    const double near = (-b - root) / a, far = (-b + root) / a;
+    const double hit = near > 0.0 ? near : far;  // the camera inside sees the inner wall
+    s[k] = disc >= 0.0 && hit > 0.0 ? hit : kNoHit;
+    nz[k] = static_cast<float>((cz + hit * dz) * inv_r);
+  }
+}
+
+/// The same for a floor-standing column: its wall between the floor and its top, and the
+/// top disc.
+void cast_column(const ObstacleShape& sh, const RowRays r, double* __restrict s,
+                 float* __restrict nz) {
+  const double bottom = sh.center.z(), top = sh.center.z() + sh.height;
+  const double r2 = sh.radius * sh.radius;
+  const double cx = r.ox - sh.center.x(), cy = r.oy - sh.center.y(), oz = r.oz;
+  const double c = cx * cx + cy * cy - r2;
+  const double* __restrict x = r.x;
+  const double* __restrict y = r.y;
+  const auto ray = [&](int k, double& dx, double& dy, double& dz) {
+    dx = r.m00 * x[k] + r.m01 * y[k] + r.m02;
+    dy = r.m10 * x[k] + r.m11 * y[k] + r.m12;
+    dz = r.m20 * x[k] + r.m21 * y[k] + r.m22;
+  };
+  for (int k = 0; k < r.n; ++k) {
+    double dx, dy, dz;
+    ray(k, dx, dy, dz);
+    const double a = dx * dx + dy * dy, b = cx * dx + cy * dy;
+    s[k] = b * b - a * c;
+  }
+  clamped_sqrt(s, r.n);
+  for (int k = 0; k < r.n; ++k) {
+    double dx, dy, dz;
+    ray(k, dx, dy, dz);
+    const double a = dx * dx + dy * dy, b = cx * dx + cy * dy;
+    const double disc = b * b - a * c, root = s[k];
+    const double near = (-b - root) / a, far = (-b + root) / a;
+    const double z_near = oz + near * dz, z_far = oz + far * dz;
+    // & rather than &&: no short circuit, so no branch in the loop.
+    const bool side = (a > 0.0) & (disc >= 0.0);
+    const bool near_ok = side & (near > 0.0) & (z_near >= bottom) & (z_near <= top);
+    const bool far_ok = side & (far > 0.0) & (z_far >= bottom) & (z_far <= top);
+    const double beyond = far_ok ? far : kNoHit;
+    const double wall = near_ok ? near : beyond;
+    const double lid = (top - oz) / dz;
+    const double px = cx + lid * dx, py = cy + lid * dy;
+    const bool lid_ok = (dz != 0.0) & (lid > 0.0) & (px * px + py * py <= r2) & (lid < wall);
+    const float facing = dz < 0.0 ? 1.0f : -1.0f;
+    s[k] = lid_ok ? lid : wall;
+    nz[k] = lid_ok ? facing : 0.0f;
   }
 }
 
@@ -151,7 +214,8 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
                       std::to_string(k.height) + " picture; the renderer takes sides of at most " +
                       std::to_string(kMaxImageSide) + " px");
   const Eigen::Index n = static_cast<Eigen::Index>(k.width) * k.height;
-  rays_.resize(2, n);
+  rays_x_.resize(n);
+  rays_y_.resize(n);
   ray_x_.resize(n);
   ray_y_.resize(n);
   ray_norm_.resize(n);
@@ -165,11 +229,12 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
       const Vec2 xn = vision::pixel_to_normalized(k, Vec2(u + 0.5, v + 0.5));
       const Eigen::Index i = static_cast<Eigen::Index>(v) * k.width + u;
       if (xn.squaredNorm() > rig_.monotone_radius_sq()) {
-        rays_.col(i) = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+        rays_x_(i) = rays_y_(i) = std::numeric_limits<double>::quiet_NaN();
         folded_.push_back(i);
         ray_x_(i) = ray_y_(i) = 0.0f;
       } else {
-        rays_.col(i) = xn;
+        rays_x_(i) = xn.x();
+        rays_y_(i) = xn.y();
         ray_x_(i) = static_cast<float>(xn.x());
         ray_y_(i) = static_cast<float>(xn.y());
         auto& [lo, hi] = row_y_[static_cast<std::size_t>(v)];
@@ -213,8 +278,8 @@ Vec3 downwelling(const WaterParams& w, const world::ScenarioParams& scene, doubl
 /// obstacle covers (`touched`, their depths in `depth`).
 struct Renderer::Scratch {
   Eigen::ArrayXf dz, path, floor_weight, radiance[3];
-  std::vector<double> depth;
-  std::vector<float> normal_z;
+  std::vector<double> depth, row_s;  // row_s, row_nz: one row's casts against one obstacle
+  std::vector<float> normal_z, row_nz;
   std::vector<Eigen::Index> touched;
   // The obstacle pixels that stay obstacle, shaded together: index, path length through the
   // water, depth of the hit below the surface, Lambert factor.
@@ -262,6 +327,8 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
   sc.normal_z.resize(sc.depth.size());
   sc.touched.clear();
   const int width = rig_.intrinsics().width;
+  sc.row_s.resize(static_cast<std::size_t>(width));
+  sc.row_nz.resize(static_cast<std::size_t>(width));
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
     const ScreenBounds& bounds = sc.bounds[j];
     if (bounds.none) continue;
@@ -277,24 +344,24 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
     }
     for (std::size_t v = 0; v < row_y_.size() && u0 <= u1; ++v) {
       if (!bounds.all && (row_y_[v].second < bounds.y0 || row_y_[v].first > bounds.y1)) continue;
-      const Eigen::Index row = static_cast<Eigen::Index>(v) * width;
-      for (Eigen::Index i = row + u0; i <= row + u1; ++i) {
-        const Vec2 xn = rays_.col(i);
-        if (!bounds.may_hit(xn)) continue;  // false for a folded pixel's NaN ray
-        std::uint16_t& label = labels.ids[static_cast<std::size_t>(i)];
-        double& depth = sc.depth[static_cast<std::size_t>(i)];
-        Hit hit;
-        if (label != 0) hit.s = depth;
-        const Vec3 d = to_world * Vec3(xn.x(), xn.y(), 1.0);
-        if (sh.kind == ShapeKind::sphere)
-          hit_sphere(sh, origin, d, hit);
-        else
-          hit_column(sh, origin, d, hit);
-        if (hit.s == kNoHit || (label != 0 && hit.s >= depth)) continue;
-        if (label == 0) sc.touched.push_back(i);
+      const Eigen::Index first = static_cast<Eigen::Index>(v) * width + u0;
+      const RowRays rays{rays_x_.data() + first, rays_y_.data() + first,
+                         static_cast<int>(u1 - u0 + 1), to_world, origin};
+      if (sh.kind == ShapeKind::sphere)
+        cast_sphere(sh, rays, sc.row_s.data(), sc.row_nz.data());
+      else
+        cast_column(sh, rays, sc.row_s.data(), sc.row_nz.data());
+      for (int k = 0; k < rays.n; ++k) {
+        const double s = sc.row_s[static_cast<std::size_t>(k)];
+        // A folded pixel's NaN ray fails both tests.
+        if (!(s < kNoHit) || !bounds.may_hit(Vec2(rays.x[k], rays.y[k]))) continue;
+        const std::size_t i = static_cast<std::size_t>(first + k);
+        std::uint16_t& label = labels.ids[i];
+        if (label != 0 && s >= sc.depth[i]) continue;
+        if (label == 0) sc.touched.push_back(static_cast<Eigen::Index>(i));
         label = static_cast<std::uint16_t>(j + 1);
-        depth = hit.s;
-        sc.normal_z[static_cast<std::size_t>(i)] = static_cast<float>(hit.normal.z());
+        sc.depth[i] = s;
+        sc.normal_z[i] = sc.row_nz[static_cast<std::size_t>(k)];
       }
     }
   }
@@ -311,8 +378,7 @@ void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const M
   sc.lit_shade.resize(most);
   for (const Eigen::Index i : sc.touched) {
     const std::size_t at = static_cast<std::size_t>(i);
-    const Vec2 xn = rays_.col(i);
-    const Vec3 d = to_world * Vec3(xn.x(), xn.y(), 1.0);
+    const Vec3 d = to_world * Vec3(rays_x_(i), rays_y_(i), 1.0);
     const double plane = d.z() < 0.0   ? (scene.floor_z - origin.z()) / d.z()
                          : d.z() > 0.0 ? (scene.surface_z - origin.z()) / d.z()
                                        : kNoHit;

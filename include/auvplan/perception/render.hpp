@@ -93,9 +93,10 @@ class Renderer {
 
   vision::StereoRig rig_;
   WaterParams water_;
-  // Undistorted normalised coordinates (x, y) of each pixel centre, row-major; NaN where the
-  // lens model folds (beyond monotone_radius_sq) and the pixel sees nothing defined.
-  Eigen::Matrix2Xd rays_;
+  // Undistorted normalised coordinates x and y of each pixel centre, row-major, planar (a
+  // row's rays are contiguous for the batched ray casts); NaN where the lens model folds
+  // (beyond monotone_radius_sq) and the pixel sees nothing defined.
+  Eigen::ArrayXd rays_x_, rays_y_;
   // The same in float (0 where folded) and |(x, y, 1)|, for the background pass.
   Eigen::ArrayXf ray_x_, ray_y_, ray_norm_;
   std::vector<Eigen::Index> folded_;
