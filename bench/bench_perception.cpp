@@ -7,6 +7,7 @@
 
 #include <array>
 
+#include "auvplan/core/rng.hpp"
 #include "auvplan/io/config.hpp"
 #include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
@@ -35,10 +36,17 @@ const auvplan::world::ScenarioParams& paper_scene() {
   return f.scenario;
 }
 
+// Into the same four views each time, as the env renders (render_rig's fresh views would
+// add four pictures' allocation and zeroing per call).
 void BM_RenderFourCameras(benchmark::State& state) {
   const perception::Renderer renderer(rig_of_width(static_cast<int>(state.range(0))));
+  std::array<perception::RenderedView, 4> views;
+  const vision::Camera cams[] = {vision::Camera::a, vision::Camera::b, vision::Camera::c,
+                                 vision::Camera::d};
   for (auto _ : state) {
-    auto views = perception::render_rig(renderer, paper_scene(), kPose, 1);
+    auvplan::Rng rng(1);
+    for (std::size_t i = 0; i < 4; ++i)
+      renderer.render(paper_scene(), kPose, cams[i], rng, views[i]);
     benchmark::DoNotOptimize(views);
   }
   state.SetItemsProcessed(state.iterations() * 4);  // pictures
