@@ -14,6 +14,7 @@ return beats the path through the obstacle. No K2 below it can make a learner go
 """
 
 import argparse
+import csv
 import math
 import os
 import re
@@ -51,8 +52,9 @@ def wrap(a):
     return (a + math.pi) % (2 * math.pi) - math.pi
 
 
-def fly(env, waypoints, target, gamma, snr_threshold_db, speed):
-    """Pilot: body-frame PD on the next waypoint, yaw facing it; returns the path's sums."""
+def fly(env, waypoints, target, gamma, snr_threshold_db, speed, steps=None):
+    """Pilot: body-frame PD on the next waypoint, yaw facing it; returns the path's sums and
+    appends (x, y, clearance, (18) in degrees, contact) per step to `steps` if given."""
     low, high = env.action_space.low, env.action_space.high
     sums = dict(track=0.0, avoid=0.0, track_disc=0.0, avoid_disc=0.0, steps=0, contact_steps=0,
                 min_clearance=math.inf, length=0.0, comm=0.0, comm_disc=0.0, above=0)
@@ -89,6 +91,9 @@ def fly(env, waypoints, target, gamma, snr_threshold_db, speed):
         sums["steps"] += 1
         sums["contact_steps"] += bool(info["collision"])
         sums["min_clearance"] = min(sums["min_clearance"], info["min_clearance"])
+        if steps is not None:
+            steps.append((eta[0], eta[1], info["min_clearance"], -info["reward_avoid"],
+                          int(bool(info["collision"]))))
         if term or trunc:
             break
     return sums
@@ -105,6 +110,8 @@ def main():
     ap.add_argument("--over", type=float, help="z of a path over the obstacle")
     ap.add_argument("--gamma", type=float, default=0.99)
     ap.add_argument("--speed", type=float, default=0.5, help="m/s: the pilot's cruise speed")
+    ap.add_argument("--profile", help="CSV file: every path's steps (x, y, clearance, (18) in"
+                    " degrees at K2 = 1, contact), to see where along a path (18) is paid")
     args = ap.parse_args()
     cfg = analysis_config(args.config)
     try:
@@ -124,7 +131,17 @@ def main():
             paths.append((f"{side} of it, {offset} m off", [via + sign * offset * normal, target]))
     if args.over is not None:
         paths.append((f"over it (z = {args.over})", [np.array([via[0], via[1], args.over]), target]))
-    rows = [(name, fly(env, wps, target, args.gamma, snr_threshold, args.speed)) for name, wps in paths]
+    profiles = {name: [] for name, _ in paths}
+    rows = [(name, fly(env, wps, target, args.gamma, snr_threshold, args.speed, profiles[name]))
+            for name, wps in paths]
+    if args.profile:
+        with open(args.profile, "w", newline="") as f:
+            out = csv.writer(f)
+            out.writerow(["path", "step", "x", "y", "clearance_m", "avoid_deg", "contact"])
+            for name, steps in profiles.items():
+                for k, (x, y, clearance, avoid, contact) in enumerate(steps):
+                    out.writerow([name, k, f"{x:.4f}", f"{y:.4f}", f"{clearance:.4f}",
+                                  f"{avoid:.4f}", contact])
     through = rows[0][1]
     print("| path | steps | length [m] | contact steps | min clearance [m] | sum K1 (7) |"
           " sum (18) [deg] | discounted: K1 (7) | (18) [deg] | break-even K2 | discounted |"

@@ -2,6 +2,7 @@
 rests on (issue 11, point 2), recomputed so that a change to the reward, the pilot or the
 scenario that moves them shows up."""
 
+import csv
 import os
 import re
 import subprocess
@@ -38,3 +39,29 @@ def test_the_paper_k2_on_degrees_pays_for_a_detour_in_the_pool_and_radians_canno
     # The side towards the buoys keeps the link: (19) can choose between the two detours.
     left, right = t["left of it, 1.2 m off"], t["right of it, 1.2 m off"]
     assert float(left[13]) > float(right[13]) + 0.3
+
+
+def test_the_avoidance_term_is_not_paid_in_contact_and_falls_before_it(tmp_path):
+    # Why (18) cannot keep the vehicle clear on its own (docs/results/reward_terms_pool_unshaped):
+    # the stereo pairs see an obstacle only while it is ahead in both cameras' view, so a pass
+    # that grazes the column is charged most at 0.2-0.3 m of clearance, much less from 0.16 m
+    # and nothing from 0.05 m on or in contact; on the line through the column the charge is 0
+    # once the rig is inside it.
+    profile = tmp_path / "profile.csv"
+    rows("--scenario", "configs/scenarios/pool_single.yaml", "--via", "4.8,2.0,-1.2",
+         "--offsets", "0.45", "--profile", str(profile))
+    steps = {}
+    with open(profile, newline="") as f:
+        for r in csv.DictReader(f):
+            steps.setdefault(r["path"], []).append(
+                (float(r["clearance_m"]), float(r["avoid_deg"]), int(r["contact"])))
+    for side in ("left", "right"):
+        graze = steps[f"{side} of it, 0.45 m off"]
+        assert sum(contact for _, _, contact in graze) > 10
+        peak = max(a for c, a, _ in graze if 0.18 < c < 0.35)
+        assert peak > 40
+        assert max(a for c, a, _ in graze if 0.06 < c < 0.16) < 0.5 * peak
+        assert all(a == 0.0 for c, a, contact in graze if contact or c < 0.05)
+    through = steps["through the obstacle"]
+    inside = [a for c, a, contact in through if contact and c < -0.34]
+    assert inside and max(inside) == 0.0
