@@ -112,6 +112,8 @@ def main():
     ap.add_argument("--speed", type=float, default=0.5, help="m/s: the pilot's cruise speed")
     ap.add_argument("--profile", help="CSV file: every path's steps (x, y, clearance, (18) in"
                     " degrees at K2 = 1, contact), to see where along a path (18) is paid")
+    ap.add_argument("--hold", help="s, comma-separated: also price (18) read through a hold,"
+                    " max((18) now, e^(-dt/h) x the last held value), as a second table")
     args = ap.parse_args()
     cfg = analysis_config(args.config)
     try:
@@ -161,6 +163,22 @@ def main():
               f" {s['track_disc']:.1f} | {s['avoid_disc']:.0f} |"
               f" {break_even('track', 'avoid')} | {break_even('track_disc', 'avoid_disc')} |"
               f" {s['comm']:.2f} | {s['comm_disc']:.2f} | {s['above'] / max(1, s['steps']):.2f} |")
+    if args.hold:
+        holds = [float(v) for v in args.hold.split(",")]
+        dt = env.dt
+        print()
+        print("| path | sum (18) [deg] | " + " | ".join(f"held, h = {h:g} s" for h in holds) + " |")
+        print("|---|---|" + "---|" * len(holds))
+        for name, steps in profiles.items():
+            sums = []
+            for h in holds:
+                decay, held, total = math.exp(-dt / h), 0.0, 0.0
+                for _, _, _, avoid, _ in steps:
+                    held = max(avoid, decay * held)
+                    total += held
+                sums.append(total)
+            print(f"| {name} | {sum(st[3] for st in steps):.0f} | "
+                  + " | ".join(f"{v:.0f}" for v in sums) + " |")
     return 0
 
 

@@ -65,3 +65,26 @@ def test_the_avoidance_term_is_not_paid_in_contact_and_falls_before_it(tmp_path)
     through = steps["through the obstacle"]
     inside = [a for c, a, contact in through if contact and c < -0.34]
     assert inside and max(inside) == 0.0
+
+
+def test_holding_the_avoidance_term_does_not_separate_passes_near_the_axis():
+    # A hold, max((18) now, e^(-dt/h) x the last held value), charges the contact steps too, but
+    # the passes within 0.3 m of the column's axis still cost the same within 10% under every
+    # hold tried, and the straight line never the most: no gradient leads off it.
+    done = subprocess.run([sys.executable, str(SOURCE / "scripts" / "reward_paths.py"),
+                           "--scenario", "configs/scenarios/pool_single.yaml", "--via",
+                           "4.8,2.0,-1.2", "--offsets", "0.1,0.2,0.3,0.6", "--hold", "1,2,4"],
+                          capture_output=True, text=True, cwd=SOURCE, env=os.environ, timeout=600)
+    assert done.returncode == 0, done.stderr
+    held = {}
+    for line in done.stdout.split("\n\n", 1)[1].splitlines()[2:]:
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        held[cells[0]] = [float(v) for v in cells[1:]]
+    near = [held["through the obstacle"]] + [held[f"{side} of it, {off} m off"]
+                                             for side in ("left", "right") for off in (0.1, 0.2, 0.3)]
+    for column in range(1, 4):
+        values = [row[column] for row in near]
+        assert max(values) < 1.1 * min(values)
+        assert held["through the obstacle"][column] < max(values)
+        # A clear pass (0.6 m off) is still cheaper: the hold keeps the approach's price.
+        assert held["left of it, 0.6 m off"][column] < 0.8 * min(values)
