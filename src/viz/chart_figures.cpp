@@ -213,10 +213,12 @@ Figure render_bars(const std::string& title, const std::vector<std::string>& cat
     e.kind = LegendKind::patch;
     legend.push_back(e);
   }
-  constexpr int kAxisMargins = 90;  // about what the panel's top and bottom margins take, px
-  const int plot_h = spec.cell.height - kAxisMargins;
+  // About what the panel's margins take, px: the plot area is this much smaller than the cell
+  // (its labels wrap at the plot's width, so a low estimate of it errs towards more room).
+  constexpr int kAxisMargins = 90;
+  const int plot_w = options.width - kAxisMargins, plot_h = spec.cell.height - kAxisMargins;
   const double legend_share =
-      std::min(0.6, (legend_height(legend, options.width) + 14.0) / std::max(1, plot_h));
+      std::min(0.6, (legend_height(legend, plot_w) + 14.0) / std::max(1, plot_h));
   const double span = yr.hi - yr.lo;
   spec.y.lo = yr.lo < 0.0 ? yr.lo - 0.08 * span : 0.0;
   spec.y.hi = yr.hi > 0.0 ? yr.hi + 0.08 * span : 0.0;
