@@ -641,12 +641,26 @@ Panel Canvas::add_panel(const PanelSpec& spec) {
 
 void Canvas::title(const std::string& text) {
   Painter whole = whole_canvas(impl_.get());
-  // Shrunk to fit, a bold stroke fills the letters in, so a long title is drawn thin.
-  const bool fits = detail::text_size(text, kFigureTitleScale, 2).width <= width() - 16;
+  const int room = width() - 16;
+  // Shrunk to fit, a bold stroke fills the letters in, so a long title is drawn thin; one too
+  // long even at the smallest readable size goes on two lines (the title band holds two).
+  const bool fits = detail::text_size(text, kFigureTitleScale, 2).width <= room;
   const int thickness = fits ? 2 : 1;
-  const double scale = detail::fitting_scale(text, kFigureTitleScale, thickness, width() - 16);
-  paint_text(whole, 0.5 * width(), 26, text,
-             TextStyle{kText, scale, thickness, HAlign::center, VAlign::bottom});
+  const double scale = detail::fitting_scale(text, kFigureTitleScale, thickness, room);
+  if (detail::text_size(text, scale, thickness).width <= room) {
+    paint_text(whole, 0.5 * width(), 26, text,
+               TextStyle{kText, scale, thickness, HAlign::center, VAlign::bottom});
+    return;
+  }
+  constexpr double kTwoLineScale = 0.5;
+  std::vector<std::string> lines = detail::wrap_text(text, kTwoLineScale, 1, room);
+  if (lines.size() > 2) {  // the rest runs on in the second line, past the edge if need be
+    for (std::size_t i = 2; i < lines.size(); ++i) lines[1] += ' ' + lines[i];
+    lines.resize(2);
+  }
+  for (std::size_t i = 0; i < lines.size(); ++i)
+    paint_text(whole, 0.5 * width(), 19 + 19 * static_cast<double>(i), lines[i],
+               TextStyle{kText, kTwoLineScale, 1, HAlign::center, VAlign::bottom});
 }
 
 void Canvas::text(double px, double py, const std::string& text, const TextStyle& style) {

@@ -388,6 +388,35 @@ TEST(Canvas, ATitleWiderThanTheCanvasIsShrunkToFit) {
   EXPECT_GT(right - left, 300);  // it still spans most of the width
 }
 
+TEST(Canvas, ATitleTooLongEvenWhenShrunkGoesOnTwoLinesInsideTheBand) {
+  Canvas c(400, 100);
+  const Image blank = c.image();
+  c.title("a figure title far too long to be drawn on one line of a canvas this narrow at all");
+  const Image img = c.image();
+  int left = img.width, right = -1, rows_inked = 0, bottom = -1;
+  bool gap = false, second = false;
+  for (int y = 0; y < img.height; ++y) {
+    bool inked = false;
+    for (int x = 0; x < img.width; ++x)
+      if (img.at(x, y) != blank.at(x, y)) {
+        inked = true;
+        left = std::min(left, x);
+        right = std::max(right, x);
+      }
+    if (inked) {
+      ++rows_inked;
+      bottom = y;
+      if (gap) second = true;
+    } else if (rows_inked > 0) {
+      gap = true;
+    }
+  }
+  EXPECT_GE(left, 4);
+  EXPECT_LE(right, img.width - 5);
+  EXPECT_TRUE(second);    // two lines, a blank row between them
+  EXPECT_LT(bottom, 44);  // inside the figures' title band
+}
+
 TEST(Panel, MarkersAndSkippedNonFinitePoints) {
   OnePanel p(true);
   const Color c{20, 160, 20};
