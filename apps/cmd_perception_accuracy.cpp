@@ -57,7 +57,7 @@ ErrorStats error_stats(const std::vector<double>& errors_deg) {
 
 /// What one attenuation scale measured, in the CSV's column order.
 struct ScaleSummary {
-  double scale = 1.0;
+  double scale;
   const perception::AccuracySummary& s;
   ErrorStats h, v, window_h, window_v;
 

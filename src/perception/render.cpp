@@ -43,6 +43,13 @@ struct RowRays {
         ox(o.x()),
         oy(o.y()),
         oz(o.z()) {}
+
+  /// The direction d of ray k.
+  void direction(int k, double& dx, double& dy, double& dz) const {
+    dx = m00 * x[k] + m01 * y[k] + m02;
+    dy = m10 * x[k] + m11 * y[k] + m12;
+    dz = m20 * x[k] + m21 * y[k] + m22;
+  }
 };
 
 /// root[k] = sqrt(max(disc[k], 0)) in place, in Eigen's vector sqrt: a loop calling std::sqrt
@@ -59,12 +66,9 @@ void cast_sphere(const ObstacleShape& sh, const RowRays r, double* __restrict s,
                  float* __restrict nz) {
   const double cx = r.ox - sh.center.x(), cy = r.oy - sh.center.y(), cz = r.oz - sh.center.z();
   const double c = cx * cx + cy * cy + cz * cz - sh.radius * sh.radius, inv_r = 1.0 / sh.radius;
-  const double* __restrict x = r.x;
-  const double* __restrict y = r.y;
   const auto quadratic = [&](int k, double& a, double& b, double& dz) {
-    const double dx = r.m00 * x[k] + r.m01 * y[k] + r.m02;
-    const double dy = r.m10 * x[k] + r.m11 * y[k] + r.m12;
-    dz = r.m20 * x[k] + r.m21 * y[k] + r.m22;
+    double dx, dy;
+    r.direction(k, dx, dy, dz);
     a = dx * dx + dy * dy + dz * dz;
     b = cx * dx + cy * dy + cz * dz;
   };
@@ -93,23 +97,16 @@ void cast_column(const ObstacleShape& sh, const RowRays r, double* __restrict s,
   const double r2 = sh.radius * sh.radius;
   const double cx = r.ox - sh.center.x(), cy = r.oy - sh.center.y(), oz = r.oz;
   const double c = cx * cx + cy * cy - r2;
-  const double* __restrict x = r.x;
-  const double* __restrict y = r.y;
-  const auto ray = [&](int k, double& dx, double& dy, double& dz) {
-    dx = r.m00 * x[k] + r.m01 * y[k] + r.m02;
-    dy = r.m10 * x[k] + r.m11 * y[k] + r.m12;
-    dz = r.m20 * x[k] + r.m21 * y[k] + r.m22;
-  };
   for (int k = 0; k < r.n; ++k) {
     double dx, dy, dz;
-    ray(k, dx, dy, dz);
+    r.direction(k, dx, dy, dz);
     const double a = dx * dx + dy * dy, b = cx * dx + cy * dy;
     s[k] = b * b - a * c;
   }
   clamped_sqrt(s, r.n);
   for (int k = 0; k < r.n; ++k) {
     double dx, dy, dz;
-    ray(k, dx, dy, dz);
+    r.direction(k, dx, dy, dz);
     const double a = dx * dx + dy * dy, b = cx * dx + cy * dy;
     const double disc = b * b - a * c, root = s[k];
     const double near = (-b - root) / a, far = (-b + root) / a;
