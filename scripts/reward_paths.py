@@ -27,9 +27,14 @@ import yaml
 import auvplan
 
 
-def analysis_config(config_path):
-    """The config with K2 = 1 on degrees, no terminal penalties, contacts not ending."""
+def analysis_config(config_path, too_near="unseen"):
+    """The config with K2 = 1 on degrees, no terminal penalties, contacts not ending, and
+    cameras.too_near as given."""
     text = open(config_path).read()
+    if re.search(r"^cameras:", text, flags=re.M):
+        text = re.sub(r"^cameras:\n", f"cameras:\n  too_near: {too_near}\n", text, flags=re.M)
+    else:
+        text += f"\ncameras:\n  too_near: {too_near}\n"
     base = os.path.dirname(os.path.abspath(config_path))
     text = re.sub(r"^scenario: (\S+)", lambda m: "scenario: " + os.path.join(base, m.group(1)),
                   text, flags=re.M)
@@ -114,8 +119,10 @@ def main():
                     " degrees at K2 = 1, contact), to see where along a path (18) is paid")
     ap.add_argument("--hold", help="s, comma-separated: also price (18) read through a hold,"
                     " max((18) now, e^(-dt/h) x the last held value), as a second table")
+    ap.add_argument("--too-near", choices=["unseen", "saturate"], default="unseen",
+                    help="cameras.too_near: how (18) reads an obstacle too near for a pair")
     args = ap.parse_args()
-    cfg = analysis_config(args.config)
+    cfg = analysis_config(args.config, args.too_near)
     try:
         env = auvplan.AuvEnv(cfg, scenario=args.scenario)
     finally:

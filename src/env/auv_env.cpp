@@ -146,6 +146,10 @@ Issues validate(const EnvParams& p) {
           "applies to the general observation only; set env.observation: general or "
           "proximity_sectors: 0");
   s.positive("proximity_range", p.proximity_range);
+  if (p.cameras.too_near == vision::TooNear::saturate && p.camera_source != CameraSource::geometric)
+    issues.push_back({"cameras.too_near",
+                      "saturate needs cameras.source: geometric (a picture does not tell an "
+                      "obstacle too near to see from none); set too_near: unseen"});
   if (p.survey.sample_every < 1)
     sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
   const IssueSink sections(issues);  // these are top-level sections of a config file
@@ -318,6 +322,8 @@ void AuvEnv::sense_cameras_geometric(const Vec4& eta, std::size_t n_in_range) no
   for (std::size_t k = 0; k < n_in_range; ++k) {
     const std::size_t i = in_range_[k];
     vision::compute_parallax(rig_, eta, surfaces_[i], parallax_ws_, info_.parallax[i]);
+    if (params_.cameras.too_near == vision::TooNear::saturate)
+      vision::apply_too_near(rig_, eta, shapes_[i], info_.parallax[i]);
     info_.parallax_h_sum += info_.parallax[i].theta_h;
     info_.parallax_v_sum += info_.parallax[i].theta_v;
   }

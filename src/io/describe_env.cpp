@@ -26,6 +26,7 @@ void describe(Visitor& v, vision::StereoRigParams& p) {
   v.enumeration("window", p.window,
                 {ParallaxWindow::exact, ParallaxWindow::paper, ParallaxWindow::none},
                 vision::to_string);
+  v.enumeration("too_near", p.too_near, {TooNear::unseen, TooNear::saturate}, vision::to_string);
 }
 
 void describe(Visitor& v, vision::SonarParams& p) {

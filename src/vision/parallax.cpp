@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "auvplan/core/angles.hpp"
+#include "auvplan/vision/sonar.hpp"
 
 namespace auvplan::vision {
 namespace {
@@ -251,6 +252,29 @@ double parallax_sum(std::span<const ObstacleParallax> obstacles) noexcept {
   double sum = 0.0;
   for (const ObstacleParallax& o : obstacles) sum += o.theta_h + o.theta_v;
   return sum;
+}
+
+void apply_too_near(const StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                    ObstacleParallax& px) noexcept {
+  const double c = std::cos(eta(3)), s = std::sin(eta(3)), mount = rig.params().mount_x;
+  const Vec3 centre(eta(0) + c * mount, eta(1) + s * mount, eta(2));
+  const double range = cone_range(shape, centre, eta(3), rig.view_cone_half_angle());
+  Vec3 middle = shape.center;
+  if (shape.kind == ShapeKind::column)
+    middle.z() = std::clamp(centre.z(), shape.center.z(), shape.center.z() + shape.height);
+  const Vec3 side = rig.world_to_rig(eta, middle);
+  if (range < rig.near_limit(StereoPair::horizontal)) {
+    const double t = rig.too_near_parallax(StereoPair::horizontal);
+    px.theta_h = std::max(px.theta_h, t);
+    double& sector = side.y() >= 0.0 ? px.theta_h_left : px.theta_h_right;
+    sector = std::max(sector, t);
+  }
+  if (range < rig.near_limit(StereoPair::vertical)) {
+    const double t = rig.too_near_parallax(StereoPair::vertical);
+    px.theta_v = std::max(px.theta_v, t);
+    double& sector = side.z() >= 0.0 ? px.theta_v_up : px.theta_v_down;
+    sector = std::max(sector, t);
+  }
 }
 
 }  // namespace auvplan::vision

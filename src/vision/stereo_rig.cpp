@@ -1,7 +1,10 @@
 #include "auvplan/vision/stereo_rig.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <tuple>
 
 #include "auvplan/core/validate.hpp"
 
@@ -69,6 +72,18 @@ std::string to_string(ParallaxWindow w) {
   return "?";
 }
 
+std::string to_string(TooNear t) { return t == TooNear::unseen ? "unseen" : "saturate"; }
+
+bool parse_too_near(const std::string& text, TooNear& out) {
+  if (text == "unseen")
+    out = TooNear::unseen;
+  else if (text == "saturate")
+    out = TooNear::saturate;
+  else
+    return false;
+  return true;
+}
+
 bool parse_parallax_window(const std::string& text, ParallaxWindow& out) {
   if (text == "exact")
     out = ParallaxWindow::exact;
@@ -116,6 +131,18 @@ StereoRig::StereoRig(const StereoRigParams& params) : params_(params) {
   window_h_ = select_window(params_, StereoPair::horizontal);
   window_v_ = select_window(params_, StereoPair::vertical);
   r2_fold_ = vision::monotone_radius_sq(params_.intrinsics);
+  const CameraIntrinsics& k = params_.intrinsics;
+  for (const auto& [pair, b, near, largest] :
+       {std::tuple{StereoPair::horizontal, params_.baseline_h, &near_limit_h_, &too_near_h_},
+        std::tuple{StereoPair::vertical, params_.baseline_v, &near_limit_v_, &too_near_v_}}) {
+    *near = common_fov_near_limit(k, pair, b, VisibleDistance::range);
+    *largest = std::numbers::pi - exact_bounds(k, pair, b, params_.max_visible_distance,
+                                               VisibleDistance::range)
+                                      .p_min;
+  }
+  const double inner =
+      std::min({k.cx, k.width - k.cx, k.cy, k.height - k.cy});  // px to the nearest edge
+  view_cone_ = std::atan2(inner, k.f_px);
 }
 
 Vec3 StereoRig::camera_position_body(Camera cam) const noexcept {

@@ -549,6 +549,46 @@ TEST(AuvEnv, EachSuiteObservesExactlyItsSensorsEntriesOfTheFullObservation) {
   }
 }
 
+// Driving straight into a column with contacts not ending the episode: as printed (unseen)
+// the parallax falls as the bow closes in and the column leaves the pairs' common view,
+// while with too_near: saturate it reads each pair's largest angle from the apex on and
+// all the way through the column; elsewhere the two readings are the same.
+TEST(AuvEnv, ATooNearObstacleReadsTheLargestParallaxOnlyUnderSaturate) {
+  const ObstacleShape column = ObstacleShape::column(Vec3(2.0, 0.0, -4.0), 0.3, 3.0);
+  const world::ScenarioParams water = open_water({{"C", column}}, 0.0);
+  EnvParams unseen;
+  unseen.terminate_on_collision = false;
+  EnvParams saturate = unseen;
+  saturate.cameras.too_near = vision::TooNear::saturate;
+  AuvEnv a(VehicleConfig{}, water, channel::ChannelParams{}, unseen);
+  AuvEnv b(VehicleConfig{}, water, channel::ChannelParams{}, saturate);
+  Eigen::VectorXf obs_a(a.observation_size()), obs_b(b.observation_size());
+  a.reset(1, obs_a);
+  b.reset(1, obs_b);
+  const vision::StereoRig rig(saturate.cameras);
+  const double th = rig.too_near_parallax(vision::StereoPair::horizontal);
+  int saturated = 0, dropped = 0;
+  for (int k = 0; k < 120; ++k) {
+    a.step_tau(Vec4(40, 0, 0, 0), obs_a);
+    b.step_tau(Vec4(40, 0, 0, 0), obs_b);
+    const Vec4 eta = b.simulator().state().eta;
+    ASSERT_EQ(eta, a.simulator().state().eta);  // the reading does not steer
+    const Vec3 rig_centre(eta(0) + rig.params().mount_x * std::cos(eta(3)),
+                          eta(1) + rig.params().mount_x * std::sin(eta(3)), eta(2));
+    const double gap = column.distance_to(rig_centre);
+    const double ha = a.info().parallax_h_sum, hb = b.info().parallax_h_sum;
+    if (gap < rig.near_limit(vision::StereoPair::horizontal) && eta(0) < column.center.x()) {
+      ASSERT_EQ(hb, th) << "step " << k << ", gap " << gap;
+      ++saturated;
+      dropped += ha < 0.5 * th;
+    } else if (gap > 0.3) {
+      ASSERT_EQ(hb, ha) << "step " << k;
+    }
+  }
+  EXPECT_GE(saturated, 5);  // the bow's approach and the steps inside the column
+  EXPECT_GE(dropped, 3);    // where the printed reading has all but lost the column
+}
+
 TEST(AuvEnv, AnAvoidanceTermNeedsTheSensorItReads) {
   EnvParams p = with_suite(ObservationPreset::paper, false, false, true);
   p.reward.avoidance = reward::AvoidanceMode::parallax_hv;
@@ -562,6 +602,17 @@ TEST(AuvEnv, AnAvoidanceTermNeedsTheSensorItReads) {
   EXPECT_NE(text.find("reward.avoidance: sonar needs env.sensors.sonar"), std::string::npos)
       << text;
   p.reward.avoidance = reward::AvoidanceMode::parallax_h;
+  EXPECT_TRUE(validate(p).empty()) << format_issues(validate(p));
+}
+
+TEST(AuvEnv, TooNearSaturateNeedsTheGeometricCameras) {
+  EnvParams p = small_cameras(CameraSource::rendered);
+  p.cameras.too_near = vision::TooNear::saturate;
+  const std::string text = format_issues(validate(p));
+  EXPECT_NE(text.find("cameras.too_near: saturate needs cameras.source: geometric"),
+            std::string::npos)
+      << text;
+  p.camera_source = CameraSource::geometric;
   EXPECT_TRUE(validate(p).empty()) << format_issues(validate(p));
 }
 

@@ -499,5 +499,82 @@ TEST(Corollary1, ObstacleAboveRaisesVerticalParallaxAsTheVehicleClimbs) {
   EXPECT_GT(level.theta_v_down, 0.0);
 }
 
+// cameras.too_near: saturate. The default rig (f = 505 px, principal point at the centre of
+// 640 x 480) sees nothing with both cameras of the horizontal pair nearer than its apex,
+// b / (2 tan(half FOV)) = 0.15 / (320 / 505) = 0.2367 m ahead, and the largest angle it
+// measures there is the camera's whole horizontal field of view, 2 atan(320 / 505) =
+// 64.72 deg; the vertical pair's: 0.1 / (240 / 505) = 0.2104 m and 2 atan(240 / 505) =
+// 50.82 deg.
+TEST(TooNear, TheRigsApexAndLargestAngleAreTheFieldOfViewsClosedForms) {
+  const StereoRig rig;
+  EXPECT_NEAR(rig.near_limit(StereoPair::horizontal), 0.15 * 505.0 / 320.0, 1e-12);
+  EXPECT_NEAR(rig.near_limit(StereoPair::vertical), 0.10 * 505.0 / 240.0, 1e-12);
+  EXPECT_NEAR(rig.too_near_parallax(StereoPair::horizontal), 2.0 * std::atan(320.0 / 505.0),
+              1e-12);
+  EXPECT_NEAR(rig.too_near_parallax(StereoPair::vertical), 2.0 * std::atan(240.0 / 505.0), 1e-12);
+  EXPECT_NEAR(rig.view_cone_half_angle(), std::atan(240.0 / 505.0), 1e-12);
+}
+
+ObstacleParallax too_near_of(const StereoRig& rig, const Vec4& eta, const ObstacleShape& shape) {
+  ObstacleParallax px = parallax_of(rig, eta, test::surface_points(shape));
+  apply_too_near(rig, eta, shape, px);
+  return px;
+}
+
+TEST(TooNear, SaturatesEachPairOnlyNearerThanItsOwnApex) {
+  const StereoRig rig;
+  const Vec4 eta(1.0, 2.0, -2.0, 0.7);
+  const double th = rig.too_near_parallax(StereoPair::horizontal);
+  const double tv = rig.too_near_parallax(StereoPair::vertical);
+  const auto sphere_ahead = [&](double gap) {  // nearest face `gap` ahead of the rig centre
+    return ObstacleShape::sphere(test::from_rig(rig, eta, Vec3(gap + 0.1, 0.02, 0.0)), 0.1);
+  };
+  // 0.22 m: inside the horizontal apex (0.2367), outside the vertical one (0.2104). The
+  // cameras still see part of the sphere; the side it is on (its centre is 0.02 m to port)
+  // is raised, the other sector and the vertical pair keep what they measured.
+  const ObstacleParallax mid_seen = parallax_of(rig, eta, test::surface_points(sphere_ahead(0.22)));
+  const ObstacleParallax mid = too_near_of(rig, eta, sphere_ahead(0.22));
+  ASSERT_LT(mid_seen.theta_h, th);
+  EXPECT_EQ(mid.theta_h, th);
+  EXPECT_EQ(mid.theta_h_left, th);
+  EXPECT_EQ(mid.theta_h_right, mid_seen.theta_h_right);
+  EXPECT_EQ(mid.theta_v, mid_seen.theta_v);
+  EXPECT_LT(mid.theta_v, tv);
+  // 0.1 m: both pairs; the centre is level with the rig, which counts as up.
+  const ObstacleParallax close_seen =
+      parallax_of(rig, eta, test::surface_points(sphere_ahead(0.1)));
+  const ObstacleParallax close = too_near_of(rig, eta, sphere_ahead(0.1));
+  EXPECT_EQ(close.theta_h, th);
+  EXPECT_EQ(close.theta_v, tv);
+  EXPECT_EQ(close.theta_v_up, tv);
+  EXPECT_EQ(close.theta_v_down, close_seen.theta_v_down);
+  EXPECT_LT(close_seen.theta_v_down, tv);
+  // 0.3 m: beyond both apexes, so what the cameras measure is left alone.
+  const ObstacleParallax far = parallax_of(rig, eta, test::surface_points(sphere_ahead(0.3)));
+  const ObstacleParallax far_sat = too_near_of(rig, eta, sphere_ahead(0.3));
+  EXPECT_EQ(far_sat.theta_h, far.theta_h);
+  EXPECT_EQ(far_sat.theta_v, far.theta_v);
+}
+
+TEST(TooNear, AnObstacleBesideTheRigIsNotTooNearButOneHoldingItIs) {
+  const StereoRig rig;
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  // A column touching the rig's starboard side, 0.05 m from its centre and 90 deg off the
+  // heading: outside the view cone (25.4 deg), so no camera would see it farther out either.
+  const Vec3 beside = test::from_rig(rig, eta, Vec3(0.0, -0.35, 0.0));
+  const ObstacleShape side = ObstacleShape::column(Vec3(beside.x(), beside.y(), -4.0), 0.3, 3.0);
+  const ObstacleParallax s = too_near_of(rig, eta, side);
+  EXPECT_EQ(s.theta_h, 0.0);
+  EXPECT_EQ(s.theta_v, 0.0);
+  // The rig centre inside a column whose axis is 0.1 m to starboard, below the column's top:
+  // both pairs saturate, on the starboard and (level) the up side.
+  const Vec3 axis = test::from_rig(rig, eta, Vec3(0.0, -0.1, 0.0));
+  const ObstacleShape around = ObstacleShape::column(Vec3(axis.x(), axis.y(), -4.0), 0.3, 3.0);
+  const ObstacleParallax in = too_near_of(rig, eta, around);
+  EXPECT_EQ(in.theta_h_right, rig.too_near_parallax(StereoPair::horizontal));
+  EXPECT_EQ(in.theta_h, rig.too_near_parallax(StereoPair::horizontal));
+  EXPECT_EQ(in.theta_v_up, rig.too_near_parallax(StereoPair::vertical));
+}
+
 }  // namespace
 }  // namespace auvplan::vision

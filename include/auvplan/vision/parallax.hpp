@@ -20,6 +20,7 @@
 
 #include <span>
 
+#include "auvplan/core/shapes.hpp"
 #include "auvplan/core/types.hpp"
 #include "auvplan/vision/stereo_rig.hpp"
 
@@ -109,6 +110,15 @@ class ParallaxWorkspace {
 void compute_parallax(const StereoRig& rig, const Vec4& eta,
                       const Eigen::Ref<const Eigen::Matrix3Xd>& points_world, ParallaxWorkspace& ws,
                       ObstacleParallax& out) noexcept;
+
+/// TooNear::saturate for one obstacle (its solid `shape`, inertial frame) at pose eta: for
+/// each pair whose apex the solid comes nearer than inside the rig's view cone (cone_range
+/// from the rig centre along the heading, 0 when the solid holds the centre), raises the
+/// pair's theta and the sector on the obstacle's side (its centre's, or a column's axis at
+/// the rig's height: port when rig y >= 0, up when rig z >= 0) to too_near_parallax().
+/// What compute_parallax measured stays where it is larger.
+void apply_too_near(const StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                    ObstacleParallax& px) noexcept;
 
 /// The sum in eq. (18) over the obstacles in view, sum_k (theta_{H,k} + theta_{V,k})
 /// (rad, >= 0). r_avoid(k) of eq. (18) is minus this sum; the reward module

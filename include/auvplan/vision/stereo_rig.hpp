@@ -45,6 +45,20 @@ std::string to_string(ParallaxWindow w);
 /// Parses "exact", "paper" or "none"; returns false on anything else.
 bool parse_parallax_window(const std::string& text, ParallaxWindow& out);
 
+/// What eq. (18) reads for an obstacle nearer than a pair can see (docs/MODEL.md, "Too near
+/// to see"). `unseen`, as printed: only points both cameras see count, so an obstacle at the
+/// bow, or around the rig in contact, reads 0. `saturate` (ours): an obstacle whose solid
+/// enters the cameras' view nearer than the apex of the pair's common field of view, or
+/// holds the rig centre, reads the largest vergence angle the pair can measure
+/// (too_near_parallax()); the view is the largest circular cone about the heading inside
+/// every camera's picture. The environment applies it (geometric cameras only).
+enum class TooNear { unseen, saturate };
+
+/// "unseen" or "saturate".
+std::string to_string(TooNear t);
+/// Parses "unseen" or "saturate"; returns false on anything else.
+bool parse_too_near(const std::string& text, TooNear& out);
+
 /// Parameters of the camera rig. The paper prints none of these; the defaults
 /// are for a BlueROV2-sized vehicle (0.46 m long, 0.34 m wide): cameras on the
 /// bow, B_H = 0.3 m apart across and B_V = 0.2 m apart vertically, and a visible
@@ -57,6 +71,7 @@ struct StereoRigParams {
   double mount_x = 0.23;              // m, body x of the rig centre (half hull length), finite
   VisibleDistance visible_distance = VisibleDistance::range;  // how Upsilon is measured
   ParallaxWindow window = ParallaxWindow::exact;              // bounds used in eq. (17)
+  TooNear too_near = TooNear::unseen;                         // obstacles nearer than the view
 };
 
 /// All problems of `p`, paths like "intrinsics.f_px" or "max_visible_distance".
@@ -108,6 +123,20 @@ class StereoRig {
     return pair == StereoPair::horizontal ? window_h_ : window_v_;
   }
 
+  /// Range from the pair centre to the apex of its common field of view (m): nothing
+  /// nearer is seen by both cameras.
+  double near_limit(StereoPair pair) const noexcept {
+    return pair == StereoPair::horizontal ? near_limit_h_ : near_limit_v_;
+  }
+  /// The largest vergence angle the pair can measure, pi - P at the apex (rad): what a
+  /// too-near obstacle reads under TooNear::saturate.
+  double too_near_parallax(StereoPair pair) const noexcept {
+    return pair == StereoPair::horizontal ? too_near_h_ : too_near_v_;
+  }
+  /// Half-angle of the largest circular cone about the optical axis inside every
+  /// camera's picture (rad), without distortion.
+  double view_cone_half_angle() const noexcept { return view_cone_; }
+
   /// monotone_radius_sq() of the intrinsics, cached.
   double monotone_radius_sq() const noexcept { return r2_fold_; }
 
@@ -115,6 +144,7 @@ class StereoRig {
   StereoRigParams params_;
   PairBounds window_h_, window_v_;
   double r2_fold_;
+  double near_limit_h_, near_limit_v_, too_near_h_, too_near_v_, view_cone_;
 };
 
 }  // namespace auvplan::vision
