@@ -44,15 +44,14 @@ namespace {
 // Rng::derived(episode seed ^ kPictureStream, k), so a step's pictures need no saved state.
 constexpr std::uint64_t kPictureStream = 0x7069637475726573ULL;
 
-/// True when a match's nearest face is where the geometric cameras would count it: the
-/// triangulated centre less the obstacle's apparent radius along the ray, within Upsilon of
-/// the rig (they test surface points) and within the sensing range of the vehicle's
-/// position (World::in_range tests the obstacle's surface distance).
+/// True when a match's nearest located point (MatchedObstacle::nearest_rig) is where the
+/// geometric cameras would count it: within Upsilon of the rig (they test surface points) and
+/// within the sensing range of the vehicle's position (World::in_range tests the obstacle's
+/// surface distance).
 bool in_camera_range(const vision::StereoRig& rig, double sensing_range,
                      const perception::MatchedObstacle& m) noexcept {
-  const Vec3& c = m.centre_rig;
-  if (!c.allFinite()) return false;
-  const Vec3 face = c * std::max(0.0, 1.0 - m.half_width_m / c.norm());
+  const Vec3& face = m.nearest_rig;
+  if (!face.allFinite()) return false;
   const Vec3 from_vehicle = face + Vec3(rig.params().mount_x, 0.0, 0.0);
   return rig.within_visible_distance(face) && from_vehicle.norm() <= sensing_range;
 }

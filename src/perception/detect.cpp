@@ -381,6 +381,54 @@ double extent_across(vision::StereoPair pair, const Detection& d) {
                                                 : d.right.x() - d.left.x();
 }
 
+/// Which of a blob's centre, left, right, top and bottom points are the obstacle's own, for a
+/// pair whose baseline is `pair`'s. An extreme on the picture's border is where the picture
+/// ends. An extreme across the baseline (top and bottom for the horizontal pair) is the mean
+/// of its row, which a border along the baseline cuts differently in the two pictures; and
+/// the centroid of a blob that touches any border is not the obstacle's centre.
+std::array<bool, 5> own_points(const Detection& d, const vision::CameraIntrinsics& k,
+                               vision::StereoPair pair) {
+  constexpr double kBorder = 1.0;  // px: the outermost pixel centres are at 0.5 and size - 0.5
+  // An extreme at a picture corner's row or column (the top row's mean on the right border)
+  // is where the picture cuts the obstacle too.
+  const auto inside = [&](const Vec2& q) {
+    return q.x() > kBorder && q.x() < k.width - kBorder && q.y() > kBorder &&
+           q.y() < k.height - kBorder;
+  };
+  const bool left = inside(d.left), right = inside(d.right);
+  const bool top = inside(d.top), bottom = inside(d.bottom);
+  const bool whole = left && right && top && bottom;
+  if (pair == vision::StereoPair::horizontal)
+    return {whole, left, right, top && left && right, bottom && left && right};
+  return {whole, left && top && bottom, right && top && bottom, top, bottom};
+}
+
+/// Which point pairs a match is measured on: those that are the obstacle's own in both
+/// pictures, or all five when none is (an obstacle cut on every side).
+std::array<bool, 5> counted_points(const Detection& a, const Detection& b,
+                                   const vision::CameraIntrinsics& k, vision::StereoPair pair) {
+  const std::array<bool, 5> own_a = own_points(a, k, pair), own_b = own_points(b, k, pair);
+  std::array<bool, 5> counted{};
+  for (std::size_t p = 0; p < 5; ++p) counted[p] = own_a[p] && own_b[p];
+  if (std::none_of(counted.begin(), counted.end(), [](bool c) { return c; })) counted.fill(true);
+  return counted;
+}
+
+/// MatchedObstacle::nearest_rig.
+Vec3 nearest_point(const vision::StereoRig& rig, vision::StereoPair pair, const MatchedObstacle& m,
+                   const std::array<std::pair<Vec2, Vec2>, 5>& points,
+                   const std::array<bool, 5>& counted) {
+  const Vec3& c = m.centre_rig;
+  if (counted[0]) return c * std::max(0.0, 1.0 - m.half_width_m / c.norm());
+  Vec3 nearest = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  for (std::size_t p = 1; p < 5; ++p) {
+    if (!counted[p]) continue;
+    const Vec3 q = vision::triangulate(rig, pair, points[p].first, points[p].second);
+    if (q.allFinite() && !(q.norm() >= nearest.norm())) nearest = q;
+  }
+  return nearest;
+}
+
 MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, int i, int j,
                         const Detection& a, const Detection& b) {
   const auto angles = [&](const Vec2& pa, const Vec2& pb) {
@@ -395,11 +443,26 @@ MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, i
   m.theta = std::numbers::pi - m.angles.first - m.angles.second;
   m.centre_rig = vision::triangulate(rig, pair, a.centre, b.centre);
   m.half_width_m = 0.5 * (a.right.x() - a.left.x()) * m.centre_rig.x() / rig.intrinsics().f_px;
-  for (const auto& [pa, pb] :
-       {std::pair{a.centre, b.centre}, std::pair{a.left, b.left}, std::pair{a.right, b.right},
-        std::pair{a.top, b.top}, std::pair{a.bottom, b.bottom}})
+  const std::array<std::pair<Vec2, Vec2>, 5> points = {
+      std::pair{a.centre, b.centre}, std::pair{a.left, b.left}, std::pair{a.right, b.right},
+      std::pair{a.top, b.top}, std::pair{a.bottom, b.bottom}};
+  const std::array<bool, 5> counted = counted_points(a, b, rig.intrinsics(), pair);
+  for (std::size_t p = 0; p < 5; ++p) {
+    if (!counted[p]) continue;
+    const vision::PairAngles at = angles(points[p].first, points[p].second);
+    m.theta_windowed = std::max(m.theta_windowed, vision::windowed_parallax(at, rig.window(pair)));
+  }
+  m.nearest_rig = nearest_point(rig, pair, m, points, counted);
+  // The centre and the silhouette are farther than the face nearest the rig, where the
+  // geometric cameras' largest vergence angle is: without it a sphere 2 m away at 0.5 m
+  // radius reads about a quarter low.
+  if (m.nearest_rig.allFinite()) {
+    const Vec4 at_origin = Vec4::Zero();  // the rig frame is the world at this pose, less mount_x
+    const vision::PointParallax f = vision::point_parallax(
+        rig, at_origin, m.nearest_rig + Vec3(rig.params().mount_x, 0.0, 0.0));
     m.theta_windowed =
-        std::max(m.theta_windowed, vision::windowed_parallax(angles(pa, pb), rig.window(pair)));
+        std::max(m.theta_windowed, pair == vision::StereoPair::horizontal ? f.theta_h : f.theta_v);
+  }
   return m;
 }
 

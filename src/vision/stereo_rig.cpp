@@ -136,9 +136,8 @@ StereoRig::StereoRig(const StereoRigParams& params) : params_(params) {
        {std::tuple{StereoPair::horizontal, params_.baseline_h, &near_limit_h_, &too_near_h_},
         std::tuple{StereoPair::vertical, params_.baseline_v, &near_limit_v_, &too_near_v_}}) {
     *near = common_fov_near_limit(k, pair, b, VisibleDistance::range);
-    *largest = std::numbers::pi - exact_bounds(k, pair, b, params_.max_visible_distance,
-                                               VisibleDistance::range)
-                                      .p_min;
+    *largest = std::numbers::pi -
+               exact_bounds(k, pair, b, params_.max_visible_distance, VisibleDistance::range).p_min;
   }
   const double inner =
       std::min({k.cx, k.width - k.cx, k.cy, k.height - k.cy});  // px to the nearest edge

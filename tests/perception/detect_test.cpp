@@ -9,6 +9,7 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
+#include "auvplan/world/surface_grid.hpp"
 #include "perception/scenes.hpp"
 
 namespace auvplan::perception {
@@ -246,6 +247,78 @@ TEST(DetectTest, ShadingRampDoesNotSplitAnObstacle) {
   const auto d = detect_obstacles(img);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NEAR(d[0].centre.x(), 320.0, 1.0);
+}
+
+// What the environment observes is theta_windowed, which the geometric cameras take as the
+// largest over the sphere's surface: the face nearest the rig, not the centre. The centre
+// alone reads 0.8-1.9 deg low here (at 2.5 and 1.5 m); the face, triangulated and taken off
+// by the radius, is within 0.5 deg and less than half the centre's error (at 4 m both are
+// within 0.1 deg; the surface grid's own maximum is a sample, and a pixel of disparity is a
+// few centimetres of depth).
+TEST(DetectTest, RenderedSphereGivesTheGeometricParallaxOfItsNearestFace) {
+  const vision::StereoRig rig;
+  const Vec4 eta(0.0, 0.0, -2.0, 0.3);
+  const Vec3 ahead(std::cos(0.3), std::sin(0.3), 0.0);
+  for (const double distance : {1.5, 2.5, 4.0}) {
+    const Vec3 centre = eta.head<3>() + (0.23 + distance) * ahead + Vec3(0.0, 0.0, 0.15);
+    const ObstacleShape sphere = ObstacleShape::sphere(centre, 0.25);
+    const world::ScenarioParams scene = open_water({sphere});
+    vision::ParallaxWorkspace ws;
+    vision::ObstacleParallax truth;
+    vision::compute_parallax(rig, eta, world::surface_points(sphere, world::SurfaceGridParams{}),
+                             ws, truth);
+    for (const StereoPair pair : {StereoPair::horizontal, StereoPair::vertical}) {
+      const RenderedPair pics = render_pair(scene, eta, pair);
+      const auto m = match_pair(rig, pair, detect_obstacles(pics.first.image),
+                                detect_obstacles(pics.second.image));
+      ASSERT_EQ(m.size(), 1u) << distance;
+      const double geometric = pair == StereoPair::horizontal ? truth.theta_h : truth.theta_v;
+      ASSERT_GT(geometric, 0.0);
+      const double face_error = std::abs(m[0].theta_windowed - geometric) * kDeg;
+      const double centre_error = std::abs(m[0].theta - geometric) * kDeg;
+      EXPECT_LT(face_error, 0.5) << distance;
+      if (distance < 3.0) {
+        EXPECT_LT(face_error, 0.5 * centre_error) << distance;
+      }
+      EXPECT_NEAR(m[0].nearest_rig.norm(), distance - 0.25, 0.2) << distance;
+    }
+  }
+}
+
+// A blob cut by a picture's border ends where the picture does: its centroid and its extreme
+// on that border are not points of the obstacle, so the parallax and the nearest point come
+// from the extremes that are. Horizontal pair: a column cut by A's left border, whose right
+// edge is whole in both pictures (20 px of disparity) while the centroids differ by 10 px.
+// Vertical pair: a blob cut by the top border, so its left and right extremes (the means of
+// its first and last columns) are cut differently in C and D; only the bottom counts.
+TEST(DetectTest, ABlobCutByTheBorderIsMeasuredOnTheExtremesThatAreTheObstacles) {
+  const vision::StereoRig rig;
+  const auto blob = [](Vec2 centre, Vec2 left, Vec2 right, Vec2 top, Vec2 bottom) {
+    Detection d;
+    d.centre = centre, d.left = left, d.right = right, d.top = top, d.bottom = bottom;
+    d.area_px = 5000;
+    return d;
+  };
+  const Detection a = blob({150, 240}, {0.5, 240}, {300.5, 240}, {150, 100.5}, {150, 380.5});
+  const Detection b = blob({140, 240}, {0.5, 240}, {280.5, 240}, {140, 100.5}, {140, 380.5});
+  const auto h = match_pair(rig, StereoPair::horizontal, {a}, {b});
+  ASSERT_EQ(h.size(), 1u);
+  const vision::PairAngles right = vision::horizontal_angles(rig.intrinsics(), a.right, b.right);
+  EXPECT_NEAR(h[0].theta_windowed,
+              vision::windowed_parallax(right, rig.window(StereoPair::horizontal)), 1e-9);
+  const Vec3 edge = vision::triangulate(rig, StereoPair::horizontal, a.right, b.right);
+  EXPECT_NEAR((h[0].nearest_rig - edge).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(edge.x(), 0.3 * 505.0 / 20.0, 1e-9);  // depth = baseline x f / disparity
+
+  const Detection c = blob({320, 150}, {200.5, 60}, {440.5, 70}, {320, 0.5}, {320, 300.5});
+  const Detection d = blob({320, 140}, {200.5, 45}, {440.5, 50}, {320, 0.5}, {320, 285.5});
+  const auto v = match_pair(rig, StereoPair::vertical, {c}, {d});
+  ASSERT_EQ(v.size(), 1u);
+  const vision::PairAngles bottom = vision::vertical_angles(rig.intrinsics(), c.bottom, d.bottom);
+  EXPECT_NEAR(v[0].theta_windowed,
+              vision::windowed_parallax(bottom, rig.window(StereoPair::vertical)), 1e-9);
+  const Vec3 low = vision::triangulate(rig, StereoPair::vertical, c.bottom, d.bottom);
+  EXPECT_NEAR((v[0].nearest_rig - low).norm(), 0.0, 1e-12);
 }
 
 }  // namespace

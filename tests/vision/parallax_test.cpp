@@ -509,8 +509,7 @@ TEST(TooNear, TheRigsApexAndLargestAngleAreTheFieldOfViewsClosedForms) {
   const StereoRig rig;
   EXPECT_NEAR(rig.near_limit(StereoPair::horizontal), 0.15 * 505.0 / 320.0, 1e-12);
   EXPECT_NEAR(rig.near_limit(StereoPair::vertical), 0.10 * 505.0 / 240.0, 1e-12);
-  EXPECT_NEAR(rig.too_near_parallax(StereoPair::horizontal), 2.0 * std::atan(320.0 / 505.0),
-              1e-12);
+  EXPECT_NEAR(rig.too_near_parallax(StereoPair::horizontal), 2.0 * std::atan(320.0 / 505.0), 1e-12);
   EXPECT_NEAR(rig.too_near_parallax(StereoPair::vertical), 2.0 * std::atan(240.0 / 505.0), 1e-12);
   EXPECT_NEAR(rig.view_cone_half_angle(), std::atan(240.0 / 505.0), 1e-12);
 }
