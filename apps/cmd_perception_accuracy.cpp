@@ -25,7 +25,14 @@ struct AccuracyArgs {
   int scenes = 50;
   std::vector<double> scales = {1.0};
   std::uint64_t seed = 1;
+  bool range_test = true;
 };
+
+perception::AccuracyParams params(const AccuracyArgs& a) {
+  perception::AccuracyParams p;
+  p.range_test = a.range_test;
+  return p;
+}
 
 /// The poses spread over `scenes` scenes drawn from the generator (seeded per scene).
 perception::AccuracySummary measure_generated(const perception::Renderer& renderer,
@@ -39,7 +46,7 @@ perception::AccuracySummary measure_generated(const perception::Renderer& render
     const std::uint64_t seed = Rng::derived(a.seed, static_cast<std::uint64_t>(s)).next_u64();
     const world::ScenarioParams scene = world::generate_scenario(g.params, seed);
     total.add(perception::measure_accuracy(
-        renderer, scene, world::surface_points(scene.obstacles, grid), poses, seed, {}));
+        renderer, scene, world::surface_points(scene.obstacles, grid), poses, seed, params(a)));
   }
   return total;
 }
@@ -142,7 +149,7 @@ int run_accuracy(const AccuracyArgs& a) {
         scenario ? perception::measure_accuracy(
                        renderer, scenario->scenario,
                        world::surface_points(scenario->scenario.obstacles, config.env.surface),
-                       a.poses, a.seed, {})
+                       a.poses, a.seed, params(a))
                  : measure_generated(renderer, *generator, config.env.surface, a);
     const ScaleSummary m(scale, s);
     table.rows.push_back(m.row());
@@ -176,6 +183,9 @@ Command add_perception_accuracy(CLI::App& parent) {
       ->check(CLI::Range(0.0, 100.0));
   app->add_option("--config", a->config,
                   "Config YAML whose env.cameras rig and surface grid to use");
+  app->add_flag("!--no-range-test", a->range_test,
+                "Score the matcher's parallax as it is, without the rendered source's test that "
+                "a match's nearest point is within Upsilon");
   app->add_option("--seed", a->seed, "Seed of the poses and the sensor noise (default 1)");
   app->add_option("--out", a->out, "CSV file for the table (one row per attenuation scale)");
   return {app, [a]() { return run_accuracy(*a); }};

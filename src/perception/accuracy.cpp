@@ -118,7 +118,7 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       // The geometric cameras count surface points within Upsilon; so does the environment's
       // rendered source, by the match's nearest face.
       const Vec3& face = m.nearest_rig;
-      const bool counted = face.allFinite() && rig.within_visible_distance(face);
+      const bool counted = !p.range_test || (face.allFinite() && rig.within_visible_distance(face));
       out.parallax.push_back({j, pair,
                               pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
                               counted ? m.theta_windowed : 0.0});

@@ -94,6 +94,34 @@ TEST(AccuracyTest, SeparateSpheresAreFoundAndMeasured) {
   EXPECT_THROW(measure_pose(renderer, scene, {}, Vec4(0.0, 0.0, -2.0, 0.0), 1, {}), ConfigError);
 }
 
+// A sphere whose nearest face is 5.15 m from the rig, beyond Upsilon = 5 m: the geometric
+// cameras see none of it, yet its centre's parallax (0.3 / 5.6 rad = 3.07 deg) passes
+// Corollary 2's window for the horizontal pair, whose far bound (2.95 deg) is at the
+// picture's edge. The environment's rendered source drops it by its
+// triangulated range, and so does the measurement unless told not to.
+TEST(AccuracyTest, AMatchBeyondUpsilonReadsZeroUnderTheRangeTest) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(0.23 + 5.6, 0.0, -2.0), 0.45)});
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  const auto surfaces = world::surface_points(scene.obstacles, {});
+  AccuracyParams as_is;
+  as_is.range_test = false;
+  const PoseAccuracy raw =
+      measure_pose(renderer, scene, surfaces, Vec4(0.0, 0.0, -2.0, 0.0), 1, as_is);
+  const PoseAccuracy tested =
+      measure_pose(renderer, scene, surfaces, Vec4(0.0, 0.0, -2.0, 0.0), 1, AccuracyParams{});
+  ASSERT_EQ(raw.parallax.size(), 2u);
+  ASSERT_EQ(tested.parallax.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(raw.parallax[k].geometric, 0.0);
+    EXPECT_EQ(tested.parallax[k].detected, 0.0) << k;
+    // The vertical pair's shorter baseline puts this sphere below its window already.
+    if (raw.parallax[k].pair == vision::StereoPair::horizontal) {
+      EXPECT_GT(raw.parallax[k].detected, 0.0);
+    }
+  }
+}
+
 // An obstacle hidden behind a nearer one is not visible; one whose picture the detector
 // merges with its neighbour's is visible but not found: the measurement tells them apart.
 TEST(AccuracyTest, OcclusionIsNotCountedAsAMiss) {

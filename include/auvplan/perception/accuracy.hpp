@@ -27,6 +27,9 @@ struct AccuracyParams {
   int min_visible_px = 50;  // px: an obstacle counts as visible in a picture from here, [1, 10^8]
   DetectorParams detector;
   MatchParams match;
+  // true: a match whose nearest located point is beyond Upsilon reads 0, as the environment's
+  // rendered source counts it (what the planner observes); false: the matcher's value as it is.
+  bool range_test = true;
 };
 
 /// All problems of `p`.
