@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""Where the cameras look while the vehicle moves: per run of an experiment folder, from the
+kept test episode's step log (eval/episode_000.csv), the share of the moving steps whose heading
+is more than --offset degrees off the direction of travel (the vehicle sways with its cameras
+turned away), and of its contact steps (hull clearance < 0) how many see no obstacle in either
+camera pair ((18) is 0 there). Used for docs/results/reward_terms_pool_saturate (issue 11,
+point 2): the cameras see only ahead, so a vehicle that moves sideways can keep (18) at 0.
+
+  /usr/bin/python3 scripts/heading_offsets.py /work/exp/reward_terms_pool_saturate [--offset 45]
+
+Prints one line per method: per seed `seed:share/blind contact steps/contact steps`, then the
+mean share and the totals.
+"""
+
+import argparse
+import csv
+import glob
+import math
+import os
+
+MOVING_M = 0.02  # m per step below which the direction of travel is not defined
+
+
+def episode_stats(path, offset_rad):
+    rows = list(csv.DictReader(open(path)))
+    theta_columns = [k for k in rows[0] if k.startswith(("theta_h_", "theta_v_"))]
+    moving = away = contact = blind = 0
+    for a, b in zip(rows, rows[1:]):
+        dx, dy = float(b["x"]) - float(a["x"]), float(b["y"]) - float(a["y"])
+        if math.hypot(dx, dy) < MOVING_M:
+            continue
+        moving += 1
+        off = (math.atan2(dy, dx) - float(a["psi"]) + math.pi) % (2 * math.pi) - math.pi
+        away += abs(off) > offset_rad
+    for r in rows:
+        if float(r["min_clearance"]) < 0:
+            contact += 1
+            blind += all(float(r[k]) == 0 for k in theta_columns)
+    return away / max(1, moving), blind, contact
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("folder", help="an experiment's --out folder (its runs/ holds the run folders)")
+    ap.add_argument("--offset", type=float, default=45.0, help="deg (default 45)")
+    args = ap.parse_args()
+    runs = glob.glob(os.path.join(args.folder, "runs", "*", "*", "seed_*", "eval",
+                                  "episode_000.csv"))
+    methods = sorted({p.split(os.sep)[-5] for p in runs})
+    for m in methods:
+        cells, shares, blind_total, contact_total = [], [], 0, 0
+        paths = [p for p in runs if p.split(os.sep)[-5] == m]
+        for p in sorted(paths, key=lambda p: int(p.split(os.sep)[-3].split("_")[1])):
+            share, blind, contact = episode_stats(p, math.radians(args.offset))
+            cells.append(f"{p.split(os.sep)[-3].split('_')[1]}:{share:.2f}/{blind}/{contact}")
+            shares.append(share)
+            blind_total += blind
+            contact_total += contact
+        print(f"{m}: {' '.join(cells)}; mean share {sum(shares) / len(shares):.3f},"
+              f" blind contact steps {blind_total} of {contact_total}")
+
+
+if __name__ == "__main__":
+    main()
