@@ -9,7 +9,8 @@ point 2): the cameras see only ahead, so a vehicle that moves sideways can keep 
   /usr/bin/python3 scripts/heading_offsets.py /work/exp/reward_terms_pool_saturate [--offset 45]
 
 Prints one line per method: per seed `seed:share/blind contact steps/contact steps`, then the
-mean share and the totals.
+mean share and the totals; with --against METHOD, also Welch's two-sided t-test of the seeds'
+shares against that method's.
 """
 
 import argparse
@@ -17,6 +18,7 @@ import csv
 import glob
 import math
 import os
+import statistics
 
 MOVING_M = 0.02  # m per step below which the direction of travel is not defined
 
@@ -39,14 +41,54 @@ def episode_stats(path, offset_rad):
     return away / max(1, moving), blind, contact
 
 
+def _beta_fraction(a, b, x):
+    """Continued fraction of the incomplete beta function (modified Lentz)."""
+    tiny = 1e-300
+    c, d = 1.0, 1.0 - (a + b) * x / (a + 1.0)
+    d = 1.0 / (d if abs(d) > tiny else tiny)
+    h = d
+    for m in range(1, 500):
+        for num in (m * (b - m) * x / ((a + 2 * m - 1) * (a + 2 * m)),
+                    -(a + m) * (a + b + m) * x / ((a + 2 * m) * (a + 2 * m + 1))):
+            d = 1.0 + num * d
+            d = 1.0 / (d if abs(d) > tiny else tiny)
+            c = 1.0 + num / (c if abs(c) > tiny else tiny)
+            h *= d * c
+        if abs(d * c - 1.0) < 1e-15:
+            break
+    return h
+
+
+def regularized_beta(a, b, x):
+    if x <= 0.0:
+        return 0.0
+    if x >= 1.0:
+        return 1.0
+    front = math.exp(math.lgamma(a + b) - math.lgamma(a) - math.lgamma(b) + a * math.log(x)
+                     + b * math.log1p(-x))
+    if x < (a + 1.0) / (a + b + 2.0):
+        return front * _beta_fraction(a, b, x) / a
+    return 1.0 - front * _beta_fraction(b, a, 1.0 - x) / b
+
+
+def welch(x, y):
+    """Welch's t, its degrees of freedom and the two-sided p-value."""
+    vx, vy = statistics.variance(x) / len(x), statistics.variance(y) / len(y)
+    t = (statistics.mean(x) - statistics.mean(y)) / math.sqrt(vx + vy)
+    df = (vx + vy) ** 2 / (vx ** 2 / (len(x) - 1) + vy ** 2 / (len(y) - 1))
+    return t, df, regularized_beta(df / 2.0, 0.5, df / (df + t * t))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder", help="an experiment's --out folder (its runs/ holds the run folders)")
     ap.add_argument("--offset", type=float, default=45.0, help="deg (default 45)")
+    ap.add_argument("--against", help="method to test each other method's shares against")
     args = ap.parse_args()
     runs = glob.glob(os.path.join(args.folder, "runs", "*", "*", "seed_*", "eval",
                                   "episode_000.csv"))
     methods = sorted({p.split(os.sep)[-5] for p in runs})
+    shares_of = {}
     for m in methods:
         cells, shares, blind_total, contact_total = [], [], 0, 0
         paths = [p for p in runs if p.split(os.sep)[-5] == m]
@@ -56,8 +98,15 @@ def main():
             shares.append(share)
             blind_total += blind
             contact_total += contact
+        shares_of[m] = shares
         print(f"{m}: {' '.join(cells)}; mean share {sum(shares) / len(shares):.3f},"
               f" blind contact steps {blind_total} of {contact_total}")
+    if args.against:
+        for m in methods:
+            if m != args.against:
+                t, df, p = welch(shares_of[m], shares_of[args.against])
+                print(f"{m} against {args.against}: Welch's t = {t:.2f}, df = {df:.1f},"
+                      f" p = {p:.3f}")
 
 
 if __name__ == "__main__":

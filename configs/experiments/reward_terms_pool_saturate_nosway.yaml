@@ -3,7 +3,7 @@
 # neither K2 = 0.01 nor K2 = 0.1 on degrees kept the vehicles clearer than K2 = 0 (p = 0.21 to
 # 0.95), and post hoc the vehicles moved sideways more as K2 grew (the share of moving steps
 # with the heading more than 45 deg off the direction of travel: 0.13, 0.21, 0.35; p = 0.24
-# and 0.089 against K2 = 0), with most of their contacts outside the cameras' view (10 of 20,
+# and 0.087 against K2 = 0), with most of their contacts outside the cameras' view (10 of 20,
 # 28 of 34, 22 of 24 contact steps saw nothing; scripts/heading_offsets.py). The cameras look
 # only ahead, so a vehicle that sways can keep (18) at 0 by not looking at the obstacle it
 # passes. This file removes that way out: sway is held at 0.001 N (env.tau_max), so the

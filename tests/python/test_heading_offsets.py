@@ -34,3 +34,14 @@ def test_sideways_steps_and_blind_contacts_are_counted(tmp_path):
     share, blind, contact = load().episode_stats(str(path), math.radians(45))
     assert share == 2 / 4  # of the 4 moving steps, the 2 from a sideways heading
     assert (blind, contact) == (2, 3)
+
+
+def test_welch_p_values_by_hand():
+    m = load()
+    # Student's t with 18 degrees of freedom: two-sided p = 0.05 at t = 2.10092 (tables)
+    assert abs(m.regularized_beta(9.0, 0.5, 18.0 / (18.0 + 2.10092 ** 2)) - 0.05) < 1e-5
+    # equal variances and sizes: df = 2 (n - 1); x = (1, 2, 3), y = (4, 5, 6): t = -3 / sqrt(2/3),
+    # df = 4, two-sided p = 0.0213 (t = 3.674 with 4 degrees of freedom)
+    t, df, p = m.welch([1, 2, 3], [4, 5, 6])
+    assert abs(t + 3 / math.sqrt(2 / 3)) < 1e-12 and abs(df - 4) < 1e-12
+    assert abs(p - 0.02131) < 1e-4
