@@ -124,7 +124,8 @@ class StereoRig {
   }
 
   /// Range from the pair centre to the apex of its common field of view (m): nothing
-  /// nearer is seen by both cameras.
+  /// nearer is seen by both cameras. This and the two below are the closed forms without
+  /// lens distortion (common_fov_near_limit, exact_bounds).
   double near_limit(StereoPair pair) const noexcept {
     return pair == StereoPair::horizontal ? near_limit_h_ : near_limit_v_;
   }
