@@ -551,8 +551,8 @@ TEST(AuvEnv, EachSuiteObservesExactlyItsSensorsEntriesOfTheFullObservation) {
 
 // Driving straight into a column with contacts not ending the episode: as printed (unseen)
 // the parallax falls as the bow closes in and the column leaves the pairs' common view,
-// while with too_near: saturate it reads each pair's largest angle from the apex on and
-// all the way through the column; elsewhere the two readings are the same.
+// while with too_near: saturate it reads each pair's largest angle from the apex on and into
+// the column (checked up to its axis); away from it the two readings are the same.
 TEST(AuvEnv, ATooNearObstacleReadsTheLargestParallaxOnlyUnderSaturate) {
   const ObstacleShape column = ObstacleShape::column(Vec3(2.0, 0.0, -4.0), 0.3, 3.0);
   const world::ScenarioParams water = open_water({{"C", column}}, 0.0);
