@@ -50,10 +50,8 @@ constexpr std::uint64_t kPictureStream = 0x7069637475726573ULL;
 /// surface distance).
 bool in_camera_range(const vision::StereoRig& rig, double sensing_range,
                      const perception::MatchedObstacle& m) noexcept {
-  const Vec3& face = m.nearest_rig;
-  if (!face.allFinite()) return false;
-  const Vec3 from_vehicle = face + Vec3(rig.params().mount_x, 0.0, 0.0);
-  return rig.within_visible_distance(face) && from_vehicle.norm() <= sensing_range;
+  if (!perception::within_visible_distance(rig, m)) return false;
+  return (m.nearest_rig + Vec3(rig.params().mount_x, 0.0, 0.0)).norm() <= sensing_range;
 }
 
 // Scales that bring each observation entry to order one before the trainer's

@@ -116,9 +116,8 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       }
       const vision::ObstacleParallax& g = geometric[static_cast<std::size_t>(j)];
       // The geometric cameras count surface points within Upsilon; so does the environment's
-      // rendered source, by the match's nearest face.
-      const Vec3& face = m.nearest_rig;
-      const bool counted = !p.range_test || (face.allFinite() && rig.within_visible_distance(face));
+      // rendered source, by the match's nearest located point.
+      const bool counted = !p.range_test || within_visible_distance(rig, m);
       out.parallax.push_back({j, pair,
                               pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
                               counted ? m.theta_windowed : 0.0});

@@ -556,6 +556,10 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   return sorted;
 }
 
+bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m) noexcept {
+  return m.nearest_rig.allFinite() && rig.within_visible_distance(m.nearest_rig);
+}
+
 std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::StereoPair pair,
                                         const std::vector<Detection>& first,
                                         const std::vector<Detection>& second,

@@ -99,6 +99,11 @@ struct MatchedObstacle {
   Vec3 nearest_rig = Vec3::Zero();
 };
 
+/// The range test of the rendered cameras: true when the match's nearest located point
+/// (nearest_rig) is finite and within Upsilon of the rig, where the geometric cameras count
+/// surface points.
+bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m) noexcept;
+
 /// Matches the detections of a pair's first camera (A of the horizontal pair, C of the
 /// vertical) with the second's (B or D) and measures each match. A point is seen further
 /// along the baseline in the first camera than in the second (u_A > u_B, v_C > v_D), so a
