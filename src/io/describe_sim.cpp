@@ -163,6 +163,8 @@ void describe(Visitor& v, reward::RewardParams& p) {
                 reward::to_string);
   v.enumeration("angle_unit", p.angle_unit, {AngleUnit::radians, AngleUnit::degrees},
                 reward::to_string);
+  v.enumeration("snr_reference", p.snr_reference, {SnrReference::absolute, SnrReference::threshold},
+                reward::to_string);
   v.num("disk_range", p.disk_range);
   v.num("sonar_scale", p.sonar_scale);
   v.num("collision_penalty", p.collision_penalty);

@@ -36,6 +36,16 @@ std::string to_string(CommMode m) {
 
 std::string to_string(AngleUnit u) { return u == AngleUnit::degrees ? "degrees" : "radians"; }
 
+std::string to_string(SnrReference r) {
+  return r == SnrReference::threshold ? "threshold" : "absolute";
+}
+
+bool parse_snr_reference(const std::string& s, SnrReference& out) {
+  for (SnrReference r : {SnrReference::absolute, SnrReference::threshold})
+    if (s == to_string(r)) return out = r, true;
+  return false;
+}
+
 bool parse_angle_unit(const std::string& s, AngleUnit& out) {
   for (AngleUnit u : {AngleUnit::radians, AngleUnit::degrees})
     if (s == to_string(u)) return out = u, true;
@@ -110,14 +120,19 @@ double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept {
 }
 
 double comm_term(const RewardParams& p, const RewardInputs& in) noexcept {
+  const double reference_db = p.snr_reference == SnrReference::threshold ? p.snr_threshold_db : 0.0;
   switch (p.comm) {
     case CommMode::predictor:
-      // Eq. (19): 0 when connected, else -1 / (SNR_max as a linear power ratio).
-      return in.snr_max_db >= p.snr_threshold_db ? 0.0 : -std::pow(10.0, -in.snr_max_db / 10.0);
+      // Eq. (19): 0 when connected, else -1 / (SNR_max against the reference, as a linear
+      // power ratio).
+      return in.snr_max_db >= p.snr_threshold_db
+                 ? 0.0
+                 : -std::pow(10.0, (reference_db - in.snr_max_db) / 10.0);
     case CommMode::disk:
       // Disconnected pays what the SNR term pays just below the threshold.
-      return in.nearest_buoy_distance <= p.disk_range ? 0.0
-                                                      : -std::pow(10.0, -p.snr_threshold_db / 10.0);
+      return in.nearest_buoy_distance <= p.disk_range
+                 ? 0.0
+                 : -std::pow(10.0, (reference_db - p.snr_threshold_db) / 10.0);
     case CommMode::off:
       return 0.0;
   }

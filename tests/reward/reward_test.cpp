@@ -127,6 +127,44 @@ TEST(Reward, DiskModel) {
   EXPECT_EQ(comm_term(p, in), 0.0);
 }
 
+TEST(Reward, ThresholdReferenceMeasuresTheShortfall) {
+  RewardParams absolute, shortfall;
+  shortfall.snr_reference = SnrReference::threshold;
+  RewardInputs in;
+  // 5 dB short of the 25 dB modem: the link misses by a factor 10^0.5 = 3.16227766...
+  in.snr_max_db = 20.0;
+  EXPECT_NEAR(comm_term(absolute, in), -0.01, 1e-15);
+  EXPECT_NEAR(comm_term(shortfall, in), -3.1622776601683795, 1e-12);
+  // Just below the threshold a lost link costs 1 for every modem, whatever its SNR_th.
+  for (const double th : {5.0, 25.0, 40.0}) {
+    shortfall.snr_threshold_db = th;
+    in.snr_max_db = th - 1e-9;
+    EXPECT_NEAR(comm_term(shortfall, in), -1.0, 1e-9);
+    in.snr_max_db = th;
+    EXPECT_EQ(comm_term(shortfall, in), 0.0);
+  }
+  // The reading is the printed term times 10^(SNR_th/10), at every SNR below the threshold.
+  shortfall.snr_threshold_db = absolute.snr_threshold_db;
+  Rng rng(5);
+  for (int i = 0; i < 200; ++i) {
+    in.snr_max_db = rng.uniform(-20, 25);
+    const double printed = comm_term(absolute, in);
+    EXPECT_NEAR(comm_term(shortfall, in), printed * std::pow(10.0, 2.5),
+                1e-12 * std::abs(printed) * 316.3);
+  }
+  // The disk model's lost link costs what the SNR term costs just below the threshold.
+  shortfall.comm = CommMode::disk;
+  in.nearest_buoy_distance = shortfall.disk_range + 0.01;
+  EXPECT_DOUBLE_EQ(comm_term(shortfall, in), -1.0);
+  in.nearest_buoy_distance = shortfall.disk_range;
+  EXPECT_EQ(comm_term(shortfall, in), 0.0);
+  SnrReference r = SnrReference::absolute;
+  EXPECT_TRUE(parse_snr_reference("threshold", r));
+  EXPECT_EQ(r, SnrReference::threshold);
+  EXPECT_FALSE(parse_snr_reference("relative", r));
+  EXPECT_EQ(to_string(SnrReference::absolute), "absolute");
+}
+
 TEST(Reward, PropertiesOverRandomInputs) {
   Rng rng(11);
   for (int i = 0; i < 2000; ++i) {

@@ -1,7 +1,8 @@
 #pragma once
 // The reward of eq. (20), one function per term, and its breakdown.
 //   R = -K1 ||X - X_target|| - K2 sum_k (theta_H,k + theta_V,k) - K3 r_snr
-// with r_snr = 1 / 10^(SNR_max / 10) when SNR_max < SNR_th, else 0 (eq. (19)).
+// with r_snr = 1 / 10^(SNR_max / 10) when SNR_max < SNR_th, else 0 (eq. (19); measured
+// against SNR_th instead of 0 dB under SnrReference::threshold).
 // Terms are reported as the signed contributions they make to R.
 
 #include <algorithm>
@@ -26,15 +27,24 @@ enum class CommMode { predictor, disk, off };
 /// unit-free and it reports its angles in degrees (Fig. 16); in radians K2 (18) is about
 /// 1/3000 of the tracking term on the paper scenario (docs/MODEL.md, "Reward terms").
 enum class AngleUnit { radians, degrees };
+/// What the SNR of (19) is measured against. `absolute` is (19) as printed: -1 / SNR_max as a
+/// linear power ratio, so a lost link costs 10^(-SNR_th/10) per step at the threshold, a
+/// figure set by the modem's SNR_th, which the paper does not print (0.003 at our 25 dB).
+/// `threshold` (ours) measures the shortfall against the modem's need, -10^((SNR_th -
+/// SNR_max)/10): -1 per step at the threshold for every modem, ten times that per 10 dB
+/// below, so that K3 alone prices a lost link (docs/MODEL.md, "Which reading of (19)").
+enum class SnrReference { absolute, threshold };
 
 std::string to_string(TrackingMode m);
 std::string to_string(AvoidanceMode m);
 std::string to_string(CommMode m);
 std::string to_string(AngleUnit u);
+std::string to_string(SnrReference r);
 bool parse_tracking_mode(const std::string& s, TrackingMode& out);
 bool parse_avoidance_mode(const std::string& s, AvoidanceMode& out);
 bool parse_comm_mode(const std::string& s, CommMode& out);
 bool parse_angle_unit(const std::string& s, AngleUnit& out);
+bool parse_snr_reference(const std::string& s, SnrReference& out);
 
 struct RewardParams {
   double k1 = 0.7;                 // tracking weight K1, >= 0 (Fig. 12's cases use 0.6 and 0.7)
@@ -45,6 +55,7 @@ struct RewardParams {
   AvoidanceMode avoidance = AvoidanceMode::parallax_hv;
   CommMode comm = CommMode::predictor;
   AngleUnit angle_unit = AngleUnit::radians;  // of (18), and of the sonar term that stands in
+  SnrReference snr_reference = SnrReference::absolute;  // of (19) and of the disk model
   double disk_range = 4.3;   // m, > 0: disk model's connection radius (SNR_th's range at defaults)
   double sonar_scale = 0.3;  // m, > 0: sonar term is -K2 * sonar_scale / range, so that it
                              // matches a parallax of baseline sonar_scale at the same range
@@ -83,7 +94,9 @@ double tracking_term(const RewardParams& p, const Vec8& state_error) noexcept;
 /// is -sonar_scale / range (0 when nothing is seen), the parallax of a baseline
 /// sonar_scale at that range in the small-angle limit, in the same unit.
 double avoidance_term(const RewardParams& p, const RewardInputs& in) noexcept;
-/// r_snr of eq. (19) (predictor), the disk model's 0 / -10^(-SNR_th/10), or 0.
+/// r_snr of eq. (19) (predictor), the disk model's 0 / -10^(-SNR_th/10), or 0; under
+/// SnrReference::threshold both with SNR_th subtracted from the exponent's SNR (the disk
+/// model's lost link then costs 1).
 double comm_term(const RewardParams& p, const RewardInputs& in) noexcept;
 /// -penalties + bonus for how the episode ended (our addition: the paper's
 /// reward is all negative, so without a collision penalty ending early pays).
