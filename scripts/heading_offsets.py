@@ -74,7 +74,11 @@ def regularized_beta(a, b, x):
 def welch(x, y):
     """Welch's t, its degrees of freedom and the two-sided p-value."""
     vx, vy = statistics.variance(x) / len(x), statistics.variance(y) / len(y)
-    t = (statistics.mean(x) - statistics.mean(y)) / math.sqrt(vx + vy)
+    diff = statistics.mean(x) - statistics.mean(y)
+    if vx + vy == 0.0:  # two constant columns, as eval::welch_t_test has them
+        return (0.0 if diff == 0.0 else math.copysign(math.inf, diff)), len(x) + len(y) - 2.0, \
+            (1.0 if diff == 0.0 else 0.0)
+    t = diff / math.sqrt(vx + vy)
     df = (vx + vy) ** 2 / (vx ** 2 / (len(x) - 1) + vy ** 2 / (len(y) - 1))
     return t, df, regularized_beta(df / 2.0, 0.5, df / (df + t * t))
 

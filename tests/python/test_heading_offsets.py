@@ -45,3 +45,12 @@ def test_welch_p_values_by_hand():
     t, df, p = m.welch([1, 2, 3], [4, 5, 6])
     assert abs(t + 3 / math.sqrt(2 / 3)) < 1e-12 and abs(df - 4) < 1e-12
     assert abs(p - 0.02131) < 1e-4
+
+
+def test_welch_of_constant_columns():
+    m = load()
+    # No spread in either column: equal means are no evidence (p = 1), different ones are
+    # certain (t infinite, p = 0), as eval::welch_t_test decides them.
+    assert m.welch([0.0, 0.0, 0.0], [0.0, 0.0]) == (0.0, 3.0, 1.0)
+    t, df, p = m.welch([1.0, 1.0], [0.0, 0.0, 0.0])
+    assert t == math.inf and df == 3.0 and p == 0.0
