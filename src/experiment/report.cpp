@@ -218,11 +218,17 @@ std::string hints(const ExperimentConfig& exp, const std::vector<RunResult>& res
   std::ostringstream o;
   for (const MethodSpec& m : exp.methods) {
     const SeedStats s = seed_stats(seed_values(results, m.name, scenario, "success_rate"));
-    if (s.n > 0 && s.mean < 0.5)
-      o << "- " << m.label << " reaches the target in " << cell(100.0 * s.mean)
-        << " % of evaluation episodes, so its steps, path and energy describe mostly failed "
-           "episodes (the paper "
-           "shows successful ones); a larger training budget is the first thing to try.\n";
+    if (s.n == 0 || s.mean >= 0.5) continue;
+    // How the episodes end says why (a budget too small times out; a reward whose optimum is
+    // an early end collides or leaves), so the hint reports it instead of guessing a cure.
+    const auto share = [&](const char* metric) {
+      return cell(100.0 * seed_stats(seed_values(results, m.name, scenario, metric)).mean);
+    };
+    o << "- " << m.label << " reaches the target in " << cell(100.0 * s.mean)
+      << " % of evaluation episodes, so its steps, path and energy describe mostly failed "
+         "episodes (the paper shows successful ones); they end in a collision in "
+      << share("collision_rate") << " %, out of bounds in " << share("out_of_bounds_rate")
+      << " % and at the step limit in " << share("timeout_rate") << " %.\n";
   }
   return o.str();
 }

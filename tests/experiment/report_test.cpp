@@ -28,6 +28,7 @@ MethodSpec method(const std::string& name, const std::string& label, MetricValue
 }
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 TEST(Schedule, EveryRunOnceForAnyWorkerCount) {
@@ -212,6 +213,28 @@ TEST(Report, SummaryTablesPaperFiguresAndClaims) {
   // two-sided p is 1 - |t| / sqrt(2 + t^2) = 0.0385 in closed form.
   EXPECT_THAT(md, HasSubstr("we agree (Welch's t = -4.95, df = 2.0, p = 0.0385)"));
   EXPECT_THAT(md, HasSubstr("H only reaches the target in 25.0 % of evaluation episodes"));
+}
+
+TEST(Report, AMethodWithoutSuccessesIsToldHowItsEpisodesEnd) {
+  const ExperimentConfig e = two_seed_experiment("ends", {method("a", "A"), method("b", "B")});
+  std::vector<RunResult> rs = {result("a", 1, 11, 0.0), result("a", 2, 13, 0.0),
+                               result("b", 1, 50, 1.0), result("b", 2, 60, 1.0)};
+  // a: collisions 0.5 and 0.1 (mean 30 %), out of bounds 0.5 and 0.9 (70 %), no timeouts.
+  const auto set = [](RunResult& r, const std::string& key, double value) {
+    for (auto& [k, v] : r.metrics)
+      if (k == key) v = value;
+  };
+  const double collided[] = {0.5, 0.1};
+  for (std::size_t k = 0; k < 2; ++k) {
+    set(rs[k], "collision_rate", collided[k]);
+    set(rs[k], "out_of_bounds_rate", 1.0 - collided[k]);
+    set(rs[k], "timeout_rate", 0.0);
+  }
+  const std::string md = summary_markdown(e, rs);
+  EXPECT_THAT(md, HasSubstr("A reaches the target in 0.00 % of evaluation episodes"));
+  EXPECT_THAT(md, HasSubstr("they end in a collision in 30.0 %, out of bounds in 70.0 % and at "
+                            "the step limit in 0.00 %."));
+  EXPECT_THAT(md, Not(HasSubstr("B reaches the target")));
 }
 
 TEST(Report, ARatesIntervalIsClippedToZeroOne) {
