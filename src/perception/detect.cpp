@@ -143,20 +143,25 @@ std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
 cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
   // Scratch kept per thread: fresh pictures' worth of buffers each call cost more in page
   // faults than the filtering itself.
-  thread_local cv::Mat smooth, dx, dy, mag;
-  thread_local std::vector<cv::Mat> channels;
+  thread_local cv::Mat smooth, dx, dy;
   cv::GaussianBlur(bgr, smooth, {5, 5}, 1.2);
   cv::Sobel(smooth, dx, CV_16S, 1, 0);
   cv::Sobel(smooth, dy, CV_16S, 0, 1);
-  cv::absdiff(dx, cv::Scalar::all(0), dx);
-  cv::absdiff(dy, cv::Scalar::all(0), dy);
-  cv::add(dx, dy, mag);
-  cv::split(mag, channels);
-  cv::max(channels[0], channels[1], channels[0]);
-  cv::max(channels[0], channels[2], channels[0]);
-  const double floor = std::max(p.edge_contrast, kEdgeNoiseFactor * noise);
-  cv::Mat edges;
-  cv::compare(channels[0], floor, edges, cv::CMP_GT);
+  // |dx| + |dy| of a 3 x 3 Sobel pair on 8-bit channels is at most 2040, and an integer
+  // exceeds a real floor exactly when it exceeds the floor's integer part.
+  const int cut = static_cast<int>(std::floor(std::max(p.edge_contrast, kEdgeNoiseFactor * noise)));
+  cv::Mat edges(bgr.rows, bgr.cols, CV_8UC1);
+  for (int r = 0; r < bgr.rows; ++r) {
+    const std::int16_t* gx = dx.ptr<std::int16_t>(r);
+    const std::int16_t* gy = dy.ptr<std::int16_t>(r);
+    std::uint8_t* out = edges.ptr<std::uint8_t>(r);
+    for (int c = 0; c < bgr.cols; ++c) {
+      int largest = 0;
+      for (int ch = 0; ch < 3; ++ch)
+        largest = std::max(largest, std::abs(gx[3 * c + ch]) + std::abs(gy[3 * c + ch]));
+      out[c] = largest > cut ? 255 : 0;
+    }
+  }
   return edges;
 }
 
@@ -284,25 +289,6 @@ void absorb_fragments(cv::Mat& labels, int n, const cv::Mat& mask) {
   }
 }
 
-/// Each label's bounding box (empty for a label no pixel has).
-std::vector<cv::Rect> bounding_boxes(const cv::Mat& labels, int n) {
-  const auto size = static_cast<std::size_t>(n);
-  std::vector<int> x0(size, labels.cols), y0(size, labels.rows), x1(size, -1), y1(size, -1);
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c) {
-      const auto id = static_cast<std::size_t>(row[c]);
-      if (id == 0) continue;
-      x0[id] = std::min(x0[id], c), x1[id] = std::max(x1[id], c);
-      y0[id] = std::min(y0[id], r), y1[id] = std::max(y1[id], r);
-    }
-  }
-  std::vector<cv::Rect> boxes(size);
-  for (std::size_t id = 1; id < size; ++id)
-    if (x1[id] >= 0) boxes[id] = cv::Rect(x0[id], y0[id], x1[id] - x0[id] + 1, y1[id] - y0[id] + 1);
-  return boxes;
-}
-
 /// Per pixel, the largest departure of a channel from its row's background (grey levels).
 cv::Mat row_departures(const cv::Mat& bgr, int tolerance) {
   const std::vector<Colour> background = tracked_background(bgr, tolerance);
@@ -323,10 +309,16 @@ cv::Mat row_departures(const cv::Mat& bgr, int tolerance) {
 double departure_threshold(const cv::Mat& dev, int tolerance, const DetectorParams& p) {
   std::array<int, 256> hist{};
   int n = 0;
-  for (int r = 0; r < dev.rows; ++r)
-    for (int c = 0; c < dev.cols; ++c)
-      if (const int d = dev.at<std::uint8_t>(r, c); d <= tolerance)
-        ++hist[static_cast<std::size_t>(d)], ++n;
+  for (int r = 0; r < dev.rows; ++r) {
+    const std::uint8_t* row = dev.ptr<std::uint8_t>(r);
+    for (int c = 0; c < dev.cols; ++c) ++hist[row[c]];
+  }
+  // Only the background's pixels, those within `tolerance` of it, count.
+  for (int d = 0; d < 256; ++d)
+    if (d <= tolerance)
+      n += hist[static_cast<std::size_t>(d)];
+    else
+      hist[static_cast<std::size_t>(d)] = 0;
   const double sigma = n > 0 ? 1.4826 * histogram_median(hist, n) : 0.0;
   return std::max(p.min_contrast, p.noise_factor * sigma);
 }
@@ -345,28 +337,43 @@ struct Extremes {
   }
 };
 
-Detection describe_blob(const cv::Mat& labels, int id, const cv::Rect& box, const cv::Mat& bgr) {
-  Detection d;
-  Vec2 sum = Vec2::Zero();
-  Vec3 colour = Vec3::Zero();
-  Extremes columns, rows;
-  for (int r = box.y; r < box.y + box.height; ++r)
-    for (int c = box.x; c < box.x + box.width; ++c) {
-      if (labels.at<int>(r, c) != id) continue;
-      sum += Vec2(c + 0.5, r + 0.5);
-      const cv::Vec3b& v = bgr.at<cv::Vec3b>(r, c);
-      colour += Vec3(v[2], v[1], v[0]);
-      ++d.area_px;
-      columns.add(c, r + 0.5);
-      rows.add(r, c + 0.5);
+/// Each label's detection (area 0 for a label no pixel has), in one pass over the picture:
+/// every blob's sums run in raster order.
+std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Mat& bgr) {
+  struct Sums {
+    Vec2 position = Vec2::Zero();
+    Vec3 colour = Vec3::Zero();
+    int area = 0;
+    Extremes columns, rows;
+  };
+  std::vector<Sums> sums(static_cast<std::size_t>(n));
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const cv::Vec3b* px = bgr.ptr<cv::Vec3b>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      if (row[c] == 0) continue;
+      Sums& b = sums[static_cast<std::size_t>(row[c])];
+      b.position += Vec2(c + 0.5, r + 0.5);
+      b.colour += Vec3(px[c][2], px[c][1], px[c][0]);
+      ++b.area;
+      b.columns.add(c, r + 0.5);
+      b.rows.add(r, c + 0.5);
     }
-  d.centre = sum / d.area_px;
-  d.mean_rgb = colour / d.area_px;
-  d.left = Vec2(columns.lo + 0.5, columns.lo_sum / columns.lo_count);
-  d.right = Vec2(columns.hi + 0.5, columns.hi_sum / columns.hi_count);
-  d.top = Vec2(rows.lo_sum / rows.lo_count, rows.lo + 0.5);
-  d.bottom = Vec2(rows.hi_sum / rows.hi_count, rows.hi + 0.5);
-  return d;
+  }
+  std::vector<Detection> out(static_cast<std::size_t>(n));
+  for (std::size_t id = 1; id < sums.size(); ++id) {
+    const Sums& b = sums[id];
+    if (b.area == 0) continue;
+    Detection& d = out[id];
+    d.area_px = b.area;
+    d.centre = b.position / b.area;
+    d.mean_rgb = b.colour / b.area;
+    d.left = Vec2(b.columns.lo + 0.5, b.columns.lo_sum / b.columns.lo_count);
+    d.right = Vec2(b.columns.hi + 0.5, b.columns.hi_sum / b.columns.hi_count);
+    d.top = Vec2(b.rows.lo_sum / b.rows.lo_count, b.rows.lo + 0.5);
+    d.bottom = Vec2(b.rows.hi_sum / b.rows.hi_count, b.rows.hi + 0.5);
+  }
+  return out;
 }
 
 double along(vision::StereoPair pair, const Vec2& v) {
@@ -536,12 +543,10 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   }
   std::vector<Detection> out;
   std::vector<int> ids;
-  const std::vector<cv::Rect> boxes = bounding_boxes(labels, n);
+  const std::vector<Detection> blob = describe_blobs(labels, n, bgr);
   for (int id = 1; id < n; ++id) {
-    const cv::Rect& box = boxes[static_cast<std::size_t>(id)];
-    if (box.area() == 0) continue;
-    Detection d = describe_blob(labels, id, box, bgr);
-    if (d.area_px < p.min_area_px) continue;
+    const Detection& d = blob[static_cast<std::size_t>(id)];
+    if (d.area_px == 0 || d.area_px < p.min_area_px) continue;
     out.push_back(d);
     ids.push_back(id);
   }
