@@ -169,16 +169,68 @@ std::string ratio_text(double ours, double theirs) {
 
 }  // namespace
 
+Verdict decide_claim(const ClaimSpec& c, const eval::WelchTest& w) {
+  if (!w.valid) return Verdict::undecided;
+  if (w.p >= 0.05) return Verdict::not_significant;
+  return (w.t < 0) == c.lower ? Verdict::agree : Verdict::disagree;
+}
+
+std::string to_string(Verdict v) {
+  switch (v) {
+    case Verdict::agree:
+      return "agree";
+    case Verdict::disagree:
+      return "disagree";
+    case Verdict::not_significant:
+      return "not significant";
+    case Verdict::undecided:
+      return "undecided";
+  }
+  return "?";
+}
+
 std::string claim_verdict(const ClaimSpec& c, const std::vector<double>& a,
                           const std::vector<double>& b) {
   const eval::WelchTest w = eval::welch_t_test(a, b);
-  if (!w.valid) return "undecided (fewer than 2 seeds with a value on a side)";
+  const Verdict v = decide_claim(c, w);
+  if (v == Verdict::undecided) return "undecided (fewer than 2 seeds with a value on a side)";
   char stats[96];
   std::snprintf(stats, sizeof stats, "Welch's t = %.2f, df = %.1f, %s", w.t, w.df,
                 p_text(w.p).c_str());
-  if (w.p >= 0.05) return "not significant (" + std::string(stats) + ")";
-  const bool lower = w.t < 0;
-  return std::string(lower == c.lower ? "we agree" : "we disagree") + " (" + stats + ")";
+  if (v == Verdict::not_significant) return "not significant (" + std::string(stats) + ")";
+  return std::string(v == Verdict::agree ? "we agree" : "we disagree") + " (" + stats + ")";
+}
+
+namespace {
+
+/// "literal" or "ours" as a method's label says (docs/MODEL.md, "Two presets per method").
+std::string preset_of(const std::string& label) {
+  if (label.find("(paper, literal)") != std::string::npos) return "literal";
+  return label.find("ours") != std::string::npos ? "ours" : "?";
+}
+
+}  // namespace
+
+std::string claim_rows_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                                VerdictCounts& counts) {
+  std::ostringstream o;
+  for (const ScenarioSpec& sc : exp.scenarios)
+    for (const ClaimSpec& c : exp.claims) {
+      const std::vector<double> av = seed_values(results, c.method, sc.name, c.metric);
+      const std::vector<double> bv = seed_values(results, c.than, sc.name, c.metric);
+      const eval::WelchTest w = eval::welch_t_test(av, bv);
+      const Verdict v = decide_claim(c, w);
+      ++counts.of[static_cast<std::size_t>(v)];
+      const auto side = [&](const std::string& name, const std::vector<double>& values) {
+        return "`" + name + "` (" + preset_of(method_label(exp, name)) + ") " +
+               cell(seed_stats(values).mean);
+      };
+      o << "| `" << exp.name << "` | " << sc.name << " | " << (c.source.empty() ? "-" : c.source)
+        << " | " << c.metric << ' ' << (c.lower ? "lower" : "higher") << ": " << side(c.method, av)
+        << " against " << side(c.than, bv) << " | **" << to_string(v) << "**"
+        << (v == Verdict::undecided ? "" : ", " + p_text(w.p)) << " |\n";
+    }
+  return o.str();
 }
 
 namespace {

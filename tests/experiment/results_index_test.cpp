@@ -76,5 +76,41 @@ TEST(ResultsIndex, GeneratedFilesAreEachSummaryThenThePage) {
   EXPECT_THAT(files[1].text, Not(HasSubstr("/abs/")));
 }
 
+RunResult steps_result(const std::string& method, std::uint64_t seed, double steps) {
+  RunResult r;
+  r.method = method;
+  r.scenario = "s";
+  r.seed = seed;
+  r.metrics = {{"steps_mean", steps}};
+  return r;
+}
+
+TEST(ResultsIndex, ClaimsAtAGlanceTalliesEveryClaimOfEveryExperiment) {
+  ResultsIndex index;
+  CommittedResults decided;
+  decided.exp = experiment("exp_one", "Experiment one");
+  decided.exp.methods.push_back(decided.exp.methods[0]);
+  decided.exp.methods[1].name = "b";
+  decided.exp.methods[1].label = "DDPG (paper, literal)";
+  decided.exp.claims = {{"steps_mean", "a", "b", true, "Fig. 11(d)"}};
+  // 290 against 360, variances 200 and 200: t = -4.95 on df = 2, two-sided p = 1 - |t| /
+  // sqrt(2 + t^2) = 0.0385 in closed form; a is lower, as claimed.
+  decided.results = {steps_result("a", 1, 280), steps_result("a", 2, 300),
+                     steps_result("b", 1, 350), steps_result("b", 2, 370)};
+  CommittedResults open = decided;
+  open.exp.name = "exp_two";
+  open.results.pop_back();  // one seed of b: no test
+  index.sections = {decided, open};
+  const std::string md = experiments_markdown(index, {});
+  EXPECT_THAT(md, HasSubstr("## Claims at a glance\n\n"));
+  EXPECT_THAT(md, HasSubstr("2 claims; 1 agree, 0 disagree, 0 not significant, 1 undecided."));
+  EXPECT_THAT(md, HasSubstr("| `exp_one` | s | Fig. 11(d) | steps_mean lower: `a` (ours) 290 "
+                            "against `b` (literal) 360 | **agree**, p = 0.0385 |\n"));
+  EXPECT_THAT(md, HasSubstr("| `exp_two` | s | Fig. 11(d) | steps_mean lower: `a` (ours) 290 "
+                            "against `b` (literal) 350 | **undecided** |\n"));
+  // The overview comes before the first section.
+  EXPECT_LT(md.find("## Claims at a glance"), md.find("## Experiment one"));
+}
+
 }  // namespace
 }  // namespace auvplan::experiment

@@ -10,9 +10,11 @@
 // Each figure is written as PNG and, beside it with the same name, as SVG (vector shapes,
 // for papers). Files are written only into the folder the caller names, atomically.
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include "auvplan/eval/statistics.hpp"
 #include "auvplan/experiment/experiment_config.hpp"
 #include "auvplan/experiment/run_result.hpp"
 
@@ -50,6 +52,21 @@ std::vector<RunResult> parse_results_csv(const std::string& text, const std::str
 /// "undecided" when a side has fewer than 2 finite values.
 std::string claim_verdict(const ClaimSpec& claim, const std::vector<double>& a,
                           const std::vector<double>& b);
+
+/// The four outcomes of a claim, as claim_verdict words them.
+enum class Verdict { agree, disagree, not_significant, undecided };
+std::string to_string(Verdict v);
+/// The verdict of `claim` from Welch's test of its two methods' per-seed values.
+Verdict decide_claim(const ClaimSpec& claim, const eval::WelchTest& test);
+/// How many claims got each verdict, indexed by Verdict.
+struct VerdictCounts {
+  std::array<int, 4> of{};
+};
+/// One markdown table row per claim and scenario of `exp`: experiment, scenario, source,
+/// "metric lower|higher: `method` (preset) mean against `than` (preset) mean", verdict and p,
+/// decided as in summary_markdown; each verdict is tallied into `counts`.
+std::string claim_rows_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results,
+                                VerdictCounts& counts);
 
 /// summary.md text.
 std::string summary_markdown(const ExperimentConfig& exp, const std::vector<RunResult>& results);
