@@ -546,7 +546,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   const std::vector<Detection> blob = describe_blobs(labels, n, bgr);
   for (int id = 1; id < n; ++id) {
     const Detection& d = blob[static_cast<std::size_t>(id)];
-    if (d.area_px == 0 || d.area_px < p.min_area_px) continue;
+    if (d.area_px < p.min_area_px) continue;  // a label left without pixels has area 0 < 1
     out.push_back(d);
     ids.push_back(id);
   }
