@@ -92,6 +92,20 @@ RunResult evaluate_run(const ExperimentConfig& exp, const RunSpec& run, const Ru
   return r;
 }
 
+/// The finished result in the run folder `dir`, named by its slot `run`: state_of checks that
+/// the folder holds the slot's config, so a run copied in from another experiment, where its
+/// method had another name, is this method's run.
+std::optional<RunResult> read_slot_result(const ExperimentConfig& exp, const RunSpec& run,
+                                          const std::string& dir) {
+  std::optional<RunResult> r = read_run_result(result_path(dir));
+  if (r) {
+    r->method = exp.methods[run.method].name;
+    r->scenario = exp.scenarios[run.scenario].name;
+    r->seed = run.seed;
+  }
+  return r;
+}
+
 }  // namespace
 
 std::string evaluation_key(const ExperimentConfig& exp) {
@@ -129,7 +143,7 @@ RunOutcome execute_run(const ExperimentConfig& exp, const RunSpec& run, const st
   out.state_before = state_of(exp, training.config_hash(), s.config.train.max_episodes, s.dir);
   // A finished run is only read back.
   if (out.state_before == RunState::finished) {
-    out.result = *read_run_result(result_path(s.dir));
+    out.result = *read_slot_result(exp, run, s.dir);
     out.wall_s = seconds_since(t0);
     return out;
   }
@@ -190,10 +204,10 @@ ShareSummary run_share(const ExperimentConfig& exp, const std::string& out_dir, 
 std::vector<RunResult> collect_results(const ExperimentConfig& exp, const std::string& out_dir) {
   std::vector<RunResult> results;
   for (const RunSpec& run : enumerate_runs(exp)) {
-    const std::string path = result_path(run_dir(out_dir, exp, run));
-    std::optional<RunResult> r = read_run_result(path);
+    const std::string dir = run_dir(out_dir, exp, run);
+    std::optional<RunResult> r = read_slot_result(exp, run, dir);
     if (!r)
-      throw IoError(path +
+      throw IoError(result_path(dir) +
                     ": missing; the run has not finished (run the experiment again to finish it)");
     results.push_back(std::move(*r));
   }

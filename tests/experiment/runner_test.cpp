@@ -99,6 +99,24 @@ TEST_F(RunnerTest, AStopRaisedBeforehandStartsNoRun) {
   EXPECT_TRUE(sum.failures.empty());
 }
 
+// The same config under another experiment's method name (a run copied in, as docs/results
+// READMEs describe): counted as this slot's run, and reported under this slot's name.
+TEST_F(RunnerTest, AFinishedRunCopiedFromAnotherMethodNameIsThisSlotsRun) {
+  const RunSpec run{0, 0, 1};
+  const RunOutcome first = execute_run(exp_, run, out_);
+  RunResult elsewhere = first.result;
+  elsewhere.method = "k3_off";
+  elsewhere.scenario = "paper_sim";
+  io::write_file_atomic(result_path(first.dir), to_json(elsewhere));
+  const RunOutcome again = execute_run(exp_, run, out_);
+  EXPECT_EQ(again.state_before, RunState::finished);
+  EXPECT_EQ(again.result.method, exp_.methods[0].name);
+  EXPECT_EQ(again.result.scenario, exp_.scenarios[0].name);
+  EXPECT_EQ(to_json(again.result), to_json(first.result));
+  // The report's results too.
+  EXPECT_EQ(to_json(collect_results(exp_, out_).at(0)), to_json(first.result));
+}
+
 // A folder written by an earlier version: its config.yaml lacks keys added since (with
 // defaults that keep the old behaviour) and its result.json records that version's hash.
 TEST_F(RunnerTest, AFolderFromAnEarlierVersionWithTheSameConfigCountsAsFinished) {
