@@ -84,6 +84,7 @@ struct ScaleSummary {
                              s.detection_rate(),
                              s.false_picture_rate(),
                              static_cast<double>(s.mismatched)};
+    for (int n : s.missed) r.push_back(static_cast<double>(n));
     for (const ErrorStats& e : {h, v, window_h, window_v})
       r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
     return r;
@@ -96,7 +97,11 @@ void print_summary(const ScaleSummary& m) {
             << " poses, " << s.visible << " obstacles visible (>= 50 px) in " << s.pictures
             << " pictures, found " << s.detection_rate() * 100
             << "%, pictures with a false detection " << s.false_picture_rate() * 100
-            << "%, mismatched pairs " << s.mismatched << "; |theta_H error| median " << m.h.median
+            << "%, mismatched pairs " << s.mismatched << "; missed: merged into another obstacle "
+            << s.missed_by(perception::MissCause::merged) << ", in a false blob "
+            << s.missed_by(perception::MissCause::in_false_blob) << ", unsegmented "
+            << s.missed_by(perception::MissCause::unsegmented) << ", filling the picture "
+            << s.missed_by(perception::MissCause::fills_picture) << "; |theta_H error| median " << m.h.median
             << " deg, p95 " << m.h.p95 << " deg (" << m.h.samples << "); |theta_V error| median "
             << m.v.median << " deg, p95 " << m.v.p95 << " deg (" << m.v.samples
             << "); inside the window theta_H " << m.window_h.median << " / " << m.window_h.p95
@@ -129,6 +134,10 @@ int run_accuracy(const AccuracyArgs& a) {
                   "detection_rate",
                   "false_picture_rate",
                   "mismatched",
+                  "missed_merged",
+                  "missed_in_false_blob",
+                  "missed_unsegmented",
+                  "missed_fills_picture",
                   "samples_h",
                   "median_error_h_deg",
                   "p95_error_h_deg",

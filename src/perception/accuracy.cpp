@@ -25,6 +25,17 @@ double distance_to(const ObstacleShape& s, const Vec3& p) {
   return std::hypot(std::max(radial, 0.0), std::max(vertical, 0.0));
 }
 
+/// Where a pixel showing an obstacle went.
+enum PixelFate : std::size_t { own_blob, other_blob, false_blob, no_blob, kFates };
+
+MissCause miss_cause(const std::array<int, kFates>& fate, int area, std::size_t picture_px) {
+  if (fate[other_blob] >= fate[false_blob] && fate[other_blob] >= fate[no_blob])
+    return MissCause::merged;
+  if (fate[false_blob] >= fate[no_blob]) return MissCause::in_false_blob;
+  return 2 * static_cast<std::size_t>(area) >= picture_px ? MissCause::fills_picture
+                                                          : MissCause::unsegmented;
+}
+
 }  // namespace
 
 Issues validate(const AccuracyParams& p) {
@@ -58,11 +69,26 @@ std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, 
   return sources;
 }
 
-PictureScore score_picture(const LabelImage& truth, const std::vector<int>& sources, int obstacles,
-                           int min_visible_px) {
-  std::vector<int> area(static_cast<std::size_t>(obstacles) + 1, 0);
-  for (std::uint16_t v : truth.ids)
-    if (v <= obstacles) ++area[v];
+PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
+                           const std::vector<int>& sources, int obstacles, int min_visible_px) {
+  if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
+      !blobs.well_formed())
+    throw ConfigError("score_picture: the truth and blob label images differ in size");
+  // fates[j]: where the pixels of label j (0 = no obstacle) went.
+  std::vector<std::array<int, kFates>> fates(static_cast<std::size_t>(obstacles) + 1);
+  for (std::size_t i = 0; i < truth.ids.size(); ++i) {
+    const int j = truth.ids[i];
+    if (j > obstacles) continue;
+    const int k = blobs.ids[i];
+    const int src = k > 0 && k <= static_cast<int>(sources.size())
+                        ? sources[static_cast<std::size_t>(k) - 1]
+                        : -2;
+    const PixelFate f = src == -2      ? no_blob
+                        : src == -1    ? false_blob
+                        : src == j - 1 ? own_blob
+                                       : other_blob;
+    ++fates[static_cast<std::size_t>(j)][f];
+  }
   std::vector<bool> found(static_cast<std::size_t>(obstacles), false);
   PictureScore s;
   for (int src : sources) {
@@ -72,9 +98,15 @@ PictureScore score_picture(const LabelImage& truth, const std::vector<int>& sour
       found[static_cast<std::size_t>(src)] = true;
   }
   for (int j = 0; j < obstacles; ++j) {
-    if (area[static_cast<std::size_t>(j) + 1] < min_visible_px) continue;
+    const std::array<int, kFates>& fate = fates[static_cast<std::size_t>(j) + 1];
+    int area = 0;
+    for (int n : fate) area += n;
+    if (area < min_visible_px) continue;
     ++s.visible;
-    if (found[static_cast<std::size_t>(j)]) ++s.found;
+    if (found[static_cast<std::size_t>(j)])
+      ++s.found;
+    else
+      ++s.missed[static_cast<std::size_t>(miss_cause(fate, area, truth.ids.size()))];
   }
   return s;
 }
@@ -98,7 +130,8 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
     LabelImage blobs;
     detections[c] = detect_obstacles(views[c].image, p.detector, &blobs);
     sources[c] = blob_sources(views[c].labels, blobs, static_cast<int>(detections[c].size()));
-    out.pictures[c] = score_picture(views[c].labels, sources[c], obstacles, p.min_visible_px);
+    out.pictures[c] =
+        score_picture(views[c].labels, blobs, sources[c], obstacles, p.min_visible_px);
   }
   vision::ParallaxWorkspace ws;
   std::vector<vision::ObstacleParallax> geometric(scene.obstacles.size());
@@ -144,6 +177,7 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
     found += s.found;
     false_blobs += s.false_blobs;
     if (s.false_blobs > 0) ++pictures_with_false;
+    for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += s.missed[c];
   }
   mismatched += pose.mismatched;
   for (const ParallaxSample& s : pose.parallax) {
@@ -163,6 +197,7 @@ void AccuracySummary::add(const AccuracySummary& o) {
   pictures_with_false += o.pictures_with_false;
   false_blobs += o.false_blobs;
   mismatched += o.mismatched;
+  for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += o.missed[c];
   error_h_deg.insert(error_h_deg.end(), o.error_h_deg.begin(), o.error_h_deg.end());
   error_v_deg.insert(error_v_deg.end(), o.error_v_deg.begin(), o.error_v_deg.end());
   window_error_h_deg.insert(window_error_h_deg.end(), o.window_error_h_deg.begin(),

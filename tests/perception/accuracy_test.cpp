@@ -34,11 +34,50 @@ TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
   const std::vector<int> sources = blob_sources(truth, blobs, 2);
   EXPECT_EQ(sources, (std::vector<int>{1, -1}));
   // Visible from 50 px: obstacles 0 (100 px) and 1 (60 px), not 2 (4 px); 1 is found.
-  const PictureScore s = score_picture(truth, sources, 3, 50);
+  const PictureScore s = score_picture(truth, blobs, sources, 3, 50);
   EXPECT_EQ(s.visible, 2);
   EXPECT_EQ(s.found, 1);
   EXPECT_EQ(s.false_blobs, 1);
+  // Obstacle 0's pixels are in no blob, and it covers 100 of 800 px.
+  EXPECT_EQ(s.missed, (std::array<int, kMissCauses>{0, 0, 1, 0}));
   EXPECT_THROW(blob_sources(truth, labels(39, 20), 2), ConfigError);
+  EXPECT_THROW(score_picture(truth, labels(39, 20), sources, 3, 50), ConfigError);
+}
+
+// A 20 x 10 picture: obstacles 0 and 1 (40 px each) side by side under one blob with 20 px
+// of water, which the tie names after obstacle 0, so 1 is merged; obstacle 2 (40 px) under
+// a blob of 60 px of water, a false detection. In a 10 x 10 picture without blobs, an
+// obstacle of 60 px fills it and one of 20 px is unsegmented.
+TEST(AccuracyTest, MissedObstaclesAreCountedByWhereTheirPixelsWent) {
+  LabelImage truth = labels(20, 10), blobs = labels(20, 10);
+  fill(truth, 0, 4, 0, 10, 1);
+  fill(truth, 4, 8, 0, 10, 2);
+  fill(truth, 10, 14, 0, 10, 3);
+  fill(blobs, 0, 10, 0, 10, 1);
+  fill(blobs, 10, 20, 0, 10, 2);
+  const std::vector<int> sources = blob_sources(truth, blobs, 2);
+  ASSERT_EQ(sources, (std::vector<int>{0, -1}));
+  const PictureScore s = score_picture(truth, blobs, sources, 3, 10);
+  EXPECT_EQ(s.visible, 3);
+  EXPECT_EQ(s.found, 1);
+  EXPECT_EQ(s.missed, (std::array<int, kMissCauses>{1, 1, 0, 0}));
+
+  LabelImage full = labels(10, 10);
+  fill(full, 0, 10, 0, 6, 1);
+  fill(full, 0, 10, 6, 8, 2);
+  const PictureScore f = score_picture(full, labels(10, 10), {}, 2, 10);
+  EXPECT_EQ(f.missed, (std::array<int, kMissCauses>{0, 0, 1, 1}));
+
+  PoseAccuracy pose;
+  pose.pictures = {s, f, s, PictureScore{}};
+  AccuracySummary sum;
+  sum.add(pose);
+  sum.add(sum);
+  EXPECT_EQ(sum.missed_by(MissCause::merged), 4);
+  EXPECT_EQ(sum.missed_by(MissCause::in_false_blob), 4);
+  EXPECT_EQ(sum.missed_by(MissCause::unsegmented), 2);
+  EXPECT_EQ(sum.missed_by(MissCause::fills_picture), 2);
+  EXPECT_EQ(sum.visible - sum.found, 12);
 }
 
 // A sample outside Corollary 2's window (both values 0) is in the overall errors, not in the

@@ -40,18 +40,27 @@ Issues validate(const AccuracyParams& p);
 /// ConfigError when the two label images differ in size.
 std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, int detections);
 
-/// One picture: the obstacles visible in it, those some blob mostly shows, and the blobs
-/// that mostly show no obstacle (false detections).
+/// Why a visible obstacle was not found, by where most of its pixels went (ties in this
+/// order): into blobs that mostly show another obstacle (the cut between the two failed),
+/// into blobs that mostly show no obstacle, or into no blob at all; of those last, whether it
+/// covers at least half of the picture, where too little background is left to tell it from.
+enum class MissCause : std::size_t { merged, in_false_blob, unsegmented, fills_picture };
+inline constexpr std::size_t kMissCauses = 4;
+
+/// One picture: the obstacles visible in it, those some blob mostly shows, the blobs that
+/// mostly show no obstacle (false detections), and the visible obstacles missed, by cause.
 struct PictureScore {
   int visible = 0;
   int found = 0;
   int false_blobs = 0;
+  std::array<int, kMissCauses> missed{};  // indexed by MissCause
 };
 
-/// Scores `sources` (blob_sources of the picture's detections) against `truth`, whose labels
-/// name obstacles 0 .. obstacles - 1 as 1 .. obstacles.
-PictureScore score_picture(const LabelImage& truth, const std::vector<int>& sources, int obstacles,
-                           int min_visible_px);
+/// Scores the picture's detections, `blobs` (their label image) and `sources` (blob_sources
+/// of them), against `truth`, whose labels name obstacles 0 .. obstacles - 1 as
+/// 1 .. obstacles. ConfigError when the label images differ in size.
+PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
+                           const std::vector<int>& sources, int obstacles, int min_visible_px);
 
 /// A matched obstacle of a pair whose two blobs show the same obstacle.
 struct ParallaxSample {
@@ -82,6 +91,7 @@ struct AccuracySummary {
   int pictures_with_false = 0;
   int false_blobs = 0;
   int mismatched = 0;
+  std::array<int, kMissCauses> missed{};  // visible obstacles not found, by MissCause
   std::vector<double> error_h_deg;  // |detected - geometric| of the horizontal samples, deg
   std::vector<double> error_v_deg;  // the vertical ones
   // The same over the samples inside Corollary 2's window (geometric or detected value not
@@ -91,6 +101,7 @@ struct AccuracySummary {
 
   double detection_rate() const noexcept;      // found / visible (NaN when nothing was visible)
   double false_picture_rate() const noexcept;  // pictures_with_false / pictures
+  int missed_by(MissCause c) const noexcept { return missed[static_cast<std::size_t>(c)]; }
   void add(const PoseAccuracy& pose);
   void add(const AccuracySummary& other);
 };
