@@ -101,12 +101,13 @@ void print_summary(const ScaleSummary& m) {
             << s.missed_by(perception::MissCause::merged) << ", in a false blob "
             << s.missed_by(perception::MissCause::in_false_blob) << ", unsegmented "
             << s.missed_by(perception::MissCause::unsegmented) << ", filling the picture "
-            << s.missed_by(perception::MissCause::fills_picture) << "; |theta_H error| median " << m.h.median
-            << " deg, p95 " << m.h.p95 << " deg (" << m.h.samples << "); |theta_V error| median "
-            << m.v.median << " deg, p95 " << m.v.p95 << " deg (" << m.v.samples
-            << "); inside the window theta_H " << m.window_h.median << " / " << m.window_h.p95
-            << " deg (" << m.window_h.samples << "), theta_V " << m.window_v.median << " / "
-            << m.window_v.p95 << " deg (" << m.window_v.samples << ")\n";
+            << s.missed_by(perception::MissCause::fills_picture) << "; |theta_H error| median "
+            << m.h.median << " deg, p95 " << m.h.p95 << " deg (" << m.h.samples
+            << "); |theta_V error| median " << m.v.median << " deg, p95 " << m.v.p95 << " deg ("
+            << m.v.samples << "); inside the window theta_H " << m.window_h.median << " / "
+            << m.window_h.p95 << " deg (" << m.window_h.samples << "), theta_V "
+            << m.window_v.median << " / " << m.window_v.p95 << " deg (" << m.window_v.samples
+            << ")\n";
 }
 
 int run_accuracy(const AccuracyArgs& a) {
