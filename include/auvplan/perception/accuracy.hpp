@@ -92,8 +92,8 @@ struct AccuracySummary {
   int false_blobs = 0;
   int mismatched = 0;
   std::array<int, kMissCauses> missed{};  // visible obstacles not found, by MissCause
-  std::vector<double> error_h_deg;  // |detected - geometric| of the horizontal samples, deg
-  std::vector<double> error_v_deg;  // the vertical ones
+  std::vector<double> error_h_deg;        // |detected - geometric| of the horizontal samples, deg
+  std::vector<double> error_v_deg;        // the vertical ones
   // The same over the samples inside Corollary 2's window (geometric or detected value not
   // 0): outside it both are 0 and the error is exact, which pulls the median of all to 0.
   std::vector<double> window_error_h_deg;
