@@ -28,8 +28,12 @@ struct AccuracyArgs {
   bool range_test = true;
 };
 
-perception::AccuracyParams params(const AccuracyArgs& a) {
+/// The config's detector and matcher (env::EnvParams::detector, match), as the environment's
+/// rendered source uses them.
+perception::AccuracyParams params(const AccuracyArgs& a, const env::EnvParams& env) {
   perception::AccuracyParams p;
+  p.detector = env.detector;
+  p.match = env.match;
   p.range_test = a.range_test;
   return p;
 }
@@ -37,16 +41,16 @@ perception::AccuracyParams params(const AccuracyArgs& a) {
 /// The poses spread over `scenes` scenes drawn from the generator (seeded per scene).
 perception::AccuracySummary measure_generated(const perception::Renderer& renderer,
                                               const io::GeneratedScenarios& g,
-                                              const world::SurfaceGridParams& grid,
-                                              const AccuracyArgs& a) {
+                                              const env::EnvParams& env, const AccuracyArgs& a) {
   perception::AccuracySummary total;
   for (int s = 0; s < a.scenes; ++s) {
     const int poses = a.poses * (s + 1) / a.scenes - a.poses * s / a.scenes;
     if (poses == 0) continue;
     const std::uint64_t seed = Rng::derived(a.seed, static_cast<std::uint64_t>(s)).next_u64();
     const world::ScenarioParams scene = world::generate_scenario(g.params, seed);
-    total.add(perception::measure_accuracy(
-        renderer, scene, world::surface_points(scene.obstacles, grid), poses, seed, params(a)));
+    total.add(perception::measure_accuracy(renderer, scene,
+                                           world::surface_points(scene.obstacles, env.surface),
+                                           poses, seed, params(a, env)));
   }
   return total;
 }
@@ -159,8 +163,8 @@ int run_accuracy(const AccuracyArgs& a) {
         scenario ? perception::measure_accuracy(
                        renderer, scenario->scenario,
                        world::surface_points(scenario->scenario.obstacles, config.env.surface),
-                       a.poses, a.seed, params(a))
-                 : measure_generated(renderer, *generator, config.env.surface, a);
+                       a.poses, a.seed, params(a, config.env))
+                 : measure_generated(renderer, *generator, config.env, a);
     const ScaleSummary m(scale, s);
     table.rows.push_back(m.row());
     print_summary(m);
@@ -192,7 +196,7 @@ Command add_perception_accuracy(CLI::App& parent) {
       ->delimiter(',')
       ->check(CLI::Range(0.0, 100.0));
   app->add_option("--config", a->config,
-                  "Config YAML whose env.cameras rig and surface grid to use");
+                  "Config YAML whose cameras (rig, detector, match) and surface grid to use");
   app->add_flag("!--no-range-test", a->range_test,
                 "Score the matcher's parallax as it is, without the rendered source's test that "
                 "a match's nearest point is within Upsilon");

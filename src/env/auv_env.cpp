@@ -151,6 +151,11 @@ Issues validate(const EnvParams& p) {
     sv.add("sample_every", "must be >= 1, got " + std::to_string(p.survey.sample_every));
   const IssueSink sections(issues);  // these are top-level sections of a config file
   sections.include("cameras", vision::validate(p.cameras));
+  sections.include("cameras.detector", perception::validate(p.detector));
+  sections.include("cameras.match", perception::validate(p.match));
+  if (!p.match.rectified)
+    issues.push_back({"cameras.match.rectified",
+                      "must be true: the rig's pairs share their axes, so they are rectified"});
   sections.include("sonar", vision::validate(p.sonar));
   sections.include("surface_grid", world::validate(p.surface));
   sections.include("predictor", channel::validate(p.predictor, ""));
@@ -349,8 +354,8 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
                                    vision::Camera::d};
     for (std::size_t c = first; c < first + 2; ++c)
       renderer_->render(sim_.scenario(), eta, cams[c], noise, views_[c]);
-    const perception::PairMeasurement m =
-        perception::measure_pair(rig_, pair, views_[first].image, views_[first + 1].image);
+    const perception::PairMeasurement m = perception::measure_pair(
+        rig_, pair, views_[first].image, views_[first + 1].image, params_.detector, params_.match);
     for (const perception::MatchedObstacle& o : m.matches) {
       if (!in_camera_range(rig_, sim_.scenario().sensing_range, o)) continue;
       const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +

@@ -32,12 +32,14 @@ void describe(Visitor& v, thrusters::ThrusterLayout& p);
 }  // namespace auvplan::io::detail
 
 #include "auvplan/env/auv_env.hpp"
+#include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
 
 namespace auvplan::io::detail {
 void describe(Visitor& v, vision::StereoRigParams& p);
 void describe(Visitor& v, vision::SonarParams& p);
 void describe(Visitor& v, perception::WaterParams& p);
+void describe(Visitor& v, perception::DetectorParams& p);
 void describe(Visitor& v, channel::PredictorParams& p);
 void describe(Visitor& v, env::SurveyParams& p);
 /// The environment's top-level sections: env, cameras, sonar, surface_grid, predictor, survey,

@@ -45,6 +45,13 @@ void describe(Visitor& v, perception::WaterParams& p) {
   v.num("noise_sigma", p.noise_sigma);
 }
 
+void describe(Visitor& v, perception::DetectorParams& p) {
+  v.num("min_contrast", p.min_contrast);
+  v.num("noise_factor", p.noise_factor);
+  v.integer("min_area_px", p.min_area_px);
+  v.num("edge_contrast", p.edge_contrast);
+}
+
 void describe(Visitor& v, channel::PredictorParams& p) {
   using namespace channel;
   v.num("epsilon_db", p.epsilon_db);
@@ -95,6 +102,9 @@ void describe(Visitor& v, env::EnvParams& p) {
     describe(c, p.cameras);
     c.enumeration("source", p.camera_source,
                   {env::CameraSource::geometric, env::CameraSource::rendered}, env::to_string);
+    c.section("detector", [&](Visitor& d) { describe(d, p.detector); });
+    c.section("match",
+              [&](Visitor& m) { m.num("epipolar_tolerance_px", p.match.epipolar_tolerance_px); });
   });
   v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });
   v.section("surface_grid", [&](Visitor& s) { describe(s, p.surface); });

@@ -414,6 +414,36 @@ TEST(AuvEnv, RenderedCamerasCountOnlyMatchesWithinTheGeometricRange) {
   EXPECT_NEAR(m.matches[0].half_width_m, 0.3, 0.05);       // its radius
 }
 
+// cameras.detector reaches the rendered source: a smallest blob larger than the picture
+// leaves nothing to match, so the sphere that reads > 3 deg by default reads 0; and a bad
+// detector is refused with its path.
+TEST(AuvEnv, RenderedCamerasUseTheConfiguredDetector) {
+  perception::WaterParams clear;
+  clear.attenuation.setZero();
+  clear.backscatter = Vec3(0.1, 0.3, 0.4);
+  clear.ambient = 1.0;
+  clear.noise_sigma = 1.0;
+  const world::ScenarioParams water =
+      open_water({{"S", ObstacleShape::sphere(Vec3(3.5, 0.3, -3.2), 0.3)}}, 0.0);
+  const auto h_sum = [&](const EnvParams& p) {
+    AuvEnv env(VehicleConfig{}, water, channel::ChannelParams{}, p, clear);
+    Eigen::VectorXf obs(env.observation_size());
+    env.reset(1, obs);
+    return env.info().parallax_h_sum * 180.0 / kPi;
+  };
+  EnvParams p = small_cameras(CameraSource::rendered);
+  EXPECT_GT(h_sum(p), 3.0);
+  p.detector.min_area_px = 320 * 240 + 1;
+  EXPECT_EQ(h_sum(p), 0.0);
+  p.detector.min_area_px = 0;
+  EXPECT_NE(format_issues(validate(p)).find("cameras.detector.min_area_px: must be in [1"),
+            std::string::npos);
+  p = small_cameras(CameraSource::rendered);
+  p.match.rectified = false;
+  EXPECT_NE(format_issues(validate(p)).find("cameras.match.rectified: must be true"),
+            std::string::npos);
+}
+
 TEST(AuvEnv, ProximitySectorsReadTheRangeToAnObstacleBesideOrBehind) {
   // A sphere 2 m to port (+y), a column 2 m astern (-x): both outside the cameras' view.
   const std::vector<world::Obstacle> obstacles = {

@@ -209,6 +209,32 @@ TEST(Config, CameraSourceIsReadWrittenAndChecked) {
             "rendered");
 }
 
+// cameras.detector and cameras.match reach the environment's rendered source; they
+// round-trip, and a bad value or key is one line naming it.
+TEST(Config, CameraDetectorIsReadWrittenAndChecked) {
+  const RunConfig d = parse_config("seed: 1\n", "c.yaml");
+  EXPECT_EQ(d.env.detector.edge_contrast, perception::DetectorParams{}.edge_contrast);
+  const RunConfig c = parse_config(
+      "cameras:\n  detector: {edge_contrast: 8, min_area_px: 80, min_contrast: 9, noise_factor: "
+      "4}\n  match: {epipolar_tolerance_px: 6}\n",
+      "c.yaml");
+  EXPECT_EQ(c.env.detector.edge_contrast, 8.0);
+  EXPECT_EQ(c.env.detector.min_area_px, 80);
+  EXPECT_EQ(c.env.detector.min_contrast, 9.0);
+  EXPECT_EQ(c.env.detector.noise_factor, 4.0);
+  EXPECT_EQ(c.env.match.epipolar_tolerance_px, 6.0);
+  EXPECT_TRUE(c.env.match.rectified);
+  const RunConfig round = parse_config(to_yaml(c), "round.yaml");
+  EXPECT_EQ(round.env.detector.min_area_px, 80);
+  EXPECT_EQ(round.env.match.epipolar_tolerance_px, 6.0);
+  EXPECT_EQ(config_error("cameras:\n  detector: {min_area_px: 0}\n"),
+            "c.yaml:2:27: cameras.detector.min_area_px: must be in [1, 1e+08], got 0");
+  // The rig is rectified by construction: not a key.
+  EXPECT_EQ(config_error("cameras:\n  match: {rectified: false}\n"),
+            "c.yaml:2:11: cameras.match.rectified: unknown key; valid keys here are: "
+            "epipolar_tolerance_px");
+}
+
 TEST(ConfigErrors, EachClass) {
   EXPECT_EQ(config_error("vehicle:\n  dt: 0\n"),
             "c.yaml:2:7: vehicle.dt: must be in (0, 1] s, got 0");

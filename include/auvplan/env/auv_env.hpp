@@ -16,6 +16,7 @@
 #include "auvplan/core/byte_codec.hpp"
 #include "auvplan/env/episode_schema.hpp"
 #include "auvplan/env/simulator.hpp"
+#include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/env.hpp"
@@ -97,6 +98,11 @@ struct EnvParams {
   double proximity_range = 3.0;  // m, > 0
   vision::StereoRigParams cameras;
   CameraSource camera_source = CameraSource::geometric;  // cameras.source
+  // cameras.detector and cameras.match: how the rendered source finds obstacles in its
+  // pictures and pairs them (used only with cameras.source: rendered). The rig is
+  // rectified by construction, so `match.rectified` stays true.
+  perception::DetectorParams detector;
+  perception::MatchParams match;
   vision::SonarParams sonar;
   world::SurfaceGridParams surface;
   channel::PredictorParams predictor;
