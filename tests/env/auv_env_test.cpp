@@ -313,6 +313,17 @@ TEST(AuvEnv, AParallaxHoldNeedsTheGeneralObservation) {
   EXPECT_NE(format_issues(validate(q)).find("general observation only"), std::string::npos);
 }
 
+/// Water that does not absorb, so the detector sees obstacles whole, in front of a blue-green
+/// background, with a little sensor noise.
+perception::WaterParams clear_water() {
+  perception::WaterParams w;
+  w.attenuation.setZero();
+  w.backscatter = Vec3(0.1, 0.3, 0.4);
+  w.ambient = 1.0;
+  w.noise_sigma = 1.0;
+  return w;
+}
+
 /// The general preset at 320 x 240 (the rig scaled, so a picture is cheap), cameras `source`.
 EnvParams small_cameras(CameraSource source) {
   EnvParams p;
@@ -335,11 +346,7 @@ TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
   const std::vector<world::Obstacle> obstacles = {
       {"port_low", ObstacleShape::sphere(Vec3(2.5, 0.5, -3.3), 0.25)},
       {"starboard_high", ObstacleShape::sphere(Vec3(4.5, -0.9, -2.5), 0.3)}};
-  perception::WaterParams clear;
-  clear.attenuation.setZero();
-  clear.backscatter = Vec3(0.1, 0.3, 0.4);
-  clear.ambient = 1.0;
-  clear.noise_sigma = 1.0;
+  const perception::WaterParams clear = clear_water();
   const world::ScenarioParams water = open_water(obstacles, 0.0);
   AuvEnv geometric(VehicleConfig{}, water, channel::ChannelParams{},
                    small_cameras(CameraSource::geometric));
@@ -376,11 +383,7 @@ TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
 // decides: without it the pictures give 5.4 deg), and one 6.7 m away (beyond Upsilon, which
 // Corollary 2's window also rejects) counts at neither source with a sensing range of 10 m.
 TEST(AuvEnv, RenderedCamerasCountOnlyMatchesWithinTheGeometricRange) {
-  perception::WaterParams clear;
-  clear.attenuation.setZero();
-  clear.backscatter = Vec3(0.1, 0.3, 0.4);
-  clear.ambient = 1.0;
-  clear.noise_sigma = 1.0;
+  const perception::WaterParams clear = clear_water();
   const auto h_sum = [&](double x, double sensing_range, CameraSource source) {
     world::ScenarioParams water =
         open_water({{"S", ObstacleShape::sphere(Vec3(x, 0.3, -3.2), 0.3)}}, 0.0);
@@ -418,11 +421,7 @@ TEST(AuvEnv, RenderedCamerasCountOnlyMatchesWithinTheGeometricRange) {
 // leaves nothing to match, so the sphere that reads > 3 deg by default reads 0; and a bad
 // detector is refused with its path.
 TEST(AuvEnv, RenderedCamerasUseTheConfiguredDetector) {
-  perception::WaterParams clear;
-  clear.attenuation.setZero();
-  clear.backscatter = Vec3(0.1, 0.3, 0.4);
-  clear.ambient = 1.0;
-  clear.noise_sigma = 1.0;
+  const perception::WaterParams clear = clear_water();
   const world::ScenarioParams water =
       open_water({{"S", ObstacleShape::sphere(Vec3(3.5, 0.3, -3.2), 0.3)}}, 0.0);
   const auto h_sum = [&](const EnvParams& p) {
