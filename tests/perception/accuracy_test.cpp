@@ -72,7 +72,8 @@ TEST(AccuracyTest, MissedObstaclesAreCountedByWhereTheirPixelsWent) {
   pose.pictures = {s, f, s, PictureScore{}};
   AccuracySummary sum;
   sum.add(pose);
-  sum.add(sum);
+  const AccuracySummary once = sum;
+  sum.add(once);
   EXPECT_EQ(sum.missed_by(MissCause::merged), 4);
   EXPECT_EQ(sum.missed_by(MissCause::in_false_blob), 4);
   EXPECT_EQ(sum.missed_by(MissCause::unsegmented), 2);
