@@ -25,6 +25,12 @@ double distance_to(const ObstacleShape& s, const Vec3& p) {
   return std::hypot(std::max(radial, 0.0), std::max(vertical, 0.0));
 }
 
+void require_same_size(const LabelImage& truth, const LabelImage& blobs, const char* who) {
+  if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
+      !blobs.well_formed())
+    throw ConfigError(std::string(who) + ": the truth and blob label images differ in size");
+}
+
 /// Where a pixel showing an obstacle went.
 enum PixelFate : std::size_t { own_blob, other_blob, false_blob, no_blob, kFates };
 
@@ -48,9 +54,7 @@ Issues validate(const AccuracyParams& p) {
 }
 
 std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, int detections) {
-  if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
-      !blobs.well_formed())
-    throw ConfigError("blob_sources: the truth and blob label images differ in size");
+  require_same_size(truth, blobs, "blob_sources");
   int labels = 0;
   for (std::uint16_t v : truth.ids) labels = std::max(labels, static_cast<int>(v));
   // counts(k, l): pixels of blob k showing label l (0 = no obstacle).
@@ -71,9 +75,7 @@ std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, 
 
 PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
                            const std::vector<int>& sources, int obstacles, int min_visible_px) {
-  if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
-      !blobs.well_formed())
-    throw ConfigError("score_picture: the truth and blob label images differ in size");
+  require_same_size(truth, blobs, "score_picture");
   // fates[j]: where the pixels of label j (0 = no obstacle) went.
   std::vector<std::array<int, kFates>> fates(static_cast<std::size_t>(obstacles) + 1);
   for (std::size_t i = 0; i < truth.ids.size(); ++i) {
@@ -89,21 +91,18 @@ PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
                                        : other_blob;
     ++fates[static_cast<std::size_t>(j)][f];
   }
-  std::vector<bool> found(static_cast<std::size_t>(obstacles), false);
   PictureScore s;
-  for (int src : sources) {
-    if (src < 0)
-      ++s.false_blobs;
-    else if (src < obstacles)
-      found[static_cast<std::size_t>(src)] = true;
-  }
+  for (int src : sources)
+    if (src < 0) ++s.false_blobs;
+  // A blob that mostly shows obstacle j holds some of its pixels, so j is found exactly when
+  // some of its pixels are in such a blob.
   for (int j = 0; j < obstacles; ++j) {
     const std::array<int, kFates>& fate = fates[static_cast<std::size_t>(j) + 1];
     int area = 0;
     for (int n : fate) area += n;
     if (area < min_visible_px) continue;
     ++s.visible;
-    if (found[static_cast<std::size_t>(j)])
+    if (fate[own_blob] > 0)
       ++s.found;
     else
       ++s.missed[static_cast<std::size_t>(miss_cause(fate, area, truth.ids.size()))];
