@@ -1,5 +1,6 @@
 #include "auvplan/perception/detect.hpp"
 
+#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,6 +9,8 @@
 #include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <queue>
+#include <tuple>
 
 #include "auvplan/core/validate.hpp"
 
@@ -34,8 +37,13 @@ constexpr double kEdgeNoiseFactor = 2.5;
 // Rounds of regrowth after the cut: the 5 x 5 blur and the Sobel pair mark up to about 4 px
 // across a jump, and growing through 4-neighbours takes up to twice that to fill a corner.
 constexpr int kRegrowSteps = 8;
-// Below this share of the largest part of its blob, a part the cut made is a fragment.
-constexpr double kFragmentShare = 0.05;
+// Parts whose border's jump is under this share of edge_contrast (in grey levels) join: 3 at
+// the default, which keeps a sphere lit steeply enough to trip the cut in one piece under
+// noise of sigma 3 (tests/perception/detect_test.cpp), where 2 splits it.
+constexpr double kJoinShare = 0.3;
+// A border pair's jump (border_jumps) on a ramp, in units of the sensor noise's sigma: a step
+// fitted with a ramp to about a dozen samples, at the best of about ten splits.
+constexpr double kPairNoise = 1.5;
 
 /// The per-channel lower median of the row's pixels that `keep` accepts, and how many it kept.
 template <typename Keep>
@@ -206,28 +214,108 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
   }
 }
 
-/// Joins the blobs that the depth-edge cut separated but that meet without a jump in colour:
-/// a shading ramp across a lit sphere triggers the cut as a depth edge does, but the two sides
-/// of its cut line have nearly the same colour (after regrow, they touch along the line).
-/// Blobs whose touching pixels differ by less than `tolerance` grey levels in every channel on
-/// average are one blob.
-void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolerance) {
-  struct Border {
-    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
-    int count = 0;
-  };
-  std::map<std::pair<int, int>, Border> borders;
+/// The colour step where two parts of the mask meet, summed over their touching pairs.
+struct Border {
+  Vec3 jump = Vec3::Zero();  // grey levels per channel, summed
+  int count = 0;             // touching pairs
+  double mean() const { return (jump / count).cwiseAbs().maxCoeff(); }
+};
+
+/// The border of each pair of parts (a, b), a < b, that touch.
+using Borders = std::map<std::pair<int, int>, Border>;
+
+/// How far a pair's line (see border_jumps) reaches into each side, px, and the fewest samples
+/// on either side of a step.
+constexpr int kReach = 6, kSide = 2;
+
+/// Colours along a border pair's line, one pixel apart.
+using Line = std::array<Vec3, 2 * kReach + 2>;
+
+/// The inverse of the normal matrix of fitted_step's fit, by line length n and split s: it
+/// depends on neither the colours nor the channel, so a table saves a solve per split.
+const Mat3& inverse_normal(int n, int split) {
+  constexpr std::size_t kMax = std::tuple_size_v<Line> + 1;
+  static const auto table = [] {
+    std::array<std::array<Mat3, kMax>, kMax> t{};
+    for (int length = 2 * kSide; length < static_cast<int>(kMax); ++length)
+      for (int s = kSide; s + kSide <= length; ++s) {
+        Mat3 normal = Mat3::Zero();
+        for (int i = 0; i < length; ++i) {
+          const Vec3 x(1.0, i, i >= s ? 1.0 : 0.0);
+          normal += x * x.transpose();
+        }
+        t[static_cast<std::size_t>(length)][static_cast<std::size_t>(s)] = normal.inverse();
+      }
+    return t;
+  }();
+  return table[static_cast<std::size_t>(n)][static_cast<std::size_t>(split)];
+}
+
+/// The step along `line` (colours at one-pixel spacing, n of them, n >= 2 kSide), per channel:
+/// the least-squares fit of a ramp plus a step, a + g i + h [i >= s], at the split s that fits
+/// best over the three channels, and its h. The ramp is a lit obstacle's shading; fitting it
+/// with the step keeps a slope from reading as a step and a step from reading as a slope,
+/// wherever on the line the step lies.
+Vec3 fitted_step(const Line& line, int n) {
+  // The fit's moments: sums of x and i x over the line, and of x over its tail [s, n).
+  double sxx = 0.0;
+  Vec3 sx = Vec3::Zero(), six = Vec3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const Vec3& x = line[static_cast<std::size_t>(i)];
+    sxx += x.squaredNorm();
+    sx += x, six += i * x;
+  }
+  Vec3 tail_x = sx;
+  for (int i = 0; i < kSide; ++i) tail_x -= line[static_cast<std::size_t>(i)];
+  double best_rss = std::numeric_limits<double>::infinity();
+  Vec3 step = Vec3::Zero();
+  for (int split = kSide; split + kSide <= n; ++split) {
+    Mat3 moments;  // rows: the design's columns 1, i, [i >= s]; columns: channels
+    moments << sx.transpose(), six.transpose(), tail_x.transpose();
+    const Mat3 fit = inverse_normal(n, split) * moments;
+    const double rss = sxx - fit.cwiseProduct(moments).sum();
+    if (rss < best_rss) best_rss = rss, step = fit.row(2).transpose();
+    tail_x -= line[static_cast<std::size_t>(split)];
+  }
+  return step;
+}
+
+/// The borders between the labelled parts. The touching pixels themselves do not tell a step
+/// from a ramp: regrowth meets up to a few pixels off the true edge, so both are often on one
+/// side of a step. So each touching pair reads the colour along the line through it, up to
+/// kReach px into each side while the pixels are of the two parts, and takes the largest step
+/// on it: a step between two obstacles shows there wherever it lies within the reach, with the
+/// sign it has along the whole border, while on a ramp the step fitted is noise of either sign
+/// and averages out over the border. A pair whose line is shorter than 2 kSide + 1 px counts
+/// its touching pixels' difference instead (a sliver has no inside to read).
+Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
   const auto colour = [&](int r, int c) {
     const cv::Vec3b& v = bgr.at<cv::Vec3b>(r, c);
     return Vec3(v[0], v[1], v[2]);
   };
-  const auto touch = [&](int r0, int c0, int r1, int c1) {
-    const int a = labels.at<int>(r0, c0), b = labels.at<int>(r1, c1);
+  const auto label_at = [&](int r, int c) {
+    return r >= 0 && r < labels.rows && c >= 0 && c < labels.cols ? labels.at<int>(r, c) : -1;
+  };
+  Borders borders;
+  Line line;
+  // p = (r, c) and q = p + (dr, dc) touch; the jump from a's side to b's, a < b.
+  const auto touch = [&](int r, int c, int dr, int dc) {
+    int a = labels.at<int>(r, c), b = labels.at<int>(r + dr, c + dc);
     if (a == 0 || b == 0 || a == b) return;
-    const bool ordered = a < b;
-    Border& border = borders[ordered ? std::pair{a, b} : std::pair{b, a}];
-    border.a += ordered ? colour(r0, c0) : colour(r1, c1);
-    border.b += ordered ? colour(r1, c1) : colour(r0, c0);
+    int r0 = r, c0 = c;  // a's touching pixel; a's side lies at -k (dr, dc) from it
+    if (a > b) std::swap(a, b), r0 += dr, c0 += dc, dr = -dr, dc = -dc;
+    int from = 0, to = 1;  // the line runs over r0 + k dr, k in [from, to]
+    while (from > -kReach && label_at(r0 + (from - 1) * dr, c0 + (from - 1) * dc) == a) --from;
+    while (to < kReach + 1 && label_at(r0 + (to + 1) * dr, c0 + (to + 1) * dc) == b) ++to;
+    const int n = to - from + 1;
+    Vec3 jump = colour(r0 + dr, c0 + dc) - colour(r0, c0);
+    if (n > 2 * kSide) {
+      for (int k = from; k <= to; ++k)
+        line[static_cast<std::size_t>(k - from)] = colour(r0 + k * dr, c0 + k * dc);
+      jump = fitted_step(line, n);
+    }
+    Border& border = borders[{a, b}];
+    border.jump += jump;
     ++border.count;
   };
   for (int r = 0; r < labels.rows; ++r) {
@@ -235,57 +323,81 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
     const int* below = r + 1 < labels.rows ? labels.ptr<int>(r + 1) : nullptr;
     for (int c = 0; c < labels.cols; ++c) {
       if (row[c] == 0) continue;  // the common case, without a call
-      if (c + 1 < labels.cols && row[c + 1] != row[c]) touch(r, c, r, c + 1);
-      if (below && below[c] != row[c]) touch(r, c, r + 1, c);
+      if (c + 1 < labels.cols && row[c + 1] != row[c]) touch(r, c, 0, 1);
+      if (below && below[c] != row[c]) touch(r, c, 1, 0);
     }
   }
+  return borders;
+}
+
+/// Joins the parts that the depth-edge cut separated but that meet without a jump in colour:
+/// a shading ramp across a lit sphere triggers the cut as a depth edge does, but across its
+/// cut line the colour goes on as it came. Parts merge greedily, the border most surely
+/// without a jump first (its mean jump plus kConfidence standard errors, `pair_sigma` one
+/// pair's noise), while its mean jump is under `tolerance` grey levels in every channel; a
+/// merged part's borders are the sums of its parts', so a short border that noise lets pass is
+/// judged again on the longer one it becomes. Judging each border alone joins two obstacles
+/// through any small piece between them whose short border the noise lets through.
+void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolerance,
+                       double pair_sigma) {
+  constexpr double kConfidence = 2.0;
+  // adj[x][y]: the border of parts x and y, its jump signed from x's side to y's.
+  std::vector<std::map<int, Border>> adj(static_cast<std::size_t>(n));
+  for (const auto& [pair, border] : border_jumps(labels, bgr)) {
+    adj[static_cast<std::size_t>(pair.first)][pair.second] = border;
+    adj[static_cast<std::size_t>(pair.second)][pair.first] = {-border.jump, border.count};
+  }
+  struct Candidate {
+    double key;
+    int a, b, count;
+    bool operator>(const Candidate& o) const {
+      return std::tie(key, a, b, count) > std::tie(o.key, o.a, o.b, o.count);
+    }
+  };
+  std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>> queue;
+  const auto propose = [&](int a, int b, const Border& border) {
+    queue.push({border.mean() + kConfidence * pair_sigma / std::sqrt(border.count), std::min(a, b),
+                std::max(a, b), border.count});
+  };
+  for (int a = 1; a < n; ++a)
+    for (const auto& [b, border] : adj[static_cast<std::size_t>(a)])
+      if (a < b) propose(a, b, border);
   std::vector<int> parent(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
+  while (!queue.empty()) {
+    const Candidate top = queue.top();
+    queue.pop();
+    auto& of_a = adj[static_cast<std::size_t>(top.a)];
+    const auto it = of_a.find(top.b);
+    // Stale: a side merged since, or the border grew (a newer candidate holds it).
+    if (it == of_a.end() || it->second.count != top.count || it->second.mean() >= tolerance)
+      continue;
+    int keep = top.a, gone = top.b;  // the part with more neighbours absorbs the other's
+    if (adj[static_cast<std::size_t>(keep)].size() < adj[static_cast<std::size_t>(gone)].size())
+      std::swap(keep, gone);
+    auto& kept = adj[static_cast<std::size_t>(keep)];
+    kept.erase(gone);
+    for (const auto& [c, border] : adj[static_cast<std::size_t>(gone)]) {
+      if (c == keep) continue;
+      auto& of_c = adj[static_cast<std::size_t>(c)];
+      of_c.erase(gone);
+      Border& joined = kept[c];  // from the merged part's side, as `border` is from gone's
+      joined.jump += border.jump;
+      joined.count += border.count;
+      of_c[keep] = {-joined.jump, joined.count};
+      propose(keep, c, joined);
+    }
+    adj[static_cast<std::size_t>(gone)].clear();
+    parent[static_cast<std::size_t>(gone)] = keep;
+  }
   const auto root = [&](int i) {
     while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
     return i;
   };
-  for (const auto& [pair, border] : borders)
-    if (((border.a - border.b) / border.count).cwiseAbs().maxCoeff() < tolerance)
-      parent[static_cast<std::size_t>(root(pair.second))] = root(pair.first);
   for (int r = 0; r < labels.rows; ++r) {
     int* row = labels.ptr<int>(r);
     for (int c = 0; c < labels.cols; ++c)
       if (row[c] != 0) row[c] = root(row[c]);
-  }
-}
-
-/// A part that the cut split off a blob and that is under kFragmentShare of the blob's largest
-/// part goes back to that part: the lit cap of a near sphere or a column's rim, not a second
-/// obstacle (a far obstacle showing only such a sliver beside a near one is lost with it).
-void absorb_fragments(cv::Mat& labels, int n, const cv::Mat& mask) {
-  cv::Mat whole;
-  const int m = cv::connectedComponents(mask, whole, 8, CV_32S);
-  std::vector<int> area(static_cast<std::size_t>(n), 0), owner(static_cast<std::size_t>(n), 0);
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const int* w = whole.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (row[c] != 0)
-        ++area[static_cast<std::size_t>(row[c])], owner[static_cast<std::size_t>(row[c])] = w[c];
-  }
-  std::vector<int> largest(static_cast<std::size_t>(m), 0);
-  for (int id = 1; id < n; ++id) {
-    int& best = largest[static_cast<std::size_t>(owner[static_cast<std::size_t>(id)])];
-    if (area[static_cast<std::size_t>(id)] > area[static_cast<std::size_t>(best)]) best = id;
-  }
-  std::vector<int> target(static_cast<std::size_t>(n));
-  for (int id = 0; id < n; ++id) {
-    const int best = largest[static_cast<std::size_t>(owner[static_cast<std::size_t>(id)])];
-    target[static_cast<std::size_t>(id)] =
-        id != 0 && area[static_cast<std::size_t>(id)] <
-                       kFragmentShare * area[static_cast<std::size_t>(best)]
-            ? best
-            : id;
-  }
-  for (int r = 0; r < labels.rows; ++r) {
-    int* row = labels.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c) row[c] = target[static_cast<std::size_t>(row[c])];
   }
 }
 
@@ -536,8 +648,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
     cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
     n = cv::connectedComponents(cut, labels, 8, CV_32S);
     regrow(labels, mask, kRegrowSteps);
-    join_across_ramps(labels, n, bgr, 0.5 * p.edge_contrast);
-    absorb_fragments(labels, n, mask);
+    join_across_ramps(labels, n, bgr, kJoinShare * p.edge_contrast, kPairNoise * noise);
   } else {
     n = cv::connectedComponents(mask, labels, 8, CV_32S);
   }

@@ -9,6 +9,7 @@
 
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/rng.hpp"
+#include "auvplan/perception/accuracy.hpp"
 #include "auvplan/world/surface_grid.hpp"
 #include "perception/scenes.hpp"
 
@@ -247,6 +248,54 @@ TEST(DetectTest, ShadingRampDoesNotSplitAnObstacle) {
   const auto d = detect_obstacles(img);
   ASSERT_EQ(d.size(), 1u);
   EXPECT_NEAR(d[0].centre.x(), 320.0, 1.0);
+}
+
+// A far disc peeking out beside a near one shows 2,579 px, under 4% of the near disc's 70,686:
+// it is an obstacle of its own, not a sliver of the near one (the detector of commit 1a2c30b
+// gave parts under 5% back to the largest part of their blob, and lost such obstacles).
+TEST(DetectTest, AFarObstaclePeekingBesideANearOneIsFound) {
+  const auto inside = [](int x, int y, double u, double v, double r) {
+    return std::hypot(x + 0.5 - u, y + 0.5 - v) <= r;
+  };
+  const Image img = painted_water([&](int x, int y, std::array<double, 3>& bgr) {
+    if (inside(x, y, 300, 240, 150))
+      bgr = {30.0, 80.0, 40.0};  // near
+    else if (inside(x, y, 465, 240, 32))
+      bgr = {90.0, 110.0, 45.0};  // far, hazier
+  });
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0].centre.x(), 300.0, 2.0);
+  EXPECT_GT(d[1].centre.x(), 455.0);  // the visible crescent lies right of x = 450
+  EXPECT_NEAR(d[1].centre.y(), 240.0, 2.0);
+  EXPECT_NEAR(d[1].area_px, 2579, 60);  // the crescent's area, pi 32^2 less the lens
+}
+
+// The paper scenario's sphere S1, 8 m off, seen just above the top of column C2, 1.6 m off
+// (a pose of `auvplan perception-accuracy` where the detector of commit 1a2c30b merged them):
+// their colours meet in a jump of about 60 grey levels, but regrowth after the cut leaves the
+// two parts touching up to a few pixels off the true edge, where both touching pixels show
+// the column. Fitted along a line across the border, the jump is there, and each obstacle is
+// a blob of its own under every noise seed (judging each border alone, without the greedy
+// merging, joins them under seed 4 through a small part between them).
+TEST(DetectTest, ASphereSeenAboveANearColumnTopIsNotMergedIntoIt) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(3.0, 7.0, -1.3), 1.0),
+                  ObstacleShape::column(Vec3(3.0, 0.5, -4.0), 0.7, 2.7)});
+  const vision::StereoRig rig;
+  const Renderer renderer(rig);
+  const Vec4 eta(2.487, -1.092, -1.174, 1.636);
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    Rng rng(seed);
+    RenderedView view;
+    renderer.render(scene, eta, Camera::b, rng, view);
+    LabelImage blobs;
+    const auto d = detect_obstacles(view.image, {}, &blobs);
+    const std::vector<int> sources = blob_sources(view.labels, blobs, static_cast<int>(d.size()));
+    for (const int obstacle : {0, 1})
+      EXPECT_NE(std::find(sources.begin(), sources.end(), obstacle), sources.end())
+          << "obstacle " << obstacle << ", seed " << seed;
+  }
 }
 
 // What the environment observes is theta_windowed, which the geometric cameras take as the

@@ -12,11 +12,12 @@
 // from its row's background by more than a threshold (the larger of min_contrast and
 // noise_factor robust standard deviations of the background pixels' departures). Depth edges
 // (jumps of the smoothed colour, where two obstacles at different distances meet) cut the
-// mask; the parts grow back to their rims, parts that meet without a jump in colour (a shading
-// ramp) join again, and slivers under 5% of their blob's largest part rejoin it. A 3 x 3
-// opening removes single noisy pixels, and each 8-connected blob of at least min_area_px pixels
-// is one detection. An obstacle that fills every row it is on, or that the water has coloured
-// like itself, is not found (docs/MODEL.md, "Perception"; docs/perception/README.md).
+// mask; the parts grow back to their rims, and parts that meet without a step in colour (a
+// shading ramp: a ramp plus a step fitted across their border finds no step) join again.
+// A 3 x 3 opening removes single noisy pixels, and each 8-connected blob of at least
+// min_area_px pixels is one detection. An obstacle that fills every row it is on, that the
+// water has coloured like itself, or that meets another at nearly its distance and colour, is
+// not found (docs/MODEL.md, "Perception"; docs/perception/README.md).
 
 #include <vector>
 
