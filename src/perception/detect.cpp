@@ -80,28 +80,24 @@ double neighbour_noise(const cv::Mat& bgr) {
   return n > 0 ? 1.4826 * histogram_median(hist, n) / std::sqrt(2.0) : 0.0;
 }
 
-/// Each row's background colour. The water (and floor and surface) change smoothly down the
-/// picture and not along a row, so the background is tracked from the most uniform row up and
-/// down: a row's background is the median of its pixels within `tolerance` of the neighbouring
-/// row's background, or that row's when fewer than 1/20 of the row are. A near obstacle that
-/// covers most of a row therefore stays foreground as long as some water shows beside it.
-/// The background tracked from row `seed` (see tracked_background), the rows on which the
-/// tracking held, and the pixels it explained there.
 struct Track {
   std::vector<Colour> background;
+  std::vector<char> held_at;  // per row: the track held there
   int held = 0;
   long inliers = 0;
-  bool better_than(const Track& o) const {
-    return held != o.held ? held > o.held : inliers > o.inliers;
-  }
+  double red_share = 0.0;  // mean over the rows of the background's R / (B + G + R)
 };
 
-Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed, int tolerance) {
+double red_share(const Colour& c) { return c[2] / (c[0] + c[1] + c[2] + 3.0); }
+
+Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
+                 const Colour& start, int tolerance) {
   const int rows = bgr.rows, cols = bgr.cols;
   const int min_kept = std::max(8, cols / 20);
   Track t;
   t.background.resize(static_cast<std::size_t>(rows));
-  t.background[static_cast<std::size_t>(seed)] = plain[static_cast<std::size_t>(seed)];
+  t.held_at.assign(static_cast<std::size_t>(rows), 0);
+  t.background[static_cast<std::size_t>(seed)] = start;
   for (const int step : {-1, 1})
     for (int r = seed + step; r >= 0 && r < rows; r += step) {
       const Colour& before = t.background[static_cast<std::size_t>(r - step)];
@@ -112,12 +108,47 @@ Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
       // Too little of the row near the last background: the background itself jumped (the
       // horizon in clear water), or an obstacle fills the row; start again from the row.
       t.background[static_cast<std::size_t>(r)] = held ? m : plain[static_cast<std::size_t>(r)];
+      t.held_at[static_cast<std::size_t>(r)] = held;
       t.held += held;
       t.inliers += held ? kept : 0;
     }
+  for (const Colour& b : t.background) t.red_share += red_share(b) / rows;
   return t;
 }
 
+/// Where a track may start: the most uniform row's median, and the top and bottom rows'
+/// median and, when enough of the row departs from it, the median of what departs (a near
+/// obstacle can cover most of a row, water the rest).
+std::vector<std::pair<int, Colour>> track_seeds(const cv::Mat& bgr,
+                                                const std::vector<Colour>& plain, int uniform,
+                                                int tolerance) {
+  const int rows = bgr.rows, cols = bgr.cols;
+  const int min_kept = std::max(8, cols / 20);
+  std::vector<std::pair<int, Colour>> seeds = {{uniform, plain[static_cast<std::size_t>(uniform)]}};
+  for (const int r : {0, rows - 1}) {
+    const Colour& median = plain[static_cast<std::size_t>(r)];
+    if (r != uniform) seeds.emplace_back(r, median);
+    const auto [rest, kept] =
+        row_median(bgr.ptr<std::uint8_t>(r), cols,
+                   [&](const std::uint8_t* px) { return departure(px, median) > tolerance; });
+    if (kept >= min_kept) seeds.emplace_back(r, rest);
+  }
+  return seeds;
+}
+
+/// Each row's background colour. The water (and floor and surface) change smoothly down the
+/// picture and not along a row, so the background is tracked from a seed row up and down: a
+/// row's background is the median of its pixels within `tolerance` of the neighbouring row's
+/// background, or the row's own median when fewer than 1/20 of the row are. Several tracks
+/// start (track_seeds), and each row takes the least red of the colours that the tracks which
+/// held there hold: water absorbs red fastest, so its veiling light is the least red colour in
+/// the picture, while anything at a finite distance keeps some of its own red (the obstacles'
+/// albedo, WaterParams). Where no track held, the row takes the background of the least red of
+/// the tracks that held on nearly as many rows as any. Before, one track was chosen, by the
+/// rows it held on and then by the pixels it explained: a near column spans every row as the
+/// water does, and where it covered most of the picture it was taken for the water; and near
+/// the horizon the water's colour passes close to a dark column's, so a track could slide from
+/// the one onto the other.
 std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
   const int rows = bgr.rows, cols = bgr.cols;
   std::vector<Colour> plain(static_cast<std::size_t>(rows));
@@ -132,15 +163,28 @@ std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
     const int spread = histogram_median(hist, cols);
     if (spread < best_spread) best_spread = spread, uniform = r;
   }
-  // Water shows on (nearly) every row, an obstacle only on the rows it spans: the seed whose
-  // track holds on the most rows is on the water.
-  Track best = track_from(bgr, plain, uniform, tolerance);
-  for (const int seed : {0, rows - 1}) {
-    if (seed == uniform) continue;  // that track is `best` already
-    Track t = track_from(bgr, plain, seed, tolerance);
-    if (t.better_than(best)) best = std::move(t);
+  std::vector<Track> tracks;
+  for (const auto& [seed, start] : track_seeds(bgr, plain, uniform, tolerance))
+    tracks.push_back(track_from(bgr, plain, seed, start, tolerance));
+  int most_held = 0;
+  for (const Track& t : tracks) most_held = std::max(most_held, t.held);
+  const Track* best = nullptr;
+  for (const Track& t : tracks) {
+    if (t.held < most_held - rows / 20) continue;
+    if (!best || t.red_share < best->red_share ||
+        (t.red_share == best->red_share && t.inliers > best->inliers))
+      best = &t;
   }
-  return best.background;
+  std::vector<Colour> background = best->background;
+  for (std::size_t r = 0; r < background.size(); ++r) {
+    const Track* least_red = nullptr;
+    for (const Track& t : tracks)
+      if (t.held_at[r] &&
+          (!least_red || red_share(t.background[r]) < red_share(least_red->background[r])))
+        least_red = &t;
+    if (least_red) background[r] = least_red->background[r];
+  }
+  return background;
 }
 
 /// Where the colour jumps: the largest channel's |dx| + |dy| (Sobel) of the smoothed picture

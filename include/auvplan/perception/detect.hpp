@@ -8,7 +8,10 @@
 // floor and the surface change down the picture but not along a row. Each row's background
 // colour is tracked from a seed row up and down the picture: the median of the row's pixels
 // near the neighbouring row's background, so an obstacle that covers most of a row stays
-// foreground while some water shows beside it. A pixel is an obstacle when a channel departs
+// foreground while some water shows beside it. Tracks start from the top and bottom rows'
+// medians and from what departs from them, and each row takes the least red of the colours
+// the tracks hold there (water absorbs red fastest, so its veiling light is the least red
+// colour in the picture). A pixel is an obstacle when a channel departs
 // from its row's background by more than a threshold (the larger of min_contrast and
 // noise_factor robust standard deviations of the background pixels' departures). Depth edges
 // (jumps of the smoothed colour, where two obstacles at different distances meet) cut the
