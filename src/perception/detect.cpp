@@ -80,6 +80,12 @@ double neighbour_noise(const cv::Mat& bgr) {
   return n > 0 ? 1.4826 * histogram_median(hist, n) / std::sqrt(2.0) : 0.0;
 }
 
+/// The fewest pixels of a row near the last background for a track to hold there: 1/80 of the
+/// row, at least 8. A near column can fill all but a sliver of water at the picture's side for
+/// many rows; with the 1/20 of before, the tracks lost the water there, took the column for it,
+/// and the sliver stood out as a false detection.
+int fewest_held(int cols) { return std::max(8, cols / 80); }
+
 struct Track {
   std::vector<Colour> background;
   std::vector<char> held_at;  // per row: the track held there
@@ -93,7 +99,7 @@ double red_share(const Colour& c) { return c[2] / (c[0] + c[1] + c[2] + 3.0); }
 Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
                  const Colour& start, int tolerance) {
   const int rows = bgr.rows, cols = bgr.cols;
-  const int min_kept = std::max(8, cols / 20);
+  const int min_kept = fewest_held(cols);
   Track t;
   t.background.resize(static_cast<std::size_t>(rows));
   t.held_at.assign(static_cast<std::size_t>(rows), 0);
@@ -123,7 +129,7 @@ std::vector<std::pair<int, Colour>> track_seeds(const cv::Mat& bgr,
                                                 const std::vector<Colour>& plain, int uniform,
                                                 int tolerance) {
   const int rows = bgr.rows, cols = bgr.cols;
-  const int min_kept = std::max(8, cols / 20);
+  const int min_kept = fewest_held(cols);
   std::vector<std::pair<int, Colour>> seeds = {{uniform, plain[static_cast<std::size_t>(uniform)]}};
   for (const int r : {0, rows - 1}) {
     const Colour& median = plain[static_cast<std::size_t>(r)];
@@ -139,7 +145,7 @@ std::vector<std::pair<int, Colour>> track_seeds(const cv::Mat& bgr,
 /// Each row's background colour. The water (and floor and surface) change smoothly down the
 /// picture and not along a row, so the background is tracked from a seed row up and down: a
 /// row's background is the median of its pixels within `tolerance` of the neighbouring row's
-/// background, or the row's own median when fewer than 1/20 of the row are. Several tracks
+/// background, or the row's own median when fewer than fewest_held are. Several tracks
 /// start (track_seeds), and each row takes the least red of the colours that the tracks which
 /// held there hold: water absorbs red fastest, so its veiling light is the least red colour in
 /// the picture, while anything at a finite distance keeps some of its own red (the obstacles'

@@ -214,19 +214,22 @@ TEST(DetectTest, ObstacleWiderThanHalfThePictureIsFound) {
   EXPECT_NEAR(d[0].bottom.y(), 329.5, 1.0);
 }
 
-// A near column covering 80% of every row (x < 512), the water showing only in a strip at the
-// right: tracked from any seed the column holds on every row as well as the water does, and it
-// explains more of the picture. The water is the least red of the two (its veiling light has
-// lost its red; the column keeps some), so the column is the obstacle and the strip is not a
-// detection (the detector of commit 66f40aa took the column for the water and found the strip).
+// A near column covering 80%, then all but 12 px, of every row, the water showing only in a
+// strip at the right: tracked from any seed the column holds on every row as well as the water
+// does, and it explains more of the picture. The water is the least red of the two (its
+// veiling light has lost its red; the column keeps some), so the column is the obstacle and
+// the strip is not a detection. (The detector of commit 66f40aa took the 80% column for the
+// water and found the strip; that of 8fa666d needed 32 px of water in a row to follow it.)
 TEST(DetectTest, ColumnCoveringMostOfEveryRowIsFoundAndTheWaterBesideItIsNot) {
-  const Image img = painted_water([](int x, int, std::array<double, 3>& bgr) {
-    if (x < 512) bgr = {30.0, 45.0, 40.0};  // B, G, R: a wall in shade
-  });
-  const auto d = detect_obstacles(img);
-  ASSERT_EQ(d.size(), 1u);
-  EXPECT_NEAR(d[0].area_px, 512 * 480, 512 * 480 / 100);
-  EXPECT_NEAR(d[0].right.x(), 511.5, 1.0);
+  for (const int edge : {512, 628}) {
+    const Image img = painted_water([&](int x, int, std::array<double, 3>& bgr) {
+      if (x < edge) bgr = {30.0, 45.0, 40.0};  // B, G, R: a wall in shade
+    });
+    const auto d = detect_obstacles(img);
+    ASSERT_EQ(d.size(), 1u) << edge;
+    EXPECT_NEAR(d[0].area_px, edge * 480, edge * 480 / 100) << edge;
+    EXPECT_NEAR(d[0].right.x(), edge - 0.5, 1.0) << edge;
+  }
 }
 
 // A near disc in front of a farther one, overlapping: their colours differ (the farther one is
