@@ -214,6 +214,20 @@ TEST(DetectTest, ObstacleWiderThanHalfThePictureIsFound) {
   EXPECT_NEAR(d[0].bottom.y(), 329.5, 1.0);
 }
 
+// A disc in front of a farther, hazier one: centres and radii (u, v, r) in px.
+struct Disc {
+  double u, v, r;
+  bool holds(int x, int y) const { return std::hypot(x + 0.5 - u, y + 0.5 - v) <= r; }
+};
+Image near_and_far_discs(const Disc& near, const Disc& far) {
+  return painted_water([&](int x, int y, std::array<double, 3>& bgr) {
+    if (near.holds(x, y))
+      bgr = {30.0, 80.0, 40.0};
+    else if (far.holds(x, y))
+      bgr = {90.0, 110.0, 45.0};
+  });
+}
+
 // A near column covering 80%, then all but 12 px, of every row, the water showing only in a
 // strip at the right: tracked from any seed the column holds on every row as well as the water
 // does, and it explains more of the picture. The water is the least red of the two (its
@@ -236,15 +250,7 @@ TEST(DetectTest, ColumnCoveringMostOfEveryRowIsFoundAndTheWaterBesideItIsNot) {
 // seen through more water), so the depth-edge cut splits them into two detections, each with
 // its own centre; without the cut (edge_contrast = 0) they are one blob.
 TEST(DetectTest, OverlappingObstaclesAtDifferentDistancesAreSeparated) {
-  const auto inside = [](int x, int y, double u, double v, double r) {
-    return std::hypot(x + 0.5 - u, y + 0.5 - v) <= r;
-  };
-  const Image img = painted_water([&](int x, int y, std::array<double, 3>& bgr) {
-    if (inside(x, y, 300, 240, 80))
-      bgr = {30.0, 80.0, 40.0};  // near
-    else if (inside(x, y, 400, 220, 70))
-      bgr = {90.0, 110.0, 45.0};  // far, hazier
-  });
+  const Image img = near_and_far_discs({300, 240, 80}, {400, 220, 70});
   const auto d = detect_obstacles(img);
   ASSERT_EQ(d.size(), 2u);
   EXPECT_NEAR(d[0].centre.x(), 300.0, 2.0);  // the near disc, whole: the larger blob
@@ -272,15 +278,7 @@ TEST(DetectTest, ShadingRampDoesNotSplitAnObstacle) {
 // it is an obstacle of its own, not a sliver of the near one (the detector of commit 1a2c30b
 // gave parts under 5% back to the largest part of their blob, and lost such obstacles).
 TEST(DetectTest, AFarObstaclePeekingBesideANearOneIsFound) {
-  const auto inside = [](int x, int y, double u, double v, double r) {
-    return std::hypot(x + 0.5 - u, y + 0.5 - v) <= r;
-  };
-  const Image img = painted_water([&](int x, int y, std::array<double, 3>& bgr) {
-    if (inside(x, y, 300, 240, 150))
-      bgr = {30.0, 80.0, 40.0};  // near
-    else if (inside(x, y, 465, 240, 32))
-      bgr = {90.0, 110.0, 45.0};  // far, hazier
-  });
+  const Image img = near_and_far_discs({300, 240, 150}, {465, 240, 32});
   const auto d = detect_obstacles(img);
   ASSERT_EQ(d.size(), 2u);
   EXPECT_NEAR(d[0].centre.x(), 300.0, 2.0);
