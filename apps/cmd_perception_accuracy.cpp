@@ -70,7 +70,7 @@ ErrorStats error_stats(const std::vector<double>& errors_deg) {
 struct ScaleSummary {
   double scale;
   const perception::AccuracySummary& s;
-  ErrorStats h, v, window_h, window_v;
+  ErrorStats h, v, window_h, window_v, whole_h, whole_v;
 
   ScaleSummary(double scale_, const perception::AccuracySummary& summary)
       : scale(scale_),
@@ -78,7 +78,9 @@ struct ScaleSummary {
         h(error_stats(summary.error_h_deg)),
         v(error_stats(summary.error_v_deg)),
         window_h(error_stats(summary.window_error_h_deg)),
-        window_v(error_stats(summary.window_error_v_deg)) {}
+        window_v(error_stats(summary.window_error_v_deg)),
+        whole_h(error_stats(summary.whole_window_error_h_deg)),
+        whole_v(error_stats(summary.whole_window_error_v_deg)) {}
 
   std::vector<double> row() const {
     std::vector<double> r = {scale,
@@ -89,7 +91,7 @@ struct ScaleSummary {
                              s.false_picture_rate(),
                              static_cast<double>(s.mismatched)};
     for (int n : s.missed) r.push_back(static_cast<double>(n));
-    for (const ErrorStats& e : {h, v, window_h, window_v})
+    for (const ErrorStats& e : {h, v, window_h, window_v, whole_h, whole_v})
       r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
     return r;
   }
@@ -111,7 +113,9 @@ void print_summary(const ScaleSummary& m) {
             << m.v.samples << "); inside the window theta_H " << m.window_h.median << " / "
             << m.window_h.p95 << " deg (" << m.window_h.samples << "), theta_V "
             << m.window_v.median << " / " << m.window_v.p95 << " deg (" << m.window_v.samples
-            << ")\n";
+            << "); of obstacles both pictures show whole theta_H " << m.whole_h.median << " / "
+            << m.whole_h.p95 << " deg (" << m.whole_h.samples << "), theta_V " << m.whole_v.median
+            << " / " << m.whole_v.p95 << " deg (" << m.whole_v.samples << ")\n";
 }
 
 int run_accuracy(const AccuracyArgs& a) {
@@ -154,7 +158,13 @@ int run_accuracy(const AccuracyArgs& a) {
                   "p95_window_error_h_deg",
                   "samples_window_v",
                   "median_window_error_v_deg",
-                  "p95_window_error_v_deg"};
+                  "p95_window_error_v_deg",
+                  "samples_whole_window_h",
+                  "median_whole_window_error_h_deg",
+                  "p95_whole_window_error_h_deg",
+                  "samples_whole_window_v",
+                  "median_whole_window_error_v_deg",
+                  "p95_whole_window_error_v_deg"};
   for (double scale : a.scales) {
     perception::WaterParams water = base;
     water.attenuation *= scale;

@@ -73,6 +73,32 @@ std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, 
   return sources;
 }
 
+std::vector<bool> whole_obstacles(const LabelImage& truth, int obstacles) {
+  if (!truth.well_formed())
+    throw ConfigError("whole_obstacles: the label image's size does not match its buffer");
+  std::vector<bool> whole(static_cast<std::size_t>(obstacles), true);
+  std::vector<bool> shown(static_cast<std::size_t>(obstacles), false);
+  const int w = truth.width, h = truth.height;
+  const auto cut = [&](int id) {
+    if (id >= 1 && id <= obstacles) whole[static_cast<std::size_t>(id - 1)] = false;
+  };
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int id = truth.at(x, y);
+      if (id == 0) continue;
+      if (id <= obstacles) shown[static_cast<std::size_t>(id - 1)] = true;
+      if (x == 0 || y == 0 || x == w - 1 || y == h - 1) cut(id);
+      // Each touching pair once: the right and the lower neighbour.
+      for (const auto& [nx, ny] : {std::pair{x + 1, y}, std::pair{x, y + 1}}) {
+        if (nx >= w || ny >= h) continue;
+        const int other = truth.at(nx, ny);
+        if (other != 0 && other != id) cut(id), cut(other);
+      }
+    }
+  for (std::size_t j = 0; j < whole.size(); ++j) whole[j] = whole[j] && shown[j];
+  return whole;
+}
+
 PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
                            const std::vector<int>& sources, int obstacles, int min_visible_px) {
   require_same_size(truth, blobs, "score_picture");
@@ -124,6 +150,7 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
   const int obstacles = static_cast<int>(scene.obstacles.size());
   std::array<std::vector<Detection>, 4> detections;
   std::array<std::vector<int>, 4> sources;
+  std::array<std::vector<bool>, 4> whole;
   PoseAccuracy out;
   for (std::size_t c = 0; c < 4; ++c) {
     LabelImage blobs;
@@ -131,6 +158,7 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
     sources[c] = blob_sources(views[c].labels, blobs, static_cast<int>(detections[c].size()));
     out.pictures[c] =
         score_picture(views[c].labels, blobs, sources[c], obstacles, p.min_visible_px);
+    whole[c] = whole_obstacles(views[c].labels, obstacles);
   }
   vision::ParallaxWorkspace ws;
   std::vector<vision::ObstacleParallax> geometric(scene.obstacles.size());
@@ -150,9 +178,10 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       // The geometric cameras count surface points within Upsilon; so does the environment's
       // rendered source, by the match's nearest located point.
       const bool counted = !p.range_test || within_visible_distance(rig, m);
+      const auto jj = static_cast<std::size_t>(j);
       out.parallax.push_back({j, pair,
                               pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
-                              counted ? m.theta_windowed : 0.0});
+                              counted ? m.theta_windowed : 0.0, whole[a][jj] && whole[a + 1][jj]});
     }
   }
   return out;
@@ -183,8 +212,9 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
     const bool h = s.pair == vision::StereoPair::horizontal;
     const double error = std::abs(s.detected - s.geometric) * kDeg;
     (h ? error_h_deg : error_v_deg).push_back(error);
-    if (s.detected != 0.0 || s.geometric != 0.0)
-      (h ? window_error_h_deg : window_error_v_deg).push_back(error);
+    if (s.detected == 0.0 && s.geometric == 0.0) continue;
+    (h ? window_error_h_deg : window_error_v_deg).push_back(error);
+    if (s.whole) (h ? whole_window_error_h_deg : whole_window_error_v_deg).push_back(error);
   }
 }
 
@@ -203,6 +233,12 @@ void AccuracySummary::add(const AccuracySummary& o) {
                             o.window_error_h_deg.end());
   window_error_v_deg.insert(window_error_v_deg.end(), o.window_error_v_deg.begin(),
                             o.window_error_v_deg.end());
+  whole_window_error_h_deg.insert(whole_window_error_h_deg.end(),
+                                  o.whole_window_error_h_deg.begin(),
+                                  o.whole_window_error_h_deg.end());
+  whole_window_error_v_deg.insert(whole_window_error_v_deg.end(),
+                                  o.whole_window_error_v_deg.begin(),
+                                  o.whole_window_error_v_deg.end());
 }
 
 AccuracySummary measure_accuracy(const Renderer& renderer, const world::ScenarioParams& scene,

@@ -81,6 +81,44 @@ TEST(AccuracyTest, MissedObstaclesAreCountedByWhereTheirPixelsWent) {
   EXPECT_EQ(sum.visible - sum.found, 12);
 }
 
+// Obstacle 0 stands alone; 1 touches the picture's right border; 2 and 3 touch each other
+// (one hides the other) only diagonally at first, which 4-neighbours do not count, then along
+// a side; 4 is not in the picture. Only 0 is shown whole.
+TEST(AccuracyTest, AnObstacleIsWholeWhenItTouchesNeitherABorderNorAnother) {
+  LabelImage truth = labels(40, 20);
+  fill(truth, 2, 8, 2, 8, 1);
+  fill(truth, 34, 40, 2, 8, 2);
+  fill(truth, 12, 16, 10, 14, 3);
+  fill(truth, 16, 20, 14, 18, 4);
+  EXPECT_EQ(whole_obstacles(truth, 5), (std::vector<bool>{true, false, true, true, false}));
+  fill(truth, 16, 20, 10, 14, 4);
+  EXPECT_EQ(whole_obstacles(truth, 5), (std::vector<bool>{true, false, false, false, false}));
+  truth.ids.pop_back();
+  EXPECT_THROW(whole_obstacles(truth, 5), ConfigError);
+}
+
+// The window's samples of obstacles shown whole in both pictures are also counted apart.
+TEST(AccuracyTest, WholeObstaclesWindowErrorsAreASubsetOfTheWindows) {
+  PoseAccuracy pose;
+  const double deg = std::numbers::pi / 180.0;
+  pose.parallax = {{0, vision::StereoPair::horizontal, 10.0 * deg, 9.0 * deg, true},
+                   {1, vision::StereoPair::horizontal, 10.0 * deg, 7.0 * deg, false},
+                   {2, vision::StereoPair::horizontal, 0.0, 0.0, true},
+                   {0, vision::StereoPair::vertical, 5.0 * deg, 5.5 * deg, true}};
+  AccuracySummary s;
+  s.add(pose);
+  EXPECT_EQ(s.window_error_h_deg.size(), 2u);
+  ASSERT_EQ(s.whole_window_error_h_deg.size(), 1u);
+  EXPECT_NEAR(s.whole_window_error_h_deg[0], 1.0, 1e-12);
+  ASSERT_EQ(s.whole_window_error_v_deg.size(), 1u);
+  EXPECT_NEAR(s.whole_window_error_v_deg[0], 0.5, 1e-12);
+  AccuracySummary total;
+  total.add(s);
+  total.add(s);
+  EXPECT_EQ(total.whole_window_error_h_deg.size(), 2u);
+  EXPECT_EQ(total.whole_window_error_v_deg.size(), 2u);
+}
+
 // A sample outside Corollary 2's window (both values 0) is in the overall errors, not in the
 // window's; a sample with either value nonzero is in both.
 TEST(AccuracyTest, WindowErrorsLeaveOutTheSamplesOutsideTheWindow) {

@@ -62,12 +62,21 @@ struct PictureScore {
 PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
                            const std::vector<int>& sources, int obstacles, int min_visible_px);
 
+/// Per obstacle (scenario index, labels 1 .. obstacles in `truth`): whether the picture shows
+/// it whole, its pixels touching neither a border of the picture nor another obstacle's
+/// pixels (4-neighbours). A picture cannot show the nearest face of an obstacle that a border
+/// cuts or another hides, while the geometric parallax (no occlusion, as in the paper) takes
+/// the largest over every surface point in both images. Throws ConfigError for a malformed
+/// `truth`.
+std::vector<bool> whole_obstacles(const LabelImage& truth, int obstacles);
+
 /// A matched obstacle of a pair whose two blobs show the same obstacle.
 struct ParallaxSample {
   int obstacle = 0;
   vision::StereoPair pair = vision::StereoPair::horizontal;
   double geometric = 0.0;  // rad, theta_H (or theta_V) of eq. (17) by compute_parallax
   double detected = 0.0;   // rad, MatchedObstacle::theta_windowed from the pictures
+  bool whole = false;      // whole_obstacles in both pictures of the pair
 };
 
 struct PoseAccuracy {
@@ -98,6 +107,9 @@ struct AccuracySummary {
   // 0): outside it both are 0 and the error is exact, which pulls the median of all to 0.
   std::vector<double> window_error_h_deg;
   std::vector<double> window_error_v_deg;
+  // The window's samples of obstacles that both pictures show whole (ParallaxSample::whole).
+  std::vector<double> whole_window_error_h_deg;
+  std::vector<double> whole_window_error_v_deg;
 
   double detection_rate() const noexcept;      // found / visible (NaN when nothing was visible)
   double false_picture_rate() const noexcept;  // pictures_with_false / pictures
