@@ -11,6 +11,7 @@
 #include "auvplan/io/config.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/perception/accuracy.hpp"
+#include "auvplan/viz/figures.hpp"
 #include "auvplan/world/scenario_generator.hpp"
 #include "auvplan/world/surface_grid.hpp"
 #include "command.hpp"
@@ -118,6 +119,46 @@ void print_summary(const ScaleSummary& m) {
             << " / " << m.whole_v.p95 << " deg (" << m.whole_v.samples << ")\n";
 }
 
+/// One attenuation scale's point of the figures.
+struct ScalePoint {
+  double scale, found_pct;
+  ErrorStats window_h, window_v;
+};
+
+void write_figure(const std::string& stem, const viz::Figure& f) {
+  viz::write_png(stem + ".png", f.image);
+  io::write_file_atomic(stem + ".svg", f.svg);
+}
+
+/// Issue 15's figure of detection and error against the water's turbidity: the share of the
+/// visible obstacles found, and the window's median and 95th percentile errors, against the
+/// attenuation scale, as `<stem>_detection` and `<stem>_error` (PNG and SVG).
+void write_attenuation_figures(const std::string& stem, const std::vector<ScalePoint>& points) {
+  viz::Series found{"visible obstacles found", {}, {}, {}, {}};
+  std::array<viz::Series, 4> errors = {viz::Series{"theta_H, median", {}, {}, {}, {}},
+                                       viz::Series{"theta_H, 95th percentile", {}, {}, {}, {}},
+                                       viz::Series{"theta_V, median", {}, {}, {}, {}},
+                                       viz::Series{"theta_V, 95th percentile", {}, {}, {}, {}}};
+  for (const ScalePoint& p : points) {
+    found.x.push_back(p.scale);
+    found.y.push_back(p.found_pct);
+    const std::array<double, 4> y = {p.window_h.median, p.window_h.p95, p.window_v.median,
+                                     p.window_v.p95};
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      errors[k].x.push_back(p.scale);
+      errors[k].y.push_back(y[k]);
+    }
+  }
+  viz::LearningCurveOptions o;
+  o.x_title = "attenuation, times the water's";
+  o.title = "Detection against turbidity (target: 98%)";
+  o.y_title = "found [% of the obstacles covering >= 50 px]";
+  write_figure(stem + "_detection", viz::render_learning_curve({found}, o));
+  o.title = "Parallax error inside Corollary 2's window (targets: 0.5 and 2 deg)";
+  o.y_title = "|theta error| [deg]";
+  write_figure(stem + "_error", viz::render_learning_curve({errors.begin(), errors.end()}, o));
+}
+
 int run_accuracy(const AccuracyArgs& a) {
   if (a.scenario.empty() == a.generator.empty())
     throw ConfigError(
@@ -165,6 +206,7 @@ int run_accuracy(const AccuracyArgs& a) {
                   "samples_whole_window_v",
                   "median_whole_window_error_v_deg",
                   "p95_whole_window_error_v_deg"};
+  std::vector<ScalePoint> points;
   for (double scale : a.scales) {
     perception::WaterParams water = base;
     water.attenuation *= scale;
@@ -178,11 +220,19 @@ int run_accuracy(const AccuracyArgs& a) {
     const ScaleSummary m(scale, s);
     table.rows.push_back(m.row());
     print_summary(m);
+    points.push_back({scale, 100.0 * s.detection_rate(), m.window_h, m.window_v});
   }
   if (!a.out.empty()) {
     io::make_parent_directories(a.out);
     io::write_csv(a.out, table);
     std::cout << "perception-accuracy: wrote " << a.out << '\n';
+    if (points.size() > 1) {
+      const bool csv = a.out.size() > 4 && a.out.compare(a.out.size() - 4, 4, ".csv") == 0;
+      const std::string stem = csv ? a.out.substr(0, a.out.size() - 4) : a.out;
+      write_attenuation_figures(stem, points);
+      std::cout << "perception-accuracy: wrote " << stem << "_detection.png/.svg and " << stem
+                << "_error.png/.svg\n";
+    }
   }
   return kExitOk;
 }
@@ -211,7 +261,9 @@ Command add_perception_accuracy(CLI::App& parent) {
                 "Score the matcher's parallax as it is, without the rendered source's test that "
                 "a match's nearest point is within Upsilon");
   app->add_option("--seed", a->seed, "Seed of the poses and the sensor noise (default 1)");
-  app->add_option("--out", a->out, "CSV file for the table (one row per attenuation scale)");
+  app->add_option("--out", a->out,
+                  "CSV file for the table (one row per attenuation scale); with several scales "
+                  "also STEM_detection and STEM_error .png/.svg, STEM the file less .csv");
   return {app, [a]() { return run_accuracy(*a); }};
 }
 
