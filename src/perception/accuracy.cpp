@@ -178,10 +178,10 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       // The geometric cameras count surface points within Upsilon; so does the environment's
       // rendered source, by the match's nearest located point.
       const bool counted = !p.range_test || within_visible_distance(rig, m);
-      const auto jj = static_cast<std::size_t>(j);
-      out.parallax.push_back({j, pair,
-                              pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
-                              counted ? m.theta_windowed : 0.0, whole[a][jj] && whole[a + 1][jj]});
+      const auto index = static_cast<std::size_t>(j);
+      out.parallax.push_back(
+          {j, pair, pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
+           counted ? m.theta_windowed : 0.0, whole[a][index] && whole[a + 1][index]});
     }
   }
   return out;
