@@ -125,11 +125,6 @@ struct ScalePoint {
   ErrorStats window_h, window_v;
 };
 
-void write_figure(const std::string& stem, const viz::Figure& f) {
-  viz::write_png(stem + ".png", f.image);
-  io::write_file_atomic(stem + ".svg", f.svg);
-}
-
 /// Issue 15's figure of detection and error against the water's turbidity: the share of the
 /// visible obstacles found, and the window's median and 95th percentile errors, against the
 /// attenuation scale, as `<stem>_detection` and `<stem>_error` (PNG and SVG).
@@ -153,10 +148,11 @@ void write_attenuation_figures(const std::string& stem, const std::vector<ScaleP
   o.x_title = "attenuation, times the water's";
   o.title = "Detection against turbidity (target: 98%)";
   o.y_title = "found [% of the obstacles covering >= 50 px]";
-  write_figure(stem + "_detection", viz::render_learning_curve({found}, o));
+  viz::write_figure(stem + "_detection.png", viz::render_learning_curve({found}, o));
   o.title = "Parallax error inside Corollary 2's window (targets: 0.5 and 2 deg)";
   o.y_title = "|theta error| [deg]";
-  write_figure(stem + "_error", viz::render_learning_curve({errors.begin(), errors.end()}, o));
+  viz::write_figure(stem + "_error.png",
+                    viz::render_learning_curve({errors.begin(), errors.end()}, o));
 }
 
 int run_accuracy(const AccuracyArgs& a) {

@@ -51,11 +51,6 @@ std::vector<viz::Series> series_of(const std::vector<eval::SensorReadingRow>& ro
   return out;
 }
 
-void write_figure(const std::string& stem, const viz::Figure& f) {
-  viz::write_png(stem + ".png", f.image);
-  io::write_file_atomic(stem + ".svg", f.svg);
-}
-
 int run_sweep(const SweepArgs& a) {
   io::RunConfig config;
   if (!a.config.empty()) config = io::load_config(a.config);
@@ -76,12 +71,12 @@ int run_sweep(const SweepArgs& a) {
   o.x_title = "distance from the cameras to the obstacle [m]";
   o.title = "Fig. 10(g)-(h): parallax of a sphere ahead grows with the vehicle's width";
   o.y_title = "theta_H [deg]";
-  write_figure(a.out + "/parallax_vs_distance",
-               viz::render_learning_curve(series_of(rows, a.widths, true), o));
+  viz::write_figure(a.out + "/parallax_vs_distance.png",
+                    viz::render_learning_curve(series_of(rows, a.widths, true), o));
   o.title = "Fig. 10(e)-(f): the sonar reads the same for every width";
   o.y_title = "sonar range [m]";
-  write_figure(a.out + "/sonar_vs_distance",
-               viz::render_learning_curve(series_of(rows, a.widths, false), o));
+  viz::write_figure(a.out + "/sonar_vs_distance.png",
+                    viz::render_learning_curve(series_of(rows, a.widths, false), o));
   std::cout << "sensor-sweep: " << rows.size() << " readings (" << a.widths.size() << " widths x "
             << a.samples << " distances); wrote " << a.out
             << "/sensor_sweep.csv, parallax_vs_distance.png/.svg and sonar_vs_distance.png/.svg\n";

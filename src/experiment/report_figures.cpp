@@ -25,16 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-/// Where a figure's vector twin goes: beside its PNG, as .svg.
-std::string svg_twin(const std::string& png) {
-  return fs::path(png).replace_extension(".svg").string();
-}
-
-/// Every figure is written twice: pixels for a screen, vector shapes for a paper.
-void write_figure(const std::string& png, const viz::Figure& figure) {
-  viz::write_png(png, figure.image);
-  io::write_file_atomic(svg_twin(png), figure.svg);
-}
+using viz::svg_twin;
+using viz::write_figure;
 
 std::string first_episode(const std::string& run_folder) {
   return (fs::path(run_folder) / "eval" / (runs::evaluation_episode_stem(0) + ".csv")).string();

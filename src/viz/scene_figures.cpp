@@ -1,10 +1,12 @@
 // Top views with trajectories and the predicted SNR map.
 
 #include <cmath>
+#include <filesystem>
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/validate.hpp"
 #include "auvplan/viz/figures.hpp"
+#include "viz/cv_adapter.hpp"
 #include "viz/scene_draw.hpp"
 
 namespace auvplan::viz {
@@ -15,6 +17,16 @@ const PanelLayout& Figure::panel(std::string_view id) const {
   for (const PanelLayout& p : panels)
     if (p.id == id) return p;
   throw Error("figure has no panel '" + std::string(id) + "'");
+}
+
+std::string svg_twin(const std::string& png) {
+  return std::filesystem::path(png).replace_extension(".svg").string();
+}
+
+void write_figure(const std::string& png, const Figure& figure) {
+  write_png(png, figure.image);
+  detail::write_bytes_atomic(svg_twin(png),
+                             std::vector<std::uint8_t>(figure.svg.begin(), figure.svg.end()));
 }
 
 Figure render_scene_top(const SceneView& scene, const HeatMap* heat,

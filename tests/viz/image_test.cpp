@@ -1,4 +1,4 @@
-// Images, PNG bytes and the atomic PNG writer.
+// Images, PNG bytes and the atomic PNG and figure writers.
 
 #include "auvplan/viz/image.hpp"
 
@@ -10,6 +10,7 @@
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/rng.hpp"
+#include "auvplan/viz/figures.hpp"
 #include "support/files.hpp"
 
 namespace auvplan::viz {
@@ -103,6 +104,20 @@ TEST(WritePng, WritesTheFileAndLeavesNoTemporary) {
   const Image other = random_image(16, 9, 7);
   write_png(target.string(), other);
   EXPECT_EQ(decode_png(read_bytes(target)).bgr, other.bgr);
+  EXPECT_FALSE(has_temporary(dir));
+}
+
+// A figure goes out twice: its pixels as the PNG, its SVG document beside it, as written.
+TEST(WriteFigure, WritesThePngAndItsSvgTwin) {
+  const fs::path dir = test::scratch_dir("viz", "write_figure");
+  Figure figure;
+  figure.image = random_image(12, 8, 3);
+  figure.svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"12\" height=\"8\"/>";
+  write_figure((dir / "chart.png").string(), figure);
+  EXPECT_EQ(svg_twin((dir / "chart.png").string()), (dir / "chart.svg").string());
+  EXPECT_EQ(decode_png(read_bytes(dir / "chart.png")).bgr, figure.image.bgr);
+  const std::vector<std::uint8_t> svg = read_bytes(dir / "chart.svg");
+  EXPECT_EQ(std::string(svg.begin(), svg.end()), figure.svg);
   EXPECT_FALSE(has_temporary(dir));
 }
 

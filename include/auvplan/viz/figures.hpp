@@ -29,6 +29,13 @@ struct Figure {
   const PanelLayout& panel(std::string_view id) const;
 };
 
+/// Where a figure's vector twin goes: beside its PNG, the same path with extension .svg.
+std::string svg_twin(const std::string& png);
+
+/// Writes `figure` twice, pixels for a screen and vector shapes for a paper: the PNG `png` and
+/// its svg_twin, each to a temporary name and renamed.
+void write_figure(const std::string& png, const Figure& figure);
+
 // Scene colours, shared by every figure and the video so a kind of object
 // looks the same everywhere.
 inline constexpr Color kColumnFill{112, 122, 138};  // columns: opaque slate discs / rectangles
