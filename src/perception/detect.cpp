@@ -358,14 +358,13 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
     while (from > -kReach && label_at(r0 + (from - 1) * dr, c0 + (from - 1) * dc) == a) --from;
     while (to < kReach + 1 && label_at(r0 + (to + 1) * dr, c0 + (to + 1) * dc) == b) ++to;
     const int n = to - from + 1;
-    Vec3 jump = colour(r0 + dr, c0 + dc) - colour(r0, c0);
-    if (n > 2 * kSide) {
-      for (int k = from; k <= to; ++k)
-        line[static_cast<std::size_t>(k - from)] = colour(r0 + k * dr, c0 + k * dc);
-      jump = fitted_step(line, n);
-    }
+    for (int k = from; k <= to; ++k)
+      line[static_cast<std::size_t>(k - from)] = colour(r0 + k * dr, c0 + k * dc);
+    // line[-from] is a's touching pixel, line[1 - from] b's.
     Border& border = borders[{a, b}];
-    border.jump += jump;
+    border.jump += n > 2 * kSide ? fitted_step(line, n)
+                                 : Vec3(line[static_cast<std::size_t>(1 - from)] -
+                                        line[static_cast<std::size_t>(-from)]);
     ++border.count;
   };
   for (int r = 0; r < labels.rows; ++r) {
