@@ -89,36 +89,90 @@ int fewest_held(int cols) { return std::max(8, cols / 80); }
 struct Track {
   std::vector<Colour> background;
   std::vector<char> held_at;  // per row: the track held there
+  std::vector<int> kept_at;   // per row: the pixels near the last background, where it held
   int held = 0;
   long inliers = 0;
   double red_share = 0.0;  // mean over the rows of the background's R / (B + G + R)
+  int seed = 0;
+
+  /// Whether the track reached row r going in direction `step` from its seed.
+  bool passed(int r, int step) const { return step > 0 ? r > seed : r < seed; }
 };
 
 double red_share(const Colour& c) { return c[2] / (c[0] + c[1] + c[2] + 3.0); }
 
+/// row_median of the row's pixels within `tolerance` of `centre` in every channel: each
+/// channel's histogram needs only the 2 tolerance + 1 bins round the centre's value.
+std::pair<Colour, int> median_near(const std::uint8_t* row, int cols, const Colour& centre,
+                                   int tolerance) {
+  constexpr std::size_t kBins = 2 * 255 + 1;  // tolerance is at most 255
+  std::array<std::array<int, kBins>, 3> hist;
+  const std::size_t width = static_cast<std::size_t>(2 * tolerance + 1);
+  for (auto& h : hist) std::fill_n(h.begin(), width, 0);
+  int kept = 0;
+  for (int c = 0; c < cols; ++c) {
+    const std::uint8_t* px = row + 3 * c;
+    if (departure(px, centre) > tolerance) continue;
+    ++kept;
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      ++hist[ch][static_cast<std::size_t>(px[ch] - centre[ch] + tolerance)];
+  }
+  Colour m{};
+  if (kept == 0) return {m, 0};
+  const int half = (kept + 1) / 2;
+  for (std::size_t ch = 0; ch < 3; ++ch) {
+    int seen = 0;
+    std::size_t b = 0;
+    while ((seen += hist[ch][b]) < half) ++b;
+    m[ch] = centre[ch] - tolerance + static_cast<int>(b);
+  }
+  return {m, kept};
+}
+
+/// A track from row `seed`, up and then down. Where an earlier track, going the same way,
+/// came to a row from the same colour, the rest of the way is that track's: a row's result
+/// depends only on the row and the colour before it, and tracks meet often (every track that
+/// loses the water at a row restarts from the row's own median).
 Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
-                 const Colour& start, int tolerance) {
+                 const Colour& start, int tolerance, const std::vector<Track>& earlier) {
   const int rows = bgr.rows, cols = bgr.cols;
   const int min_kept = fewest_held(cols);
   Track t;
+  t.seed = seed;
   t.background.resize(static_cast<std::size_t>(rows));
   t.held_at.assign(static_cast<std::size_t>(rows), 0);
+  t.kept_at.assign(static_cast<std::size_t>(rows), 0);
   t.background[static_cast<std::size_t>(seed)] = start;
   for (const int step : {-1, 1})
     for (int r = seed + step; r >= 0 && r < rows; r += step) {
-      const Colour& before = t.background[static_cast<std::size_t>(r - step)];
-      const auto [m, kept] =
-          row_median(bgr.ptr<std::uint8_t>(r), cols,
-                     [&](const std::uint8_t* px) { return departure(px, before) <= tolerance; });
+      const std::size_t at = static_cast<std::size_t>(r);
+      const Colour& before = t.background[at - static_cast<std::size_t>(step)];
+      const auto same = std::find_if(earlier.begin(), earlier.end(), [&](const Track& e) {
+        return e.passed(r, step) && e.background[at - static_cast<std::size_t>(step)] == before;
+      });
+      if (same != earlier.end()) {
+        for (int q = r; q >= 0 && q < rows; q += step) {
+          const std::size_t i = static_cast<std::size_t>(q);
+          t.background[i] = same->background[i];
+          t.held_at[i] = same->held_at[i];
+          t.kept_at[i] = same->kept_at[i];
+        }
+        break;
+      }
+      const auto [m, kept] = median_near(bgr.ptr<std::uint8_t>(r), cols, before, tolerance);
       const bool held = kept >= min_kept;
       // Too little of the row near the last background: the background itself jumped (the
       // horizon in clear water), or an obstacle fills the row; start again from the row.
-      t.background[static_cast<std::size_t>(r)] = held ? m : plain[static_cast<std::size_t>(r)];
-      t.held_at[static_cast<std::size_t>(r)] = held;
-      t.held += held;
-      t.inliers += held ? kept : 0;
+      t.background[at] = held ? m : plain[at];
+      t.held_at[at] = held;
+      t.kept_at[at] = held ? kept : 0;
     }
-  for (const Colour& b : t.background) t.red_share += red_share(b) / rows;
+  for (int r = 0; r < rows; ++r) {
+    const std::size_t at = static_cast<std::size_t>(r);
+    t.held += t.held_at[at];
+    t.inliers += t.kept_at[at];
+    t.red_share += red_share(t.background[at]) / rows;
+  }
   return t;
 }
 
@@ -171,7 +225,7 @@ std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
   }
   std::vector<Track> tracks;
   for (const auto& [seed, start] : track_seeds(bgr, plain, uniform, tolerance))
-    tracks.push_back(track_from(bgr, plain, seed, start, tolerance));
+    tracks.push_back(track_from(bgr, plain, seed, start, tolerance, tracks));
   int most_held = 0;
   for (const Track& t : tracks) most_held = std::max(most_held, t.held);
   const Track* best = nullptr;

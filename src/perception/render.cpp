@@ -167,6 +167,23 @@ bool column_box_bounds(const ObstacleShape& sh, const vision::CameraPose& pose, 
   return true;
 }
 
+/// A row's casts against one obstacle into the picture: a pixel takes the hit where it is
+/// nearer than the nearest so far (depth kNoHit where none), inside the bounds (a folded
+/// pixel's NaN ray fails both tests). Ties keep the earlier obstacle.
+void merge_nearer(const ScreenBounds& bounds, const RowRays r, std::uint16_t id,
+                  const double* __restrict s, const float* __restrict nz, double* __restrict depth,
+                  float* __restrict normal_z, std::uint16_t* __restrict label) {
+  const bool all = bounds.all;
+  const double x0 = bounds.x0, x1 = bounds.x1, y0 = bounds.y0, y1 = bounds.y1;
+  for (int k = 0; k < r.n; ++k) {
+    const bool inside = all | ((r.x[k] >= x0) & (r.x[k] <= x1) & (r.y[k] >= y0) & (r.y[k] <= y1));
+    const bool nearer = inside & (s[k] < depth[k]);
+    depth[k] = nearer ? s[k] : depth[k];
+    normal_z[k] = nearer ? nz[k] : normal_z[k];
+    label[k] = nearer ? id : label[k];
+  }
+}
+
 ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& pose) {
   const bool sphere = sh.kind == ShapeKind::sphere;
   if (ScreenBounds box; !sphere && column_box_bounds(sh, pose, box)) return box;
@@ -271,13 +288,12 @@ Vec3 downwelling(const WaterParams& w, const world::ScenarioParams& scene, doubl
 }  // namespace
 
 /// Per-thread scratch of one picture: the radiance per channel (planar), the path length of
-/// each pixel's ray to the floor or surface, and the nearest obstacle hit of every pixel an
-/// obstacle covers (`touched`, their depths in `depth`).
+/// each pixel's ray to the floor or surface, and the nearest obstacle hit of every pixel
+/// (`depth`, kNoHit where none).
 struct Renderer::Scratch {
   Eigen::ArrayXf dz, path, floor_weight, radiance[3];
   std::vector<double> depth, row_s;  // row_s, row_nz: one row's casts against one obstacle
   std::vector<float> normal_z, row_nz;
-  std::vector<Eigen::Index> touched;
   // The obstacle pixels that stay obstacle, shaded together: index, path length through the
   // water, depth of the hit below the surface, Lambert factor.
   std::vector<Eigen::Index> lit;
@@ -320,9 +336,9 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
   sc.bounds.clear();
   for (const world::Obstacle& o : scene.obstacles)
     sc.bounds.push_back(screen_bounds(o.shape, pose));
-  sc.depth.resize(static_cast<std::size_t>(ray_x_.size()));
+  // Every pixel starts with no hit, so a cast's nearer hits merge in one branch-free pass.
+  sc.depth.assign(static_cast<std::size_t>(ray_x_.size()), kNoHit);
   sc.normal_z.resize(sc.depth.size());
-  sc.touched.clear();
   const int width = rig_.intrinsics().width;
   sc.row_s.resize(static_cast<std::size_t>(width));
   sc.row_nz.resize(static_cast<std::size_t>(width));
@@ -339,6 +355,7 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
         u1 = u;
       }
     }
+    const std::uint16_t id = static_cast<std::uint16_t>(j + 1);
     for (std::size_t v = 0; v < row_y_.size() && u0 <= u1; ++v) {
       if (!bounds.all && (row_y_[v].second < bounds.y0 || row_y_[v].first > bounds.y1)) continue;
       const Eigen::Index first = static_cast<Eigen::Index>(v) * width + u0;
@@ -348,18 +365,8 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
         cast_sphere(sh, rays, sc.row_s.data(), sc.row_nz.data());
       else
         cast_column(sh, rays, sc.row_s.data(), sc.row_nz.data());
-      for (int k = 0; k < rays.n; ++k) {
-        const double s = sc.row_s[static_cast<std::size_t>(k)];
-        // A folded pixel's NaN ray fails both tests.
-        if (!(s < kNoHit) || !bounds.may_hit(Vec2(rays.x[k], rays.y[k]))) continue;
-        const std::size_t i = static_cast<std::size_t>(first + k);
-        std::uint16_t& label = labels.ids[i];
-        if (label != 0 && s >= sc.depth[i]) continue;
-        if (label == 0) sc.touched.push_back(static_cast<Eigen::Index>(i));
-        label = static_cast<std::uint16_t>(j + 1);
-        sc.depth[i] = s;
-        sc.normal_z[i] = sc.row_nz[static_cast<std::size_t>(k)];
-      }
+      merge_nearer(bounds, rays, id, sc.row_s.data(), sc.row_nz.data(), sc.depth.data() + first,
+                   sc.normal_z.data() + first, labels.ids.data() + first);
     }
   }
   shade_obstacle_pixels(scene, to_world, origin, sc, labels);
@@ -369,12 +376,13 @@ void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const M
                                      const Vec3& origin, Scratch& sc, LabelImage& labels) const {
   const WaterParams& w = water_;
   sc.lit.clear();
-  const Eigen::Index most = static_cast<Eigen::Index>(sc.touched.size());
+  const Eigen::Index most = ray_x_.size();
   sc.lit_path.resize(most);
   sc.lit_below.resize(most);
   sc.lit_shade.resize(most);
-  for (const Eigen::Index i : sc.touched) {
+  for (Eigen::Index i = 0; i < most; ++i) {
     const std::size_t at = static_cast<std::size_t>(i);
+    if (labels.ids[at] == 0) continue;
     const Vec3 d = to_world * Vec3(rays_x_(i), rays_y_(i), 1.0);
     const double plane = d.z() < 0.0   ? (scene.floor_z - origin.z()) / d.z()
                          : d.z() > 0.0 ? (scene.surface_z - origin.z()) / d.z()
@@ -412,25 +420,29 @@ void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
   for (std::size_t i = 0; i < n; ++i)  // radiance is R, G, B; the image B, G, R
     for (std::size_t c = 0; c < 3; ++c)
       sc.interleaved[3 * i + c] = 255.0f * sc.radiance[2 - c](static_cast<Eigen::Index>(i));
-  if (water_.noise_sigma > 0.0) {
-    const std::vector<std::int16_t>& table = noise_table();
-    const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
-    const std::size_t offset = rng.below(kNoiseTable);
-    // In runs that wrap round the table, so each loop reads it contiguously (and vectorises).
-    const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
-      for (std::size_t k = from; k < to; ++k) sc.interleaved[k] += scale * table[at + (k - from)];
-    };
-    std::size_t done = 0;
-    for (std::size_t at = offset; done < samples; at = 0) {
-      const std::size_t run = std::min(samples - done, kNoiseTable - at);
-      add(done, done + run, at);
-      done += run;
-    }
-  }
   std::uint8_t* px = image.bgr.data();
   // max(0, NaN) is 0: no NaN reaches the cast.
-  for (std::size_t k = 0; k < samples; ++k)
-    px[k] = static_cast<std::uint8_t>(std::min(255.0f, std::max(0.0f, sc.interleaved[k])) + 0.5f);
+  const auto to_byte = [](float v) {
+    return static_cast<std::uint8_t>(std::min(255.0f, std::max(0.0f, v)) + 0.5f);
+  };
+  if (water_.noise_sigma <= 0.0) {
+    for (std::size_t k = 0; k < samples; ++k) px[k] = to_byte(sc.interleaved[k]);
+    return;
+  }
+  const std::vector<std::int16_t>& table = noise_table();
+  const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
+  const std::size_t offset = rng.below(kNoiseTable);
+  // In runs that wrap round the table, so each loop reads it contiguously (and vectorises).
+  const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
+    for (std::size_t k = from; k < to; ++k)
+      px[k] = to_byte(sc.interleaved[k] + scale * table[at + (k - from)]);
+  };
+  std::size_t done = 0;
+  for (std::size_t at = offset; done < samples; at = 0) {
+    const std::size_t run = std::min(samples - done, kNoiseTable - at);
+    add(done, done + run, at);
+    done += run;
+  }
 }
 
 void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, vision::Camera cam,
