@@ -298,6 +298,7 @@ struct Renderer::Scratch {
   // water, depth of the hit below the surface, Lambert factor.
   std::vector<Eigen::Index> lit;
   Eigen::ArrayXf lit_path, lit_below, lit_shade, lit_radiance;
+  Eigen::ArrayXd ray_dz, ray_length;  // world z and length of each pixel's ray (x, y, 1)
   std::vector<float> interleaved;
   std::vector<ScreenBounds> bounds;
 };
@@ -375,27 +376,42 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
 void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const Mat3& to_world,
                                      const Vec3& origin, Scratch& sc, LabelImage& labels) const {
   const WaterParams& w = water_;
+  // The rays' geometry for every pixel in branch-free passes (cheaper than a division and a
+  // square root per obstacle pixel in a loop that picks them out); then the obstacle pixels
+  // that the floor or the surface does not hide.
+  const Eigen::Index all = ray_x_.size();
+  sc.ray_dz.resize(all);
+  sc.ray_length.resize(all);
+  const double floor_gap = scene.floor_z - origin.z(), surface_gap = scene.surface_z - origin.z();
+  const double m00 = to_world(0, 0), m01 = to_world(0, 1), m02 = to_world(0, 2);
+  const double m10 = to_world(1, 0), m11 = to_world(1, 1), m12 = to_world(1, 2);
+  const double m20 = to_world(2, 0), m21 = to_world(2, 1), m22 = to_world(2, 2);
+  const double* xs = rays_x_.data();
+  const double* ys = rays_y_.data();
+  std::uint16_t* ids = labels.ids.data();
+  const double* depth = sc.depth.data();
+  for (Eigen::Index i = 0; i < all; ++i) {
+    const double dx = m00 * xs[i] + m01 * ys[i] + m02;
+    const double dy = m10 * xs[i] + m11 * ys[i] + m12;
+    const double dz = m20 * xs[i] + m21 * ys[i] + m22;
+    const double plane = dz < 0.0 ? floor_gap / dz : dz > 0.0 ? surface_gap / dz : kNoHit;
+    ids[i] = plane < depth[i] ? std::uint16_t{0} : ids[i];  // the floor or the surface is nearer
+    sc.ray_dz(i) = dz;
+    sc.ray_length(i) = dx * dx + dy * dy + dz * dz;
+  }
+  sc.ray_length = sc.ray_length.sqrt();
   sc.lit.clear();
-  const Eigen::Index most = ray_x_.size();
-  sc.lit_path.resize(most);
-  sc.lit_below.resize(most);
-  sc.lit_shade.resize(most);
-  for (Eigen::Index i = 0; i < most; ++i) {
+  sc.lit_path.resize(all);
+  sc.lit_below.resize(all);
+  sc.lit_shade.resize(all);
+  for (Eigen::Index i = 0; i < all; ++i) {
     const std::size_t at = static_cast<std::size_t>(i);
-    if (labels.ids[at] == 0) continue;
-    const Vec3 d = to_world * Vec3(rays_x_(i), rays_y_(i), 1.0);
-    const double plane = d.z() < 0.0   ? (scene.floor_z - origin.z()) / d.z()
-                         : d.z() > 0.0 ? (scene.surface_z - origin.z()) / d.z()
-                                       : kNoHit;
-    if (plane < sc.depth[at]) {  // the floor or the surface is nearer
-      labels.ids[at] = 0;
-      continue;
-    }
+    if (ids[i] == 0) continue;
     const Eigen::Index m = static_cast<Eigen::Index>(sc.lit.size());
     sc.lit.push_back(i);
-    sc.lit_path(m) = static_cast<float>(sc.depth[at] * d.norm());
+    sc.lit_path(m) = static_cast<float>(depth[at] * sc.ray_length(i));
     sc.lit_below(m) =
-        static_cast<float>(std::max(0.0, scene.surface_z - (origin.z() + sc.depth[at] * d.z())));
+        static_cast<float>(std::max(0.0, scene.surface_z - (origin.z() + depth[at] * sc.ray_dz(i))));
     sc.lit_shade(m) =
         static_cast<float>(w.ambient + (1.0 - w.ambient) * std::max(0.0f, sc.normal_z[at]));
   }
@@ -409,8 +425,10 @@ void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const M
     const auto path = sc.lit_path.head(n);
     sc.lit_radiance = albedo * sc.lit_shade.head(n) * (-c * (sc.lit_below.head(n) + path)).exp() +
                       back * (1.0f - (-c * path).exp());
-    for (Eigen::Index m = 0; m < n; ++m)
-      sc.radiance[ch](sc.lit[static_cast<std::size_t>(m)]) = sc.lit_radiance(m);
+    float* __restrict out = sc.radiance[ch].data();
+    const float* __restrict lit = sc.lit_radiance.data();
+    const Eigen::Index* __restrict at = sc.lit.data();
+    for (Eigen::Index m = 0; m < n; ++m) out[at[m]] = lit[m];
   }
 }
 
@@ -433,9 +451,12 @@ void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
   const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
   const std::size_t offset = rng.below(kNoiseTable);
   // In runs that wrap round the table, so each loop reads it contiguously (and vectorises).
+  // Restrict: a byte pointer may alias anything, and the compiler would not vectorise.
   const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
-    for (std::size_t k = from; k < to; ++k)
-      px[k] = to_byte(sc.interleaved[k] + scale * table[at + (k - from)]);
+    std::uint8_t* __restrict out = px + from;
+    const float* __restrict radiance = sc.interleaved.data() + from;
+    const std::int16_t* __restrict noise = table.data() + at;
+    for (std::size_t k = 0; k < to - from; ++k) out[k] = to_byte(radiance[k] + scale * noise[k]);
   };
   std::size_t done = 0;
   for (std::size_t at = offset; done < samples; at = 0) {
