@@ -45,26 +45,118 @@ constexpr double kJoinShare = 0.3;
 // fitted with a ramp to about a dozen samples, at the best of about ten splits.
 constexpr double kPairNoise = 1.5;
 
-/// The per-channel lower median of the row's pixels that `keep` accepts, and how many it kept.
-template <typename Keep>
-std::pair<Colour, int> row_median(const std::uint8_t* row, int cols, Keep keep) {
-  std::array<std::array<int, 256>, 3> hist{};
-  int kept = 0;
-  for (int c = 0; c < cols; ++c) {
-    if (!keep(row + 3 * c)) continue;
-    ++kept;
-    for (int ch = 0; ch < 3; ++ch) ++hist[static_cast<std::size_t>(ch)][row[3 * c + ch]];
+/// The picture's channels (B, G, R) as planes. The row statistics of the background tracking
+/// run over one channel's bytes of a row at a time, in loops the compiler vectorises; over the
+/// interleaved pixels they went one pixel and one histogram counter at a time.
+class Planes {
+ public:
+  explicit Planes(const cv::Mat& bgr) : rows_(bgr.rows), cols_(bgr.cols) {
+    thread_local std::array<cv::Mat, 3> planes;
+    cv::split(bgr, planes.data());
+    planes_ = &planes;
+    thread_local std::vector<std::uint8_t> scratch;
+    scratch.resize(2 * static_cast<std::size_t>(cols_));
+    departure_ = scratch.data();
+    keep_ = departure_ + cols_;
   }
-  Colour m{};
-  if (kept > 0)
-    for (std::size_t ch = 0; ch < 3; ++ch) m[ch] = histogram_median(hist[ch], kept);
-  return {m, kept};
+  int rows() const noexcept { return rows_; }
+  int cols() const noexcept { return cols_; }
+  const std::uint8_t* row(std::size_t ch, int r) const {
+    return (*planes_)[ch].ptr<std::uint8_t>(r);
+  }
+
+  /// Per pixel of row r, the largest departure of a channel from `b` (a scratch row that
+  /// the next call overwrites).
+  const std::uint8_t* departures(int r, const Colour& b) const {
+    const std::uint8_t* __restrict p0 = row(0, r);
+    const std::uint8_t* __restrict p1 = row(1, r);
+    const std::uint8_t* __restrict p2 = row(2, r);
+    std::uint8_t* __restrict out = departure_;
+    const int b0 = b[0], b1 = b[1], b2 = b[2], cols = cols_;
+    for (int c = 0; c < cols; ++c)
+      out[c] = static_cast<std::uint8_t>(
+          std::max(std::max(std::abs(p0[c] - b0), std::abs(p1[c] - b1)), std::abs(p2[c] - b2)));
+    return departure_;
+  }
+
+  /// The keep mask of row_median: 1 where `keep(departure)` holds; the count of such pixels.
+  /// (Byte stores may alias anything, members included: the loops work on local restrict
+  /// pointers and counts, or the compiler reloads them every pixel and does not vectorise.)
+  template <typename Keep>
+  int keep_where(const std::uint8_t* __restrict departure, Keep keep) const {
+    std::uint8_t* __restrict out = keep_;
+    const int cols = cols_;
+    int kept = 0;
+    for (int c = 0; c < cols; ++c) {
+      out[c] = keep(departure[c]) ? 1 : 0;
+      kept += out[c];
+    }
+    return kept;
+  }
+  void keep_all() const { std::fill_n(keep_, cols_, std::uint8_t{1}); }
+
+  /// The lower median (rank (kept + 1) / 2) of `v` over the kept pixels, known to lie in
+  /// [lo, hi]: the least t with at least that many kept values <= t, by bisection.
+  int kept_median(const std::uint8_t* v, int kept, int lo, int hi) const {
+    const int half = (kept + 1) / 2;
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (at_most(v, mid) >= half)
+        hi = mid;
+      else
+        lo = mid + 1;
+    }
+    return lo;
+  }
+
+  /// Each channel's kept_median over row r, the kept values known to lie within `reach` of
+  /// `centre`'s.
+  Colour kept_medians(int r, int kept, const Colour& centre, int reach) const {
+    Colour m{};
+    for (std::size_t ch = 0; ch < 3; ++ch)
+      m[ch] = kept_median(row(ch, r), kept, std::max(0, centre[ch] - reach),
+                          std::min(255, centre[ch] + reach));
+    return m;
+  }
+
+ private:
+  int at_most(const std::uint8_t* __restrict v, int t) const {
+    const std::uint8_t* __restrict keep = keep_;
+    const std::uint8_t limit = static_cast<std::uint8_t>(t);
+    const int cols = cols_;
+    int n = 0;
+    for (int c = 0; c < cols; ++c) n += keep[c] & (v[c] <= limit);
+    return n;
+  }
+
+  int rows_, cols_;
+  const std::array<cv::Mat, 3>* planes_;
+  std::uint8_t* departure_;
+  std::uint8_t* keep_;
+};
+
+/// The per-channel lower median of row r's pixels, and their departures' lower median from it.
+std::pair<Colour, int> row_median_and_spread(const Planes& p, int r) {
+  p.keep_all();
+  const Colour m = p.kept_medians(r, p.cols(), Colour{}, 255);
+  return {m, p.kept_median(p.departures(r, m), p.cols(), 0, 255)};
 }
 
-int departure(const std::uint8_t* px, const Colour& b) {
-  int d = 0;
-  for (std::size_t ch = 0; ch < 3; ++ch) d = std::max(d, std::abs(px[ch] - b[ch]));
-  return d;
+/// The per-channel lower median of row r's pixels within `tolerance` of `centre` in every
+/// channel, and how many there are; {0, 0, 0} when none.
+std::pair<Colour, int> median_near(const Planes& p, int r, const Colour& centre, int tolerance) {
+  const int kept =
+      p.keep_where(p.departures(r, centre), [&](std::uint8_t d) { return d <= tolerance; });
+  if (kept == 0) return {Colour{}, 0};
+  return {p.kept_medians(r, kept, centre, tolerance), kept};
+}
+
+/// The same for the pixels further than `tolerance` from `centre`.
+std::pair<Colour, int> median_beyond(const Planes& p, int r, const Colour& centre, int tolerance) {
+  const int kept =
+      p.keep_where(p.departures(r, centre), [&](std::uint8_t d) { return d > tolerance; });
+  if (kept == 0) return {Colour{}, 0};
+  return {p.kept_medians(r, kept, Colour{}, 255), kept};
 }
 
 /// The sensor noise's standard deviation, from the differences of horizontally adjacent pixels
@@ -101,41 +193,13 @@ struct Track {
 
 double red_share(const Colour& c) { return c[2] / (c[0] + c[1] + c[2] + 3.0); }
 
-/// row_median of the row's pixels within `tolerance` of `centre` in every channel: each
-/// channel's histogram needs only the 2 tolerance + 1 bins round the centre's value.
-std::pair<Colour, int> median_near(const std::uint8_t* row, int cols, const Colour& centre,
-                                   int tolerance) {
-  constexpr std::size_t kBins = 2 * 255 + 1;  // tolerance is at most 255
-  std::array<std::array<int, kBins>, 3> hist;
-  const std::size_t width = static_cast<std::size_t>(2 * tolerance + 1);
-  for (auto& h : hist) std::fill_n(h.begin(), width, 0);
-  int kept = 0;
-  for (int c = 0; c < cols; ++c) {
-    const std::uint8_t* px = row + 3 * c;
-    if (departure(px, centre) > tolerance) continue;
-    ++kept;
-    for (std::size_t ch = 0; ch < 3; ++ch)
-      ++hist[ch][static_cast<std::size_t>(px[ch] - centre[ch] + tolerance)];
-  }
-  Colour m{};
-  if (kept == 0) return {m, 0};
-  const int half = (kept + 1) / 2;
-  for (std::size_t ch = 0; ch < 3; ++ch) {
-    int seen = 0;
-    std::size_t b = 0;
-    while ((seen += hist[ch][b]) < half) ++b;
-    m[ch] = centre[ch] - tolerance + static_cast<int>(b);
-  }
-  return {m, kept};
-}
-
 /// A track from row `seed`, up and then down. Where an earlier track, going the same way,
 /// came to a row from the same colour, the rest of the way is that track's: a row's result
 /// depends only on the row and the colour before it, and tracks meet often (every track that
 /// loses the water at a row restarts from the row's own median).
-Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
+Track track_from(const Planes& planes, const std::vector<Colour>& plain, int seed,
                  const Colour& start, int tolerance, const std::vector<Track>& earlier) {
-  const int rows = bgr.rows, cols = bgr.cols;
+  const int rows = planes.rows(), cols = planes.cols();
   const int min_kept = fewest_held(cols);
   Track t;
   t.seed = seed;
@@ -159,7 +223,7 @@ Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
         }
         break;
       }
-      const auto [m, kept] = median_near(bgr.ptr<std::uint8_t>(r), cols, before, tolerance);
+      const auto [m, kept] = median_near(planes, r, before, tolerance);
       const bool held = kept >= min_kept;
       // Too little of the row near the last background: the background itself jumped (the
       // horizon in clear water), or an obstacle fills the row; start again from the row.
@@ -179,18 +243,16 @@ Track track_from(const cv::Mat& bgr, const std::vector<Colour>& plain, int seed,
 /// Where a track may start: the most uniform row's median, and the top and bottom rows'
 /// median and, when enough of the row departs from it, the median of what departs (a near
 /// obstacle can cover most of a row, water the rest).
-std::vector<std::pair<int, Colour>> track_seeds(const cv::Mat& bgr,
+std::vector<std::pair<int, Colour>> track_seeds(const Planes& planes,
                                                 const std::vector<Colour>& plain, int uniform,
                                                 int tolerance) {
-  const int rows = bgr.rows, cols = bgr.cols;
+  const int rows = planes.rows(), cols = planes.cols();
   const int min_kept = fewest_held(cols);
   std::vector<std::pair<int, Colour>> seeds = {{uniform, plain[static_cast<std::size_t>(uniform)]}};
   for (const int r : {0, rows - 1}) {
     const Colour& median = plain[static_cast<std::size_t>(r)];
     if (r != uniform) seeds.emplace_back(r, median);
-    const auto [rest, kept] =
-        row_median(bgr.ptr<std::uint8_t>(r), cols,
-                   [&](const std::uint8_t* px) { return departure(px, median) > tolerance; });
+    const auto [rest, kept] = median_beyond(planes, r, median, tolerance);
     if (kept >= min_kept) seeds.emplace_back(r, rest);
   }
   return seeds;
@@ -209,23 +271,18 @@ std::vector<std::pair<int, Colour>> track_seeds(const cv::Mat& bgr,
 /// water does, and where it covered most of the picture it was taken for the water; and near
 /// the horizon the water's colour passes close to a dark column's, so a track could slide from
 /// the one onto the other.
-std::vector<Colour> tracked_background(const cv::Mat& bgr, int tolerance) {
-  const int rows = bgr.rows, cols = bgr.cols;
+std::vector<Colour> tracked_background(const Planes& planes, int tolerance) {
+  const int rows = planes.rows();
   std::vector<Colour> plain(static_cast<std::size_t>(rows));
   int uniform = 0, best_spread = std::numeric_limits<int>::max();
   for (int r = 0; r < rows; ++r) {
-    const std::uint8_t* row = bgr.ptr<std::uint8_t>(r);
-    plain[static_cast<std::size_t>(r)] =
-        row_median(row, cols, [](const std::uint8_t*) { return true; }).first;
-    std::array<int, 256> hist{};
-    for (int c = 0; c < cols; ++c)
-      ++hist[static_cast<std::size_t>(departure(row + 3 * c, plain[static_cast<std::size_t>(r)]))];
-    const int spread = histogram_median(hist, cols);
+    const auto [median, spread] = row_median_and_spread(planes, r);
+    plain[static_cast<std::size_t>(r)] = median;
     if (spread < best_spread) best_spread = spread, uniform = r;
   }
   std::vector<Track> tracks;
-  for (const auto& [seed, start] : track_seeds(bgr, plain, uniform, tolerance))
-    tracks.push_back(track_from(bgr, plain, seed, start, tolerance, tracks));
+  for (const auto& [seed, start] : track_seeds(planes, plain, uniform, tolerance))
+    tracks.push_back(track_from(planes, plain, seed, start, tolerance, tracks));
   int most_held = 0;
   for (const Track& t : tracks) most_held = std::max(most_held, t.held);
   const Track* best = nullptr;
@@ -506,14 +563,12 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
 
 /// Per pixel, the largest departure of a channel from its row's background (grey levels).
 cv::Mat row_departures(const cv::Mat& bgr, int tolerance) {
-  const std::vector<Colour> background = tracked_background(bgr, tolerance);
+  const Planes planes(bgr);
+  const std::vector<Colour> background = tracked_background(planes, tolerance);
   cv::Mat dev(bgr.rows, bgr.cols, CV_8UC1);
   for (int r = 0; r < bgr.rows; ++r) {
-    const std::uint8_t* row = bgr.ptr<std::uint8_t>(r);
-    std::uint8_t* out = dev.ptr<std::uint8_t>(r);
-    for (int c = 0; c < bgr.cols; ++c)
-      out[c] = static_cast<std::uint8_t>(
-          departure(row + 3 * c, background[static_cast<std::size_t>(r)]));
+    const std::uint8_t* d = planes.departures(r, background[static_cast<std::size_t>(r)]);
+    std::copy_n(d, bgr.cols, dev.ptr<std::uint8_t>(r));
   }
   return dev;
 }

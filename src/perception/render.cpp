@@ -410,8 +410,8 @@ void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const M
     const Eigen::Index m = static_cast<Eigen::Index>(sc.lit.size());
     sc.lit.push_back(i);
     sc.lit_path(m) = static_cast<float>(depth[at] * sc.ray_length(i));
-    sc.lit_below(m) =
-        static_cast<float>(std::max(0.0, scene.surface_z - (origin.z() + depth[at] * sc.ray_dz(i))));
+    sc.lit_below(m) = static_cast<float>(
+        std::max(0.0, scene.surface_z - (origin.z() + depth[at] * sc.ray_dz(i))));
     sc.lit_shade(m) =
         static_cast<float>(w.ambient + (1.0 - w.ambient) * std::max(0.0f, sc.normal_z[at]));
   }
