@@ -27,6 +27,27 @@ int histogram_median(const std::array<int, 256>& hist, int count) {
   return 255;
 }
 
+/// A 256-bin histogram of bytes counted through four banks, so that runs of one value (most
+/// of a picture's departures are a few grey levels) do not each wait on one counter.
+class ByteHistogram {
+ public:
+  void add(const std::uint8_t* __restrict v, int n) {
+    int c = 0;
+    for (; c + 4 <= n; c += 4)
+      for (std::size_t b = 0; b < 4; ++b) ++banks_[b][v[c + static_cast<int>(b)]];
+    for (; c < n; ++c) ++banks_[0][v[c]];
+  }
+  std::array<int, 256> total() const {
+    std::array<int, 256> sum{};
+    for (const auto& bank : banks_)
+      for (std::size_t i = 0; i < 256; ++i) sum[i] += bank[i];
+    return sum;
+  }
+
+ private:
+  std::array<std::array<int, 256>, 4> banks_{};
+};
+
 using Colour = std::array<int, 3>;
 
 // Times the sensor noise's standard deviation below which a gradient of the smoothed picture is
@@ -162,14 +183,20 @@ std::pair<Colour, int> median_beyond(const Planes& p, int r, const Colour& centr
 /// The sensor noise's standard deviation, from the differences of horizontally adjacent pixels
 /// (1.4826 MAD / sqrt 2 of the green channel): edges are few among them, so obstacles barely
 /// move it.
-double neighbour_noise(const cv::Mat& bgr) {
-  std::array<int, 256> hist{};
-  int n = 0;
-  for (int r = 0; r < bgr.rows; ++r) {
-    const std::uint8_t* row = bgr.ptr<std::uint8_t>(r);
-    for (int c = 1; c < bgr.cols; ++c, ++n) ++hist[std::abs(row[3 * c + 1] - row[3 * c - 2])];
+double neighbour_noise(const Planes& planes) {
+  ByteHistogram hist;
+  thread_local std::vector<std::uint8_t> step;
+  const int cols = planes.cols();
+  step.resize(static_cast<std::size_t>(std::max(0, cols - 1)));
+  for (int r = 0; r < planes.rows(); ++r) {
+    const std::uint8_t* __restrict green = planes.row(1, r);
+    std::uint8_t* __restrict out = step.data();
+    for (int c = 1; c < cols; ++c)
+      out[c - 1] = static_cast<std::uint8_t>(std::abs(green[c] - green[c - 1]));
+    hist.add(out, cols - 1);
   }
-  return n > 0 ? 1.4826 * histogram_median(hist, n) / std::sqrt(2.0) : 0.0;
+  const int n = planes.rows() * std::max(0, cols - 1);
+  return n > 0 ? 1.4826 * histogram_median(hist.total(), n) / std::sqrt(2.0) : 0.0;
 }
 
 /// The fewest pixels of a row near the last background for a track to hold there: 1/80 of the
@@ -304,12 +331,13 @@ std::vector<Colour> tracked_background(const Planes& planes, int tolerance) {
   return background;
 }
 
-/// Where the colour jumps: the largest channel's |dx| + |dy| (Sobel) of the smoothed picture
-/// above max(edge_contrast, kEdgeNoiseFactor noise sigmas), `noise` the picture's sigma. Two
-/// obstacles that overlap in the picture lie at different distances, so the water between them and
-/// the camera differs and their colours meet in such a jump; cutting the mask there splits their
-/// blobs.
-cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
+/// `mask` without the pixels where the colour jumps: the largest channel's |dx| + |dy| (Sobel)
+/// of the smoothed picture above max(edge_contrast, kEdgeNoiseFactor noise sigmas), `noise`
+/// the picture's sigma. Two obstacles that overlap in the picture lie at different distances,
+/// so the water between them and the camera differs and their colours meet in such a jump;
+/// cutting the mask there splits their blobs.
+cv::Mat cut_at_depth_edges(const cv::Mat& mask, const cv::Mat& bgr, double noise,
+                           const DetectorParams& p) {
   // Scratch kept per thread: fresh pictures' worth of buffers each call cost more in page
   // faults than the filtering itself.
   thread_local cv::Mat smooth, dx, dy;
@@ -318,20 +346,23 @@ cv::Mat depth_edges(const cv::Mat& bgr, double noise, const DetectorParams& p) {
   cv::Sobel(smooth, dy, CV_16S, 0, 1);
   // |dx| + |dy| of a 3 x 3 Sobel pair on 8-bit channels is at most 2040, and an integer
   // exceeds a real floor exactly when it exceeds the floor's integer part.
-  const int cut = static_cast<int>(std::floor(std::max(p.edge_contrast, kEdgeNoiseFactor * noise)));
-  cv::Mat edges(bgr.rows, bgr.cols, CV_8UC1);
+  const int cut_at =
+      static_cast<int>(std::floor(std::max(p.edge_contrast, kEdgeNoiseFactor * noise)));
+  cv::Mat cut(mask.rows, mask.cols, CV_8UC1);
+  const int cols = bgr.cols;
   for (int r = 0; r < bgr.rows; ++r) {
-    const std::int16_t* gx = dx.ptr<std::int16_t>(r);
-    const std::int16_t* gy = dy.ptr<std::int16_t>(r);
-    std::uint8_t* out = edges.ptr<std::uint8_t>(r);
-    for (int c = 0; c < bgr.cols; ++c) {
+    const std::int16_t* __restrict gx = dx.ptr<std::int16_t>(r);
+    const std::int16_t* __restrict gy = dy.ptr<std::int16_t>(r);
+    const std::uint8_t* __restrict in = mask.ptr<std::uint8_t>(r);
+    std::uint8_t* __restrict out = cut.ptr<std::uint8_t>(r);
+    for (int c = 0; c < cols; ++c) {
       int largest = 0;
       for (int ch = 0; ch < 3; ++ch)
         largest = std::max(largest, std::abs(gx[3 * c + ch]) + std::abs(gy[3 * c + ch]));
-      out[c] = largest > cut ? 255 : 0;
+      out[c] = largest > cut_at ? 0 : in[c];
     }
   }
-  return edges;
+  return cut;
 }
 
 /// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
@@ -341,37 +372,42 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
   // Only the unlabelled pixels of the mask can change: a list of them, shrinking as they are
   // claimed, instead of `steps` passes over the whole picture. Each round decides from the
   // previous round's labels, then writes.
-  thread_local std::vector<int> open, claim;
+  // Each open pixel's index and column (a division per pixel and round cost more than the rest).
+  thread_local std::vector<int> open, open_col, claim;
   open.clear();
+  open_col.clear();
   for (int r = 0; r < labels.rows; ++r) {
     const int* row = labels.ptr<int>(r);
     const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
     for (int c = 0; c < labels.cols; ++c)
-      if (row[c] == 0 && in[c] != 0) open.push_back(r * labels.cols + c);
+      if (row[c] == 0 && in[c] != 0) open.push_back(r * labels.cols + c), open_col.push_back(c);
   }
   if (!labels.isContinuous()) labels = labels.clone();
   int* const at = labels.ptr<int>(0);
-  const int cols = labels.cols, rows = labels.rows;
+  const int cols = labels.cols, last = labels.rows * labels.cols;
   for (int s = 0; s < steps && !open.empty(); ++s) {
     claim.assign(open.size(), 0);
     for (std::size_t k = 0; k < open.size(); ++k) {
-      const int i = open[k], r = i / cols, c = i % cols;
+      const int i = open[k], c = open_col[k];
       int id = 0;
       if (c > 0) id = at[i - 1];
       if (id == 0 && c + 1 < cols) id = at[i + 1];
-      if (id == 0 && r > 0) id = at[i - cols];
-      if (id == 0 && r + 1 < rows) id = at[i + cols];
+      if (id == 0 && i >= cols) id = at[i - cols];
+      if (id == 0 && i + cols < last) id = at[i + cols];
       claim[k] = id;
     }
     std::size_t kept = 0;
     for (std::size_t k = 0; k < open.size(); ++k) {
-      if (claim[k] != 0)
+      if (claim[k] != 0) {
         at[open[k]] = claim[k];
-      else
-        open[kept++] = open[k];
+      } else {
+        open[kept] = open[k];
+        open_col[kept++] = open_col[k];
+      }
     }
     if (kept == open.size()) break;
     open.resize(kept);
+    open_col.resize(kept);
   }
 }
 
@@ -459,6 +495,8 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
   };
   Borders borders;
   Line line;
+  std::pair<int, int> last_key;
+  Border* last = nullptr;  // a map's elements stay where they are
   // p = (r, c) and q = p + (dr, dc) touch; the jump from a's side to b's, a < b.
   const auto touch = [&](int r, int c, int dr, int dc) {
     int a = labels.at<int>(r, c), b = labels.at<int>(r + dr, c + dc);
@@ -472,7 +510,9 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
     for (int k = from; k <= to; ++k)
       line[static_cast<std::size_t>(k - from)] = colour(r0 + k * dr, c0 + k * dc);
     // line[-from] is a's touching pixel, line[1 - from] b's.
-    Border& border = borders[{a, b}];
+    // Runs of touching pairs share a border: the last one found saves most map lookups.
+    if (!last || last_key != std::pair{a, b}) last_key = {a, b}, last = &borders[last_key];
+    Border& border = *last;
     border.jump += n > 2 * kSide ? fitted_step(line, n)
                                  : Vec3(line[static_cast<std::size_t>(1 - from)] -
                                         line[static_cast<std::size_t>(-from)]);
@@ -550,25 +590,26 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
     adj[static_cast<std::size_t>(gone)].clear();
     parent[static_cast<std::size_t>(gone)] = keep;
   }
-  const auto root = [&](int i) {
-    while (parent[static_cast<std::size_t>(i)] != i) i = parent[static_cast<std::size_t>(i)];
-    return i;
-  };
+  for (int i = 0; i < n; ++i) {  // each part's final label (parent[0] = 0: no part)
+    int root = i;
+    while (parent[static_cast<std::size_t>(root)] != root)
+      root = parent[static_cast<std::size_t>(root)];
+    parent[static_cast<std::size_t>(i)] = root;
+  }
   for (int r = 0; r < labels.rows; ++r) {
-    int* row = labels.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (row[c] != 0) row[c] = root(row[c]);
+    int* __restrict row = labels.ptr<int>(r);
+    const int* __restrict final_label = parent.data();
+    for (int c = 0; c < labels.cols; ++c) row[c] = final_label[row[c]];
   }
 }
 
 /// Per pixel, the largest departure of a channel from its row's background (grey levels).
-cv::Mat row_departures(const cv::Mat& bgr, int tolerance) {
-  const Planes planes(bgr);
+cv::Mat row_departures(const Planes& planes, int tolerance) {
   const std::vector<Colour> background = tracked_background(planes, tolerance);
-  cv::Mat dev(bgr.rows, bgr.cols, CV_8UC1);
-  for (int r = 0; r < bgr.rows; ++r) {
+  cv::Mat dev(planes.rows(), planes.cols(), CV_8UC1);
+  for (int r = 0; r < planes.rows(); ++r) {
     const std::uint8_t* d = planes.departures(r, background[static_cast<std::size_t>(r)]);
-    std::copy_n(d, bgr.cols, dev.ptr<std::uint8_t>(r));
+    std::copy_n(d, planes.cols(), dev.ptr<std::uint8_t>(r));
   }
   return dev;
 }
@@ -577,12 +618,10 @@ cv::Mat row_departures(const cv::Mat& bgr, int tolerance) {
 /// departure) over the background's pixels (those within `tolerance` of it), so that a
 /// picture mostly filled by obstacles does not raise its own threshold above them.
 double departure_threshold(const cv::Mat& dev, int tolerance, const DetectorParams& p) {
-  std::array<int, 256> hist{};
+  ByteHistogram bytes;
+  for (int r = 0; r < dev.rows; ++r) bytes.add(dev.ptr<std::uint8_t>(r), dev.cols);
+  std::array<int, 256> hist = bytes.total();
   int n = 0;
-  for (int r = 0; r < dev.rows; ++r) {
-    const std::uint8_t* row = dev.ptr<std::uint8_t>(r);
-    for (int c = 0; c < dev.cols; ++c) ++hist[row[c]];
-  }
   // Only the background's pixels, those within `tolerance` of it, count.
   for (int d = 0; d < 256; ++d)
     if (d <= tolerance)
@@ -599,16 +638,18 @@ struct Extremes {
   double lo_sum = 0.0, hi_sum = 0.0;
   int lo_count = 0, hi_count = 0;
 
-  void add(int key, double other) {
+  /// `count` pixels at `key` whose other coordinates sum to `other`.
+  void add(int key, double other, int count = 1) {
     if (key < lo) lo = key, lo_sum = 0.0, lo_count = 0;
-    if (key == lo) lo_sum += other, ++lo_count;
+    if (key == lo) lo_sum += other, lo_count += count;
     if (key > hi) hi = key, hi_sum = 0.0, hi_count = 0;
-    if (key == hi) hi_sum += other, ++hi_count;
+    if (key == hi) hi_sum += other, hi_count += count;
   }
 };
 
-/// Each label's detection (area 0 for a label no pixel has), in one pass over the picture:
-/// every blob's sums run in raster order.
+/// Each label's detection (area 0 for a label no pixel has), in one pass over the picture,
+/// a row's run of one label at a time: only a run's first and last pixel can be on its blob's
+/// first or last column, and its sums of pixel centres are sums of halves, exact in any order.
 std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Mat& bgr) {
   struct Sums {
     Vec2 position = Vec2::Zero();
@@ -619,15 +660,28 @@ std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Ma
   std::vector<Sums> sums(static_cast<std::size_t>(n));
   for (int r = 0; r < labels.rows; ++r) {
     const int* row = labels.ptr<int>(r);
-    const cv::Vec3b* px = bgr.ptr<cv::Vec3b>(r);
-    for (int c = 0; c < labels.cols; ++c) {
-      if (row[c] == 0) continue;
-      Sums& b = sums[static_cast<std::size_t>(row[c])];
-      b.position += Vec2(c + 0.5, r + 0.5);
-      b.colour += Vec3(px[c][2], px[c][1], px[c][0]);
-      ++b.area;
+    const std::uint8_t* px = bgr.ptr<std::uint8_t>(r);
+    for (int c = 0; c < labels.cols;) {
+      const int id = row[c];
+      if (id == 0) {
+        ++c;
+        continue;
+      }
+      std::array<int, 3> colour{};  // B, G, R
+      int end = c;
+      for (; end < labels.cols && row[end] == id; ++end)
+        for (std::size_t ch = 0; ch < 3; ++ch) colour[ch] += px[3 * end + static_cast<int>(ch)];
+      const int length = end - c;
+      // The centres c + 0.5, ..., end - 0.5 sum to length (c + end) / 2.
+      const double across = 0.5 * length * (c + end);
+      Sums& b = sums[static_cast<std::size_t>(id)];
+      b.position += Vec2(across, length * (r + 0.5));
+      b.colour += Vec3(colour[2], colour[1], colour[0]);
+      b.area += length;
       b.columns.add(c, r + 0.5);
-      b.rows.add(r, c + 0.5);
+      if (length > 1) b.columns.add(end - 1, r + 0.5);
+      b.rows.add(r, across, length);
+      c = end;
     }
   }
   std::vector<Detection> out(static_cast<std::size_t>(n));
@@ -790,10 +844,11 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   // The Mat header shares the buffer; nothing below writes to it.
   const cv::Mat bgr(image.height, image.width, CV_8UC3,
                     const_cast<std::uint8_t*>(image.bgr.data()));
-  const double noise = neighbour_noise(bgr);
+  const Planes planes(bgr);
+  const double noise = neighbour_noise(planes);
   const int tolerance =
       static_cast<int>(std::lround(std::max(p.min_contrast, p.noise_factor * noise)));
-  const cv::Mat dev = row_departures(bgr, tolerance);
+  const cv::Mat dev = row_departures(planes, tolerance);
   cv::Mat mask;
   cv::threshold(dev, mask, departure_threshold(dev, tolerance, p), 255, cv::THRESH_BINARY);
   const cv::Mat open3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
@@ -801,8 +856,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   cv::Mat labels;
   int n = 0;
   if (p.edge_contrast > 0.0) {
-    cv::Mat cut = mask.clone();
-    cut.setTo(0, depth_edges(bgr, noise, p));
+    cv::Mat cut = cut_at_depth_edges(mask, bgr, noise, p);
     cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
     n = cv::connectedComponents(cut, labels, 8, CV_32S);
     regrow(labels, mask, kRegrowSteps);
