@@ -117,12 +117,35 @@ class Planes {
   void keep_all() const { std::fill_n(keep_, cols_, std::uint8_t{1}); }
 
   /// The lower median (rank (kept + 1) / 2) of `v` over the kept pixels, known to lie in
-  /// [lo, hi]: the least t with at least that many kept values <= t, by bisection.
-  int kept_median(const std::uint8_t* v, int kept, int lo, int hi) const {
+  /// [lo, hi]: the least t with at least that many kept values <= t. Searched by galloping
+  /// out from `guess` and then bisecting: down a picture a row's median is mostly within a
+  /// grey level or two of the row before's, two counts instead of eight.
+  int kept_median(const std::uint8_t* v, int kept, int lo, int hi, int guess) const {
     const int half = (kept + 1) / 2;
+    const auto enough = [&](int t) { return at_most(v, t) >= half; };
+    guess = std::clamp(guess, lo, hi);
+    if (enough(guess)) {  // the median is at most guess: gallop down
+      hi = guess;
+      for (int step = 1; hi - step >= lo; step *= 2) {
+        if (!enough(hi - step)) {
+          lo = hi - step + 1;
+          break;
+        }
+        hi -= step;
+      }
+    } else {  // above guess: gallop up
+      lo = guess + 1;
+      for (int step = 1; lo + step - 1 < hi; step *= 2) {
+        if (enough(lo + step - 1)) {
+          hi = lo + step - 1;
+          break;
+        }
+        lo += step;
+      }
+    }
     while (lo < hi) {
       const int mid = (lo + hi) / 2;
-      if (at_most(v, mid) >= half)
+      if (enough(mid))
         hi = mid;
       else
         lo = mid + 1;
@@ -131,12 +154,12 @@ class Planes {
   }
 
   /// Each channel's kept_median over row r, the kept values known to lie within `reach` of
-  /// `centre`'s.
-  Colour kept_medians(int r, int kept, const Colour& centre, int reach) const {
+  /// `centre`'s, the search starting from `guess`'s.
+  Colour kept_medians(int r, int kept, const Colour& centre, int reach, const Colour& guess) const {
     Colour m{};
     for (std::size_t ch = 0; ch < 3; ++ch)
       m[ch] = kept_median(row(ch, r), kept, std::max(0, centre[ch] - reach),
-                          std::min(255, centre[ch] + reach));
+                          std::min(255, centre[ch] + reach), guess[ch]);
     return m;
   }
 
@@ -156,11 +179,13 @@ class Planes {
   std::uint8_t* keep_;
 };
 
-/// The per-channel lower median of row r's pixels, and their departures' lower median from it.
-std::pair<Colour, int> row_median_and_spread(const Planes& p, int r) {
+/// The per-channel lower median of row r's pixels, and their departures' lower median from it;
+/// the row before's, `previous`, to start the searches from.
+std::pair<Colour, int> row_median_and_spread(const Planes& p, int r,
+                                             const std::pair<Colour, int>& previous) {
   p.keep_all();
-  const Colour m = p.kept_medians(r, p.cols(), Colour{}, 255);
-  return {m, p.kept_median(p.departures(r, m), p.cols(), 0, 255)};
+  const Colour m = p.kept_medians(r, p.cols(), Colour{}, 255, previous.first);
+  return {m, p.kept_median(p.departures(r, m), p.cols(), 0, 255, previous.second)};
 }
 
 /// The per-channel lower median of row r's pixels within `tolerance` of `centre` in every
@@ -169,7 +194,7 @@ std::pair<Colour, int> median_near(const Planes& p, int r, const Colour& centre,
   const int kept =
       p.keep_where(p.departures(r, centre), [&](std::uint8_t d) { return d <= tolerance; });
   if (kept == 0) return {Colour{}, 0};
-  return {p.kept_medians(r, kept, centre, tolerance), kept};
+  return {p.kept_medians(r, kept, centre, tolerance, centre), kept};
 }
 
 /// The same for the pixels further than `tolerance` from `centre`.
@@ -177,7 +202,7 @@ std::pair<Colour, int> median_beyond(const Planes& p, int r, const Colour& centr
   const int kept =
       p.keep_where(p.departures(r, centre), [&](std::uint8_t d) { return d > tolerance; });
   if (kept == 0) return {Colour{}, 0};
-  return {p.kept_medians(r, kept, Colour{}, 255), kept};
+  return {p.kept_medians(r, kept, Colour{}, 255, Colour{128, 128, 128}), kept};
 }
 
 /// The sensor noise's standard deviation, from the differences of horizontally adjacent pixels
@@ -302,10 +327,11 @@ std::vector<Colour> tracked_background(const Planes& planes, int tolerance) {
   const int rows = planes.rows();
   std::vector<Colour> plain(static_cast<std::size_t>(rows));
   int uniform = 0, best_spread = std::numeric_limits<int>::max();
+  std::pair<Colour, int> row = {Colour{128, 128, 128}, 0};
   for (int r = 0; r < rows; ++r) {
-    const auto [median, spread] = row_median_and_spread(planes, r);
-    plain[static_cast<std::size_t>(r)] = median;
-    if (spread < best_spread) best_spread = spread, uniform = r;
+    row = row_median_and_spread(planes, r, row);
+    plain[static_cast<std::size_t>(r)] = row.first;
+    if (row.second < best_spread) best_spread = row.second, uniform = r;
   }
   std::vector<Track> tracks;
   for (const auto& [seed, start] : track_seeds(planes, plain, uniform, tolerance))
