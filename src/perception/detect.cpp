@@ -402,15 +402,15 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
   thread_local std::vector<int> open, open_col, claim;
   open.clear();
   open_col.clear();
+  const int cols = labels.cols, last = labels.rows * labels.cols;
   for (int r = 0; r < labels.rows; ++r) {
     const int* row = labels.ptr<int>(r);
     const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (row[c] == 0 && in[c] != 0) open.push_back(r * labels.cols + c), open_col.push_back(c);
+    for (int c = 0; c < cols; ++c)
+      if (row[c] == 0 && in[c] != 0) open.push_back(r * cols + c), open_col.push_back(c);
   }
   if (!labels.isContinuous()) labels = labels.clone();
   int* const at = labels.ptr<int>(0);
-  const int cols = labels.cols, last = labels.rows * labels.cols;
   for (int s = 0; s < steps && !open.empty(); ++s) {
     claim.assign(open.size(), 0);
     for (std::size_t k = 0; k < open.size(); ++k) {
@@ -544,12 +544,13 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
                                         line[static_cast<std::size_t>(-from)]);
     ++border.count;
   };
-  for (int r = 0; r < labels.rows; ++r) {
+  const int rows = labels.rows, cols = labels.cols;
+  for (int r = 0; r < rows; ++r) {
     const int* row = labels.ptr<int>(r);
-    const int* below = r + 1 < labels.rows ? labels.ptr<int>(r + 1) : nullptr;
-    for (int c = 0; c < labels.cols; ++c) {
+    const int* below = r + 1 < rows ? labels.ptr<int>(r + 1) : nullptr;
+    for (int c = 0; c < cols; ++c) {
       if (row[c] == 0) continue;  // the common case, without a call
-      if (c + 1 < labels.cols && row[c + 1] != row[c]) touch(r, c, 0, 1);
+      if (c + 1 < cols && row[c + 1] != row[c]) touch(r, c, 0, 1);
       if (below && below[c] != row[c]) touch(r, c, 1, 0);
     }
   }
@@ -622,10 +623,11 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
       root = parent[static_cast<std::size_t>(root)];
     parent[static_cast<std::size_t>(i)] = root;
   }
+  const int cols = labels.cols;  // a local: the stores below could alias the Mat's own
   for (int r = 0; r < labels.rows; ++r) {
     int* __restrict row = labels.ptr<int>(r);
     const int* __restrict final_label = parent.data();
-    for (int c = 0; c < labels.cols; ++c) row[c] = final_label[row[c]];
+    for (int c = 0; c < cols; ++c) row[c] = final_label[row[c]];
   }
 }
 
