@@ -18,6 +18,7 @@ namespace {
 struct EvaluateArgs {
   std::string policy, scenario, generator, out = "out/evaluate";
   std::optional<std::string> which, cameras;
+  std::optional<int> camera_threads;
   int episodes = 1;
   int keep = 10;
   std::uint64_t seed = 1;
@@ -31,6 +32,7 @@ int run_evaluate(const EvaluateArgs& a) {
   runs::LoadedPolicy policy = runs::load_policy(runs::policy_path(a.policy, which));
   if (a.cameras && !env::parse_camera_source(*a.cameras, policy.config.env.camera_source))
     throw ConfigError("evaluate: --cameras " + *a.cameras + "; expected geometric or rendered");
+  if (a.camera_threads) policy.config.env.camera_threads = *a.camera_threads;
   const env::ScenarioSource source = runs::evaluation_source(policy, a.scenario, a.generator);
   io::check_writable_directory(a.out);  // before the work, not after it
   const runs::Evaluation ev = runs::evaluate_policy(policy, source, a.episodes, a.seed, a.keep);
@@ -77,6 +79,10 @@ Command add_evaluate(CLI::App& parent) {
                   "Where the parallax comes from: the policy's own setting (default), "
                   "geometric, or rendered (pictures, detector and matcher each step)")
       ->check(CLI::IsMember({"geometric", "rendered"}));
+  app->add_option("--camera-threads", a->camera_threads,
+                  "Rendered cameras: measure the two stereo pairs on 1 or 2 threads (default: "
+                  "the policy's cameras.threads); the results are the same")
+      ->check(CLI::Range(1, 2));
   app->add_option("--scenario", a->scenario, "Scenario YAML to evaluate on");
   app->add_option("--generator", a->generator,
                   "Config YAML whose `generator` section draws a new scenario per episode (instead "

@@ -26,10 +26,12 @@ void BM_SimulatorStep(benchmark::State& state) {
 }
 BENCHMARK(BM_SimulatorStep)->Unit(benchmark::kMicrosecond);
 
-// Arg: 0 the geometric parallax, else cameras.source: rendered at Arg x (Arg * 3 / 4) px (the
-// rig scaled), so the two run side by side (issue 15, point 5).
+// Args: 0 the geometric parallax, else cameras.source: rendered at Arg x (Arg * 3 / 4) px (the
+// rig scaled), so the two run side by side (issue 15, point 5); then cameras.threads (the
+// second thread needs a second core: time it without taskset).
 void BM_EnvStep(benchmark::State& state) {
   env::EnvParams params;
+  params.camera_threads = static_cast<int>(state.range(1));
   if (const int width = static_cast<int>(state.range(0)); width > 0) {
     const double scale = width / 640.0;
     params.cameras.intrinsics.width = width;
@@ -63,7 +65,13 @@ void BM_EnvStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
   state.counters["surface_points"] = static_cast<double>(points);
 }
-BENCHMARK(BM_EnvStep)->Arg(0)->Arg(320)->Arg(640)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnvStep)
+    ->Args({0, 1})
+    ->Args({320, 1})
+    ->Args({320, 2})
+    ->Args({640, 1})
+    ->Args({640, 2})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

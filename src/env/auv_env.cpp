@@ -7,6 +7,7 @@
 #include "auvplan/core/angles.hpp"
 #include "auvplan/core/byte_codec.hpp"
 #include "auvplan/core/validate.hpp"
+#include "auvplan/core/worker_pool.hpp"
 #include "auvplan/perception/detect.hpp"
 
 namespace auvplan::env {
@@ -143,6 +144,9 @@ Issues validate(const EnvParams& p) {
           "applies to the general observation only; set env.observation: general or "
           "proximity_sectors: 0");
   s.positive("proximity_range", p.proximity_range);
+  if (p.camera_threads < 1 || p.camera_threads > 2)
+    issues.push_back({"cameras.threads", "must be 1 or 2 (one thread per stereo pair), got " +
+                                             std::to_string(p.camera_threads)});
   if (p.cameras.too_near == vision::TooNear::saturate && p.camera_source != CameraSource::geometric)
     issues.push_back({"cameras.too_near",
                       "saturate needs cameras.source: geometric (a picture does not tell an "
@@ -186,8 +190,11 @@ AuvEnv::AuvEnv(const VehicleConfig& vehicle, const world::ScenarioParams& scenar
   info_.parallax.assign(obstacles.size(), vision::ObstacleParallax{});
   info_.proximity.assign(static_cast<std::size_t>(params.proximity_sectors),
                          params.proximity_range);
-  if (params.camera_source == CameraSource::rendered)
+  if (params.camera_source == CameraSource::rendered) {
     renderer_ = std::make_unique<perception::Renderer>(rig_, water);
+    if (params.camera_threads > 1 && params.sensors.cameras_h && params.sensors.cameras_v)
+      pair_threads_ = std::make_unique<WorkerPool>(2);
+  }
   Eigen::VectorXf obs(observation_size());
   reset(0, obs);
 }
@@ -347,20 +354,38 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
   info_.parallax_h_sum = info_.parallax_v_sum = 0.0;
   Vec4& sec = info_.parallax_sectors;
   sec.setZero();
-  Rng noise = Rng::derived(seed_ ^ kPictureStream, static_cast<std::uint64_t>(sim_.steps()));
-  const vision::CameraIntrinsics& k = rig_.intrinsics();
-  const auto measure = [&](vision::StereoPair pair, std::size_t first) {
+  // Each pair's pictures draw their noise from the Rng state one thread would have reached
+  // (A, B, then C, D), so the pairs can be measured on two threads alike.
+  const bool h = params_.sensors.cameras_h, v = params_.sensors.cameras_v;
+  std::array<Rng, 2> noise;
+  noise.fill(Rng::derived(seed_ ^ kPictureStream, static_cast<std::uint64_t>(sim_.steps())));
+  if (h) renderer_->skip(noise[1]), renderer_->skip(noise[1]);
+  const vision::StereoPair pairs[] = {vision::StereoPair::horizontal, vision::StereoPair::vertical};
+  const auto measure = [&](int job) {
+    const std::size_t pair = static_cast<std::size_t>(job), first = 2 * pair;
     const vision::Camera cams[] = {vision::Camera::a, vision::Camera::b, vision::Camera::c,
                                    vision::Camera::d};
     for (std::size_t c = first; c < first + 2; ++c)
-      renderer_->render(sim_.scenario(), eta, cams[c], noise, views_[c]);
-    const perception::PairMeasurement m = perception::measure_pair(
-        rig_, pair, views_[first].image, views_[first + 1].image, params_.detector, params_.match);
+      renderer_->render(sim_.scenario(), eta, cams[c], noise[pair], views_[c]);
+    pair_measurements_[pair] =
+        perception::measure_pair(rig_, pairs[pair], views_[first].image, views_[first + 1].image,
+                                 params_.detector, params_.match);
+  };
+  if (pair_threads_) {
+    pair_threads_->run(2, measure);
+  } else {
+    if (h) measure(0);
+    if (v) measure(1);
+  }
+  const vision::CameraIntrinsics& k = rig_.intrinsics();
+  for (std::size_t pair = 0; pair < 2; ++pair) {
+    if (!(pair == 0 ? h : v)) continue;
+    const perception::PairMeasurement& m = pair_measurements_[pair];
     for (const perception::MatchedObstacle& o : m.matches) {
       if (!in_camera_range(rig_, sim_.scenario().sensing_range, o)) continue;
       const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
                                  m.second[static_cast<std::size_t>(o.second)].centre);
-      if (pair == vision::StereoPair::horizontal) {
+      if (pair == 0) {
         info_.parallax_h_sum += o.theta_windowed;
         double& side = centre.x() < k.cx ? sec(0) : sec(1);
         side = std::max(side, o.theta_windowed);
@@ -370,9 +395,7 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
         side = std::max(side, o.theta_windowed);
       }
     }
-  };
-  if (params_.sensors.cameras_h) measure(vision::StereoPair::horizontal, 0);
-  if (params_.sensors.cameras_v) measure(vision::StereoPair::vertical, 2);
+  }
 }
 
 void AuvEnv::sense() noexcept {

@@ -105,6 +105,7 @@ void describe(Visitor& v, env::EnvParams& p) {
     c.section("detector", [&](Visitor& d) { describe(d, p.detector); });
     c.section("match",
               [&](Visitor& m) { m.num("epipolar_tolerance_px", p.match.epipolar_tolerance_px); });
+    c.integer("threads", p.camera_threads);
   });
   v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });
   v.section("surface_grid", [&](Visitor& s) { describe(s, p.surface); });

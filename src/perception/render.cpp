@@ -449,7 +449,7 @@ void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
   }
   const std::vector<std::int16_t>& table = noise_table();
   const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
-  const std::size_t offset = rng.below(kNoiseTable);
+  const std::size_t offset = noise_offset(rng);
   // In runs that wrap round the table, so each loop reads it contiguously (and vectorises).
   // Restrict: a byte pointer may alias anything, and the compiler would not vectorise.
   const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
@@ -465,6 +465,12 @@ void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
     done += run;
   }
 }
+
+std::size_t Renderer::noise_offset(Rng& rng) const {
+  return water_.noise_sigma > 0.0 ? rng.below(kNoiseTable) : 0;
+}
+
+void Renderer::skip(Rng& rng) const { noise_offset(rng); }
 
 void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, vision::Camera cam,
                       Rng& rng, RenderedView& out) const {

@@ -133,6 +133,17 @@ file(READ ${WORK_DIR}/eval_rendered/metrics.json rendered_json)
 if(NOT rendered_json MATCHES "\"cameras\": \"rendered\"")
   message(FATAL_ERROR "evaluate --cameras rendered: metrics.json does not say so")
 endif()
+# The two pairs on two threads: the same metrics.json byte for byte; three threads refused.
+expect(evaluate_rendered_threads CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND evaluate --policy
+  ${VALIDATED} --cameras rendered --camera-threads 2 --scenario ${SCENARIO} --out
+  ${WORK_DIR}/eval_rendered_threads)
+file(READ ${WORK_DIR}/eval_rendered_threads/metrics.json threads_json)
+if(NOT threads_json STREQUAL rendered_json)
+  message(FATAL_ERROR "evaluate --camera-threads 2: metrics.json differs from one thread's")
+endif()
+expect(camera_threads_three CODE 2 STREAM e EXPECT "--camera-threads" COMMAND evaluate --policy
+  ${VALIDATED} --cameras rendered --camera-threads 3 --scenario ${SCENARIO} --out
+  ${WORK_DIR}/eval_threads_three)
 # Its episodes replay as they ran: the metadata carries the rendered cameras and the water.
 expect(replay_rendered CODE 0 STREAM o EXPECT "largest deviation 0; reproduces" COMMAND replay
   --episode ${WORK_DIR}/eval_rendered/episodes/episode_000.csv)
@@ -140,7 +151,7 @@ expect(which_with_file CODE 2 STREAM e EXPECT "--which: applies to a run folder"
   ${RUN}/policy.auvpol --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_file)
 expect(best_missing CODE 2 STREAM e EXPECT "eval_every_episodes: 0" COMMAND evaluate --policy ${RUN}
   --which best --scenario ${SCENARIO} --out ${WORK_DIR}/eval_missing)
-foreach(d eval_other eval_file eval_missing)
+foreach(d eval_other eval_file eval_missing eval_threads_three)
   if(EXISTS ${WORK_DIR}/${d})
     message(FATAL_ERROR "a refused evaluate wrote ${WORK_DIR}/${d}")
   endif()

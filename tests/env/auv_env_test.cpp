@@ -377,6 +377,39 @@ TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
   EXPECT_TRUE((obs_again.array() == obs_r.array()).all());
 }
 
+// cameras.threads: 2 measures the vertical pair on a second thread; each picture's noise is
+// drawn from the state one thread reaches, so ten steps give the same observations and
+// sector readings bit for bit as one thread. 0 or 3 threads are refused by name.
+TEST(AuvEnv, RenderedCamerasOnTwoThreadsGiveWhatOneGives) {
+  const std::vector<world::Obstacle> obstacles = {
+      {"port_low", ObstacleShape::sphere(Vec3(2.5, 0.5, -3.3), 0.25)},
+      {"starboard_high", ObstacleShape::sphere(Vec3(4.5, -0.9, -2.5), 0.3)}};
+  const world::ScenarioParams water = open_water(obstacles, 0.0);
+  EnvParams two = small_cameras(CameraSource::rendered);
+  two.camera_threads = 2;
+  AuvEnv one_thread(VehicleConfig{}, water, channel::ChannelParams{},
+                    small_cameras(CameraSource::rendered));
+  AuvEnv two_threads(VehicleConfig{}, water, channel::ChannelParams{}, two);
+  Eigen::VectorXf obs_1(one_thread.observation_size()), obs_2(two_threads.observation_size());
+  one_thread.reset(3, obs_1);
+  two_threads.reset(3, obs_2);
+  for (int step = 0; step < 10; ++step) {
+    EXPECT_TRUE((obs_1.array() == obs_2.array()).all()) << step;
+    EXPECT_EQ(one_thread.info().parallax_sectors, two_threads.info().parallax_sectors) << step;
+    EXPECT_EQ(one_thread.info().parallax_v_sum, two_threads.info().parallax_v_sum) << step;
+    one_thread.step_tau(Vec4(20, 0, 5, 1), obs_1);
+    two_threads.step_tau(Vec4(20, 0, 5, 1), obs_2);
+  }
+  ASSERT_GT(one_thread.info().parallax_h_sum, 0.0);  // the pictures did show the spheres
+  ASSERT_GT(one_thread.info().parallax_v_sum, 0.0);
+  for (const int threads : {0, 3}) {
+    two.camera_threads = threads;
+    EXPECT_NE(format_issues(validate(two)).find("cameras.threads: must be 1 or 2"),
+              std::string::npos)
+        << threads;
+  }
+}
+
 // A picture shows a sphere at any distance; the rendered cameras count it only where the
 // geometric ones do (its stereo depth within Upsilon = 5 m and the sensing range), so a
 // sphere 3.2 m away counts at a sensing range of 5 m and not at 2.5 m (what the range test

@@ -227,6 +227,12 @@ TEST(Config, CameraDetectorIsReadWrittenAndChecked) {
   const RunConfig round = parse_config(to_yaml(c), "round.yaml");
   EXPECT_EQ(round.env.detector.min_area_px, 80);
   EXPECT_EQ(round.env.match.epipolar_tolerance_px, 6.0);
+  EXPECT_EQ(d.env.camera_threads, 1);
+  EXPECT_EQ(parse_config(to_yaml(parse_config("cameras: {threads: 2}\n", "c.yaml")), "r.yaml")
+                .env.camera_threads,
+            2);
+  EXPECT_EQ(config_error("cameras: {threads: 3}\n"),
+            "c.yaml:1:20: cameras.threads: must be 1 or 2 (one thread per stereo pair), got 3");
   EXPECT_EQ(config_error("cameras:\n  detector: {min_area_px: 0}\n"),
             "c.yaml:2:27: cameras.detector.min_area_px: must be in [1, 1e+08], got 0");
   // The rig is rectified by construction: not a key.

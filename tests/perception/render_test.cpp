@@ -186,6 +186,29 @@ TEST(RendererTest, NoiseIsSeededAndHasItsStandardDeviation) {
   EXPECT_NEAR(sd, 4.0, 0.1);
 }
 
+// skip() advances an Rng as a picture does: B rendered after skipping A is B rendered after
+// A, with noise; without noise neither draws.
+TEST(RendererTest, SkipAdvancesTheRngAsAPictureDoes) {
+  const vision::StereoRig rig;
+  const world::ScenarioParams scene = open_water({});
+  for (const double sigma : {3.0, 0.0}) {
+    WaterParams w = clear_water();
+    w.noise_sigma = sigma;
+    const Renderer renderer(rig, w);
+    Rng in_order(5), skipped(5);
+    RenderedView a, b_in_order, b_skipped;
+    renderer.render(scene, kPose, Camera::a, in_order, a);
+    renderer.render(scene, kPose, Camera::b, in_order, b_in_order);
+    renderer.skip(skipped);
+    renderer.render(scene, kPose, Camera::b, skipped, b_skipped);
+    EXPECT_EQ(b_in_order.image.bgr, b_skipped.image.bgr) << sigma;
+    EXPECT_EQ(in_order.next_u64(), skipped.next_u64()) << sigma;
+    Rng untouched(5), after(5);
+    renderer.skip(after);
+    EXPECT_EQ(sigma > 0.0, untouched.next_u64() != after.next_u64()) << sigma;
+  }
+}
+
 TEST(RendererTest, EachCameraSeesFromItsOwnPlace) {
   // A sphere 3 m ahead of the rig centre is right of centre in A (the left camera), left of
   // centre in B, below centre in C (upper) and above in D, by f B / 2 / D.

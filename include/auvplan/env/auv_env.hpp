@@ -25,6 +25,10 @@
 #include "auvplan/vision/stereo_rig.hpp"
 #include "auvplan/world/surface_grid.hpp"
 
+namespace auvplan {
+class WorkerPool;
+}
+
 namespace auvplan::env {
 
 /// Upper bound of survey.points_per_buoy: the predictor's GLS fit holds an n x n
@@ -103,6 +107,10 @@ struct EnvParams {
   // rectified by construction, so `match.rectified` stays true.
   perception::DetectorParams detector;
   perception::MatchParams match;
+  // cameras.threads, 1 or 2 (rendered only): with 2, the vertical pair's pictures are
+  // rendered and measured on a second thread beside the horizontal pair's. The same
+  // observations bit for bit either way (each picture's noise draw is made in one order).
+  int camera_threads = 1;
   vision::SonarParams sonar;
   world::SurfaceGridParams surface;
   channel::PredictorParams predictor;
@@ -198,7 +206,9 @@ class AuvEnv final : public rl::Env {
   std::vector<std::size_t> in_range_;
   Rng multipath_rng_;
   std::unique_ptr<perception::Renderer> renderer_;  // cameras.source: rendered only
+  std::unique_ptr<WorkerPool> pair_threads_;        // cameras.threads: 2 with both pairs
   std::array<perception::RenderedView, 4> views_;   // A, B, C, D, reused each step
+  std::array<perception::PairMeasurement, 2> pair_measurements_;  // horizontal, vertical
   std::uint64_t seed_ = 0;
   StepInfo info_;
 };

@@ -72,6 +72,10 @@ class Renderer {
   void render(const world::ScenarioParams& scene, const Vec4& eta, vision::Camera cam, Rng& rng,
               RenderedView& out) const;
 
+  /// Advances `rng` as render() does, without a picture: a caller that renders cameras on
+  /// several threads draws each picture's Rng state in the order one thread would.
+  void skip(Rng& rng) const;
+
   /// The largest obstacle count a label image can name.
   static constexpr std::size_t kMaxLabel = 65535;
   /// The largest picture side the renderer takes, px (the constructor refuses larger).
@@ -90,6 +94,8 @@ class Renderer {
   void shade_obstacle_pixels(const world::ScenarioParams& scene, const Mat3& to_world,
                              const Vec3& origin, Scratch& sc, LabelImage& labels) const;
   void write_pixels(Rng& rng, Scratch& sc, Image& image) const;
+  // The picture's one draw: where its noise starts in the table (none without noise).
+  std::size_t noise_offset(Rng& rng) const;
 
   vision::StereoRig rig_;
   WaterParams water_;
