@@ -740,6 +740,14 @@ double extent_across(vision::StereoPair pair, const Detection& d) {
                                                 : d.right.x() - d.left.x();
 }
 
+/// How far apart the nearer pair of ends of two blobs lie across the baseline (their first or
+/// last rows for the horizontal pair, columns for the vertical), px.
+double ends_apart(vision::StereoPair pair, const Detection& a, const Detection& b) {
+  if (pair == vision::StereoPair::horizontal)
+    return std::min(std::abs(a.top.y() - b.top.y()), std::abs(a.bottom.y() - b.bottom.y()));
+  return std::min(std::abs(a.left.x() - b.left.x()), std::abs(a.right.x() - b.right.x()));
+}
+
 /// Which of a blob's centre, left, right, top and bottom points are the obstacle's own, for a
 /// pair whose baseline is `pair`'s. An extreme on the picture's border is where the picture
 /// ends. An extreme across the baseline (top and bottom for the horizontal pair) is the mean
@@ -939,6 +947,10 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
       const double off = std::abs(across(pair, a.centre) - across(pair, b.centre));
       const double slack = 0.5 * std::abs(extent_across(pair, a) - extent_across(pair, b));
       if (p.rectified && off > p.epipolar_tolerance_px + slack) continue;
+      // In a rectified pair an obstacle spans the same rows (columns) in both pictures but
+      // where something hides one end: one end at least must agree. The centres' slack alone
+      // let a blob spanning every row pair with a sliver of another obstacle near its middle.
+      if (p.rectified && ends_apart(pair, a, b) > p.epipolar_tolerance_px) continue;
       // Rows first; colour (grey levels) breaks ties between blobs on one row.
       const double colour = (a.mean_rgb - b.mean_rgb).norm();
       candidates.push_back(

@@ -66,6 +66,37 @@ TEST(DetectTest, RecoversFig16ParallaxFromThePicturesAlone) {
   EXPECT_TRUE(match_pair(vision::StereoRig(), StereoPair::horizontal, left, right).empty());
 }
 
+// The pose of docs/perception/README.md's spurious reading, as detections: picture A shows a
+// near column over every row (rows 0-479), picture B the same column in two pieces (rows 1-263
+// and 344-478) and a 13-row sliver of a far obstacle near A's centre row (rows 249-261). The
+// sliver's centre is the nearest to A's, and half the height difference let it past the centre
+// test; in a rectified pair an obstacle spans the same rows in both pictures but where something
+// hides an end, so the column pairs with the piece whose top agrees, and the sliver with nothing.
+TEST(DetectTest, ARectifiedMatchNeedsOneEndOnTheSameRow) {
+  const auto blob = [](double left, double right, double top, double bottom, int area) {
+    Detection d;
+    d.centre = Vec2(0.5 * (left + right), 0.5 * (top + bottom));
+    d.left = Vec2(left, d.centre.y());
+    d.right = Vec2(right, d.centre.y());
+    d.top = Vec2(d.centre.x(), top);
+    d.bottom = Vec2(d.centre.x(), bottom);
+    d.area_px = area;
+    d.mean_rgb = Vec3(25, 44, 22);
+    return d;
+  };
+  const std::vector<Detection> a = {blob(291.5, 639.5, 0.5, 479.5, 165110)};
+  Detection sliver = blob(0.5, 94.5, 249.5, 261.5, 1194);
+  sliver.mean_rgb = Vec3(14, 63, 44);
+  const std::vector<Detection> b = {blob(200.5, 639.5, 1.5, 263.5, 113585),
+                                    blob(200.5, 639.5, 344.5, 478.5, 58330), sliver};
+  const auto m = match_pair(vision::StereoRig(), StereoPair::horizontal, a, b);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_EQ(m[0].first, 0);
+  EXPECT_EQ(m[0].second, 0);  // the upper piece, whose top row agrees with the column's
+  // Alone, the sliver does not match the column at all (its ends are 249 and 218 rows off).
+  EXPECT_TRUE(match_pair(vision::StereoRig(), StereoPair::horizontal, a, {sliver}).empty());
+}
+
 TEST(DetectTest, SmallBlobsAndFlatWaterGiveNothing) {
   EXPECT_TRUE(detect_obstacles(picture_with_disc(300, 200, 3.0)).empty());  // 28 px < 50
   EXPECT_TRUE(detect_obstacles(picture_with_disc(-100, -100, 1.0)).empty());
