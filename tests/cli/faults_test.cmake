@@ -8,8 +8,13 @@ set(CONFIG ${SOURCE_DIR}/tests/cli/data/tiny_train.yaml)
 set(EPISODES 1000)
 include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
+execute_process(COMMAND date +%s%N OUTPUT_VARIABLE straight_start OUTPUT_STRIP_TRAILING_WHITESPACE)
 expect(straight CODE 0 STREAM o EXPECT "train: ${EPISODES} episodes" COMMAND train --config ${CONFIG}
   --out ${WORK_DIR}/straight --episodes ${EPISODES})
+execute_process(COMMAND date +%s%N OUTPUT_VARIABLE straight_end OUTPUT_STRIP_TRAILING_WHITESPACE)
+# The uninterrupted run's wall time, ms: the kills below come after 1% to 4.5% of it each, so
+# twenty of them cannot finish the run on any machine (a fixed 0.1-1 s did on a fast one).
+math(EXPR straight_ms "(${straight_end} - ${straight_start}) / 1000000")
 
 # Resumes the run in `dir` to the end; its policy must be the uninterrupted run's, byte for byte.
 function(finish_like_straight name dir what)
@@ -29,7 +34,7 @@ while [ $kills -lt 20 ] && [ ! -e '${KILLED}/policy.auvpol' ]; do
   flag=; if [ -e '${KILLED}/checkpoint.ckpt' ]; then flag=--resume; resumed=$((resumed+1)); fi
   '${CLI}' train --config '${CONFIG}' --out '${KILLED}' --episodes ${EPISODES} $flag > /dev/null 2>&1 &
   pid=$!
-  sleep 0.$((RANDOM % 9 + 1))$((RANDOM % 10))
+  t=$(( ${straight_ms} * (RANDOM % 36 + 10) / 1000 )); sleep $((t / 1000)).$(printf %03d $((t % 1000)))
   if kill -KILL $pid 2>/dev/null; then kills=$((kills+1)); fi
   wait $pid 2>/dev/null
 done
