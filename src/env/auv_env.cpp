@@ -352,14 +352,16 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
   // depth, so a match counts when its triangulated centre passes both tests.
   for (auto& px : info_.parallax) px = vision::ObstacleParallax{};
   info_.parallax_h_sum = info_.parallax_v_sum = 0.0;
-  Vec4& sec = info_.parallax_sectors;
-  sec.setZero();
+  info_.parallax_sectors.setZero();
   // Each pair's pictures draw their noise from the Rng state one thread would have reached
   // (A, B, then C, D), so the pairs can be measured on two threads alike.
   const bool h = params_.sensors.cameras_h, v = params_.sensors.cameras_v;
   std::array<Rng, 2> noise;
   noise.fill(Rng::derived(seed_ ^ kPictureStream, static_cast<std::uint64_t>(sim_.steps())));
-  if (h) renderer_->skip(noise[1]), renderer_->skip(noise[1]);
+  if (h) {  // the vertical pair's pictures come after A's and B's
+    renderer_->skip(noise[1]);
+    renderer_->skip(noise[1]);
+  }
   const vision::StereoPair pairs[] = {vision::StereoPair::horizontal, vision::StereoPair::vertical};
   const auto measure = [&](int job) {
     const std::size_t pair = static_cast<std::size_t>(job), first = 2 * pair;
@@ -377,23 +379,25 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
     if (h) measure(0);
     if (v) measure(1);
   }
+  if (h) add_matches(vision::StereoPair::horizontal, pair_measurements_[0]);
+  if (v) add_matches(vision::StereoPair::vertical, pair_measurements_[1]);
+}
+
+void AuvEnv::add_matches(vision::StereoPair pair, const perception::PairMeasurement& m) noexcept {
   const vision::CameraIntrinsics& k = rig_.intrinsics();
-  for (std::size_t pair = 0; pair < 2; ++pair) {
-    if (!(pair == 0 ? h : v)) continue;
-    const perception::PairMeasurement& m = pair_measurements_[pair];
-    for (const perception::MatchedObstacle& o : m.matches) {
-      if (!in_camera_range(rig_, sim_.scenario().sensing_range, o)) continue;
-      const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
-                                 m.second[static_cast<std::size_t>(o.second)].centre);
-      if (pair == 0) {
-        info_.parallax_h_sum += o.theta_windowed;
-        double& side = centre.x() < k.cx ? sec(0) : sec(1);
-        side = std::max(side, o.theta_windowed);
-      } else {
-        info_.parallax_v_sum += o.theta_windowed;
-        double& side = centre.y() < k.cy ? sec(2) : sec(3);
-        side = std::max(side, o.theta_windowed);
-      }
+  Vec4& sec = info_.parallax_sectors;
+  for (const perception::MatchedObstacle& o : m.matches) {
+    if (!in_camera_range(rig_, sim_.scenario().sensing_range, o)) continue;
+    const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
+                               m.second[static_cast<std::size_t>(o.second)].centre);
+    if (pair == vision::StereoPair::horizontal) {
+      info_.parallax_h_sum += o.theta_windowed;
+      double& side = centre.x() < k.cx ? sec(0) : sec(1);
+      side = std::max(side, o.theta_windowed);
+    } else {
+      info_.parallax_v_sum += o.theta_windowed;
+      double& side = centre.y() < k.cy ? sec(2) : sec(3);
+      side = std::max(side, o.theta_windowed);
     }
   }
 }

@@ -68,7 +68,8 @@ constexpr double kPairNoise = 1.5;
 
 /// The picture's channels (B, G, R) as planes. The row statistics of the background tracking
 /// run over one channel's bytes of a row at a time, in loops the compiler vectorises; over the
-/// interleaved pixels they went one pixel and one histogram counter at a time.
+/// interleaved pixels they went one pixel and one histogram counter at a time. The planes and
+/// scratch rows are the thread's own, kept between pictures: one Planes per thread at a time.
 class Planes {
  public:
   explicit Planes(const cv::Mat& bgr) : rows_(bgr.rows), cols_(bgr.cols) {

@@ -132,10 +132,6 @@ void cast_column(const ObstacleShape& sh, const RowRays r, double* __restrict s,
 struct ScreenBounds {
   bool none = false, all = false;
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
-
-  bool may_hit(const Vec2& xn) const {
-    return all || (!none && xn.x() >= x0 && xn.x() <= x1 && xn.y() >= y0 && xn.y() <= y1);
-  }
 };
 
 /// One axis: tan(a -/+ b), a = atan2(offset, z), b = asin(R / hypot(offset, z)).

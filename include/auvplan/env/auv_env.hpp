@@ -188,6 +188,8 @@ class AuvEnv final : public rl::Env {
   void sense_proximity(const Vec4& eta, std::size_t n_in_range) noexcept;
   void sense_cameras_geometric(const Vec4& eta, std::size_t n_in_range) noexcept;
   void sense_cameras_rendered(const Vec4& eta) noexcept;
+  // One pair's matches into (18)'s sum and the sectors, as the rendered source counts them.
+  void add_matches(vision::StereoPair pair, const perception::PairMeasurement& m) noexcept;
   void write_observation(Eigen::Ref<Eigen::VectorXf> obs) const noexcept;
   rl::StepOutcome finish_step(Eigen::Ref<Eigen::VectorXf> next_obs) noexcept;
   void rebuild_predictor(std::uint64_t seed);
