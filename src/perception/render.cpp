@@ -12,115 +12,120 @@ namespace auvplan::perception {
 
 namespace {
 
-constexpr double kNoHit = std::numeric_limits<double>::infinity();
+constexpr float kNoHit = std::numeric_limits<float>::infinity();
 
 void in_unit_box(const IssueSink& sink, const std::string& key, const Vec3& v, double hi) {
   for (int i = 0; i < 3; ++i) sink.in_range(key + "[" + std::to_string(i) + "]", v(i), 0.0, hi);
 }
 
-/// The rays o + s d, d = to_world (x, y, 1), of n pixels of one row: the rotation's entries
-/// and the origin as plain scalars, so that a loop over the row keeps them in registers.
+/// The rays o + s d, d = to_world (x, y, 1), of n pixels of one row, in float: the rotation's
+/// entries as plain scalars, so that a loop over the row keeps them in registers. The origin
+/// stays double; a cast takes it off the obstacle's centre before rounding, so float keeps
+/// micrometres at any place in the scene.
 struct RowRays {
-  const double* x;
-  const double* y;
+  const float* x;
+  const float* y;
   int n;
-  double m00, m01, m02, m10, m11, m12, m20, m21, m22;
-  double ox, oy, oz;
+  float m00, m01, m02, m10, m11, m12, m20, m21, m22;
+  Vec3 origin;
 
-  RowRays(const double* x_, const double* y_, int n_, const Mat3& m, const Vec3& o)
+  RowRays(const float* x_, const float* y_, int n_, const Mat3& m, const Vec3& o)
       : x(x_),
         y(y_),
         n(n_),
-        m00(m(0, 0)),
-        m01(m(0, 1)),
-        m02(m(0, 2)),
-        m10(m(1, 0)),
-        m11(m(1, 1)),
-        m12(m(1, 2)),
-        m20(m(2, 0)),
-        m21(m(2, 1)),
-        m22(m(2, 2)),
-        ox(o.x()),
-        oy(o.y()),
-        oz(o.z()) {}
+        m00(static_cast<float>(m(0, 0))),
+        m01(static_cast<float>(m(0, 1))),
+        m02(static_cast<float>(m(0, 2))),
+        m10(static_cast<float>(m(1, 0))),
+        m11(static_cast<float>(m(1, 1))),
+        m12(static_cast<float>(m(1, 2))),
+        m20(static_cast<float>(m(2, 0))),
+        m21(static_cast<float>(m(2, 1))),
+        m22(static_cast<float>(m(2, 2))),
+        origin(o) {}
 
   /// The direction d of ray k.
-  void direction(int k, double& dx, double& dy, double& dz) const {
+  void direction(int k, float& dx, float& dy, float& dz) const {
     dx = m00 * x[k] + m01 * y[k] + m02;
     dy = m10 * x[k] + m11 * y[k] + m12;
     dz = m20 * x[k] + m21 * y[k] + m22;
   }
 };
 
-/// root[k] = sqrt(max(disc[k], 0)) in place, in Eigen's vector sqrt: a loop calling std::sqrt
+/// v[k] = sqrt(max(v[k], 0)) in place, in Eigen's vector sqrt: a loop calling std::sqrt
 /// does not vectorise, since std::sqrt may set errno.
-void clamped_sqrt(double* v, int n) {
-  Eigen::Map<Eigen::ArrayXd> a(v, n);
-  a = a.max(0.0).sqrt();
+void clamped_sqrt(float* v, int n) {
+  Eigen::Map<Eigen::ArrayXf> a(v, n);
+  a = a.max(0.0f).sqrt();
 }
 
 /// The nearest hit (s > 0) of each ray of a row with a sphere, s[k] (kNoHit for none), and
 /// nz[k] the outward normal's z there. Two branch-free passes round the square root, so
 /// that the compiler vectorises them; the second recomputes the ray (cheaper than storing it).
-void cast_sphere(const ObstacleShape& sh, const RowRays r, double* __restrict s,
+void cast_sphere(const ObstacleShape& sh, const RowRays r, float* __restrict s,
                  float* __restrict nz) {
-  const double cx = r.ox - sh.center.x(), cy = r.oy - sh.center.y(), cz = r.oz - sh.center.z();
-  const double c = cx * cx + cy * cy + cz * cz - sh.radius * sh.radius, inv_r = 1.0 / sh.radius;
-  const auto quadratic = [&](int k, double& a, double& b, double& dz) {
-    double dx, dy;
+  const Vec3 oc = r.origin - sh.center;
+  const float cx = static_cast<float>(oc.x()), cy = static_cast<float>(oc.y()),
+              cz = static_cast<float>(oc.z());
+  const float c = static_cast<float>(oc.squaredNorm() - sh.radius * sh.radius);
+  const float inv_r = static_cast<float>(1.0 / sh.radius);
+  const auto quadratic = [&](int k, float& a, float& b, float& dz) {
+    float dx, dy;
     r.direction(k, dx, dy, dz);
     a = dx * dx + dy * dy + dz * dz;
     b = cx * dx + cy * dy + cz * dz;
   };
   for (int k = 0; k < r.n; ++k) {
-    double a, b, dz;
+    float a, b, dz;
     quadratic(k, a, b, dz);
     s[k] = b * b - a * c;
   }
   clamped_sqrt(s, r.n);
   for (int k = 0; k < r.n; ++k) {
-    double a, b, dz;
+    float a, b, dz;
     quadratic(k, a, b, dz);
-    const double disc = b * b - a * c, root = s[k];
-    const double near = (-b - root) / a, far = (-b + root) / a;
-    const double hit = near > 0.0 ? near : far;  // the camera inside sees the inner wall
-    s[k] = disc >= 0.0 && hit > 0.0 ? hit : kNoHit;
-    nz[k] = static_cast<float>((cz + hit * dz) * inv_r);
+    const float disc = b * b - a * c, root = s[k], inv_a = 1.0f / a;
+    const float near = (-b - root) * inv_a, far = (-b + root) * inv_a;
+    const float hit = near > 0.0f ? near : far;  // the camera inside sees the inner wall
+    s[k] = disc >= 0.0f && hit > 0.0f ? hit : kNoHit;
+    nz[k] = (cz + hit * dz) * inv_r;
   }
 }
 
 /// The same for a floor-standing column: its wall between the floor and its top, and the
-/// top disc.
-void cast_column(const ObstacleShape& sh, const RowRays r, double* __restrict s,
+/// top disc. Heights are taken from the camera (bottom and top minus its z).
+void cast_column(const ObstacleShape& sh, const RowRays r, float* __restrict s,
                  float* __restrict nz) {
-  const double bottom = sh.center.z(), top = sh.center.z() + sh.height;
-  const double r2 = sh.radius * sh.radius;
-  const double cx = r.ox - sh.center.x(), cy = r.oy - sh.center.y(), oz = r.oz;
-  const double c = cx * cx + cy * cy - r2;
+  const float bottom = static_cast<float>(sh.center.z() - r.origin.z());
+  const float top = static_cast<float>(sh.center.z() + sh.height - r.origin.z());
+  const float r2 = static_cast<float>(sh.radius * sh.radius);
+  const double ocx = r.origin.x() - sh.center.x(), ocy = r.origin.y() - sh.center.y();
+  const float cx = static_cast<float>(ocx), cy = static_cast<float>(ocy);
+  const float c = static_cast<float>(ocx * ocx + ocy * ocy - sh.radius * sh.radius);
   for (int k = 0; k < r.n; ++k) {
-    double dx, dy, dz;
+    float dx, dy, dz;
     r.direction(k, dx, dy, dz);
-    const double a = dx * dx + dy * dy, b = cx * dx + cy * dy;
+    const float a = dx * dx + dy * dy, b = cx * dx + cy * dy;
     s[k] = b * b - a * c;
   }
   clamped_sqrt(s, r.n);
   for (int k = 0; k < r.n; ++k) {
-    double dx, dy, dz;
+    float dx, dy, dz;
     r.direction(k, dx, dy, dz);
-    const double a = dx * dx + dy * dy, b = cx * dx + cy * dy;
-    const double disc = b * b - a * c, root = s[k];
-    const double near = (-b - root) / a, far = (-b + root) / a;
-    const double z_near = oz + near * dz, z_far = oz + far * dz;
+    const float a = dx * dx + dy * dy, b = cx * dx + cy * dy;
+    const float disc = b * b - a * c, root = s[k], inv_a = 1.0f / a;
+    const float near = (-b - root) * inv_a, far = (-b + root) * inv_a;
+    const float z_near = near * dz, z_far = far * dz;
     // & rather than &&: no short circuit, so no branch in the loop.
-    const bool side = (a > 0.0) & (disc >= 0.0);
-    const bool near_ok = side & (near > 0.0) & (z_near >= bottom) & (z_near <= top);
-    const bool far_ok = side & (far > 0.0) & (z_far >= bottom) & (z_far <= top);
-    const double beyond = far_ok ? far : kNoHit;
-    const double wall = near_ok ? near : beyond;
-    const double lid = (top - oz) / dz;
-    const double px = cx + lid * dx, py = cy + lid * dy;
-    const bool lid_ok = (dz != 0.0) & (lid > 0.0) & (px * px + py * py <= r2) & (lid < wall);
-    const float facing = dz < 0.0 ? 1.0f : -1.0f;
+    const bool side = (a > 0.0f) & (disc >= 0.0f);
+    const bool near_ok = side & (near > 0.0f) & (z_near >= bottom) & (z_near <= top);
+    const bool far_ok = side & (far > 0.0f) & (z_far >= bottom) & (z_far <= top);
+    const float beyond = far_ok ? far : kNoHit;
+    const float wall = near_ok ? near : beyond;
+    const float lid = top / dz;
+    const float px = cx + lid * dx, py = cy + lid * dy;
+    const bool lid_ok = (dz != 0.0f) & (lid > 0.0f) & (px * px + py * py <= r2) & (lid < wall);
+    const float facing = dz < 0.0f ? 1.0f : -1.0f;
     s[k] = lid_ok ? lid : wall;
     nz[k] = lid_ok ? facing : 0.0f;
   }
@@ -134,12 +139,14 @@ struct ScreenBounds {
   double x0 = 0, x1 = 0, y0 = 0, y1 = 0;
 };
 
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
+
 /// One axis: tan(a -/+ b), a = atan2(offset, z), b = asin(R / hypot(offset, z)).
 void axis_bounds(double offset, double z, double radius, double& lo, double& hi) {
   const double a = std::atan2(offset, z), b = std::asin(radius / std::hypot(offset, z));
   constexpr double kQuarter = 1.5707963267948966;
-  lo = a - b <= -kQuarter ? -kNoHit : std::tan(a - b);
-  hi = a + b >= kQuarter ? kNoHit : std::tan(a + b);
+  lo = a - b <= -kQuarter ? -kUnbounded : std::tan(a - b);
+  hi = a + b >= kQuarter ? kUnbounded : std::tan(a + b);
 }
 
 /// A column's bounds from the eight corners of its bounding box when all are in front of the
@@ -147,8 +154,8 @@ void axis_bounds(double offset, double z, double radius, double& lo, double& hi)
 /// bounding sphere's, whose radius a tall column makes large.
 bool column_box_bounds(const ObstacleShape& sh, const vision::CameraPose& pose, ScreenBounds& b) {
   constexpr double kMinDepth = 1e-3;  // m
-  b.x0 = b.y0 = kNoHit;
-  b.x1 = b.y1 = -kNoHit;
+  b.x0 = b.y0 = kUnbounded;
+  b.x1 = b.y1 = -kUnbounded;
   for (int corner = 0; corner < 8; ++corner) {
     const Vec3 p(sh.center.x() + ((corner & 1) ? sh.radius : -sh.radius),
                  sh.center.y() + ((corner & 2) ? sh.radius : -sh.radius),
@@ -165,12 +172,23 @@ bool column_box_bounds(const ObstacleShape& sh, const vision::CameraPose& pose, 
 
 /// A row's casts against one obstacle into the picture: a pixel takes the hit where it is
 /// nearer than the nearest so far (depth kNoHit where none), inside the bounds (a folded
-/// pixel's NaN ray fails both tests). Ties keep the earlier obstacle.
-void merge_nearer(const ScreenBounds& bounds, const RowRays r, std::uint16_t id,
-                  const double* __restrict s, const float* __restrict nz, double* __restrict depth,
+/// pixel's NaN ray fails both tests). Ties keep the earlier obstacle. The bounds are rounded
+/// outwards to float, so that no ray inside them in double falls outside.
+struct FloatBounds {
+  bool all;
+  float x0, x1, y0, y1;
+
+  explicit FloatBounds(const ScreenBounds& b)
+      : all(b.all), x0(down(b.x0)), x1(up(b.x1)), y0(down(b.y0)), y1(up(b.y1)) {}
+  static float down(double v) { return std::nextafter(static_cast<float>(v), -kNoHit); }
+  static float up(double v) { return std::nextafter(static_cast<float>(v), kNoHit); }
+};
+
+void merge_nearer(const FloatBounds bounds, const RowRays r, std::uint16_t id,
+                  const float* __restrict s, const float* __restrict nz, float* __restrict depth,
                   float* __restrict normal_z, std::uint16_t* __restrict label) {
   const bool all = bounds.all;
-  const double x0 = bounds.x0, x1 = bounds.x1, y0 = bounds.y0, y1 = bounds.y1;
+  const float x0 = bounds.x0, x1 = bounds.x1, y0 = bounds.y0, y1 = bounds.y1;
   for (int k = 0; k < r.n; ++k) {
     const bool inside = all | ((r.x[k] >= x0) & (r.x[k] <= x1) & (r.y[k] >= y0) & (r.y[k] <= y1));
     const bool nearer = inside & (s[k] < depth[k]);
@@ -224,8 +242,8 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
                       std::to_string(k.height) + " picture; the renderer takes sides of at most " +
                       std::to_string(kMaxImageSide) + " px");
   const Eigen::Index n = static_cast<Eigen::Index>(k.width) * k.height;
-  rays_x_.resize(n);
-  rays_y_.resize(n);
+  cast_x_.resize(n);
+  cast_y_.resize(n);
   ray_x_.resize(n);
   ray_y_.resize(n);
   ray_norm_.resize(n);
@@ -239,14 +257,12 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
       const Vec2 xn = vision::pixel_to_normalized(k, Vec2(u + 0.5, v + 0.5));
       const Eigen::Index i = static_cast<Eigen::Index>(v) * k.width + u;
       if (xn.squaredNorm() > rig_.monotone_radius_sq()) {
-        rays_x_(i) = rays_y_(i) = std::numeric_limits<double>::quiet_NaN();
+        cast_x_(i) = cast_y_(i) = std::numeric_limits<float>::quiet_NaN();
         folded_.push_back(i);
         ray_x_(i) = ray_y_(i) = 0.0f;
       } else {
-        rays_x_(i) = xn.x();
-        rays_y_(i) = xn.y();
-        ray_x_(i) = static_cast<float>(xn.x());
-        ray_y_(i) = static_cast<float>(xn.y());
+        cast_x_(i) = ray_x_(i) = static_cast<float>(xn.x());
+        cast_y_(i) = ray_y_(i) = static_cast<float>(xn.y());
         auto& [lo, hi] = row_y_[static_cast<std::size_t>(v)];
         lo = std::min(lo, xn.y());
         hi = std::max(hi, xn.y());
@@ -277,65 +293,29 @@ const std::vector<std::int16_t>& noise_table() {
   return table;
 }
 
-Vec3 downwelling(const WaterParams& w, const world::ScenarioParams& scene, double z) {
-  return (-w.attenuation * std::max(0.0, scene.surface_z - z)).array().exp().matrix();
-}
-
 }  // namespace
 
-/// Per-thread scratch of one picture: the radiance per channel (planar), the path length of
-/// each pixel's ray to the floor or surface, and the nearest obstacle hit of every pixel
-/// (`depth`, kNoHit where none).
+/// Per-thread scratch of one picture: the nearest obstacle hit of every pixel (`depth` along
+/// the ray (x, y, 1), kNoHit where none, and the normal's z there), one row's casts against
+/// one obstacle, and per pixel what the shading needs.
 struct Renderer::Scratch {
-  Eigen::ArrayXf dz, path, floor_weight, radiance[3];
-  std::vector<double> depth, row_s;  // row_s, row_nz: one row's casts against one obstacle
-  std::vector<float> normal_z, row_nz;
-  // The obstacle pixels that stay obstacle, shaded together: index, path length through the
-  // water, depth of the hit below the surface, Lambert factor.
-  std::vector<Eigen::Index> lit;
-  Eigen::ArrayXf lit_path, lit_below, lit_shade, lit_radiance;
-  Eigen::ArrayXd ray_dz, ray_length;  // world z and length of each pixel's ray (x, y, 1)
-  std::vector<float> interleaved;
+  std::vector<float> depth, normal_z, row_s, row_nz;
   std::vector<ScreenBounds> bounds;
+  // path: metres of water from what the pixel shows to the camera; sunk: the same plus the
+  // metres the light came down to it from the surface; albedo: what it reflects per channel.
+  Eigen::ArrayXf path, sunk, albedo[3], radiance[3];
+  std::vector<float> interleaved;
 };
 
-void Renderer::shade_background(const world::ScenarioParams& scene, const Mat3& to_world,
-                                const Vec3& origin, Scratch& sc) const {
-  const WaterParams& w = water_;
-  // Where a ray meets the floor or the surface needs only its world z, the last row of the
-  // rotation applied to (x, y, 1): one pass over all pixels, in float.
-  const float a = static_cast<float>(to_world(2, 0)), b = static_cast<float>(to_world(2, 1)),
-              c = static_cast<float>(to_world(2, 2));
-  sc.dz = a * ray_x_ + b * ray_y_ + c;
-  const float below = static_cast<float>(scene.floor_z - origin.z());
-  const float above = static_cast<float>(scene.surface_z - origin.z());
-  // Written with min/max only (Eigen 3.4 does not vectorise select): below < 0 < above, so
-  // the larger of below / dz and above / dz is the distance to the plane the ray meets. A
-  // horizontal ray (dz = 0) sees the water as far as kFar; floor_weight is 1 exactly for the
-  // rays that go down.
-  constexpr float kFar = 1e6f;  // m
-  sc.path = (below / sc.dz).max(above / sc.dz).min(kFar) * ray_norm_;
-  sc.floor_weight = (sc.dz * -1e30f).max(0.0f).min(1.0f);
-  const Vec3 floor_lit = w.floor_albedo.cwiseProduct(downwelling(w, scene, scene.floor_z));
-  for (int ch = 0; ch < 3; ++ch) {
-    const float back = static_cast<float>(w.backscatter(ch));
-    const float floor_gap = static_cast<float>(floor_lit(ch)) - back;
-    const float surface_gap = static_cast<float>(w.surface_radiance(ch)) - back;
-    sc.radiance[ch] = back + (sc.floor_weight * (floor_gap - surface_gap) + surface_gap) *
-                                 (-static_cast<float>(w.attenuation(ch)) * sc.path).exp();
-    for (const Eigen::Index i : folded_) sc.radiance[ch](i) = back;
-  }
-}
-
-void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
-                               const Mat3& to_world, const Vec3& origin, Scratch& sc,
-                               LabelImage& labels) const {
+void Renderer::cast_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
+                              const Mat3& to_world, const Vec3& origin, Scratch& sc,
+                              LabelImage& labels) const {
   sc.bounds.clear();
   for (const world::Obstacle& o : scene.obstacles)
     sc.bounds.push_back(screen_bounds(o.shape, pose));
   // Every pixel starts with no hit, so a cast's nearer hits merge in one branch-free pass.
   sc.depth.assign(static_cast<std::size_t>(ray_x_.size()), kNoHit);
-  sc.normal_z.resize(sc.depth.size());
+  sc.normal_z.assign(sc.depth.size(), 0.0f);
   const int width = rig_.intrinsics().width;
   sc.row_s.resize(static_cast<std::size_t>(width));
   sc.row_nz.resize(static_cast<std::size_t>(width));
@@ -353,78 +333,91 @@ void Renderer::shade_obstacles(const world::ScenarioParams& scene, const vision:
       }
     }
     const std::uint16_t id = static_cast<std::uint16_t>(j + 1);
+    const FloatBounds merge_bounds(bounds);
     for (std::size_t v = 0; v < row_y_.size() && u0 <= u1; ++v) {
       if (!bounds.all && (row_y_[v].second < bounds.y0 || row_y_[v].first > bounds.y1)) continue;
       const Eigen::Index first = static_cast<Eigen::Index>(v) * width + u0;
-      const RowRays rays{rays_x_.data() + first, rays_y_.data() + first,
+      const RowRays rays{cast_x_.data() + first, cast_y_.data() + first,
                          static_cast<int>(u1 - u0 + 1), to_world, origin};
       if (sh.kind == ShapeKind::sphere)
         cast_sphere(sh, rays, sc.row_s.data(), sc.row_nz.data());
       else
         cast_column(sh, rays, sc.row_s.data(), sc.row_nz.data());
-      merge_nearer(bounds, rays, id, sc.row_s.data(), sc.row_nz.data(), sc.depth.data() + first,
-                   sc.normal_z.data() + first, labels.ids.data() + first);
+      merge_nearer(merge_bounds, rays, id, sc.row_s.data(), sc.row_nz.data(),
+                   sc.depth.data() + first, sc.normal_z.data() + first, labels.ids.data() + first);
     }
   }
-  shade_obstacle_pixels(scene, to_world, origin, sc, labels);
 }
 
-void Renderer::shade_obstacle_pixels(const world::ScenarioParams& scene, const Mat3& to_world,
-                                     const Vec3& origin, Scratch& sc, LabelImage& labels) const {
+namespace {
+
+/// What one picture's shading pass needs besides the per-pixel arrays.
+struct ShadeConstants {
+  float rz0, rz1, rz2;  // the last row of the camera-to-world rotation: a ray's world z
+  float below, above;   // the floor's and the surface's z, from the camera
+  float ambient;
+  float obstacle[3], floor[3], surface[3];  // albedo (R, G, B); the surface's radiance
+};
+
+/// Per pixel, branch-free (a free function with restrict pointers, so that it vectorises): the
+/// ray's world z, the distance along it to the floor or the surface (the larger of the two
+/// quotients, since the floor is below and the surface above; kFar for a horizontal ray), and
+/// which of them or an obstacle is nearest. The length of the ray (x, y, 1) is the same in the
+/// world, a rotation of it; `sunk` adds the metres the light came down from the surface.
+void shade_geometry(Eigen::Index n, const ShadeConstants k, const float* __restrict xs,
+                    const float* __restrict ys, const float* __restrict norm,
+                    const float* __restrict depth, const float* __restrict nz,
+                    std::uint16_t* __restrict ids, float* __restrict path, float* __restrict sunk,
+                    float* __restrict al0, float* __restrict al1, float* __restrict al2) {
+  constexpr float kFar = 1e6f;  // m
+  const float direct = 1.0f - k.ambient;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const float dz = k.rz0 * xs[i] + k.rz1 * ys[i] + k.rz2;
+    const float plane = std::min(std::max(k.below / dz, k.above / dz), kFar);
+    const bool hit = depth[i] <= plane;  // an obstacle nearer than the floor or the surface
+    const float s = hit ? depth[i] : plane;
+    ids[i] = hit ? ids[i] : std::uint16_t{0};
+    path[i] = s * norm[i];
+    sunk[i] = path[i] + std::max(0.0f, k.above - s * dz);
+    const float lit = k.ambient + direct * std::max(0.0f, nz[i]);
+    const bool floor = dz < 0.0f;
+    al0[i] = hit ? k.obstacle[0] * lit : floor ? k.floor[0] : k.surface[0];
+    al1[i] = hit ? k.obstacle[1] * lit : floor ? k.floor[1] : k.surface[1];
+    al2[i] = hit ? k.obstacle[2] * lit : floor ? k.floor[2] : k.surface[2];
+  }
+}
+
+}  // namespace
+
+void Renderer::shade(const world::ScenarioParams& scene, const Mat3& to_world, const Vec3& origin,
+                     Scratch& sc, LabelImage& labels) const {
   const WaterParams& w = water_;
-  // The rays' geometry for every pixel in branch-free passes (cheaper than a division and a
-  // square root per obstacle pixel in a loop that picks them out); then the obstacle pixels
-  // that the floor or the surface does not hide.
-  const Eigen::Index all = ray_x_.size();
-  sc.ray_dz.resize(all);
-  sc.ray_length.resize(all);
-  const double floor_gap = scene.floor_z - origin.z(), surface_gap = scene.surface_z - origin.z();
-  const double m00 = to_world(0, 0), m01 = to_world(0, 1), m02 = to_world(0, 2);
-  const double m10 = to_world(1, 0), m11 = to_world(1, 1), m12 = to_world(1, 2);
-  const double m20 = to_world(2, 0), m21 = to_world(2, 1), m22 = to_world(2, 2);
-  const double* xs = rays_x_.data();
-  const double* ys = rays_y_.data();
-  std::uint16_t* ids = labels.ids.data();
-  const double* depth = sc.depth.data();
-  for (Eigen::Index i = 0; i < all; ++i) {
-    const double dx = m00 * xs[i] + m01 * ys[i] + m02;
-    const double dy = m10 * xs[i] + m11 * ys[i] + m12;
-    const double dz = m20 * xs[i] + m21 * ys[i] + m22;
-    const double plane = dz < 0.0 ? floor_gap / dz : dz > 0.0 ? surface_gap / dz : kNoHit;
-    ids[i] = plane < depth[i] ? std::uint16_t{0} : ids[i];  // the floor or the surface is nearer
-    sc.ray_dz(i) = dz;
-    sc.ray_length(i) = dx * dx + dy * dy + dz * dz;
+  const Eigen::Index n = ray_x_.size();
+  sc.path.resize(n);
+  sc.sunk.resize(n);
+  for (Eigen::ArrayXf& a : sc.albedo) a.resize(n);
+  ShadeConstants k{};
+  k.rz0 = static_cast<float>(to_world(2, 0));
+  k.rz1 = static_cast<float>(to_world(2, 1));
+  k.rz2 = static_cast<float>(to_world(2, 2));
+  k.below = static_cast<float>(scene.floor_z - origin.z());
+  k.above = static_cast<float>(scene.surface_z - origin.z());
+  k.ambient = static_cast<float>(w.ambient);
+  for (int ch = 0; ch < 3; ++ch) {
+    k.obstacle[ch] = static_cast<float>(w.obstacle_albedo(ch));
+    k.floor[ch] = static_cast<float>(w.floor_albedo(ch));
+    k.surface[ch] = static_cast<float>(w.surface_radiance(ch));
   }
-  sc.ray_length = sc.ray_length.sqrt();
-  sc.lit.clear();
-  sc.lit_path.resize(all);
-  sc.lit_below.resize(all);
-  sc.lit_shade.resize(all);
-  for (Eigen::Index i = 0; i < all; ++i) {
-    const std::size_t at = static_cast<std::size_t>(i);
-    if (ids[i] == 0) continue;
-    const Eigen::Index m = static_cast<Eigen::Index>(sc.lit.size());
-    sc.lit.push_back(i);
-    sc.lit_path(m) = static_cast<float>(depth[at] * sc.ray_length(i));
-    sc.lit_below(m) = static_cast<float>(
-        std::max(0.0, scene.surface_z - (origin.z() + depth[at] * sc.ray_dz(i))));
-    sc.lit_shade(m) =
-        static_cast<float>(w.ambient + (1.0 - w.ambient) * std::max(0.0f, sc.normal_z[at]));
-  }
-  // albedo shade e^(-c (below + path)) + backscatter (1 - e^(-c path)): the light comes down
-  // `below` metres to the hit, then `path` metres to the camera.
-  const Eigen::Index n = static_cast<Eigen::Index>(sc.lit.size());
+  shade_geometry(n, k, ray_x_.data(), ray_y_.data(), ray_norm_.data(), sc.depth.data(),
+                 sc.normal_z.data(), labels.ids.data(), sc.path.data(), sc.sunk.data(),
+                 sc.albedo[0].data(), sc.albedo[1].data(), sc.albedo[2].data());
+  // albedo e^(-c sunk) + backscatter (1 - e^(-c path)): what the pixel shows, lit through the
+  // water above it and seen through the water between, over the veiling light.
   for (int ch = 0; ch < 3; ++ch) {
     const float c = static_cast<float>(w.attenuation(ch));
     const float back = static_cast<float>(w.backscatter(ch));
-    const float albedo = static_cast<float>(w.obstacle_albedo(ch));
-    const auto path = sc.lit_path.head(n);
-    sc.lit_radiance = albedo * sc.lit_shade.head(n) * (-c * (sc.lit_below.head(n) + path)).exp() +
-                      back * (1.0f - (-c * path).exp());
-    float* __restrict out = sc.radiance[ch].data();
-    const float* __restrict lit = sc.lit_radiance.data();
-    const Eigen::Index* __restrict at = sc.lit.data();
-    for (Eigen::Index m = 0; m < n; ++m) out[at[m]] = lit[m];
+    sc.radiance[ch] = sc.albedo[ch] * (-c * sc.sunk).exp() + back * (1.0f - (-c * sc.path).exp());
+    for (const Eigen::Index i : folded_) sc.radiance[ch](i) = back;
   }
 }
 
@@ -484,8 +477,8 @@ void Renderer::render(const world::ScenarioParams& scene, const Vec4& eta, visio
   const Mat3 to_world = pose.rotation.transpose();
   const Vec3 origin = -to_world * pose.translation;
   thread_local Scratch sc;
-  shade_background(scene, to_world, origin, sc);
-  shade_obstacles(scene, pose, to_world, origin, sc, out.labels);
+  cast_obstacles(scene, pose, to_world, origin, sc, out.labels);
+  shade(scene, to_world, origin, sc, out.labels);
   write_pixels(rng, sc, out.image);
 }
 std::array<RenderedView, 4> render_rig(const Renderer& renderer, const world::ScenarioParams& scene,

@@ -50,9 +50,11 @@ struct RenderedView {
 
 /// Renders the rig's cameras. Builds each pixel's undistorted ray once (the four cameras share
 /// their intrinsics); render() then allocates nothing when `out` already has the image size and
-/// its thread has rendered a scene with as many obstacles. The floor and the surface are shaded
-/// for all pixels at once (float arrays); each obstacle is ray-cast, in double, only on the
-/// rows and pixels inside the exact per-axis bounds of its bounding sphere's projection.
+/// its thread has rendered a scene with as many obstacles. Each obstacle is ray-cast only on the
+/// rows and pixels inside the exact per-axis bounds of its bounding sphere's (or a column's
+/// bounding box's) projection; then one pass shades every pixel, obstacle, floor or surface,
+/// by one formula. All in float: relative to each obstacle's centre it keeps micrometres, and
+/// float doubles the lanes of the vector units.
 ///
 /// Sensor noise: a picture's noise is a run of standard normal deviates (in steps of 1/4096,
 /// clipped at 8 sigma) from a table of 2^22 drawn once from a fixed seed, starting at an
@@ -86,13 +88,13 @@ class Renderer {
 
  private:
   struct Scratch;
-  void shade_background(const world::ScenarioParams& scene, const Mat3& to_world,
-                        const Vec3& origin, Scratch& sc) const;
-  void shade_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
-                       const Mat3& to_world, const Vec3& origin, Scratch& sc,
-                       LabelImage& labels) const;
-  void shade_obstacle_pixels(const world::ScenarioParams& scene, const Mat3& to_world,
-                             const Vec3& origin, Scratch& sc, LabelImage& labels) const;
+  // The nearest obstacle of each pixel, into the scratch's depth and the labels.
+  void cast_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
+                      const Mat3& to_world, const Vec3& origin, Scratch& sc,
+                      LabelImage& labels) const;
+  // Every pixel's radiance: the obstacle, floor or surface it shows through the water.
+  void shade(const world::ScenarioParams& scene, const Mat3& to_world, const Vec3& origin,
+             Scratch& sc, LabelImage& labels) const;
   void write_pixels(Rng& rng, Scratch& sc, Image& image) const;
   // The picture's one draw: where its noise starts in the table (none without noise).
   std::size_t noise_offset(Rng& rng) const;
@@ -102,8 +104,8 @@ class Renderer {
   // Undistorted normalised coordinates x and y of each pixel centre, row-major, planar (a
   // row's rays are contiguous for the batched ray casts); NaN where the lens model folds
   // (beyond monotone_radius_sq) and the pixel sees nothing defined.
-  Eigen::ArrayXd rays_x_, rays_y_;
-  // The same in float (0 where folded) and |(x, y, 1)|, for the background pass.
+  Eigen::ArrayXf cast_x_, cast_y_;
+  // The same with 0 where folded, and |(x, y, 1)|, for the shading pass over every pixel.
   Eigen::ArrayXf ray_x_, ray_y_, ray_norm_;
   std::vector<Eigen::Index> folded_;
   // Per row, the range of the rays' y: rows outside an obstacle's bounds are skipped whole;
