@@ -458,11 +458,16 @@ constexpr int kReach = 6, kSide = 2;
 using Line = std::array<Vec3, 2 * kReach + 2>;
 
 /// The inverse of the normal matrix of fitted_step's fit, by line length n and split s: it
-/// depends on neither the colours nor the channel, so a table saves a solve per split.
-const Mat3& inverse_normal(int n, int split) {
+/// depends on neither the colours nor the channel, so a table saves a solve per split. Only
+/// what the fit reads is kept: the symmetric inverse's six entries.
+struct InverseNormal {
+  double a11, a12, a13, a22, a23, a33;  // rows and columns: the design's 1, i, [i >= s]
+};
+
+const InverseNormal& inverse_normal(int n, int split) {
   constexpr std::size_t kMax = std::tuple_size_v<Line> + 1;
   static const auto table = [] {
-    std::array<std::array<Mat3, kMax>, kMax> t{};
+    std::array<std::array<InverseNormal, kMax>, kMax> t{};
     for (int length = 2 * kSide; length < static_cast<int>(kMax); ++length)
       for (int s = kSide; s + kSide <= length; ++s) {
         Mat3 normal = Mat3::Zero();
@@ -470,7 +475,9 @@ const Mat3& inverse_normal(int n, int split) {
           const Vec3 x(1.0, i, i >= s ? 1.0 : 0.0);
           normal += x * x.transpose();
         }
-        t[static_cast<std::size_t>(length)][static_cast<std::size_t>(s)] = normal.inverse();
+        const Mat3 inv = normal.inverse();
+        t[static_cast<std::size_t>(length)][static_cast<std::size_t>(s)] = {
+            inv(0, 0), inv(0, 1), inv(0, 2), inv(1, 1), inv(1, 2), inv(2, 2)};
       }
     return t;
   }();
@@ -482,25 +489,32 @@ const Mat3& inverse_normal(int n, int split) {
 /// best over the three channels, and its h. The ramp is a lit obstacle's shading; fitting it
 /// with the step keeps a slope from reading as a step and a step from reading as a slope,
 /// wherever on the line the step lies.
+///
+/// With the moments m = (sum x, sum i x, sum of x over [s, n)) of a channel, the fit is A m
+/// (A the inverse normal matrix) and what it explains m' A m: the best split explains most
+/// over the channels (the residual is the sum of squares less that, and the sum of squares is
+/// the same for every split). Only the tail's sum of the moments changes with the split.
 Vec3 fitted_step(const Line& line, int n) {
-  // The fit's moments: sums of x and i x over the line, and of x over its tail [s, n).
-  double sxx = 0.0;
   Vec3 sx = Vec3::Zero(), six = Vec3::Zero();
   for (int i = 0; i < n; ++i) {
     const Vec3& x = line[static_cast<std::size_t>(i)];
-    sxx += x.squaredNorm();
     sx += x, six += i * x;
   }
   Vec3 tail_x = sx;
   for (int i = 0; i < kSide; ++i) tail_x -= line[static_cast<std::size_t>(i)];
-  double best_rss = std::numeric_limits<double>::infinity();
+  double best = -std::numeric_limits<double>::infinity();
   Vec3 step = Vec3::Zero();
   for (int split = kSide; split + kSide <= n; ++split) {
-    Mat3 moments;  // rows: the design's columns 1, i, [i >= s]; columns: channels
-    moments << sx.transpose(), six.transpose(), tail_x.transpose();
-    const Mat3 fit = inverse_normal(n, split) * moments;
-    const double rss = sxx - fit.cwiseProduct(moments).sum();
-    if (rss < best_rss) best_rss = rss, step = fit.row(2).transpose();
+    const InverseNormal& a = inverse_normal(n, split);
+    double explained = 0.0;
+    for (int ch = 0; ch < 3; ++ch)
+      explained += a.a11 * sx(ch) * sx(ch) + 2.0 * a.a12 * sx(ch) * six(ch) +
+                   a.a22 * six(ch) * six(ch) +
+                   tail_x(ch) * (2.0 * (a.a13 * sx(ch) + a.a23 * six(ch)) + a.a33 * tail_x(ch));
+    if (explained > best) {
+      best = explained;
+      step = a.a13 * sx + a.a23 * six + a.a33 * tail_x;
+    }
     tail_x -= line[static_cast<std::size_t>(split)];
   }
   return step;
