@@ -92,6 +92,7 @@ struct ScaleSummary {
                              s.false_picture_rate(),
                              static_cast<double>(s.mismatched)};
     for (int n : s.missed) r.push_back(static_cast<double>(n));
+    r.push_back(static_cast<double>(s.split));
     for (const ErrorStats& e : {h, v, window_h, window_v, whole_h, whole_v})
       r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
     return r;
@@ -108,15 +109,16 @@ void print_summary(const ScaleSummary& m) {
             << s.missed_by(perception::MissCause::merged) << ", in a false blob "
             << s.missed_by(perception::MissCause::in_false_blob) << ", unsegmented "
             << s.missed_by(perception::MissCause::unsegmented) << ", filling the picture "
-            << s.missed_by(perception::MissCause::fills_picture) << "; |theta_H error| median "
-            << m.h.median << " deg, p95 " << m.h.p95 << " deg (" << m.h.samples
-            << "); |theta_V error| median " << m.v.median << " deg, p95 " << m.v.p95 << " deg ("
-            << m.v.samples << "); inside the window theta_H " << m.window_h.median << " / "
-            << m.window_h.p95 << " deg (" << m.window_h.samples << "), theta_V "
-            << m.window_v.median << " / " << m.window_v.p95 << " deg (" << m.window_v.samples
-            << "); of obstacles both pictures show whole theta_H " << m.whole_h.median << " / "
-            << m.whole_h.p95 << " deg (" << m.whole_h.samples << "), theta_V " << m.whole_v.median
-            << " / " << m.whole_v.p95 << " deg (" << m.whole_v.samples << ")\n";
+            << s.missed_by(perception::MissCause::fills_picture) << "; shown by two or more blobs "
+            << s.split << "; |theta_H error| median " << m.h.median << " deg, p95 " << m.h.p95
+            << " deg (" << m.h.samples << "); |theta_V error| median " << m.v.median << " deg, p95 "
+            << m.v.p95 << " deg (" << m.v.samples << "); inside the window theta_H "
+            << m.window_h.median << " / " << m.window_h.p95 << " deg (" << m.window_h.samples
+            << "), theta_V " << m.window_v.median << " / " << m.window_v.p95 << " deg ("
+            << m.window_v.samples << "); of obstacles both pictures show whole theta_H "
+            << m.whole_h.median << " / " << m.whole_h.p95 << " deg (" << m.whole_h.samples
+            << "), theta_V " << m.whole_v.median << " / " << m.whole_v.p95 << " deg ("
+            << m.whole_v.samples << ")\n";
 }
 
 /// One attenuation scale's point of the figures.
@@ -184,6 +186,7 @@ int run_accuracy(const AccuracyArgs& a) {
                   "missed_in_false_blob",
                   "missed_unsegmented",
                   "missed_fills_picture",
+                  "split",
                   "samples_h",
                   "median_error_h_deg",
                   "p95_error_h_deg",

@@ -50,6 +50,7 @@ void describe(Visitor& v, perception::DetectorParams& p) {
   v.num("noise_factor", p.noise_factor);
   v.integer("min_area_px", p.min_area_px);
   v.num("edge_contrast", p.edge_contrast);
+  v.num("neck_depth_px", p.neck_depth_px);
 }
 
 void describe(Visitor& v, channel::PredictorParams& p) {

@@ -118,8 +118,13 @@ PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
     ++fates[static_cast<std::size_t>(j)][f];
   }
   PictureScore s;
-  for (int src : sources)
-    if (src < 0) ++s.false_blobs;
+  std::vector<int> blobs_of(static_cast<std::size_t>(obstacles), 0);
+  for (int src : sources) {
+    if (src < 0)
+      ++s.false_blobs;
+    else if (src < obstacles)
+      ++blobs_of[static_cast<std::size_t>(src)];
+  }
   // A blob that mostly shows obstacle j holds some of its pixels, so j is found exactly when
   // some of its pixels are in such a blob.
   for (int j = 0; j < obstacles; ++j) {
@@ -128,6 +133,7 @@ PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
     for (int n : fate) area += n;
     if (area < min_visible_px) continue;
     ++s.visible;
+    if (blobs_of[static_cast<std::size_t>(j)] >= 2) ++s.split;
     if (fate[own_blob] > 0)
       ++s.found;
     else
@@ -206,6 +212,7 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
     false_blobs += s.false_blobs;
     if (s.false_blobs > 0) ++pictures_with_false;
     for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += s.missed[c];
+    split += s.split;
   }
   mismatched += pose.mismatched;
   for (const ParallaxSample& s : pose.parallax) {
@@ -227,6 +234,7 @@ void AccuracySummary::add(const AccuracySummary& o) {
   false_blobs += o.false_blobs;
   mismatched += o.mismatched;
   for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += o.missed[c];
+  split += o.split;
   error_h_deg.insert(error_h_deg.end(), o.error_h_deg.begin(), o.error_h_deg.end());
   error_v_deg.insert(error_v_deg.end(), o.error_v_deg.begin(), o.error_v_deg.end());
   window_error_h_deg.insert(window_error_h_deg.end(), o.window_error_h_deg.begin(),

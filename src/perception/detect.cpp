@@ -648,6 +648,210 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
   }
 }
 
+/// The deepest points of a blob's outline inside its convex hull: per pair of consecutive hull
+/// points, the outline point between them farthest from their chord, `depth` px from it,
+/// and the outline between them (`from` to `to`, indices into the outline, wrapping).
+struct Notch {
+  double depth = 0.0;
+  int from = 0, to = 0, deepest = 0;
+};
+
+std::vector<Notch> notches(const std::vector<cv::Point>& outline) {
+  std::vector<int> hull;
+  cv::convexHull(outline, hull, false, false);
+  std::sort(hull.begin(), hull.end());
+  std::vector<Notch> out;
+  const int n = static_cast<int>(outline.size());
+  for (std::size_t h = 0; h < hull.size() && hull.size() >= 3; ++h) {
+    const int a = hull[h], b = hull[(h + 1) % hull.size()];
+    const Vec2 pa(outline[static_cast<std::size_t>(a)].x, outline[static_cast<std::size_t>(a)].y);
+    const Vec2 pb(outline[static_cast<std::size_t>(b)].x, outline[static_cast<std::size_t>(b)].y);
+    const Vec2 chord = pb - pa;
+    if (chord.norm() == 0.0) continue;
+    const Vec2 normal = Vec2(-chord.y(), chord.x()) / chord.norm();
+    Notch notch{0.0, a, b, a};
+    for (int i = (a + 1) % n; i != b; i = (i + 1) % n) {
+      const cv::Point& q = outline[static_cast<std::size_t>(i)];
+      const double d = std::abs(normal.dot(Vec2(q.x, q.y) - pa));
+      if (d > notch.depth) notch.depth = d, notch.deepest = i;
+    }
+    out.push_back(notch);
+  }
+  return out;
+}
+
+/// Where a cut from a lone notch's deepest point leaves the blob: straight on from its chord
+/// (between two overlapping discs that is the line through both crossings of their outlines).
+cv::Point across_from(const std::vector<cv::Point>& outline, const Notch& notch,
+                      const cv::Mat& blob) {
+  const cv::Point& a = outline[static_cast<std::size_t>(notch.from)];
+  const cv::Point& b = outline[static_cast<std::size_t>(notch.to)];
+  const cv::Point& q = outline[static_cast<std::size_t>(notch.deepest)];
+  Vec2 normal(-(b.y - a.y), b.x - a.x);
+  normal.normalize();
+  if (normal.dot(Vec2(q.x - a.x, q.y - a.y)) < 0.0) normal = -normal;  // away from the chord
+  Vec2 p(q.x + 0.5, q.y + 0.5);
+  cv::Point last = q;
+  bool entered = false;
+  for (int step = 0; step < blob.rows + blob.cols; ++step) {
+    p += normal;
+    const cv::Point at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+    if (at.x < 0 || at.y < 0 || at.x >= blob.cols || at.y >= blob.rows) break;
+    const bool in = blob.at<std::uint8_t>(at) != 0;
+    if (entered && !in) break;
+    entered |= in;
+    last = at;
+  }
+  return last;
+}
+
+/// What fills a notch (its pixels between the chord and the outline): the share that no part
+/// holds, and those pixels' mean departure from their rows' background. `blob`, `ids` and
+/// `dev` are the blob's mask, the labels and the departures in the outline's frame.
+struct NotchFill {
+  double water_share = 0.0, departure = 0.0;
+};
+
+NotchFill notch_fill(const std::vector<cv::Point>& outline, const Notch& notch, const cv::Mat& blob,
+                     const cv::Mat& ids, const cv::Mat& dev) {
+  std::vector<cv::Point> polygon;
+  const int n = static_cast<int>(outline.size());
+  for (int i = notch.from;; i = (i + 1) % n) {
+    polygon.push_back(outline[static_cast<std::size_t>(i)]);
+    if (i == notch.to) break;
+  }
+  thread_local cv::Mat fill;
+  fill.create(blob.size(), CV_8UC1);
+  fill.setTo(0);
+  cv::fillPoly(fill, std::vector<std::vector<cv::Point>>{polygon}, 255);
+  long water = 0, other = 0, departure = 0;
+  for (int r = 0; r < fill.rows; ++r) {
+    const std::uint8_t* f = fill.ptr<std::uint8_t>(r);
+    const std::uint8_t* own = blob.ptr<std::uint8_t>(r);
+    const int* id = ids.ptr<int>(r);
+    const std::uint8_t* d = dev.ptr<std::uint8_t>(r);
+    for (int c = 0; c < fill.cols; ++c) {
+      if (f[c] == 0 || own[c] != 0) continue;
+      if (id[c] == 0)
+        ++water, departure += d[c];
+      else
+        ++other;
+    }
+  }
+  NotchFill out;
+  if (water + other > 0) out.water_share = static_cast<double>(water) / (water + other);
+  if (water > 0) out.departure = static_cast<double>(departure) / water;
+  return out;
+}
+
+/// Splits blobs that join two obstacles at a neck. Two obstacles at nearly one distance can
+/// meet in nearly one colour, which neither the depth-edge cut nor the ramp test separates
+/// (a sphere on a column's top, a column beside another); but a sphere's or a column's picture
+/// is convex, and the union of two is not: it has two notches where their outlines cross. A
+/// notch counts when it is at least `depth_px` deep and open water fills most of it (where a
+/// nearer obstacle fills a notch, the blob is an obstacle partly hidden, not two joined). A
+/// blob with two such notches is cut along the line between their deepest points, when both
+/// pieces keep `min_area` pixels; the pieces are split again in turn (up to kMaxNeckCuts per
+/// picture), and the cut line's pixels go back to the piece beside them.
+void split_at_necks(cv::Mat& labels, int& n, const cv::Mat& dev, double depth_px, int min_area) {
+  constexpr int kMaxNeckCuts = 64;
+  constexpr double kWaterShare = 0.5, kCalm = 1.5;
+  // The water's mean departure from its rows' background: the noise, seen through the
+  // detector's own statistic. Part of an obstacle that the mask lost departs more.
+  long water = 0, departure = 0;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const std::uint8_t* d = dev.ptr<std::uint8_t>(r);
+    for (int c = 0; c < labels.cols; ++c)
+      if (row[c] == 0) ++water, departure += d[c];
+  }
+  const double calm = kCalm * static_cast<double>(departure) / std::max(1L, water);
+  struct Box {
+    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1,
+        y1 = -1;
+  };
+  std::vector<Box> boxes(static_cast<std::size_t>(n));
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    for (int c = 0; c < labels.cols; ++c) {
+      Box& b = boxes[static_cast<std::size_t>(row[c])];
+      b.x0 = std::min(b.x0, c), b.x1 = std::max(b.x1, c);
+      b.y0 = std::min(b.y0, r), b.y1 = std::max(b.y1, r);
+    }
+  }
+  cv::Mat freed;  // the cut lines' and crumbs' pixels, given back to the pieces at the end
+  int cuts = 0;
+  for (int k = 1; k < n && cuts < kMaxNeckCuts; ++k) {
+    const Box b = boxes[static_cast<std::size_t>(k)];
+    if (b.x1 - b.x0 < 2 * depth_px || b.y1 - b.y0 < 2 * depth_px) continue;
+    // The blob's box with a frame of one pixel, so that its outline closes inside.
+    const cv::Rect box(b.x0 - 1, b.y0 - 1, b.x1 - b.x0 + 3, b.y1 - b.y0 + 3);
+    const cv::Rect inside = box & cv::Rect(0, 0, labels.cols, labels.rows);
+    cv::Mat blob(box.size(), CV_8UC1, cv::Scalar(0));
+    cv::Mat ids(box.size(), CV_32SC1, cv::Scalar(-1));
+    cv::Mat departures(box.size(), CV_8UC1, cv::Scalar(0));
+    const cv::Rect at(inside.x - box.x, inside.y - box.y, inside.width, inside.height);
+    labels(inside).copyTo(ids(at));
+    dev(inside).copyTo(departures(at));
+    blob(at).setTo(255, ids(at) == k);
+    std::vector<std::vector<cv::Point>> outlines;
+    cv::findContours(blob, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+    if (outlines.empty()) continue;
+    const auto& outline =
+        *std::max_element(outlines.begin(), outlines.end(),
+                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
+    if (outline.size() < 8) continue;
+    std::vector<Notch> open;
+    for (const Notch& notch : notches(outline)) {
+      if (notch.depth < depth_px) continue;
+      const NotchFill fill = notch_fill(outline, notch, blob, ids, departures);
+      if (fill.water_share > kWaterShare && fill.departure <= calm) open.push_back(notch);
+    }
+    if (open.empty()) continue;
+    std::sort(open.begin(), open.end(),
+              [](const Notch& x, const Notch& y) { return x.depth > y.depth; });
+    const cv::Point from = outline[static_cast<std::size_t>(open[0].deepest)];
+    const cv::Point to = open.size() >= 2 ? outline[static_cast<std::size_t>(open[1].deepest)]
+                                          : across_from(outline, open[0], blob);
+    cv::Mat pieces = blob.clone();
+    cv::line(pieces, from, to, 0, 1, cv::LINE_4);
+    cv::Mat piece_ids, stats, centroids;
+    const int found =
+        cv::connectedComponentsWithStats(pieces, piece_ids, stats, centroids, 8, CV_32S);
+    // The two largest pieces; smaller crumbs of the cut go with the line.
+    std::vector<int> order;
+    for (int q = 1; q < found; ++q) order.push_back(q);
+    std::sort(order.begin(), order.end(), [&](int x, int y) {
+      return stats.at<int>(x, cv::CC_STAT_AREA) > stats.at<int>(y, cv::CC_STAT_AREA);
+    });
+    if (order.size() < 2 || stats.at<int>(order[1], cv::CC_STAT_AREA) < min_area) continue;
+    const int fresh = n++;
+    boxes.push_back({});
+    if (freed.empty()) freed = cv::Mat::zeros(labels.size(), CV_8UC1);
+    for (int r = 0; r < box.height; ++r)
+      for (int c = 0; c < box.width; ++c) {
+        if (blob.at<std::uint8_t>(r, c) == 0) continue;
+        const int q = piece_ids.at<int>(r, c);
+        int& label = labels.at<int>(box.y + r, box.x + c);
+        label = q == order[0] ? k : q == order[1] ? fresh : 0;
+        if (label == 0) freed.at<std::uint8_t>(box.y + r, box.x + c) = 255;
+      }
+    // The pieces' boxes afresh: the kept piece is re-examined, the new one in its turn.
+    for (const int label : {k, fresh}) {
+      Box grown;
+      const int q = label == k ? order[0] : order[1];
+      grown.x0 = box.x + stats.at<int>(q, cv::CC_STAT_LEFT);
+      grown.y0 = box.y + stats.at<int>(q, cv::CC_STAT_TOP);
+      grown.x1 = grown.x0 + stats.at<int>(q, cv::CC_STAT_WIDTH) - 1;
+      grown.y1 = grown.y0 + stats.at<int>(q, cv::CC_STAT_HEIGHT) - 1;
+      boxes[static_cast<std::size_t>(label)] = grown;
+    }
+    ++cuts;
+    --k;
+  }
+  if (!freed.empty()) regrow(labels, freed, kRegrowSteps);
+}
+
 /// Per pixel, the largest departure of a channel from its row's background (grey levels).
 cv::Mat row_departures(const Planes& planes, int tolerance) {
   const std::vector<Colour> background = tracked_background(planes, tolerance);
@@ -880,6 +1084,7 @@ Issues validate(const DetectorParams& p) {
   sink.in_range("noise_factor", p.noise_factor, 0.0, 100.0);
   sink.in_range("min_area_px", p.min_area_px, 1.0, 1e8);
   sink.in_range("edge_contrast", p.edge_contrast, 0.0, 2040.0);
+  sink.in_range("neck_depth_px", p.neck_depth_px, 0.0, 10000.0);
   return issues;
 }
 
@@ -917,6 +1122,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   } else {
     n = cv::connectedComponents(mask, labels, 8, CV_32S);
   }
+  if (p.neck_depth_px > 0.0) split_at_necks(labels, n, dev, p.neck_depth_px, p.min_area_px);
   std::vector<Detection> out;
   std::vector<int> ids;
   const std::vector<Detection> blob = describe_blobs(labels, n, bgr);

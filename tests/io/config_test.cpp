@@ -216,16 +216,18 @@ TEST(Config, CameraDetectorIsReadWrittenAndChecked) {
   EXPECT_EQ(d.env.detector.edge_contrast, perception::DetectorParams{}.edge_contrast);
   const RunConfig c = parse_config(
       "cameras:\n  detector: {edge_contrast: 8, min_area_px: 80, min_contrast: 9, noise_factor: "
-      "4}\n  match: {epipolar_tolerance_px: 6}\n",
+      "4, neck_depth_px: 5}\n  match: {epipolar_tolerance_px: 6}\n",
       "c.yaml");
   EXPECT_EQ(c.env.detector.edge_contrast, 8.0);
   EXPECT_EQ(c.env.detector.min_area_px, 80);
   EXPECT_EQ(c.env.detector.min_contrast, 9.0);
   EXPECT_EQ(c.env.detector.noise_factor, 4.0);
+  EXPECT_EQ(c.env.detector.neck_depth_px, 5.0);
   EXPECT_EQ(c.env.match.epipolar_tolerance_px, 6.0);
   EXPECT_TRUE(c.env.match.rectified);
   const RunConfig round = parse_config(to_yaml(c), "round.yaml");
   EXPECT_EQ(round.env.detector.min_area_px, 80);
+  EXPECT_EQ(round.env.detector.neck_depth_px, 5.0);
   EXPECT_EQ(round.env.match.epipolar_tolerance_px, 6.0);
   EXPECT_EQ(d.env.camera_threads, 1);
   EXPECT_EQ(parse_config(to_yaml(parse_config("cameras: {threads: 2}\n", "c.yaml")), "r.yaml")
@@ -235,6 +237,8 @@ TEST(Config, CameraDetectorIsReadWrittenAndChecked) {
             "c.yaml:1:20: cameras.threads: must be 1 or 2 (one thread per stereo pair), got 3");
   EXPECT_EQ(config_error("cameras:\n  detector: {min_area_px: 0}\n"),
             "c.yaml:2:27: cameras.detector.min_area_px: must be in [1, 1e+08], got 0");
+  EXPECT_EQ(config_error("cameras:\n  detector: {neck_depth_px: -1}\n"),
+            "c.yaml:2:29: cameras.detector.neck_depth_px: must be in [0, 10000], got -1");
   // The rig is rectified by construction: not a key.
   EXPECT_EQ(config_error("cameras:\n  match: {rectified: false}\n"),
             "c.yaml:2:11: cameras.match.rectified: unknown key; valid keys here are: "

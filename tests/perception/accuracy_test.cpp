@@ -40,8 +40,31 @@ TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
   EXPECT_EQ(s.false_blobs, 1);
   // Obstacle 0's pixels are in no blob, and it covers 100 of 800 px.
   EXPECT_EQ(s.missed, (std::array<int, kMissCauses>{0, 0, 1, 0}));
+  EXPECT_EQ(s.split, 0);
   EXPECT_THROW(blob_sources(truth, labels(39, 20), 2), ConfigError);
   EXPECT_THROW(score_picture(truth, labels(39, 20), sources, 3, 50), ConfigError);
+}
+
+// Obstacle 0 (a 10 x 10 square) under two blobs that each mostly show it (a nearer obstacle in
+// front can cut it so, as can the detector): it is found, and split; obstacle 1 (60 px) under
+// one blob is not.
+TEST(AccuracyTest, AnObstacleThatTwoBlobsShowIsSplit) {
+  LabelImage truth = labels(40, 20), blobs = labels(40, 20);
+  fill(truth, 0, 10, 0, 10, 1);
+  fill(truth, 20, 30, 0, 6, 2);
+  fill(blobs, 0, 10, 0, 4, 1);
+  fill(blobs, 0, 10, 6, 10, 2);
+  fill(blobs, 20, 30, 0, 6, 3);
+  const std::vector<int> sources = blob_sources(truth, blobs, 3);
+  ASSERT_EQ(sources, (std::vector<int>{0, 0, 1}));
+  const PictureScore s = score_picture(truth, blobs, sources, 2, 50);
+  EXPECT_EQ(s.found, 2);
+  EXPECT_EQ(s.split, 1);
+  AccuracySummary sum;
+  PoseAccuracy pose;
+  pose.pictures = {s, s, PictureScore{}, PictureScore{}};
+  sum.add(pose);
+  EXPECT_EQ(sum.split, 2);
 }
 
 // A 20 x 10 picture: obstacles 0 and 1 (40 px each) side by side under one blob with 20 px

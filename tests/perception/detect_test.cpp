@@ -189,6 +189,7 @@ TEST(DetectTest, BadParametersAndImagesAreRefused) {
   DetectorParams p;
   p.min_area_px = 0;
   p.min_contrast = 0.0;
+  p.neck_depth_px = -1.0;
   try {
     detect_obstacles(picture_with_disc(300, 200, 30), p);
     FAIL() << "accepted";
@@ -196,6 +197,7 @@ TEST(DetectTest, BadParametersAndImagesAreRefused) {
     const std::string m = e.what();
     EXPECT_NE(m.find("min_area_px"), std::string::npos) << m;
     EXPECT_NE(m.find("min_contrast"), std::string::npos) << m;
+    EXPECT_NE(m.find("neck_depth_px"), std::string::npos) << m;
   }
   Image broken{10, 10, std::vector<std::uint8_t>(5)};
   EXPECT_THROW(detect_obstacles(broken), ConfigError);
@@ -279,7 +281,9 @@ TEST(DetectTest, ColumnCoveringMostOfEveryRowIsFoundAndTheWaterBesideItIsNot) {
 
 // A near disc in front of a farther one, overlapping: their colours differ (the farther one is
 // seen through more water), so the depth-edge cut splits them into two detections, each with
-// its own centre; without the cut (edge_contrast = 0) they are one blob.
+// its own centre. The far disc's visible part is a crescent, whose notch the near disc fills:
+// it is not split at that notch. Without the cut (edge_contrast = 0) the union's two notches
+// where the outlines cross, open water, still split it; without both, it is one blob.
 TEST(DetectTest, OverlappingObstaclesAtDifferentDistancesAreSeparated) {
   const Image img = near_and_far_discs({300, 240, 80}, {400, 220, 70});
   const auto d = detect_obstacles(img);
@@ -289,7 +293,53 @@ TEST(DetectTest, OverlappingObstaclesAtDifferentDistancesAreSeparated) {
   EXPECT_GT(d[1].centre.x(), 410.0);  // the far disc's visible part lies right of the near one
   DetectorParams no_cut;
   no_cut.edge_contrast = 0.0;
+  const auto by_necks = detect_obstacles(img, no_cut);
+  ASSERT_EQ(by_necks.size(), 2u);
+  EXPECT_LT(by_necks[0].centre.x(), by_necks[1].centre.x());  // the near disc's piece is larger
+  no_cut.neck_depth_px = 0.0;
   EXPECT_EQ(detect_obstacles(img, no_cut).size(), 1u);
+}
+
+// A sphere standing on a narrower column, both one colour (at one distance, the walls in
+// shade): no colour tells them apart, but their union has a notch on either side of the neck,
+// 23 px deep, filled with water. It is cut at the neck: the upper piece is the disc, its
+// centre within 1.5 px of the disc's (the cut leaves the 4 px of the disc's cap below the
+// neck to the column), the lower the column, within 2% of its area. Without the split, one.
+TEST(DetectTest, ASphereOnAColumnOfOneColourIsCutAtTheNeck) {
+  const Image img = painted_water([](int x, int y, std::array<double, 3>& bgr) {
+    const bool disc = std::hypot(x + 0.5 - 320.0, y + 0.5 - 210.0) <= 50.0;
+    const bool column = x >= 300 && x < 340 && y >= 250 && y < 420;
+    if (disc || column) bgr = {40.0, 90.0, 60.0};
+  });
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 2u);
+  const Detection& sphere = d[0].centre.y() < d[1].centre.y() ? d[0] : d[1];
+  const Detection& column = d[0].centre.y() < d[1].centre.y() ? d[1] : d[0];
+  EXPECT_NEAR(sphere.centre.x(), 320.0, 1.5);
+  EXPECT_NEAR(sphere.centre.y(), 210.0, 1.5);
+  EXPECT_NEAR(column.centre.x(), 320.0, 1.5);
+  EXPECT_NEAR(column.area_px, 40 * 164, 40 * 164 / 50);  // rows 256-419 below the neck
+  EXPECT_GT(column.top.y(), 250.0);
+  DetectorParams no_split;
+  no_split.neck_depth_px = 0.0;
+  EXPECT_EQ(detect_obstacles(img, no_split).size(), 1u);
+}
+
+// Convex shapes have no notch: a disc, a rectangle and a disc cut by the picture's border are
+// one detection each, as is a rendered sphere whose lit top the mask
+// loses to the water above it (RenderedSphereGivesTheGeometricParallaxOfItsCentre, at 2.5 m:
+// its notch is water by the mask, but departs from the background more than the water does).
+TEST(DetectTest, ConvexBlobsAreNotSplit) {
+  for (const auto& [u, v, r] : {std::array<double, 3>{320, 240, 90}, {20, 240, 120}}) {
+    const Image img = painted_water([&](int x, int y, std::array<double, 3>& bgr) {
+      if (std::hypot(x + 0.5 - u, y + 0.5 - v) <= r) bgr = {40.0, 90.0, 60.0};
+    });
+    EXPECT_EQ(detect_obstacles(img).size(), 1u) << u;
+  }
+  const Image box = painted_water([](int x, int y, std::array<double, 3>& bgr) {
+    if (x >= 100 && x < 400 && y >= 100 && y < 300) bgr = {40.0, 90.0, 60.0};
+  });
+  EXPECT_EQ(detect_obstacles(box).size(), 1u);
 }
 
 // A disc shaded from bright on top to dark below (a lit sphere) changes colour steeply but

@@ -48,11 +48,15 @@ enum class MissCause : std::size_t { merged, in_false_blob, unsegmented, fills_p
 inline constexpr std::size_t kMissCauses = 4;
 
 /// One picture: the obstacles visible in it, those some blob mostly shows, the blobs that
-/// mostly show no obstacle (false detections), and the visible obstacles missed, by cause.
+/// mostly show no obstacle (false detections), the visible obstacles missed, by cause, and
+/// those that two or more blobs mostly show (split: a nearer obstacle in front can do that, as
+/// can the detector; each of the blobs is a match of its own, whose parallax the environment
+/// sums).
 struct PictureScore {
   int visible = 0;
   int found = 0;
   int false_blobs = 0;
+  int split = 0;
   std::array<int, kMissCauses> missed{};  // indexed by MissCause
 };
 
@@ -101,6 +105,7 @@ struct AccuracySummary {
   int false_blobs = 0;
   int mismatched = 0;
   std::array<int, kMissCauses> missed{};  // visible obstacles not found, by MissCause
+  int split = 0;                          // visible obstacles that 2+ blobs mostly show
   std::vector<double> error_h_deg;        // |detected - geometric| of the horizontal samples, deg
   std::vector<double> error_v_deg;        // the vertical ones
   // The same over the samples inside Corollary 2's window (geometric or detected value not
