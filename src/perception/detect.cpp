@@ -394,25 +394,13 @@ cv::Mat cut_at_depth_edges(const cv::Mat& mask, const cv::Mat& bgr, double noise
   return cut;
 }
 
-/// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
-/// separates blobs without shrinking them: `steps` rounds of growing each label into the
-/// unlabelled 4-neighbours that `mask` holds (a round reads the previous round's labels).
-void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
-  // Only the unlabelled pixels of the mask can change: a list of them, shrinking as they are
-  // claimed, instead of `steps` passes over the whole picture. Each round decides from the
-  // previous round's labels, then writes.
-  // Each open pixel's index and column (a division per pixel and round cost more than the rest).
-  thread_local std::vector<int> open, open_col, claim;
-  open.clear();
-  open_col.clear();
+/// `steps` rounds of growing each label of `labels` (continuous) into the unlabelled pixels
+/// listed in `open` (index and column; a division per pixel and round cost more than the rest)
+/// from their 4-neighbours. Each round decides from the previous round's labels, then writes,
+/// so the list's order does not matter; it shrinks as pixels are claimed.
+void grow_into(cv::Mat& labels, std::vector<int>& open, std::vector<int>& open_col, int steps) {
+  thread_local std::vector<int> claim;
   const int cols = labels.cols, last = labels.rows * labels.cols;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
-    for (int c = 0; c < cols; ++c)
-      if (row[c] == 0 && in[c] != 0) open.push_back(r * cols + c), open_col.push_back(c);
-  }
-  if (!labels.isContinuous()) labels = labels.clone();
   int* const at = labels.ptr<int>(0);
   for (int s = 0; s < steps && !open.empty(); ++s) {
     claim.assign(open.size(), 0);
@@ -438,6 +426,25 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
     open.resize(kept);
     open_col.resize(kept);
   }
+}
+
+/// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
+/// separates blobs without shrinking them: `steps` rounds of growing each label into the
+/// unlabelled 4-neighbours that `mask` holds. Only those pixels can change: a list of them,
+/// instead of `steps` passes over the whole picture.
+void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
+  thread_local std::vector<int> open, open_col;
+  open.clear();
+  open_col.clear();
+  const int cols = labels.cols;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* row = labels.ptr<int>(r);
+    const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
+    for (int c = 0; c < cols; ++c)
+      if (row[c] == 0 && in[c] != 0) open.push_back(r * cols + c), open_col.push_back(c);
+  }
+  if (!labels.isContinuous()) labels = labels.clone();
+  grow_into(labels, open, open_col, steps);
 }
 
 /// The colour step where two parts of the mask meet, summed over their touching pairs.
@@ -705,151 +712,177 @@ cv::Point across_from(const std::vector<cv::Point>& outline, const Notch& notch,
   return last;
 }
 
-/// What fills a notch (its pixels between the chord and the outline): the share that no part
-/// holds, and those pixels' mean departure from their rows' background. `blob`, `ids` and
-/// `dev` are the blob's mask, the labels and the departures in the outline's frame.
-struct NotchFill {
-  double water_share = 0.0, departure = 0.0;
+/// One blob in a frame of its own: its bounding box grown by a pixel all round (so that its
+/// outline closes inside), its mask there, and the labels and departures there (-1 and 0
+/// outside the picture).
+struct BlobFrame {
+  cv::Rect box;
+  cv::Mat blob, ids, departures;
+
+  BlobFrame(const cv::Mat& labels, const cv::Mat& dev, int k, const cv::Rect& bounds)
+      : box(bounds.x - 1, bounds.y - 1, bounds.width + 2, bounds.height + 2),
+        blob(box.size(), CV_8UC1, cv::Scalar(0)),
+        ids(box.size(), CV_32SC1, cv::Scalar(-1)),
+        departures(box.size(), CV_8UC1, cv::Scalar(0)) {
+    const cv::Rect inside = box & cv::Rect(0, 0, labels.cols, labels.rows);
+    const cv::Rect at(inside.x - box.x, inside.y - box.y, inside.width, inside.height);
+    labels(inside).copyTo(ids(at));
+    dev(inside).copyTo(departures(at));
+    blob(at).setTo(255, ids(at) == k);
+  }
 };
 
-NotchFill notch_fill(const std::vector<cv::Point>& outline, const Notch& notch, const cv::Mat& blob,
-                     const cv::Mat& ids, const cv::Mat& dev) {
+/// Whether open water of the picture's calm fills a notch: most of its pixels (between the
+/// chord and the outline, not the blob's) no part holds, and they depart from their rows'
+/// background on average no more than `calm` grey levels.
+bool open_water_fills(const std::vector<cv::Point>& outline, const Notch& notch, const BlobFrame& f,
+                      double calm) {
+  constexpr double kWaterShare = 0.5;
   std::vector<cv::Point> polygon;
   const int n = static_cast<int>(outline.size());
   for (int i = notch.from;; i = (i + 1) % n) {
     polygon.push_back(outline[static_cast<std::size_t>(i)]);
     if (i == notch.to) break;
   }
+  const cv::Rect bounds = cv::boundingRect(polygon);
+  for (cv::Point& q : polygon) q -= bounds.tl();
   thread_local cv::Mat fill;
-  fill.create(blob.size(), CV_8UC1);
+  fill.create(bounds.size(), CV_8UC1);
   fill.setTo(0);
   cv::fillPoly(fill, std::vector<std::vector<cv::Point>>{polygon}, 255);
   long water = 0, other = 0, departure = 0;
-  for (int r = 0; r < fill.rows; ++r) {
-    const std::uint8_t* f = fill.ptr<std::uint8_t>(r);
-    const std::uint8_t* own = blob.ptr<std::uint8_t>(r);
-    const int* id = ids.ptr<int>(r);
-    const std::uint8_t* d = dev.ptr<std::uint8_t>(r);
-    for (int c = 0; c < fill.cols; ++c) {
-      if (f[c] == 0 || own[c] != 0) continue;
+  for (int r = 0; r < bounds.height; ++r) {
+    const std::uint8_t* in = fill.ptr<std::uint8_t>(r);
+    const std::uint8_t* own = f.blob.ptr<std::uint8_t>(bounds.y + r) + bounds.x;
+    const int* id = f.ids.ptr<int>(bounds.y + r) + bounds.x;
+    const std::uint8_t* d = f.departures.ptr<std::uint8_t>(bounds.y + r) + bounds.x;
+    for (int c = 0; c < bounds.width; ++c) {
+      if (in[c] == 0 || own[c] != 0) continue;
       if (id[c] == 0)
         ++water, departure += d[c];
       else
         ++other;
     }
   }
-  NotchFill out;
-  if (water + other > 0) out.water_share = static_cast<double>(water) / (water + other);
-  if (water > 0) out.departure = static_cast<double>(departure) / water;
-  return out;
+  return water > kWaterShare * static_cast<double>(water + other) &&
+         static_cast<double>(departure) <= calm * static_cast<double>(water);
+}
+
+/// The line to cut a blob along, in its frame: between the deepest points of its two deepest
+/// notches that are `depth_px` deep or more and filled by open water; with one such notch, from
+/// its deepest point straight on to where the blob ends. None (an empty line) without.
+std::pair<cv::Point, cv::Point> neck_cut(const BlobFrame& f, double depth_px, double calm) {
+  std::vector<std::vector<cv::Point>> outlines;
+  cv::findContours(f.blob, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (outlines.empty()) return {};
+  const auto& outline =
+      *std::max_element(outlines.begin(), outlines.end(),
+                        [](const auto& x, const auto& y) { return x.size() < y.size(); });
+  if (outline.size() < 8) return {};
+  std::vector<Notch> open;
+  for (const Notch& notch : notches(outline))
+    if (notch.depth >= depth_px && open_water_fills(outline, notch, f, calm)) open.push_back(notch);
+  if (open.empty()) return {};
+  std::sort(open.begin(), open.end(),
+            [](const Notch& x, const Notch& y) { return x.depth > y.depth; });
+  const cv::Point from = outline[static_cast<std::size_t>(open[0].deepest)];
+  return {from, open.size() >= 2 ? outline[static_cast<std::size_t>(open[1].deepest)]
+                                 : across_from(outline, open[0], f.blob)};
+}
+
+/// Each label's bounding box (empty for a label no pixel has), and the mean departure of the
+/// pixels no label holds: the water's, the noise seen through the detector's own statistic.
+std::pair<std::vector<cv::Rect>, double> label_boxes_and_calm(const cv::Mat& labels,
+                                                              const cv::Mat& dev, int n) {
+  std::vector<std::array<int, 4>> extent(static_cast<std::size_t>(n),
+                                         {labels.cols, labels.rows, -1, -1});
+  long water = 0, departure = 0;
+  const int cols = labels.cols;
+  for (int r = 0; r < labels.rows; ++r) {
+    const int* __restrict row = labels.ptr<int>(r);
+    const std::uint8_t* __restrict d = dev.ptr<std::uint8_t>(r);
+    int row_water = 0, row_departure = 0;
+    for (int c = 0; c < cols; ++c) {
+      const int none = row[c] == 0;
+      row_water += none;
+      row_departure += none * d[c];
+    }
+    water += row_water, departure += row_departure;
+    for (int c = 0; c < cols;) {  // a run of one label at a time
+      const int id = row[c];
+      int end = c + 1;
+      while (end < cols && row[end] == id) ++end;
+      if (id != 0) {
+        auto& e = extent[static_cast<std::size_t>(id)];
+        e[0] = std::min(e[0], c), e[1] = std::min(e[1], r);
+        e[2] = std::max(e[2], end - 1), e[3] = std::max(e[3], r);
+      }
+      c = end;
+    }
+  }
+  std::vector<cv::Rect> boxes;
+  for (const auto& e : extent)
+    boxes.emplace_back(e[0], e[1], std::max(0, e[2] - e[0] + 1), std::max(0, e[3] - e[1] + 1));
+  return {boxes, static_cast<double>(departure) / static_cast<double>(std::max(1L, water))};
 }
 
 /// Splits blobs that join two obstacles at a neck. Two obstacles at nearly one distance can
 /// meet in nearly one colour, which neither the depth-edge cut nor the ramp test separates
 /// (a sphere on a column's top, a column beside another); but a sphere's or a column's picture
-/// is convex, and the union of two is not: it has two notches where their outlines cross. A
-/// notch counts when it is at least `depth_px` deep and open water fills most of it (where a
-/// nearer obstacle fills a notch, the blob is an obstacle partly hidden, not two joined). A
-/// blob with two such notches is cut along the line between their deepest points, when both
-/// pieces keep `min_area` pixels; the pieces are split again in turn (up to kMaxNeckCuts per
-/// picture), and the cut line's pixels go back to the piece beside them.
+/// is convex, and the union of two is not: it has notches where their outlines cross. A notch
+/// counts when it is at least `depth_px` deep and open water fills it (neck_cut): where a
+/// nearer obstacle fills a notch, the blob is an obstacle partly hidden, not two joined; where
+/// the water there departs from its rows' background more than kCalm times the picture's water
+/// does, it is likely part of the obstacle that the mask lost (a lit sphere's top against the
+/// water above it). A blob is cut when both pieces keep `min_area` pixels; the pieces are
+/// examined again in turn (up to kMaxNeckCuts per picture), and the cut line's pixels and any
+/// crumbs go back to the pieces beside them.
 void split_at_necks(cv::Mat& labels, int& n, const cv::Mat& dev, double depth_px, int min_area) {
   constexpr int kMaxNeckCuts = 64;
-  constexpr double kWaterShare = 0.5, kCalm = 1.5;
-  // The water's mean departure from its rows' background: the noise, seen through the
-  // detector's own statistic. Part of an obstacle that the mask lost departs more.
-  long water = 0, departure = 0;
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const std::uint8_t* d = dev.ptr<std::uint8_t>(r);
-    for (int c = 0; c < labels.cols; ++c)
-      if (row[c] == 0) ++water, departure += d[c];
-  }
-  const double calm = kCalm * static_cast<double>(departure) / std::max(1L, water);
-  struct Box {
-    int x0 = std::numeric_limits<int>::max(), y0 = std::numeric_limits<int>::max(), x1 = -1,
-        y1 = -1;
-  };
-  std::vector<Box> boxes(static_cast<std::size_t>(n));
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* row = labels.ptr<int>(r);
-    for (int c = 0; c < labels.cols; ++c) {
-      Box& b = boxes[static_cast<std::size_t>(row[c])];
-      b.x0 = std::min(b.x0, c), b.x1 = std::max(b.x1, c);
-      b.y0 = std::min(b.y0, r), b.y1 = std::max(b.y1, r);
-    }
-  }
-  cv::Mat freed;  // the cut lines' and crumbs' pixels, given back to the pieces at the end
+  constexpr double kCalm = 1.5;
+  if (!labels.isContinuous()) labels = labels.clone();  // grow_into indexes it as one array
+  auto [boxes, water_departure] = label_boxes_and_calm(labels, dev, n);
+  const double calm = kCalm * water_departure;
+  thread_local std::vector<int> freed, freed_col;  // given back to the pieces at the end
+  freed.clear();
+  freed_col.clear();
   int cuts = 0;
   for (int k = 1; k < n && cuts < kMaxNeckCuts; ++k) {
-    const Box b = boxes[static_cast<std::size_t>(k)];
-    if (b.x1 - b.x0 < 2 * depth_px || b.y1 - b.y0 < 2 * depth_px) continue;
-    // The blob's box with a frame of one pixel, so that its outline closes inside.
-    const cv::Rect box(b.x0 - 1, b.y0 - 1, b.x1 - b.x0 + 3, b.y1 - b.y0 + 3);
-    const cv::Rect inside = box & cv::Rect(0, 0, labels.cols, labels.rows);
-    cv::Mat blob(box.size(), CV_8UC1, cv::Scalar(0));
-    cv::Mat ids(box.size(), CV_32SC1, cv::Scalar(-1));
-    cv::Mat departures(box.size(), CV_8UC1, cv::Scalar(0));
-    const cv::Rect at(inside.x - box.x, inside.y - box.y, inside.width, inside.height);
-    labels(inside).copyTo(ids(at));
-    dev(inside).copyTo(departures(at));
-    blob(at).setTo(255, ids(at) == k);
-    std::vector<std::vector<cv::Point>> outlines;
-    cv::findContours(blob, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-    if (outlines.empty()) continue;
-    const auto& outline =
-        *std::max_element(outlines.begin(), outlines.end(),
-                          [](const auto& x, const auto& y) { return x.size() < y.size(); });
-    if (outline.size() < 8) continue;
-    std::vector<Notch> open;
-    for (const Notch& notch : notches(outline)) {
-      if (notch.depth < depth_px) continue;
-      const NotchFill fill = notch_fill(outline, notch, blob, ids, departures);
-      if (fill.water_share > kWaterShare && fill.departure <= calm) open.push_back(notch);
-    }
-    if (open.empty()) continue;
-    std::sort(open.begin(), open.end(),
-              [](const Notch& x, const Notch& y) { return x.depth > y.depth; });
-    const cv::Point from = outline[static_cast<std::size_t>(open[0].deepest)];
-    const cv::Point to = open.size() >= 2 ? outline[static_cast<std::size_t>(open[1].deepest)]
-                                          : across_from(outline, open[0], blob);
-    cv::Mat pieces = blob.clone();
+    const cv::Rect bounds = boxes[static_cast<std::size_t>(k)];
+    if (bounds.width <= 2 * depth_px || bounds.height <= 2 * depth_px) continue;
+    const BlobFrame f(labels, dev, k, bounds);
+    const auto [from, to] = neck_cut(f, depth_px, calm);
+    if (from == to) continue;
+    cv::Mat pieces = f.blob.clone(), piece, stats, centroids;
     cv::line(pieces, from, to, 0, 1, cv::LINE_4);
-    cv::Mat piece_ids, stats, centroids;
-    const int found =
-        cv::connectedComponentsWithStats(pieces, piece_ids, stats, centroids, 8, CV_32S);
-    // The two largest pieces; smaller crumbs of the cut go with the line.
-    std::vector<int> order;
+    const int found = cv::connectedComponentsWithStats(pieces, piece, stats, centroids, 8, CV_32S);
+    std::vector<int> order;  // the pieces, largest first; all but two are crumbs of the cut
     for (int q = 1; q < found; ++q) order.push_back(q);
     std::sort(order.begin(), order.end(), [&](int x, int y) {
       return stats.at<int>(x, cv::CC_STAT_AREA) > stats.at<int>(y, cv::CC_STAT_AREA);
     });
     if (order.size() < 2 || stats.at<int>(order[1], cv::CC_STAT_AREA) < min_area) continue;
     const int fresh = n++;
-    boxes.push_back({});
-    if (freed.empty()) freed = cv::Mat::zeros(labels.size(), CV_8UC1);
-    for (int r = 0; r < box.height; ++r)
-      for (int c = 0; c < box.width; ++c) {
-        if (blob.at<std::uint8_t>(r, c) == 0) continue;
-        const int q = piece_ids.at<int>(r, c);
-        int& label = labels.at<int>(box.y + r, box.x + c);
-        label = q == order[0] ? k : q == order[1] ? fresh : 0;
-        if (label == 0) freed.at<std::uint8_t>(box.y + r, box.x + c) = 255;
+    for (int r = 0; r < f.box.height; ++r)
+      for (int c = 0; c < f.box.width; ++c) {
+        if (f.blob.at<std::uint8_t>(r, c) == 0) continue;
+        const int q = piece.at<int>(r, c);
+        const int label = q == order[0] ? k : q == order[1] ? fresh : 0;
+        const int y = f.box.y + r, x = f.box.x + c;
+        labels.at<int>(y, x) = label;
+        if (label == 0) freed.push_back(y * labels.cols + x), freed_col.push_back(x);
       }
-    // The pieces' boxes afresh: the kept piece is re-examined, the new one in its turn.
-    for (const int label : {k, fresh}) {
-      Box grown;
-      const int q = label == k ? order[0] : order[1];
-      grown.x0 = box.x + stats.at<int>(q, cv::CC_STAT_LEFT);
-      grown.y0 = box.y + stats.at<int>(q, cv::CC_STAT_TOP);
-      grown.x1 = grown.x0 + stats.at<int>(q, cv::CC_STAT_WIDTH) - 1;
-      grown.y1 = grown.y0 + stats.at<int>(q, cv::CC_STAT_HEIGHT) - 1;
-      boxes[static_cast<std::size_t>(label)] = grown;
-    }
+    const auto piece_box = [&](int q) {
+      return cv::Rect(f.box.x + stats.at<int>(q, cv::CC_STAT_LEFT),
+                      f.box.y + stats.at<int>(q, cv::CC_STAT_TOP),
+                      stats.at<int>(q, cv::CC_STAT_WIDTH), stats.at<int>(q, cv::CC_STAT_HEIGHT));
+    };
+    boxes[static_cast<std::size_t>(k)] = piece_box(order[0]);
+    boxes.push_back(piece_box(order[1]));
     ++cuts;
-    --k;
+    --k;  // the kept piece is examined again, the new one in its turn
   }
-  if (!freed.empty()) regrow(labels, freed, kRegrowSteps);
+  grow_into(labels, freed, freed_col, kRegrowSteps);
 }
 
 /// Per pixel, the largest departure of a channel from its row's background (grey levels).
