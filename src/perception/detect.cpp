@@ -677,7 +677,9 @@ std::vector<Notch> notches(const std::vector<cv::Point>& outline) {
     if (chord.norm() == 0.0) continue;
     const Vec2 normal = Vec2(-chord.y(), chord.x()) / chord.norm();
     Notch notch{0.0, a, b, a};
-    for (int i = (a + 1) % n; i != b; i = (i + 1) % n) {
+    const int end = b > a ? b : b + n;  // the last pair wraps round the outline's start
+    for (int step = a + 1; step < end; ++step) {
+      const int i = step < n ? step : step - n;
       const cv::Point& q = outline[static_cast<std::size_t>(i)];
       const double d = std::abs(normal.dot(Vec2(q.x, q.y) - pa));
       if (d > notch.depth) notch.depth = d, notch.deepest = i;
@@ -713,22 +715,23 @@ cv::Point across_from(const std::vector<cv::Point>& outline, const Notch& notch,
 }
 
 /// One blob in a frame of its own: its bounding box grown by a pixel all round (so that its
-/// outline closes inside), its mask there, and the labels and departures there (-1 and 0
-/// outside the picture).
+/// outline closes inside) and its mask there; the picture's labels and departures beside it.
 struct BlobFrame {
   cv::Rect box;
-  cv::Mat blob, ids, departures;
+  cv::Mat blob;
+  const cv::Mat& labels;
+  const cv::Mat& dev;
 
-  BlobFrame(const cv::Mat& labels, const cv::Mat& dev, int k, const cv::Rect& bounds)
+  BlobFrame(const cv::Mat& labels_, const cv::Mat& dev_, int k, const cv::Rect& bounds)
       : box(bounds.x - 1, bounds.y - 1, bounds.width + 2, bounds.height + 2),
         blob(box.size(), CV_8UC1, cv::Scalar(0)),
-        ids(box.size(), CV_32SC1, cv::Scalar(-1)),
-        departures(box.size(), CV_8UC1, cv::Scalar(0)) {
-    const cv::Rect inside = box & cv::Rect(0, 0, labels.cols, labels.rows);
-    const cv::Rect at(inside.x - box.x, inside.y - box.y, inside.width, inside.height);
-    labels(inside).copyTo(ids(at));
-    dev(inside).copyTo(departures(at));
-    blob(at).setTo(255, ids(at) == k);
+        labels(labels_),
+        dev(dev_) {
+    for (int r = 0; r < bounds.height; ++r) {
+      const int* __restrict in = labels.ptr<int>(bounds.y + r) + bounds.x;
+      std::uint8_t* __restrict out = blob.ptr<std::uint8_t>(r + 1) + 1;
+      for (int c = 0; c < bounds.width; ++c) out[c] = in[c] == k ? 255 : 0;
+    }
   }
 };
 
@@ -754,14 +757,16 @@ bool open_water_fills(const std::vector<cv::Point>& outline, const Notch& notch,
   for (int r = 0; r < bounds.height; ++r) {
     const std::uint8_t* in = fill.ptr<std::uint8_t>(r);
     const std::uint8_t* own = f.blob.ptr<std::uint8_t>(bounds.y + r) + bounds.x;
-    const int* id = f.ids.ptr<int>(bounds.y + r) + bounds.x;
-    const std::uint8_t* d = f.departures.ptr<std::uint8_t>(bounds.y + r) + bounds.x;
+    const int y = f.box.y + bounds.y + r;
     for (int c = 0; c < bounds.width; ++c) {
       if (in[c] == 0 || own[c] != 0) continue;
-      if (id[c] == 0)
-        ++water, departure += d[c];
-      else
-        ++other;
+      const int x = f.box.x + bounds.x + c;
+      if (y < 0 || x < 0 || y >= f.labels.rows || x >= f.labels.cols || f.labels.at<int>(y, x)) {
+        ++other;  // another part, or beyond the picture
+      } else {
+        ++water;
+        departure += f.dev.at<std::uint8_t>(y, x);
+      }
     }
   }
   return water > kWaterShare * static_cast<double>(water + other) &&
@@ -772,13 +777,24 @@ bool open_water_fills(const std::vector<cv::Point>& outline, const Notch& notch,
 /// notches that are `depth_px` deep or more and filled by open water; with one such notch, from
 /// its deepest point straight on to where the blob ends. None (an empty line) without.
 std::pair<cv::Point, cv::Point> neck_cut(const BlobFrame& f, double depth_px, double calm) {
+  // Outlines by their corners only (runs in one of the 8 directions compressed): a point's
+  // distance from a chord is largest at a corner, the hull's vertices are corners, and the
+  // hull of a few corners costs a tenth of the hull of every outline pixel.
   std::vector<std::vector<cv::Point>> outlines;
-  cv::findContours(f.blob, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  cv::findContours(f.blob, outlines, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_SIMPLE);
   if (outlines.empty()) return {};
+  const auto steps = [](const std::vector<cv::Point>& corners) {  // the outline's pixels
+    int n = 0;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const cv::Point d = corners[(i + 1) % corners.size()] - corners[i];
+      n += std::max(std::abs(d.x), std::abs(d.y));
+    }
+    return n;
+  };
   const auto& outline =
       *std::max_element(outlines.begin(), outlines.end(),
-                        [](const auto& x, const auto& y) { return x.size() < y.size(); });
-  if (outline.size() < 8) return {};
+                        [&](const auto& x, const auto& y) { return steps(x) < steps(y); });
+  if (outline.size() < 3 || steps(outline) < 8) return {};
   std::vector<Notch> open;
   for (const Notch& notch : notches(outline))
     if (notch.depth >= depth_px && open_water_fills(outline, notch, f, calm)) open.push_back(notch);
