@@ -21,13 +21,19 @@ void fill(LabelImage& img, int u0, int u1, int v0, int v1, std::uint16_t id) {
     for (int u = u0; u < u1; ++u) img.ids[static_cast<std::size_t>(v) * img.width + u] = id;
 }
 
-// Truth: obstacle 0 (label 1) in a 10 x 10 square, obstacle 1 (label 2) in a 10 x 6 strip,
-// obstacle 2 (label 3) in 4 pixels. Blob 1 covers the strip and 40 background pixels
-// (60 of 100 show obstacle 1); blob 2 covers only background.
-TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
-  LabelImage truth = labels(40, 20), blobs = labels(40, 20);
+// A 40 x 20 picture's truth: obstacle 0 (label 1) in a 10 x 10 square, obstacle 1 (label 2)
+// in a 10 x 6 strip.
+LabelImage square_and_strip() {
+  LabelImage truth = labels(40, 20);
   fill(truth, 0, 10, 0, 10, 1);
   fill(truth, 20, 30, 0, 6, 2);
+  return truth;
+}
+
+// The square and the strip, and obstacle 2 (label 3) in 4 pixels. Blob 1 covers the strip and
+// 40 background pixels (60 of 100 show obstacle 1); blob 2 covers only background.
+TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
+  LabelImage truth = square_and_strip(), blobs = labels(40, 20);
   fill(truth, 35, 37, 15, 17, 3);
   fill(blobs, 20, 30, 0, 10, 1);
   fill(blobs, 0, 10, 12, 20, 2);
@@ -45,13 +51,12 @@ TEST(AccuracyTest, BlobsAreNamedByTheMajorityOfTheirPixels) {
   EXPECT_THROW(score_picture(truth, labels(39, 20), sources, 3, 50), ConfigError);
 }
 
-// Obstacle 0 (a 10 x 10 square) under two blobs that each mostly show it (a nearer obstacle in
+// The square (obstacle 0) under two blobs that each mostly show it (a nearer obstacle in
 // front can cut it so, as can the detector): it is found, and split; obstacle 1 (60 px) under
 // one blob is not.
 TEST(AccuracyTest, AnObstacleThatTwoBlobsShowIsSplit) {
-  LabelImage truth = labels(40, 20), blobs = labels(40, 20);
-  fill(truth, 0, 10, 0, 10, 1);
-  fill(truth, 20, 30, 0, 6, 2);
+  const LabelImage truth = square_and_strip();
+  LabelImage blobs = labels(40, 20);
   fill(blobs, 0, 10, 0, 4, 1);
   fill(blobs, 0, 10, 6, 10, 2);
   fill(blobs, 20, 30, 0, 6, 3);

@@ -39,9 +39,11 @@ struct DetectorParams {
   // that cuts the mask as a depth edge, so that overlapping obstacles give separate blobs;
   // never below 2.5 noise sigmas. [0, 2040]; 0 = no cut.
   double edge_contrast = 10.0;
-  // Depth of the notches at which a blob is split in two, px: two notches this deep, each
-  // mostly open water, mark two obstacles joined in one colour (a sphere on a column, two
-  // columns side by side), and the blob is cut between them. [0, 10^4]; 0 = no split.
+  // Depth of the notches at which a blob is split in two, px: a notch this deep in its
+  // outline, mostly open water, marks two obstacles joined in one colour (a sphere on a
+  // column, two columns side by side); the blob is cut between its two deepest such notches,
+  // or straight across from a lone one. In pixels, as min_area_px: a smaller picture wants
+  // it smaller (docs/perception/README.md). [0, 10^4]; 0 = no split.
   double neck_depth_px = 8.0;
 };
 
