@@ -92,7 +92,8 @@ class Renderer {
   void cast_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
                       const Mat3& to_world, const Vec3& origin, Scratch& sc,
                       LabelImage& labels) const;
-  // Every pixel's radiance: the obstacle, floor or surface it shows through the water.
+  // Every pixel's radiance: the obstacle, floor or surface it shows through the water; a
+  // pixel whose obstacle hit lies beyond the floor or the surface loses its label.
   void shade(const world::ScenarioParams& scene, const Mat3& to_world, const Vec3& origin,
              Scratch& sc, LabelImage& labels) const;
   void write_pixels(Rng& rng, Scratch& sc, Image& image) const;
