@@ -674,8 +674,9 @@ std::vector<Notch> notches(const std::vector<cv::Point>& outline) {
     const Vec2 pa(outline[static_cast<std::size_t>(a)].x, outline[static_cast<std::size_t>(a)].y);
     const Vec2 pb(outline[static_cast<std::size_t>(b)].x, outline[static_cast<std::size_t>(b)].y);
     const Vec2 chord = pb - pa;
-    if (chord.norm() == 0.0) continue;
-    const Vec2 normal = Vec2(-chord.y(), chord.x()) / chord.norm();
+    const double length = chord.norm();
+    if (length == 0.0) continue;
+    const Vec2 normal = Vec2(-chord.y(), chord.x()) / length;
     Notch notch{0.0, a, b, a};
     const int end = b > a ? b : b + n;  // the last pair wraps round the outline's start
     for (int step = a + 1; step < end; ++step) {
@@ -791,10 +792,12 @@ std::pair<cv::Point, cv::Point> neck_cut(const BlobFrame& f, double depth_px, do
     }
     return n;
   };
-  const auto& outline =
-      *std::max_element(outlines.begin(), outlines.end(),
-                        [&](const auto& x, const auto& y) { return steps(x) < steps(y); });
-  if (outline.size() < 3 || steps(outline) < 8) return {};
+  std::size_t longest = 0;  // the first of the outlines with the most pixels
+  int most = -1;
+  for (std::size_t i = 0; i < outlines.size(); ++i)
+    if (const int n = steps(outlines[i]); n > most) most = n, longest = i;
+  const std::vector<cv::Point>& outline = outlines[longest];
+  if (outline.size() < 3 || most < 8) return {};
   std::vector<Notch> open;
   for (const Notch& notch : notches(outline))
     if (notch.depth >= depth_px && open_water_fills(outline, notch, f, calm)) open.push_back(notch);

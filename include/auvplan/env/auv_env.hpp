@@ -53,8 +53,8 @@ struct SensorSuite {
 /// surface points projected through the rig (eqs. (8)-(17), vision/parallax.hpp).
 /// `rendered`: the four cameras' pictures rendered each step (perception/render.hpp) and the
 /// detector and matcher run on them alone (perception/detect.hpp): what a real vehicle's
-/// cameras give, with its misses, false detections and errors. About 6 ms per step at
-/// 320 x 240 on one thread, 3 ms with cameras.threads: 2 on two cores
+/// cameras give, with its misses, false detections and errors. About 3 ms per step at
+/// 320 x 240 on one thread, 1.6 ms with cameras.threads: 2 on two cores
 /// (docs/perception/README.md), and it allocates per step (OpenCV).
 enum class CameraSource { geometric, rendered };
 std::string to_string(CameraSource s);
