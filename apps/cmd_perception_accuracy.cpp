@@ -2,6 +2,7 @@
 // draws (perception/accuracy.hpp), over random poses of a scenario or of generated scenes, at
 // one or more turbidities (the water's attenuation scaled), as a table and a CSV.
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -67,11 +68,29 @@ ErrorStats error_stats(const std::vector<double>& errors_deg) {
           eval::nearest_rank_quantile(errors_deg, 0.95)};
 }
 
+/// The (18) sums' differences per pose (detected less geometric, deg): their mean, and the
+/// median and 95th percentile of their size.
+struct SumStats {
+  double mean = 0.0;
+  ErrorStats size;
+};
+
+SumStats sum_stats(const std::vector<double>& differences_deg) {
+  std::vector<double> sizes(differences_deg.size());
+  double total = 0.0;
+  for (std::size_t i = 0; i < sizes.size(); ++i) {
+    total += differences_deg[i];
+    sizes[i] = std::abs(differences_deg[i]);
+  }
+  return {sizes.empty() ? 0.0 : total / static_cast<double>(sizes.size()), error_stats(sizes)};
+}
+
 /// What one attenuation scale measured, in the CSV's column order.
 struct ScaleSummary {
   double scale;
   const perception::AccuracySummary& s;
   ErrorStats h, v, window_h, window_v, whole_h, whole_v;
+  SumStats sum_h, sum_v;
 
   ScaleSummary(double scale_, const perception::AccuracySummary& summary)
       : scale(scale_),
@@ -81,7 +100,9 @@ struct ScaleSummary {
         window_h(error_stats(summary.window_error_h_deg)),
         window_v(error_stats(summary.window_error_v_deg)),
         whole_h(error_stats(summary.whole_window_error_h_deg)),
-        whole_v(error_stats(summary.whole_window_error_v_deg)) {}
+        whole_v(error_stats(summary.whole_window_error_v_deg)),
+        sum_h(sum_stats(summary.sum_difference_h_deg)),
+        sum_v(sum_stats(summary.sum_difference_v_deg)) {}
 
   std::vector<double> row() const {
     std::vector<double> r = {scale,
@@ -95,6 +116,8 @@ struct ScaleSummary {
     r.push_back(static_cast<double>(s.split));
     for (const ErrorStats& e : {h, v, window_h, window_v, whole_h, whole_v})
       r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
+    r.insert(r.end(), {static_cast<double>(s.unmatched_h), static_cast<double>(s.unmatched_v)});
+    for (const SumStats& e : {sum_h, sum_v}) r.insert(r.end(), {e.mean, e.size.median, e.size.p95});
     return r;
   }
 };
@@ -118,7 +141,12 @@ void print_summary(const ScaleSummary& m) {
             << m.window_v.samples << "); of obstacles both pictures show whole theta_H "
             << m.whole_h.median << " / " << m.whole_h.p95 << " deg (" << m.whole_h.samples
             << "), theta_V " << m.whole_v.median << " / " << m.whole_v.p95 << " deg ("
-            << m.whole_v.samples << ")\n";
+            << m.whole_v.samples << "); obstacles in view no match measured: A/B " << s.unmatched_h
+            << ", C/D " << s.unmatched_v
+            << "; eq. (18)'s sums per pose, detected less geometric: A/B mean " << m.sum_h.mean
+            << " deg, size median " << m.sum_h.size.median << " / p95 " << m.sum_h.size.p95
+            << " deg, C/D mean " << m.sum_v.mean << ", " << m.sum_v.size.median << " / "
+            << m.sum_v.size.p95 << " deg\n";
 }
 
 /// One attenuation scale's point of the figures.
@@ -204,7 +232,15 @@ int run_accuracy(const AccuracyArgs& a) {
                   "p95_whole_window_error_h_deg",
                   "samples_whole_window_v",
                   "median_whole_window_error_v_deg",
-                  "p95_whole_window_error_v_deg"};
+                  "p95_whole_window_error_v_deg",
+                  "unmatched_h",
+                  "unmatched_v",
+                  "mean_sum_difference_h_deg",
+                  "median_sum_error_h_deg",
+                  "p95_sum_error_h_deg",
+                  "mean_sum_difference_v_deg",
+                  "median_sum_error_v_deg",
+                  "p95_sum_error_v_deg"};
   std::vector<ScalePoint> points;
   for (double scale : a.scales) {
     perception::WaterParams water = base;

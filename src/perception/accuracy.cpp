@@ -172,22 +172,29 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
     vision::compute_parallax(rig, eta, surfaces[j], ws, geometric[j]);
   for (const vision::StereoPair pair :
        {vision::StereoPair::horizontal, vision::StereoPair::vertical}) {
-    const std::size_t a = pair == vision::StereoPair::horizontal ? 0 : 2;
+    const bool h = pair == vision::StereoPair::horizontal;
+    const std::size_t a = h ? 0 : 2, k = h ? 0 : 1;
+    const auto theta = [&](const vision::ObstacleParallax& g) { return h ? g.theta_h : g.theta_v; };
+    std::vector<bool> measured(scene.obstacles.size(), false);
     for (const MatchedObstacle& m :
          match_pair(rig, pair, detections[a], detections[a + 1], p.match)) {
+      // The geometric cameras count surface points within Upsilon; so does the environment's
+      // rendered source, by the match's nearest located point.
+      const bool counted = !p.range_test || within_visible_distance(rig, m);
+      out.sum_detected[k] += counted ? m.theta_windowed : 0.0;
       const int j = sources[a][static_cast<std::size_t>(m.first)];
       if (j < 0 || j != sources[a + 1][static_cast<std::size_t>(m.second)]) {
         ++out.mismatched;
         continue;
       }
-      const vision::ObstacleParallax& g = geometric[static_cast<std::size_t>(j)];
-      // The geometric cameras count surface points within Upsilon; so does the environment's
-      // rendered source, by the match's nearest located point.
-      const bool counted = !p.range_test || within_visible_distance(rig, m);
       const auto index = static_cast<std::size_t>(j);
-      out.parallax.push_back(
-          {j, pair, pair == vision::StereoPair::horizontal ? g.theta_h : g.theta_v,
-           counted ? m.theta_windowed : 0.0, whole[a][index] && whole[a + 1][index]});
+      measured[index] = true;
+      out.parallax.push_back({j, pair, theta(geometric[index]), counted ? m.theta_windowed : 0.0,
+                              whole[a][index] && whole[a + 1][index]});
+    }
+    for (std::size_t j = 0; j < geometric.size(); ++j) {
+      out.sum_geometric[k] += theta(geometric[j]);
+      if (theta(geometric[j]) > 0.0 && !measured[j]) ++out.unmatched[k];
     }
   }
   return out;
@@ -215,6 +222,13 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
     split += s.split;
   }
   mismatched += pose.mismatched;
+  // As for the window's samples: a pair with nothing in view on either side is exact.
+  for (std::size_t k = 0; k < 2; ++k)
+    if (pose.sum_detected[k] != 0.0 || pose.sum_geometric[k] != 0.0)
+      (k == 0 ? sum_difference_h_deg : sum_difference_v_deg)
+          .push_back((pose.sum_detected[k] - pose.sum_geometric[k]) * kDeg);
+  unmatched_h += pose.unmatched[0];
+  unmatched_v += pose.unmatched[1];
   for (const ParallaxSample& s : pose.parallax) {
     const bool h = s.pair == vision::StereoPair::horizontal;
     const double error = std::abs(s.detected - s.geometric) * kDeg;
@@ -247,6 +261,12 @@ void AccuracySummary::add(const AccuracySummary& o) {
   whole_window_error_v_deg.insert(whole_window_error_v_deg.end(),
                                   o.whole_window_error_v_deg.begin(),
                                   o.whole_window_error_v_deg.end());
+  sum_difference_h_deg.insert(sum_difference_h_deg.end(), o.sum_difference_h_deg.begin(),
+                              o.sum_difference_h_deg.end());
+  sum_difference_v_deg.insert(sum_difference_v_deg.end(), o.sum_difference_v_deg.begin(),
+                              o.sum_difference_v_deg.end());
+  unmatched_h += o.unmatched_h;
+  unmatched_v += o.unmatched_v;
 }
 
 AccuracySummary measure_accuracy(const Renderer& renderer, const world::ScenarioParams& scene,

@@ -197,7 +197,42 @@ TEST(AccuracyTest, SeparateSpheresAreFoundAndMeasured) {
   ASSERT_EQ(sum.error_h_deg.size(), 2u);
   for (double e : sum.error_h_deg) EXPECT_LT(e, 1.0);
   for (double e : sum.error_v_deg) EXPECT_LT(e, 1.0);
+  // Every obstacle is matched once, so (18)'s sums are the samples' sums.
+  std::array<double, 2> geometric{}, detected{};
+  for (const ParallaxSample& s : pose.parallax) {
+    const std::size_t k = s.pair == vision::StereoPair::horizontal ? 0 : 1;
+    geometric[k] += s.geometric;
+    detected[k] += s.detected;
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_GT(pose.sum_geometric[k], 0.0);
+    EXPECT_DOUBLE_EQ(pose.sum_geometric[k], geometric[k]);
+    EXPECT_DOUBLE_EQ(pose.sum_detected[k], detected[k]);
+    EXPECT_EQ(pose.unmatched[k], 0);
+  }
   EXPECT_THROW(measure_pose(renderer, scene, {}, Vec4(0.0, 0.0, -2.0, 0.0), 1, {}), ConfigError);
+}
+
+// (18)'s sums per pose: a pair with nothing on either side is left out, as the window's
+// samples are; the others' differences are kept with their sign, in degrees.
+TEST(AccuracyTest, SumDifferencesLeaveOutPairsWithNothingInView) {
+  const double deg = std::numbers::pi / 180.0;
+  PoseAccuracy pose;
+  pose.sum_detected = {3.0 * deg, 0.0};
+  pose.sum_geometric = {5.0 * deg, 0.0};
+  pose.unmatched = {1, 2};
+  AccuracySummary s;
+  s.add(pose);
+  ASSERT_EQ(s.sum_difference_h_deg.size(), 1u);
+  EXPECT_NEAR(s.sum_difference_h_deg[0], -2.0, 1e-12);
+  EXPECT_TRUE(s.sum_difference_v_deg.empty());
+  EXPECT_EQ(s.unmatched_h, 1);
+  EXPECT_EQ(s.unmatched_v, 2);
+  AccuracySummary total;
+  total.add(s);
+  total.add(s);
+  EXPECT_EQ(total.sum_difference_h_deg.size(), 2u);
+  EXPECT_EQ(total.unmatched_v, 4);
 }
 
 // A sphere whose nearest face is 5.15 m from the rig, beyond Upsilon = 5 m: the geometric
@@ -242,6 +277,12 @@ TEST(AccuracyTest, OcclusionIsNotCountedAsAMiss) {
     EXPECT_EQ(s.visible, 1);
     EXPECT_EQ(s.found, 1);
   }
+  // The geometric cameras model no occlusion: the hidden sphere's face, 4.57 m from the rig, is
+  // within Upsilon and in its window, so its parallax enters the geometric sum, and no match of its
+  // own measures it.
+  EXPECT_EQ(pose.unmatched[0], 1);
+  ASSERT_EQ(pose.parallax.size(), 2u);
+  EXPECT_GT(pose.sum_geometric[0], pose.parallax[0].geometric);
 }
 
 TEST(AccuracyTest, RandomPosesKeepTheirMargin) {

@@ -87,6 +87,13 @@ struct PoseAccuracy {
   std::array<PictureScore, 4> pictures;  // cameras A, B, C, D
   std::vector<ParallaxSample> parallax;
   int mismatched = 0;  // matches whose blobs show different obstacles, or none
+  // Per pair (horizontal, vertical), what the planner gets: eq. (18)'s sum as the
+  // environment's rendered source takes it (every match's value, a mismatched one's and each
+  // part's of an obstacle that two blobs show included) and as the geometric cameras do
+  // (every obstacle's), rad; and the obstacles whose geometric value is positive but that no
+  // match of their own measured (ParallaxSample covers only matched ones).
+  std::array<double, 2> sum_detected{}, sum_geometric{};
+  std::array<int, 2> unmatched{};
 };
 
 /// Renders the rig at `eta` (noise from `seed`), detects, matches and scores. `surfaces`
@@ -115,6 +122,12 @@ struct AccuracySummary {
   // The window's samples of obstacles that both pictures show whole (ParallaxSample::whole).
   std::vector<double> whole_window_error_h_deg;
   std::vector<double> whole_window_error_v_deg;
+  // Per pose, eq. (18)'s sum detected less geometric (PoseAccuracy::sum_detected), deg, where
+  // either is not 0.
+  std::vector<double> sum_difference_h_deg;
+  std::vector<double> sum_difference_v_deg;
+  int unmatched_h = 0;  // PoseAccuracy::unmatched, summed
+  int unmatched_v = 0;
 
   double detection_rate() const noexcept;      // found / visible (NaN when nothing was visible)
   double false_picture_rate() const noexcept;  // pictures_with_false / pictures
