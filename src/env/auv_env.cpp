@@ -386,20 +386,21 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
 void AuvEnv::add_matches(vision::StereoPair pair, const perception::PairMeasurement& m) noexcept {
   const vision::CameraIntrinsics& k = rig_.intrinsics();
   Vec4& sec = info_.parallax_sectors;
+  values_.clear();
   for (const perception::MatchedObstacle& o : m.matches) {
-    if (!in_camera_range(rig_, sim_.scenario().sensing_range, o)) continue;
+    const double theta =
+        in_camera_range(rig_, sim_.scenario().sensing_range, o) ? o.theta_windowed : 0.0;
+    values_.push_back(theta);
     const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
                                m.second[static_cast<std::size_t>(o.second)].centre);
-    if (pair == vision::StereoPair::horizontal) {
-      info_.parallax_h_sum += o.theta_windowed;
-      double& side = centre.x() < k.cx ? sec(0) : sec(1);
-      side = std::max(side, o.theta_windowed);
-    } else {
-      info_.parallax_v_sum += o.theta_windowed;
-      double& side = centre.y() < k.cy ? sec(2) : sec(3);
-      side = std::max(side, o.theta_windowed);
-    }
+    double& side = pair == vision::StereoPair::horizontal ? (centre.x() < k.cx ? sec(0) : sec(1))
+                                                          : (centre.y() < k.cy ? sec(2) : sec(3));
+    side = std::max(side, theta);
   }
+  // Two blobs of one obstacle (a column's lid and wall) count once in (18).
+  const double sum = perception::sum_per_obstacle(
+      perception::same_obstacle_as(m.matches, m.first, m.second), values_);
+  (pair == vision::StereoPair::horizontal ? info_.parallax_h_sum : info_.parallax_v_sum) += sum;
 }
 
 void AuvEnv::sense() noexcept {

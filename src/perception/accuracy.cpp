@@ -176,12 +176,14 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
     const std::size_t a = h ? 0 : 2, k = h ? 0 : 1;
     const auto theta = [&](const vision::ObstacleParallax& g) { return h ? g.theta_h : g.theta_v; };
     std::vector<bool> measured(scene.obstacles.size(), false);
-    for (const MatchedObstacle& m :
-         match_pair(rig, pair, detections[a], detections[a + 1], p.match)) {
+    const std::vector<MatchedObstacle> matches =
+        match_pair(rig, pair, detections[a], detections[a + 1], p.match);
+    std::vector<double> values;
+    for (const MatchedObstacle& m : matches) {
       // The geometric cameras count surface points within Upsilon; so does the environment's
       // rendered source, by the match's nearest located point.
       const bool counted = !p.range_test || within_visible_distance(rig, m);
-      out.sum_detected[k] += counted ? m.theta_windowed : 0.0;
+      values.push_back(counted ? m.theta_windowed : 0.0);
       const int j = sources[a][static_cast<std::size_t>(m.first)];
       if (j < 0 || j != sources[a + 1][static_cast<std::size_t>(m.second)]) {
         ++out.mismatched;
@@ -192,6 +194,8 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       out.parallax.push_back({j, pair, theta(geometric[index]), counted ? m.theta_windowed : 0.0,
                               whole[a][index] && whole[a + 1][index]});
     }
+    out.sum_detected[k] =
+        sum_per_obstacle(same_obstacle_as(matches, detections[a], detections[a + 1]), values);
     for (std::size_t j = 0; j < geometric.size(); ++j) {
       out.sum_geometric[k] += theta(geometric[j]);
       if (theta(geometric[j]) > 0.0 && !measured[j]) ++out.unmatched[k];

@@ -1013,6 +1013,15 @@ double extent_across(vision::StereoPair pair, const Detection& d) {
                                                 : d.right.x() - d.left.x();
 }
 
+/// Whether the blob reaches a border of the picture along the pair's baseline (the left or
+/// right border for the horizontal pair, the top or bottom for the vertical).
+bool cut_along(vision::StereoPair pair, const Detection& d, const vision::CameraIntrinsics& k) {
+  constexpr double kBorder = 1.0;  // px: the outermost pixel centres are at 0.5 and size - 0.5
+  if (pair == vision::StereoPair::horizontal)
+    return d.left.x() < kBorder || d.right.x() > k.width - kBorder;
+  return d.top.y() < kBorder || d.bottom.y() > k.height - kBorder;
+}
+
 /// How far apart the nearer pair of ends of two blobs lie across the baseline (their first or
 /// last rows for the horizontal pair, columns for the vertical), px.
 double ends_apart(vision::StereoPair pair, const Detection& a, const Detection& b) {
@@ -1221,11 +1230,18 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
       if (along(pair, a.centre) - along(pair, b.centre) <= 0.0) continue;
       const double off = std::abs(across(pair, a.centre) - across(pair, b.centre));
       const double slack = 0.5 * std::abs(extent_across(pair, a) - extent_across(pair, b));
-      if (p.rectified && off > p.epipolar_tolerance_px + slack) continue;
       // In a rectified pair an obstacle spans the same rows (columns) in both pictures but
       // where something hides one end: one end at least must agree. The centres' slack alone
       // let a blob spanning every row pair with a sliver of another obstacle near its middle.
-      if (p.rectified && ends_apart(pair, a, b) > p.epipolar_tolerance_px) continue;
+      const bool ends_agree = ends_apart(pair, a, b) <= p.epipolar_tolerance_px;
+      // A border along the baseline cuts the obstacle at different points in the two
+      // pictures, so each shows a part of it the other does not: the centres (a near column
+      // cut by the side border), or the ends (an obstacle cut by the bottom border, widening
+      // upwards), may then disagree; either agreeing suffices, the centres without the slack.
+      const bool cut = cut_along(pair, a, rig.intrinsics()) || cut_along(pair, b, rig.intrinsics());
+      const bool agree = cut ? off <= p.epipolar_tolerance_px || ends_agree
+                             : off <= p.epipolar_tolerance_px + slack && ends_agree;
+      if (p.rectified && !agree) continue;
       // Rows first; colour (grey levels) breaks ties between blobs on one row.
       const double colour = (a.mean_rgb - b.mean_rgb).norm();
       candidates.push_back(
@@ -1244,6 +1260,63 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
     return a.first < b.first;
   });
   return out;
+}
+
+// How far a lid's and its wall's sides may lie apart, as a share of the wider blob's width.
+constexpr double kSideAgreement = 0.1;
+
+std::vector<int> same_obstacle_as(const std::vector<MatchedObstacle>& matches,
+                                  const std::vector<Detection>& first,
+                                  const std::vector<Detection>& second) {
+  // A lid and its wall meet along the lid's lower rim and are one column wide: the wall's
+  // silhouette is widest at its top, nearest a rig that looks down on it, where the lid is as
+  // wide. Two columns side by side, or a sphere on a column, differ in a side.
+  const auto lid_and_wall = [](const Detection& a, const Detection& b) {
+    constexpr double kGap = 1.5;  // px between the extreme pixels' centres: touching or one apart
+    const double width = std::max(a.right.x() - a.left.x(), b.right.x() - b.left.x());
+    const double sides = std::max(kSideAgreement * width, kGap + 1.0);
+    return std::abs(a.left.x() - b.left.x()) <= sides &&
+           std::abs(a.right.x() - b.right.x()) <= sides && a.top.y() <= b.bottom.y() + kGap &&
+           b.top.y() <= a.bottom.y() + kGap;
+  };
+  std::vector<int> root(matches.size());
+  for (std::size_t i = 0; i < root.size(); ++i) root[i] = static_cast<int>(i);
+  const auto find = [&](int i) {
+    while (root[static_cast<std::size_t>(i)] != i) i = root[static_cast<std::size_t>(i)];
+    return i;
+  };
+  for (std::size_t i = 0; i < matches.size(); ++i)
+    for (std::size_t j = i + 1; j < matches.size(); ++j) {
+      const MatchedObstacle &m = matches[i], &n = matches[j];
+      const double apart = std::abs(m.centre_rig.norm() - n.centre_rig.norm());
+      if (!(apart <= std::max(std::abs(m.half_width_m), std::abs(n.half_width_m)))) continue;
+      if (!lid_and_wall(first[static_cast<std::size_t>(m.first)],
+                        first[static_cast<std::size_t>(n.first)]) ||
+          !lid_and_wall(second[static_cast<std::size_t>(m.second)],
+                        second[static_cast<std::size_t>(n.second)]))
+        continue;
+      const int a = find(static_cast<int>(i)), b = find(static_cast<int>(j));
+      root[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  for (std::size_t i = 0; i < root.size(); ++i) root[i] = find(static_cast<int>(i));
+  return root;
+}
+
+double sum_per_obstacle(const std::vector<int>& same_as, const std::vector<double>& values) {
+  if (same_as.size() != values.size())
+    throw Error("sum_per_obstacle: " + std::to_string(same_as.size()) + " groups for " +
+                std::to_string(values.size()) + " values; expected one per value");
+  std::vector<double> largest(values.size(), 0.0);
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (same_as[i] < 0 || static_cast<std::size_t>(same_as[i]) > i)
+      throw Error("sum_per_obstacle: match " + std::to_string(i) + " joins " +
+                  std::to_string(same_as[i]) + "; expected a match at or before it");
+    double& l = largest[static_cast<std::size_t>(same_as[i])];
+    l = std::max(l, values[i]);
+  }
+  double sum = 0.0;
+  for (double l : largest) sum += l;
+  return sum;
 }
 
 PairMeasurement measure_pair(const vision::StereoRig& rig, vision::StereoPair pair,

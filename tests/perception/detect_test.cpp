@@ -467,5 +467,87 @@ TEST(DetectTest, ABlobCutByTheBorderIsMeasuredOnTheExtremesThatAreTheObstacles) 
   EXPECT_NEAR((v[0].nearest_rig - low).norm(), 0.0, 1e-12);
 }
 
+// A border along the baseline cuts an obstacle at different points in the two pictures. A near
+// column cut by the left border of both A and B, over rows 0-462 and 0-458: its centroids are
+// 6.6 rows apart (pose 22 of the paper scenario's accuracy poses), beyond the tolerance and the
+// slack of 2, while its top and bottom agree; a blob cut by the bottom border of C and D, whose
+// visible parts span columns 237-625 and 214-639 (pose 0), with centroids 4 columns apart.
+// Each pairs; without the cut, both tests must hold, and the second pair's ends do not agree.
+TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
+  const vision::StereoRig rig;
+  const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
+    Detection d;
+    d.centre = centre;
+    d.left = Vec2(left, centre.y()), d.right = Vec2(right, centre.y());
+    d.top = Vec2(centre.x(), top), d.bottom = Vec2(centre.x(), bottom);
+    d.area_px = 20000;
+    return d;
+  };
+  const Detection a = blob(0.5, 342.5, 0.5, 462.5, {167.2, 223.4});
+  const Detection b = blob(0.5, 266.5, 0.5, 458.5, {127.6, 216.8});
+  EXPECT_EQ(match_pair(rig, StereoPair::horizontal, {a}, {b}).size(), 1u);
+  const Detection c = blob(237.5, 625.5, 425.5, 479.5, {421.9, 457.8});
+  const Detection d = blob(214.5, 639.5, 399.5, 479.5, {424.6, 446.0});
+  EXPECT_EQ(match_pair(rig, StereoPair::vertical, {c}, {d}).size(), 1u);
+  // The same blobs away from the border along the baseline: C and D's ends are 14 px apart.
+  Detection c_whole = c, d_whole = d;
+  c_whole.bottom.y() = d_whole.bottom.y() = 470.5;
+  EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c_whole}, {d_whole}).empty());
+  // Cut, a sliver whose centre is 5 px off and whose ends disagree still does not pair.
+  const Detection sliver = blob(385.5, 468.5, 420.5, 479.5, {427.0, 452.0});
+  EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c}, {sliver}).empty());
+}
+
+// A column 0.4 m in radius whose top is 1 m below the rig, 2.8 m ahead: the horizontal pair's
+// pictures show its lit lid and its shaded wall as two blobs (the depth-edge cut takes their
+// colour step for a depth edge), each matched. They are one obstacle, counted once in (18).
+TEST(DetectTest, AColumnsLidAndWallSeenFromAboveAreOneObstacle) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::column(Vec3(3.0, 0.0, -4.0), 0.4, 2.0)});
+  const Renderer renderer{vision::StereoRig{}, WaterParams{}};
+  const auto views = render_rig(renderer, scene, Vec4(0.0, 0.0, -1.0, 0.0), 1);
+  const PairMeasurement m =
+      measure_pair(renderer.rig(), StereoPair::horizontal, views[0].image, views[1].image);
+  ASSERT_EQ(m.first.size(), 2u);
+  ASSERT_EQ(m.matches.size(), 2u);
+  const std::vector<int> same = same_obstacle_as(m.matches, m.first, m.second);
+  EXPECT_EQ(same, (std::vector<int>{0, 0}));
+  const std::vector<double> values = {m.matches[0].theta_windowed, m.matches[1].theta_windowed};
+  EXPECT_GT(values[1], 0.0);
+  EXPECT_DOUBLE_EQ(sum_per_obstacle(same, values), std::max(values[0], values[1]));
+}
+
+// Two columns side by side whose blobs touch, at one range: their outer sides differ, so they
+// stay two obstacles. A lid and wall 1.5 m apart in range are not one either.
+TEST(DetectTest, TouchingBlobsOfDifferentWidthsOrRangesAreTwoObstacles) {
+  const auto blob = [](double left, double right, double top, double bottom) {
+    Detection d;
+    d.left = Vec2(left, 0.5 * (top + bottom)), d.right = Vec2(right, 0.5 * (top + bottom));
+    d.top = Vec2(0.5 * (left + right), top), d.bottom = Vec2(0.5 * (left + right), bottom);
+    return d;
+  };
+  const auto match = [](int i, double range) {
+    MatchedObstacle m;
+    m.first = m.second = i;
+    m.centre_rig = Vec3(range, 0.0, 0.0);
+    m.half_width_m = 0.4;
+    return m;
+  };
+  const std::vector<Detection> side_by_side = {blob(100.5, 200.5, 50.5, 400.5),
+                                               blob(201.5, 330.5, 60.5, 420.5)};
+  EXPECT_EQ(same_obstacle_as({match(0, 3.0), match(1, 3.1)}, side_by_side, side_by_side),
+            (std::vector<int>{0, 1}));
+  const std::vector<Detection> lid_and_wall = {blob(274.5, 421.5, 399.5, 452.5),
+                                               blob(274.5, 421.5, 434.5, 479.5)};
+  EXPECT_EQ(same_obstacle_as({match(0, 2.9), match(1, 3.1)}, lid_and_wall, lid_and_wall),
+            (std::vector<int>{0, 0}));
+  EXPECT_EQ(same_obstacle_as({match(0, 2.9), match(1, 4.4)}, lid_and_wall, lid_and_wall),
+            (std::vector<int>{0, 1}));
+  // Eq. (18) per obstacle: the largest of each group, summed.
+  EXPECT_DOUBLE_EQ(sum_per_obstacle({0, 0, 2}, {0.1, 0.3, 0.2}), 0.5);
+  EXPECT_THROW(sum_per_obstacle({0, 0}, {0.1, 0.3, 0.2}), Error);
+  EXPECT_THROW(sum_per_obstacle({0, 2, 2}, {0.1, 0.3, 0.2}), Error);
+}
+
 }  // namespace
 }  // namespace auvplan::perception

@@ -212,6 +212,7 @@ class AuvEnv final : public rl::Env {
   std::unique_ptr<WorkerPool> pair_threads_;        // cameras.threads: 2 with both pairs
   std::array<perception::RenderedView, 4> views_;   // A, B, C, D, reused each step
   std::array<perception::PairMeasurement, 2> pair_measurements_;  // horizontal, vertical
+  std::vector<double> values_;  // add_matches: each match's counted parallax, rad
   std::uint64_t seed_ = 0;
   StepInfo info_;
 };

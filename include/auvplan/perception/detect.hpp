@@ -117,12 +117,30 @@ bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle
 /// Matches the detections of a pair's first camera (A of the horizontal pair, C of the
 /// vertical) with the second's (B or D) and measures each match. A point is seen further
 /// along the baseline in the first camera than in the second (u_A > u_B, v_C > v_D), so a
-/// candidate must have a positive disparity; rectified pairs must also agree across it. Each
+/// candidate must have a positive disparity; rectified pairs must also agree across it: the
+/// centres within the tolerance and the blobs' size difference, and one pair of ends within
+/// the tolerance; where a border along the baseline cuts either blob, so that each picture
+/// shows a part the other does not, either the centres within the tolerance or the ends. Each
 /// detection matches at most once, nearest first (rows, colour).
 std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::StereoPair pair,
                                         const std::vector<Detection>& first,
                                         const std::vector<Detection>& second,
                                         const MatchParams& p = {});
+
+/// Per match, the index of the first match (in `matches`' order) that shows the same obstacle:
+/// its own unless its blobs touch another match's in both pictures (boxes at most a pixel
+/// apart) at nearly one range (the triangulated centres' within the larger half width), as a
+/// column's lit lid and shaded wall do when the depth-edge cut parts them. Eq. (18) sums each
+/// obstacle once, by the largest value of its matches. `first` and `second` are the
+/// detections the matches index.
+std::vector<int> same_obstacle_as(const std::vector<MatchedObstacle>& matches,
+                                  const std::vector<Detection>& first,
+                                  const std::vector<Detection>& second);
+
+/// Eq. (18)'s sum over a pair's matches, each obstacle once (same_obstacle_as): the largest
+/// of `values` (one per match, rad) per obstacle, summed. Throws Error unless `same_as` has
+/// one entry per value, each naming a match at or before its own.
+double sum_per_obstacle(const std::vector<int>& same_as, const std::vector<double>& values);
 
 /// Detection in both pictures of a pair and their matches (what `auvplan parallax` prints).
 struct PairMeasurement {
