@@ -399,7 +399,7 @@ void AuvEnv::add_matches(vision::StereoPair pair, const perception::PairMeasurem
   }
   // Two blobs of one obstacle (a column's lid and wall) count once in (18).
   const double sum = perception::sum_per_obstacle(
-      perception::same_obstacle_as(m.matches, m.first, m.second), values_);
+      perception::same_obstacle_as(rig_, pair, m.matches, m.first, m.second), values_);
   (pair == vision::StereoPair::horizontal ? info_.parallax_h_sum : info_.parallax_v_sum) += sum;
 }
 

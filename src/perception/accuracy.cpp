@@ -194,8 +194,8 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       out.parallax.push_back({j, pair, theta(geometric[index]), counted ? m.theta_windowed : 0.0,
                               whole[a][index] && whole[a + 1][index]});
     }
-    out.sum_detected[k] =
-        sum_per_obstacle(same_obstacle_as(matches, detections[a], detections[a + 1]), values);
+    out.sum_detected[k] = sum_per_obstacle(
+        same_obstacle_as(rig, pair, matches, detections[a], detections[a + 1]), values);
     for (std::size_t j = 0; j < geometric.size(); ++j) {
       out.sum_geometric[k] += theta(geometric[j]);
       if (theta(geometric[j]) > 0.0 && !measured[j]) ++out.unmatched[k];

@@ -1265,7 +1265,8 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
 // How far a lid's and its wall's sides may lie apart, as a share of the wider blob's width.
 constexpr double kSideAgreement = 0.1;
 
-std::vector<int> same_obstacle_as(const std::vector<MatchedObstacle>& matches,
+std::vector<int> same_obstacle_as(const vision::StereoRig& rig, vision::StereoPair pair,
+                                  const std::vector<MatchedObstacle>& matches,
                                   const std::vector<Detection>& first,
                                   const std::vector<Detection>& second) {
   // A lid and its wall meet along the lid's lower rim and are one column wide: the wall's
@@ -1285,10 +1286,18 @@ std::vector<int> same_obstacle_as(const std::vector<MatchedObstacle>& matches,
     while (root[static_cast<std::size_t>(i)] != i) i = root[static_cast<std::size_t>(i)];
     return i;
   };
+  // A blob cut by a border along the baseline (a wall below the bottom of the vertical pair's
+  // pictures) has its centroids at different points of the obstacle in the two pictures, and
+  // their range is off; the match's nearest located point is then its best-placed one.
+  const auto range = [&](const MatchedObstacle& m) {
+    const bool cut = cut_along(pair, first[static_cast<std::size_t>(m.first)], rig.intrinsics()) ||
+                     cut_along(pair, second[static_cast<std::size_t>(m.second)], rig.intrinsics());
+    return (cut && m.nearest_rig.allFinite() ? m.nearest_rig : m.centre_rig).norm();
+  };
   for (std::size_t i = 0; i < matches.size(); ++i)
     for (std::size_t j = i + 1; j < matches.size(); ++j) {
       const MatchedObstacle &m = matches[i], &n = matches[j];
-      const double apart = std::abs(m.centre_rig.norm() - n.centre_rig.norm());
+      const double apart = std::abs(range(m) - range(n));
       if (!(apart <= std::max(std::abs(m.half_width_m), std::abs(n.half_width_m)))) continue;
       if (!lid_and_wall(first[static_cast<std::size_t>(m.first)],
                         first[static_cast<std::size_t>(n.first)]) ||

@@ -498,23 +498,30 @@ TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
   EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c}, {sliver}).empty());
 }
 
-// A column 0.4 m in radius whose top is 1 m below the rig, 2.8 m ahead: the horizontal pair's
-// pictures show its lit lid and its shaded wall as two blobs (the depth-edge cut takes their
-// colour step for a depth edge), each matched. They are one obstacle, counted once in (18).
+// A column 0.4 m in radius whose top is 1 m below the rig, 2.8 m ahead: each pair's pictures
+// show its lit lid and its shaded wall as two blobs (the depth-edge cut takes their colour step
+// for a depth edge), each matched. They are one obstacle, counted once in (18). The bottom
+// border cuts the wall along the vertical pair's baseline, so its centroids are at different
+// points of it in C and D (triangulated 5.7 m off, the lid 2.9 m): that pair's range is its
+// nearest located point's.
 TEST(DetectTest, AColumnsLidAndWallSeenFromAboveAreOneObstacle) {
   const world::ScenarioParams scene =
       open_water({ObstacleShape::column(Vec3(3.0, 0.0, -4.0), 0.4, 2.0)});
   const Renderer renderer{vision::StereoRig{}, WaterParams{}};
   const auto views = render_rig(renderer, scene, Vec4(0.0, 0.0, -1.0, 0.0), 1);
-  const PairMeasurement m =
-      measure_pair(renderer.rig(), StereoPair::horizontal, views[0].image, views[1].image);
-  ASSERT_EQ(m.first.size(), 2u);
-  ASSERT_EQ(m.matches.size(), 2u);
-  const std::vector<int> same = same_obstacle_as(m.matches, m.first, m.second);
-  EXPECT_EQ(same, (std::vector<int>{0, 0}));
-  const std::vector<double> values = {m.matches[0].theta_windowed, m.matches[1].theta_windowed};
-  EXPECT_GT(values[1], 0.0);
-  EXPECT_DOUBLE_EQ(sum_per_obstacle(same, values), std::max(values[0], values[1]));
+  for (const StereoPair pair : {StereoPair::horizontal, StereoPair::vertical}) {
+    const std::size_t a = pair == StereoPair::horizontal ? 0 : 2;
+    const PairMeasurement m =
+        measure_pair(renderer.rig(), pair, views[a].image, views[a + 1].image);
+    ASSERT_EQ(m.first.size(), 2u) << a;
+    ASSERT_EQ(m.matches.size(), 2u) << a;
+    const std::vector<int> same =
+        same_obstacle_as(renderer.rig(), pair, m.matches, m.first, m.second);
+    EXPECT_EQ(same, (std::vector<int>{0, 0})) << a;
+    const std::vector<double> values = {m.matches[0].theta_windowed, m.matches[1].theta_windowed};
+    EXPECT_GT(values[1], 0.0);
+    EXPECT_DOUBLE_EQ(sum_per_obstacle(same, values), std::max(values[0], values[1]));
+  }
 }
 
 // Two columns side by side whose blobs touch, at one range: their outer sides differ, so they
@@ -535,13 +542,16 @@ TEST(DetectTest, TouchingBlobsOfDifferentWidthsOrRangesAreTwoObstacles) {
   };
   const std::vector<Detection> side_by_side = {blob(100.5, 200.5, 50.5, 400.5),
                                                blob(201.5, 330.5, 60.5, 420.5)};
-  EXPECT_EQ(same_obstacle_as({match(0, 3.0), match(1, 3.1)}, side_by_side, side_by_side),
+  EXPECT_EQ(same_obstacle_as(vision::StereoRig(), StereoPair::horizontal,
+                             {match(0, 3.0), match(1, 3.1)}, side_by_side, side_by_side),
             (std::vector<int>{0, 1}));
   const std::vector<Detection> lid_and_wall = {blob(274.5, 421.5, 399.5, 452.5),
                                                blob(274.5, 421.5, 434.5, 479.5)};
-  EXPECT_EQ(same_obstacle_as({match(0, 2.9), match(1, 3.1)}, lid_and_wall, lid_and_wall),
+  EXPECT_EQ(same_obstacle_as(vision::StereoRig(), StereoPair::horizontal,
+                             {match(0, 2.9), match(1, 3.1)}, lid_and_wall, lid_and_wall),
             (std::vector<int>{0, 0}));
-  EXPECT_EQ(same_obstacle_as({match(0, 2.9), match(1, 4.4)}, lid_and_wall, lid_and_wall),
+  EXPECT_EQ(same_obstacle_as(vision::StereoRig(), StereoPair::horizontal,
+                             {match(0, 2.9), match(1, 4.4)}, lid_and_wall, lid_and_wall),
             (std::vector<int>{0, 1}));
   // Eq. (18) per obstacle: the largest of each group, summed.
   EXPECT_DOUBLE_EQ(sum_per_obstacle({0, 0, 2}, {0.1, 0.3, 0.2}), 0.5);
