@@ -377,6 +377,34 @@ TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
   EXPECT_TRUE((obs_again.array() == obs_r.array()).all());
 }
 
+// A column whose top is 1 m below the rig: its lit lid and shaded wall are two blobs and two
+// matches in A and B, one obstacle in (18)'s sum, which takes the larger of the two.
+TEST(AuvEnv, RenderedCamerasCountAColumnsLidAndWallOnce) {
+  world::ScenarioParams water = open_water({}, 0.0);
+  water.start.eta.z() = -1.5;
+  water.obstacles = {{"C", ObstacleShape::column(Vec3(3.0, 0.0, water.floor_z), 0.4, 1.5)}};
+  const EnvParams p = small_cameras(CameraSource::rendered);
+  perception::WaterParams noiseless;  // so the env's pictures are these, whatever its noise draws
+  noiseless.noise_sigma = 0.0;
+  AuvEnv env(VehicleConfig{}, water, channel::ChannelParams{}, p, noiseless);
+  Eigen::VectorXf obs(env.observation_size());
+  env.reset(1, obs);
+  const vision::StereoRig rig(p.cameras);
+  const perception::Renderer renderer(rig, noiseless);
+  perception::RenderedView a, b;
+  Rng noise(1);
+  renderer.render(water, water.start.eta, vision::Camera::a, noise, a);
+  renderer.render(water, water.start.eta, vision::Camera::b, noise, b);
+  const perception::PairMeasurement m =
+      perception::measure_pair(rig, vision::StereoPair::horizontal, a.image, b.image);
+  ASSERT_EQ(m.matches.size(), 2u);
+  const double lid = m.matches[0].theta_windowed, wall = m.matches[1].theta_windowed;
+  ASSERT_GT(std::min(lid, wall), 0.0);
+  for (const perception::MatchedObstacle& match : m.matches)  // both count: 2.5-3 m away
+    ASSERT_LT(match.nearest_rig.norm(), std::min(water.sensing_range, 4.0));
+  EXPECT_DOUBLE_EQ(env.info().parallax_h_sum, std::max(lid, wall));
+}
+
 // cameras.threads: 2 measures the vertical pair on a second thread; each picture's noise is
 // drawn from the state one thread reaches, so ten steps give the same observations and
 // sector readings bit for bit as one thread. 0 or 3 threads are refused by name.
