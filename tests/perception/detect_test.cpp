@@ -467,12 +467,12 @@ TEST(DetectTest, ABlobCutByTheBorderIsMeasuredOnTheExtremesThatAreTheObstacles) 
   EXPECT_NEAR((v[0].nearest_rig - low).norm(), 0.0, 1e-12);
 }
 
-// A border along the baseline cuts an obstacle at different points in the two pictures. A near
-// column cut by the left border of both A and B, over rows 0-462 and 0-458: its centroids are
-// 6.6 rows apart (pose 22 of the paper scenario's accuracy poses), beyond the tolerance and the
-// slack of 2, while its top and bottom agree; a blob cut by the bottom border of C and D, whose
-// visible parts span columns 237-625 and 214-639 (pose 0), with centroids 4 columns apart.
-// Each pairs; without the cut, both tests must hold, and the second pair's ends do not agree.
+// A border along the baseline cuts an obstacle at different points in the two pictures (blobs
+// of the paper scenario's accuracy poses 22 and 3). A near column cut by the left border of A
+// and B, over rows 0-462 and 0-458: its centroids are 6.6 rows apart, beyond the tolerance and
+// the slack of 2, while its top and bottom agree. A blob cut by the top border of C and D over
+// columns 131-581 and 176-530, whose ends are 45 and 51 columns apart and centroids 2.3. Each
+// pairs; without the cut both tests must hold, and the second pair's ends do not agree.
 TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
   const vision::StereoRig rig;
   const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
@@ -486,15 +486,15 @@ TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
   const Detection a = blob(0.5, 342.5, 0.5, 462.5, {167.2, 223.4});
   const Detection b = blob(0.5, 266.5, 0.5, 458.5, {127.6, 216.8});
   EXPECT_EQ(match_pair(rig, StereoPair::horizontal, {a}, {b}).size(), 1u);
-  const Detection c = blob(237.5, 625.5, 425.5, 479.5, {421.9, 457.8});
-  const Detection d = blob(214.5, 639.5, 399.5, 479.5, {424.6, 446.0});
+  const Detection c = blob(131.5, 581.5, 0.5, 114.5, {354.4, 46.5});
+  const Detection d = blob(176.5, 530.5, 0.5, 72.5, {352.1, 29.3});
   EXPECT_EQ(match_pair(rig, StereoPair::vertical, {c}, {d}).size(), 1u);
-  // The same blobs away from the border along the baseline: C and D's ends are 14 px apart.
+  // The same blobs clear of the border along the baseline.
   Detection c_whole = c, d_whole = d;
-  c_whole.bottom.y() = d_whole.bottom.y() = 470.5;
+  c_whole.top.y() = d_whole.top.y() = 10.5;
   EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c_whole}, {d_whole}).empty());
-  // Cut, a sliver whose centre is 5 px off and whose ends disagree still does not pair.
-  const Detection sliver = blob(385.5, 468.5, 420.5, 479.5, {427.0, 452.0});
+  // Cut, a sliver whose centre is 5.5 px off and whose ends disagree still does not pair.
+  const Detection sliver = blob(300.5, 420.5, 0.5, 60.5, {359.9, 25.0});
   EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c}, {sliver}).empty());
 }
 
