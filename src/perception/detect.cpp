@@ -1033,8 +1033,11 @@ double ends_apart(vision::StereoPair pair, const Detection& a, const Detection& 
 /// Which of a blob's centre, left, right, top and bottom points are the obstacle's own, for a
 /// pair whose baseline is `pair`'s. An extreme on the picture's border is where the picture
 /// ends. An extreme across the baseline (top and bottom for the horizontal pair) is the mean
-/// of its row, which a border along the baseline cuts differently in the two pictures; and
-/// the centroid of a blob that touches any border is not the obstacle's centre.
+/// of its row, which a border along the baseline cuts differently in the two pictures. The
+/// centroid of a blob that such a border cuts is not a point of the obstacle either; the
+/// borders across the baseline cut the same rows (columns) of both pictures, so the same part
+/// of it, but for the vertical pair they also cut the width that the face's half width is
+/// taken from, so there only a whole blob's centroid counts.
 std::array<bool, 5> own_points(const Detection& d, const vision::CameraIntrinsics& k,
                                vision::StereoPair pair) {
   constexpr double kBorder = 1.0;  // px: the outermost pixel centres are at 0.5 and size - 0.5
@@ -1048,7 +1051,7 @@ std::array<bool, 5> own_points(const Detection& d, const vision::CameraIntrinsic
   const bool top = inside(d.top), bottom = inside(d.bottom);
   const bool whole = left && right && top && bottom;
   if (pair == vision::StereoPair::horizontal)
-    return {whole, left, right, top && left && right, bottom && left && right};
+    return {left && right, left, right, top && left && right, bottom && left && right};
   return {whole, left && top && bottom, right && top && bottom, top, bottom};
 }
 

@@ -431,6 +431,43 @@ TEST(DetectTest, RenderedSphereGivesTheGeometricParallaxOfItsNearestFace) {
   }
 }
 
+// A near column that the top and bottom borders cut, both its sides in view: in a rectified
+// horizontal pair those borders cut the same rows, so the same part of it, from both
+// pictures, and the centroids are a pair of one point; so the match's nearest located point is
+// its face (the centres less the half width), where the geometric cameras' largest angle is.
+// The silhouette's sides alone (all the match had before) are tangent points, farther than the
+// face: from 1.5 to 3 m they read 2.6 to 0.6 deg low, the face 0.65 to 0.06 deg high.
+TEST(DetectTest, AColumnCutAcrossTheBaselineIsMeasuredAtItsFace) {
+  const vision::StereoRig rig;
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  for (const double distance : {1.5, 2.0, 2.5, 3.0}) {
+    const ObstacleShape column = ObstacleShape::column(Vec3(0.23 + distance, 0.1, -4.0), 0.3, 3.5);
+    const world::ScenarioParams scene = open_water({column});
+    vision::ParallaxWorkspace ws;
+    vision::ObstacleParallax truth;
+    vision::compute_parallax(rig, eta, world::surface_points(column, world::SurfaceGridParams{}),
+                             ws, truth);
+    const RenderedPair pics = render_pair(scene, eta, StereoPair::horizontal);
+    const std::vector<Detection> a = detect_obstacles(pics.first.image);
+    const std::vector<Detection> b = detect_obstacles(pics.second.image);
+    ASSERT_EQ(a.size(), 1u);
+    ASSERT_EQ(b.size(), 1u);
+    ASSERT_LT(a[0].top.y(), 1.0);  // cut by the top and bottom borders, not by the sides
+    ASSERT_GT(a[0].bottom.y(), rig.intrinsics().height - 1.0);
+    ASSERT_GT(b[0].left.x(), 1.0);
+    const auto m = match_pair(rig, StereoPair::horizontal, a, b);
+    ASSERT_EQ(m.size(), 1u);
+    const vision::PairAngles l = vision::horizontal_angles(rig.intrinsics(), a[0].left, b[0].left);
+    const vision::PairAngles r =
+        vision::horizontal_angles(rig.intrinsics(), a[0].right, b[0].right);
+    const double sides = std::numbers::pi - std::min(l.first + l.second, r.first + r.second);
+    const double face_error = std::abs(m[0].theta_windowed - truth.theta_h) * kDeg;
+    EXPECT_NEAR(m[0].nearest_rig.norm(), distance - 0.3, 0.1) << distance;
+    EXPECT_LT(face_error, 0.7) << distance;
+    EXPECT_LT(face_error, 0.5 * std::abs(sides - truth.theta_h) * kDeg) << distance;
+  }
+}
+
 // A blob cut by a picture's border ends where the picture does: its centroid and its extreme
 // on that border are not points of the obstacle, so the parallax and the nearest point come
 // from the extremes that are. Horizontal pair: a column cut by A's left border, whose right

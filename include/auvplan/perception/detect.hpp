@@ -90,21 +90,23 @@ struct MatchedObstacle {
   int second = 0;             // index into the second camera's (B or D)
   vision::PairAngles angles;  // rad, (theta_A, theta_B) or (theta_C, theta_D) of the centres
   double theta = 0.0;         // rad, pi - P of the centres, P = theta_A + theta_B
-  // The points of a blob that are the obstacle's own: its centre when the blob touches no
-  // border of its picture, and each extreme point that is not on a border (a blob cut by the
-  // picture's edge ends where the picture does, so its extreme there, and its centroid, are
-  // not points of the obstacle). A pair of points counts when it is the obstacle's own in both
-  // pictures. When no pair counts (an obstacle cut on every side), all five do.
+  // The points of a blob that are the obstacle's own: each extreme point that is not on a
+  // border (a blob cut by the picture's edge ends where the picture does), and its centre when
+  // the blob touches no border, or, for the horizontal pair, no side border (the top and
+  // bottom borders cut the same rows of both pictures, so the same part of the obstacle). A
+  // pair of points counts when it is the obstacle's own in both pictures. When no pair counts
+  // (an obstacle cut on every side), all five do.
   double theta_windowed = 0.0;     // rad, eq. (17): the largest pi - P inside the rig's window
                                    // of the counted pairs and of nearest_rig, else 0
   Vec3 centre_rig = Vec3::Zero();  // m, the centres triangulated (vision::triangulate), rig
                                    // frame; NaN when their disparity is not positive. For a
                                    // sphere or a column this is near its centre or axis.
   double half_width_m = 0.0;       // m, half the first blob's width at that depth: the
-                                   // radius of a sphere or column when the blob is whole
+                                   // radius of a sphere or column when no side border cuts
+                                   // the blob
   // m, rig frame: the nearest point located on the obstacle, the face (centre_rig less
   // half_width_m along its ray, where the geometric cameras' largest vergence angle is) when
-  // both blobs are whole, else the nearest of the counted extreme pairs triangulated; NaN
+  // the centres count, else the nearest of the counted extreme pairs triangulated; NaN
   // when none is in front of the rig.
   Vec3 nearest_rig = Vec3::Zero();
 };
