@@ -337,6 +337,19 @@ EnvParams small_cameras(CameraSource source) {
   return p;
 }
 
+/// Pictures A and B of `scene` from its start through small_cameras' rig (noise from Rng(1)),
+/// detected and matched.
+perception::PairMeasurement measure_horizontal_pair(const world::ScenarioParams& scene,
+                                                    const perception::WaterParams& water) {
+  const vision::StereoRig rig(small_cameras(CameraSource::rendered).cameras);
+  const perception::Renderer renderer(rig, water);
+  perception::RenderedView a, b;
+  Rng noise(1);
+  renderer.render(scene, scene.start.eta, vision::Camera::a, noise, a);
+  renderer.render(scene, scene.start.eta, vision::Camera::b, noise, b);
+  return perception::measure_pair(rig, vision::StereoPair::horizontal, a.image, b.image);
+}
+
 // Two spheres ahead, a near one to port and below the rig, a far one to starboard and above,
 // in water that does not absorb (so the detector sees them whole): the pictures give each
 // sector's parallax within 1 deg of the geometric value (the near and far values differ by
@@ -389,14 +402,7 @@ TEST(AuvEnv, RenderedCamerasCountAColumnsLidAndWallOnce) {
   AuvEnv env(VehicleConfig{}, water, channel::ChannelParams{}, p, noiseless);
   Eigen::VectorXf obs(env.observation_size());
   env.reset(1, obs);
-  const vision::StereoRig rig(p.cameras);
-  const perception::Renderer renderer(rig, noiseless);
-  perception::RenderedView a, b;
-  Rng noise(1);
-  renderer.render(water, water.start.eta, vision::Camera::a, noise, a);
-  renderer.render(water, water.start.eta, vision::Camera::b, noise, b);
-  const perception::PairMeasurement m =
-      perception::measure_pair(rig, vision::StereoPair::horizontal, a.image, b.image);
+  const perception::PairMeasurement m = measure_horizontal_pair(water, noiseless);
   ASSERT_EQ(m.matches.size(), 2u);
   const double lid = m.matches[0].theta_windowed, wall = m.matches[1].theta_windowed;
   ASSERT_GT(std::min(lid, wall), 0.0);
@@ -465,14 +471,7 @@ TEST(AuvEnv, RenderedCamerasCountOnlyMatchesWithinTheGeometricRange) {
   // width: the range test, not the detector, leaves it out.
   const world::ScenarioParams far =
       open_water({{"S", ObstacleShape::sphere(Vec3(7.0, 0.3, -3.2), 0.3)}}, 0.0);
-  const vision::StereoRig rig(small_cameras(CameraSource::rendered).cameras);
-  const perception::Renderer renderer(rig, clear);
-  perception::RenderedView a, b;
-  Rng rng(1);
-  renderer.render(far, far.start.eta, vision::Camera::a, rng, a);
-  renderer.render(far, far.start.eta, vision::Camera::b, rng, b);
-  const perception::PairMeasurement m =
-      perception::measure_pair(rig, vision::StereoPair::horizontal, a.image, b.image);
+  const perception::PairMeasurement m = measure_horizontal_pair(far, clear);
   ASSERT_EQ(m.matches.size(), 1u);
   EXPECT_NEAR(m.matches[0].centre_rig.norm(), 6.78, 0.2);  // the sphere's centre
   EXPECT_NEAR(m.matches[0].half_width_m, 0.3, 0.05);       // its radius
