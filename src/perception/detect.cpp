@@ -1239,8 +1239,8 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
       const bool ends_agree = ends_apart(pair, a, b) <= p.epipolar_tolerance_px;
       // A border along the baseline cuts the obstacle at different points in the two
       // pictures, so each shows a part of it the other does not: the centres (a near column
-      // cut by the side border), or the ends (an obstacle cut by the bottom border, widening
-      // upwards), may then disagree; either agreeing suffices, the centres without the slack.
+      // cut by the side border), or the ends (an obstacle that widens beyond the top border of
+      // C and D), may then disagree; either agreeing suffices, the centres without the slack.
       const bool cut = cut_along(pair, a, rig.intrinsics()) || cut_along(pair, b, rig.intrinsics());
       const bool agree = cut ? off <= p.epipolar_tolerance_px || ends_agree
                              : off <= p.epipolar_tolerance_px + slack && ends_agree;

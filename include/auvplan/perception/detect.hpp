@@ -130,12 +130,12 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
                                         const MatchParams& p = {});
 
 /// Per match, the index of the first match (in `matches`' order) that shows the same obstacle:
-/// its own unless its blobs touch another match's in both pictures (boxes at most a pixel
-/// apart) at nearly one range (within the larger half width; the triangulated centres', or
-/// the nearest located point's of a match cut by a border along the baseline), as a
-/// column's lit lid and shaded wall do when the depth-edge cut parts them. Eq. (18) sums each
-/// obstacle once, by the largest value of its matches. `first` and `second` are the
-/// detections the matches index.
+/// its own unless, in both pictures, its blob and another match's touch (boxes at most a
+/// pixel apart) with their left and right ends within a tenth of the wider one's width, at
+/// nearly one range (within the larger half width; the triangulated centres', or the nearest
+/// located point's of a match cut by a border along the baseline), as a column's lit lid and
+/// shaded wall do when the depth-edge cut parts them. Eq. (18) sums each obstacle once, by the
+/// largest value of its matches. `matches` are match_pair's of `first` and `second`.
 std::vector<int> same_obstacle_as(const vision::StereoRig& rig, vision::StereoPair pair,
                                   const std::vector<MatchedObstacle>& matches,
                                   const std::vector<Detection>& first,
