@@ -1013,10 +1013,13 @@ double extent_across(vision::StereoPair pair, const Detection& d) {
                                                 : d.right.x() - d.left.x();
 }
 
+// px: an extreme point this near a picture's edge is on its border (the outermost pixel
+// centres are at 0.5 and size - 0.5).
+constexpr double kBorder = 1.0;
+
 /// Whether the blob reaches a border of the picture along the pair's baseline (the left or
 /// right border for the horizontal pair, the top or bottom for the vertical).
 bool cut_along(vision::StereoPair pair, const Detection& d, const vision::CameraIntrinsics& k) {
-  constexpr double kBorder = 1.0;  // px: the outermost pixel centres are at 0.5 and size - 0.5
   if (pair == vision::StereoPair::horizontal)
     return d.left.x() < kBorder || d.right.x() > k.width - kBorder;
   return d.top.y() < kBorder || d.bottom.y() > k.height - kBorder;
@@ -1040,7 +1043,6 @@ double ends_apart(vision::StereoPair pair, const Detection& a, const Detection& 
 /// taken from, so there only a whole blob's centroid counts.
 std::array<bool, 5> own_points(const Detection& d, const vision::CameraIntrinsics& k,
                                vision::StereoPair pair) {
-  constexpr double kBorder = 1.0;  // px: the outermost pixel centres are at 0.5 and size - 0.5
   // An extreme at a picture corner's row or column (the top row's mean on the right border)
   // is where the picture cuts the obstacle too.
   const auto inside = [&](const Vec2& q) {
@@ -1292,15 +1294,17 @@ std::vector<int> same_obstacle_as(const vision::StereoRig& rig, vision::StereoPa
   // A blob cut by a border along the baseline (a wall below the bottom of the vertical pair's
   // pictures) has its centroids at different points of the obstacle in the two pictures, and
   // their range is off; the match's nearest located point is then its best-placed one.
-  const auto range = [&](const MatchedObstacle& m) {
+  std::vector<double> range(matches.size());
+  for (std::size_t i = 0; i < matches.size(); ++i) {
+    const MatchedObstacle& m = matches[i];
     const bool cut = cut_along(pair, first[static_cast<std::size_t>(m.first)], rig.intrinsics()) ||
                      cut_along(pair, second[static_cast<std::size_t>(m.second)], rig.intrinsics());
-    return (cut && m.nearest_rig.allFinite() ? m.nearest_rig : m.centre_rig).norm();
-  };
+    range[i] = (cut && m.nearest_rig.allFinite() ? m.nearest_rig : m.centre_rig).norm();
+  }
   for (std::size_t i = 0; i < matches.size(); ++i)
     for (std::size_t j = i + 1; j < matches.size(); ++j) {
       const MatchedObstacle &m = matches[i], &n = matches[j];
-      const double apart = std::abs(range(m) - range(n));
+      const double apart = std::abs(range[i] - range[j]);
       if (!(apart <= std::max(std::abs(m.half_width_m), std::abs(n.half_width_m)))) continue;
       if (!lid_and_wall(first[static_cast<std::size_t>(m.first)],
                         first[static_cast<std::size_t>(n.first)]) ||
