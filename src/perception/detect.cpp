@@ -360,29 +360,74 @@ std::vector<Colour> tracked_background(const Planes& planes, int tolerance) {
   return background;
 }
 
-/// `mask` without the pixels where the colour jumps: the largest channel's |dx| + |dy| (Sobel)
-/// of the smoothed picture above max(edge_contrast, kEdgeNoiseFactor noise sigmas), `noise`
-/// the picture's sigma. Two obstacles that overlap in the picture lie at different distances,
-/// so the water between them and the camera differs and their colours meet in such a jump;
-/// cutting the mask there splits their blobs.
-cv::Mat cut_at_depth_edges(const cv::Mat& mask, const cv::Mat& bgr, double noise,
-                           const DetectorParams& p) {
+/// The smallest rectangle holding every nonzero pixel of `mask` (empty when there is none).
+/// The passes after the mask look only inside it: obstacles seldom fill a picture (their
+/// blobs' box is a quarter of it on average over 400 pictures of the paper scenario at random
+/// poses), and outside it every label is 0.
+cv::Rect occupied(const cv::Mat& mask) {
+  thread_local std::vector<std::uint8_t> column_any;
+  const int cols = mask.cols;
+  column_any.assign(static_cast<std::size_t>(cols), 0);
+  int top = -1, bottom = -1;
+  for (int r = 0; r < mask.rows; ++r) {
+    const std::uint8_t* __restrict m = mask.ptr<std::uint8_t>(r);
+    std::uint8_t* __restrict any = column_any.data();
+    std::uint8_t row_any = 0;
+    for (int c = 0; c < cols; ++c) any[c] |= m[c], row_any |= m[c];
+    if (row_any != 0) bottom = r, top = top < 0 ? r : top;
+  }
+  if (top < 0) return {};
+  const auto first = std::find_if(column_any.begin(), column_any.end(), [](auto v) { return v; });
+  const auto last = std::find_if(column_any.rbegin(), column_any.rend(), [](auto v) { return v; });
+  const int left = static_cast<int>(first - column_any.begin());
+  const int right = cols - 1 - static_cast<int>(last - column_any.rbegin());
+  return {left, top, right - left + 1, bottom - top + 1};
+}
+
+/// `area` grown by `margin` px on each side and its top-left corner moved to even
+/// coordinates, within the picture. A picture's own border is the rectangle's border too,
+/// so a filter over a rectangle 1 px larger than what it must decide sees what it sees in the
+/// whole picture; and connectedComponents scans 2 x 2 blocks, numbering the components in the
+/// order their first block comes: on the whole picture's grid of blocks the numbers are the
+/// whole picture's.
+cv::Rect around(const cv::Rect& area, int margin, const cv::Size& picture) {
+  int x = std::max(0, area.x - margin), y = std::max(0, area.y - margin);
+  x -= x % 2, y -= y % 2;
+  const int right = std::min(picture.width, area.x + area.width + margin);
+  const int bottom = std::min(picture.height, area.y + area.height + margin);
+  return {x, y, right - x, bottom - y};
+}
+
+/// `mask` (within `area`, a rectangle of the picture) without the pixels where the colour
+/// jumps: the largest channel's |dx| + |dy| (Sobel) of the smoothed picture above
+/// max(edge_contrast, kEdgeNoiseFactor noise sigmas), `noise` the picture's sigma. Two
+/// obstacles that overlap in the picture lie at different distances, so the water between them
+/// and the camera differs and their colours meet in such a jump; cutting the mask there splits
+/// their blobs. The cut is the whole picture's: the Sobel pair reads 1 px round `area`, and
+/// the smoothing is of a copy of the picture 3 px round it, whose outer 2 px it alone gets
+/// wrong. (OpenCV's bit-exact 5 x 5 Gaussian runs on a continuous matrix; on a sub-matrix of
+/// the picture it took another path, and a twentieth of the values differed by 1.)
+cv::Mat cut_at_depth_edges(const cv::Mat& mask, const cv::Mat& bgr, const cv::Rect& area,
+                           double noise, const DetectorParams& p) {
   // Scratch kept per thread: fresh pictures' worth of buffers each call cost more in page
   // faults than the filtering itself.
-  thread_local cv::Mat smooth, dx, dy;
-  cv::GaussianBlur(bgr, smooth, {5, 5}, 1.2);
-  cv::Sobel(smooth, dx, CV_16S, 1, 0);
-  cv::Sobel(smooth, dy, CV_16S, 0, 1);
+  thread_local cv::Mat window, smooth, dx, dy;
+  const cv::Rect smoothed = around(area, 3, bgr.size());
+  bgr(smoothed).copyTo(window);
+  cv::GaussianBlur(window, smooth, {5, 5}, 1.2);
+  const cv::Mat inner = smooth(area - smoothed.tl());
+  cv::Sobel(inner, dx, CV_16S, 1, 0);
+  cv::Sobel(inner, dy, CV_16S, 0, 1);
   // |dx| + |dy| of a 3 x 3 Sobel pair on 8-bit channels is at most 2040, and an integer
   // exceeds a real floor exactly when it exceeds the floor's integer part.
   const int cut_at =
       static_cast<int>(std::floor(std::max(p.edge_contrast, kEdgeNoiseFactor * noise)));
-  cv::Mat cut(mask.rows, mask.cols, CV_8UC1);
-  const int cols = bgr.cols;
-  for (int r = 0; r < bgr.rows; ++r) {
+  cv::Mat cut(area.height, area.width, CV_8UC1);
+  const int cols = area.width;
+  for (int r = 0; r < area.height; ++r) {
     const std::int16_t* __restrict gx = dx.ptr<std::int16_t>(r);
     const std::int16_t* __restrict gy = dy.ptr<std::int16_t>(r);
-    const std::uint8_t* __restrict in = mask.ptr<std::uint8_t>(r);
+    const std::uint8_t* __restrict in = mask.ptr<std::uint8_t>(area.y + r) + area.x;
     std::uint8_t* __restrict out = cut.ptr<std::uint8_t>(r);
     for (int c = 0; c < cols; ++c) {
       int largest = 0;
@@ -431,16 +476,16 @@ void grow_into(cv::Mat& labels, std::vector<int>& open, std::vector<int>& open_c
 /// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
 /// separates blobs without shrinking them: `steps` rounds of growing each label into the
 /// unlabelled 4-neighbours that `mask` holds. Only those pixels can change: a list of them,
-/// instead of `steps` passes over the whole picture.
-void regrow(cv::Mat& labels, const cv::Mat& mask, int steps) {
+/// instead of `steps` passes over the whole picture. `mask` is 0 outside `area`.
+void regrow(cv::Mat& labels, const cv::Mat& mask, const cv::Rect& area, int steps) {
   thread_local std::vector<int> open, open_col;
   open.clear();
   open_col.clear();
   const int cols = labels.cols;
-  for (int r = 0; r < labels.rows; ++r) {
+  for (int r = area.y; r < area.y + area.height; ++r) {
     const int* row = labels.ptr<int>(r);
     const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
-    for (int c = 0; c < cols; ++c)
+    for (int c = area.x; c < area.x + area.width; ++c)
       if (row[c] == 0 && in[c] != 0) open.push_back(r * cols + c), open_col.push_back(c);
   }
   if (!labels.isContinuous()) labels = labels.clone();
@@ -535,7 +580,7 @@ Vec3 fitted_step(const Line& line, int n) {
 /// sign it has along the whole border, while on a ramp the step fitted is noise of either sign
 /// and averages out over the border. A pair whose line is shorter than 2 kSide + 1 px counts
 /// its touching pixels' difference instead (a sliver has no inside to read).
-Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
+Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr, const cv::Rect& area) {
   const auto colour = [&](int r, int c) {
     const cv::Vec3b& v = bgr.at<cv::Vec3b>(r, c);
     return Vec3(v[0], v[1], v[2]);
@@ -569,10 +614,10 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
     ++border.count;
   };
   const int rows = labels.rows, cols = labels.cols;
-  for (int r = 0; r < rows; ++r) {
+  for (int r = area.y; r < area.y + area.height; ++r) {
     const int* row = labels.ptr<int>(r);
     const int* below = r + 1 < rows ? labels.ptr<int>(r + 1) : nullptr;
-    for (int c = 0; c < cols; ++c) {
+    for (int c = area.x; c < area.x + area.width; ++c) {
       if (row[c] == 0) continue;  // the common case, without a call
       if (c + 1 < cols && row[c + 1] != row[c]) touch(r, c, 0, 1);
       if (below && below[c] != row[c]) touch(r, c, 1, 0);
@@ -589,12 +634,12 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr) {
 /// merged part's borders are the sums of its parts', so a short border that noise lets pass is
 /// judged again on the longer one it becomes. Judging each border alone joins two obstacles
 /// through any small piece between them whose short border the noise lets through.
-void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolerance,
-                       double pair_sigma) {
+void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, const cv::Rect& area,
+                       double tolerance, double pair_sigma) {
   constexpr double kConfidence = 2.0;
   // adj[x][y]: the border of parts x and y, its jump signed from x's side to y's.
   std::vector<std::map<int, Border>> adj(static_cast<std::size_t>(n));
-  for (const auto& [pair, border] : border_jumps(labels, bgr)) {
+  for (const auto& [pair, border] : border_jumps(labels, bgr, area)) {
     adj[static_cast<std::size_t>(pair.first)][pair.second] = border;
     adj[static_cast<std::size_t>(pair.second)][pair.first] = {-border.jump, border.count};
   }
@@ -647,9 +692,9 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, double tolera
       root = parent[static_cast<std::size_t>(root)];
     parent[static_cast<std::size_t>(i)] = root;
   }
-  const int cols = labels.cols;  // a local: the stores below could alias the Mat's own
-  for (int r = 0; r < labels.rows; ++r) {
-    int* __restrict row = labels.ptr<int>(r);
+  const int cols = area.width;  // a local: the stores below could alias the Mat's own
+  for (int r = area.y; r < area.y + area.height; ++r) {
+    int* __restrict row = labels.ptr<int>(r) + area.x;
     const int* __restrict final_label = parent.data();
     for (int c = 0; c < cols; ++c) row[c] = final_label[row[c]];
   }
@@ -811,26 +856,34 @@ std::pair<cv::Point, cv::Point> neck_cut(const BlobFrame& f, double depth_px, do
 
 /// Each label's bounding box (empty for a label no pixel has), and the mean departure of the
 /// pixels no label holds: the water's, the noise seen through the detector's own statistic.
+/// No pixel outside `area` is labelled.
 std::pair<std::vector<cv::Rect>, double> label_boxes_and_calm(const cv::Mat& labels,
-                                                              const cv::Mat& dev, int n) {
+                                                              const cv::Mat& dev, int n,
+                                                              const cv::Rect& area) {
   std::vector<std::array<int, 4>> extent(static_cast<std::size_t>(n),
                                          {labels.cols, labels.rows, -1, -1});
   long water = 0, departure = 0;
-  const int cols = labels.cols;
-  for (int r = 0; r < labels.rows; ++r) {
+  for (int r = 0; r < dev.rows; ++r) {
+    const std::uint8_t* __restrict d = dev.ptr<std::uint8_t>(r);
+    int row_departure = 0;
+    for (int c = 0; c < dev.cols; ++c) row_departure += d[c];
+    water += dev.cols, departure += row_departure;
+  }
+  const int x0 = area.x, x1 = area.x + area.width;
+  for (int r = area.y; r < area.y + area.height; ++r) {
     const int* __restrict row = labels.ptr<int>(r);
     const std::uint8_t* __restrict d = dev.ptr<std::uint8_t>(r);
-    int row_water = 0, row_departure = 0;
-    for (int c = 0; c < cols; ++c) {
-      const int none = row[c] == 0;
-      row_water += none;
-      row_departure += none * d[c];
+    int row_labelled = 0, row_departure = 0;
+    for (int c = x0; c < x1; ++c) {
+      const int some = row[c] != 0;
+      row_labelled += some;
+      row_departure += some * d[c];
     }
-    water += row_water, departure += row_departure;
-    for (int c = 0; c < cols;) {  // a run of one label at a time
+    water -= row_labelled, departure -= row_departure;
+    for (int c = x0; c < x1;) {  // a run of one label at a time
       const int id = row[c];
       int end = c + 1;
-      while (end < cols && row[end] == id) ++end;
+      while (end < x1 && row[end] == id) ++end;
       if (id != 0) {
         auto& e = extent[static_cast<std::size_t>(id)];
         e[0] = std::min(e[0], c), e[1] = std::min(e[1], r);
@@ -856,11 +909,12 @@ std::pair<std::vector<cv::Rect>, double> label_boxes_and_calm(const cv::Mat& lab
 /// water above it). A blob is cut when both pieces keep `min_area` pixels; the pieces are
 /// examined again in turn (up to kMaxNeckCuts per picture), and the cut line's pixels and any
 /// crumbs go back to the pieces beside them.
-void split_at_necks(cv::Mat& labels, int& n, const cv::Mat& dev, double depth_px, int min_area) {
+void split_at_necks(cv::Mat& labels, int& n, const cv::Mat& dev, const cv::Rect& area,
+                    double depth_px, int min_area) {
   constexpr int kMaxNeckCuts = 64;
   constexpr double kCalm = 1.5;
   if (!labels.isContinuous()) labels = labels.clone();  // grow_into indexes it as one array
-  auto [boxes, water_departure] = label_boxes_and_calm(labels, dev, n);
+  auto [boxes, water_departure] = label_boxes_and_calm(labels, dev, n, area);
   const double calm = kCalm * water_departure;
   thread_local std::vector<int> freed, freed_col;  // given back to the pieces at the end
   freed.clear();
@@ -951,7 +1005,8 @@ struct Extremes {
 /// Each label's detection (area 0 for a label no pixel has), in one pass over the picture,
 /// a row's run of one label at a time: only a run's first and last pixel can be on its blob's
 /// first or last column, and its sums of pixel centres are sums of halves, exact in any order.
-std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Mat& bgr) {
+std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Mat& bgr,
+                                      const cv::Rect& area) {
   struct Sums {
     Vec2 position = Vec2::Zero();
     Vec3 colour = Vec3::Zero();
@@ -959,10 +1014,11 @@ std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Ma
     Extremes columns, rows;
   };
   std::vector<Sums> sums(static_cast<std::size_t>(n));
-  for (int r = 0; r < labels.rows; ++r) {
+  const int x1 = area.x + area.width;
+  for (int r = area.y; r < area.y + area.height; ++r) {
     const int* row = labels.ptr<int>(r);
     const std::uint8_t* px = bgr.ptr<std::uint8_t>(r);
-    for (int c = 0; c < labels.cols;) {
+    for (int c = area.x; c < x1;) {
       const int id = row[c];
       if (id == 0) {
         ++c;
@@ -970,7 +1026,7 @@ std::vector<Detection> describe_blobs(const cv::Mat& labels, int n, const cv::Ma
       }
       std::array<int, 3> colour{};  // B, G, R
       int end = c;
-      for (; end < labels.cols && row[end] == id; ++end)
+      for (; end < x1 && row[end] == id; ++end)
         for (std::size_t ch = 0; ch < 3; ++ch) colour[ch] += px[3 * end + static_cast<int>(ch)];
       const int length = end - c;
       // The centres c + 0.5, ..., end - 0.5 sum to length (c + end) / 2.
@@ -1121,8 +1177,9 @@ MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, i
 }
 
 /// blobs(pixel) = k + 1 for the pixels of the k-th detection in the returned order, else 0.
-void write_blob_labels(const cv::Mat& components, const std::vector<int>& ids,
-                       const std::vector<std::size_t>& order, LabelImage& blobs) {
+void write_blob_labels(const cv::Mat& components, const cv::Rect& area,
+                       const std::vector<int>& ids, const std::vector<std::size_t>& order,
+                       LabelImage& blobs) {
   int largest = 0;
   for (int id : ids) largest = std::max(largest, id);
   std::vector<std::uint16_t> rank(static_cast<std::size_t>(largest) + 1, 0);
@@ -1132,8 +1189,8 @@ void write_blob_labels(const cv::Mat& components, const std::vector<int>& ids,
   blobs.width = components.cols;
   blobs.height = components.rows;
   blobs.ids.assign(static_cast<std::size_t>(components.cols) * components.rows, 0);
-  for (int r = 0; r < components.rows; ++r)
-    for (int c = 0; c < components.cols; ++c) {
+  for (int r = area.y; r < area.y + area.height; ++r)
+    for (int c = area.x; c < area.x + area.width; ++c) {
       const int id = components.at<int>(r, c);
       if (id > 0 && id <= largest)
         blobs.ids[static_cast<std::size_t>(r) * components.cols + c] =
@@ -1176,22 +1233,34 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   cv::Mat mask;
   cv::threshold(dev, mask, departure_threshold(dev, tolerance, p), 255, cv::THRESH_BINARY);
   const cv::Mat open3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-  cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open3);
-  cv::Mat labels;
-  int n = 0;
-  if (p.edge_contrast > 0.0) {
-    cv::Mat cut = cut_at_depth_edges(mask, bgr, noise, p);
-    cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
-    n = cv::connectedComponents(cut, labels, 8, CV_32S);
-    regrow(labels, mask, kRegrowSteps);
-    join_across_ramps(labels, n, bgr, kJoinShare * p.edge_contrast, kPairNoise * noise);
-  } else {
-    n = cv::connectedComponents(mask, labels, 8, CV_32S);
+  if (const cv::Rect raw = occupied(mask); !raw.empty()) {
+    cv::Mat opened = mask(around(raw, 1, mask.size()));
+    cv::morphologyEx(opened, opened, cv::MORPH_OPEN, open3);
   }
-  if (p.neck_depth_px > 0.0) split_at_necks(labels, n, dev, p.neck_depth_px, p.min_area_px);
+  // Every pass from here on keeps to `area`, the opened mask's box with a pixel round it (see
+  // occupied and around); outside it, no pixel is labelled.
+  const cv::Rect blobs_at = occupied(mask);
+  const cv::Rect area = blobs_at.empty() ? cv::Rect() : around(blobs_at, 1, mask.size());
+  cv::Mat labels = cv::Mat::zeros(mask.size(), CV_32S);
+  int n = 1;
+  if (!area.empty()) {
+    cv::Mat in_area(area.size(), CV_32S);
+    if (p.edge_contrast > 0.0) {
+      cv::Mat cut = cut_at_depth_edges(mask, bgr, area, noise, p);
+      cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
+      n = cv::connectedComponents(cut, in_area, 8, CV_32S);
+      in_area.copyTo(labels(area));
+      regrow(labels, mask, area, kRegrowSteps);
+      join_across_ramps(labels, n, bgr, area, kJoinShare * p.edge_contrast, kPairNoise * noise);
+    } else {
+      n = cv::connectedComponents(mask(area), in_area, 8, CV_32S);
+      in_area.copyTo(labels(area));
+    }
+  }
+  if (p.neck_depth_px > 0.0) split_at_necks(labels, n, dev, area, p.neck_depth_px, p.min_area_px);
   std::vector<Detection> out;
   std::vector<int> ids;
-  const std::vector<Detection> blob = describe_blobs(labels, n, bgr);
+  const std::vector<Detection> blob = describe_blobs(labels, n, bgr, area);
   for (int id = 1; id < n; ++id) {
     const Detection& d = blob[static_cast<std::size_t>(id)];
     if (d.area_px < p.min_area_px) continue;  // a label left without pixels has area 0 < 1
@@ -1205,7 +1274,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   std::vector<Detection> sorted;
   sorted.reserve(out.size());
   for (std::size_t k : order) sorted.push_back(out[k]);
-  if (blobs) write_blob_labels(labels, ids, order, *blobs);
+  if (blobs) write_blob_labels(labels, area, ids, order, *blobs);
   return sorted;
 }
 
