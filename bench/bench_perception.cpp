@@ -1,11 +1,13 @@
 // Benchmarks of the perception module: the four cameras' pictures of the paper scenario
 // (Sec. IV-A), obstacle detection in one picture, and a pair's detection and matching, at the
 // rig's 640 x 480 and at 320 x 240 (issue 15's speed target is render + detect + match of all
-// four cameras at 320 x 240 in 2 ms). Run:
+// four cameras at 320 x 240 in 2 ms), at the bench pose and over 100 random poses. Run:
 //   build/bench/bench_perception --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
 #include <array>
+#include <cmath>
+#include <vector>
 
 #include "auvplan/core/rng.hpp"
 #include "auvplan/io/config.hpp"
@@ -68,6 +70,36 @@ void BM_DetectAndMatchBothPairs(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * 4);
 }
 BENCHMARK(BM_DetectAndMatchBothPairs)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+
+// The same over the four pictures of 100 poses drawn as perception-accuracy draws them
+// (uniform in the vehicle's bounds, heading uniform), one pose per iteration in turn. The bench
+// pose shows obstacles across the whole picture; at most poses they fill a part of it, and the
+// detector's passes after the mask keep to that part.
+void BM_DetectAndMatchRandomPoses(benchmark::State& state) {
+  const vision::StereoRig rig = rig_of_width(static_cast<int>(state.range(0)));
+  const perception::Renderer renderer(rig);
+  const auto& bounds = paper_scene().bounds;
+  auvplan::Rng rng(7);
+  std::vector<std::array<perception::RenderedView, 4>> poses;
+  for (std::uint64_t i = 0; i < 100; ++i) {
+    const auvplan::Vec4 eta(rng.uniform(bounds.min.x(), bounds.max.x()),
+                            rng.uniform(bounds.min.y(), bounds.max.y()),
+                            rng.uniform(bounds.min.z(), bounds.max.z()), rng.uniform(-M_PI, M_PI));
+    poses.push_back(perception::render_rig(renderer, paper_scene(), eta, i));
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auto& views = poses[k++ % poses.size()];
+    auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
+                                      views[1].image);
+    auto v =
+        perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(v);
+  }
+  state.SetItemsProcessed(state.iterations() * 4);
+}
+BENCHMARK(BM_DetectAndMatchRandomPoses)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1177,9 +1177,8 @@ MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, i
 }
 
 /// blobs(pixel) = k + 1 for the pixels of the k-th detection in the returned order, else 0.
-void write_blob_labels(const cv::Mat& components, const cv::Rect& area,
-                       const std::vector<int>& ids, const std::vector<std::size_t>& order,
-                       LabelImage& blobs) {
+void write_blob_labels(const cv::Mat& components, const cv::Rect& area, const std::vector<int>& ids,
+                       const std::vector<std::size_t>& order, LabelImage& blobs) {
   int largest = 0;
   for (int id : ids) largest = std::max(largest, id);
   std::vector<std::uint16_t> rank(static_cast<std::size_t>(largest) + 1, 0);
