@@ -108,11 +108,15 @@ class Planes {
   template <typename Keep>
   int keep_where(const std::uint8_t* __restrict departure, Keep keep) const {
     std::uint8_t* __restrict out = keep_;
-    const int cols = cols_;
     int kept = 0;
-    for (int c = 0; c < cols; ++c) {
-      out[c] = keep(departure[c]) ? 1 : 0;
-      kept += out[c];
+    for (int start = 0; start < cols_; start += kCountBlock) {  // in 16-bit lanes, as at_most
+      const int end = std::min(cols_, start + kCountBlock);
+      std::uint16_t block = 0;
+      for (int c = start; c < end; ++c) {
+        out[c] = keep(departure[c]) ? 1 : 0;
+        block += out[c];
+      }
+      kept += block;
     }
     return kept;
   }
@@ -166,14 +170,22 @@ class Planes {
   }
 
  private:
+  /// Counted in 16-bit lanes, a block of columns at a time: an int count made the compiler
+  /// widen every byte to 32 bits, which took most of the loop's time.
   int at_most(const std::uint8_t* __restrict v, int t) const {
     const std::uint8_t* __restrict keep = keep_;
     const std::uint8_t limit = static_cast<std::uint8_t>(t);
-    const int cols = cols_;
     int n = 0;
-    for (int c = 0; c < cols; ++c) n += keep[c] & (v[c] <= limit);
+    for (int start = 0; start < cols_; start += kCountBlock) {
+      const int end = std::min(cols_, start + kCountBlock);
+      std::uint16_t block = 0;
+      for (int c = start; c < end; ++c) block += keep[c] & (v[c] <= limit);
+      n += block;
+    }
     return n;
   }
+
+  static constexpr int kCountBlock = 65535;  // the most 0/1 terms a 16-bit count holds
 
   int rows_, cols_;
   const std::array<cv::Mat, 3>* planes_;
