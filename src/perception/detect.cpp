@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -18,35 +19,67 @@ namespace auvplan::perception {
 
 namespace {
 
-/// The value at rank (count + 1) / 2 of a 256-bin histogram: the lower median.
-int histogram_median(const std::array<int, 256>& hist, int count) {
-  const int half = (count + 1) / 2;
-  int seen = 0;
-  for (int b = 0; b < 256; ++b)
-    if ((seen += hist[static_cast<std::size_t>(b)]) >= half) return b;
-  return 255;
+/// The least t in [lo, hi] for which `enough` holds, `enough` being monotone and holding at
+/// hi. Searched by galloping out from `guess` and then bisecting, so that a guess within a grey
+/// level or two of the answer costs two or three calls instead of eight.
+template <typename Enough>
+int least_enough(int lo, int hi, int guess, Enough enough) {
+  guess = std::clamp(guess, lo, hi);
+  if (enough(guess)) {  // at most guess: gallop down
+    hi = guess;
+    for (int step = 1; hi - step >= lo; step *= 2) {
+      if (!enough(hi - step)) {
+        lo = hi - step + 1;
+        break;
+      }
+      hi -= step;
+    }
+  } else {  // above guess: gallop up
+    lo = guess + 1;
+    for (int step = 1; lo + step - 1 < hi; step *= 2) {
+      if (enough(lo + step - 1)) {
+        hi = lo + step - 1;
+        break;
+      }
+      lo += step;
+    }
+  }
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (enough(mid))
+      hi = mid;
+    else
+      lo = mid + 1;
+  }
+  return lo;
 }
 
-/// A 256-bin histogram of bytes counted through four banks, so that runs of one value (most
-/// of a picture's departures are a few grey levels) do not each wait on one counter.
-class ByteHistogram {
- public:
-  void add(const std::uint8_t* __restrict v, int n) {
-    int c = 0;
-    for (; c + 4 <= n; c += 4)
-      for (std::size_t b = 0; b < 4; ++b) ++banks_[b][v[c + static_cast<int>(b)]];
-    for (; c < n; ++c) ++banks_[0][v[c]];
-  }
-  std::array<int, 256> total() const {
-    std::array<int, 256> sum{};
-    for (const auto& bank : banks_)
-      for (std::size_t i = 0; i < 256; ++i) sum[i] += bank[i];
-    return sum;
-  }
+/// The most 0/1 terms a 16-bit count holds. Counts of bytes are summed in 16-bit lanes, a
+/// block at a time: an int count made the compiler widen every byte to 32 bits, which took
+/// most of such a loop's time.
+constexpr std::size_t kCountBlock = 65535;
 
- private:
-  std::array<std::array<int, 256>, 4> banks_{};
-};
+/// How many of the n bytes at v are at most t (0 <= t <= 255).
+long count_at_most(const std::uint8_t* __restrict v, std::size_t n, int t) {
+  const std::uint8_t limit = static_cast<std::uint8_t>(t);
+  long total = 0;
+  for (std::size_t start = 0; start < n; start += kCountBlock) {
+    const std::size_t end = std::min(n, start + kCountBlock);
+    std::uint16_t block = 0;
+    for (std::size_t i = start; i < end; ++i) block += v[i] <= limit;
+    total += block;
+  }
+  return total;
+}
+
+/// The lower median (rank (count + 1) / 2) of the `count` bytes of the n at v that are at most
+/// `cap` (0 <= cap <= 255, count >= 1): the least t with that many bytes at most t. Found by
+/// counting from 0 up: the bytes are noise and departures of a few grey levels, so it takes a
+/// handful of passes, each much cheaper than a histogram's increment per byte.
+int lower_median_at_most(const std::uint8_t* v, std::size_t n, long count, int cap) {
+  const long half = (count + 1) / 2;
+  return least_enough(0, cap, 0, [&](int t) { return count_at_most(v, n, t) >= half; });
+}
 
 using Colour = std::array<int, 3>;
 
@@ -109,8 +142,8 @@ class Planes {
   int keep_where(const std::uint8_t* __restrict departure, Keep keep) const {
     std::uint8_t* __restrict out = keep_;
     int kept = 0;
-    for (int start = 0; start < cols_; start += kCountBlock) {  // in 16-bit lanes, as at_most
-      const int end = std::min(cols_, start + kCountBlock);
+    for (int start = 0; start < cols_; start += static_cast<int>(kCountBlock)) {  // kCountBlock
+      const int end = std::min(cols_, start + static_cast<int>(kCountBlock));
       std::uint16_t block = 0;
       for (int c = start; c < end; ++c) {
         out[c] = keep(departure[c]) ? 1 : 0;
@@ -128,35 +161,7 @@ class Planes {
   /// grey level or two of the row before's, two counts instead of eight.
   int kept_median(const std::uint8_t* v, int kept, int lo, int hi, int guess) const {
     const int half = (kept + 1) / 2;
-    const auto enough = [&](int t) { return at_most(v, t) >= half; };
-    guess = std::clamp(guess, lo, hi);
-    if (enough(guess)) {  // the median is at most guess: gallop down
-      hi = guess;
-      for (int step = 1; hi - step >= lo; step *= 2) {
-        if (!enough(hi - step)) {
-          lo = hi - step + 1;
-          break;
-        }
-        hi -= step;
-      }
-    } else {  // above guess: gallop up
-      lo = guess + 1;
-      for (int step = 1; lo + step - 1 < hi; step *= 2) {
-        if (enough(lo + step - 1)) {
-          hi = lo + step - 1;
-          break;
-        }
-        lo += step;
-      }
-    }
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (enough(mid))
-        hi = mid;
-      else
-        lo = mid + 1;
-    }
-    return lo;
+    return least_enough(lo, hi, guess, [&](int t) { return at_most(v, t) >= half; });
   }
 
   /// Each channel's kept_median over row r, the kept values known to lie within `reach` of
@@ -170,22 +175,19 @@ class Planes {
   }
 
  private:
-  /// Counted in 16-bit lanes, a block of columns at a time: an int count made the compiler
-  /// widen every byte to 32 bits, which took most of the loop's time.
+  /// Counted in 16-bit lanes (kCountBlock).
   int at_most(const std::uint8_t* __restrict v, int t) const {
     const std::uint8_t* __restrict keep = keep_;
     const std::uint8_t limit = static_cast<std::uint8_t>(t);
     int n = 0;
-    for (int start = 0; start < cols_; start += kCountBlock) {
-      const int end = std::min(cols_, start + kCountBlock);
+    for (int start = 0; start < cols_; start += static_cast<int>(kCountBlock)) {
+      const int end = std::min(cols_, start + static_cast<int>(kCountBlock));
       std::uint16_t block = 0;
       for (int c = start; c < end; ++c) block += keep[c] & (v[c] <= limit);
       n += block;
     }
     return n;
   }
-
-  static constexpr int kCountBlock = 65535;  // the most 0/1 terms a 16-bit count holds
 
   int rows_, cols_;
   const std::array<cv::Mat, 3>* planes_;
@@ -223,19 +225,18 @@ std::pair<Colour, int> median_beyond(const Planes& p, int r, const Colour& centr
 /// (1.4826 MAD / sqrt 2 of the green channel): edges are few among them, so obstacles barely
 /// move it.
 double neighbour_noise(const Planes& planes) {
-  ByteHistogram hist;
+  const int cols = planes.cols(), steps = std::max(0, cols - 1);
+  const std::size_t n = static_cast<std::size_t>(planes.rows()) * static_cast<std::size_t>(steps);
   thread_local std::vector<std::uint8_t> step;
-  const int cols = planes.cols();
-  step.resize(static_cast<std::size_t>(std::max(0, cols - 1)));
+  step.resize(n);
   for (int r = 0; r < planes.rows(); ++r) {
     const std::uint8_t* __restrict green = planes.row(1, r);
-    std::uint8_t* __restrict out = step.data();
+    std::uint8_t* __restrict out = step.data() + static_cast<std::size_t>(r) * steps;
     for (int c = 1; c < cols; ++c)
       out[c - 1] = static_cast<std::uint8_t>(std::abs(green[c] - green[c - 1]));
-    hist.add(out, cols - 1);
   }
-  const int n = planes.rows() * std::max(0, cols - 1);
-  return n > 0 ? 1.4826 * histogram_median(hist.total(), n) / std::sqrt(2.0) : 0.0;
+  const long count = static_cast<long>(n);
+  return n > 0 ? 1.4826 * lower_median_at_most(step.data(), n, count, 255) / std::sqrt(2.0) : 0.0;
 }
 
 /// The fewest pixels of a row near the last background for a track to hold there: 1/80 of the
@@ -488,17 +489,28 @@ void grow_into(cv::Mat& labels, std::vector<int>& open, std::vector<int>& open_c
 /// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
 /// separates blobs without shrinking them: `steps` rounds of growing each label into the
 /// unlabelled 4-neighbours that `mask` holds. Only those pixels can change: a list of them,
-/// instead of `steps` passes over the whole picture. `mask` is 0 outside `area`.
+/// instead of `steps` passes over the whole picture. `mask` is 0 outside `area`. The list is
+/// found a row at a time: a branch-free pass marks the row's open pixels, and a scan of the
+/// marks eight at a time skips the runs without any (nearly all of them).
 void regrow(cv::Mat& labels, const cv::Mat& mask, const cv::Rect& area, int steps) {
   thread_local std::vector<int> open, open_col;
+  thread_local std::vector<std::uint8_t> marks;
   open.clear();
   open_col.clear();
-  const int cols = labels.cols;
+  const int cols = labels.cols, width = area.width;
+  marks.assign(static_cast<std::size_t>(width) + 8, 0);  // whole words past the row's end
   for (int r = area.y; r < area.y + area.height; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const std::uint8_t* in = mask.ptr<std::uint8_t>(r);
-    for (int c = area.x; c < area.x + area.width; ++c)
-      if (row[c] == 0 && in[c] != 0) open.push_back(r * cols + c), open_col.push_back(c);
+    const int* __restrict row = labels.ptr<int>(r) + area.x;
+    const std::uint8_t* __restrict in = mask.ptr<std::uint8_t>(r) + area.x;
+    std::uint8_t* __restrict mark = marks.data();
+    for (int c = 0; c < width; ++c) mark[c] = (row[c] == 0) & (in[c] != 0);
+    for (int c = 0; c < width; c += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, mark + c, sizeof word);
+      if (word == 0) continue;
+      for (int k = c; k < c + 8 && k < width; ++k)
+        if (mark[k]) open.push_back(r * cols + area.x + k), open_col.push_back(area.x + k);
+    }
   }
   if (!labels.isContinuous()) labels = labels.clone();
   grow_into(labels, open, open_col, steps);
@@ -985,17 +997,11 @@ cv::Mat row_departures(const Planes& planes, int tolerance) {
 /// departure) over the background's pixels (those within `tolerance` of it), so that a
 /// picture mostly filled by obstacles does not raise its own threshold above them.
 double departure_threshold(const cv::Mat& dev, int tolerance, const DetectorParams& p) {
-  ByteHistogram bytes;
-  for (int r = 0; r < dev.rows; ++r) bytes.add(dev.ptr<std::uint8_t>(r), dev.cols);
-  std::array<int, 256> hist = bytes.total();
-  int n = 0;
-  // Only the background's pixels, those within `tolerance` of it, count.
-  for (int d = 0; d < 256; ++d)
-    if (d <= tolerance)
-      n += hist[static_cast<std::size_t>(d)];
-    else
-      hist[static_cast<std::size_t>(d)] = 0;
-  const double sigma = n > 0 ? 1.4826 * histogram_median(hist, n) : 0.0;
+  const std::uint8_t* d = dev.ptr<std::uint8_t>(0);  // dev is continuous (row_departures)
+  const std::size_t n = dev.total();
+  const int cap = std::min(tolerance, 255);
+  const long background = count_at_most(d, n, cap);
+  const double sigma = background > 0 ? 1.4826 * lower_median_at_most(d, n, background, cap) : 0.0;
   return std::max(p.min_contrast, p.noise_factor * sigma);
 }
 
