@@ -54,8 +54,9 @@ foreach(m IN LISTS AUVPLAN_MODULES)
     else()
       auvplan_reuse_precompiled(${_exe} ${_pch_owner})
     endif()
-    if(m STREQUAL "viz")
-      # The colormap test compares against OpenCV's own tables.
+    if(m STREQUAL "viz" OR m STREQUAL "perception")
+      # The colormap test compares against OpenCV's own tables, the gradient test against
+      # cv::Sobel.
       target_link_libraries(${_exe} PRIVATE ${OpenCV_LIBS})
       target_include_directories(${_exe} SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
     endif()

@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "auvplan/core/validate.hpp"
+#include "perception/gradients.hpp"
 
 namespace auvplan::perception {
 
@@ -424,30 +425,25 @@ cv::Mat cut_at_depth_edges(const cv::Mat& mask, const cv::Mat& bgr, const cv::Re
                            double noise, const DetectorParams& p) {
   // Scratch kept per thread: fresh pictures' worth of buffers each call cost more in page
   // faults than the filtering itself.
-  thread_local cv::Mat window, smooth, dx, dy;
+  thread_local cv::Mat window, smooth;
+  thread_local std::vector<std::int16_t> largest;
   const cv::Rect smoothed = around(area, 3, bgr.size());
   bgr(smoothed).copyTo(window);
   cv::GaussianBlur(window, smooth, {5, 5}, 1.2);
-  const cv::Mat inner = smooth(area - smoothed.tl());
-  cv::Sobel(inner, dx, CV_16S, 1, 0);
-  cv::Sobel(inner, dy, CV_16S, 0, 1);
   // |dx| + |dy| of a 3 x 3 Sobel pair on 8-bit channels is at most 2040, and an integer
   // exceeds a real floor exactly when it exceeds the floor's integer part.
   const int cut_at =
       static_cast<int>(std::floor(std::max(p.edge_contrast, kEdgeNoiseFactor * noise)));
+  const std::int16_t limit = static_cast<std::int16_t>(std::min(cut_at, 2040));
   cv::Mat cut(area.height, area.width, CV_8UC1);
-  const int cols = area.width;
+  largest.resize(static_cast<std::size_t>(area.width));
+  const int width = area.width;
   for (int r = 0; r < area.height; ++r) {
-    const std::int16_t* __restrict gx = dx.ptr<std::int16_t>(r);
-    const std::int16_t* __restrict gy = dy.ptr<std::int16_t>(r);
+    detail::largest_sobel_row(smooth, smoothed, bgr.size(), area, r, largest.data());
+    const std::int16_t* __restrict g = largest.data();
     const std::uint8_t* __restrict in = mask.ptr<std::uint8_t>(area.y + r) + area.x;
     std::uint8_t* __restrict out = cut.ptr<std::uint8_t>(r);
-    for (int c = 0; c < cols; ++c) {
-      int largest = 0;
-      for (int ch = 0; ch < 3; ++ch)
-        largest = std::max(largest, std::abs(gx[3 * c + ch]) + std::abs(gy[3 * c + ch]));
-      out[c] = largest > cut_at ? 0 : in[c];
-    }
+    for (int c = 0; c < width; ++c) out[c] = static_cast<std::uint8_t>(in[c] * (g[c] <= limit));
   }
   return cut;
 }
