@@ -633,14 +633,31 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr, const cv::Rect& 
                                         line[static_cast<std::size_t>(-from)]);
     ++border.count;
   };
-  const int rows = labels.rows, cols = labels.cols;
+  // A row at a time, a branch-free pass marks the labelled pixels whose right or lower
+  // neighbour differs, and a scan of the marks eight at a time skips the runs without any
+  // (nearly all of them); the touches come in the order of a plain scan, so each border's
+  // sums add up in the same order.
+  const int rows = labels.rows, cols = labels.cols, width = area.width;
+  thread_local std::vector<std::uint8_t> marks;
+  marks.assign(static_cast<std::size_t>(width) + 8, 0);  // whole words past the row's end
+  const int inner = std::min(width, cols - 1 - area.x);  // columns with a right neighbour
   for (int r = area.y; r < area.y + area.height; ++r) {
-    const int* row = labels.ptr<int>(r);
-    const int* below = r + 1 < rows ? labels.ptr<int>(r + 1) : nullptr;
-    for (int c = area.x; c < area.x + area.width; ++c) {
-      if (row[c] == 0) continue;  // the common case, without a call
-      if (c + 1 < cols && row[c + 1] != row[c]) touch(r, c, 0, 1);
-      if (below && below[c] != row[c]) touch(r, c, 1, 0);
+    const int* __restrict row = labels.ptr<int>(r) + area.x;
+    const int* __restrict below = labels.ptr<int>(r + 1 < rows ? r + 1 : r) + area.x;
+    std::uint8_t* __restrict mark = marks.data();
+    for (int c = 0; c < inner; ++c)
+      mark[c] = (row[c] != 0) & ((row[c + 1] != row[c]) | (below[c] != row[c]));
+    for (int c = inner; c < width; ++c) mark[c] = (row[c] != 0) & (below[c] != row[c]);
+    for (int c = 0; c < width; c += 8) {
+      std::uint64_t word;
+      std::memcpy(&word, mark + c, sizeof word);
+      if (word == 0) continue;
+      for (int k = c; k < c + 8 && k < width; ++k) {
+        if (!mark[k]) continue;
+        const int x = area.x + k;
+        if (k < inner && row[k + 1] != row[k]) touch(r, x, 0, 1);
+        if (r + 1 < rows && below[k] != row[k]) touch(r, x, 1, 0);
+      }
     }
   }
   return borders;
@@ -712,6 +729,9 @@ void join_across_ramps(cv::Mat& labels, int n, const cv::Mat& bgr, const cv::Rec
       root = parent[static_cast<std::size_t>(root)];
     parent[static_cast<std::size_t>(i)] = root;
   }
+  bool joined = false;
+  for (int i = 0; i < n; ++i) joined |= parent[static_cast<std::size_t>(i)] != i;
+  if (!joined) return;
   const int cols = area.width;  // a local: the stores below could alias the Mat's own
   for (int r = area.y; r < area.y + area.height; ++r) {
     int* __restrict row = labels.ptr<int>(r) + area.x;
