@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "auvplan/core/rng.hpp"
@@ -55,11 +55,14 @@ void BM_RenderFourCameras(benchmark::State& state) {
 }
 BENCHMARK(BM_RenderFourCameras)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 
-void BM_DetectAndMatchBothPairs(benchmark::State& state) {
-  const vision::StereoRig rig = rig_of_width(static_cast<int>(state.range(0)));
-  const perception::Renderer renderer(rig);
-  const auto views = perception::render_rig(renderer, paper_scene(), kPose, 1);
+using RigViews = std::array<perception::RenderedView, 4>;
+
+// Detection and matching of both pairs, one pose's four pictures per iteration in turn.
+void detect_and_match(benchmark::State& state, const vision::StereoRig& rig,
+                      const std::vector<RigViews>& poses) {
+  std::size_t k = 0;
   for (auto _ : state) {
+    const RigViews& views = poses[k++ % poses.size()];
     auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
                                       views[1].image);
     auto v =
@@ -68,6 +71,12 @@ void BM_DetectAndMatchBothPairs(benchmark::State& state) {
     benchmark::DoNotOptimize(v);
   }
   state.SetItemsProcessed(state.iterations() * 4);
+}
+
+void BM_DetectAndMatchBothPairs(benchmark::State& state) {
+  const vision::StereoRig rig = rig_of_width(static_cast<int>(state.range(0)));
+  const perception::Renderer renderer(rig);
+  detect_and_match(state, rig, {perception::render_rig(renderer, paper_scene(), kPose, 1)});
 }
 BENCHMARK(BM_DetectAndMatchBothPairs)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 
@@ -80,24 +89,15 @@ void BM_DetectAndMatchRandomPoses(benchmark::State& state) {
   const perception::Renderer renderer(rig);
   const auto& bounds = paper_scene().bounds;
   auvplan::Rng rng(7);
-  std::vector<std::array<perception::RenderedView, 4>> poses;
+  std::vector<RigViews> poses;
   for (std::uint64_t i = 0; i < 100; ++i) {
     const auvplan::Vec4 eta(rng.uniform(bounds.min.x(), bounds.max.x()),
                             rng.uniform(bounds.min.y(), bounds.max.y()),
-                            rng.uniform(bounds.min.z(), bounds.max.z()), rng.uniform(-M_PI, M_PI));
+                            rng.uniform(bounds.min.z(), bounds.max.z()),
+                            rng.uniform(-std::numbers::pi, std::numbers::pi));
     poses.push_back(perception::render_rig(renderer, paper_scene(), eta, i));
   }
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const auto& views = poses[k++ % poses.size()];
-    auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
-                                      views[1].image);
-    auto v =
-        perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
-    benchmark::DoNotOptimize(h);
-    benchmark::DoNotOptimize(v);
-  }
-  state.SetItemsProcessed(state.iterations() * 4);
+  detect_and_match(state, rig, poses);
 }
 BENCHMARK(BM_DetectAndMatchRandomPoses)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 

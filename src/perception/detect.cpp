@@ -136,14 +136,14 @@ class Planes {
   }
 
   /// The keep mask that kept_median counts over: 1 where `keep(departure)` holds; the count of
-  /// such pixels.
+  /// such pixels, counted in 16-bit lanes (kCountBlock).
   /// (Byte stores may alias anything, members included: the loops work on local restrict
   /// pointers and counts, or the compiler reloads them every pixel and does not vectorise.)
   template <typename Keep>
   int keep_where(const std::uint8_t* __restrict departure, Keep keep) const {
     std::uint8_t* __restrict out = keep_;
     int kept = 0;
-    for (int start = 0; start < cols_; start += static_cast<int>(kCountBlock)) {  // kCountBlock
+    for (int start = 0; start < cols_; start += static_cast<int>(kCountBlock)) {
       const int end = std::min(cols_, start + static_cast<int>(kCountBlock));
       std::uint16_t block = 0;
       for (int c = start; c < end; ++c) {
@@ -482,12 +482,26 @@ void grow_into(cv::Mat& labels, std::vector<int>& open, std::vector<int>& open_c
   }
 }
 
+/// Calls visit(k) for each k in [0, width) with marks[k] != 0, in order; `marks` holds width
+/// bytes and 8 zeros past them. The marks are read eight at a time, so that the runs without
+/// any (nearly all of a row, where the marks are a blob's few rim or border pixels) cost a load
+/// and a test each.
+template <typename Visit>
+void visit_marked(const std::uint8_t* marks, int width, Visit visit) {
+  for (int c = 0; c < width; c += 8) {
+    std::uint64_t word;
+    std::memcpy(&word, marks + c, sizeof word);
+    if (word == 0) continue;
+    for (int k = c; k < c + 8 && k < width; ++k)
+      if (marks[k]) visit(k);
+  }
+}
+
 /// Pixels the depth-edge cut took from a blob's rim go back to the blob beside them, so the cut
 /// separates blobs without shrinking them: `steps` rounds of growing each label into the
 /// unlabelled 4-neighbours that `mask` holds. Only those pixels can change: a list of them,
 /// instead of `steps` passes over the whole picture. `mask` is 0 outside `area`. The list is
-/// found a row at a time: a branch-free pass marks the row's open pixels, and a scan of the
-/// marks eight at a time skips the runs without any (nearly all of them).
+/// found a row at a time: a branch-free pass marks the row's open pixels (visit_marked).
 void regrow(cv::Mat& labels, const cv::Mat& mask, const cv::Rect& area, int steps) {
   thread_local std::vector<int> open, open_col;
   thread_local std::vector<std::uint8_t> marks;
@@ -500,13 +514,10 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, const cv::Rect& area, int step
     const std::uint8_t* __restrict in = mask.ptr<std::uint8_t>(r) + area.x;
     std::uint8_t* __restrict mark = marks.data();
     for (int c = 0; c < width; ++c) mark[c] = (row[c] == 0) & (in[c] != 0);
-    for (int c = 0; c < width; c += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, mark + c, sizeof word);
-      if (word == 0) continue;
-      for (int k = c; k < c + 8 && k < width; ++k)
-        if (mark[k]) open.push_back(r * cols + area.x + k), open_col.push_back(area.x + k);
-    }
+    visit_marked(mark, width, [&](int k) {
+      open.push_back(r * cols + area.x + k);
+      open_col.push_back(area.x + k);
+    });
   }
   if (!labels.isContinuous()) labels = labels.clone();
   grow_into(labels, open, open_col, steps);
@@ -634,9 +645,8 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr, const cv::Rect& 
     ++border.count;
   };
   // A row at a time, a branch-free pass marks the labelled pixels whose right or lower
-  // neighbour differs, and a scan of the marks eight at a time skips the runs without any
-  // (nearly all of them); the touches come in the order of a plain scan, so each border's
-  // sums add up in the same order.
+  // neighbour differs (visit_marked); the touches come in the order of a plain scan, so each
+  // border's sums add up in the same order.
   const int rows = labels.rows, cols = labels.cols, width = area.width;
   thread_local std::vector<std::uint8_t> marks;
   marks.assign(static_cast<std::size_t>(width) + 8, 0);  // whole words past the row's end
@@ -648,17 +658,11 @@ Borders border_jumps(const cv::Mat& labels, const cv::Mat& bgr, const cv::Rect& 
     for (int c = 0; c < inner; ++c)
       mark[c] = (row[c] != 0) & ((row[c + 1] != row[c]) | (below[c] != row[c]));
     for (int c = inner; c < width; ++c) mark[c] = (row[c] != 0) & (below[c] != row[c]);
-    for (int c = 0; c < width; c += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, mark + c, sizeof word);
-      if (word == 0) continue;
-      for (int k = c; k < c + 8 && k < width; ++k) {
-        if (!mark[k]) continue;
-        const int x = area.x + k;
-        if (k < inner && row[k + 1] != row[k]) touch(r, x, 0, 1);
-        if (r + 1 < rows && below[k] != row[k]) touch(r, x, 1, 0);
-      }
-    }
+    visit_marked(mark, width, [&](int k) {
+      const int x = area.x + k;
+      if (k < inner && row[k + 1] != row[k]) touch(r, x, 0, 1);
+      if (r + 1 < rows && below[k] != row[k]) touch(r, x, 1, 0);
+    });
   }
   return borders;
 }
