@@ -519,7 +519,6 @@ void regrow(cv::Mat& labels, const cv::Mat& mask, const cv::Rect& area, int step
       open_col.push_back(area.x + k);
     });
   }
-  if (!labels.isContinuous()) labels = labels.clone();
   grow_into(labels, open, open_col, steps);
 }
 
@@ -957,7 +956,6 @@ void split_at_necks(cv::Mat& labels, int& n, const cv::Mat& dev, const cv::Rect&
                     double depth_px, int min_area) {
   constexpr int kMaxNeckCuts = 64;
   constexpr double kCalm = 1.5;
-  if (!labels.isContinuous()) labels = labels.clone();  // grow_into indexes it as one array
   auto [boxes, water_departure] = label_boxes_and_calm(labels, dev, n, area);
   const double calm = kCalm * water_departure;
   thread_local std::vector<int> freed, freed_col;  // given back to the pieces at the end
@@ -1214,6 +1212,36 @@ MatchedObstacle measure(const vision::StereoRig& rig, vision::StereoPair pair, i
   return m;
 }
 
+/// The 3 x 3 square that opens the mask and the cut (removing noise pixels and one-pixel
+/// bridges).
+const cv::Mat& opening_square() {
+  static const cv::Mat square = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  return square;
+}
+
+/// The labelled parts of `mask`, all within `area` (the opened mask's box with a pixel round
+/// it; see occupied and around; empty when the mask is), every pass keeping to it: with
+/// edge_contrast > 0, cut at depth edges, opened, labelled, regrown and joined across shading
+/// ramps, else labelled as it is. A continuous picture of labels (grow_into indexes it as one
+/// array), 0 outside the parts; n is the number of labels, the background's 0 included.
+cv::Mat label_blobs(const cv::Mat& mask, const cv::Mat& bgr, const cv::Rect& area, double noise,
+                    const DetectorParams& p, int& n) {
+  cv::Mat labels = cv::Mat::zeros(mask.size(), CV_32S);
+  n = 1;
+  if (area.empty()) return labels;
+  const bool cut_edges = p.edge_contrast > 0.0;
+  cv::Mat parts = cut_edges ? cut_at_depth_edges(mask, bgr, area, noise, p) : mask(area);
+  if (cut_edges) cv::morphologyEx(parts, parts, cv::MORPH_OPEN, opening_square());
+  cv::Mat in_area;
+  n = cv::connectedComponents(parts, in_area, 8, CV_32S);
+  in_area.copyTo(labels(area));
+  if (cut_edges) {
+    regrow(labels, mask, area, kRegrowSteps);
+    join_across_ramps(labels, n, bgr, area, kJoinShare * p.edge_contrast, kPairNoise * noise);
+  }
+  return labels;
+}
+
 /// blobs(pixel) = k + 1 for the pixels of the k-th detection in the returned order, else 0.
 void write_blob_labels(const cv::Mat& components, const cv::Rect& area, const std::vector<int>& ids,
                        const std::vector<std::size_t>& order, LabelImage& blobs) {
@@ -1269,31 +1297,17 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   const cv::Mat dev = row_departures(planes, tolerance);
   cv::Mat mask;
   cv::threshold(dev, mask, departure_threshold(dev, tolerance, p), 255, cv::THRESH_BINARY);
-  const cv::Mat open3 = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  cv::Rect area;
   if (const cv::Rect raw = occupied(mask); !raw.empty()) {
-    cv::Mat opened = mask(around(raw, 1, mask.size()));
-    cv::morphologyEx(opened, opened, cv::MORPH_OPEN, open3);
+    // Opening cannot add a pixel, so the opened mask's box lies within the raw one's.
+    const cv::Rect around_raw = around(raw, 1, mask.size());
+    cv::Mat opened = mask(around_raw);
+    cv::morphologyEx(opened, opened, cv::MORPH_OPEN, opening_square());
+    const cv::Rect blobs_at = occupied(opened) + around_raw.tl();
+    if (!blobs_at.empty()) area = around(blobs_at, 1, mask.size());
   }
-  // Every pass from here on keeps to `area`, the opened mask's box with a pixel round it (see
-  // occupied and around); outside it, no pixel is labelled.
-  const cv::Rect blobs_at = occupied(mask);
-  const cv::Rect area = blobs_at.empty() ? cv::Rect() : around(blobs_at, 1, mask.size());
-  cv::Mat labels = cv::Mat::zeros(mask.size(), CV_32S);
   int n = 1;
-  if (!area.empty()) {
-    cv::Mat in_area(area.size(), CV_32S);
-    if (p.edge_contrast > 0.0) {
-      cv::Mat cut = cut_at_depth_edges(mask, bgr, area, noise, p);
-      cv::morphologyEx(cut, cut, cv::MORPH_OPEN, open3);
-      n = cv::connectedComponents(cut, in_area, 8, CV_32S);
-      in_area.copyTo(labels(area));
-      regrow(labels, mask, area, kRegrowSteps);
-      join_across_ramps(labels, n, bgr, area, kJoinShare * p.edge_contrast, kPairNoise * noise);
-    } else {
-      n = cv::connectedComponents(mask(area), in_area, 8, CV_32S);
-      in_area.copyTo(labels(area));
-    }
-  }
+  cv::Mat labels = label_blobs(mask, bgr, area, noise, p, n);
   if (p.neck_depth_px > 0.0) split_at_necks(labels, n, dev, area, p.neck_depth_px, p.min_area_px);
   std::vector<Detection> out;
   std::vector<int> ids;
