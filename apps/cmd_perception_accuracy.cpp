@@ -107,17 +107,21 @@ struct ScaleSummary {
   std::vector<double> row() const {
     std::vector<double> r = {scale,
                              static_cast<double>(s.poses),
-                             static_cast<double>(s.visible),
-                             static_cast<double>(s.found),
-                             s.detection_rate(),
+                             static_cast<double>(s.solids.visible),
+                             static_cast<double>(s.solids.found),
+                             s.solids.rate(),
                              s.false_picture_rate(),
                              static_cast<double>(s.mismatched)};
-    for (int n : s.missed) r.push_back(static_cast<double>(n));
-    r.push_back(static_cast<double>(s.split));
+    for (int n : s.solids.missed) r.push_back(static_cast<double>(n));
+    r.push_back(static_cast<double>(s.solids.split));
     for (const ErrorStats& e : {h, v, window_h, window_v, whole_h, whole_v})
       r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
     r.insert(r.end(), {static_cast<double>(s.unmatched_h), static_cast<double>(s.unmatched_v)});
     for (const SumStats& e : {sum_h, sum_v}) r.insert(r.end(), {e.mean, e.size.median, e.size.p95});
+    r.insert(r.end(), {static_cast<double>(s.shapes.visible), static_cast<double>(s.shapes.found),
+                       s.shapes.rate()});
+    for (int n : s.shapes.missed) r.push_back(static_cast<double>(n));
+    r.push_back(static_cast<double>(s.shapes.split));
     return r;
   }
 };
@@ -125,28 +129,30 @@ struct ScaleSummary {
 void print_summary(const ScaleSummary& m) {
   const perception::AccuracySummary& s = m.s;
   std::cout << std::fixed << std::setprecision(3) << "attenuation x" << m.scale << ": " << s.poses
-            << " poses, " << s.visible << " obstacles visible (>= 50 px) in " << s.pictures
-            << " pictures, found " << s.detection_rate() * 100
-            << "%, pictures with a false detection " << s.false_picture_rate() * 100
-            << "%, mismatched pairs " << s.mismatched << "; missed: merged into another obstacle "
-            << s.missed_by(perception::MissCause::merged) << ", in a false blob "
-            << s.missed_by(perception::MissCause::in_false_blob) << ", unsegmented "
-            << s.missed_by(perception::MissCause::unsegmented) << ", filling the picture "
-            << s.missed_by(perception::MissCause::fills_picture) << "; shown by two or more blobs "
-            << s.split << "; |theta_H error| median " << m.h.median << " deg, p95 " << m.h.p95
-            << " deg (" << m.h.samples << "); |theta_V error| median " << m.v.median << " deg, p95 "
-            << m.v.p95 << " deg (" << m.v.samples << "); inside the window theta_H "
-            << m.window_h.median << " / " << m.window_h.p95 << " deg (" << m.window_h.samples
-            << "), theta_V " << m.window_v.median << " / " << m.window_v.p95 << " deg ("
-            << m.window_v.samples << "); of obstacles both pictures show whole theta_H "
-            << m.whole_h.median << " / " << m.whole_h.p95 << " deg (" << m.whole_h.samples
-            << "), theta_V " << m.whole_v.median << " / " << m.whole_v.p95 << " deg ("
-            << m.whole_v.samples << "); obstacles in view no match measured: A/B " << s.unmatched_h
-            << ", C/D " << s.unmatched_v
-            << "; eq. (18)'s sums per pose, detected less geometric: A/B mean " << m.sum_h.mean
-            << " deg, size median " << m.sum_h.size.median << " / p95 " << m.sum_h.size.p95
-            << " deg, C/D mean " << m.sum_v.mean << ", " << m.sum_v.size.median << " / "
-            << m.sum_v.size.p95 << " deg\n";
+            << " poses, " << s.solids.visible << " solids visible (>= 50 px) in " << s.pictures
+            << " pictures, found " << s.solids.rate() * 100
+            << "% (by obstacle: " << s.shapes.visible << " visible, found " << s.shapes.rate() * 100
+            << "%, merged into another " << s.shapes.missed_by(perception::MissCause::merged)
+            << "), pictures with a false detection " << s.false_picture_rate() * 100
+            << "%, mismatched pairs " << s.mismatched << "; missed: merged into another solid "
+            << s.solids.missed_by(perception::MissCause::merged) << ", in a false blob "
+            << s.solids.missed_by(perception::MissCause::in_false_blob) << ", unsegmented "
+            << s.solids.missed_by(perception::MissCause::unsegmented) << ", filling the picture "
+            << s.solids.missed_by(perception::MissCause::fills_picture)
+            << "; shown by two or more blobs " << s.solids.split << "; |theta_H error| median "
+            << m.h.median << " deg, p95 " << m.h.p95 << " deg (" << m.h.samples
+            << "); |theta_V error| median " << m.v.median << " deg, p95 " << m.v.p95 << " deg ("
+            << m.v.samples << "); inside the window theta_H " << m.window_h.median << " / "
+            << m.window_h.p95 << " deg (" << m.window_h.samples << "), theta_V "
+            << m.window_v.median << " / " << m.window_v.p95 << " deg (" << m.window_v.samples
+            << "); of obstacles both pictures show whole theta_H " << m.whole_h.median << " / "
+            << m.whole_h.p95 << " deg (" << m.whole_h.samples << "), theta_V " << m.whole_v.median
+            << " / " << m.whole_v.p95 << " deg (" << m.whole_v.samples
+            << "); obstacles in view no match measured: A/B " << s.unmatched_h << ", C/D "
+            << s.unmatched_v << "; eq. (18)'s sums per pose, detected less geometric: A/B mean "
+            << m.sum_h.mean << " deg, size median " << m.sum_h.size.median << " / p95 "
+            << m.sum_h.size.p95 << " deg, C/D mean " << m.sum_v.mean << ", " << m.sum_v.size.median
+            << " / " << m.sum_v.size.p95 << " deg\n";
 }
 
 /// One attenuation scale's point of the figures.
@@ -159,7 +165,7 @@ struct ScalePoint {
 /// visible obstacles found, and the window's median and 95th percentile errors, against the
 /// attenuation scale, as `<stem>_detection` and `<stem>_error` (PNG and SVG).
 void write_attenuation_figures(const std::string& stem, const std::vector<ScalePoint>& points) {
-  viz::Series found{"visible obstacles found", {}, {}, {}, {}};
+  viz::Series found{"visible solids found", {}, {}, {}, {}};
   std::array<viz::Series, 4> errors = {viz::Series{"theta_H, median", {}, {}, {}, {}},
                                        viz::Series{"theta_H, 95th percentile", {}, {}, {}, {}},
                                        viz::Series{"theta_V, median", {}, {}, {}, {}},
@@ -177,7 +183,7 @@ void write_attenuation_figures(const std::string& stem, const std::vector<ScaleP
   viz::LearningCurveOptions o;
   o.x_title = "attenuation, times the water's";
   o.title = "Detection against turbidity (target: 98%)";
-  o.y_title = "found [% of the obstacles covering >= 50 px]";
+  o.y_title = "found [% of the solids covering >= 50 px]";
   viz::write_figure(stem + "_detection.png", viz::render_learning_curve({found}, o));
   o.title = "Parallax error inside Corollary 2's window (targets: 0.5 and 2 deg)";
   o.y_title = "|theta error| [deg]";
@@ -240,7 +246,15 @@ int run_accuracy(const AccuracyArgs& a) {
                   "p95_sum_error_h_deg",
                   "mean_sum_difference_v_deg",
                   "median_sum_error_v_deg",
-                  "p95_sum_error_v_deg"};
+                  "p95_sum_error_v_deg",
+                  "shapes_visible",
+                  "shapes_found",
+                  "shape_detection_rate",
+                  "shapes_missed_merged",
+                  "shapes_missed_in_false_blob",
+                  "shapes_missed_unsegmented",
+                  "shapes_missed_fills_picture",
+                  "shapes_split"};
   std::vector<ScalePoint> points;
   for (double scale : a.scales) {
     perception::WaterParams water = base;
@@ -255,7 +269,7 @@ int run_accuracy(const AccuracyArgs& a) {
     const ScaleSummary m(scale, s);
     table.rows.push_back(m.row());
     print_summary(m);
-    points.push_back({scale, 100.0 * s.detection_rate(), m.window_h, m.window_v});
+    points.push_back({scale, 100.0 * s.solids.rate(), m.window_h, m.window_v});
   }
   if (!a.out.empty()) {
     io::make_parent_directories(a.out);

@@ -53,6 +53,50 @@ Issues validate(const AccuracyParams& p) {
   return issues;
 }
 
+std::vector<int> solids_of(const std::vector<world::Obstacle>& obstacles) {
+  const std::size_t n = obstacles.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  const auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  // Swept along x: only obstacles whose x extents overlap are tested, so a large scene spread
+  // along x costs about n log n, not n^2.
+  const auto x_extent = [&](std::size_t i) {
+    const ObstacleShape& s = obstacles[i].shape;
+    return std::pair{s.center.x() - s.radius, s.center.x() + s.radius};
+  };
+  std::vector<std::size_t> by_x(n);
+  for (std::size_t i = 0; i < n; ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(),
+            [&](std::size_t a, std::size_t b) { return x_extent(a).first < x_extent(b).first; });
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t q = k + 1; q < n && x_extent(by_x[q]).first < x_extent(by_x[k]).second; ++q)
+      if (overlaps(obstacles[by_x[k]].shape, obstacles[by_x[q]].shape))
+        parent[root(by_x[k])] = root(by_x[q]);
+  std::vector<int> solid(n), number(n, -1);
+  int solids = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    int& id = number[root(i)];
+    if (id < 0) id = solids++;
+    solid[i] = id;
+  }
+  return solid;
+}
+
+LabelImage solid_labels(const LabelImage& truth, const std::vector<int>& solid_of) {
+  LabelImage out = truth;
+  for (std::uint16_t& v : out.ids) {
+    if (v == 0) continue;
+    if (v > solid_of.size())
+      throw ConfigError("solid_labels: label " + std::to_string(v) + " beyond the " +
+                        std::to_string(solid_of.size()) + " obstacles");
+    v = static_cast<std::uint16_t>(solid_of[v - 1u] + 1);
+  }
+  return out;
+}
+
 std::vector<int> blob_sources(const LabelImage& truth, const LabelImage& blobs, int detections) {
   require_same_size(truth, blobs, "blob_sources");
   int labels = 0;
@@ -154,6 +198,8 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
   const vision::StereoRig& rig = renderer.rig();
   const auto views = render_rig(renderer, scene, eta, seed);
   const int obstacles = static_cast<int>(scene.obstacles.size());
+  const std::vector<int> solid_of = solids_of(scene.obstacles);
+  const int solids = solid_of.empty() ? 0 : *std::max_element(solid_of.begin(), solid_of.end()) + 1;
   std::array<std::vector<Detection>, 4> detections;
   std::array<std::vector<int>, 4> sources;
   std::array<std::vector<bool>, 4> whole;
@@ -161,9 +207,13 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
   for (std::size_t c = 0; c < 4; ++c) {
     LabelImage blobs;
     detections[c] = detect_obstacles(views[c].image, p.detector, &blobs);
-    sources[c] = blob_sources(views[c].labels, blobs, static_cast<int>(detections[c].size()));
-    out.pictures[c] =
+    const int found = static_cast<int>(detections[c].size());
+    sources[c] = blob_sources(views[c].labels, blobs, found);
+    out.shape_pictures[c] =
         score_picture(views[c].labels, blobs, sources[c], obstacles, p.min_visible_px);
+    const LabelImage bodies = solid_labels(views[c].labels, solid_of);
+    out.pictures[c] =
+        score_picture(bodies, blobs, blob_sources(bodies, blobs, found), solids, p.min_visible_px);
     whole[c] = whole_obstacles(views[c].labels, obstacles);
   }
   vision::ParallaxWorkspace ws;
@@ -204,7 +254,21 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
   return out;
 }
 
-double AccuracySummary::detection_rate() const noexcept {
+void DetectionCounts::add(const PictureScore& s) noexcept {
+  visible += s.visible;
+  found += s.found;
+  for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += s.missed[c];
+  split += s.split;
+}
+
+void DetectionCounts::add(const DetectionCounts& o) noexcept {
+  visible += o.visible;
+  found += o.found;
+  for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += o.missed[c];
+  split += o.split;
+}
+
+double DetectionCounts::rate() const noexcept {
   return visible > 0 ? static_cast<double>(found) / visible
                      : std::numeric_limits<double>::quiet_NaN();
 }
@@ -218,13 +282,11 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
   ++poses;
   for (const PictureScore& s : pose.pictures) {
     ++pictures;
-    visible += s.visible;
-    found += s.found;
+    solids.add(s);
     false_blobs += s.false_blobs;
     if (s.false_blobs > 0) ++pictures_with_false;
-    for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += s.missed[c];
-    split += s.split;
   }
+  for (const PictureScore& s : pose.shape_pictures) shapes.add(s);
   mismatched += pose.mismatched;
   // As for the window's samples: a pair with nothing in view on either side is exact.
   for (std::size_t k = 0; k < 2; ++k)
@@ -246,13 +308,11 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
 void AccuracySummary::add(const AccuracySummary& o) {
   poses += o.poses;
   pictures += o.pictures;
-  visible += o.visible;
-  found += o.found;
+  solids.add(o.solids);
+  shapes.add(o.shapes);
   pictures_with_false += o.pictures_with_false;
   false_blobs += o.false_blobs;
   mismatched += o.mismatched;
-  for (std::size_t c = 0; c < kMissCauses; ++c) missed[c] += o.missed[c];
-  split += o.split;
   error_h_deg.insert(error_h_deg.end(), o.error_h_deg.begin(), o.error_h_deg.end());
   error_v_deg.insert(error_v_deg.end(), o.error_v_deg.begin(), o.error_v_deg.end());
   window_error_h_deg.insert(window_error_h_deg.end(), o.window_error_h_deg.begin(),

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -778,21 +779,55 @@ std::vector<Notch> notches(const std::vector<cv::Point>& outline) {
   return out;
 }
 
-/// Where a cut from a lone notch's deepest point leaves the blob: straight on from its chord
+/// Whether the outline leaves the notch's deepest point q along a vertical side at least
+/// `side_px` long (within a pixel of one column): the side's column and the way a cut goes on
+/// from q continuing it (-1 up, +1 down the picture). A column's wall is vertical in every
+/// camera (the vehicle neither rolls nor pitches), and where a nearer column hides part of
+/// another, their boundary is the nearer one's side.
+std::optional<std::pair<int, int>> vertical_side(const std::vector<cv::Point>& outline,
+                                                 const Notch& notch, double side_px) {
+  const int n = static_cast<int>(outline.size());
+  const cv::Point& q = outline[static_cast<std::size_t>(notch.deepest)];
+  for (const int way : {1, -1}) {
+    cv::Point p = q;
+    bool straight = true;
+    for (int k = 1; k < n && straight && std::abs(p.y - q.y) < side_px; ++k) {
+      p = outline[static_cast<std::size_t>(((notch.deepest + way * k) % n + n) % n)];
+      straight = std::abs(p.x - q.x) <= 1;
+    }
+    if (straight && std::abs(p.y - q.y) >= side_px) return std::pair{p.x, p.y > q.y ? -1 : 1};
+  }
+  return std::nullopt;
+}
+
+/// A cut from a lone notch: where it starts and its direction. Along a vertical side the
+/// outline leaves the notch along (vertical_side), from one pixel into the side: at the
+/// deepest point the two obstacles' pixels meet diagonally, and a cut from there would leave
+/// them 8-connected. Otherwise from the deepest point straight on from the notch's chord
 /// (between two overlapping discs that is the line through both crossings of their outlines).
-cv::Point across_from(const std::vector<cv::Point>& outline, const Notch& notch,
-                      const cv::Mat& blob) {
+std::pair<cv::Point, Vec2> lone_cut(const std::vector<cv::Point>& outline, const Notch& notch,
+                                    double side_px) {
+  const cv::Point& q = outline[static_cast<std::size_t>(notch.deepest)];
+  if (const auto side = vertical_side(outline, notch, side_px))
+    return {cv::Point(side->first, q.y - side->second), Vec2(0.0, side->second)};
   const cv::Point& a = outline[static_cast<std::size_t>(notch.from)];
   const cv::Point& b = outline[static_cast<std::size_t>(notch.to)];
-  const cv::Point& q = outline[static_cast<std::size_t>(notch.deepest)];
   Vec2 normal(-(b.y - a.y), b.x - a.x);
   normal.normalize();
   if (normal.dot(Vec2(q.x - a.x, q.y - a.y)) < 0.0) normal = -normal;  // away from the chord
-  Vec2 p(q.x + 0.5, q.y + 0.5);
-  cv::Point last = q;
+  return {q, normal};
+}
+
+/// A cut from a lone notch (lone_cut): its start and where it leaves the blob.
+std::pair<cv::Point, cv::Point> across_from(const std::vector<cv::Point>& outline,
+                                            const Notch& notch, const cv::Mat& blob,
+                                            double side_px) {
+  const auto [start, direction] = lone_cut(outline, notch, side_px);
+  Vec2 p(start.x + 0.5, start.y + 0.5);
+  cv::Point last = start;
   bool entered = false;
   for (int step = 0; step < blob.rows + blob.cols; ++step) {
-    p += normal;
+    p += direction;
     const cv::Point at(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
     if (at.x < 0 || at.y < 0 || at.x >= blob.cols || at.y >= blob.rows) break;
     const bool in = blob.at<std::uint8_t>(at) != 0;
@@ -800,7 +835,7 @@ cv::Point across_from(const std::vector<cv::Point>& outline, const Notch& notch,
     entered |= in;
     last = at;
   }
-  return last;
+  return {start, last};
 }
 
 /// One blob in a frame of its own: its bounding box grown by a pixel all round (so that its
@@ -886,15 +921,26 @@ std::pair<cv::Point, cv::Point> neck_cut(const BlobFrame& f, double depth_px, do
     if (const int n = steps(outlines[i]); n > most) most = n, longest = i;
   const std::vector<cv::Point>& outline = outlines[longest];
   if (outline.size() < 3 || most < 8) return {};
-  std::vector<Notch> open;
+  // A quarter as deep counts beside a vertical side twice that long: a far column's sliver
+  // beside a near one's side is only as deep as it is wide.
+  const auto deep_enough = [&](const Notch& notch) {
+    return notch.depth >= depth_px ||
+           (notch.depth >= 0.25 * depth_px && vertical_side(outline, notch, 2.0 * depth_px));
+  };
+  std::vector<Notch> deep;
   for (const Notch& notch : notches(outline))
-    if (notch.depth >= depth_px && open_water_fills(outline, notch, f, calm)) open.push_back(notch);
+    if (deep_enough(notch)) deep.push_back(notch);
+  std::stable_sort(deep.begin(), deep.end(),
+                   [](const Notch& x, const Notch& y) { return x.depth > y.depth; });
+  // The two deepest that open water fills, deepest first: the water test fills a polygon, so
+  // it runs on the deepest ones only, until two pass.
+  std::vector<Notch> open;
+  for (std::size_t k = 0; k < deep.size() && open.size() < 2; ++k)
+    if (open_water_fills(outline, deep[k], f, calm)) open.push_back(deep[k]);
   if (open.empty()) return {};
-  std::sort(open.begin(), open.end(),
-            [](const Notch& x, const Notch& y) { return x.depth > y.depth; });
-  const cv::Point from = outline[static_cast<std::size_t>(open[0].deepest)];
-  return {from, open.size() >= 2 ? outline[static_cast<std::size_t>(open[1].deepest)]
-                                 : across_from(outline, open[0], f.blob)};
+  if (open.size() == 1) return across_from(outline, open[0], f.blob, depth_px);
+  return {outline[static_cast<std::size_t>(open[0].deepest)],
+          outline[static_cast<std::size_t>(open[1].deepest)]};
 }
 
 /// Each label's bounding box (empty for a label no pixel has), and the mean departure of the

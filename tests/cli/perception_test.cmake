@@ -79,7 +79,7 @@ endif()
 
 # perception-accuracy: a short measurement writes its table; the two sources exclude each other.
 expect(accuracy CODE 0 STREAM o EXPECT "attenuation x1.000: 3 poses" "attenuation x2.000: 3 poses"
-       "|theta_H error| median" "missed: merged into another obstacle"
+       "|theta_H error| median" "missed: merged into another solid" "(by obstacle: "
   COMMAND perception-accuracy --scenario ${S} --poses 3 --attenuation-scale 1,2
           --out ${WORK_DIR}/accuracy.csv)
 file(STRINGS ${WORK_DIR}/accuracy.csv rows)

@@ -216,18 +216,18 @@ TEST(Config, CameraDetectorIsReadWrittenAndChecked) {
   EXPECT_EQ(d.env.detector.edge_contrast, perception::DetectorParams{}.edge_contrast);
   const RunConfig c = parse_config(
       "cameras:\n  detector: {edge_contrast: 8, min_area_px: 80, min_contrast: 9, noise_factor: "
-      "4, neck_depth_px: 5}\n  match: {epipolar_tolerance_px: 6}\n",
+      "4, neck_depth_px: 7}\n  match: {epipolar_tolerance_px: 6}\n",
       "c.yaml");
   EXPECT_EQ(c.env.detector.edge_contrast, 8.0);
   EXPECT_EQ(c.env.detector.min_area_px, 80);
   EXPECT_EQ(c.env.detector.min_contrast, 9.0);
   EXPECT_EQ(c.env.detector.noise_factor, 4.0);
-  EXPECT_EQ(c.env.detector.neck_depth_px, 5.0);
+  EXPECT_EQ(c.env.detector.neck_depth_px, 7.0);
   EXPECT_EQ(c.env.match.epipolar_tolerance_px, 6.0);
   EXPECT_TRUE(c.env.match.rectified);
   const RunConfig round = parse_config(to_yaml(c), "round.yaml");
   EXPECT_EQ(round.env.detector.min_area_px, 80);
-  EXPECT_EQ(round.env.detector.neck_depth_px, 5.0);
+  EXPECT_EQ(round.env.detector.neck_depth_px, 7.0);
   EXPECT_EQ(round.env.match.epipolar_tolerance_px, 6.0);
   EXPECT_EQ(d.env.camera_threads, 1);
   EXPECT_EQ(parse_config(to_yaml(parse_config("cameras: {threads: 2}\n", "c.yaml")), "r.yaml")

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <numbers>
 
+#include "auvplan/vision/parallax.hpp"
 #include "auvplan/world/surface_grid.hpp"
 #include "perception/scenes.hpp"
 
@@ -69,7 +71,7 @@ TEST(AccuracyTest, AnObstacleThatTwoBlobsShowIsSplit) {
   PoseAccuracy pose;
   pose.pictures = {s, s, PictureScore{}, PictureScore{}};
   sum.add(pose);
-  EXPECT_EQ(sum.split, 2);
+  EXPECT_EQ(sum.solids.split, 2);
 }
 
 // A 20 x 10 picture: obstacles 0 and 1 (40 px each) side by side under one blob with 20 px
@@ -102,11 +104,11 @@ TEST(AccuracyTest, MissedObstaclesAreCountedByWhereTheirPixelsWent) {
   sum.add(pose);
   const AccuracySummary once = sum;
   sum.add(once);
-  EXPECT_EQ(sum.missed_by(MissCause::merged), 4);
-  EXPECT_EQ(sum.missed_by(MissCause::in_false_blob), 4);
-  EXPECT_EQ(sum.missed_by(MissCause::unsegmented), 2);
-  EXPECT_EQ(sum.missed_by(MissCause::fills_picture), 2);
-  EXPECT_EQ(sum.visible - sum.found, 12);
+  EXPECT_EQ(sum.solids.missed_by(MissCause::merged), 4);
+  EXPECT_EQ(sum.solids.missed_by(MissCause::in_false_blob), 4);
+  EXPECT_EQ(sum.solids.missed_by(MissCause::unsegmented), 2);
+  EXPECT_EQ(sum.solids.missed_by(MissCause::fills_picture), 2);
+  EXPECT_EQ(sum.solids.visible - sum.solids.found, 12);
 }
 
 // Obstacle 0 stands alone; 1 touches the picture's right border; 2 and 3 touch each other
@@ -192,7 +194,7 @@ TEST(AccuracyTest, SeparateSpheresAreFoundAndMeasured) {
   ASSERT_EQ(pose.parallax.size(), 4u);
   AccuracySummary sum;
   sum.add(pose);
-  EXPECT_EQ(sum.detection_rate(), 1.0);
+  EXPECT_EQ(sum.solids.rate(), 1.0);
   EXPECT_EQ(sum.false_picture_rate(), 0.0);
   ASSERT_EQ(sum.error_h_deg.size(), 2u);
   for (double e : sum.error_h_deg) EXPECT_LT(e, 1.0);
@@ -211,6 +213,105 @@ TEST(AccuracyTest, SeparateSpheresAreFoundAndMeasured) {
     EXPECT_EQ(pose.unmatched[k], 0);
   }
   EXPECT_THROW(measure_pose(renderer, scene, {}, Vec4(0.0, 0.0, -2.0, 0.0), 1, {}), ConfigError);
+}
+
+world::Obstacle obstacle(const ObstacleShape& shape) { return world::Obstacle{"", shape}; }
+
+// Overlap joins obstacles into solids, through others too; touching does not. Solids are
+// numbered in the order of their first obstacle.
+TEST(AccuracyTest, SolidsJoinOverlappingObstacles) {
+  const std::vector<world::Obstacle> obstacles = {
+      obstacle(ObstacleShape::sphere(Vec3(10, 0, -2), 1)),      // 0: alone
+      obstacle(ObstacleShape::sphere(Vec3(0, 0, -2), 1)),       // 1
+      obstacle(ObstacleShape::column(Vec3(1.5, 0, -4), 1, 3)),  // 2: into 1
+      obstacle(ObstacleShape::sphere(Vec3(3.2, 0, -2), 1)),     // 3: into 2, not 1
+      obstacle(ObstacleShape::sphere(Vec3(12, 0, -2), 1)),      // 4: touches 0
+      obstacle(ObstacleShape::column(Vec3(-3, 0, -4), 1, 3)),   // 5: alone
+  };
+  EXPECT_EQ(solids_of(obstacles), (std::vector<int>{0, 1, 1, 1, 2, 3}));
+  EXPECT_TRUE(solids_of({}).empty());
+  LabelImage truth = labels(6, 1);
+  truth.ids = {0, 1, 2, 3, 4, 6};
+  EXPECT_EQ(solid_labels(truth, solids_of(obstacles)).ids,
+            (std::vector<std::uint16_t>{0, 1, 2, 2, 2, 4}));
+  truth.ids[0] = 7;
+  EXPECT_THROW(solid_labels(truth, solids_of(obstacles)), ConfigError);
+}
+
+// The sweep along x finds what testing every pair finds.
+TEST(AccuracyTest, SolidsAgreeWithEveryPairTested) {
+  Rng rng(3);
+  int joined = 0;  // obstacles that share a solid with an earlier one
+  for (int scene = 0; scene < 20; ++scene) {
+    std::vector<world::Obstacle> obstacles;
+    for (int i = 0; i < 60; ++i) {
+      const Vec3 c(rng.uniform(0, 20), rng.uniform(0, 20), rng.uniform(-4, 0));
+      obstacles.push_back(obstacle(rng.uniform(0, 1) < 0.5
+                                       ? ObstacleShape::sphere(c, rng.uniform(0.2, 1.5))
+                                       : ObstacleShape::column(c, rng.uniform(0.2, 1.5), 2)));
+    }
+    const std::vector<int> solid = solids_of(obstacles);
+    // Same solid exactly when some chain of overlapping pairs joins the two: grown by hand.
+    std::vector<int> reference(obstacles.size(), -1);
+    int next = 0;
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      if (reference[i] >= 0) continue;
+      std::vector<std::size_t> stack = {i};
+      reference[i] = next;
+      while (!stack.empty()) {
+        const std::size_t k = stack.back();
+        stack.pop_back();
+        for (std::size_t q = 0; q < obstacles.size(); ++q)
+          if (reference[q] < 0 && overlaps(obstacles[k].shape, obstacles[q].shape)) {
+            reference[q] = next;
+            stack.push_back(q);
+          }
+      }
+      ++next;
+    }
+    EXPECT_EQ(solid, reference) << scene;
+    joined += static_cast<int>(obstacles.size()) - next;
+  }
+  EXPECT_GT(joined, 100);  // chains of overlaps occur, so the joining is tested
+}
+
+// Two overlapping spheres ahead make one solid: each picture shows one visible solid, found,
+// and two visible obstacles; the matches are scored by obstacle, against the eq. (17) of the
+// obstacle their blobs mostly show.
+TEST(AccuracyTest, OverlappingSpheresAreFoundAsOneSolid) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(3.0, 0.2, -2.0), 0.3),
+                  ObstacleShape::sphere(Vec3(3.4, -0.1, -1.9), 0.3)});
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  const auto surfaces = world::surface_points(scene.obstacles, {});
+  const PoseAccuracy pose = measure_pose(renderer, scene, surfaces, eta, 1, AccuracyParams{});
+  for (std::size_t c = 0; c < 4; ++c) {
+    EXPECT_EQ(pose.pictures[c].visible, 1);
+    EXPECT_EQ(pose.pictures[c].found, 1);
+    EXPECT_EQ(pose.pictures[c].false_blobs, 0);
+    EXPECT_EQ(pose.shape_pictures[c].visible, 2);
+  }
+  ASSERT_FALSE(pose.parallax.empty());
+  vision::ParallaxWorkspace ws;
+  std::array<vision::ObstacleParallax, 2> g;
+  for (std::size_t j = 0; j < 2; ++j)
+    vision::compute_parallax(renderer.rig(), eta, surfaces[j], ws, g[j]);
+  for (const ParallaxSample& s : pose.parallax) {
+    const auto j = static_cast<std::size_t>(s.obstacle);
+    ASSERT_LT(j, 2u);
+    EXPECT_EQ(s.geometric, s.pair == vision::StereoPair::horizontal ? g[j].theta_h : g[j].theta_v);
+  }
+  AccuracySummary sum;
+  sum.add(pose);
+  EXPECT_EQ(sum.solids.visible, 4);
+  EXPECT_EQ(sum.shapes.visible, 8);
+  EXPECT_EQ(sum.solids.rate(), 1.0);
+  EXPECT_EQ(sum.shapes.found + sum.shapes.missed_by(MissCause::merged) +
+                sum.shapes.missed_by(MissCause::in_false_blob) +
+                sum.shapes.missed_by(MissCause::unsegmented) +
+                sum.shapes.missed_by(MissCause::fills_picture),
+            8);
 }
 
 // (18)'s sums per pose: a pair with nothing on either side is left out, as the window's

@@ -325,6 +325,52 @@ TEST(DetectTest, ASphereOnAColumnOfOneColourIsCutAtTheNeck) {
   EXPECT_EQ(detect_obstacles(img, no_split).size(), 1u);
 }
 
+// Two column walls of one colour (in shade, at nearly one distance) in the painted water: a
+// near one at x in [250, 330), y in [100, 400), and a far one's visible part at x in
+// [x0, x1), y in [y0, y1).
+Image near_wall_and(int x0, int x1, int y0, int y1) {
+  return painted_water([=](int x, int y, std::array<double, 3>& bgr) {
+    const bool near = x >= 250 && x < 330 && y >= 100 && y < 400;
+    const bool far = x >= x0 && x < x1 && y >= y0 && y < y1;
+    if (near || far) bgr = {40.0, 90.0, 60.0};
+  });
+}
+
+// A column right behind a nearer one, both one colour (walls in shade at nearly one distance):
+// the far one's top shows 4 px below the near one's, too shallow a notch, and its foot 40 px
+// above, a notch 30 px deep. The lone notch's cut goes up the near column's side, which the
+// outline leaves it along, not straight on from the notch's chord (a diagonal through the near
+// column): the far piece is the rectangle beside the near one, within 2% of its area.
+TEST(DetectTest, AColumnBehindANearerOneIsCutAlongTheNearOnesSide) {
+  const Image img = near_wall_and(300, 380, 104, 360);
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0].area_px, 80 * 300, 80 * 300 / 50);
+  EXPECT_NEAR(d[1].area_px, 50 * 256, 50 * 256 / 50);
+  EXPECT_NEAR(d[1].centre.x(), 355.0, 1.5);
+  EXPECT_GT(d[1].left.x(), 329.0);
+  EXPECT_NEAR(d[1].top.y(), 104.5, 1.5);
+}
+
+// A far column's sliver, 4 px wide, beside a near column's side, both one colour: its notches
+// are only as deep as it is wide (3 px), shallower than neck_depth_px, but a vertical side twice
+// neck_depth_px long leaves each, so they count, and the cut between them goes down the near
+// one's side: the sliver is a blob of its own. Without the split, one blob.
+TEST(DetectTest, AFarColumnsSliverBesideANearOnesSideIsCutOff) {
+  const Image img = near_wall_and(330, 334, 150, 300);
+  const auto d = detect_obstacles(img);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_NEAR(d[0].area_px, 80 * 300, 80 * 300 / 50);
+  EXPECT_GE(d[1].area_px, 3 * 150);
+  EXPECT_LE(d[1].area_px, 4 * 150);
+  EXPECT_GT(d[1].left.x(), 329.0);
+  EXPECT_NEAR(d[1].top.y(), 150.5, 1.5);
+  EXPECT_NEAR(d[1].bottom.y(), 299.5, 1.5);
+  DetectorParams no_split;
+  no_split.neck_depth_px = 0.0;
+  EXPECT_EQ(detect_obstacles(img, no_split).size(), 1u);
+}
+
 // Convex shapes have no notch: a disc, a rectangle and a disc cut by the picture's border are
 // one detection each, as is a rendered sphere whose lit top the mask
 // loses to the water above it (RenderedSphereGivesTheGeometricParallaxOfItsCentre, at 2.5 m:

@@ -38,4 +38,7 @@ struct ObstacleShape {
   bool contains(const Vec3& p) const noexcept { return distance_to(p) <= 0.0; }
 };
 
+/// True when the two solids share volume; shapes that only touch do not.
+bool overlaps(const ObstacleShape& a, const ObstacleShape& b) noexcept;
+
 }  // namespace auvplan

@@ -35,6 +35,17 @@ struct AccuracyParams {
 /// All problems of `p`.
 Issues validate(const AccuracyParams& p);
 
+/// Each obstacle's solid, 0 .. solids - 1 in the order of each solid's first obstacle:
+/// obstacles that share volume (core/shapes.hpp's overlaps), directly or through others, are
+/// one solid. The generator lets obstacles overlap (world/scenario_generator.hpp); where two
+/// do, the picture shows one body, and where their surfaces meet there is no depth edge to
+/// separate them, so the scores below count solids (docs/MODEL.md, "Solids").
+std::vector<int> solids_of(const std::vector<world::Obstacle>& obstacles);
+
+/// `truth` with each obstacle label 1 .. solid_of.size() replaced by its solid's, 1 .. solids.
+/// Throws ConfigError for a label beyond the obstacles.
+LabelImage solid_labels(const LabelImage& truth, const std::vector<int>& solid_of);
+
 /// The obstacle (scenario index) each of the `detections` blobs of `blobs` mostly shows, by
 /// the majority of its pixels in `truth`; -1 when most of them show no obstacle. Throws
 /// ConfigError when the two label images differ in size.
@@ -74,6 +85,19 @@ PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
 /// `truth`.
 std::vector<bool> whole_obstacles(const LabelImage& truth, int obstacles);
 
+/// PictureScore's detection counts summed over pictures.
+struct DetectionCounts {
+  int visible = 0;
+  int found = 0;
+  std::array<int, kMissCauses> missed{};  // visible but not found, by MissCause
+  int split = 0;                          // visible and mostly shown by 2+ blobs
+
+  void add(const PictureScore& s) noexcept;
+  void add(const DetectionCounts& o) noexcept;
+  double rate() const noexcept;  // found / visible (NaN when nothing was visible)
+  int missed_by(MissCause c) const noexcept { return missed[static_cast<std::size_t>(c)]; }
+};
+
 /// A matched obstacle of a pair whose two blobs show the same obstacle.
 struct ParallaxSample {
   int obstacle = 0;
@@ -84,7 +108,8 @@ struct ParallaxSample {
 };
 
 struct PoseAccuracy {
-  std::array<PictureScore, 4> pictures;  // cameras A, B, C, D
+  std::array<PictureScore, 4> pictures;        // cameras A, B, C, D, by solid (solids_of)
+  std::array<PictureScore, 4> shape_pictures;  // the same by obstacle, each shape on its own
   std::vector<ParallaxSample> parallax;
   int mismatched = 0;  // matches whose blobs show different obstacles, or none
   // Per pair (horizontal, vertical), what the planner gets: eq. (18)'s sum as the
@@ -96,8 +121,11 @@ struct PoseAccuracy {
   std::array<int, 2> unmatched{};
 };
 
-/// Renders the rig at `eta` (noise from `seed`), detects, matches and scores. `surfaces`
-/// holds each scenario obstacle's surface points (world::surface_points).
+/// Renders the rig at `eta` (noise from `seed`), detects, matches and scores: the pictures by
+/// solid (solids_of) and by obstacle, the matches by obstacle (a match's blobs show the
+/// obstacle that most of their pixels show, and its parallax is scored against that
+/// obstacle's). `surfaces` holds each scenario obstacle's surface points
+/// (world::surface_points).
 PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams& scene,
                           const std::vector<Eigen::Matrix3Xd>& surfaces, const Vec4& eta,
                           std::uint64_t seed, const AccuracyParams& p);
@@ -106,15 +134,13 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
 struct AccuracySummary {
   int poses = 0;
   int pictures = 0;
-  int visible = 0;
-  int found = 0;
+  DetectionCounts solids;  // by solid (PoseAccuracy::pictures)
+  DetectionCounts shapes;  // by obstacle, each shape on its own (PoseAccuracy::shape_pictures)
   int pictures_with_false = 0;
   int false_blobs = 0;
   int mismatched = 0;
-  std::array<int, kMissCauses> missed{};  // visible obstacles not found, by MissCause
-  int split = 0;                          // visible obstacles that 2+ blobs mostly show
-  std::vector<double> error_h_deg;        // |detected - geometric| of the horizontal samples, deg
-  std::vector<double> error_v_deg;        // the vertical ones
+  std::vector<double> error_h_deg;  // |detected - geometric| of the horizontal samples, deg
+  std::vector<double> error_v_deg;  // the vertical ones
   // The same over the samples inside Corollary 2's window (geometric or detected value not
   // 0): outside it both are 0 and the error is exact, which pulls the median of all to 0.
   std::vector<double> window_error_h_deg;
@@ -129,9 +155,7 @@ struct AccuracySummary {
   int unmatched_h = 0;  // PoseAccuracy::unmatched, summed
   int unmatched_v = 0;
 
-  double detection_rate() const noexcept;      // found / visible (NaN when nothing was visible)
   double false_picture_rate() const noexcept;  // pictures_with_false / pictures
-  int missed_by(MissCause c) const noexcept { return missed[static_cast<std::size_t>(c)]; }
   void add(const PoseAccuracy& pose);
   void add(const AccuracySummary& other);
 };

@@ -41,10 +41,12 @@ struct DetectorParams {
   double edge_contrast = 10.0;
   // Depth of the notches at which a blob is split in two, px: a notch this deep in its
   // outline, mostly open water, marks two obstacles joined in one colour (a sphere on a
-  // column, two columns side by side); the blob is cut between its two deepest such notches,
-  // or straight across from a lone one. In pixels, as min_area_px: a smaller picture wants
-  // it smaller (docs/perception/README.md). [0, 10^4]; 0 = no split.
-  double neck_depth_px = 8.0;
+  // column, two columns side by side); so does one a quarter as deep that a vertical side
+  // twice this long leaves (a far column's sliver beside a near one). The blob is cut between
+  // its two deepest such notches, or across from a lone one: up or down the vertical side it
+  // leaves along, if any, else straight on from its chord. In pixels, as min_area_px: a
+  // smaller picture wants it smaller (docs/perception/README.md). [0, 10^4]; 0 = no split.
+  double neck_depth_px = 5.0;
 };
 
 /// All problems of `p`, paths like "min_area_px".
