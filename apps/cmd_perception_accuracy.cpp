@@ -28,6 +28,7 @@ struct AccuracyArgs {
   std::vector<double> scales = {1.0};
   std::uint64_t seed = 1;
   bool range_test = true;
+  std::string segmentation = "detector";
 };
 
 /// The config's detector and matcher (env::EnvParams::detector, match), as the environment's
@@ -37,6 +38,8 @@ perception::AccuracyParams params(const AccuracyArgs& a, const env::EnvParams& e
   p.detector = env.detector;
   p.match = env.match;
   p.range_test = a.range_test;
+  p.segmentation = a.segmentation == "labels" ? perception::Segmentation::labels
+                                              : perception::Segmentation::detector;
   return p;
 }
 
@@ -89,7 +92,7 @@ SumStats sum_stats(const std::vector<double>& differences_deg) {
 struct ScaleSummary {
   double scale;
   const perception::AccuracySummary& s;
-  ErrorStats h, v, window_h, window_v, whole_h, whole_v;
+  ErrorStats h, v, window_h, window_v, whole_h, whole_v, shown_h, shown_v, hidden_h, hidden_v;
   SumStats sum_h, sum_v;
 
   ScaleSummary(double scale_, const perception::AccuracySummary& summary)
@@ -101,6 +104,10 @@ struct ScaleSummary {
         window_v(error_stats(summary.window_error_v_deg)),
         whole_h(error_stats(summary.whole_window_error_h_deg)),
         whole_v(error_stats(summary.whole_window_error_v_deg)),
+        shown_h(error_stats(summary.shown_window_error_h_deg)),
+        shown_v(error_stats(summary.shown_window_error_v_deg)),
+        hidden_h(error_stats(summary.hidden_gap_h_deg)),
+        hidden_v(error_stats(summary.hidden_gap_v_deg)),
         sum_h(sum_stats(summary.sum_difference_h_deg)),
         sum_v(sum_stats(summary.sum_difference_v_deg)) {}
 
@@ -122,6 +129,8 @@ struct ScaleSummary {
                        s.shapes.rate()});
     for (int n : s.shapes.missed) r.push_back(static_cast<double>(n));
     r.push_back(static_cast<double>(s.shapes.split));
+    for (const ErrorStats& e : {shown_h, shown_v, hidden_h, hidden_v})
+      r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
     return r;
   }
 };
@@ -148,11 +157,17 @@ void print_summary(const ScaleSummary& m) {
             << "); of obstacles both pictures show whole theta_H " << m.whole_h.median << " / "
             << m.whole_h.p95 << " deg (" << m.whole_h.samples << "), theta_V " << m.whole_v.median
             << " / " << m.whole_v.p95 << " deg (" << m.whole_v.samples
-            << "); obstacles in view no match measured: A/B " << s.unmatched_h << ", C/D "
-            << s.unmatched_v << "; eq. (18)'s sums per pose, detected less geometric: A/B mean "
-            << m.sum_h.mean << " deg, size median " << m.sum_h.size.median << " / p95 "
-            << m.sum_h.size.p95 << " deg, C/D mean " << m.sum_v.mean << ", " << m.sum_v.size.median
-            << " / " << m.sum_v.size.p95 << " deg\n";
+            << "); against the points both pictures show theta_H " << m.shown_h.median << " / "
+            << m.shown_h.p95 << " deg (" << m.shown_h.samples << "), theta_V " << m.shown_v.median
+            << " / " << m.shown_v.p95 << " deg (" << m.shown_v.samples
+            << "), the geometric value's own gap to those points theta_H " << m.hidden_h.median
+            << " / " << m.hidden_h.p95 << " deg, theta_V " << m.hidden_v.median << " / "
+            << m.hidden_v.p95 << " deg; obstacles in view no match measured: A/B " << s.unmatched_h
+            << ", C/D " << s.unmatched_v
+            << "; eq. (18)'s sums per pose, detected less geometric: A/B mean " << m.sum_h.mean
+            << " deg, size median " << m.sum_h.size.median << " / p95 " << m.sum_h.size.p95
+            << " deg, C/D mean " << m.sum_v.mean << ", " << m.sum_v.size.median << " / "
+            << m.sum_v.size.p95 << " deg\n";
 }
 
 /// One attenuation scale's point of the figures.
@@ -254,7 +269,19 @@ int run_accuracy(const AccuracyArgs& a) {
                   "shapes_missed_in_false_blob",
                   "shapes_missed_unsegmented",
                   "shapes_missed_fills_picture",
-                  "shapes_split"};
+                  "shapes_split",
+                  "samples_shown_window_h",
+                  "median_shown_window_error_h_deg",
+                  "p95_shown_window_error_h_deg",
+                  "samples_shown_window_v",
+                  "median_shown_window_error_v_deg",
+                  "p95_shown_window_error_v_deg",
+                  "samples_hidden_gap_h",
+                  "median_hidden_gap_h_deg",
+                  "p95_hidden_gap_h_deg",
+                  "samples_hidden_gap_v",
+                  "median_hidden_gap_v_deg",
+                  "p95_hidden_gap_v_deg"};
   std::vector<ScalePoint> points;
   for (double scale : a.scales) {
     perception::WaterParams water = base;
@@ -309,6 +336,10 @@ Command add_perception_accuracy(CLI::App& parent) {
   app->add_flag("!--no-range-test", a->range_test,
                 "Score the matcher's parallax as it is, without the rendered source's test that "
                 "a match's nearest point is within Upsilon");
+  app->add_option("--segmentation", a->segmentation,
+                  "detector (default) or labels: blobs from the renderer's labels, one per "
+                  "obstacle, to score the matcher on perfect segmentation")
+      ->check(CLI::IsMember({"detector", "labels"}));
   app->add_option("--seed", a->seed, "Seed of the poses and the sensor noise (default 1)");
   app->add_option("--out", a->out,
                   "CSV file for the table (one row per attenuation scale); with several scales "

@@ -25,6 +25,30 @@ double distance_to(const ObstacleShape& s, const Vec3& p) {
   return std::hypot(std::max(radial, 0.0), std::max(vertical, 0.0));
 }
 
+/// Whether the convex shape's surface at its point p faces `eye`: a column's lid from above,
+/// its wall from outside the tangent plane (a rim point is on both), a sphere likewise.
+bool faces(const ObstacleShape& s, const Vec3& p, const Vec3& eye) {
+  if (s.kind == ShapeKind::sphere) return (p - s.center).dot(eye - p) > 0.0;
+  constexpr double kOnFace = 1e-6;  // m, the surface grid's rounding
+  const double top = s.center.z() + s.height;
+  const Eigen::Vector2d radial = (p - s.center).head<2>();
+  const bool lid = p.z() >= top - kOnFace && eye.z() > top;
+  const bool wall = radial.norm() >= s.radius - kOnFace && radial.dot((eye - p).head<2>()) > 0.0;
+  return lid || wall;
+}
+
+/// Whether `labels` has `id` within a pixel of the continuous pixel position px.
+bool labelled_near(const LabelImage& labels, const Vec2& px, int id) {
+  const int x = static_cast<int>(std::floor(px.x())), y = static_cast<int>(std::floor(px.y()));
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int u = x + dx, v = y + dy;
+      if (u >= 0 && v >= 0 && u < labels.width && v < labels.height && labels.at(u, v) == id)
+        return true;
+    }
+  return false;
+}
+
 void require_same_size(const LabelImage& truth, const LabelImage& blobs, const char* who) {
   if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
       !blobs.well_formed())
@@ -143,6 +167,40 @@ std::vector<bool> whole_obstacles(const LabelImage& truth, int obstacles) {
   return whole;
 }
 
+Eigen::Matrix3Xd points_shown_in_both(const vision::StereoRig& rig, vision::StereoPair pair,
+                                      const Vec4& eta, const ObstacleShape& shape,
+                                      const Eigen::Matrix3Xd& surface, int obstacle,
+                                      const LabelImage& first, const LabelImage& second) {
+  const vision::CameraIntrinsics& k = rig.intrinsics();
+  for (const LabelImage* l : {&first, &second})
+    if (!l->well_formed() || l->width != k.width || l->height != k.height)
+      throw ConfigError("points_shown_in_both: a label image is " + std::to_string(l->width) +
+                        " x " + std::to_string(l->height) + "; expected the rig's " +
+                        std::to_string(k.width) + " x " + std::to_string(k.height));
+  const bool h = pair == vision::StereoPair::horizontal;
+  const std::array<vision::Camera, 2> cams = {h ? vision::Camera::a : vision::Camera::c,
+                                              h ? vision::Camera::b : vision::Camera::d};
+  const std::array<const LabelImage*, 2> labels = {&first, &second};
+  std::vector<bool> shown(static_cast<std::size_t>(surface.cols()), true);
+  Eigen::Matrix3Xd px(3, surface.cols());
+  for (std::size_t c = 0; c < 2; ++c) {
+    const vision::CameraPose pose = rig.camera_pose(eta, cams[c]);
+    const Vec3 eye = -pose.rotation.transpose() * pose.translation;
+    rig.project(eta, cams[c], surface, px);
+    for (Eigen::Index i = 0; i < surface.cols(); ++i) {
+      const Vec2 at = px.col(i).head<2>();
+      const auto j = static_cast<std::size_t>(i);
+      shown[j] = shown[j] && at.allFinite() && vision::in_image(k, at) &&
+                 faces(shape, surface.col(i), eye) && labelled_near(*labels[c], at, obstacle + 1);
+    }
+  }
+  Eigen::Matrix3Xd out(3, std::count(shown.begin(), shown.end(), true));
+  Eigen::Index n = 0;
+  for (Eigen::Index i = 0; i < surface.cols(); ++i)
+    if (shown[static_cast<std::size_t>(i)]) out.col(n++) = surface.col(i);
+  return out;
+}
+
 PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
                            const std::vector<int>& sources, int obstacles, int min_visible_px) {
   require_same_size(truth, blobs, "score_picture");
@@ -206,7 +264,10 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
   PoseAccuracy out;
   for (std::size_t c = 0; c < 4; ++c) {
     LabelImage blobs;
-    detections[c] = detect_obstacles(views[c].image, p.detector, &blobs);
+    detections[c] =
+        p.segmentation == Segmentation::labels
+            ? detections_of_labels(views[c].image, views[c].labels, p.detector.min_area_px, &blobs)
+            : detect_obstacles(views[c].image, p.detector, &blobs);
     const int found = static_cast<int>(detections[c].size());
     sources[c] = blob_sources(views[c].labels, blobs, found);
     out.shape_pictures[c] =
@@ -241,8 +302,14 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
       }
       const auto index = static_cast<std::size_t>(j);
       measured[index] = true;
+      vision::ObstacleParallax shown;
+      vision::compute_parallax(
+          rig, eta,
+          points_shown_in_both(rig, pair, eta, scene.obstacles[index].shape, surfaces[index], j,
+                               views[a].labels, views[a + 1].labels),
+          ws, shown);
       out.parallax.push_back({j, pair, theta(geometric[index]), counted ? m.theta_windowed : 0.0,
-                              whole[a][index] && whole[a + 1][index]});
+                              whole[a][index] && whole[a + 1][index], theta(shown)});
     }
     out.sum_detected[k] = sum_per_obstacle(
         same_obstacle_as(rig, pair, matches, detections[a], detections[a + 1]), values);
@@ -303,6 +370,14 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
     (h ? window_error_h_deg : window_error_v_deg).push_back(error);
     if (s.whole) (h ? whole_window_error_h_deg : whole_window_error_v_deg).push_back(error);
   }
+  for (const ParallaxSample& s : pose.parallax) {
+    const bool h = s.pair == vision::StereoPair::horizontal;
+    if (s.detected != 0.0 || s.shown != 0.0)
+      (h ? shown_window_error_h_deg : shown_window_error_v_deg)
+          .push_back(std::abs(s.detected - s.shown) * kDeg);
+    if (s.shown != 0.0 || s.geometric != 0.0)
+      (h ? hidden_gap_h_deg : hidden_gap_v_deg).push_back(std::abs(s.shown - s.geometric) * kDeg);
+  }
 }
 
 void AccuracySummary::add(const AccuracySummary& o) {
@@ -325,6 +400,11 @@ void AccuracySummary::add(const AccuracySummary& o) {
   whole_window_error_v_deg.insert(whole_window_error_v_deg.end(),
                                   o.whole_window_error_v_deg.begin(),
                                   o.whole_window_error_v_deg.end());
+  for (auto [to, from] : {std::pair{&shown_window_error_h_deg, &o.shown_window_error_h_deg},
+                          std::pair{&shown_window_error_v_deg, &o.shown_window_error_v_deg},
+                          std::pair{&hidden_gap_h_deg, &o.hidden_gap_h_deg},
+                          std::pair{&hidden_gap_v_deg, &o.hidden_gap_v_deg}})
+    to->insert(to->end(), from->begin(), from->end());
   sum_difference_h_deg.insert(sum_difference_h_deg.end(), o.sum_difference_h_deg.begin(),
                               o.sum_difference_h_deg.end());
   sum_difference_v_deg.insert(sum_difference_v_deg.end(), o.sum_difference_v_deg.begin(),

@@ -1309,6 +1309,30 @@ void write_blob_labels(const cv::Mat& components, const cv::Rect& area, const st
     }
 }
 
+/// The labels' detections of at least `min_area_px` pixels (describe_blobs), largest first
+/// (ties in label order), and with `blobs` their label image in that order.
+std::vector<Detection> largest_first(const cv::Mat& labels, int n, const cv::Mat& bgr,
+                                     const cv::Rect& area, int min_area_px, LabelImage* blobs) {
+  std::vector<Detection> out;
+  std::vector<int> ids;
+  const std::vector<Detection> blob = describe_blobs(labels, n, bgr, area);
+  for (int id = 1; id < n; ++id) {
+    const Detection& d = blob[static_cast<std::size_t>(id)];
+    if (d.area_px < min_area_px) continue;  // a label left without pixels has area 0 < 1
+    out.push_back(d);
+    ids.push_back(id);
+  }
+  std::vector<std::size_t> order(out.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return out[a].area_px > out[b].area_px; });
+  std::vector<Detection> sorted;
+  sorted.reserve(out.size());
+  for (std::size_t k : order) sorted.push_back(out[k]);
+  if (blobs) write_blob_labels(labels, area, ids, order, *blobs);
+  return sorted;
+}
+
 }  // namespace
 
 Issues validate(const DetectorParams& p) {
@@ -1355,24 +1379,32 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   int n = 1;
   cv::Mat labels = label_blobs(mask, bgr, area, noise, p, n);
   if (p.neck_depth_px > 0.0) split_at_necks(labels, n, dev, area, p.neck_depth_px, p.min_area_px);
-  std::vector<Detection> out;
-  std::vector<int> ids;
-  const std::vector<Detection> blob = describe_blobs(labels, n, bgr, area);
-  for (int id = 1; id < n; ++id) {
-    const Detection& d = blob[static_cast<std::size_t>(id)];
-    if (d.area_px < p.min_area_px) continue;  // a label left without pixels has area 0 < 1
-    out.push_back(d);
-    ids.push_back(id);
+  return largest_first(labels, n, bgr, area, p.min_area_px, blobs);
+}
+
+std::vector<Detection> detections_of_labels(const Image& image, const LabelImage& labels,
+                                            int min_area_px, LabelImage* blobs) {
+  require_nonempty(image, "detections_of_labels");
+  if (!labels.well_formed() || labels.width != image.width || labels.height != image.height)
+    throw ConfigError("detections_of_labels: the label image is " + std::to_string(labels.width) +
+                      " x " + std::to_string(labels.height) + " for a " +
+                      std::to_string(image.width) + " x " + std::to_string(image.height) +
+                      " picture; expected the picture's size");
+  if (min_area_px < 1)
+    throw ConfigError("detections_of_labels: min_area_px " + std::to_string(min_area_px) +
+                      "; expected at least 1");
+  const cv::Mat bgr(image.height, image.width, CV_8UC3,
+                    const_cast<std::uint8_t*>(image.bgr.data()));
+  cv::Mat ids(image.height, image.width, CV_32S);
+  int n = 1;
+  for (int r = 0; r < image.height; ++r) {
+    int* row = ids.ptr<int>(r);
+    for (int c = 0; c < image.width; ++c) {
+      row[c] = labels.at(c, r);
+      n = std::max(n, row[c] + 1);
+    }
   }
-  std::vector<std::size_t> order(out.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return out[a].area_px > out[b].area_px; });
-  std::vector<Detection> sorted;
-  sorted.reserve(out.size());
-  for (std::size_t k : order) sorted.push_back(out[k]);
-  if (blobs) write_blob_labels(labels, area, ids, order, *blobs);
-  return sorted;
+  return largest_first(ids, n, bgr, cv::Rect(0, 0, image.width, image.height), min_area_px, blobs);
 }
 
 bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m) noexcept {

@@ -107,3 +107,9 @@ expect(accuracy_no_generator CODE 2 STREAM e EXPECT "paper.yaml: generator: miss
   COMMAND perception-accuracy --generator ${SOURCE_DIR}/configs/paper.yaml --poses 2)
 expect(accuracy_zero_poses CODE 2 STREAM e EXPECT "--poses"
   COMMAND perception-accuracy --scenario ${S} --poses 0)
+# The renderer's labels for blobs: every visible obstacle found, none falsely.
+expect(accuracy_labels CODE 0 STREAM o EXPECT "found 100.000%" "pictures with a false detection 0.000%"
+       "against the points both pictures show theta_H"
+  COMMAND perception-accuracy --scenario ${S} --poses 3 --segmentation labels)
+expect(accuracy_bad_segmentation CODE 2 STREAM e EXPECT "--segmentation"
+  COMMAND perception-accuracy --scenario ${S} --poses 3 --segmentation truth)

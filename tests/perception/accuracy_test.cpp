@@ -411,5 +411,91 @@ TEST(AccuracyTest, RandomPosesKeepTheirMargin) {
   }
 }
 
+// With the renderer's labels for blobs every visible obstacle is found, nothing else is, and
+// no obstacle is two blobs; the matches are then the matcher's alone, and a lone sphere's
+// parallax is measured as the detector's blobs measure it.
+TEST(AccuracyTest, LabelSegmentationFindsEveryVisibleObstacle) {
+  world::ScenarioParams scene = open_water({ObstacleShape::sphere(Vec3(3.0, 0.5, -2.0), 0.25),
+                                            ObstacleShape::sphere(Vec3(3.5, -0.6, -1.6), 0.3),
+                                            ObstacleShape::column(Vec3(4.0, 1.4, -4.0), 0.3, 3.0),
+                                            ObstacleShape::sphere(Vec3(6.0, 0.2, -2.0), 0.5)});
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  const auto surfaces = world::surface_points(scene.obstacles, {});
+  AccuracyParams ideal;
+  ideal.segmentation = Segmentation::labels;
+  scene.bounds.min = Vec3(-1.0, -2.0, -3.5);
+  scene.bounds.max = Vec3(2.0, 2.0, -0.5);
+  Rng rng(3);
+  int visible = 0;
+  for (int i = 0; i < 10; ++i) {
+    const Vec4 eta = random_free_pose(scene, 0.5, rng);
+    const PoseAccuracy pose = measure_pose(renderer, scene, surfaces, eta, 1, ideal);
+    for (std::size_t c = 0; c < 4; ++c) {
+      EXPECT_EQ(pose.shape_pictures[c].found, pose.shape_pictures[c].visible) << i << c;
+      EXPECT_EQ(pose.shape_pictures[c].false_blobs, 0);
+      EXPECT_EQ(pose.shape_pictures[c].split, 0);
+      visible += pose.shape_pictures[c].visible;
+    }
+  }
+  EXPECT_GE(visible, 20);  // headings are uniform, so many pictures show open water
+  const Vec4 ahead(0.0, 0.0, -2.0, 0.0);
+  const world::ScenarioParams two =
+      open_water({scene.obstacles[0].shape, scene.obstacles[1].shape});
+  const auto two_surfaces = world::surface_points(two.obstacles, {});
+  const PoseAccuracy by_labels = measure_pose(renderer, two, two_surfaces, ahead, 1, ideal);
+  const PoseAccuracy by_detector = measure_pose(renderer, two, two_surfaces, ahead, 1, {});
+  ASSERT_EQ(by_labels.parallax.size(), 4u);
+  ASSERT_EQ(by_detector.parallax.size(), 4u);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(by_labels.parallax[k].obstacle, by_detector.parallax[k].obstacle);
+    EXPECT_NEAR(by_labels.parallax[k].detected, by_detector.parallax[k].detected, 0.002) << k;
+  }
+}
+
+// A far sphere whose face a nearer one hides: the points both pictures show leave the face
+// out, so eq. (17) over them is below the geometric value (no occlusion), and every point
+// they keep faces both cameras. A sphere alone is shown where it faces the cameras, and its
+// value over those points is the geometric one: eq. (17) peaks on its face.
+TEST(AccuracyTest, PointsShownInBothLeaveOutWhatANearerObstacleHides) {
+  const ObstacleShape far = ObstacleShape::sphere(Vec3(4.6, 0.0, -2.0), 1.0);
+  const ObstacleShape near = ObstacleShape::sphere(Vec3(2.0, 0.0, -2.0), 0.3);
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  const vision::StereoRig& rig = renderer.rig();
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  vision::ParallaxWorkspace ws;
+  const auto theta_h = [&](const Eigen::Matrix3Xd& points) {
+    vision::ObstacleParallax out;
+    vision::compute_parallax(rig, eta, points, ws, out);
+    return out.theta_h;
+  };
+  const world::ScenarioParams both = open_water({far, near});
+  const Eigen::Matrix3Xd surface = world::surface_points(far, {});
+  const auto hidden = render_rig(renderer, both, eta, 1);
+  const Eigen::Matrix3Xd shown =
+      points_shown_in_both(rig, vision::StereoPair::horizontal, eta, far, surface, 0,
+                           hidden[0].labels, hidden[1].labels);
+  EXPECT_GT(shown.cols(), 10);
+  EXPECT_LT(shown.cols(), surface.cols() / 2);
+  EXPECT_GT(theta_h(surface), 0.0);
+  EXPECT_LT(theta_h(shown), theta_h(surface) - 0.002);
+  for (Eigen::Index i = 0; i < shown.cols(); ++i)
+    for (const vision::Camera cam : {vision::Camera::a, vision::Camera::b})
+      EXPECT_GT((shown.col(i) - far.center).dot(test::camera_world(rig, eta, cam) - shown.col(i)),
+                0.0);
+  const auto alone = render_rig(renderer, open_water({far}), eta, 1);
+  const Eigen::Matrix3Xd seen = points_shown_in_both(rig, vision::StereoPair::horizontal, eta, far,
+                                                     surface, 0, alone[0].labels, alone[1].labels);
+  EXPECT_GT(seen.cols(), shown.cols());
+  EXPECT_DOUBLE_EQ(theta_h(seen), theta_h(surface));
+  // The same points under another obstacle's label are not shown.
+  EXPECT_EQ(points_shown_in_both(rig, vision::StereoPair::horizontal, eta, far, surface, 1,
+                                 alone[0].labels, alone[1].labels)
+                .cols(),
+            0);
+  EXPECT_THROW(points_shown_in_both(rig, vision::StereoPair::horizontal, eta, far, surface, 0,
+                                    LabelImage{}, alone[1].labels),
+               ConfigError);
+}
+
 }  // namespace
 }  // namespace auvplan::perception

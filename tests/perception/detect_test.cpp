@@ -642,5 +642,60 @@ TEST(DetectTest, TouchingBlobsOfDifferentWidthsOrRangesAreTwoObstacles) {
   EXPECT_THROW(sum_per_obstacle({0, 2, 2}, {0.1, 0.3, 0.2}), Error);
 }
 
+// The ideal segmenter's blobs are the labels' pixels: a 10 x 10 square (label 1), a 10 x 6
+// strip (label 2) and 4 px (label 3, under min_area_px), each region one colour.
+TEST(DetectTest, DetectionsOfLabelsDescribeEachLabelsPixels) {
+  LabelImage truth{40, 20, std::vector<std::uint16_t>(40 * 20, 0)};
+  Image img{40, 20, std::vector<std::uint8_t>(3 * 40 * 20, 100)};
+  const auto fill = [&](int u0, int u1, int v0, int v1, std::uint16_t id) {
+    for (int v = v0; v < v1; ++v)
+      for (int u = u0; u < u1; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * 40 + static_cast<std::size_t>(u);
+        truth.ids[i] = id;
+        img.bgr[3 * i] = static_cast<std::uint8_t>(10 * id);  // B
+      }
+  };
+  fill(20, 30, 0, 6, 2);
+  fill(0, 10, 0, 10, 1);
+  fill(35, 37, 15, 17, 3);
+  LabelImage blobs;
+  const std::vector<Detection> d = detections_of_labels(img, truth, 5, &blobs);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d[0].area_px, 100);
+  EXPECT_EQ(d[0].centre, Vec2(5.0, 5.0));
+  EXPECT_EQ(d[0].left, Vec2(0.5, 5.0));
+  EXPECT_EQ(d[0].right, Vec2(9.5, 5.0));
+  EXPECT_EQ(d[0].top, Vec2(5.0, 0.5));
+  EXPECT_EQ(d[0].bottom, Vec2(5.0, 9.5));
+  EXPECT_EQ(d[0].mean_rgb, Vec3(100.0, 100.0, 10.0));
+  EXPECT_EQ(d[1].area_px, 60);
+  EXPECT_EQ(d[1].centre, Vec2(25.0, 3.0));
+  EXPECT_EQ(d[1].mean_rgb, Vec3(100.0, 100.0, 20.0));
+  // The blob image numbers them largest first; the 4 px are in none.
+  EXPECT_EQ(blobs.at(3, 3), 1);
+  EXPECT_EQ(blobs.at(25, 2), 2);
+  EXPECT_EQ(blobs.at(35, 15), 0);
+  EXPECT_EQ(detections_of_labels(img, truth, 4).size(), 3u);
+  EXPECT_THROW(detections_of_labels(img, LabelImage{39, 20, truth.ids}, 5), ConfigError);
+  EXPECT_THROW(detections_of_labels(img, truth, 0), ConfigError);
+}
+
+// On a rendered sphere alone in clear water the detector's blob is the label's: the same
+// pixels to within its outline, so the same centre within a tenth of a pixel.
+TEST(DetectTest, TheDetectorsBlobOfALoneSphereIsItsLabel) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::sphere(Vec3(3.0, 0.2, -2.1), 0.4)});
+  const Renderer renderer(vision::StereoRig{}, test::clear_water());
+  const auto views = render_rig(renderer, scene, Vec4(0.0, 0.0, -2.0, 0.0), 1);
+  for (const RenderedView& view : views) {
+    const std::vector<Detection> found = detect_obstacles(view.image);
+    const std::vector<Detection> ideal = detections_of_labels(view.image, view.labels, 50);
+    ASSERT_EQ(found.size(), 1u);
+    ASSERT_EQ(ideal.size(), 1u);
+    EXPECT_NEAR(found[0].area_px, ideal[0].area_px, 0.02 * ideal[0].area_px);
+    EXPECT_LT((found[0].centre - ideal[0].centre).norm(), 0.1);
+  }
+}
+
 }  // namespace
 }  // namespace auvplan::perception

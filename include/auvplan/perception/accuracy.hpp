@@ -23,9 +23,15 @@ namespace auvplan::perception {
 /// Upper bound of the poses of one accuracy measurement.
 inline constexpr int kMaxAccuracyPoses = 1'000'000;
 
+/// Where a measurement's blobs come from: the detector (what the environment's rendered source
+/// uses), or the renderer's labels, one blob per obstacle (detections_of_labels), which scores
+/// the matcher and its points on perfect blobs.
+enum class Segmentation { detector, labels };
+
 struct AccuracyParams {
   int min_visible_px = 50;  // px: an obstacle counts as visible in a picture from here, [1, 10^8]
-  DetectorParams detector;
+  Segmentation segmentation = Segmentation::detector;
+  DetectorParams detector;  // with Segmentation::labels, only its min_area_px counts
   MatchParams match;
   // true: a match whose nearest located point is beyond Upsilon reads 0, as the environment's
   // rendered source counts it (what the planner observes); false: the matcher's value as it is.
@@ -98,6 +104,19 @@ struct DetectionCounts {
   int missed_by(MissCause c) const noexcept { return missed[static_cast<std::size_t>(c)]; }
 };
 
+/// The columns of `surface` (obstacle `obstacle`'s points, scenario index, world frame) that
+/// both cameras of `pair` show at pose `eta`: each point faces the camera (the shapes are
+/// convex, so the camera is outside the surface's tangent plane there) and lies inside the
+/// picture within a pixel of a pixel that `first` and `second` (the pair's label images)
+/// label as the obstacle, so no nearer obstacle hides it. Eq. (17) over these points is what
+/// a perfect pair of pictures could measure; over every surface point (no occlusion, as in
+/// the paper) it is what the environment observes. ConfigError for label images that are not
+/// the rig's image size.
+Eigen::Matrix3Xd points_shown_in_both(const vision::StereoRig& rig, vision::StereoPair pair,
+                                      const Vec4& eta, const ObstacleShape& shape,
+                                      const Eigen::Matrix3Xd& surface, int obstacle,
+                                      const LabelImage& first, const LabelImage& second);
+
 /// A matched obstacle of a pair whose two blobs show the same obstacle.
 struct ParallaxSample {
   int obstacle = 0;
@@ -105,6 +124,8 @@ struct ParallaxSample {
   double geometric = 0.0;  // rad, theta_H (or theta_V) of eq. (17) by compute_parallax
   double detected = 0.0;   // rad, MatchedObstacle::theta_windowed from the pictures
   bool whole = false;      // whole_obstacles in both pictures of the pair
+  double shown = 0.0;      // rad, eq. (17) over the points both pictures show
+                           // (points_shown_in_both)
 };
 
 struct PoseAccuracy {
@@ -148,6 +169,13 @@ struct AccuracySummary {
   // The window's samples of obstacles that both pictures show whole (ParallaxSample::whole).
   std::vector<double> whole_window_error_h_deg;
   std::vector<double> whole_window_error_v_deg;
+  // Against the points both pictures show (ParallaxSample::shown): |detected - shown| where
+  // either is not 0, and how far the geometric value is from what the pictures show,
+  // |shown - geometric| where either is not 0 (hidden faces and parts beyond the borders).
+  std::vector<double> shown_window_error_h_deg;
+  std::vector<double> shown_window_error_v_deg;
+  std::vector<double> hidden_gap_h_deg;
+  std::vector<double> hidden_gap_v_deg;
   // Per pose, eq. (18)'s sum detected less geometric (PoseAccuracy::sum_detected), deg, where
   // either is not 0.
   std::vector<double> sum_difference_h_deg;

@@ -73,6 +73,15 @@ struct Detection {
 std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams& p = {},
                                         LabelImage* blobs = nullptr);
 
+/// The ideal segmenter: one detection per label of `labels` (the renderer's ground truth,
+/// render.hpp) that covers at least `min_area_px` pixels, described as detect_obstacles
+/// describes its blobs (the colours from `image`), largest first, and with `blobs` their label
+/// image. What the matcher makes of perfect blobs, which separates the detector's errors from
+/// the measurement's (perception-accuracy --segmentation labels). Throws ConfigError when the
+/// label image is not the picture's size or min_area_px < 1.
+std::vector<Detection> detections_of_labels(const Image& image, const LabelImage& labels,
+                                            int min_area_px, LabelImage* blobs = nullptr);
+
 struct MatchParams {
   /// px, largest difference of the centres across the epipolar direction (rows for the
   /// horizontal pair, columns for the vertical), beyond the blobs' own size difference, [0, 10^4]
