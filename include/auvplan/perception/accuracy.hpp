@@ -85,10 +85,8 @@ PictureScore score_picture(const LabelImage& truth, const LabelImage& blobs,
 
 /// Per obstacle (scenario index, labels 1 .. obstacles in `truth`): whether the picture shows
 /// it whole, its pixels touching neither a border of the picture nor another obstacle's
-/// pixels (4-neighbours). A picture cannot show the nearest face of an obstacle that a border
-/// cuts or another hides, while the geometric parallax (no occlusion, as in the paper) takes
-/// the largest over every surface point in both images. Throws ConfigError for a malformed
-/// `truth`.
+/// pixels (4-neighbours): where the matcher's points (the blob's centre and extremes) are all
+/// the obstacle's own. Throws ConfigError for a malformed `truth`.
 std::vector<bool> whole_obstacles(const LabelImage& truth, int obstacles);
 
 /// PictureScore's detection counts summed over pictures.
