@@ -1,7 +1,8 @@
 // Benchmarks of the perception module: the four cameras' pictures of the paper scenario
 // (Sec. IV-A), obstacle detection in one picture, and a pair's detection and matching, at the
-// rig's 640 x 480 and at 320 x 240 (issue 15's speed target is render + detect + match of all
-// four cameras at 320 x 240 in 2 ms), at the bench pose and over 100 random poses. Run:
+// rig's 640 x 480 and at 320 x 240, at the bench pose and over 100 random poses; and the whole
+// step (BM_PerceptionStep), issue 15's target: render + detect + match of all four cameras at
+// 320 x 240 in 2 ms. Run:
 //   build/bench/bench_perception --benchmark_min_time=0.5
 #include <benchmark/benchmark.h>
 
@@ -84,22 +85,54 @@ BENCHMARK(BM_DetectAndMatchBothPairs)->Arg(320)->Arg(640)->Unit(benchmark::kMill
 // (uniform in the vehicle's bounds, heading uniform), one pose per iteration in turn. The bench
 // pose shows obstacles across the whole picture; at most poses they fill a part of it, and the
 // detector's passes after the mask keep to that part.
+std::vector<auvplan::Vec4> random_poses() {
+  const auto& bounds = paper_scene().bounds;
+  auvplan::Rng rng(7);
+  std::vector<auvplan::Vec4> poses;
+  for (int i = 0; i < 100; ++i)
+    poses.emplace_back(rng.uniform(bounds.min.x(), bounds.max.x()),
+                       rng.uniform(bounds.min.y(), bounds.max.y()),
+                       rng.uniform(bounds.min.z(), bounds.max.z()),
+                       rng.uniform(-std::numbers::pi, std::numbers::pi));
+  return poses;
+}
+
 void BM_DetectAndMatchRandomPoses(benchmark::State& state) {
   const vision::StereoRig rig = rig_of_width(static_cast<int>(state.range(0)));
   const perception::Renderer renderer(rig);
-  const auto& bounds = paper_scene().bounds;
-  auvplan::Rng rng(7);
   std::vector<RigViews> poses;
-  for (std::uint64_t i = 0; i < 100; ++i) {
-    const auvplan::Vec4 eta(rng.uniform(bounds.min.x(), bounds.max.x()),
-                            rng.uniform(bounds.min.y(), bounds.max.y()),
-                            rng.uniform(bounds.min.z(), bounds.max.z()),
-                            rng.uniform(-std::numbers::pi, std::numbers::pi));
-    poses.push_back(perception::render_rig(renderer, paper_scene(), eta, i));
-  }
+  std::uint64_t seed = 0;
+  for (const auvplan::Vec4& eta : random_poses())
+    poses.push_back(perception::render_rig(renderer, paper_scene(), eta, seed++));
   detect_and_match(state, rig, poses);
 }
 BENCHMARK(BM_DetectAndMatchRandomPoses)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
+
+// Issue 15's perception step as the target states it: render the four cameras, then detect
+// and match both pairs, at the random poses above in turn (Arg 1) or at the bench pose (0).
+void BM_PerceptionStep(benchmark::State& state) {
+  const vision::StereoRig rig = rig_of_width(320);
+  const perception::Renderer renderer(rig);
+  const std::vector<auvplan::Vec4> poses =
+      state.range(0) == 1 ? random_poses() : std::vector<auvplan::Vec4>{kPose};
+  RigViews views;
+  const vision::Camera cams[] = {vision::Camera::a, vision::Camera::b, vision::Camera::c,
+                                 vision::Camera::d};
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const auvplan::Vec4& eta = poses[k++ % poses.size()];
+    auvplan::Rng rng(k);
+    for (std::size_t i = 0; i < 4; ++i) renderer.render(paper_scene(), eta, cams[i], rng, views[i]);
+    auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
+                                      views[1].image);
+    auto v =
+        perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
+    benchmark::DoNotOptimize(h);
+    benchmark::DoNotOptimize(v);
+  }
+  state.SetItemsProcessed(state.iterations());  // perception steps
+}
+BENCHMARK(BM_PerceptionStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
