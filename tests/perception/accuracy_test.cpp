@@ -412,8 +412,8 @@ TEST(AccuracyTest, RandomPosesKeepTheirMargin) {
 }
 
 // With the renderer's labels for blobs every visible obstacle is found, nothing else is, and
-// no obstacle is two blobs; the matches are then the matcher's alone, and a lone sphere's
-// parallax is measured as the detector's blobs measure it.
+// no obstacle is two blobs; the matches are then the matcher's alone, and two separate
+// spheres' parallax is measured as the detector's blobs measure it.
 TEST(AccuracyTest, LabelSegmentationFindsEveryVisibleObstacle) {
   world::ScenarioParams scene = open_water({ObstacleShape::sphere(Vec3(3.0, 0.5, -2.0), 0.25),
                                             ObstacleShape::sphere(Vec3(3.5, -0.6, -1.6), 0.3),

@@ -169,7 +169,8 @@ struct AccuracySummary {
   std::vector<double> whole_window_error_v_deg;
   // Against the points both pictures show (ParallaxSample::shown): |detected - shown| where
   // either is not 0, and how far the geometric value is from what the pictures show,
-  // |shown - geometric| where either is not 0 (hidden faces and parts beyond the borders).
+  // |shown - geometric| where either is not 0 (faces a nearer obstacle hides; compute_parallax
+  // counts only points inside both pictures, so the borders hide none it counts).
   std::vector<double> shown_window_error_h_deg;
   std::vector<double> shown_window_error_v_deg;
   std::vector<double> hidden_gap_h_deg;
