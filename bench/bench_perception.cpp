@@ -58,19 +58,21 @@ BENCHMARK(BM_RenderFourCameras)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecon
 
 using RigViews = std::array<perception::RenderedView, 4>;
 
+// Both pairs of one pose's four pictures detected and matched.
+void measure_both_pairs(const vision::StereoRig& rig, const RigViews& views) {
+  auto h =
+      perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image, views[1].image);
+  auto v =
+      perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
+  benchmark::DoNotOptimize(h);
+  benchmark::DoNotOptimize(v);
+}
+
 // Detection and matching of both pairs, one pose's four pictures per iteration in turn.
 void detect_and_match(benchmark::State& state, const vision::StereoRig& rig,
                       const std::vector<RigViews>& poses) {
   std::size_t k = 0;
-  for (auto _ : state) {
-    const RigViews& views = poses[k++ % poses.size()];
-    auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
-                                      views[1].image);
-    auto v =
-        perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
-    benchmark::DoNotOptimize(h);
-    benchmark::DoNotOptimize(v);
-  }
+  for (auto _ : state) measure_both_pairs(rig, poses[k++ % poses.size()]);
   state.SetItemsProcessed(state.iterations() * 4);
 }
 
@@ -123,12 +125,7 @@ void BM_PerceptionStep(benchmark::State& state) {
     const auvplan::Vec4& eta = poses[k++ % poses.size()];
     auvplan::Rng rng(k);
     for (std::size_t i = 0; i < 4; ++i) renderer.render(paper_scene(), eta, cams[i], rng, views[i]);
-    auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
-                                      views[1].image);
-    auto v =
-        perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
-    benchmark::DoNotOptimize(h);
-    benchmark::DoNotOptimize(v);
+    measure_both_pairs(rig, views);
   }
   state.SetItemsProcessed(state.iterations());  // perception steps
 }
