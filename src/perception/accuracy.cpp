@@ -49,6 +49,12 @@ bool labelled_near(const LabelImage& labels, const Vec2& px, int id) {
   return false;
 }
 
+/// |a - b| in degrees onto `errors`, unless both are 0: outside Corollary 2's window both
+/// values are 0 and the error is exact, which would pull the median to 0.
+void add_inside_window(std::vector<double>& errors, double a, double b) {
+  if (a != 0.0 || b != 0.0) errors.push_back(std::abs(a - b) * kDeg);
+}
+
 void require_same_size(const LabelImage& truth, const LabelImage& blobs, const char* who) {
   if (truth.width != blobs.width || truth.height != blobs.height || !truth.well_formed() ||
       !blobs.well_formed())
@@ -364,19 +370,13 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
   unmatched_v += pose.unmatched[1];
   for (const ParallaxSample& s : pose.parallax) {
     const bool h = s.pair == vision::StereoPair::horizontal;
-    const double error = std::abs(s.detected - s.geometric) * kDeg;
-    (h ? error_h_deg : error_v_deg).push_back(error);
-    if (s.detected == 0.0 && s.geometric == 0.0) continue;
-    (h ? window_error_h_deg : window_error_v_deg).push_back(error);
-    if (s.whole) (h ? whole_window_error_h_deg : whole_window_error_v_deg).push_back(error);
-  }
-  for (const ParallaxSample& s : pose.parallax) {
-    const bool h = s.pair == vision::StereoPair::horizontal;
-    if (s.detected != 0.0 || s.shown != 0.0)
-      (h ? shown_window_error_h_deg : shown_window_error_v_deg)
-          .push_back(std::abs(s.detected - s.shown) * kDeg);
-    if (s.shown != 0.0 || s.geometric != 0.0)
-      (h ? hidden_gap_h_deg : hidden_gap_v_deg).push_back(std::abs(s.shown - s.geometric) * kDeg);
+    (h ? error_h_deg : error_v_deg).push_back(std::abs(s.detected - s.geometric) * kDeg);
+    add_inside_window(h ? window_error_h_deg : window_error_v_deg, s.detected, s.geometric);
+    if (s.whole)
+      add_inside_window(h ? whole_window_error_h_deg : whole_window_error_v_deg, s.detected,
+                        s.geometric);
+    add_inside_window(h ? shown_window_error_h_deg : shown_window_error_v_deg, s.detected, s.shown);
+    add_inside_window(h ? hidden_gap_h_deg : hidden_gap_v_deg, s.shown, s.geometric);
   }
 }
 
@@ -388,27 +388,14 @@ void AccuracySummary::add(const AccuracySummary& o) {
   pictures_with_false += o.pictures_with_false;
   false_blobs += o.false_blobs;
   mismatched += o.mismatched;
-  error_h_deg.insert(error_h_deg.end(), o.error_h_deg.begin(), o.error_h_deg.end());
-  error_v_deg.insert(error_v_deg.end(), o.error_v_deg.begin(), o.error_v_deg.end());
-  window_error_h_deg.insert(window_error_h_deg.end(), o.window_error_h_deg.begin(),
-                            o.window_error_h_deg.end());
-  window_error_v_deg.insert(window_error_v_deg.end(), o.window_error_v_deg.begin(),
-                            o.window_error_v_deg.end());
-  whole_window_error_h_deg.insert(whole_window_error_h_deg.end(),
-                                  o.whole_window_error_h_deg.begin(),
-                                  o.whole_window_error_h_deg.end());
-  whole_window_error_v_deg.insert(whole_window_error_v_deg.end(),
-                                  o.whole_window_error_v_deg.begin(),
-                                  o.whole_window_error_v_deg.end());
-  for (auto [to, from] : {std::pair{&shown_window_error_h_deg, &o.shown_window_error_h_deg},
-                          std::pair{&shown_window_error_v_deg, &o.shown_window_error_v_deg},
-                          std::pair{&hidden_gap_h_deg, &o.hidden_gap_h_deg},
-                          std::pair{&hidden_gap_v_deg, &o.hidden_gap_v_deg}})
-    to->insert(to->end(), from->begin(), from->end());
-  sum_difference_h_deg.insert(sum_difference_h_deg.end(), o.sum_difference_h_deg.begin(),
-                              o.sum_difference_h_deg.end());
-  sum_difference_v_deg.insert(sum_difference_v_deg.end(), o.sum_difference_v_deg.begin(),
-                              o.sum_difference_v_deg.end());
+  for (std::vector<double> AccuracySummary::*v :
+       {&AccuracySummary::error_h_deg, &AccuracySummary::error_v_deg,
+        &AccuracySummary::window_error_h_deg, &AccuracySummary::window_error_v_deg,
+        &AccuracySummary::whole_window_error_h_deg, &AccuracySummary::whole_window_error_v_deg,
+        &AccuracySummary::shown_window_error_h_deg, &AccuracySummary::shown_window_error_v_deg,
+        &AccuracySummary::hidden_gap_h_deg, &AccuracySummary::hidden_gap_v_deg,
+        &AccuracySummary::sum_difference_h_deg, &AccuracySummary::sum_difference_v_deg})
+    (this->*v).insert((this->*v).end(), (o.*v).begin(), (o.*v).end());
   unmatched_h += o.unmatched_h;
   unmatched_v += o.unmatched_v;
 }

@@ -1309,6 +1309,11 @@ void write_blob_labels(const cv::Mat& components, const cv::Rect& area, const st
     }
 }
 
+/// A Mat header on the image's buffer, for reading only: the detector never writes to it.
+cv::Mat read_only_view(const Image& image) {
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.bgr.data()));
+}
+
 /// The labels' detections of at least `min_area_px` pixels (describe_blobs), largest first
 /// (ties in label order), and with `blobs` their label image in that order.
 std::vector<Detection> largest_first(const cv::Mat& labels, int n, const cv::Mat& bgr,
@@ -1357,9 +1362,7 @@ std::vector<Detection> detect_obstacles(const Image& image, const DetectorParams
   if (Issues issues = validate(p); !issues.empty())
     throw ConfigError("perception: " + format_issues(issues));
   require_nonempty(image, "detect_obstacles");
-  // The Mat header shares the buffer; nothing below writes to it.
-  const cv::Mat bgr(image.height, image.width, CV_8UC3,
-                    const_cast<std::uint8_t*>(image.bgr.data()));
+  const cv::Mat bgr = read_only_view(image);
   const Planes planes(bgr);
   const double noise = neighbour_noise(planes);
   const int tolerance =
@@ -1393,8 +1396,7 @@ std::vector<Detection> detections_of_labels(const Image& image, const LabelImage
   if (min_area_px < 1)
     throw ConfigError("detections_of_labels: min_area_px " + std::to_string(min_area_px) +
                       "; expected at least 1");
-  const cv::Mat bgr(image.height, image.width, CV_8UC3,
-                    const_cast<std::uint8_t*>(image.bgr.data()));
+  const cv::Mat bgr = read_only_view(image);
   cv::Mat ids(image.height, image.width, CV_32S);
   int n = 1;
   for (int r = 0; r < image.height; ++r) {
