@@ -29,6 +29,7 @@ struct AccuracyArgs {
   std::uint64_t seed = 1;
   bool range_test = true;
   std::string segmentation = "detector";
+  std::string model;  // empty: the config's cameras.parallax_model
 };
 
 /// The config's detector and matcher (env::EnvParams::detector, match), as the environment's
@@ -38,6 +39,9 @@ perception::AccuracyParams params(const AccuracyArgs& a, const env::EnvParams& e
   p.detector = env.detector;
   p.match = env.match;
   p.range_test = a.range_test;
+  p.model = env.parallax_model;
+  p.shape_fit = env.shape_fit;
+  if (!a.model.empty()) perception::parse_parallax_model(a.model, p.model);
   p.segmentation = a.segmentation == "labels" ? perception::Segmentation::labels
                                               : perception::Segmentation::detector;
   return p;
@@ -131,6 +135,10 @@ struct ScaleSummary {
     r.push_back(static_cast<double>(s.shapes.split));
     for (const ErrorStats& e : {shown_h, shown_v, hidden_h, hidden_v})
       r.insert(r.end(), {static_cast<double>(e.samples), e.median, e.p95});
+    for (std::size_t k = 0; k < 2; ++k)
+      r.insert(r.end(),
+               {static_cast<double>(s.fitted_right[k]), static_cast<double>(s.fitted_wrong[k]),
+                static_cast<double>(s.unfitted[k])});
     return r;
   }
 };
@@ -281,7 +289,13 @@ int run_accuracy(const AccuracyArgs& a) {
                   "p95_hidden_gap_h_deg",
                   "samples_hidden_gap_v",
                   "median_hidden_gap_v_deg",
-                  "p95_hidden_gap_v_deg"};
+                  "p95_hidden_gap_v_deg",
+                  "fitted_right_kind_h",
+                  "fitted_wrong_kind_h",
+                  "unfitted_h",
+                  "fitted_right_kind_v",
+                  "fitted_wrong_kind_v",
+                  "unfitted_v"};
   std::vector<ScalePoint> points;
   for (double scale : a.scales) {
     perception::WaterParams water = base;
@@ -340,6 +354,10 @@ Command add_perception_accuracy(CLI::App& parent) {
                   "detector (default) or labels: blobs from the renderer's labels, one per "
                   "obstacle, to score the matcher on perfect segmentation")
       ->check(CLI::IsMember({"detector", "labels"}));
+  app->add_option("--parallax-model", a->model,
+                  "points or shapes: what each match's eq. (17) is taken over (default the "
+                  "config's cameras.parallax_model, else points)")
+      ->check(CLI::IsMember({"points", "shapes"}));
   app->add_option("--seed", a->seed, "Seed of the poses and the sensor noise (default 1)");
   app->add_option("--out", a->out,
                   "CSV file for the table (one row per attenuation scale); with several scales "

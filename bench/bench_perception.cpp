@@ -14,6 +14,7 @@
 #include "auvplan/io/config.hpp"
 #include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
+#include "auvplan/perception/shape_fit.hpp"
 
 namespace {
 
@@ -58,12 +59,14 @@ BENCHMARK(BM_RenderFourCameras)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecon
 
 using RigViews = std::array<perception::RenderedView, 4>;
 
-// Both pairs of one pose's four pictures detected and matched.
-void measure_both_pairs(const vision::StereoRig& rig, const RigViews& views) {
-  auto h =
-      perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image, views[1].image);
-  auto v =
-      perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image);
+// Both pairs of one pose's four pictures detected and matched, with `shapes` the shapes
+// fitted to the matches too (ParallaxModel::shapes).
+void measure_both_pairs(const vision::StereoRig& rig, const RigViews& views, bool shapes = false) {
+  auto h = perception::measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
+                                    views[1].image, {}, {}, shapes);
+  auto v = perception::measure_pair(rig, vision::StereoPair::vertical, views[2].image,
+                                    views[3].image, {}, {}, shapes);
+  if (shapes) perception::fit_shapes(rig, h, v);
   benchmark::DoNotOptimize(h);
   benchmark::DoNotOptimize(v);
 }
@@ -111,7 +114,8 @@ void BM_DetectAndMatchRandomPoses(benchmark::State& state) {
 BENCHMARK(BM_DetectAndMatchRandomPoses)->Arg(320)->Arg(640)->Unit(benchmark::kMillisecond);
 
 // Issue 15's perception step as the target states it: render the four cameras, then detect
-// and match both pairs, at the random poses above in turn (Arg 1) or at the bench pose (0).
+// and match both pairs, at the random poses above in turn (first Arg 1) or at the bench pose
+// (0); the second Arg 1 fits the shapes too (cameras.parallax_model: shapes).
 void BM_PerceptionStep(benchmark::State& state) {
   const vision::StereoRig rig = rig_of_width(320);
   const perception::Renderer renderer(rig);
@@ -125,11 +129,16 @@ void BM_PerceptionStep(benchmark::State& state) {
     const auvplan::Vec4& eta = poses[k++ % poses.size()];
     auvplan::Rng rng(k);
     for (std::size_t i = 0; i < 4; ++i) renderer.render(paper_scene(), eta, cams[i], rng, views[i]);
-    measure_both_pairs(rig, views);
+    measure_both_pairs(rig, views, state.range(1) == 1);
   }
   state.SetItemsProcessed(state.iterations());  // perception steps
 }
-BENCHMARK(BM_PerceptionStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PerceptionStep)
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -50,9 +50,11 @@ constexpr std::uint64_t kPictureStream = 0x7069637475726573ULL;
 /// within the sensing range of the vehicle's position (World::in_range tests the obstacle's
 /// surface distance).
 bool in_camera_range(const vision::StereoRig& rig, double sensing_range,
-                     const perception::MatchedObstacle& m) noexcept {
-  if (!perception::within_visible_distance(rig, m)) return false;
-  return (m.nearest_rig + Vec3(rig.params().mount_x, 0.0, 0.0)).norm() <= sensing_range;
+                     const perception::MatchedObstacle& m,
+                     perception::ParallaxModel model) noexcept {
+  if (!perception::within_visible_distance(rig, m, model)) return false;
+  return (perception::nearest_located(m, model) + Vec3(rig.params().mount_x, 0.0, 0.0)).norm() <=
+         sensing_range;
 }
 
 // Scales that bring each observation entry to order one before the trainer's
@@ -156,6 +158,7 @@ Issues validate(const EnvParams& p) {
   const IssueSink sections(issues);  // these are top-level sections of a config file
   sections.include("cameras", vision::validate(p.cameras));
   sections.include("cameras.detector", perception::validate(p.detector));
+  sections.include("cameras.shape_fit", perception::validate(p.shape_fit));
   sections.include("cameras.match", perception::validate(p.match));
   if (!p.match.rectified)
     issues.push_back({"cameras.match.rectified",
@@ -363,6 +366,7 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
     renderer_->skip(noise[1]);
   }
   const vision::StereoPair pairs[] = {vision::StereoPair::horizontal, vision::StereoPair::vertical};
+  const bool fits_shapes = params_.parallax_model == perception::ParallaxModel::shapes;
   const auto measure = [&](int job) {
     const std::size_t pair = static_cast<std::size_t>(job), first = 2 * pair;
     const vision::Camera cams[] = {vision::Camera::a, vision::Camera::b, vision::Camera::c,
@@ -371,7 +375,7 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
       renderer_->render(sim_.scenario(), eta, cams[c], noise[pair], views_[c]);
     pair_measurements_[pair] =
         perception::measure_pair(rig_, pairs[pair], views_[first].image, views_[first + 1].image,
-                                 params_.detector, params_.match);
+                                 params_.detector, params_.match, fits_shapes);
   };
   if (pair_threads_) {
     pair_threads_->run(2, measure);
@@ -379,17 +383,24 @@ void AuvEnv::sense_cameras_rendered(const Vec4& eta) noexcept {
     if (h) measure(0);
     if (v) measure(1);
   }
+  if (fits_shapes) {
+    if (!h) pair_measurements_[0] = {};
+    if (!v) pair_measurements_[1] = {};
+    perception::fit_shapes(rig_, pair_measurements_[0], pair_measurements_[1], params_.shape_fit);
+  }
   if (h) add_matches(vision::StereoPair::horizontal, pair_measurements_[0]);
   if (v) add_matches(vision::StereoPair::vertical, pair_measurements_[1]);
 }
 
 void AuvEnv::add_matches(vision::StereoPair pair, const perception::PairMeasurement& m) noexcept {
   const vision::CameraIntrinsics& k = rig_.intrinsics();
+  const perception::ParallaxModel model = params_.parallax_model;
   Vec4& sec = info_.parallax_sectors;
   values_.clear();
   for (const perception::MatchedObstacle& o : m.matches) {
-    const double theta =
-        in_camera_range(rig_, sim_.scenario().sensing_range, o) ? o.theta_windowed : 0.0;
+    const double theta = in_camera_range(rig_, sim_.scenario().sensing_range, o, model)
+                             ? perception::window_parallax(o, model)
+                             : 0.0;
     values_.push_back(theta);
     const Vec2 centre = 0.5 * (m.first[static_cast<std::size_t>(o.first)].centre +
                                m.second[static_cast<std::size_t>(o.second)].centre);

@@ -106,6 +106,13 @@ void describe(Visitor& v, env::EnvParams& p) {
     c.section("detector", [&](Visitor& d) { describe(d, p.detector); });
     c.section("match",
               [&](Visitor& m) { m.num("epipolar_tolerance_px", p.match.epipolar_tolerance_px); });
+    c.enumeration("parallax_model", p.parallax_model,
+                  {perception::ParallaxModel::points, perception::ParallaxModel::shapes},
+                  perception::to_string);
+    c.section("shape_fit", [&](Visitor& f) {
+      f.num("sphere_residual_px", p.shape_fit.sphere_residual_px);
+      f.integer("min_edges", p.shape_fit.min_edges);
+    });
     c.integer("threads", p.camera_threads);
   });
   v.section("sonar", [&](Visitor& s) { describe(s, p.sonar); });

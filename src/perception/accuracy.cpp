@@ -79,6 +79,7 @@ Issues validate(const AccuracyParams& p) {
   const IssueSink sink(issues);
   sink.include("detector", validate(p.detector));
   sink.include("match", validate(p.match));
+  sink.include("shape_fit", validate(p.shape_fit));
   sink.in_range("min_visible_px", p.min_visible_px, 1.0, 1e8);
   return issues;
 }
@@ -264,17 +265,24 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
   const int obstacles = static_cast<int>(scene.obstacles.size());
   const std::vector<int> solid_of = solids_of(scene.obstacles);
   const int solids = solid_of.empty() ? 0 : *std::max_element(solid_of.begin(), solid_of.end()) + 1;
-  std::array<std::vector<Detection>, 4> detections;
+  // The pairs' measurements, as measure_pair makes them (A, B then C, D).
+  std::array<PairMeasurement, 2> pairs;
+  const auto detections = [&](std::size_t c) -> std::vector<Detection>& {
+    return c % 2 == 0 ? pairs[c / 2].first : pairs[c / 2].second;
+  };
+  const auto blobs_of = [&](std::size_t c) -> LabelImage& {
+    return c % 2 == 0 ? pairs[c / 2].first_blobs : pairs[c / 2].second_blobs;
+  };
   std::array<std::vector<int>, 4> sources;
   std::array<std::vector<bool>, 4> whole;
   PoseAccuracy out;
   for (std::size_t c = 0; c < 4; ++c) {
-    LabelImage blobs;
-    detections[c] =
+    LabelImage& blobs = blobs_of(c);
+    detections(c) =
         p.segmentation == Segmentation::labels
             ? detections_of_labels(views[c].image, views[c].labels, p.detector.min_area_px, &blobs)
             : detect_obstacles(views[c].image, p.detector, &blobs);
-    const int found = static_cast<int>(detections[c].size());
+    const int found = static_cast<int>(detections(c).size());
     sources[c] = blob_sources(views[c].labels, blobs, found);
     out.shape_pictures[c] =
         score_picture(views[c].labels, blobs, sources[c], obstacles, p.min_visible_px);
@@ -283,24 +291,30 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
         score_picture(bodies, blobs, blob_sources(bodies, blobs, found), solids, p.min_visible_px);
     whole[c] = whole_obstacles(views[c].labels, obstacles);
   }
+  const vision::StereoPair pair_of[] = {vision::StereoPair::horizontal,
+                                        vision::StereoPair::vertical};
+  for (std::size_t k = 0; k < 2; ++k)
+    pairs[k].matches = match_pair(rig, pair_of[k], pairs[k].first, pairs[k].second, p.match);
+  if (p.model == ParallaxModel::shapes) fit_shapes(rig, pairs[0], pairs[1], p.shape_fit);
   vision::ParallaxWorkspace ws;
   std::vector<vision::ObstacleParallax> geometric(scene.obstacles.size());
   for (std::size_t j = 0; j < surfaces.size(); ++j)
     vision::compute_parallax(rig, eta, surfaces[j], ws, geometric[j]);
-  for (const vision::StereoPair pair :
-       {vision::StereoPair::horizontal, vision::StereoPair::vertical}) {
-    const bool h = pair == vision::StereoPair::horizontal;
-    const std::size_t a = h ? 0 : 2, k = h ? 0 : 1;
-    const auto theta = [&](const vision::ObstacleParallax& g) { return h ? g.theta_h : g.theta_v; };
+  for (std::size_t k = 0; k < 2; ++k) {
+    const vision::StereoPair pair = pair_of[k];
+    const std::size_t a = 2 * k;
+    const auto theta = [&](const vision::ObstacleParallax& g) {
+      return k == 0 ? g.theta_h : g.theta_v;
+    };
     std::vector<bool> measured(scene.obstacles.size(), false);
-    const std::vector<MatchedObstacle> matches =
-        match_pair(rig, pair, detections[a], detections[a + 1], p.match);
+    const std::vector<MatchedObstacle>& matches = pairs[k].matches;
     std::vector<double> values;
     for (const MatchedObstacle& m : matches) {
       // The geometric cameras count surface points within Upsilon; so does the environment's
       // rendered source, by the match's nearest located point.
-      const bool counted = !p.range_test || within_visible_distance(rig, m);
-      values.push_back(counted ? m.theta_windowed : 0.0);
+      const bool counted = !p.range_test || within_visible_distance(rig, m, p.model);
+      const double detected = counted ? window_parallax(m, p.model) : 0.0;
+      values.push_back(detected);
       const int j = sources[a][static_cast<std::size_t>(m.first)];
       if (j < 0 || j != sources[a + 1][static_cast<std::size_t>(m.second)]) {
         ++out.mismatched;
@@ -314,11 +328,18 @@ PoseAccuracy measure_pose(const Renderer& renderer, const world::ScenarioParams&
           points_shown_in_both(rig, pair, eta, scene.obstacles[index].shape, surfaces[index], j,
                                views[a].labels, views[a + 1].labels),
           ws, shown);
-      out.parallax.push_back({j, pair, theta(geometric[index]), counted ? m.theta_windowed : 0.0,
-                              whole[a][index] && whole[a + 1][index], theta(shown)});
+      ParallaxSample sample{j,
+                            pair,
+                            theta(geometric[index]),
+                            detected,
+                            whole[a][index] && whole[a + 1][index],
+                            theta(shown),
+                            scene.obstacles[index].shape.kind};
+      if (p.model == ParallaxModel::shapes && m.shape) sample.fitted = m.shape->kind;
+      out.parallax.push_back(sample);
     }
     out.sum_detected[k] = sum_per_obstacle(
-        same_obstacle_as(rig, pair, matches, detections[a], detections[a + 1]), values);
+        same_obstacle_as(rig, pair, matches, pairs[k].first, pairs[k].second), values);
     for (std::size_t j = 0; j < geometric.size(); ++j) {
       out.sum_geometric[k] += theta(geometric[j]);
       if (theta(geometric[j]) > 0.0 && !measured[j]) ++out.unmatched[k];
@@ -377,6 +398,9 @@ void AccuracySummary::add(const PoseAccuracy& pose) {
                         s.geometric);
     add_inside_window(h ? shown_window_error_h_deg : shown_window_error_v_deg, s.detected, s.shown);
     add_inside_window(h ? hidden_gap_h_deg : hidden_gap_v_deg, s.shown, s.geometric);
+    if (s.detected == 0.0 && s.geometric == 0.0) continue;
+    const std::size_t k = h ? 0 : 1;
+    ++(!s.fitted ? unfitted : *s.fitted == s.kind ? fitted_right : fitted_wrong)[k];
   }
 }
 
@@ -388,6 +412,11 @@ void AccuracySummary::add(const AccuracySummary& o) {
   pictures_with_false += o.pictures_with_false;
   false_blobs += o.false_blobs;
   mismatched += o.mismatched;
+  for (std::size_t k = 0; k < 2; ++k) {
+    fitted_right[k] += o.fitted_right[k];
+    fitted_wrong[k] += o.fitted_wrong[k];
+    unfitted[k] += o.unfitted[k];
+  }
   for (std::vector<double> AccuracySummary::*v :
        {&AccuracySummary::error_h_deg, &AccuracySummary::error_v_deg,
         &AccuracySummary::window_error_h_deg, &AccuracySummary::window_error_v_deg,

@@ -1409,8 +1409,30 @@ std::vector<Detection> detections_of_labels(const Image& image, const LabelImage
   return largest_first(ids, n, bgr, cv::Rect(0, 0, image.width, image.height), min_area_px, blobs);
 }
 
-bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m) noexcept {
-  return m.nearest_rig.allFinite() && rig.within_visible_distance(m.nearest_rig);
+std::string to_string(ParallaxModel m) { return m == ParallaxModel::shapes ? "shapes" : "points"; }
+
+bool parse_parallax_model(const std::string& text, ParallaxModel& out) {
+  if (text == "points")
+    out = ParallaxModel::points;
+  else if (text == "shapes")
+    out = ParallaxModel::shapes;
+  else
+    return false;
+  return true;
+}
+
+double window_parallax(const MatchedObstacle& m, ParallaxModel model) noexcept {
+  return model == ParallaxModel::shapes && m.shape ? m.theta_shape : m.theta_windowed;
+}
+
+const Vec3& nearest_located(const MatchedObstacle& m, ParallaxModel model) noexcept {
+  return model == ParallaxModel::shapes && m.shape ? m.nearest_shape_rig : m.nearest_rig;
+}
+
+bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m,
+                             ParallaxModel model) noexcept {
+  const Vec3& nearest = nearest_located(m, model);
+  return nearest.allFinite() && rig.within_visible_distance(nearest);
 }
 
 std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::StereoPair pair,
@@ -1537,7 +1559,8 @@ double sum_per_obstacle(const std::vector<int>& same_as, const std::vector<doubl
 
 PairMeasurement measure_pair(const vision::StereoRig& rig, vision::StereoPair pair,
                              const Image& first, const Image& second,
-                             const DetectorParams& detector, const MatchParams& match) {
+                             const DetectorParams& detector, const MatchParams& match,
+                             bool keep_blobs) {
   const bool h = pair == vision::StereoPair::horizontal;
   const vision::CameraIntrinsics& k = rig.intrinsics();
   for (const auto& [image, cam] :
@@ -1548,8 +1571,8 @@ PairMeasurement measure_pair(const vision::StereoRig& rig, vision::StereoPair pa
                         " px; the camera intrinsics are for " + std::to_string(k.width) + " x " +
                         std::to_string(k.height) + " px");
   PairMeasurement m;
-  m.first = detect_obstacles(first, detector);
-  m.second = detect_obstacles(second, detector);
+  m.first = detect_obstacles(first, detector, keep_blobs ? &m.first_blobs : nullptr);
+  m.second = detect_obstacles(second, detector, keep_blobs ? &m.second_blobs : nullptr);
   m.matches = match_pair(rig, pair, m.first, m.second, match);
   return m;
 }

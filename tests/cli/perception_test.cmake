@@ -111,5 +111,10 @@ expect(accuracy_zero_poses CODE 2 STREAM e EXPECT "--poses"
 expect(accuracy_labels CODE 0 STREAM o EXPECT "found 100.000%" "pictures with a false detection 0.000%"
        "against the points both pictures show theta_H"
   COMMAND perception-accuracy --scenario ${S} --poses 3 --segmentation labels)
+# The shapes model fits every matched window sample it can, and says of how many it could.
+expect(accuracy_shapes CODE 0 STREAM o EXPECT "inside the window theta_H"
+  COMMAND perception-accuracy --scenario ${S} --poses 3 --parallax-model shapes)
+expect(accuracy_bad_model CODE 2 STREAM e EXPECT "--parallax-model"
+  COMMAND perception-accuracy --scenario ${S} --poses 3 --parallax-model blobs)
 expect(accuracy_bad_segmentation CODE 2 STREAM e EXPECT "--segmentation"
   COMMAND perception-accuracy --scenario ${S} --poses 3 --segmentation truth)

@@ -18,6 +18,7 @@
 #include "auvplan/env/simulator.hpp"
 #include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
+#include "auvplan/perception/shape_fit.hpp"
 #include "auvplan/reward/reward.hpp"
 #include "auvplan/rl/env.hpp"
 #include "auvplan/vision/parallax.hpp"
@@ -108,6 +109,10 @@ struct EnvParams {
   // rectified by construction, so `match.rectified` stays true.
   perception::DetectorParams detector;
   perception::MatchParams match;
+  // cameras.parallax_model and cameras.shape_fit (rendered only): what each match's eq. (17)
+  // is taken over, the matcher's points (the default) or the shape fitted to its blobs.
+  perception::ParallaxModel parallax_model = perception::ParallaxModel::points;
+  perception::ShapeFitParams shape_fit;
   // cameras.threads, 1 or 2 (rendered only): with 2, the vertical pair's pictures are
   // rendered and measured on a second thread beside the horizontal pair's. The same
   // observations bit for bit either way (each picture's noise draw is made in one order).

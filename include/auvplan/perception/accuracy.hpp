@@ -16,6 +16,7 @@
 #include "auvplan/core/types.hpp"
 #include "auvplan/perception/detect.hpp"
 #include "auvplan/perception/render.hpp"
+#include "auvplan/perception/shape_fit.hpp"
 #include "auvplan/world/scenario.hpp"
 
 namespace auvplan::perception {
@@ -33,6 +34,8 @@ struct AccuracyParams {
   Segmentation segmentation = Segmentation::detector;
   DetectorParams detector;  // with Segmentation::labels, only its min_area_px counts
   MatchParams match;
+  ParallaxModel model = ParallaxModel::points;  // what a match's parallax is taken over
+  ShapeFitParams shape_fit;                     // with ParallaxModel::shapes
   // true: a match whose nearest located point is beyond Upsilon reads 0, as the environment's
   // rendered source counts it (what the planner observes); false: the matcher's value as it is.
   bool range_test = true;
@@ -120,10 +123,13 @@ struct ParallaxSample {
   int obstacle = 0;
   vision::StereoPair pair = vision::StereoPair::horizontal;
   double geometric = 0.0;  // rad, theta_H (or theta_V) of eq. (17) by compute_parallax
-  double detected = 0.0;   // rad, MatchedObstacle::theta_windowed from the pictures
+  double detected = 0.0;   // rad, window_parallax of the match under AccuracyParams::model
   bool whole = false;      // whole_obstacles in both pictures of the pair
   double shown = 0.0;      // rad, eq. (17) over the points both pictures show
                            // (points_shown_in_both)
+  ShapeKind kind = ShapeKind::sphere;  // the obstacle's
+  // ParallaxModel::shapes: the kind of the shape fitted to the match (none where none fits).
+  std::optional<ShapeKind> fitted = std::nullopt;
 };
 
 struct PoseAccuracy {
@@ -181,6 +187,9 @@ struct AccuracySummary {
   std::vector<double> sum_difference_v_deg;
   int unmatched_h = 0;  // PoseAccuracy::unmatched, summed
   int unmatched_v = 0;
+  // ParallaxModel::shapes, per pair (horizontal, vertical), over the samples inside the
+  // window: those fitted with the obstacle's own kind, with the other kind, and not fitted.
+  std::array<int, 2> fitted_right{}, fitted_wrong{}, unfitted{};
 
   double false_picture_rate() const noexcept;  // pictures_with_false / pictures
   void add(const PoseAccuracy& pose);

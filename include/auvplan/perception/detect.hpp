@@ -22,10 +22,13 @@
 // water has coloured like itself, or that meets another at nearly its distance and colour, is
 // not found (docs/MODEL.md, "Perception"; docs/perception/README.md).
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "auvplan/core/error.hpp"
 #include "auvplan/core/image.hpp"
+#include "auvplan/core/shapes.hpp"
 #include "auvplan/core/types.hpp"
 #include "auvplan/vision/parallax.hpp"
 
@@ -120,12 +123,38 @@ struct MatchedObstacle {
   // the centres count, else the nearest of the counted extreme pairs triangulated; NaN
   // when none is in front of the rig.
   Vec3 nearest_rig = Vec3::Zero();
+  // ParallaxModel::shapes (fit_shapes in shape_fit.hpp): the shape fitted to the blobs, in
+  // the world of the vehicle at pose 0 (body axes, origin at the vehicle); eq. (17) over its
+  // surface as the geometric cameras sample it (rad); and its point nearest the rig centre
+  // (m, rig frame). No shape where none fits.
+  std::optional<ObstacleShape> shape;
+  double theta_shape = 0.0;
+  Vec3 nearest_shape_rig = Vec3::Zero();
 };
 
+/// Which points the rendered cameras' eq. (17) is taken over (cameras.parallax_model).
+/// `points` (ours, the default): the matcher's points, each blob's centre and extremes
+/// (MatchedObstacle::theta_windowed). `shapes` (ours): the sphere or column fitted to the
+/// blobs (shape_fit.hpp), its surface sampled as the geometric cameras sample it; the
+/// matcher's points where no shape fits.
+enum class ParallaxModel { points, shapes };
+
+/// "points" or "shapes".
+std::string to_string(ParallaxModel m);
+/// Parses "points" or "shapes"; false on anything else.
+bool parse_parallax_model(const std::string& text, ParallaxModel& out);
+
+/// The match's eq. (17) value under `model`: theta_shape where a shape fits and the model is
+/// `shapes`, else theta_windowed.
+double window_parallax(const MatchedObstacle& m, ParallaxModel model) noexcept;
+/// Its nearest located point under `model` (nearest_shape_rig or nearest_rig), rig frame.
+const Vec3& nearest_located(const MatchedObstacle& m, ParallaxModel model) noexcept;
+
 /// The range test of the rendered cameras: true when the match's nearest located point
-/// (nearest_rig) is finite and within Upsilon of the rig, where the geometric cameras count
-/// surface points.
-bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m) noexcept;
+/// (nearest_located) is finite and within Upsilon of the rig, where the geometric cameras
+/// count surface points.
+bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle& m,
+                             ParallaxModel model = ParallaxModel::points) noexcept;
 
 /// Matches the detections of a pair's first camera (A of the horizontal pair, C of the
 /// vertical) with the second's (B or D) and measures each match. A point is seen further
@@ -161,12 +190,15 @@ double sum_per_obstacle(const std::vector<int>& same_as, const std::vector<doubl
 struct PairMeasurement {
   std::vector<Detection> first, second;  // A and B, or C and D
   std::vector<MatchedObstacle> matches;
+  LabelImage first_blobs, second_blobs;  // the detections' blob images, when kept
 };
 
-/// detect_obstacles on each picture, then match_pair. Throws ConfigError when a picture's
-/// size is not the rig's image size (naming the camera), or for invalid parameters.
+/// detect_obstacles on each picture, then match_pair; with `keep_blobs`, the blob images too
+/// (what fit_shapes reads). Throws ConfigError when a picture's size is not the rig's image
+/// size (naming the camera), or for invalid parameters.
 PairMeasurement measure_pair(const vision::StereoRig& rig, vision::StereoPair pair,
                              const Image& first, const Image& second,
-                             const DetectorParams& detector = {}, const MatchParams& match = {});
+                             const DetectorParams& detector = {}, const MatchParams& match = {},
+                             bool keep_blobs = false);
 
 }  // namespace auvplan::perception

@@ -1,0 +1,85 @@
+#pragma once
+// The obstacle's shape fitted to its blobs, and eq. (17) over the fitted shape: the parallax
+// model `shapes` (ours). The matcher's points (detect.hpp) fail where the picture's border cuts
+// an obstacle: eq. (17) peaks at the face nearest the rig, and a cut blob's centre and
+// extremes are not points of it (docs/perception/README.md, "The window's error taken
+// apart"). The scene holds two solids of known form (Definition 1), so the outlines fix them:
+// - a sphere's outline is a circle of the sphere's tangent cone from each camera: the rays
+//   r through its own outline edges satisfy r . w = 1 with w = axis / cos(alpha), linear
+//   least squares; the two cameras' axes meet at the centre, at distance D, and R = D sin alpha;
+// - a floor-standing column's sides are vertical lines, each a plane tangent to the wall:
+//   in the top view, n . c -/+ R = n . o for the left and right sides, where n is the ray's
+//   left normal and o the camera, linear in the axis c and the radius R. A level pair of
+//   cameras gives the same line twice, so the sides come from the horizontal pair A/B (three
+//   of its four side lines), the lid's and the foot's rims from where a ray through the
+//   blob's top and bottom meets the wall.
+// An outline edge is the obstacle's own when its pixel is not on the picture's border and has
+// no 4-neighbour in another blob. The vehicle only yaws (eq. (1)), so a column's axis is
+// vertical in every camera.
+
+#include <optional>
+
+#include "auvplan/core/error.hpp"
+#include "auvplan/core/image.hpp"
+#include "auvplan/core/shapes.hpp"
+#include "auvplan/core/types.hpp"
+#include "auvplan/perception/detect.hpp"
+#include "auvplan/vision/stereo_rig.hpp"
+
+namespace auvplan::perception {
+
+struct ShapeFitParams {
+  /// px: the largest root mean square distance of a blob's own outline edges from the circle
+  /// of the fitted cone, for the blob to be a sphere's (a column's corners lie far off any
+  /// circle), (0, 100]
+  double sphere_residual_px = 0.75;
+  /// Fewest own outline edges per picture for a sphere, and fewest rows per side line for a
+  /// column, [3, 10^6]
+  int min_edges = 12;
+};
+
+/// All problems of `p`.
+Issues validate(const ShapeFitParams& p);
+
+/// One blob of one camera's picture, as the detector gave it.
+struct BlobView {
+  const LabelImage& blobs;     // the detector's blob image of the picture (detect_obstacles)
+  const Detection& detection;  // the blob's description
+  int index = 0;               // the detection's index; its pixels are labelled index + 1
+  vision::Camera camera = vision::Camera::a;
+};
+
+/// The sphere whose tangent cones from the two cameras are the blobs' outlines, at vehicle
+/// pose `eta` (world frame); nullopt when either outline has fewer than min_edges own edges,
+/// spans too little of a circle to fix one, or lies farther from a circle than
+/// sphere_residual_px, or when the two axes do not meet in front of both cameras.
+std::optional<ObstacleShape> fit_sphere(const vision::StereoRig& rig, const Vec4& eta,
+                                        const BlobView& first, const BlobView& second,
+                                        const ShapeFitParams& p = {});
+
+/// The floor-standing column whose wall the side ends of the blobs in A and B touch (three
+/// of the four side lines at least, each of min_edges rows), at pose `eta` (world frame); its
+/// lid and foot where the rims seen in either picture are, and a lid or foot that neither
+/// picture shows 10 m above or below the vehicle. nullopt when the sides do not fix the
+/// column or give a radius outside (0.02, 20) m.
+std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
+                                        const BlobView& a, const BlobView& b,
+                                        const ShapeFitParams& p = {});
+
+/// Whether `shape`'s part at a camera's height (a column's axis, clamped to its lid and
+/// foot; a sphere's centre) projects into `blob`'s box in `blob.camera`'s picture at pose
+/// `eta`: how the vertical pair's matches find the column the horizontal pair fitted.
+bool projects_into(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                   const BlobView& blob);
+
+/// ParallaxModel::shapes on both pairs' measurements at one pose (measure_pair with
+/// keep_blobs; either may be empty): each horizontal match gets the sphere fitted to its
+/// blobs in A and B, else the column; each vertical match the sphere fitted in C and D, else
+/// the first column of the horizontal matches that projects into both its blobs. Sets
+/// MatchedObstacle::shape, theta_shape and nearest_shape_rig (pose 0). Throws ConfigError
+/// when a measurement with matches holds no blob images of the rig's picture size, or for
+/// invalid `p`.
+void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
+                PairMeasurement& vertical, const ShapeFitParams& p = {});
+
+}  // namespace auvplan::perception

@@ -1,0 +1,476 @@
+#include "auvplan/perception/shape_fit.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "auvplan/core/validate.hpp"
+#include "auvplan/vision/camera_intrinsics.hpp"
+#include "auvplan/vision/parallax.hpp"
+#include "auvplan/world/surface_grid.hpp"
+
+namespace auvplan::perception {
+
+namespace {
+
+// m: a column's lid or foot that neither picture shows is put this far above or below the
+// vehicle, beyond anything the cameras could see of it within Upsilon.
+constexpr double kUnseenEnd = 10.0;
+// Fewest rows that make a side line of a column.
+constexpr int kMinSideRows = 1;
+// A sphere's outline must span enough of its circle to fix it: the rays' spread across the
+// arc's chord at least this share of their spread along it (a full circle gives 1, an arc
+// of +-31 degrees about 0.02, a straight side 0).
+constexpr double kMinArcSpread = 0.02;
+
+/// A camera at a pose: its optical centre and its pixel rays, world frame.
+class CameraFrame {
+ public:
+  CameraFrame(const vision::StereoRig& rig, const Vec4& eta, vision::Camera cam)
+      : k_(rig.intrinsics()) {
+    const vision::CameraPose pose = rig.camera_pose(eta, cam);
+    to_world_ = pose.rotation.transpose();
+    origin_ = -to_world_ * pose.translation;
+  }
+  const Vec3& origin() const noexcept { return origin_; }
+  /// The unit ray through the continuous pixel point (u, v).
+  Vec3 ray(double u, double v) const noexcept {
+    const Vec2 xn = vision::pixel_to_normalized(k_, Vec2(u, v));
+    return (to_world_ * Vec3(xn.x(), xn.y(), 1.0)).normalized();
+  }
+  /// The pixel of a world point, NaN behind the camera.
+  Vec2 pixel(const Vec3& p) const noexcept {
+    const Vec3 q = to_world_.transpose() * (p - origin_);
+    if (!(q.z() > 0.0)) return Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+    return vision::normalized_to_pixel(k_, Vec2(q.x() / q.z(), q.y() / q.z()));
+  }
+
+ private:
+  const vision::CameraIntrinsics& k_;
+  Mat3 to_world_;
+  Vec3 origin_;
+};
+
+/// The blob's pixel box, inclusive.
+struct Box {
+  int x0, x1, y0, y1;
+};
+Box box_of(const Detection& d) {
+  return {static_cast<int>(std::floor(d.left.x())), static_cast<int>(std::floor(d.right.x())),
+          static_cast<int>(std::floor(d.top.y())), static_cast<int>(std::floor(d.bottom.y()))};
+}
+
+/// The tangent cone of one picture's outline: apex, unit axis and cos of the half angle.
+struct Cone {
+  Vec3 apex, axis;
+  double cos_half = 1.0;
+};
+
+/// Least squares r . w = 1 over `rays`, NaN where they do not fix a cone whose half angle is
+/// in (0, 90) degrees.
+struct ConeFit {
+  Vec3 w = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  double cos_half = 0.0, sin_half = 0.0;
+  bool ok() const noexcept { return w.allFinite(); }
+  /// px: how far ray r lies off the cone (angle times the focal length).
+  double off_px(const Vec3& r, double f_px) const noexcept {
+    return std::abs(r.dot(w) / w.norm() - cos_half) / sin_half * f_px;
+  }
+};
+
+ConeFit fit_cone(const std::vector<Vec3>& rays, const std::vector<char>& kept) {
+  Mat3 rr = Mat3::Zero();
+  Vec3 r_sum = Vec3::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (!kept[i]) continue;
+    rr.noalias() += rays[i] * rays[i].transpose();
+    r_sum += rays[i];
+    ++n;
+  }
+  ConeFit fit;
+  if (n < 3) return fit;
+  // The outline must span enough of a circle to fix one.
+  const Vec3 mean = r_sum / n;
+  const Eigen::SelfAdjointEigenSolver<Mat3> spread(rr / n - mean * mean.transpose());
+  const Vec3 ev = spread.eigenvalues();  // ascending: along the axis, across the chord, along
+  if (!(ev(1) >= kMinArcSpread * ev(2))) return fit;
+  const Vec3 w = rr.fullPivLu().solve(r_sum);
+  if (!(w.norm() > 1.0)) return fit;
+  fit.w = w;
+  fit.cos_half = 1.0 / w.norm();
+  fit.sin_half = std::sqrt(1.0 - fit.cos_half * fit.cos_half);
+  return fit;
+}
+
+// The outline's trimmed fit: a sphere's blob can show a straight cut (where the water's
+// surface or the detector's cut from a neighbour ends it), which the trimming drops. Each of
+// kTrimRounds rounds refits to the share kMinKept of the edges nearest the last cone; the
+// final fit takes back every edge within kTakeBack root mean square offsets (at least a
+// pixel), and at least kMinKept of the edges must be on it.
+constexpr int kTrimRounds = 6;
+constexpr double kMinKept = 0.6;
+constexpr double kTakeBack = 3.0;
+
+// px: an outline pixel this near another blob is not the obstacle's own edge; the
+// detector's cuts between touching obstacles leave a gap of up to this many pixels.
+constexpr int kOtherReach = 2;
+
+/// Whether a pixel of another blob lies within kOtherReach of (x, y).
+bool near_other_blob(const LabelImage& l, std::uint16_t id, int x, int y) {
+  for (int yy = std::max(0, y - kOtherReach); yy <= std::min(l.height - 1, y + kOtherReach); ++yy) {
+    const std::uint16_t* row = l.ids.data() + static_cast<std::size_t>(yy) * l.width;
+    for (int xx = std::max(0, x - kOtherReach); xx <= std::min(l.width - 1, x + kOtherReach); ++xx)
+      if (row[xx] != 0 && row[xx] != id) return true;
+  }
+  return false;
+}
+
+/// The rays through the blob's own outline edges (pixel edges between the blob and open
+/// water, away from other blobs and the picture's border) into `rays`.
+void outline_rays(const CameraFrame& cam, const BlobView& blob, std::vector<Vec3>& rays) {
+  const LabelImage& l = blob.blobs;
+  const auto id = static_cast<std::uint16_t>(blob.index + 1);
+  const Box b = box_of(blob.detection);
+  const int w = l.width;
+  rays.clear();
+  for (int y = std::max(1, b.y0); y <= std::min(l.height - 2, b.y1); ++y) {
+    const std::uint16_t* row = l.ids.data() + static_cast<std::size_t>(y) * w;
+    for (int x = std::max(1, b.x0); x <= std::min(w - 2, b.x1); ++x) {
+      if (row[x] != id) continue;
+      const std::uint16_t around[4] = {row[x - 1], row[x + 1], row[x - w], row[x + w]};
+      if (std::none_of(std::begin(around), std::end(around),
+                       [](std::uint16_t o) { return o == 0; }))
+        continue;
+      if (near_other_blob(l, id, x, y)) continue;
+      if (around[0] == 0) rays.push_back(cam.ray(x, y + 0.5));
+      if (around[1] == 0) rays.push_back(cam.ray(x + 1.0, y + 0.5));
+      if (around[2] == 0) rays.push_back(cam.ray(x + 0.5, y));
+      if (around[3] == 0) rays.push_back(cam.ray(x + 0.5, y + 1.0));
+    }
+  }
+}
+
+/// The tangent cone of the blob's outline, fitted with trimming: each round keeps the edges
+/// within twice the median offset (at least a pixel) of the last round's cone. Kept when at
+/// least kMinKept of the edges stay and their root mean square offset is within
+/// sphere_residual_px.
+std::optional<Cone> outline_cone(const vision::StereoRig& rig, const Vec4& eta,
+                                 const BlobView& blob, const ShapeFitParams& p) {
+  thread_local std::vector<Vec3> rays;
+  thread_local std::vector<char> kept;
+  thread_local std::vector<double> off, scratch;
+  const CameraFrame cam(rig, eta, blob.camera);
+  outline_rays(cam, blob, rays);
+  const std::size_t n = rays.size();
+  if (n < static_cast<std::size_t>(p.min_edges)) return std::nullopt;
+  const double f = rig.intrinsics().f_px;
+  kept.assign(n, 1);
+  off.resize(n);
+  const auto offsets = [&](const ConeFit& cone) {
+    for (std::size_t i = 0; i < n; ++i) off[i] = cone.off_px(rays[i], f);
+  };
+  // The offset below which `share` of the edges lie.
+  const auto quantile = [&](double share) {
+    scratch.assign(off.begin(), off.end());
+    const auto k = std::min(n - 1, static_cast<std::size_t>(share * static_cast<double>(n)));
+    std::nth_element(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(k),
+                     scratch.end());
+    return scratch[k];
+  };
+  const auto keep_within = [&](double limit) {
+    for (std::size_t i = 0; i < n; ++i) kept[i] = off[i] <= limit;
+  };
+  ConeFit fit = fit_cone(rays, kept);
+  for (int round = 0; round < kTrimRounds && fit.ok(); ++round) {
+    offsets(fit);
+    keep_within(quantile(kMinKept));
+    fit = fit_cone(rays, kept);
+  }
+  if (!fit.ok()) return std::nullopt;
+  offsets(fit);
+  double sq = 0.0;
+  std::size_t stay = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (kept[i]) {
+      sq += off[i] * off[i];
+      ++stay;
+    }
+  keep_within(std::max(1.0, kTakeBack * std::sqrt(sq / static_cast<double>(stay))));
+  fit = fit_cone(rays, kept);
+  if (!fit.ok()) return std::nullopt;
+  offsets(fit);
+  sq = 0.0;
+  stay = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    if (kept[i]) {
+      sq += off[i] * off[i];
+      ++stay;
+    }
+  if (!(static_cast<double>(stay) >= kMinKept * static_cast<double>(n))) return std::nullopt;
+  if (!(std::sqrt(sq / static_cast<double>(stay)) <= p.sphere_residual_px)) return std::nullopt;
+  return Cone{cam.origin(), fit.w.normalized(), fit.cos_half};
+}
+
+/// One side line of a column in one picture, averaged over its rows: the top view's left
+/// normal of the rays, n . o, and the rows.
+struct SideLine {
+  Vec2 normal = Vec2::Zero();
+  double offset = 0.0;
+  int rows = 0;
+};
+
+/// A ray through the blob's top or bottom at its middle column, where open water lies
+/// beyond it.
+struct RimRay {
+  Vec3 origin, ray;
+  bool top = true;
+};
+
+/// The first and last pixel of the blob on row y inside the box; -1 when the row has none,
+/// and each end -1 unless open water (label 0, inside the picture) lies beyond it.
+std::pair<int, int> own_row_ends(const LabelImage& l, std::uint16_t id, const Box& b, int y) {
+  const std::uint16_t* row = l.ids.data() + static_cast<std::size_t>(y) * l.width;
+  int lo = b.x0, hi = b.x1;
+  while (lo <= b.x1 && row[lo] != id) ++lo;
+  if (lo > b.x1) return {-1, -1};
+  while (row[hi] != id) --hi;
+  const bool left_open = lo > 0 && row[lo - 1] == 0;
+  const bool right_open = hi < l.width - 1 && row[hi + 1] == 0;
+  return {left_open ? lo : -1, right_open ? hi : -1};
+}
+
+/// The blob's left and right side lines (the rows whose own end lies within a pixel of the
+/// outermost own end: the wall's silhouette, not the lid's rounded corners) and its rim rays.
+void side_lines(const vision::StereoRig& rig, const Vec4& eta, const BlobView& blob,
+                std::array<SideLine, 2>& sides, std::array<RimRay, 2>& rims, int& rim_count) {
+  const LabelImage& l = blob.blobs;
+  const auto id = static_cast<std::uint16_t>(blob.index + 1);
+  const CameraFrame cam(rig, eta, blob.camera);
+  const Box b = box_of(blob.detection);
+  const int y0 = std::max(1, b.y0), y1 = std::min(l.height - 2, b.y1);
+  int outer_left = std::numeric_limits<int>::max(), outer_right = -1;
+  for (int y = y0; y <= y1; ++y) {
+    const auto [lo, hi] = own_row_ends(l, id, b, y);
+    if (lo >= 0) outer_left = std::min(outer_left, lo);
+    if (hi >= 0) outer_right = std::max(outer_right, hi);
+  }
+  const Vec2 o = cam.origin().head<2>();
+  const auto add = [&](SideLine& s, double u, double v) {
+    const Vec2 d = cam.ray(u, v).head<2>().normalized();
+    const Vec2 n(-d.y(), d.x());
+    s.normal += n;
+    s.offset += n.dot(o);
+    ++s.rows;
+  };
+  for (int y = y0; y <= y1; ++y) {
+    const auto [lo, hi] = own_row_ends(l, id, b, y);
+    if (lo >= 0 && lo <= outer_left + 1) add(sides[0], lo, y + 0.5);
+    if (hi >= 0 && hi >= outer_right - 1) add(sides[1], hi + 1.0, y + 0.5);
+  }
+  for (SideLine& s : sides)
+    if (s.rows > 0) {
+      s.normal /= s.rows;
+      s.offset /= s.rows;
+    }
+  const int xm = (b.x0 + b.x1) / 2;
+  int top = b.y0, bottom = b.y1;
+  while (top <= b.y1 && l.at(xm, top) != id) ++top;
+  while (bottom >= top && l.at(xm, bottom) != id) --bottom;
+  if (top > b.y1) return;
+  if (top > 0 && l.at(xm, top - 1) == 0)
+    rims[rim_count++] = {cam.origin(), cam.ray(xm + 0.5, top), true};
+  if (bottom < l.height - 1 && l.at(xm, bottom + 1) == 0)
+    rims[rim_count++] = {cam.origin(), cam.ray(xm + 0.5, bottom + 1.0), false};
+}
+
+/// The height at which a rim ray meets the wall of the vertical cylinder (c, r): the lid's
+/// rim seen from above the lid is its far side, seen from below its near side; the foot's is
+/// its near side. NaN when the ray misses the cylinder.
+double rim_height(const RimRay& rim, const Vec2& c, double r) {
+  const Vec2 d = rim.ray.head<2>(), w = rim.origin.head<2>() - c;
+  const double a = d.squaredNorm(), half_b = d.dot(w), cc = w.squaredNorm() - r * r;
+  const double disc = half_b * half_b - a * cc;
+  if (!(disc >= 0.0) || !(a > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  const double near_t = (-half_b - std::sqrt(disc)) / a, far_t = (-half_b + std::sqrt(disc)) / a;
+  const double near_z = rim.origin.z() + near_t * rim.ray.z();
+  const double far_z = rim.origin.z() + far_t * rim.ray.z();
+  if (rim.top && rim.origin.z() > far_z) return far_z;
+  return near_z;
+}
+
+}  // namespace
+
+Issues validate(const ShapeFitParams& p) {
+  Issues issues;
+  const IssueSink sink(issues);
+  if (!(p.sphere_residual_px > 0.0 && p.sphere_residual_px <= 100.0))
+    sink.add("sphere_residual_px",
+             "must be in (0, 100], got " + IssueSink::num(p.sphere_residual_px));
+  sink.in_range("min_edges", p.min_edges, 3, 1e6);
+  return issues;
+}
+
+std::optional<ObstacleShape> fit_sphere(const vision::StereoRig& rig, const Vec4& eta,
+                                        const BlobView& first, const BlobView& second,
+                                        const ShapeFitParams& p) {
+  const std::optional<Cone> c1 = outline_cone(rig, eta, first, p);
+  if (!c1) return std::nullopt;
+  const std::optional<Cone> c2 = outline_cone(rig, eta, second, p);
+  if (!c2) return std::nullopt;
+  // The closest points of the two axes.
+  const Vec3 &d1 = c1->axis, &d2 = c2->axis, r = c1->apex - c2->apex;
+  const double b = d1.dot(d2), d = d1.dot(r), e = d2.dot(r), den = 1.0 - b * b;
+  if (!(den > 1e-12)) return std::nullopt;
+  const double t1 = (b * e - d) / den, t2 = (e - b * d) / den;
+  if (!(t1 > 0.0 && t2 > 0.0)) return std::nullopt;
+  const Vec3 centre = 0.5 * (c1->apex + t1 * d1 + c2->apex + t2 * d2);
+  const auto radius = [&](const Cone& c) {
+    return (centre - c.apex).norm() * std::sqrt(1.0 - c.cos_half * c.cos_half);
+  };
+  const double r1 = radius(*c1), r2 = radius(*c2);
+  // The two pictures must see one sphere.
+  if (!(std::abs(r1 - r2) <= 0.25 * std::max(r1, r2))) return std::nullopt;
+  const double radius_m = 0.5 * (r1 + r2);
+  if (!(radius_m > 0.01 && radius_m < 20.0)) return std::nullopt;
+  return ObstacleShape::sphere(centre, radius_m);
+}
+
+std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
+                                        const BlobView& a, const BlobView& b,
+                                        const ShapeFitParams& /*p*/) {
+  std::array<std::array<SideLine, 2>, 2> sides{};
+  std::array<RimRay, 4> rims{};
+  int rim_count = 0;
+  std::array<RimRay, 2> some{};
+  for (std::size_t cam = 0; cam < 2; ++cam) {
+    int here = 0;
+    side_lines(rig, eta, cam == 0 ? a : b, sides[cam], some, here);
+    for (int i = 0; i < here; ++i)
+      rims[static_cast<std::size_t>(rim_count++)] = some[static_cast<std::size_t>(i)];
+  }
+  // n . c + s R = n . o, s = +1 for a left side (the wall lies right of the ray), -1 right.
+  Mat3 normal_eq = Mat3::Zero();
+  Vec3 rhs = Vec3::Zero();
+  int lines = 0;
+  std::array<int, 2> per_side{};
+  for (const auto& cam : sides)
+    for (std::size_t s = 0; s < 2; ++s) {
+      if (cam[s].rows < kMinSideRows) continue;
+      const Vec3 row(cam[s].normal.x(), cam[s].normal.y(), s == 0 ? 1.0 : -1.0);
+      normal_eq.noalias() += row * row.transpose();
+      rhs += row * cam[s].offset;
+      ++lines;
+      ++per_side[s];
+    }
+  if (lines < 3) return std::nullopt;
+  const Eigen::FullPivLU<Mat3> lu(normal_eq);
+  if (!lu.isInvertible()) return std::nullopt;
+  const Vec3 x = lu.solve(rhs);
+  const Vec2 c = x.head<2>();
+  const double r = x.z();
+  if (!(r > 0.02 && r < 20.0)) return std::nullopt;
+  double top_sum = 0.0, foot_sum = 0.0;
+  int tops = 0, feet = 0;
+  for (int i = 0; i < rim_count; ++i) {
+    const RimRay& rim = rims[static_cast<std::size_t>(i)];
+    const double z = rim_height(rim, c, r);
+    if (!std::isfinite(z)) continue;
+    (rim.top ? top_sum : foot_sum) += z;
+    ++(rim.top ? tops : feet);
+  }
+  const double lid = tops > 0 ? top_sum / tops : eta.z() + kUnseenEnd;
+  const double foot = feet > 0 ? foot_sum / feet : eta.z() - kUnseenEnd;
+  if (!(lid > foot)) return std::nullopt;
+  return ObstacleShape::column(Vec3(c.x(), c.y(), foot), r, lid - foot);
+}
+
+bool projects_into(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                   const BlobView& blob) {
+  const CameraFrame cam(rig, eta, blob.camera);
+  Vec3 at = shape.center;
+  if (shape.kind == ShapeKind::column)
+    at.z() = std::clamp(cam.origin().z(), shape.center.z(), shape.center.z() + shape.height);
+  const Vec2 px = cam.pixel(at);
+  const Detection& d = blob.detection;
+  return px.x() >= d.left.x() - 1.0 && px.x() <= d.right.x() + 1.0 && px.y() >= d.top.y() - 1.0 &&
+         px.y() <= d.bottom.y() + 1.0;
+}
+
+namespace {
+
+/// The point of `shape` nearest `p`.
+Vec3 nearest_on(const ObstacleShape& shape, const Vec3& p) {
+  if (shape.kind == ShapeKind::sphere)
+    return shape.center + shape.radius * (p - shape.center).normalized();
+  const Vec2 off = p.head<2>() - shape.center.head<2>();
+  const Vec2 xy = off.norm() > shape.radius
+                      ? Vec2(shape.center.head<2>() + shape.radius * off.normalized())
+                      : Vec2(p.head<2>());
+  return Vec3(xy.x(), xy.y(), std::clamp(p.z(), shape.center.z(), shape.center.z() + shape.height));
+}
+
+/// Eq. (17) over the fitted shape, its nearest point, onto the match.
+void take_shape(const vision::StereoRig& rig, vision::StereoPair pair, const ObstacleShape& shape,
+                vision::ParallaxWorkspace& ws, MatchedObstacle& m) {
+  const Vec4 at_origin = Vec4::Zero();
+  vision::ObstacleParallax out;
+  vision::compute_parallax(rig, at_origin, world::surface_points(shape, {}), ws, out);
+  const Vec3 rig_centre(rig.params().mount_x, 0.0, 0.0);
+  m.shape = shape;
+  m.theta_shape = pair == vision::StereoPair::horizontal ? out.theta_h : out.theta_v;
+  m.nearest_shape_rig = nearest_on(shape, rig_centre) - rig_centre;
+}
+
+void require_blobs(const vision::StereoRig& rig, const PairMeasurement& m, const char* pair) {
+  if (m.matches.empty()) return;
+  const vision::CameraIntrinsics& k = rig.intrinsics();
+  for (const LabelImage* l : {&m.first_blobs, &m.second_blobs})
+    if (l->width != k.width || l->height != k.height || !l->well_formed())
+      throw ConfigError(std::string("fit_shapes: the ") + pair +
+                        " pair's blob images are missing or not the cameras' " +
+                        std::to_string(k.width) + " x " + std::to_string(k.height) +
+                        " px; expected measure_pair with keep_blobs");
+}
+
+}  // namespace
+
+void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
+                PairMeasurement& vertical, const ShapeFitParams& p) {
+  if (Issues issues = validate(p); !issues.empty())
+    throw ConfigError("shape fit: " + format_issues(issues));
+  require_blobs(rig, horizontal, "horizontal");
+  require_blobs(rig, vertical, "vertical");
+  const Vec4 at_origin = Vec4::Zero();
+  vision::ParallaxWorkspace ws;
+  const auto views = [](const PairMeasurement& pm, const MatchedObstacle& m, vision::Camera c1,
+                        vision::Camera c2) {
+    return std::pair{
+        BlobView{pm.first_blobs, pm.first[static_cast<std::size_t>(m.first)], m.first, c1},
+        BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second, c2}};
+  };
+  std::vector<const ObstacleShape*> columns;
+  for (MatchedObstacle& m : horizontal.matches) {
+    const auto [a, b] = views(horizontal, m, vision::Camera::a, vision::Camera::b);
+    std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, a, b, p);
+    if (!shape) shape = fit_column(rig, at_origin, a, b, p);
+    if (shape) take_shape(rig, vision::StereoPair::horizontal, *shape, ws, m);
+  }
+  for (const MatchedObstacle& m : horizontal.matches)
+    if (m.shape && m.shape->kind == ShapeKind::column) columns.push_back(&*m.shape);
+  for (MatchedObstacle& m : vertical.matches) {
+    const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
+    std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, c, d, p);
+    for (std::size_t i = 0; !shape && i < columns.size(); ++i)
+      if (projects_into(rig, at_origin, *columns[i], c) &&
+          projects_into(rig, at_origin, *columns[i], d))
+        shape = *columns[i];
+    if (shape) take_shape(rig, vision::StereoPair::vertical, *shape, ws, m);
+  }
+}
+
+}  // namespace auvplan::perception

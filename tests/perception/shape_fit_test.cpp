@@ -1,0 +1,170 @@
+// The shapes fitted to the detector's blobs of rendered pictures (shape_fit.hpp): each fit
+// recovers the solid the renderer drew, a sphere's fit refuses a column's outline, and eq. (17)
+// over the fitted shape is the geometric parallax.
+
+#include "auvplan/perception/shape_fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "auvplan/vision/parallax.hpp"
+#include "auvplan/world/surface_grid.hpp"
+#include "scenes.hpp"
+
+namespace auvplan::perception {
+namespace {
+
+using test::open_water;
+
+constexpr double kDegrees = 180.0 / std::numbers::pi;
+
+/// Both pairs of one pose measured in the renderer's default water (haze, noise), the blobs
+/// kept.
+struct Measured {
+  vision::StereoRig rig;
+  PairMeasurement h, v;
+};
+
+Measured measure(const world::ScenarioParams& scene, const Vec4& eta) {
+  Measured m;
+  const Renderer renderer(m.rig);
+  const auto views = render_rig(renderer, scene, eta, 5);
+  m.h = measure_pair(m.rig, vision::StereoPair::horizontal, views[0].image, views[1].image, {}, {},
+                     true);
+  m.v = measure_pair(m.rig, vision::StereoPair::vertical, views[2].image, views[3].image, {}, {},
+                     true);
+  return m;
+}
+
+std::pair<BlobView, BlobView> pair_views(const PairMeasurement& pm, const MatchedObstacle& m,
+                                         vision::StereoPair pair) {
+  const bool h = pair == vision::StereoPair::horizontal;
+  return {BlobView{pm.first_blobs, pm.first[static_cast<std::size_t>(m.first)], m.first,
+                   h ? vision::Camera::a : vision::Camera::c},
+          BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second,
+                   h ? vision::Camera::b : vision::Camera::d}};
+}
+
+// A sphere off the heading, the vehicle yawed: both pairs' outlines give its centre within
+// 2 cm and its radius within 1 cm; the column fit does not take the lone sphere's place
+// (fit_shapes tries the sphere first) and the sphere fit is in the world frame.
+TEST(ShapeFitTest, ASpheresOutlinesGiveItsCentreAndRadius) {
+  const ObstacleShape truth = ObstacleShape::sphere(Vec3(3.2, 0.9, -1.7), 0.5);
+  const Vec4 eta(0.1, 0.2, -2.0, 0.25);
+  const Measured m = measure(open_water({truth}), eta);
+  for (const auto& [pm, pair] : {std::pair{&m.h, vision::StereoPair::horizontal},
+                                 std::pair{&m.v, vision::StereoPair::vertical}}) {
+    ASSERT_EQ(pm->matches.size(), 1u);
+    const auto [first, second] = pair_views(*pm, pm->matches[0], pair);
+    const std::optional<ObstacleShape> fit = fit_sphere(m.rig, eta, first, second);
+    ASSERT_TRUE(fit.has_value());
+    EXPECT_EQ(fit->kind, ShapeKind::sphere);
+    EXPECT_LT((fit->center - truth.center).norm(), 0.02);
+    EXPECT_NEAR(fit->radius, truth.radius, 0.01);
+  }
+}
+
+// A column standing on the floor, its lid above the cameras (one blob: the lid's face does
+// not show) and its foot in view: the sides in A and B give the axis within 12 cm (at 6 m a
+// pixel of disparity is Z^2 / (f B) = 24 cm of range, so half a pixel) and the radius within
+// 1 cm, the rims its lid and foot within 5 cm; its outline is no circle, so no sphere fits it.
+TEST(ShapeFitTest, AColumnsSidesAndRimsGiveItsAxisRadiusAndEnds) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(6.0, -0.4, -4.0), 0.45, 3.2);
+  const Vec4 eta(0.0, 0.0, -2.0, -0.1);
+  const Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  const auto [a, b] = pair_views(m.h, m.h.matches[0], vision::StereoPair::horizontal);
+  EXPECT_FALSE(fit_sphere(m.rig, eta, a, b).has_value());
+  const std::optional<ObstacleShape> fit = fit_column(m.rig, eta, a, b);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_EQ(fit->kind, ShapeKind::column);
+  EXPECT_LT((fit->center.head<2>() - truth.center.head<2>()).norm(), 0.12);
+  EXPECT_NEAR(fit->radius, truth.radius, 0.01);
+  EXPECT_NEAR(fit->center.z(), truth.center.z(), 0.05);
+  EXPECT_NEAR(fit->center.z() + fit->height, truth.center.z() + truth.height, 0.05);
+}
+
+// fit_shapes on both pairs: the horizontal match gets the column from A and B, the vertical
+// match (whose level cameras cannot fix a column's distance) the same column by projection;
+// eq. (17) over the fitted column is the geometric value within 0.1 degrees (the axis comes
+// out 4 cm far at 4 m), and the shapes model reads it.
+TEST(ShapeFitTest, FittedShapesGiveTheGeometricParallaxOfBothPairs) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(4.0, 0.3, -4.0), 0.5, 3.0);
+  const Vec4 eta(0.0, 0.0, -2.5, 0.0);
+  Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  ASSERT_EQ(m.v.matches.size(), 1u);
+  fit_shapes(m.rig, m.h, m.v);
+  vision::ParallaxWorkspace ws;
+  vision::ObstacleParallax geometric;
+  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
+  ASSERT_GT(geometric.theta_h, 0.0);
+  ASSERT_GT(geometric.theta_v, 0.0);
+  const MatchedObstacle& h = m.h.matches[0];
+  const MatchedObstacle& v = m.v.matches[0];
+  ASSERT_TRUE(h.shape.has_value());
+  ASSERT_TRUE(v.shape.has_value());
+  EXPECT_EQ(h.shape->kind, ShapeKind::column);
+  EXPECT_EQ(v.shape->kind, ShapeKind::column);
+  EXPECT_NEAR(h.theta_shape * kDegrees, geometric.theta_h * kDegrees, 0.1);
+  EXPECT_NEAR(v.theta_shape * kDegrees, geometric.theta_v * kDegrees, 0.1);
+  EXPECT_EQ(window_parallax(h, ParallaxModel::shapes), h.theta_shape);
+  EXPECT_EQ(window_parallax(h, ParallaxModel::points), h.theta_windowed);
+  // The column's nearest point, rig frame: its face toward the rig, 4.0 - 0.5 - mount_x ahead.
+  const Vec3& near = nearest_located(h, ParallaxModel::shapes);
+  EXPECT_NEAR(near.norm(), std::hypot(4.0 - m.rig.params().mount_x, 0.3) - 0.5, 0.05);
+  EXPECT_TRUE(within_visible_distance(m.rig, h, ParallaxModel::shapes));
+}
+
+// A vertical match takes the horizontal pair's column only where it projects into the
+// match's blobs: the column itself does, its mirror image across the heading and a copy
+// behind the cameras do not.
+TEST(ShapeFitTest, AVerticalMatchTakesOnlyAColumnThatProjectsIntoItsBlobs) {
+  const ObstacleShape column = ObstacleShape::column(Vec3(4.0, 0.8, -4.0), 0.4, 3.0);
+  const vision::StereoRig rig;
+  const Vec4 eta(0.0, 0.0, -2.5, 0.0);
+  const Measured m = measure(open_water({column}), eta);
+  ASSERT_EQ(m.v.matches.size(), 1u);
+  const auto [c, d] = pair_views(m.v, m.v.matches[0], vision::StereoPair::vertical);
+  EXPECT_TRUE(projects_into(rig, eta, column, c));
+  EXPECT_TRUE(projects_into(rig, eta, column, d));
+  ObstacleShape elsewhere = column;
+  elsewhere.center.y() = -0.8;  // mirrored across the heading: the other side of the picture
+  EXPECT_FALSE(projects_into(rig, eta, elsewhere, c));
+  ObstacleShape behind = column;
+  behind.center.x() = -4.0;
+  EXPECT_FALSE(projects_into(rig, eta, behind, c));
+}
+
+TEST(ShapeFitTest, BadParametersAndMissingBlobsAreErrors) {
+  ShapeFitParams p;
+  p.sphere_residual_px = 0.0;
+  p.min_edges = 2;
+  const Issues issues = validate(p);
+  ASSERT_EQ(issues.size(), 2u);
+  EXPECT_EQ(issues[0].path, "sphere_residual_px");
+  EXPECT_EQ(issues[1].path, "min_edges");
+  const world::ScenarioParams scene = open_water({ObstacleShape::sphere(Vec3(3, 0, -2), 0.5)});
+  Measured m = measure(scene, Vec4(0.0, 0.0, -2.0, 0.0));
+  ASSERT_FALSE(m.h.matches.empty());
+  m.h.first_blobs = {};
+  try {
+    fit_shapes(m.rig, m.h, m.v);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("horizontal pair's blob images"), std::string::npos);
+  }
+  EXPECT_THROW(fit_shapes(m.rig, m.h, m.v, p), ConfigError);
+  PairMeasurement empty_h, empty_v;  // nothing matched: nothing to fit, no blobs needed
+  EXPECT_NO_THROW(fit_shapes(m.rig, empty_h, empty_v));
+  ParallaxModel model = ParallaxModel::points;
+  EXPECT_TRUE(parse_parallax_model("shapes", model));
+  EXPECT_EQ(model, ParallaxModel::shapes);
+  EXPECT_EQ(to_string(model), "shapes");
+  EXPECT_FALSE(parse_parallax_model("blobs", model));
+  EXPECT_EQ(model, ParallaxModel::shapes);
+}
+
+}  // namespace
+}  // namespace auvplan::perception
