@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -17,9 +18,6 @@ namespace auvplan::perception {
 
 namespace {
 
-// m: a column's lid or foot that neither picture shows is put this far above or below the
-// vehicle, beyond anything the cameras could see of it within Upsilon.
-constexpr double kUnseenEnd = 10.0;
 // Fewest rows that make a side line of a column.
 constexpr int kMinSideRows = 1;
 // A sphere's outline must span enough of its circle to fix it: the rays' spread across the
@@ -224,11 +222,17 @@ struct SideLine {
   int rows = 0;
 };
 
-/// A ray through the blob's top or bottom at its middle column, where open water lies
-/// beyond it.
-struct RimRay {
-  Vec3 origin, ray;
-  bool top = true;
+/// What one picture shows of a column: its side lines (left, right), the rays through the
+/// blob's top and bottom at its middle column and whether open water lies beyond each (a rim)
+/// or the picture's border or another blob (a cut), and the top-view directions of the rays
+/// through the blob's outermost left and right edges.
+struct ColumnView {
+  Vec3 origin = Vec3::Zero();
+  std::array<SideLine, 2> sides{};
+  std::array<Vec3, 2> end_rays{};
+  std::array<bool, 2> rim{};
+  bool has_ends = false;
+  std::array<Vec2, 2> extremes{};
 };
 
 /// The first and last pixel of the blob on row y inside the box; -1 when the row has none,
@@ -244,13 +248,11 @@ std::pair<int, int> own_row_ends(const LabelImage& l, std::uint16_t id, const Bo
   return {left_open ? lo : -1, right_open ? hi : -1};
 }
 
-/// The blob's left and right side lines (the rows whose own end lies within a pixel of the
-/// outermost own end: the wall's silhouette, not the lid's rounded corners) and its rim rays.
-void side_lines(const vision::StereoRig& rig, const Vec4& eta, const BlobView& blob,
-                std::array<SideLine, 2>& sides, std::array<RimRay, 2>& rims, int& rim_count) {
+/// The blob's side lines: the rows whose own end lies within a pixel of the outermost own
+/// end (the wall's silhouette, not the lid's rounded corners).
+void side_lines(const CameraFrame& cam, const BlobView& blob, std::array<SideLine, 2>& sides) {
   const LabelImage& l = blob.blobs;
   const auto id = static_cast<std::uint16_t>(blob.index + 1);
-  const CameraFrame cam(rig, eta, blob.camera);
   const Box b = box_of(blob.detection);
   const int y0 = std::max(1, b.y0), y1 = std::min(l.height - 2, b.y1);
   int outer_left = std::numeric_limits<int>::max(), outer_right = -1;
@@ -272,35 +274,119 @@ void side_lines(const vision::StereoRig& rig, const Vec4& eta, const BlobView& b
     if (lo >= 0 && lo <= outer_left + 1) add(sides[0], lo, y + 0.5);
     if (hi >= 0 && hi >= outer_right - 1) add(sides[1], hi + 1.0, y + 0.5);
   }
-  for (SideLine& s : sides)
-    if (s.rows > 0) {
-      s.normal /= s.rows;
-      s.offset /= s.rows;
+  for (SideLine& side : sides)
+    if (side.rows > 0) {
+      side.normal /= side.rows;
+      side.offset /= side.rows;
     }
+}
+
+ColumnView column_view(const vision::StereoRig& rig, const Vec4& eta, const BlobView& blob) {
+  const LabelImage& l = blob.blobs;
+  const auto id = static_cast<std::uint16_t>(blob.index + 1);
+  const CameraFrame cam(rig, eta, blob.camera);
+  const Detection& d = blob.detection;
+  ColumnView v;
+  v.origin = cam.origin();
+  side_lines(cam, blob, v.sides);
+  v.extremes = {cam.ray(d.left.x() - 0.5, d.left.y()).head<2>(),
+                cam.ray(d.right.x() + 0.5, d.right.y()).head<2>()};
+  const Box b = box_of(d);
   const int xm = (b.x0 + b.x1) / 2;
   int top = b.y0, bottom = b.y1;
   while (top <= b.y1 && l.at(xm, top) != id) ++top;
   while (bottom >= top && l.at(xm, bottom) != id) --bottom;
-  if (top > b.y1) return;
-  if (top > 0 && l.at(xm, top - 1) == 0)
-    rims[rim_count++] = {cam.origin(), cam.ray(xm + 0.5, top), true};
-  if (bottom < l.height - 1 && l.at(xm, bottom + 1) == 0)
-    rims[rim_count++] = {cam.origin(), cam.ray(xm + 0.5, bottom + 1.0), false};
+  if (top > b.y1) return v;
+  v.has_ends = true;
+  v.end_rays = {cam.ray(xm + 0.5, top), cam.ray(xm + 0.5, bottom + 1.0)};
+  v.rim = {top > 0 && l.at(xm, top - 1) == 0, bottom < l.height - 1 && l.at(xm, bottom + 1) == 0};
+  return v;
 }
 
-/// The height at which a rim ray meets the wall of the vertical cylinder (c, r): the lid's
-/// rim seen from above the lid is its far side, seen from below its near side; the foot's is
-/// its near side. NaN when the ray misses the cylinder.
-double rim_height(const RimRay& rim, const Vec2& c, double r) {
-  const Vec2 d = rim.ray.head<2>(), w = rim.origin.head<2>() - c;
+/// Where a ray from `origin` meets the wall of the vertical cylinder (c, r): the heights at
+/// its near and far crossings, NaN when it misses.
+std::pair<double, double> wall_heights(const Vec3& origin, const Vec3& ray, const Vec2& c,
+                                       double r) {
+  const Vec2 d = ray.head<2>(), w = origin.head<2>() - c;
   const double a = d.squaredNorm(), half_b = d.dot(w), cc = w.squaredNorm() - r * r;
   const double disc = half_b * half_b - a * cc;
-  if (!(disc >= 0.0) || !(a > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  if (!(disc >= 0.0) || !(a > 0.0)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan};
+  }
   const double near_t = (-half_b - std::sqrt(disc)) / a, far_t = (-half_b + std::sqrt(disc)) / a;
-  const double near_z = rim.origin.z() + near_t * rim.ray.z();
-  const double far_z = rim.origin.z() + far_t * rim.ray.z();
-  if (rim.top && rim.origin.z() > far_z) return far_z;
+  return {origin.z() + near_t * ray.z(), origin.z() + far_t * ray.z()};
+}
+
+/// The height of a column's end seen along `ray` at the blob's top (`top`) or bottom. A rim
+/// seen from above the lid is its far side, from below its near side; the foot's is its near
+/// side. Where the picture's border or another blob cuts the blob, the end is where the ray
+/// meets the near wall: no point beyond it shows, so a shape that ends there holds every
+/// point the pictures could count.
+double end_height(const Vec3& origin, const Vec3& ray, bool top, bool rim, const Vec2& c,
+                  double r) {
+  const auto [near_z, far_z] = wall_heights(origin, ray, c, r);
+  if (rim && top && origin.z() > far_z) return far_z;
   return near_z;
+}
+
+/// The angle from direction a to direction b in the top view, counter-clockwise, (-pi, pi].
+double turn(const Vec2& a, const Vec2& b) {
+  return std::atan2(a.x() * b.y() - a.y() * b.x(), a.dot(b));
+}
+
+// px: how far a fitted column's silhouette may lie from a side line it was fitted to, and
+// inside a blob's outermost edge on a side it was not (a cut or a nearer obstacle hides the
+// wall's own edge there, so the wall reaches at least that far).
+constexpr double kSideTolerancePx = 1.5;
+
+/// Whether the vertical cylinder (c, r) is what the picture shows: its silhouette's edges on
+/// the side lines, and reaching at least the blob's outermost edges.
+bool silhouette_agrees(const ColumnView& v, const Vec2& c, double r, double tolerance_rad) {
+  const Vec2 to_axis = c - v.origin.head<2>();
+  const double dist = to_axis.norm();
+  if (!(dist > r)) return false;
+  const double half = std::asin(r / dist);
+  // Counter-clockwise is to the picture's left (port): the silhouette spans
+  // [-half, +half] about the axis's bearing.
+  for (std::size_t s = 0; s < 2; ++s) {
+    const double edge = s == 0 ? half : -half;
+    const double seen = turn(to_axis, v.extremes[s]);
+    const double outside = s == 0 ? seen - edge : edge - seen;  // > 0: the blob reaches beyond
+    if (outside > tolerance_rad) return false;
+    if (v.sides[s].rows == 0) continue;
+    const Vec2 n = v.sides[s].normal;
+    const double along = std::sqrt(dist * dist - r * r);
+    const double off = n.dot(c) + (s == 0 ? r : -r) - v.sides[s].offset;
+    if (!(std::abs(off) / along <= tolerance_rad)) return false;
+  }
+  return true;
+}
+
+/// The column's lid and foot from both pictures' ends: the mean of the rims seen, else the
+/// highest (lowest) cut end.
+std::optional<std::pair<double, double>> column_ends(const std::array<ColumnView, 2>& views,
+                                                     const Vec2& c, double r) {
+  std::array<double, 2> rim_sum{},
+      cut{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  std::array<int, 2> rims{};
+  for (const ColumnView& v : views) {
+    if (!v.has_ends) continue;
+    for (std::size_t e = 0; e < 2; ++e) {
+      const double z = end_height(v.origin, v.end_rays[e], e == 0, v.rim[e], c, r);
+      if (!std::isfinite(z)) return std::nullopt;
+      if (v.rim[e]) {
+        rim_sum[e] += z;
+        ++rims[e];
+      } else {
+        cut[e] = e == 0 ? std::max(cut[e], z) : std::min(cut[e], z);
+      }
+    }
+  }
+  const double lid = rims[0] > 0 ? rim_sum[0] / rims[0] : cut[0];
+  const double foot = rims[1] > 0 ? rim_sum[1] / rims[1] : cut[1];
+  if (!std::isfinite(lid) || !std::isfinite(foot) || !(lid > foot)) return std::nullopt;
+  return std::pair{lid, foot};
 }
 
 }  // namespace
@@ -340,53 +426,64 @@ std::optional<ObstacleShape> fit_sphere(const vision::StereoRig& rig, const Vec4
   return ObstacleShape::sphere(centre, radius_m);
 }
 
-std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
-                                        const BlobView& a, const BlobView& b,
-                                        const ShapeFitParams& /*p*/) {
-  std::array<std::array<SideLine, 2>, 2> sides{};
-  std::array<RimRay, 4> rims{};
-  int rim_count = 0;
-  std::array<RimRay, 2> some{};
-  for (std::size_t cam = 0; cam < 2; ++cam) {
-    int here = 0;
-    side_lines(rig, eta, cam == 0 ? a : b, sides[cam], some, here);
-    for (int i = 0; i < here; ++i)
-      rims[static_cast<std::size_t>(rim_count++)] = some[static_cast<std::size_t>(i)];
-  }
-  // n . c + s R = n . o, s = +1 for a left side (the wall lies right of the ray), -1 right.
+namespace {
+
+/// The cylinder tangent to the side lines that `use` picks (bit 2 * camera + side), by least
+/// squares: n . c + s R = n . o, s = +1 for a left side (the wall lies right of the ray), -1
+/// for a right side. nullopt unless three lines at least fix it.
+std::optional<std::pair<Vec2, double>> tangent_cylinder(const std::array<ColumnView, 2>& views,
+                                                        unsigned use) {
   Mat3 normal_eq = Mat3::Zero();
   Vec3 rhs = Vec3::Zero();
   int lines = 0;
-  std::array<int, 2> per_side{};
-  for (const auto& cam : sides)
+  for (std::size_t cam = 0; cam < 2; ++cam)
     for (std::size_t s = 0; s < 2; ++s) {
-      if (cam[s].rows < kMinSideRows) continue;
-      const Vec3 row(cam[s].normal.x(), cam[s].normal.y(), s == 0 ? 1.0 : -1.0);
+      const SideLine& side = views[cam].sides[s];
+      if (!(use >> (2 * cam + s) & 1u)) continue;
+      const Vec3 row(side.normal.x(), side.normal.y(), s == 0 ? 1.0 : -1.0);
       normal_eq.noalias() += row * row.transpose();
-      rhs += row * cam[s].offset;
+      rhs += row * side.offset;
       ++lines;
-      ++per_side[s];
     }
   if (lines < 3) return std::nullopt;
   const Eigen::FullPivLU<Mat3> lu(normal_eq);
   if (!lu.isInvertible()) return std::nullopt;
   const Vec3 x = lu.solve(rhs);
-  const Vec2 c = x.head<2>();
-  const double r = x.z();
-  if (!(r > 0.02 && r < 20.0)) return std::nullopt;
-  double top_sum = 0.0, foot_sum = 0.0;
-  int tops = 0, feet = 0;
-  for (int i = 0; i < rim_count; ++i) {
-    const RimRay& rim = rims[static_cast<std::size_t>(i)];
-    const double z = rim_height(rim, c, r);
-    if (!std::isfinite(z)) continue;
-    (rim.top ? top_sum : foot_sum) += z;
-    ++(rim.top ? tops : feet);
+  if (!(x.z() > 0.02 && x.z() < 20.0)) return std::nullopt;
+  return std::pair{Vec2(x.head<2>()), x.z()};
+}
+
+}  // namespace
+
+std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
+                                        const BlobView& a, const BlobView& b,
+                                        const ShapeFitParams& /*p*/) {
+  std::array<ColumnView, 2> views = {column_view(rig, eta, a), column_view(rig, eta, b)};
+  unsigned seen = 0;
+  for (std::size_t cam = 0; cam < 2; ++cam)
+    for (std::size_t s = 0; s < 2; ++s)
+      if (views[cam].sides[s].rows >= kMinSideRows) seen |= 1u << (2 * cam + s);
+  const double tolerance = kSideTolerancePx / rig.intrinsics().f_px;
+  // All the side lines, else each three of four: a line may be a lid's corner or a
+  // neighbour's edge, and the silhouette test tells.
+  const unsigned trials[] = {seen, seen & ~1u, seen & ~2u, seen & ~4u, seen & ~8u};
+  for (const unsigned use : trials) {
+    if (use != seen && std::popcount(seen) < 4) break;
+    const auto cylinder = tangent_cylinder(views, use);
+    if (!cylinder) continue;
+    const auto [c, r] = *cylinder;
+    std::array<ColumnView, 2> used = views;
+    for (std::size_t cam = 0; cam < 2; ++cam)
+      for (std::size_t s = 0; s < 2; ++s)
+        if (!(use >> (2 * cam + s) & 1u)) used[cam].sides[s].rows = 0;
+    if (!silhouette_agrees(used[0], c, r, tolerance) ||
+        !silhouette_agrees(used[1], c, r, tolerance))
+      continue;
+    const auto ends = column_ends(views, c, r);
+    if (!ends) continue;
+    return ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second);
   }
-  const double lid = tops > 0 ? top_sum / tops : eta.z() + kUnseenEnd;
-  const double foot = feet > 0 ? foot_sum / feet : eta.z() - kUnseenEnd;
-  if (!(lid > foot)) return std::nullopt;
-  return ObstacleShape::column(Vec3(c.x(), c.y(), foot), r, lid - foot);
+  return std::nullopt;
 }
 
 bool projects_into(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,

@@ -8,6 +8,7 @@
 
 #include <numbers>
 
+#include "auvplan/vision/camera_intrinsics.hpp"
 #include "auvplan/vision/parallax.hpp"
 #include "auvplan/world/surface_grid.hpp"
 #include "scenes.hpp"
@@ -83,6 +84,40 @@ TEST(ShapeFitTest, AColumnsSidesAndRimsGiveItsAxisRadiusAndEnds) {
   EXPECT_NEAR(fit->radius, truth.radius, 0.01);
   EXPECT_NEAR(fit->center.z(), truth.center.z(), 0.05);
   EXPECT_NEAR(fit->center.z() + fit->height, truth.center.z() + truth.height, 0.05);
+}
+
+// A column taller than the pictures: its lid is above the top border, so the fitted column
+// ends where the ray through the picture's top row meets the near wall (within 5 cm of that
+// height on the true column), holding every point the pictures could count; eq. (17) over it
+// is the geometric value within 0.1 degrees.
+TEST(ShapeFitTest, AColumnCutByTheBorderEndsWhereThePictureDoes) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(4.0, 0.2, -4.0), 0.5, 3.9);
+  const Vec4 eta(0.0, 0.0, -3.4, 0.0);
+  const Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  const auto [a, b] = pair_views(m.h, m.h.matches[0], vision::StereoPair::horizontal);
+  ASSERT_LT(a.detection.top.y(), 1.0);  // the lid is out of the picture
+  const std::optional<ObstacleShape> fit = fit_column(m.rig, eta, a, b);
+  ASSERT_TRUE(fit.has_value());
+  // The top row's ray at the blob's middle column, from A, onto the true near wall.
+  const vision::CameraPose pose = m.rig.camera_pose(eta, vision::Camera::a);
+  const Vec3 origin = test::camera_world(m.rig, eta, vision::Camera::a);
+  const double xm =
+      std::floor(0.5 * (std::floor(a.detection.left.x()) + std::floor(a.detection.right.x())));
+  const Vec2 xn = vision::pixel_to_normalized(m.rig.intrinsics(), Vec2(xm + 0.5, 0.0));
+  const Vec3 ray = (pose.rotation.transpose() * Vec3(xn.x(), xn.y(), 1.0)).normalized();
+  const Vec2 d = ray.head<2>(), w = origin.head<2>() - truth.center.head<2>();
+  const double qa = d.squaredNorm(), qb = d.dot(w),
+               qc = w.squaredNorm() - truth.radius * truth.radius;
+  const double t = (-qb - std::sqrt(qb * qb - qa * qc)) / qa;
+  EXPECT_NEAR(fit->center.z() + fit->height, origin.z() + t * ray.z(), 0.05);
+  EXPECT_NEAR(fit->center.z(), truth.center.z(), 0.05);  // the foot shows
+  vision::ParallaxWorkspace ws;
+  vision::ObstacleParallax geometric, fitted;
+  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
+  vision::compute_parallax(m.rig, eta, world::surface_points(*fit, {}), ws, fitted);
+  ASSERT_GT(geometric.theta_h, 0.0);
+  EXPECT_NEAR(fitted.theta_h * kDegrees, geometric.theta_h * kDegrees, 0.1);
 }
 
 // fit_shapes on both pairs: the horizontal match gets the column from A and B, the vertical
