@@ -455,6 +455,115 @@ std::optional<std::pair<Vec2, double>> tangent_cylinder(const std::array<ColumnV
 
 }  // namespace
 
+namespace {
+
+/// A ray from a camera through a pixel edge on a blob's top or bottom boundary, where open
+/// water lies beyond: through a rim of the lid or the foot.
+struct RimRay {
+  Vec3 origin, ray;
+  bool top = true;
+};
+
+/// The blob's rim rays, each column of its box whose first (last) pixel has open water above
+/// (below) it inside the picture, away from other blobs.
+void rim_rays(const vision::StereoRig& rig, const Vec4& eta, const BlobView& blob,
+              std::vector<RimRay>& out) {
+  const LabelImage& l = blob.blobs;
+  const auto id = static_cast<std::uint16_t>(blob.index + 1);
+  const CameraFrame cam(rig, eta, blob.camera);
+  const Box b = box_of(blob.detection);
+  for (int x = std::max(1, b.x0); x <= std::min(l.width - 2, b.x1); ++x) {
+    int top = b.y0, bottom = b.y1;
+    while (top <= b.y1 && l.at(x, top) != id) ++top;
+    if (top > b.y1) continue;
+    while (l.at(x, bottom) != id) --bottom;
+    if (top > 0 && l.at(x, top - 1) == 0 && !near_other_blob(l, id, x, top))
+      out.push_back({cam.origin(), cam.ray(x + 0.5, top), true});
+    if (bottom < l.height - 1 && l.at(x, bottom + 1) == 0 && !near_other_blob(l, id, x, bottom))
+      out.push_back({cam.origin(), cam.ray(x + 0.5, bottom + 1.0), false});
+  }
+}
+
+/// How far the rim rays are from meeting the vertical cylinder (c, r) at one height per rim:
+/// the mean over both rims of the heights' variance (m^2); +inf when more than a tenth of the
+/// rays miss the wall (a ray at the rim's end, where it meets the side, may miss a cylinder a
+/// little too narrow).
+double rim_spread(const std::vector<RimRay>& rims, const Vec2& c, double r) {
+  std::array<double, 2> sum{}, sq{};
+  std::array<int, 2> n{};
+  std::size_t missed = 0;
+  for (const RimRay& rim : rims) {
+    const double z = end_height(rim.origin, rim.ray, rim.top, true, c, r);
+    if (!std::isfinite(z)) {
+      ++missed;
+      continue;
+    }
+    const std::size_t k = rim.top ? 0 : 1;
+    sum[k] += z;
+    sq[k] += z * z;
+    ++n[k];
+  }
+  if (10 * missed > rims.size()) return std::numeric_limits<double>::infinity();
+  double spread = 0.0;
+  int rims_seen = 0;
+  for (std::size_t k = 0; k < 2; ++k)
+    if (n[k] > 0) {
+      spread += sq[k] / n[k] - (sum[k] / n[k]) * (sum[k] / n[k]);
+      ++rims_seen;
+    }
+  return rims_seen > 0 ? spread / rims_seen : std::numeric_limits<double>::infinity();
+}
+
+// Fewest rim rays, over both pictures, that fix a column seen from one side; the radii searched.
+constexpr std::size_t kMinRimRays = 12;
+constexpr double kMinRadius = 0.05, kMaxRadius = 5.0;
+
+/// A column of which both pictures show the same side only (`side`: 0 left, 1 right): the two
+/// side lines leave one unknown, the radius, with the axis c(R) on both lines' tangency; the
+/// radius is the one at which the rims' rays meet the wall at one height per rim (a log grid,
+/// then golden-section refinement).
+std::optional<std::pair<Vec2, double>> one_sided_cylinder(const std::array<ColumnView, 2>& views,
+                                                          std::size_t side,
+                                                          const std::vector<RimRay>& rims) {
+  if (rims.size() < kMinRimRays) return std::nullopt;
+  const SideLine &l0 = views[0].sides[side], &l1 = views[1].sides[side];
+  Eigen::Matrix2d n;
+  n << l0.normal.x(), l0.normal.y(), l1.normal.x(), l1.normal.y();
+  const Eigen::FullPivLU<Eigen::Matrix2d> lu(n);
+  if (!lu.isInvertible()) return std::nullopt;
+  const double s = side == 0 ? 1.0 : -1.0;
+  const auto axis = [&](double r) -> Vec2 {
+    return lu.solve(Eigen::Vector2d(l0.offset - s * r, l1.offset - s * r));
+  };
+  const auto cost = [&](double log_r) {
+    return rim_spread(rims, axis(std::exp(log_r)), std::exp(log_r));
+  };
+  constexpr int kGrid = 48;
+  const double lo = std::log(kMinRadius), hi = std::log(kMaxRadius), step = (hi - lo) / kGrid;
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i <= kGrid; ++i)
+    if (const double c = cost(lo + i * step); c < best_cost) {
+      best_cost = c;
+      best = i;
+    }
+  if (best < 0) return std::nullopt;
+  double a = lo + std::max(0, best - 1) * step, b = lo + std::min(kGrid, best + 1) * step;
+  constexpr double kGolden = 0.6180339887498949;
+  for (int it = 0; it < 30; ++it) {
+    const double m1 = b - kGolden * (b - a), m2 = a + kGolden * (b - a);
+    if (cost(m1) < cost(m2))
+      b = m2;
+    else
+      a = m1;
+  }
+  const double r = std::exp(0.5 * (a + b));
+  if (!std::isfinite(cost(std::log(r)))) return std::nullopt;
+  return std::pair{axis(r), r};
+}
+
+}  // namespace
+
 std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
                                         const BlobView& a, const BlobView& b,
                                         const ShapeFitParams& /*p*/) {
@@ -478,6 +587,24 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
         if (!(use >> (2 * cam + s) & 1u)) used[cam].sides[s].rows = 0;
     if (!silhouette_agrees(used[0], c, r, tolerance) ||
         !silhouette_agrees(used[1], c, r, tolerance))
+      continue;
+    const auto ends = column_ends(views, c, r);
+    if (!ends) continue;
+    return ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second);
+  }
+  // One side in both pictures: the rims fix the radius.
+  for (std::size_t side = 0; side < 2; ++side) {
+    if (views[0].sides[side].rows < kMinSideRows || views[1].sides[side].rows < kMinSideRows)
+      continue;
+    thread_local std::vector<RimRay> rims;
+    rims.clear();
+    rim_rays(rig, eta, a, rims);
+    rim_rays(rig, eta, b, rims);
+    const auto cylinder = one_sided_cylinder(views, side, rims);
+    if (!cylinder) continue;
+    const auto [c, r] = *cylinder;
+    if (!silhouette_agrees(views[0], c, r, tolerance) ||
+        !silhouette_agrees(views[1], c, r, tolerance))
       continue;
     const auto ends = column_ends(views, c, r);
     if (!ends) continue;

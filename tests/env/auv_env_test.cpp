@@ -390,6 +390,39 @@ TEST(AuvEnv, RenderedCamerasGiveTheGeometricParallaxOfClearlySeenObstacles) {
   EXPECT_TRUE((obs_again.array() == obs_r.array()).all());
 }
 
+// cameras.parallax_model: shapes on a sphere that the pictures' port border cuts: the points
+// model's blob points miss the face nearest the rig and read about 0.9 deg low; the sphere
+// fitted to the outlines gives eq. (17) over its surface, within 0.1 deg of the geometric
+// value in both pairs' sums. Two threads give the same observation bit for bit.
+TEST(AuvEnv, RenderedCamerasWithFittedShapesGiveTheGeometricParallax) {
+  const world::ScenarioParams water =
+      open_water({{"cut", ObstacleShape::sphere(Vec3(2.5, 1.3, -3.0), 0.5)}}, 0.0);
+  EnvParams points = small_cameras(CameraSource::rendered);
+  EnvParams shapes = points;
+  shapes.parallax_model = perception::ParallaxModel::shapes;
+  AuvEnv geometric(VehicleConfig{}, water, channel::ChannelParams{},
+                   small_cameras(CameraSource::geometric));
+  AuvEnv by_points(VehicleConfig{}, water, channel::ChannelParams{}, points, clear_water());
+  AuvEnv by_shapes(VehicleConfig{}, water, channel::ChannelParams{}, shapes, clear_water());
+  shapes.camera_threads = 2;
+  AuvEnv two_threads(VehicleConfig{}, water, channel::ChannelParams{}, shapes, clear_water());
+  Eigen::VectorXf obs_g(geometric.observation_size()), obs_p(by_points.observation_size()),
+      obs_s(by_shapes.observation_size()), obs_2(two_threads.observation_size());
+  geometric.reset(1, obs_g);
+  by_points.reset(1, obs_p);
+  by_shapes.reset(1, obs_s);
+  two_threads.reset(1, obs_2);
+  const StepInfo& g = geometric.info();
+  const double deg = kPi / 180.0;
+  ASSERT_GT(g.parallax_h_sum, 5.0 * deg);
+  ASSERT_GT(g.parallax_v_sum, 4.0 * deg);
+  EXPECT_NEAR(by_shapes.info().parallax_h_sum / deg, g.parallax_h_sum / deg, 0.1);
+  EXPECT_NEAR(by_shapes.info().parallax_v_sum / deg, g.parallax_v_sum / deg, 0.1);
+  EXPECT_LT(by_points.info().parallax_h_sum, g.parallax_h_sum - 0.5 * deg);
+  EXPECT_LT(by_points.info().parallax_v_sum, g.parallax_v_sum - 0.5 * deg);
+  EXPECT_TRUE((obs_2.array() == obs_s.array()).all());
+}
+
 // A column whose top is 1 m below the rig: its lit lid and shaded wall are two blobs and two
 // matches in A and B, one obstacle in (18)'s sum, which takes the larger of the two.
 TEST(AuvEnv, RenderedCamerasCountAColumnsLidAndWallOnce) {
