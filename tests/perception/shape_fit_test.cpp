@@ -120,6 +120,31 @@ TEST(ShapeFitTest, AColumnCutByTheBorderEndsWhereThePictureDoes) {
   EXPECT_NEAR(fitted.theta_h * kDegrees, geometric.theta_h * kDegrees, 0.1);
 }
 
+// A column that the port border cuts in both pictures, so only its starboard side shows:
+// the two side lines leave its radius free, and the lid's rim (above the cameras, its near
+// side) fixes it: radius within 3 cm, axis within 12 cm; eq. (17) over the fit within
+// 0.2 degrees of the geometric value.
+TEST(ShapeFitTest, AColumnSeenFromOneSideTakesItsRadiusFromTheRim) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(3.5, 1.9, -4.0), 0.6, 2.5);
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  const Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  const auto [a, b] = pair_views(m.h, m.h.matches[0], vision::StereoPair::horizontal);
+  ASSERT_LT(a.detection.left.x(), 1.0);  // cut by the port border in both pictures
+  ASSERT_LT(b.detection.left.x(), 1.0);
+  const std::optional<ObstacleShape> fit = fit_column(m.rig, eta, a, b);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_NEAR(fit->radius, truth.radius, 0.03);
+  EXPECT_LT((fit->center.head<2>() - truth.center.head<2>()).norm(), 0.12);
+  EXPECT_NEAR(fit->center.z() + fit->height, truth.center.z() + truth.height, 0.05);
+  vision::ParallaxWorkspace ws;
+  vision::ObstacleParallax geometric, fitted;
+  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
+  vision::compute_parallax(m.rig, eta, world::surface_points(*fit, {}), ws, fitted);
+  ASSERT_GT(geometric.theta_h, 0.0);
+  EXPECT_NEAR(fitted.theta_h * kDegrees, geometric.theta_h * kDegrees, 0.2);
+}
+
 // fit_shapes on both pairs: the horizontal match gets the column from A and B, the vertical
 // match (whose level cameras cannot fix a column's distance) the same column by projection;
 // eq. (17) over the fitted column is the geometric value within 0.1 degrees (the axis comes
