@@ -133,6 +133,14 @@ file(READ ${WORK_DIR}/eval_rendered/metrics.json rendered_json)
 if(NOT rendered_json MATCHES "\"cameras\": \"rendered\"")
   message(FATAL_ERROR "evaluate --cameras rendered: metrics.json does not say so")
 endif()
+expect(evaluate_shapes CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND evaluate --policy ${VALIDATED}
+  --cameras rendered --parallax-model shapes --scenario ${SCENARIO} --out ${WORK_DIR}/eval_shapes)
+file(READ ${WORK_DIR}/eval_shapes/metrics.json shapes_json)
+if(NOT shapes_json MATCHES "\"parallax_model\": \"shapes\"")
+  message(FATAL_ERROR "evaluate --parallax-model shapes: metrics.json does not say so")
+endif()
+expect(parallax_model_other CODE 2 STREAM e EXPECT "--parallax-model" COMMAND evaluate --policy
+  ${VALIDATED} --parallax-model blobs --scenario ${SCENARIO} --out ${WORK_DIR}/eval_model)
 # The two pairs on two threads: the same metrics.json byte for byte; three threads refused.
 expect(evaluate_rendered_threads CODE 0 STREAM o EXPECT "evaluate: wrote" COMMAND evaluate --policy
   ${VALIDATED} --cameras rendered --camera-threads 2 --scenario ${SCENARIO} --out
