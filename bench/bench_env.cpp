@@ -28,10 +28,13 @@ BENCHMARK(BM_SimulatorStep)->Unit(benchmark::kMicrosecond);
 
 // Args: 0 the geometric parallax, else cameras.source: rendered at Arg x (Arg * 3 / 4) px (the
 // rig scaled), so the two run side by side (issue 15, point 5); then cameras.threads (the
-// second thread needs a second core: time it without taskset).
+// second thread needs a second core: time it without taskset); then the rendered source's
+// parallax model, 0 points, 1 shapes.
 void BM_EnvStep(benchmark::State& state) {
   env::EnvParams params;
   params.camera_threads = static_cast<int>(state.range(1));
+  params.parallax_model =
+      state.range(2) == 1 ? perception::ParallaxModel::shapes : perception::ParallaxModel::points;
   if (const int width = static_cast<int>(state.range(0)); width > 0) {
     const double scale = width / 640.0;
     params.cameras.intrinsics.width = width;
@@ -66,11 +69,12 @@ void BM_EnvStep(benchmark::State& state) {
   state.counters["surface_points"] = static_cast<double>(points);
 }
 BENCHMARK(BM_EnvStep)
-    ->Args({0, 1})
-    ->Args({320, 1})
-    ->Args({320, 2})
-    ->Args({640, 1})
-    ->Args({640, 2})
+    ->Args({0, 1, 0})
+    ->Args({320, 1, 0})
+    ->Args({320, 1, 1})
+    ->Args({320, 2, 0})
+    ->Args({640, 1, 0})
+    ->Args({640, 2, 0})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

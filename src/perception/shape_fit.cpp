@@ -281,6 +281,30 @@ void side_lines(const CameraFrame& cam, const BlobView& blob, std::array<SideLin
     }
 }
 
+/// Per column of the box, the blob's first and last row there (first > last where it has
+/// none), found in one pass along the rows.
+void column_extents(const LabelImage& l, std::uint16_t id, const Box& b, std::vector<int>& first,
+                    std::vector<int>& last) {
+  const auto n = static_cast<std::size_t>(b.x1 - b.x0 + 1);
+  first.assign(n, std::numeric_limits<int>::max());
+  last.assign(n, -1);
+  for (int y = b.y0; y <= b.y1; ++y) {
+    const std::uint16_t* row = l.ids.data() + static_cast<std::size_t>(y) * l.width;
+    for (int x = b.x0; x <= b.x1; ++x) {
+      if (row[x] != id) continue;
+      const auto i = static_cast<std::size_t>(x - b.x0);
+      first[i] = std::min(first[i], y);
+      last[i] = y;
+    }
+  }
+}
+
+/// The label at (x, y), 0 outside the picture.
+std::uint16_t label_at(const LabelImage& l, int x, int y) {
+  if (x < 0 || y < 0 || x >= l.width || y >= l.height) return 0;
+  return l.ids[static_cast<std::size_t>(y) * l.width + x];
+}
+
 ColumnView column_view(const vision::StereoRig& rig, const Vec4& eta, const BlobView& blob) {
   const LabelImage& l = blob.blobs;
   const auto id = static_cast<std::uint16_t>(blob.index + 1);
@@ -294,12 +318,13 @@ ColumnView column_view(const vision::StereoRig& rig, const Vec4& eta, const Blob
   const Box b = box_of(d);
   const int xm = (b.x0 + b.x1) / 2;
   int top = b.y0, bottom = b.y1;
-  while (top <= b.y1 && l.at(xm, top) != id) ++top;
-  while (bottom >= top && l.at(xm, bottom) != id) --bottom;
+  while (top <= b.y1 && label_at(l, xm, top) != id) ++top;
+  while (bottom >= top && label_at(l, xm, bottom) != id) --bottom;
   if (top > b.y1) return v;
   v.has_ends = true;
   v.end_rays = {cam.ray(xm + 0.5, top), cam.ray(xm + 0.5, bottom + 1.0)};
-  v.rim = {top > 0 && l.at(xm, top - 1) == 0, bottom < l.height - 1 && l.at(xm, bottom + 1) == 0};
+  v.rim = {top > 0 && label_at(l, xm, top - 1) == 0,
+           bottom < l.height - 1 && label_at(l, xm, bottom + 1) == 0};
   return v;
 }
 
@@ -472,14 +497,16 @@ void rim_rays(const vision::StereoRig& rig, const Vec4& eta, const BlobView& blo
   const auto id = static_cast<std::uint16_t>(blob.index + 1);
   const CameraFrame cam(rig, eta, blob.camera);
   const Box b = box_of(blob.detection);
+  thread_local std::vector<int> first, last;
+  column_extents(l, id, b, first, last);
   for (int x = std::max(1, b.x0); x <= std::min(l.width - 2, b.x1); ++x) {
-    int top = b.y0, bottom = b.y1;
-    while (top <= b.y1 && l.at(x, top) != id) ++top;
-    if (top > b.y1) continue;
-    while (l.at(x, bottom) != id) --bottom;
-    if (top > 0 && l.at(x, top - 1) == 0 && !near_other_blob(l, id, x, top))
+    const auto i = static_cast<std::size_t>(x - b.x0);
+    const int top = first[i], bottom = last[i];
+    if (top > bottom) continue;
+    if (top > 0 && label_at(l, x, top - 1) == 0 && !near_other_blob(l, id, x, top))
       out.push_back({cam.origin(), cam.ray(x + 0.5, top), true});
-    if (bottom < l.height - 1 && l.at(x, bottom + 1) == 0 && !near_other_blob(l, id, x, bottom))
+    if (bottom < l.height - 1 && label_at(l, x, bottom + 1) == 0 &&
+        !near_other_blob(l, id, x, bottom))
       out.push_back({cam.origin(), cam.ray(x + 0.5, bottom + 1.0), false});
   }
 }
