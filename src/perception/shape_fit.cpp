@@ -629,10 +629,11 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
     rim_rays(rig, eta, b, rims);
     const auto cylinder = one_sided_cylinder(views, side, rims);
     if (!cylinder) continue;
+    // No silhouette test here: the two lines hold by construction, and on the side both
+    // pictures cut the blob ends where a border or the detector's cut from a touching
+    // neighbour ends it, a few pixels of which the blob can keep; tested, refusing those fits
+    // cost more than the wrong fits it stopped (docs/perception/README.md, session 26).
     const auto [c, r] = *cylinder;
-    if (!silhouette_agrees(views[0], c, r, tolerance) ||
-        !silhouette_agrees(views[1], c, r, tolerance))
-      continue;
     const auto ends = column_ends(views, c, r);
     if (!ends) continue;
     return ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second);
