@@ -641,16 +641,57 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
   return std::nullopt;
 }
 
-bool projects_into(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
-                   const BlobView& blob) {
+namespace {
+
+// px: how far a blob may reach beyond the silhouette of the shape it is taken to show.
+constexpr double kShowsTolerancePx = 3.0;
+
+/// The pixel box of a vertical cylinder's silhouette in `cam`: across, its tangent bearings
+/// (as the turns of the rays through the box's sides from the bearing to the axis); down, the
+/// rows of its lid's and foot's nearest and farthest points along that bearing.
+struct SilhouetteBox {
+  double left_turn, right_turn;  // rad, counter-clockwise from the axis's bearing
+  double top_row, bottom_row;    // px
+};
+
+std::optional<SilhouetteBox> column_silhouette(const CameraFrame& cam,
+                                               const ObstacleShape& column) {
+  const Vec2 to_axis = column.center.head<2>() - cam.origin().head<2>();
+  const double dist = to_axis.norm();
+  if (!(dist > column.radius)) return std::nullopt;
+  const double half = std::asin(column.radius / dist);
+  const Vec2 u = to_axis / dist;
+  double top = std::numeric_limits<double>::infinity(), bottom = -top;
+  for (const double along : {dist - column.radius, dist + column.radius})
+    for (const double z : {column.center.z(), column.center.z() + column.height}) {
+      const Vec2 xy = cam.origin().head<2>() + along * u;
+      const Vec2 px = cam.pixel(Vec3(xy.x(), xy.y(), z));
+      if (!px.allFinite()) return std::nullopt;
+      top = std::min(top, px.y());
+      bottom = std::max(bottom, px.y());
+    }
+  return SilhouetteBox{half, -half, top, bottom};
+}
+
+}  // namespace
+
+bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                  const BlobView& blob) {
   const CameraFrame cam(rig, eta, blob.camera);
-  Vec3 at = shape.center;
-  if (shape.kind == ShapeKind::column)
-    at.z() = std::clamp(cam.origin().z(), shape.center.z(), shape.center.z() + shape.height);
-  const Vec2 px = cam.pixel(at);
   const Detection& d = blob.detection;
-  return px.x() >= d.left.x() - 1.0 && px.x() <= d.right.x() + 1.0 && px.y() >= d.top.y() - 1.0 &&
-         px.y() <= d.bottom.y() + 1.0;
+  if (shape.kind == ShapeKind::sphere) {
+    const Vec2 px = cam.pixel(shape.center);
+    return px.x() >= d.left.x() - 1.0 && px.x() <= d.right.x() + 1.0 && px.y() >= d.top.y() - 1.0 &&
+           px.y() <= d.bottom.y() + 1.0;
+  }
+  const std::optional<SilhouetteBox> box = column_silhouette(cam, shape);
+  if (!box) return false;
+  const double tolerance = kShowsTolerancePx / rig.intrinsics().f_px;
+  const Vec2 to_axis = shape.center.head<2>() - cam.origin().head<2>();
+  const double left = turn(to_axis, cam.ray(d.left.x() - 0.5, d.left.y()).head<2>());
+  const double right = turn(to_axis, cam.ray(d.right.x() + 0.5, d.right.y()).head<2>());
+  return left <= box->left_turn + tolerance && right >= box->right_turn - tolerance &&
+         d.bottom.y() + 0.5 >= box->top_row && d.top.y() - 0.5 <= box->bottom_row;
 }
 
 namespace {
@@ -718,8 +759,8 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
     const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
     std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, c, d, p);
     for (std::size_t i = 0; !shape && i < columns.size(); ++i)
-      if (projects_into(rig, at_origin, *columns[i], c) &&
-          projects_into(rig, at_origin, *columns[i], d))
+      if (shows_within(rig, at_origin, *columns[i], c) &&
+          shows_within(rig, at_origin, *columns[i], d))
         shape = *columns[i];
     if (shape) take_shape(rig, vision::StereoPair::vertical, *shape, ws, m);
   }

@@ -177,24 +177,31 @@ TEST(ShapeFitTest, FittedShapesGiveTheGeometricParallaxOfBothPairs) {
   EXPECT_TRUE(within_visible_distance(m.rig, h, ParallaxModel::shapes));
 }
 
-// A vertical match takes the horizontal pair's column only where it projects into the
-// match's blobs: the column itself does, its mirror image across the heading and a copy
-// behind the cameras do not.
-TEST(ShapeFitTest, AVerticalMatchTakesOnlyAColumnThatProjectsIntoItsBlobs) {
+// A vertical match takes the horizontal pair's column only where the match's blobs lie within
+// its silhouette across and share a row with it: the column's own blobs do; not its mirror
+// image across the heading, a copy behind the cameras, one a third as wide, or one standing
+// a metre above its lid.
+TEST(ShapeFitTest, AVerticalMatchTakesOnlyAColumnWhoseSilhouetteHoldsItsBlobs) {
   const ObstacleShape column = ObstacleShape::column(Vec3(4.0, 0.8, -4.0), 0.4, 3.0);
   const vision::StereoRig rig;
   const Vec4 eta(0.0, 0.0, -2.5, 0.0);
   const Measured m = measure(open_water({column}), eta);
   ASSERT_EQ(m.v.matches.size(), 1u);
   const auto [c, d] = pair_views(m.v, m.v.matches[0], vision::StereoPair::vertical);
-  EXPECT_TRUE(projects_into(rig, eta, column, c));
-  EXPECT_TRUE(projects_into(rig, eta, column, d));
+  EXPECT_TRUE(shows_within(rig, eta, column, c));
+  EXPECT_TRUE(shows_within(rig, eta, column, d));
   ObstacleShape elsewhere = column;
   elsewhere.center.y() = -0.8;  // mirrored across the heading: the other side of the picture
-  EXPECT_FALSE(projects_into(rig, eta, elsewhere, c));
+  EXPECT_FALSE(shows_within(rig, eta, elsewhere, c));
   ObstacleShape behind = column;
   behind.center.x() = -4.0;
-  EXPECT_FALSE(projects_into(rig, eta, behind, c));
+  EXPECT_FALSE(shows_within(rig, eta, behind, c));
+  ObstacleShape narrow = column;
+  narrow.radius /= 3.0;
+  EXPECT_FALSE(shows_within(rig, eta, narrow, c));
+  ObstacleShape above = column;
+  above.center.z() += column.height + 1.0;
+  EXPECT_FALSE(shows_within(rig, eta, above, c));
 }
 
 TEST(ShapeFitTest, BadParametersAndMissingBlobsAreErrors) {

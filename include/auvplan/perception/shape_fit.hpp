@@ -66,16 +66,19 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
                                         const BlobView& a, const BlobView& b,
                                         const ShapeFitParams& p = {});
 
-/// Whether `shape`'s part at a camera's height (a column's axis, clamped to its lid and
-/// foot; a sphere's centre) projects into `blob`'s box in `blob.camera`'s picture at pose
-/// `eta`: how the vertical pair's matches find the column the horizontal pair fitted.
-bool projects_into(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
-                   const BlobView& blob);
+/// Whether `blob` lies within a column's silhouette in `blob.camera`'s picture at pose `eta`:
+/// between its tangent bearings across (within 3 px) and sharing a row with it down (between
+/// the rows of its lid's and foot's nearest and farthest points; an end the horizontal pair
+/// saw cut may lie inside what this camera shows); for a sphere, its centre inside the blob's
+/// box. How a vertical pair's match finds the column the horizontal pair fitted.
+bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                  const BlobView& blob);
 
 /// ParallaxModel::shapes on both pairs' measurements at one pose (measure_pair with
 /// keep_blobs; either may be empty): each horizontal match gets the sphere fitted to its
 /// blobs in A and B, else the column; each vertical match the sphere fitted in C and D, else
-/// the first column of the horizontal matches that projects into both its blobs. Sets
+/// the first column of the horizontal matches within whose silhouette both its blobs lie
+/// (shows_within). Sets
 /// MatchedObstacle::shape, theta_shape and nearest_shape_rig (pose 0). Throws ConfigError
 /// when a measurement with matches holds no blob images of the rig's picture size, or for
 /// invalid `p`.
