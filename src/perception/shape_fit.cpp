@@ -62,6 +62,27 @@ Box box_of(const Detection& d) {
           static_cast<int>(std::floor(d.top.y())), static_cast<int>(std::floor(d.bottom.y()))};
 }
 
+/// The check every public fit starts with: the blob image is the rig's picture size and the
+/// detection's box lies inside it (the scans index it unchecked).
+void require_view(const vision::StereoRig& rig, const BlobView& blob) {
+  const vision::CameraIntrinsics& k = rig.intrinsics();
+  const LabelImage& l = blob.blobs;
+  if (l.width != k.width || l.height != k.height || !l.well_formed())
+    throw ConfigError("shape fit: camera " + vision::to_string(blob.camera) + "'s blob image is " +
+                      std::to_string(l.width) + " x " + std::to_string(l.height) +
+                      " px; expected the cameras' " + std::to_string(k.width) + " x " +
+                      std::to_string(k.height) + " px");
+  const Detection& d = blob.detection;
+  const auto inside = [&](const Vec2& q) {
+    return q.x() >= 0.0 && q.y() >= 0.0 && q.x() < l.width && q.y() < l.height;
+  };
+  if (!(inside(d.left) && inside(d.right) && inside(d.top) && inside(d.bottom) &&
+        d.left.x() <= d.right.x() && d.top.y() <= d.bottom.y()))
+    throw ConfigError("shape fit: camera " + vision::to_string(blob.camera) + "'s detection " +
+                      std::to_string(blob.index) + " does not lie inside its " +
+                      std::to_string(l.width) + " x " + std::to_string(l.height) + " px picture");
+}
+
 /// The tangent cone of one picture's outline: apex, unit axis and cos of the half angle.
 struct Cone {
   Vec3 apex, axis;
@@ -95,7 +116,8 @@ ConeFit fit_cone(const std::vector<Vec3>& rays, const std::vector<char>& kept) {
   // The outline must span enough of a circle to fix one.
   const Vec3 mean = r_sum / n;
   const Eigen::SelfAdjointEigenSolver<Mat3> spread(rr / n - mean * mean.transpose());
-  const Vec3 ev = spread.eigenvalues();  // ascending: along the axis, across the chord, along
+  // Ascending: along the axis, across the arc's chord, along it.
+  const Vec3 ev = spread.eigenvalues();
   if (!(ev(1) >= kMinArcSpread * ev(2))) return fit;
   const Vec3 w = rr.fullPivLu().solve(r_sum);
   if (!(w.norm() > 1.0)) return fit;
@@ -153,10 +175,9 @@ void outline_rays(const CameraFrame& cam, const BlobView& blob, std::vector<Vec3
   }
 }
 
-/// The tangent cone of the blob's outline, fitted with trimming: each round keeps the edges
-/// within twice the median offset (at least a pixel) of the last round's cone. Kept when at
-/// least kMinKept of the edges stay and their root mean square offset is within
-/// sphere_residual_px.
+/// The tangent cone of the blob's outline, fitted with trimming (kTrimRounds, kTakeBack).
+/// Kept when at least min_edges edges show, kMinKept of them stay on the final cone and
+/// their root mean square offset is within sphere_residual_px.
 std::optional<Cone> outline_cone(const vision::StereoRig& rig, const Vec4& eta,
                                  const BlobView& blob, const ShapeFitParams& p) {
   thread_local std::vector<Vec3> rays;
@@ -189,28 +210,25 @@ std::optional<Cone> outline_cone(const vision::StereoRig& rig, const Vec4& eta,
     keep_within(quantile(kMinKept));
     fit = fit_cone(rays, kept);
   }
+  // The kept edges' count and root mean square offset from `cone`.
+  const auto kept_offsets = [&](const ConeFit& cone) {
+    offsets(cone);
+    double sq = 0.0;
+    std::size_t stay = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (kept[i]) {
+        sq += off[i] * off[i];
+        ++stay;
+      }
+    return std::pair{stay, std::sqrt(sq / static_cast<double>(std::max<std::size_t>(stay, 1)))};
+  };
   if (!fit.ok()) return std::nullopt;
-  offsets(fit);
-  double sq = 0.0;
-  std::size_t stay = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (kept[i]) {
-      sq += off[i] * off[i];
-      ++stay;
-    }
-  keep_within(std::max(1.0, kTakeBack * std::sqrt(sq / static_cast<double>(stay))));
+  keep_within(std::max(1.0, kTakeBack * kept_offsets(fit).second));
   fit = fit_cone(rays, kept);
   if (!fit.ok()) return std::nullopt;
-  offsets(fit);
-  sq = 0.0;
-  stay = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    if (kept[i]) {
-      sq += off[i] * off[i];
-      ++stay;
-    }
+  const auto [stay, rms] = kept_offsets(fit);
   if (!(static_cast<double>(stay) >= kMinKept * static_cast<double>(n))) return std::nullopt;
-  if (!(std::sqrt(sq / static_cast<double>(stay)) <= p.sphere_residual_px)) return std::nullopt;
+  if (!(rms <= p.sphere_residual_px)) return std::nullopt;
   return Cone{cam.origin(), fit.w.normalized(), fit.cos_half};
 }
 
@@ -429,6 +447,8 @@ Issues validate(const ShapeFitParams& p) {
 std::optional<ObstacleShape> fit_sphere(const vision::StereoRig& rig, const Vec4& eta,
                                         const BlobView& first, const BlobView& second,
                                         const ShapeFitParams& p) {
+  require_view(rig, first);
+  require_view(rig, second);
   const std::optional<Cone> c1 = outline_cone(rig, eta, first, p);
   if (!c1) return std::nullopt;
   const std::optional<Cone> c2 = outline_cone(rig, eta, second, p);
@@ -541,8 +561,7 @@ double rim_spread(const std::vector<RimRay>& rims, const Vec2& c, double r) {
   return rims_seen > 0 ? spread / rims_seen : std::numeric_limits<double>::infinity();
 }
 
-// Fewest rim rays, over both pictures, that fix a column seen from one side; the radii searched.
-constexpr std::size_t kMinRimRays = 12;
+// m: the radii searched for a column seen from one side.
 constexpr double kMinRadius = 0.05, kMaxRadius = 5.0;
 
 /// A column of which both pictures show the same side only (`side`: 0 left, 1 right): the two
@@ -551,8 +570,9 @@ constexpr double kMinRadius = 0.05, kMaxRadius = 5.0;
 /// then golden-section refinement).
 std::optional<std::pair<Vec2, double>> one_sided_cylinder(const std::array<ColumnView, 2>& views,
                                                           std::size_t side,
-                                                          const std::vector<RimRay>& rims) {
-  if (rims.size() < kMinRimRays) return std::nullopt;
+                                                          const std::vector<RimRay>& rims,
+                                                          int min_rays) {
+  if (rims.size() < static_cast<std::size_t>(min_rays)) return std::nullopt;
   const SideLine &l0 = views[0].sides[side], &l1 = views[1].sides[side];
   Eigen::Matrix2d n;
   n << l0.normal.x(), l0.normal.y(), l1.normal.x(), l1.normal.y();
@@ -593,7 +613,9 @@ std::optional<std::pair<Vec2, double>> one_sided_cylinder(const std::array<Colum
 
 std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
                                         const BlobView& a, const BlobView& b,
-                                        const ShapeFitParams& /*p*/) {
+                                        const ShapeFitParams& p) {
+  require_view(rig, a);
+  require_view(rig, b);
   std::array<ColumnView, 2> views = {column_view(rig, eta, a), column_view(rig, eta, b)};
   unsigned seen = 0;
   for (std::size_t cam = 0; cam < 2; ++cam)
@@ -627,7 +649,7 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
     rims.clear();
     rim_rays(rig, eta, a, rims);
     rim_rays(rig, eta, b, rims);
-    const auto cylinder = one_sided_cylinder(views, side, rims);
+    const auto cylinder = one_sided_cylinder(views, side, rims, p.min_edges);
     if (!cylinder) continue;
     // No silhouette test here: the two lines hold by construction, and on the side both
     // pictures cut the blob ends where a border or the detector's cut from a touching
@@ -677,6 +699,7 @@ std::optional<SilhouetteBox> column_silhouette(const CameraFrame& cam,
 
 bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
                   const BlobView& blob) {
+  require_view(rig, blob);
   const CameraFrame cam(rig, eta, blob.camera);
   const Detection& d = blob.detection;
   if (shape.kind == ShapeKind::sphere) {

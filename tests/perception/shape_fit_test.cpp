@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <numbers>
 
 #include "auvplan/vision/camera_intrinsics.hpp"
@@ -45,6 +46,14 @@ std::pair<BlobView, BlobView> pair_views(const PairMeasurement& pm, const Matche
                    h ? vision::Camera::a : vision::Camera::c},
           BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second,
                    h ? vision::Camera::b : vision::Camera::d}};
+}
+
+/// Eq. (17) of the horizontal pair over `shape`'s surface grid, deg.
+double theta_h_deg(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape) {
+  vision::ParallaxWorkspace ws;
+  vision::ObstacleParallax out;
+  vision::compute_parallax(rig, eta, world::surface_points(shape, {}), ws, out);
+  return out.theta_h * kDegrees;
 }
 
 // A sphere off the heading, the vehicle yawed: both pairs' outlines give its centre within
@@ -112,12 +121,9 @@ TEST(ShapeFitTest, AColumnCutByTheBorderEndsWhereThePictureDoes) {
   const double t = (-qb - std::sqrt(qb * qb - qa * qc)) / qa;
   EXPECT_NEAR(fit->center.z() + fit->height, origin.z() + t * ray.z(), 0.05);
   EXPECT_NEAR(fit->center.z(), truth.center.z(), 0.05);  // the foot shows
-  vision::ParallaxWorkspace ws;
-  vision::ObstacleParallax geometric, fitted;
-  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
-  vision::compute_parallax(m.rig, eta, world::surface_points(*fit, {}), ws, fitted);
-  ASSERT_GT(geometric.theta_h, 0.0);
-  EXPECT_NEAR(fitted.theta_h * kDegrees, geometric.theta_h * kDegrees, 0.1);
+  const double geometric = theta_h_deg(m.rig, eta, truth);
+  ASSERT_GT(geometric, 0.0);
+  EXPECT_NEAR(theta_h_deg(m.rig, eta, *fit), geometric, 0.1);
 }
 
 // A column that the port border cuts in both pictures, so only its starboard side shows:
@@ -137,12 +143,9 @@ TEST(ShapeFitTest, AColumnSeenFromOneSideTakesItsRadiusFromTheRim) {
   EXPECT_NEAR(fit->radius, truth.radius, 0.03);
   EXPECT_LT((fit->center.head<2>() - truth.center.head<2>()).norm(), 0.12);
   EXPECT_NEAR(fit->center.z() + fit->height, truth.center.z() + truth.height, 0.05);
-  vision::ParallaxWorkspace ws;
-  vision::ObstacleParallax geometric, fitted;
-  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
-  vision::compute_parallax(m.rig, eta, world::surface_points(*fit, {}), ws, fitted);
-  ASSERT_GT(geometric.theta_h, 0.0);
-  EXPECT_NEAR(fitted.theta_h * kDegrees, geometric.theta_h * kDegrees, 0.2);
+  const double geometric = theta_h_deg(m.rig, eta, truth);
+  ASSERT_GT(geometric, 0.0);
+  EXPECT_NEAR(theta_h_deg(m.rig, eta, *fit), geometric, 0.2);
 }
 
 // fit_shapes on both pairs: the horizontal match gets the column from A and B, the vertical
@@ -223,6 +226,22 @@ TEST(ShapeFitTest, BadParametersAndMissingBlobsAreErrors) {
     EXPECT_NE(std::string(e.what()).find("horizontal pair's blob images"), std::string::npos);
   }
   EXPECT_THROW(fit_shapes(m.rig, m.h, m.v, p), ConfigError);
+  // The public fits check what they scan: a blob image of another size, a box outside it.
+  const Measured good = measure(scene, Vec4(0.0, 0.0, -2.0, 0.0));
+  const auto [a, b] = pair_views(good.h, good.h.matches[0], vision::StereoPair::horizontal);
+  const LabelImage small{4, 4, std::vector<std::uint16_t>(16, 0)};
+  EXPECT_THROW(
+      fit_sphere(good.rig, Vec4::Zero(), BlobView{small, a.detection, 0, vision::Camera::a}, b),
+      ConfigError);
+  Detection off_picture = a.detection;
+  off_picture.right.x() = 1e6;
+  EXPECT_THROW(fit_column(good.rig, Vec4::Zero(),
+                          BlobView{a.blobs, off_picture, a.index, vision::Camera::a}, b),
+               ConfigError);
+  off_picture.right.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(shows_within(good.rig, Vec4::Zero(), ObstacleShape::sphere(Vec3(3, 0, -2), 0.5),
+                            BlobView{a.blobs, off_picture, a.index, vision::Camera::a}),
+               ConfigError);
   PairMeasurement empty_h, empty_v;  // nothing matched: nothing to fit, no blobs needed
   EXPECT_NO_THROW(fit_shapes(m.rig, empty_h, empty_v));
   ParallaxModel model = ParallaxModel::points;

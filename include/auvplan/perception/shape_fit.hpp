@@ -33,8 +33,8 @@ struct ShapeFitParams {
   /// of the fitted cone, for the blob to be a sphere's (a column's corners lie far off any
   /// circle), (0, 100]
   double sphere_residual_px = 0.75;
-  /// Fewest own outline edges per picture for a sphere, and fewest rows per side line for a
-  /// column, [3, 10^6]
+  /// Fewest own outline edges per picture for a sphere, and fewest rim rays over both
+  /// pictures for a column seen from one side, [3, 10^6]
   int min_edges = 12;
 };
 
@@ -51,17 +51,21 @@ struct BlobView {
 
 /// The sphere whose tangent cones from the two cameras are the blobs' outlines, at vehicle
 /// pose `eta` (world frame); nullopt when either outline has fewer than min_edges own edges,
-/// spans too little of a circle to fix one, or lies farther from a circle than
-/// sphere_residual_px, or when the two axes do not meet in front of both cameras.
+/// spans too little of a circle to fix one, keeps less than 60% of its edges on the trimmed
+/// fit or lies farther from it than sphere_residual_px, or when the two axes do not meet in
+/// front of both cameras or give radii more than 25% apart. Throws ConfigError when a blob
+/// image is not the rig's picture size or a detection's box leaves it.
 std::optional<ObstacleShape> fit_sphere(const vision::StereoRig& rig, const Vec4& eta,
                                         const BlobView& first, const BlobView& second,
                                         const ShapeFitParams& p = {});
 
-/// The floor-standing column whose wall the side ends of the blobs in A and B touch (three
-/// of the four side lines at least, each of min_edges rows), at pose `eta` (world frame); its
-/// lid and foot where the rims seen in either picture are, and a lid or foot that neither
-/// picture shows 10 m above or below the vehicle. nullopt when the sides do not fix the
-/// column or give a radius outside (0.02, 20) m.
+/// The floor-standing column whose wall the side ends of the blobs in A and B touch, at pose
+/// `eta` (world frame): from three or four of the side lines when the fit agrees with both
+/// silhouettes, else, where both pictures show one side only, with the radius at which the
+/// rim rays (at least min_edges) meet the wall at one height per rim. Its lid and foot are
+/// where the rims at the blobs' middle columns meet the wall, and an end that a border or
+/// another blob cuts where the ray through the blob's end meets the near wall. nullopt when
+/// nothing fixes the column or the radius is outside (0.02, 20) m. Throws as fit_sphere.
 std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
                                         const BlobView& a, const BlobView& b,
                                         const ShapeFitParams& p = {});
@@ -70,7 +74,8 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
 /// between its tangent bearings across (within 3 px) and sharing a row with it down (between
 /// the rows of its lid's and foot's nearest and farthest points; an end the horizontal pair
 /// saw cut may lie inside what this camera shows); for a sphere, its centre inside the blob's
-/// box. How a vertical pair's match finds the column the horizontal pair fitted.
+/// box. How a vertical pair's match finds the column the horizontal pair fitted. Throws as
+/// fit_sphere.
 bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
                   const BlobView& blob);
 
@@ -78,10 +83,9 @@ bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleS
 /// keep_blobs; either may be empty): each horizontal match gets the sphere fitted to its
 /// blobs in A and B, else the column; each vertical match the sphere fitted in C and D, else
 /// the first column of the horizontal matches within whose silhouette both its blobs lie
-/// (shows_within). Sets
-/// MatchedObstacle::shape, theta_shape and nearest_shape_rig (pose 0). Throws ConfigError
-/// when a measurement with matches holds no blob images of the rig's picture size, or for
-/// invalid `p`.
+/// (shows_within). Sets MatchedObstacle::shape, theta_shape and nearest_shape_rig (pose 0).
+/// Throws ConfigError when a measurement with matches holds no blob images of the rig's
+/// picture size, or for invalid `p`.
 void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
                 PairMeasurement& vertical, const ShapeFitParams& p = {});
 
