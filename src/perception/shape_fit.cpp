@@ -498,10 +498,6 @@ std::optional<std::pair<Vec2, double>> tangent_cylinder(const std::array<ColumnV
   return std::pair{Vec2(x.head<2>()), x.z()};
 }
 
-}  // namespace
-
-namespace {
-
 /// A ray from a camera through a pixel edge on a blob's top or bottom boundary, where open
 /// water lies beyond: through a rim of the lid or the foot.
 struct RimRay {
@@ -642,13 +638,15 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
     return ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second);
   }
   // One side in both pictures: the rims fix the radius.
+  thread_local std::vector<RimRay> rims;
+  rims.clear();
   for (std::size_t side = 0; side < 2; ++side) {
     if (views[0].sides[side].rows < kMinSideRows || views[1].sides[side].rows < kMinSideRows)
       continue;
-    thread_local std::vector<RimRay> rims;
-    rims.clear();
-    rim_rays(rig, eta, a, rims);
-    rim_rays(rig, eta, b, rims);
+    if (rims.empty()) {
+      rim_rays(rig, eta, a, rims);
+      rim_rays(rig, eta, b, rims);
+    }
     const auto cylinder = one_sided_cylinder(views, side, rims, p.min_edges);
     if (!cylinder) continue;
     // No silhouette test here: the two lines hold by construction, and on the side both

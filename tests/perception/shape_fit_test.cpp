@@ -149,7 +149,7 @@ TEST(ShapeFitTest, AColumnSeenFromOneSideTakesItsRadiusFromTheRim) {
 }
 
 // fit_shapes on both pairs: the horizontal match gets the column from A and B, the vertical
-// match (whose level cameras cannot fix a column's distance) the same column by projection;
+// match (whose level cameras cannot fix a column's distance) the same column by its silhouette;
 // eq. (17) over the fitted column is the geometric value within 0.1 degrees (the axis comes
 // out 4 cm far at 4 m), and the shapes model reads it.
 TEST(ShapeFitTest, FittedShapesGiveTheGeometricParallaxOfBothPairs) {
