@@ -364,8 +364,10 @@ std::pair<double, double> wall_heights(const Vec3& origin, const Vec3& ray, cons
 /// The height of a column's end seen along `ray` at the blob's top (`top`) or bottom. A rim
 /// seen from above the lid is its far side, from below its near side; the foot's is its near
 /// side. Where the picture's border or another blob cuts the blob, the end is where the ray
-/// meets the near wall: no point beyond it shows, so a shape that ends there holds every
-/// point the pictures could count.
+/// meets the near wall: past a border no point is in the picture, so a shape that ends there
+/// holds every point the pictures could count (past another blob, which the geometric
+/// cameras see through, it is a guess; going on through the other blob was tried and not
+/// kept, docs/perception/README.md).
 double end_height(const Vec3& origin, const Vec3& ray, bool top, bool rim, const Vec2& c,
                   double r) {
   const auto [near_z, far_z] = wall_heights(origin, ray, c, r);
