@@ -10,6 +10,7 @@
 #include "auvplan/runs/evaluation_files.hpp"
 #include "auvplan/runs/training_run.hpp"
 #include "command.hpp"
+#include "parallax_model_flag.hpp"
 
 namespace auvplan::cli {
 
@@ -32,8 +33,7 @@ int run_evaluate(const EvaluateArgs& a) {
   runs::LoadedPolicy policy = runs::load_policy(runs::policy_path(a.policy, which));
   if (a.cameras && !env::parse_camera_source(*a.cameras, policy.config.env.camera_source))
     throw ConfigError("evaluate: --cameras " + *a.cameras + "; expected geometric or rendered");
-  if (a.parallax_model)
-    perception::parse_parallax_model(*a.parallax_model, policy.config.env.parallax_model);
+  apply_parallax_model_flag(a.parallax_model, policy.config.env.parallax_model);
   if (a.camera_threads) policy.config.env.camera_threads = *a.camera_threads;
   const env::ScenarioSource source = runs::evaluation_source(policy, a.scenario, a.generator);
   io::check_writable_directory(a.out);  // before the work, not after it
@@ -82,10 +82,7 @@ Command add_evaluate(CLI::App& parent) {
                   "Where the parallax comes from: the policy's own setting (default), "
                   "geometric, or rendered (pictures, detector and matcher each step)")
       ->check(CLI::IsMember({"geometric", "rendered"}));
-  app->add_option("--parallax-model", a->parallax_model,
-                  "Rendered cameras: eq. (17) over each match's blob points or over the shape "
-                  "fitted to its blobs (default: the policy's cameras.parallax_model)")
-      ->check(CLI::IsMember({"points", "shapes"}));
+  add_parallax_model_flag(*app, a->parallax_model);
   app->add_option("--camera-threads", a->camera_threads,
                   "Rendered cameras: measure the two stereo pairs on 1 or 2 threads (default: "
                   "the policy's cameras.threads); the results are the same")

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "auvplan/core/table.hpp"
@@ -16,6 +17,7 @@
 #include "auvplan/world/scenario_generator.hpp"
 #include "auvplan/world/surface_grid.hpp"
 #include "command.hpp"
+#include "parallax_model_flag.hpp"
 
 namespace auvplan::cli {
 
@@ -29,7 +31,7 @@ struct AccuracyArgs {
   std::uint64_t seed = 1;
   bool range_test = true;
   std::string segmentation = "detector";
-  std::string model;  // empty: the config's cameras.parallax_model
+  std::optional<std::string> model;  // unset: the config's cameras.parallax_model
 };
 
 /// The config's detector and matcher (env::EnvParams::detector, match), as the environment's
@@ -41,7 +43,7 @@ perception::AccuracyParams params(const AccuracyArgs& a, const env::EnvParams& e
   p.range_test = a.range_test;
   p.model = env.parallax_model;
   p.shape_fit = env.shape_fit;
-  if (!a.model.empty()) perception::parse_parallax_model(a.model, p.model);
+  apply_parallax_model_flag(a.model, p.model);
   p.segmentation = a.segmentation == "labels" ? perception::Segmentation::labels
                                               : perception::Segmentation::detector;
   return p;
@@ -354,10 +356,7 @@ Command add_perception_accuracy(CLI::App& parent) {
                   "detector (default) or labels: blobs from the renderer's labels, one per "
                   "obstacle, to score the matcher on perfect segmentation")
       ->check(CLI::IsMember({"detector", "labels"}));
-  app->add_option("--parallax-model", a->model,
-                  "points or shapes: what each match's eq. (17) is taken over (default the "
-                  "config's cameras.parallax_model, else points)")
-      ->check(CLI::IsMember({"points", "shapes"}));
+  add_parallax_model_flag(*app, a->model);
   app->add_option("--seed", a->seed, "Seed of the poses and the sensor noise (default 1)");
   app->add_option("--out", a->out,
                   "CSV file for the table (one row per attenuation scale); with several scales "

@@ -769,22 +769,21 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
         BlobView{pm.first_blobs, pm.first[static_cast<std::size_t>(m.first)], m.first, c1},
         BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second, c2}};
   };
-  std::vector<const ObstacleShape*> columns;
   for (MatchedObstacle& m : horizontal.matches) {
     const auto [a, b] = views(horizontal, m, vision::Camera::a, vision::Camera::b);
     std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, a, b, p);
     if (!shape) shape = fit_column(rig, at_origin, a, b, p);
     if (shape) take_shape(rig, vision::StereoPair::horizontal, *shape, ws, m);
   }
-  for (const MatchedObstacle& m : horizontal.matches)
-    if (m.shape && m.shape->kind == ShapeKind::column) columns.push_back(&*m.shape);
   for (MatchedObstacle& m : vertical.matches) {
     const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
     std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, c, d, p);
-    for (std::size_t i = 0; !shape && i < columns.size(); ++i)
-      if (shows_within(rig, at_origin, *columns[i], c) &&
-          shows_within(rig, at_origin, *columns[i], d))
-        shape = *columns[i];
+    for (const MatchedObstacle& h : horizontal.matches) {
+      if (shape) break;
+      if (h.shape && h.shape->kind == ShapeKind::column &&
+          shows_within(rig, at_origin, *h.shape, c) && shows_within(rig, at_origin, *h.shape, d))
+        shape = h.shape;
+    }
     if (shape) take_shape(rig, vision::StereoPair::vertical, *shape, ws, m);
   }
 }
