@@ -112,6 +112,7 @@ void describe(Visitor& v, env::EnvParams& p) {
     c.section("shape_fit", [&](Visitor& f) {
       f.num("sphere_residual_px", p.shape_fit.sphere_residual_px);
       f.integer("min_edges", p.shape_fit.min_edges);
+      f.num("min_overlap", p.shape_fit.min_overlap);
     });
     c.integer("threads", p.camera_threads);
   });

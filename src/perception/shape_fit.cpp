@@ -18,6 +18,13 @@ namespace auvplan::perception {
 
 namespace {
 
+// px: the margin round a blob's box over which silhouette_overlap compares (at least; a
+// quarter of the box's side where that is more), so that a fitted shape far larger than the
+// blob shows.
+constexpr int kOverlapMarginPx = 4;
+// Pixels silhouette_overlap samples at most (a regular grid over the box and margin).
+constexpr double kOverlapSamples = 1024.0;
+
 // Fewest rows that make a side line of a column.
 constexpr int kMinSideRows = 1;
 // A sphere's outline must span enough of its circle to fix it: the rays' spread across the
@@ -443,6 +450,7 @@ Issues validate(const ShapeFitParams& p) {
     sink.add("sphere_residual_px",
              "must be in (0, 100], got " + IssueSink::num(p.sphere_residual_px));
   sink.in_range("min_edges", p.min_edges, 3, 1e6);
+  sink.in_range("min_overlap", p.min_overlap, 0.0, 1.0);
   return issues;
 }
 
@@ -607,11 +615,13 @@ std::optional<std::pair<Vec2, double>> one_sided_cylinder(const std::array<Colum
   return std::pair{axis(r), r};
 }
 
-}  // namespace
-
-std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
-                                        const BlobView& a, const BlobView& b,
-                                        const ShapeFitParams& p) {
+/// Each column that the blobs' side lines fix, in the order fit_column prefers them, to
+/// `take` until it returns true: from all the side lines, else each three of four, when the
+/// fit agrees with both silhouettes; then, where both pictures show one side only, from the
+/// rims.
+template <typename Take>
+void each_column_fit(const vision::StereoRig& rig, const Vec4& eta, const BlobView& a,
+                     const BlobView& b, const ShapeFitParams& p, Take take) {
   require_view(rig, a);
   require_view(rig, b);
   std::array<ColumnView, 2> views = {column_view(rig, eta, a), column_view(rig, eta, b)};
@@ -637,7 +647,9 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
       continue;
     const auto ends = column_ends(views, c, r);
     if (!ends) continue;
-    return ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second);
+    if (take(
+            ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second)))
+      return;
   }
   // One side in both pictures: the rims fix the radius.
   thread_local std::vector<RimRay> rims;
@@ -658,9 +670,23 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
     const auto [c, r] = *cylinder;
     const auto ends = column_ends(views, c, r);
     if (!ends) continue;
-    return ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second);
+    if (take(
+            ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second)))
+      return;
   }
-  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4& eta,
+                                        const BlobView& a, const BlobView& b,
+                                        const ShapeFitParams& p) {
+  std::optional<ObstacleShape> first;
+  each_column_fit(rig, eta, a, b, p, [&](const ObstacleShape& s) {
+    first = s;
+    return true;
+  });
+  return first;
 }
 
 namespace {
@@ -719,6 +745,71 @@ bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleS
 
 namespace {
 
+/// Whether the ray o + t d (t > 0) meets the solid `shape`.
+bool ray_meets(const ObstacleShape& shape, const Vec3& o, const Vec3& d) {
+  if (shape.kind == ShapeKind::sphere) {
+    const Vec3 oc = o - shape.center;
+    const double b = oc.dot(d), c = oc.squaredNorm() - shape.radius * shape.radius;
+    const double disc = b * b - d.squaredNorm() * c;
+    return disc >= 0.0 && -b + std::sqrt(disc) > 0.0;
+  }
+  // The ray's stretch inside the infinite cylinder, then inside the slab of its heights.
+  const Vec2 oc = o.head<2>() - shape.center.head<2>();
+  const Vec2 dxy = d.head<2>();
+  const double a = dxy.squaredNorm(), b = oc.dot(dxy),
+               c = oc.squaredNorm() - shape.radius * shape.radius;
+  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
+  if (a > 0.0) {
+    const double disc = b * b - a * c;
+    if (disc < 0.0) return false;
+    const double root = std::sqrt(disc);
+    t0 = std::max(t0, (-b - root) / a);
+    t1 = std::min(t1, (-b + root) / a);
+  } else if (c > 0.0) {
+    return false;
+  }
+  const double z0 = shape.center.z() - o.z(), z1 = z0 + shape.height;
+  if (d.z() != 0.0) {
+    const double s0 = z0 / d.z(), s1 = z1 / d.z();
+    t0 = std::max(t0, std::min(s0, s1));
+    t1 = std::min(t1, std::max(s0, s1));
+  } else if (z0 > 0.0 || z1 < 0.0) {
+    return false;
+  }
+  return t0 <= t1;
+}
+
+}  // namespace
+
+double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                          const BlobView& blob) {
+  require_view(rig, blob);
+  const CameraFrame cam(rig, eta, blob.camera);
+  const LabelImage& l = blob.blobs;
+  const auto id = static_cast<std::uint16_t>(blob.index + 1);
+  const Box b = box_of(blob.detection);
+  const int grow_x = std::max(kOverlapMarginPx, (b.x1 - b.x0 + 1) / 4);
+  const int grow_y = std::max(kOverlapMarginPx, (b.y1 - b.y0 + 1) / 4);
+  const int x0 = std::max(0, b.x0 - grow_x), x1 = std::min(l.width - 1, b.x1 + grow_x);
+  const int y0 = std::max(0, b.y0 - grow_y), y1 = std::min(l.height - 1, b.y1 + grow_y);
+  const long area = static_cast<long>(x1 - x0 + 1) * (y1 - y0 + 1);
+  const int step =
+      std::max(1, static_cast<int>(std::sqrt(static_cast<double>(area) / kOverlapSamples)));
+  long both = 0, either = 0;
+  for (int y = y0; y <= y1; y += step)
+    for (int x = x0; x <= x1; x += step) {
+      const std::uint16_t at = l.ids[static_cast<std::size_t>(y) * l.width + x];
+      if (at != 0 && at != id) continue;  // another blob: it may hide the shape
+      const bool shown = ray_meets(shape, cam.origin(), cam.ray(x + 0.5, y + 0.5));
+      const bool own = at == id;
+      both += shown && own;
+      either += shown || own;
+    }
+  return either > 0 ? static_cast<double>(both) / static_cast<double>(either) : 0.0;
+}
+
+namespace {
+
 /// The point of `shape` nearest `p`.
 Vec3 nearest_on(const ObstacleShape& shape, const Vec3& p) {
   if (shape.kind == ShapeKind::sphere)
@@ -755,6 +846,48 @@ void require_blobs(const vision::StereoRig& rig, const PairMeasurement& m, const
 
 }  // namespace
 
+namespace {
+
+/// The shape that explains a pair's two blobs best (silhouette_overlap, the smaller of the
+/// two), of those offered to it: the first offered that explains both at least `enough` ends
+/// the search (offer returns true then).
+class BestExplanation {
+ public:
+  BestExplanation(const vision::StereoRig& rig, const BlobView& first, const BlobView& second,
+                  double enough)
+      : rig_(rig), first_(first), second_(second), enough_(enough) {}
+
+  bool offer(const ObstacleShape& s) {
+    const Vec4 at_origin = Vec4::Zero();
+    const double o = std::min(silhouette_overlap(rig_, at_origin, s, first_),
+                              silhouette_overlap(rig_, at_origin, s, second_));
+    if (o > overlap_) {
+      best_ = s;
+      overlap_ = o;
+    }
+    return done();
+  }
+  bool done() const noexcept { return overlap_ >= enough_; }
+  double overlap() const noexcept { return overlap_; }
+  const std::optional<ObstacleShape>& best() const noexcept { return best_; }
+
+ private:
+  const vision::StereoRig& rig_;
+  const BlobView &first_, &second_;
+  double enough_;
+  std::optional<ObstacleShape> best_;
+  double overlap_ = -1.0;
+};
+
+/// Whether both blobs lie within the shape's silhouette (shows_within).
+bool shows_both(const vision::StereoRig& rig, const ObstacleShape& shape, const BlobView& first,
+                const BlobView& second) {
+  const Vec4 at_origin = Vec4::Zero();
+  return shows_within(rig, at_origin, shape, first) && shows_within(rig, at_origin, shape, second);
+}
+
+}  // namespace
+
 void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
                 PairMeasurement& vertical, const ShapeFitParams& p) {
   if (Issues issues = validate(p); !issues.empty())
@@ -769,22 +902,31 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
         BlobView{pm.first_blobs, pm.first[static_cast<std::size_t>(m.first)], m.first, c1},
         BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second, c2}};
   };
-  for (MatchedObstacle& m : horizontal.matches) {
+  // Each horizontal match's own fits: the sphere, then the columns in fit_column's order.
+  std::vector<BestExplanation> own;
+  own.reserve(horizontal.matches.size());
+  for (const MatchedObstacle& m : horizontal.matches) {
     const auto [a, b] = views(horizontal, m, vision::Camera::a, vision::Camera::b);
-    std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, a, b, p);
-    if (!shape) shape = fit_column(rig, at_origin, a, b, p);
-    if (shape) take_shape(rig, vision::StereoPair::horizontal, *shape, ws, m);
+    BestExplanation& e = own.emplace_back(rig, a, b, p.min_overlap);
+    const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, a, b, p);
+    if (!(sphere && e.offer(*sphere)))
+      each_column_fit(rig, at_origin, a, b, p, [&](const ObstacleShape& s) { return e.offer(s); });
   }
+  for (std::size_t i = 0; i < horizontal.matches.size(); ++i)
+    if (own[i].best())
+      take_shape(rig, vision::StereoPair::horizontal, *own[i].best(), ws, horizontal.matches[i]);
+  // C and D stand at one horizontal position, so their sides fix no column: a vertical match
+  // takes its own sphere or a horizontal match's column.
   for (MatchedObstacle& m : vertical.matches) {
     const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
-    std::optional<ObstacleShape> shape = fit_sphere(rig, at_origin, c, d, p);
-    for (const MatchedObstacle& h : horizontal.matches) {
-      if (shape) break;
-      if (h.shape && h.shape->kind == ShapeKind::column &&
-          shows_within(rig, at_origin, *h.shape, c) && shows_within(rig, at_origin, *h.shape, d))
-        shape = h.shape;
-    }
-    if (shape) take_shape(rig, vision::StereoPair::vertical, *shape, ws, m);
+    BestExplanation e(rig, c, d, p.min_overlap);
+    if (const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, c, d, p))
+      e.offer(*sphere);
+    for (const MatchedObstacle& h : horizontal.matches)
+      if (!e.done() && h.shape && h.shape->kind == ShapeKind::column &&
+          shows_both(rig, *h.shape, c, d))
+        e.offer(*h.shape);
+    if (e.best()) take_shape(rig, vision::StereoPair::vertical, *e.best(), ws, m);
   }
 }
 

@@ -215,7 +215,8 @@ TEST(Config, ParallaxModelIsReadWrittenAndChecked) {
   EXPECT_EQ(parse_config("seed: 1\n", "c.yaml").env.parallax_model,
             perception::ParallaxModel::points);
   const RunConfig c = parse_config(
-      "cameras:\n  parallax_model: shapes\n  shape_fit: {sphere_residual_px: 1.5, min_edges: 20}\n",
+      "cameras:\n  parallax_model: shapes\n  shape_fit: {sphere_residual_px: 1.5, min_edges: 20, "
+      "min_overlap: 0.8}\n",
       "c.yaml");
   EXPECT_EQ(c.env.parallax_model, perception::ParallaxModel::shapes);
   EXPECT_EQ(c.env.shape_fit.sphere_residual_px, 1.5);
@@ -223,11 +224,14 @@ TEST(Config, ParallaxModelIsReadWrittenAndChecked) {
   const RunConfig round = parse_config(to_yaml(c), "round.yaml");
   EXPECT_EQ(round.env.parallax_model, perception::ParallaxModel::shapes);
   EXPECT_EQ(round.env.shape_fit.min_edges, 20);
+  EXPECT_EQ(round.env.shape_fit.min_overlap, 0.8);
   EXPECT_EQ(config_error("cameras:\n  parallax_model: blobs\n"),
             "c.yaml:2:19: cameras.parallax_model: unknown value 'blobs'; expected one of points, "
             "shapes");
   EXPECT_EQ(config_error("cameras:\n  shape_fit: {min_edges: 2}\n"),
             "c.yaml:2:26: cameras.shape_fit.min_edges: must be in [3, 1e+06], got 2");
+  EXPECT_EQ(config_error("cameras:\n  shape_fit: {min_overlap: 1.5}\n"),
+            "c.yaml:2:28: cameras.shape_fit.min_overlap: must be in [0, 1], got 1.5");
 }
 
 // cameras.detector and cameras.match reach the environment's rendered source; they

@@ -9,6 +9,8 @@
 #include <limits>
 #include <numbers>
 
+#include "auvplan/io/config.hpp"
+#include "auvplan/perception/accuracy.hpp"
 #include "auvplan/vision/camera_intrinsics.hpp"
 #include "auvplan/vision/parallax.hpp"
 #include "auvplan/world/surface_grid.hpp"
@@ -207,14 +209,127 @@ TEST(ShapeFitTest, AVerticalMatchTakesOnlyAColumnWhoseSilhouetteHoldsItsBlobs) {
   EXPECT_FALSE(shows_within(rig, eta, above, c));
 }
 
+// silhouette_overlap scores a shape by the blob it should explain: the true sphere covers its
+// blob (at least 0.95); one moved sideways by two radii misses it (at most 0.05); one of twice
+// the radius covers the box and its margin, about pi/4 of the box over 1.5^2 of it, 0.35
+// (0.25-0.5). Pixels of another blob are left out, not counted against the shape: with half the
+// blob relabelled as a neighbour's the true sphere still scores 0.95, with that half made open
+// water about 0.5.
+TEST(ShapeFitTest, SilhouetteOverlapScoresHowWellAShapeExplainsItsBlob) {
+  const ObstacleShape truth = ObstacleShape::sphere(Vec3(3.2, 0.9, -1.7), 0.5);
+  const Vec4 eta(0.1, 0.2, -2.0, 0.25);
+  const Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  const auto [a, b] = pair_views(m.h, m.h.matches[0], vision::StereoPair::horizontal);
+  EXPECT_GE(silhouette_overlap(m.rig, eta, truth, a), 0.95);
+  EXPECT_GE(silhouette_overlap(m.rig, eta, truth, b), 0.95);
+  ObstacleShape aside = truth;
+  aside.center += Vec3(0.0, 2.0 * truth.radius, 0.0);
+  EXPECT_LE(silhouette_overlap(m.rig, eta, aside, a), 0.05);
+  ObstacleShape larger = truth;
+  larger.radius *= 2.0;
+  const double large = silhouette_overlap(m.rig, eta, larger, a);
+  EXPECT_GT(large, 0.25);
+  EXPECT_LT(large, 0.5);
+  const auto halved = [&](std::uint16_t label) {
+    LabelImage l = a.blobs;
+    const auto id = static_cast<std::uint16_t>(a.index + 1);
+    const int middle = static_cast<int>(a.detection.centre.x());
+    for (int y = 0; y < l.height; ++y)
+      for (int x = middle; x < l.width; ++x)
+        if (std::uint16_t& at = l.ids[static_cast<std::size_t>(y) * l.width + x]; at == id)
+          at = label;
+    return l;
+  };
+  const LabelImage neighbour = halved(2), water = halved(0);
+  EXPECT_GE(
+      silhouette_overlap(m.rig, eta, truth, BlobView{neighbour, a.detection, a.index, a.camera}),
+      0.95);
+  const double cut =
+      silhouette_overlap(m.rig, eta, truth, BlobView{water, a.detection, a.index, a.camera});
+  EXPECT_GT(cut, 0.4);
+  EXPECT_LT(cut, 0.6);
+}
+
+// fit_shapes takes the candidate that explains the blobs best unless one explains them at
+// least min_overlap first: on the paper scenario's columns at a few poses, each horizontal
+// match's shape explains its blobs at least as well as fit_column's first fit does (up to
+// min_overlap), and with min_overlap 0 it is that first fit.
+TEST(ShapeFitTest, FitShapesTakesTheFitThatExplainsTheBlobsBest) {
+  const world::ScenarioParams scene =
+      open_water({ObstacleShape::column(Vec3(4.0, 0.9, -4.0), 0.5, 2.2),
+                  ObstacleShape::column(Vec3(5.5, -1.2, -4.0), 0.7, 3.1),
+                  ObstacleShape::sphere(Vec3(3.0, -0.3, -1.5), 0.4)});
+  int compared = 0;
+  for (const Vec4& eta : {Vec4(0.0, 0.0, -2.0, 0.0), Vec4(0.5, 0.2, -1.6, 0.15),
+                          Vec4(-0.5, -0.3, -2.6, -0.2), Vec4(1.0, 0.0, -1.2, 0.05)}) {
+    Measured m = measure(scene, eta);
+    PairMeasurement first = m.h, unused = m.v;
+    ShapeFitParams first_fit;
+    first_fit.min_overlap = 0.0;
+    fit_shapes(m.rig, first, unused, first_fit);
+    fit_shapes(m.rig, m.h, m.v);
+    for (std::size_t i = 0; i < m.h.matches.size(); ++i) {
+      const auto [a, b] = pair_views(m.h, m.h.matches[i], vision::StereoPair::horizontal);
+      const Vec4 at_origin = Vec4::Zero();
+      const auto explains = [&](const ObstacleShape& s) {
+        return std::min(silhouette_overlap(m.rig, at_origin, s, a),
+                        silhouette_overlap(m.rig, at_origin, s, b));
+      };
+      const std::optional<ObstacleShape>& chosen = m.h.matches[i].shape;
+      const std::optional<ObstacleShape>& old = first.matches[i].shape;
+      ASSERT_EQ(chosen.has_value(), old.has_value());
+      if (!old) continue;
+      const std::optional<ObstacleShape> sphere = fit_sphere(m.rig, at_origin, a, b);
+      const std::optional<ObstacleShape> column = fit_column(m.rig, at_origin, a, b);
+      const ObstacleShape& expected_first = sphere ? *sphere : *column;
+      EXPECT_EQ(old->center, expected_first.center);
+      EXPECT_EQ(old->radius, expected_first.radius);
+      EXPECT_GE(explains(*chosen), std::min(ShapeFitParams{}.min_overlap, explains(*old)));
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 8);
+}
+
+// Pose 530 of perception-accuracy's paper scenario (seed 1): a column's first fit (from its
+// side lines) reads eq. (17) 4.7 degrees off the geometric value; of its candidates, the fit
+// that explains the blobs best reads it within 0.1 degrees.
+TEST(ShapeFitTest, TheBestExplanationMendsAWrongFirstFitOnThePaperScenario) {
+  const io::ScenarioFile file =
+      io::load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/configs/scenarios/paper_sim.yaml");
+  const Renderer renderer(vision::StereoRig{}, file.water ? *file.water : WaterParams{});
+  const auto surfaces = world::surface_points(file.scenario.obstacles, {});
+  constexpr int kPaperPose = 530;
+  Rng rng(1);
+  Vec4 eta = Vec4::Zero();
+  for (int i = 0; i <= kPaperPose; ++i) eta = random_free_pose(file.scenario, 0.5, rng);
+  const std::uint64_t seed = Rng::derived(1, kPaperPose + 1).next_u64();
+  const auto error_deg = [&](double min_overlap) {
+    AccuracyParams p;
+    p.model = ParallaxModel::shapes;
+    p.shape_fit.min_overlap = min_overlap;
+    const PoseAccuracy pose = measure_pose(renderer, file.scenario, surfaces, eta, seed, p);
+    for (const ParallaxSample& q : pose.parallax)
+      if (q.obstacle == 2 && q.pair == vision::StereoPair::horizontal)
+        return std::abs(q.detected - q.geometric) * kDegrees;
+    ADD_FAILURE() << "no horizontal sample of obstacle 2";
+    return 0.0;
+  };
+  EXPECT_GT(error_deg(0.0), 4.0);
+  EXPECT_LT(error_deg(ShapeFitParams{}.min_overlap), 0.1);
+}
+
 TEST(ShapeFitTest, BadParametersAndMissingBlobsAreErrors) {
   ShapeFitParams p;
   p.sphere_residual_px = 0.0;
   p.min_edges = 2;
+  p.min_overlap = 1.5;
   const Issues issues = validate(p);
-  ASSERT_EQ(issues.size(), 2u);
+  ASSERT_EQ(issues.size(), 3u);
   EXPECT_EQ(issues[0].path, "sphere_residual_px");
   EXPECT_EQ(issues[1].path, "min_edges");
+  EXPECT_EQ(issues[2].path, "min_overlap");
   const world::ScenarioParams scene = open_water({ObstacleShape::sphere(Vec3(3, 0, -2), 0.5)});
   Measured m = measure(scene, Vec4(0.0, 0.0, -2.0, 0.0));
   ASSERT_FALSE(m.h.matches.empty());

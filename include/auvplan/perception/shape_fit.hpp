@@ -36,6 +36,10 @@ struct ShapeFitParams {
   /// Fewest own outline edges per picture for a sphere, and fewest rim rays over both
   /// pictures for a column seen from one side, [3, 10^6]
   int min_edges = 12;
+  /// A fit that explains both of a match's blobs at least this well (silhouette_overlap, the
+  /// smaller of the two) is taken at once; else fit_shapes takes the candidate that explains
+  /// them best. 0: the first fit, as fit_column orders them. [0, 1]
+  double min_overlap = 0.95;
 };
 
 /// All problems of `p`.
@@ -79,13 +83,24 @@ std::optional<ObstacleShape> fit_column(const vision::StereoRig& rig, const Vec4
 bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
                   const BlobView& blob);
 
+/// How well `shape` explains `blob`: over the blob's box and a margin round it (a quarter of
+/// its side, at least 4 px; sampled on a regular grid of about 1024 pixels at most), the pixels
+/// whose ray meets the shape and are the blob's, over those that are either, leaving out pixels of
+/// other blobs (a nearer obstacle may hide the shape there). 1 for a perfect fit, 0 for none.
+/// Throws as fit_sphere.
+double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
+                          const BlobView& blob);
+
 /// ParallaxModel::shapes on both pairs' measurements at one pose (measure_pair with
-/// keep_blobs; either may be empty): each horizontal match gets the sphere fitted to its
-/// blobs in A and B, else the column; each vertical match the sphere fitted in C and D, else
-/// the first column of the horizontal matches within whose silhouette both its blobs lie
-/// (shows_within). Sets MatchedObstacle::shape, theta_shape and nearest_shape_rig (pose 0).
-/// Throws ConfigError when a measurement with matches holds no blob images of the rig's
-/// picture size, or for invalid `p`.
+/// keep_blobs; either may be empty). Each horizontal match's candidates are the sphere fitted
+/// to its blobs in A and B, then the columns in fit_column's order; each vertical match's the
+/// sphere fitted in C and D, then the horizontal matches' columns within whose silhouette
+/// both its blobs lie (shows_within). A match takes the first candidate that explains both of
+/// its blobs at least p.min_overlap (silhouette_overlap), else the one that explains them
+/// best: the first fit that passes its own tests can be a wrong one (a lid's corner taken
+/// for a side, a neighbour's edge), and the pictures tell. Sets MatchedObstacle::shape, theta_shape
+/// and nearest_shape_rig (pose 0). Throws ConfigError when a measurement with matches holds no blob
+/// images of the rig's picture size, or for invalid `p`.
 void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
                 PairMeasurement& vertical, const ShapeFitParams& p = {});
 
