@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <numbers>
 
@@ -95,6 +96,35 @@ TEST(ShapeFitTest, AColumnsSidesAndRimsGiveItsAxisRadiusAndEnds) {
   EXPECT_NEAR(fit->radius, truth.radius, 0.01);
   EXPECT_NEAR(fit->center.z(), truth.center.z(), 0.05);
   EXPECT_NEAR(fit->center.z() + fit->height, truth.center.z() + truth.height, 0.05);
+}
+
+// A side line 8 px inside the wall (A's blob shaved on its left, as a detector that stops
+// short of the edge would leave it): the four lines disagree by more than the silhouette test
+// allows, so the fit is the three lines of the other sides, and it keeps the axis within
+// 12 cm and the radius within 1.5 cm (without the test, the four lines' least squares put the
+// axis 0.79 m off and the radius 8 cm low).
+TEST(ShapeFitTest, AWrongSideLineIsLeftOutByTheSilhouetteTest) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(6.0, -0.4, -4.0), 0.45, 3.2);
+  const Vec4 eta(0.0, 0.0, -2.0, -0.1);
+  const Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  const auto [a, b] = pair_views(m.h, m.h.matches[0], vision::StereoPair::horizontal);
+  constexpr int kShave = 8;
+  LabelImage shaved = a.blobs;
+  const auto id = static_cast<std::uint16_t>(a.index + 1);
+  for (int y = 0; y < shaved.height; ++y) {
+    std::uint16_t* row = shaved.ids.data() + static_cast<std::size_t>(y) * shaved.width;
+    std::uint16_t* const end = row + shaved.width;
+    std::uint16_t* const first = std::find(row, end, id);
+    for (std::uint16_t* px = first; px < std::min(end, first + kShave) && *px == id; ++px) *px = 0;
+  }
+  Detection d = a.detection;
+  d.left.x() += kShave;
+  const std::optional<ObstacleShape> fit =
+      fit_column(m.rig, eta, BlobView{shaved, d, a.index, a.camera}, b);
+  ASSERT_TRUE(fit.has_value());
+  EXPECT_LT((fit->center.head<2>() - truth.center.head<2>()).norm(), 0.12);
+  EXPECT_NEAR(fit->radius, truth.radius, 0.015);
 }
 
 // A column taller than the pictures: its lid is above the top border, so the fitted column
