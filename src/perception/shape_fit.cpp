@@ -22,7 +22,9 @@ namespace {
 // quarter of the box's side where that is more), so that a fitted shape far larger than the
 // blob shows.
 constexpr int kOverlapMarginPx = 4;
-// Pixels silhouette_overlap samples at most (a regular grid over the box and margin).
+// The fewest pixels silhouette_overlap samples where the box and margin hold as many: a
+// regular grid whose step is the largest whole number of pixels that leaves this many, so
+// between 1024 and 4096 of them.
 constexpr double kOverlapSamples = 1024.0;
 
 // Fewest rows that make a side line of a column.
@@ -844,10 +846,6 @@ void require_blobs(const vision::StereoRig& rig, const PairMeasurement& m, const
                         " px; expected measure_pair with keep_blobs");
 }
 
-}  // namespace
-
-namespace {
-
 /// The shape that explains a pair's two blobs best (silhouette_overlap, the smaller of the
 /// two), of those offered to it: the first offered that explains both at least `enough` ends
 /// the search (offer returns true then).
@@ -868,7 +866,6 @@ class BestExplanation {
     return done();
   }
   bool done() const noexcept { return overlap_ >= enough_; }
-  double overlap() const noexcept { return overlap_; }
   const std::optional<ObstacleShape>& best() const noexcept { return best_; }
 
  private:
@@ -902,19 +899,15 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
         BlobView{pm.first_blobs, pm.first[static_cast<std::size_t>(m.first)], m.first, c1},
         BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second, c2}};
   };
-  // Each horizontal match's own fits: the sphere, then the columns in fit_column's order.
-  std::vector<BestExplanation> own;
-  own.reserve(horizontal.matches.size());
-  for (const MatchedObstacle& m : horizontal.matches) {
+  // A horizontal match's candidates: the sphere, then the columns in fit_column's order.
+  for (MatchedObstacle& m : horizontal.matches) {
     const auto [a, b] = views(horizontal, m, vision::Camera::a, vision::Camera::b);
-    BestExplanation& e = own.emplace_back(rig, a, b, p.min_overlap);
+    BestExplanation e(rig, a, b, p.min_overlap);
     const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, a, b, p);
     if (!(sphere && e.offer(*sphere)))
       each_column_fit(rig, at_origin, a, b, p, [&](const ObstacleShape& s) { return e.offer(s); });
+    if (e.best()) take_shape(rig, vision::StereoPair::horizontal, *e.best(), ws, m);
   }
-  for (std::size_t i = 0; i < horizontal.matches.size(); ++i)
-    if (own[i].best())
-      take_shape(rig, vision::StereoPair::horizontal, *own[i].best(), ws, horizontal.matches[i]);
   // C and D stand at one horizontal position, so their sides fix no column: a vertical match
   // takes its own sphere or a horizontal match's column.
   for (MatchedObstacle& m : vertical.matches) {

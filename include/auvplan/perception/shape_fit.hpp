@@ -84,10 +84,10 @@ bool shows_within(const vision::StereoRig& rig, const Vec4& eta, const ObstacleS
                   const BlobView& blob);
 
 /// How well `shape` explains `blob`: over the blob's box and a margin round it (a quarter of
-/// its side, at least 4 px; sampled on a regular grid of about 1024 pixels at most), the pixels
-/// whose ray meets the shape and are the blob's, over those that are either, leaving out pixels of
-/// other blobs (a nearer obstacle may hide the shape there). 1 for a perfect fit, 0 for none.
-/// Throws as fit_sphere.
+/// its side, at least 4 px; every pixel, or a regular grid of 1024 to 4096 of them in a larger
+/// region), the pixels whose ray meets the shape and are the blob's, over those that are
+/// either, leaving out pixels of other blobs (a nearer obstacle may hide the shape there). 1 for
+/// a perfect fit, 0 for none. Throws as fit_sphere.
 double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape,
                           const BlobView& blob);
 
