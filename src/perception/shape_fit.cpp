@@ -876,6 +876,64 @@ class BestExplanation {
   double overlap_ = -1.0;
 };
 
+/// One picture's blobs of a group of matches merged into the first member's: its label takes
+/// the other members' pixels (inside their boxes), its detection their extremes.
+void merge_into(LabelImage& blobs, Detection& merged, std::uint16_t id, const Detection& member,
+                std::uint16_t member_id) {
+  const Box b = box_of(member);
+  for (int y = b.y0; y <= b.y1; ++y) {
+    std::uint16_t* row = blobs.ids.data() + static_cast<std::size_t>(y) * blobs.width;
+    std::replace(row + b.x0, row + b.x1 + 1, member_id, id);
+  }
+  if (member.left.x() < merged.left.x()) merged.left = member.left;
+  if (member.right.x() > merged.right.x()) merged.right = member.right;
+  if (member.top.y() < merged.top.y()) merged.top = member.top;
+  if (member.bottom.y() > merged.bottom.y()) merged.bottom = member.bottom;
+}
+
+/// Per horizontal match, the columns fitted to the merged blobs of its group when the matcher
+/// takes two or more matches for one obstacle (same_obstacle_as: a column's lit lid and shaded
+/// wall that the depth-edge cut parted): alone, the wall's blob may show no rim and the lid's
+/// no side, and together they fix the column.
+std::vector<std::vector<ObstacleShape>> group_fits(const vision::StereoRig& rig,
+                                                   const PairMeasurement& h,
+                                                   const ShapeFitParams& p) {
+  std::vector<std::vector<ObstacleShape>> fits(h.matches.size());
+  if (h.matches.empty()) return fits;
+  const std::vector<int> same =
+      same_obstacle_as(rig, vision::StereoPair::horizontal, h.matches, h.first, h.second);
+  for (std::size_t root = 0; root < same.size(); ++root) {
+    if (same[root] != static_cast<int>(root)) continue;
+    const std::size_t members =
+        static_cast<std::size_t>(std::count(same.begin(), same.end(), static_cast<int>(root)));
+    if (members < 2) continue;
+    const MatchedObstacle& r = h.matches[root];
+    LabelImage first = h.first_blobs, second = h.second_blobs;
+    Detection first_d = h.first[static_cast<std::size_t>(r.first)];
+    Detection second_d = h.second[static_cast<std::size_t>(r.second)];
+    const auto first_id = static_cast<std::uint16_t>(r.first + 1);
+    const auto second_id = static_cast<std::uint16_t>(r.second + 1);
+    for (std::size_t i = root + 1; i < same.size(); ++i) {
+      if (same[i] != static_cast<int>(root)) continue;
+      const MatchedObstacle& m = h.matches[i];
+      merge_into(first, first_d, first_id, h.first[static_cast<std::size_t>(m.first)],
+                 static_cast<std::uint16_t>(m.first + 1));
+      merge_into(second, second_d, second_id, h.second[static_cast<std::size_t>(m.second)],
+                 static_cast<std::uint16_t>(m.second + 1));
+    }
+    const BlobView a{first, first_d, r.first, vision::Camera::a};
+    const BlobView b{second, second_d, r.second, vision::Camera::b};
+    std::vector<ObstacleShape> group;
+    each_column_fit(rig, Vec4::Zero(), a, b, p, [&](const ObstacleShape& s) {
+      group.push_back(s);
+      return false;
+    });
+    for (std::size_t i = root; i < same.size(); ++i)
+      if (same[i] == static_cast<int>(root)) fits[i] = group;
+  }
+  return fits;
+}
+
 /// Whether both blobs lie within the shape's silhouette (shows_within).
 bool shows_both(const vision::StereoRig& rig, const ObstacleShape& shape, const BlobView& first,
                 const BlobView& second) {
@@ -899,13 +957,18 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
         BlobView{pm.first_blobs, pm.first[static_cast<std::size_t>(m.first)], m.first, c1},
         BlobView{pm.second_blobs, pm.second[static_cast<std::size_t>(m.second)], m.second, c2}};
   };
-  // A horizontal match's candidates: the sphere, then the columns in fit_column's order.
-  for (MatchedObstacle& m : horizontal.matches) {
+  // A horizontal match's candidates: the sphere, the columns in fit_column's order, then
+  // those of its group's merged blobs.
+  const std::vector<std::vector<ObstacleShape>> grouped = group_fits(rig, horizontal, p);
+  for (std::size_t i = 0; i < horizontal.matches.size(); ++i) {
+    MatchedObstacle& m = horizontal.matches[i];
     const auto [a, b] = views(horizontal, m, vision::Camera::a, vision::Camera::b);
     BestExplanation e(rig, a, b, p.min_overlap);
     const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, a, b, p);
     if (!(sphere && e.offer(*sphere)))
       each_column_fit(rig, at_origin, a, b, p, [&](const ObstacleShape& s) { return e.offer(s); });
+    for (const ObstacleShape& s : grouped[i])
+      if (!e.done()) e.offer(s);
     if (e.best()) take_shape(rig, vision::StereoPair::horizontal, *e.best(), ws, m);
   }
   // C and D stand at one horizontal position, so their sides fix no column: a vertical match

@@ -350,6 +350,49 @@ TEST(ShapeFitTest, TheBestExplanationMendsAWrongFirstFitOnThePaperScenario) {
   EXPECT_LT(error_deg(ShapeFitParams{}.min_overlap), 0.1);
 }
 
+// Pose 67 of perception-accuracy's paper scenario (seed 1): the detector parts column C1's lit
+// lid from its shaded wall, and the matcher takes the two matches for one obstacle
+// (same_obstacle_as). Neither blob pair fixes a column alone, and no sphere fits either; the
+// column fitted to the
+// two merged gives both matches eq. (17) within 0.05 degrees of the geometric value, where
+// the points model reads them 0.5 degrees low.
+TEST(ShapeFitTest, AColumnsLidAndWallTogetherFixTheColumnNeitherFixesAlone) {
+  const io::ScenarioFile file =
+      io::load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/configs/scenarios/paper_sim.yaml");
+  const Renderer renderer(vision::StereoRig{}, file.water ? *file.water : WaterParams{});
+  const vision::StereoRig& rig = renderer.rig();
+  constexpr int kPaperPose = 67;
+  Rng rng(1);
+  Vec4 eta = Vec4::Zero();
+  for (int i = 0; i <= kPaperPose; ++i) eta = random_free_pose(file.scenario, 0.5, rng);
+  const auto views =
+      render_rig(renderer, file.scenario, eta, Rng::derived(1, kPaperPose + 1).next_u64());
+  PairMeasurement h = measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
+                                   views[1].image, {}, {}, true);
+  PairMeasurement none;
+  fit_shapes(rig, h, none);
+  const std::vector<int> source =
+      blob_sources(views[0].labels, h.first_blobs, static_cast<int>(h.first.size()));
+  vision::ParallaxWorkspace ws;
+  vision::ObstacleParallax geometric;
+  constexpr int kColumn = 2;  // C1, after S1 and S2
+  vision::compute_parallax(rig, eta, world::surface_points(file.scenario.obstacles, {})[kColumn],
+                           ws, geometric);
+  int parts = 0;
+  for (const MatchedObstacle& m : h.matches) {
+    if (source[static_cast<std::size_t>(m.first)] != kColumn) continue;
+    ++parts;
+    const auto [a, b] = pair_views(h, m, vision::StereoPair::horizontal);
+    EXPECT_FALSE(fit_sphere(rig, Vec4::Zero(), a, b).has_value());
+    EXPECT_FALSE(fit_column(rig, Vec4::Zero(), a, b).has_value());
+    ASSERT_TRUE(m.shape.has_value());
+    EXPECT_EQ(m.shape->kind, ShapeKind::column);
+    EXPECT_NEAR(m.theta_shape * kDegrees, geometric.theta_h * kDegrees, 0.05);
+    EXPECT_LT(m.theta_windowed * kDegrees, geometric.theta_h * kDegrees - 0.5);
+  }
+  EXPECT_EQ(parts, 2);
+}
+
 TEST(ShapeFitTest, BadParametersAndMissingBlobsAreErrors) {
   ShapeFitParams p;
   p.sphere_residual_px = 0.0;

@@ -93,7 +93,9 @@ double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const O
 
 /// ParallaxModel::shapes on both pairs' measurements at one pose (measure_pair with
 /// keep_blobs; either may be empty). Each horizontal match's candidates are the sphere fitted
-/// to its blobs in A and B, then the columns in fit_column's order; each vertical match's the
+/// to its blobs in A and B, the columns in fit_column's order, then, when the matcher takes it
+/// and others for one obstacle (same_obstacle_as: a column's lid and wall), the columns
+/// fitted to the group's blobs merged; each vertical match's the
 /// sphere fitted in C and D, then the horizontal matches' columns within whose silhouette
 /// both its blobs lie (shows_within). A match takes the first candidate that explains both of
 /// its blobs at least p.min_overlap (silhouette_overlap), else the one that explains them
