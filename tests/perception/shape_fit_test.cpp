@@ -353,9 +353,8 @@ TEST(ShapeFitTest, TheBestExplanationMendsAWrongFirstFitOnThePaperScenario) {
 // Pose 67 of perception-accuracy's paper scenario (seed 1): the detector parts column C1's lit
 // lid from its shaded wall, and the matcher takes the two matches for one obstacle
 // (same_obstacle_as). Neither blob pair fixes a column alone, and no sphere fits either; the
-// column fitted to the
-// two merged gives both matches eq. (17) within 0.05 degrees of the geometric value, where
-// the points model reads them 0.5 degrees low.
+// column fitted to the two merged gives both matches eq. (17) within 0.05 degrees of the
+// geometric value, where the points model reads them 0.5 degrees low.
 TEST(ShapeFitTest, AColumnsLidAndWallTogetherFixTheColumnNeitherFixesAlone) {
   const io::ScenarioFile file =
       io::load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/configs/scenarios/paper_sim.yaml");
