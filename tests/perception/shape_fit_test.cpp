@@ -322,24 +322,33 @@ TEST(ShapeFitTest, FitShapesTakesTheFitThatExplainsTheBlobsBest) {
   EXPECT_GE(compared, 8);
 }
 
+/// Pose k of perception-accuracy's paper scenario with seed 1 (random_free_pose from Rng(1),
+/// its noise seed Rng::derived(1, k + 1)), rendered through the default rig in its water.
+struct PaperPose {
+  io::ScenarioFile file =
+      io::load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/configs/scenarios/paper_sim.yaml");
+  Renderer renderer{vision::StereoRig{}, file.water ? *file.water : WaterParams{}};
+  Vec4 eta = Vec4::Zero();
+  std::uint64_t seed = 0;
+
+  explicit PaperPose(int k) : seed(Rng::derived(1, static_cast<std::uint64_t>(k) + 1).next_u64()) {
+    Rng rng(1);
+    for (int i = 0; i <= k; ++i) eta = random_free_pose(file.scenario, 0.5, rng);
+  }
+};
+
 // Pose 530 of perception-accuracy's paper scenario (seed 1): a column's first fit (from its
 // side lines) reads eq. (17) 4.7 degrees off the geometric value; of its candidates, the fit
 // that explains the blobs best reads it within 0.1 degrees.
 TEST(ShapeFitTest, TheBestExplanationMendsAWrongFirstFitOnThePaperScenario) {
-  const io::ScenarioFile file =
-      io::load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/configs/scenarios/paper_sim.yaml");
-  const Renderer renderer(vision::StereoRig{}, file.water ? *file.water : WaterParams{});
-  const auto surfaces = world::surface_points(file.scenario.obstacles, {});
-  constexpr int kPaperPose = 530;
-  Rng rng(1);
-  Vec4 eta = Vec4::Zero();
-  for (int i = 0; i <= kPaperPose; ++i) eta = random_free_pose(file.scenario, 0.5, rng);
-  const std::uint64_t seed = Rng::derived(1, kPaperPose + 1).next_u64();
+  const PaperPose at(530);
+  const auto surfaces = world::surface_points(at.file.scenario.obstacles, {});
   const auto error_deg = [&](double min_overlap) {
     AccuracyParams p;
     p.model = ParallaxModel::shapes;
     p.shape_fit.min_overlap = min_overlap;
-    const PoseAccuracy pose = measure_pose(renderer, file.scenario, surfaces, eta, seed, p);
+    const PoseAccuracy pose =
+        measure_pose(at.renderer, at.file.scenario, surfaces, at.eta, at.seed, p);
     for (const ParallaxSample& q : pose.parallax)
       if (q.obstacle == 2 && q.pair == vision::StereoPair::horizontal)
         return std::abs(q.detected - q.geometric) * kDegrees;
@@ -356,16 +365,9 @@ TEST(ShapeFitTest, TheBestExplanationMendsAWrongFirstFitOnThePaperScenario) {
 // column fitted to the two merged gives both matches eq. (17) within 0.05 degrees of the
 // geometric value, where the points model reads them 0.5 degrees low.
 TEST(ShapeFitTest, AColumnsLidAndWallTogetherFixTheColumnNeitherFixesAlone) {
-  const io::ScenarioFile file =
-      io::load_scenario(std::string(AUVPLAN_SOURCE_DIR) + "/configs/scenarios/paper_sim.yaml");
-  const Renderer renderer(vision::StereoRig{}, file.water ? *file.water : WaterParams{});
-  const vision::StereoRig& rig = renderer.rig();
-  constexpr int kPaperPose = 67;
-  Rng rng(1);
-  Vec4 eta = Vec4::Zero();
-  for (int i = 0; i <= kPaperPose; ++i) eta = random_free_pose(file.scenario, 0.5, rng);
-  const auto views =
-      render_rig(renderer, file.scenario, eta, Rng::derived(1, kPaperPose + 1).next_u64());
+  const PaperPose at(67);
+  const vision::StereoRig& rig = at.renderer.rig();
+  const auto views = render_rig(at.renderer, at.file.scenario, at.eta, at.seed);
   PairMeasurement h = measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
                                    views[1].image, {}, {}, true);
   PairMeasurement none;
@@ -375,8 +377,8 @@ TEST(ShapeFitTest, AColumnsLidAndWallTogetherFixTheColumnNeitherFixesAlone) {
   vision::ParallaxWorkspace ws;
   vision::ObstacleParallax geometric;
   constexpr int kColumn = 2;  // C1, after S1 and S2
-  vision::compute_parallax(rig, eta, world::surface_points(file.scenario.obstacles, {})[kColumn],
-                           ws, geometric);
+  vision::compute_parallax(
+      rig, at.eta, world::surface_points(at.file.scenario.obstacles, {})[kColumn], ws, geometric);
   int parts = 0;
   for (const MatchedObstacle& m : h.matches) {
     if (source[static_cast<std::size_t>(m.first)] != kColumn) continue;
