@@ -114,9 +114,8 @@ TEST(ShapeFitTest, AWrongSideLineIsLeftOutByTheSilhouetteTest) {
   const auto id = static_cast<std::uint16_t>(a.index + 1);
   for (int y = 0; y < shaved.height; ++y) {
     std::uint16_t* row = shaved.ids.data() + static_cast<std::size_t>(y) * shaved.width;
-    std::uint16_t* const end = row + shaved.width;
-    std::uint16_t* const first = std::find(row, end, id);
-    for (std::uint16_t* px = first; px < std::min(end, first + kShave) && *px == id; ++px) *px = 0;
+    const int first = static_cast<int>(std::find(row, row + shaved.width, id) - row);
+    for (int x = first; x < std::min(shaved.width, first + kShave) && row[x] == id; ++x) row[x] = 0;
   }
   Detection d = a.detection;
   d.left.x() += kShave;
@@ -282,9 +281,9 @@ TEST(ShapeFitTest, SilhouetteOverlapScoresHowWellAShapeExplainsItsBlob) {
 }
 
 // fit_shapes takes the candidate that explains the blobs best unless one explains them at
-// least min_overlap first: on the paper scenario's columns at a few poses, each horizontal
-// match's shape explains its blobs at least as well as fit_column's first fit does (up to
-// min_overlap), and with min_overlap 0 it is that first fit.
+// least min_overlap first: over two columns and a sphere seen from four poses, each horizontal
+// match's shape explains its blobs at least as well as the first fit does (up to min_overlap),
+// and with min_overlap 0 it is that first fit (the sphere, else fit_column's).
 TEST(ShapeFitTest, FitShapesTakesTheFitThatExplainsTheBlobsBest) {
   const world::ScenarioParams scene =
       open_water({ObstacleShape::column(Vec3(4.0, 0.9, -4.0), 0.5, 2.2),
