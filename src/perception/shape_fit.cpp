@@ -355,19 +355,28 @@ ColumnView column_view(const vision::StereoRig& rig, const Vec4& eta, const Blob
   return v;
 }
 
+/// Where the line origin + t ray crosses the wall of the vertical cylinder (c, r): t at the
+/// near and the far crossing; nullopt when it misses or runs along the axis.
+std::optional<std::pair<double, double>> wall_crossings(const Vec3& origin, const Vec3& ray,
+                                                        const Vec2& c, double r) {
+  const Vec2 d = ray.head<2>(), w = origin.head<2>() - c;
+  const double a = d.squaredNorm(), half_b = d.dot(w), cc = w.squaredNorm() - r * r;
+  const double disc = half_b * half_b - a * cc;
+  if (!(disc >= 0.0) || !(a > 0.0)) return std::nullopt;
+  const double root = std::sqrt(disc);
+  return std::pair{(-half_b - root) / a, (-half_b + root) / a};
+}
+
 /// Where a ray from `origin` meets the wall of the vertical cylinder (c, r): the heights at
 /// its near and far crossings, NaN when it misses.
 std::pair<double, double> wall_heights(const Vec3& origin, const Vec3& ray, const Vec2& c,
                                        double r) {
-  const Vec2 d = ray.head<2>(), w = origin.head<2>() - c;
-  const double a = d.squaredNorm(), half_b = d.dot(w), cc = w.squaredNorm() - r * r;
-  const double disc = half_b * half_b - a * cc;
-  if (!(disc >= 0.0) || !(a > 0.0)) {
+  const auto t = wall_crossings(origin, ray, c, r);
+  if (!t) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan};
   }
-  const double near_t = (-half_b - std::sqrt(disc)) / a, far_t = (-half_b + std::sqrt(disc)) / a;
-  return {origin.z() + near_t * ray.z(), origin.z() + far_t * ray.z()};
+  return {origin.z() + t->first * ray.z(), origin.z() + t->second * ray.z()};
 }
 
 /// The height of a column's end seen along `ray` at the blob's top (`top`) or bottom. A rim
@@ -756,18 +765,14 @@ bool ray_meets(const ObstacleShape& shape, const Vec3& o, const Vec3& d) {
     return disc >= 0.0 && -b + std::sqrt(disc) > 0.0;
   }
   // The ray's stretch inside the infinite cylinder, then inside the slab of its heights.
-  const Vec2 oc = o.head<2>() - shape.center.head<2>();
-  const Vec2 dxy = d.head<2>();
-  const double a = dxy.squaredNorm(), b = oc.dot(dxy),
-               c = oc.squaredNorm() - shape.radius * shape.radius;
+  const Vec2 axis = shape.center.head<2>();
   double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-  if (a > 0.0) {
-    const double disc = b * b - a * c;
-    if (disc < 0.0) return false;
-    const double root = std::sqrt(disc);
-    t0 = std::max(t0, (-b - root) / a);
-    t1 = std::min(t1, (-b + root) / a);
-  } else if (c > 0.0) {
+  if (d.head<2>().squaredNorm() > 0.0) {
+    const auto wall = wall_crossings(o, d, axis, shape.radius);
+    if (!wall) return false;
+    t0 = std::max(t0, wall->first);
+    t1 = std::min(t1, wall->second);
+  } else if ((o.head<2>() - axis).squaredNorm() > shape.radius * shape.radius) {
     return false;
   }
   const double z0 = shape.center.z() - o.z(), z1 = z0 + shape.height;
@@ -870,7 +875,7 @@ class BestExplanation {
 
  private:
   const vision::StereoRig& rig_;
-  const BlobView &first_, &second_;
+  BlobView first_, second_;
   double enough_;
   std::optional<ObstacleShape> best_;
   double overlap_ = -1.0;
@@ -891,47 +896,47 @@ void merge_into(LabelImage& blobs, Detection& merged, std::uint16_t id, const De
   if (member.bottom.y() > merged.bottom.y()) merged.bottom = member.bottom;
 }
 
-/// Per horizontal match, the columns fitted to the merged blobs of its group when the matcher
-/// takes two or more matches for one obstacle (same_obstacle_as: a column's lit lid and shaded
-/// wall that the depth-edge cut parted): alone, the wall's blob may show no rim and the lid's
-/// no side, and together they fix the column.
-std::vector<std::vector<ObstacleShape>> group_fits(const vision::StereoRig& rig,
-                                                   const PairMeasurement& h,
-                                                   const ShapeFitParams& p) {
-  std::vector<std::vector<ObstacleShape>> fits(h.matches.size());
-  if (h.matches.empty()) return fits;
+/// Offers each horizontal match still without a fit that explains it well (`own`, one per
+/// match) the columns fitted to the merged blobs of its group, where the matcher takes two or
+/// more matches for one obstacle (same_obstacle_as: a column's lit lid and shaded wall that the
+/// depth-edge cut parted): alone, the wall's blob may show no rim and the lid's no side, and
+/// together they fix the column.
+void offer_group_fits(const vision::StereoRig& rig, const PairMeasurement& h,
+                      const ShapeFitParams& p, std::vector<BestExplanation>& own) {
+  if (h.matches.empty()) return;
   const std::vector<int> same =
       same_obstacle_as(rig, vision::StereoPair::horizontal, h.matches, h.first, h.second);
   for (std::size_t root = 0; root < same.size(); ++root) {
     if (same[root] != static_cast<int>(root)) continue;
-    const std::size_t members =
-        static_cast<std::size_t>(std::count(same.begin(), same.end(), static_cast<int>(root)));
-    if (members < 2) continue;
+    std::vector<std::size_t> members;
+    for (std::size_t i = root; i < same.size(); ++i)
+      if (same[i] == static_cast<int>(root)) members.push_back(i);
+    const auto all_done = [&] {
+      return std::all_of(members.begin(), members.end(),
+                         [&](std::size_t i) { return own[i].done(); });
+    };
+    if (members.size() < 2 || all_done()) continue;
     const MatchedObstacle& r = h.matches[root];
     LabelImage first = h.first_blobs, second = h.second_blobs;
     Detection first_d = h.first[static_cast<std::size_t>(r.first)];
     Detection second_d = h.second[static_cast<std::size_t>(r.second)];
-    const auto first_id = static_cast<std::uint16_t>(r.first + 1);
-    const auto second_id = static_cast<std::uint16_t>(r.second + 1);
-    for (std::size_t i = root + 1; i < same.size(); ++i) {
-      if (same[i] != static_cast<int>(root)) continue;
+    for (const std::size_t i : members) {
       const MatchedObstacle& m = h.matches[i];
-      merge_into(first, first_d, first_id, h.first[static_cast<std::size_t>(m.first)],
+      merge_into(first, first_d, static_cast<std::uint16_t>(r.first + 1),
+                 h.first[static_cast<std::size_t>(m.first)],
                  static_cast<std::uint16_t>(m.first + 1));
-      merge_into(second, second_d, second_id, h.second[static_cast<std::size_t>(m.second)],
+      merge_into(second, second_d, static_cast<std::uint16_t>(r.second + 1),
+                 h.second[static_cast<std::size_t>(m.second)],
                  static_cast<std::uint16_t>(m.second + 1));
     }
     const BlobView a{first, first_d, r.first, vision::Camera::a};
     const BlobView b{second, second_d, r.second, vision::Camera::b};
-    std::vector<ObstacleShape> group;
     each_column_fit(rig, Vec4::Zero(), a, b, p, [&](const ObstacleShape& s) {
-      group.push_back(s);
-      return false;
+      for (const std::size_t i : members)
+        if (!own[i].done()) own[i].offer(s);
+      return all_done();
     });
-    for (std::size_t i = root; i < same.size(); ++i)
-      if (same[i] == static_cast<int>(root)) fits[i] = group;
   }
-  return fits;
 }
 
 /// Whether both blobs lie within the shape's silhouette (shows_within).
@@ -959,18 +964,19 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
   };
   // A horizontal match's candidates: the sphere, the columns in fit_column's order, then
   // those of its group's merged blobs.
-  const std::vector<std::vector<ObstacleShape>> grouped = group_fits(rig, horizontal, p);
-  for (std::size_t i = 0; i < horizontal.matches.size(); ++i) {
-    MatchedObstacle& m = horizontal.matches[i];
+  std::vector<BestExplanation> own;
+  own.reserve(horizontal.matches.size());
+  for (const MatchedObstacle& m : horizontal.matches) {
     const auto [a, b] = views(horizontal, m, vision::Camera::a, vision::Camera::b);
-    BestExplanation e(rig, a, b, p.min_overlap);
+    BestExplanation& e = own.emplace_back(rig, a, b, p.min_overlap);
     const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, a, b, p);
     if (!(sphere && e.offer(*sphere)))
       each_column_fit(rig, at_origin, a, b, p, [&](const ObstacleShape& s) { return e.offer(s); });
-    for (const ObstacleShape& s : grouped[i])
-      if (!e.done()) e.offer(s);
-    if (e.best()) take_shape(rig, vision::StereoPair::horizontal, *e.best(), ws, m);
   }
+  offer_group_fits(rig, horizontal, p, own);
+  for (std::size_t i = 0; i < own.size(); ++i)
+    if (own[i].best())
+      take_shape(rig, vision::StereoPair::horizontal, *own[i].best(), ws, horizontal.matches[i]);
   // C and D stand at one horizontal position, so their sides fix no column: a vertical match
   // takes its own sphere or a horizontal match's column.
   for (MatchedObstacle& m : vertical.matches) {
