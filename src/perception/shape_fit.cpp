@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "auvplan/core/validate.hpp"
@@ -428,7 +429,7 @@ bool silhouette_agrees(const ColumnView& v, const Vec2& c, double r, double tole
 
 /// The column's lid and foot from both pictures' ends: the mean of the rims seen, else the
 /// highest (lowest) cut end.
-std::optional<std::pair<double, double>> column_ends(const std::array<ColumnView, 2>& views,
+std::optional<std::pair<double, double>> column_ends(std::span<const ColumnView> views,
                                                      const Vec2& c, double r) {
   std::array<double, 2> rim_sum{},
       cut{-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -494,15 +495,15 @@ std::optional<ObstacleShape> fit_sphere(const vision::StereoRig& rig, const Vec4
 
 namespace {
 
-/// The cylinder tangent to the side lines that `use` picks (bit 2 * camera + side), by least
+/// The cylinder tangent to the side lines that `use` picks (bit 2 * view + side), by least
 /// squares: n . c + s R = n . o, s = +1 for a left side (the wall lies right of the ray), -1
 /// for a right side. nullopt unless three lines at least fix it.
-std::optional<std::pair<Vec2, double>> tangent_cylinder(const std::array<ColumnView, 2>& views,
+std::optional<std::pair<Vec2, double>> tangent_cylinder(std::span<const ColumnView> views,
                                                         unsigned use) {
   Mat3 normal_eq = Mat3::Zero();
   Vec3 rhs = Vec3::Zero();
   int lines = 0;
-  for (std::size_t cam = 0; cam < 2; ++cam)
+  for (std::size_t cam = 0; cam < views.size(); ++cam)
     for (std::size_t s = 0; s < 2; ++s) {
       const SideLine& side = views[cam].sides[s];
       if (!(use >> (2 * cam + s) & 1u)) continue;
@@ -626,6 +627,74 @@ std::optional<std::pair<Vec2, double>> one_sided_cylinder(const std::array<Colum
   return std::pair{axis(r), r};
 }
 
+/// The side lines `views` show (bit 2 * view + side).
+unsigned seen_sides(std::span<const ColumnView> views) {
+  unsigned seen = 0;
+  for (std::size_t cam = 0; cam < views.size(); ++cam)
+    for (std::size_t s = 0; s < 2; ++s)
+      if (views[cam].sides[s].rows >= kMinSideRows) seen |= 1u << (2 * cam + s);
+  return seen;
+}
+
+/// The rows of the side lines `use` picks.
+int rows_of(std::span<const ColumnView> views, unsigned use) {
+  int rows = 0;
+  for (std::size_t cam = 0; cam < views.size(); ++cam)
+    for (std::size_t s = 0; s < 2; ++s)
+      if (use >> (2 * cam + s) & 1u) rows += views[cam].sides[s].rows;
+  return rows;
+}
+
+/// The sets of side lines side_line_fits tries, in order: all of `views`'; each less one line
+/// (when four or more); with `drop_two`, also each less two (when five or more), and then all
+/// of them by the rows they keep, most first: a lid's corner is a line of a row or two, a
+/// wall's of many.
+std::vector<unsigned> line_sets(std::span<const ColumnView> views, bool drop_two) {
+  const unsigned seen = seen_sides(views);
+  const int bits = 2 * static_cast<int>(views.size());
+  std::vector<unsigned> sets = {seen};
+  if (std::popcount(seen) < 4) return sets;
+  for (int i = 0; i < bits; ++i) sets.push_back(seen & ~(1u << i));
+  if (!drop_two) return sets;
+  if (std::popcount(seen) >= 5)
+    for (int i = 0; i < bits; ++i)
+      for (int j = i + 1; j < bits; ++j)
+        if ((seen >> i & 1u) && (seen >> j & 1u)) sets.push_back(seen & ~(1u << i) & ~(1u << j));
+  std::stable_sort(sets.begin(), sets.end(),
+                   [&](unsigned x, unsigned y) { return rows_of(views, x) > rows_of(views, y); });
+  return sets;
+}
+
+/// Each column tangent to the side lines of `views` that agrees with every view's silhouette,
+/// to `take` until it returns true (then true): from all the lines `allowed` picks, else from
+/// each set of them less one (when four or more), or less two (`drop_two`, when five or
+/// more): a line may be a lid's corner or a neighbour's edge, and the silhouette test tells.
+template <typename Allowed, typename Take>
+bool side_line_fits(const vision::StereoRig& rig, std::span<const ColumnView> views, bool drop_two,
+                    Allowed allowed, Take take) {
+  const double tolerance = kSideTolerancePx / rig.intrinsics().f_px;
+  for (const unsigned use : line_sets(views, drop_two)) {
+    if (!allowed(use)) continue;
+    const auto cylinder = tangent_cylinder(views, use);
+    if (!cylinder) continue;
+    const auto [c, r] = *cylinder;
+    bool agrees = true;
+    for (std::size_t cam = 0; cam < views.size() && agrees; ++cam) {
+      ColumnView used = views[cam];
+      for (std::size_t s = 0; s < 2; ++s)
+        if (!(use >> (2 * cam + s) & 1u)) used.sides[s].rows = 0;
+      agrees = silhouette_agrees(used, c, r, tolerance);
+    }
+    if (!agrees) continue;
+    const auto ends = column_ends(views, c, r);
+    if (!ends) continue;
+    if (take(
+            ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second)))
+      return true;
+  }
+  return false;
+}
+
 /// Each column that the blobs' side lines fix, in the order fit_column prefers them, to
 /// `take` until it returns true: from all the side lines, else each three of four, when the
 /// fit agrees with both silhouettes; then, where both pictures show one side only, from the
@@ -635,33 +704,10 @@ void each_column_fit(const vision::StereoRig& rig, const Vec4& eta, const BlobVi
                      const BlobView& b, const ShapeFitParams& p, Take take) {
   require_view(rig, a);
   require_view(rig, b);
-  std::array<ColumnView, 2> views = {column_view(rig, eta, a), column_view(rig, eta, b)};
-  unsigned seen = 0;
-  for (std::size_t cam = 0; cam < 2; ++cam)
-    for (std::size_t s = 0; s < 2; ++s)
-      if (views[cam].sides[s].rows >= kMinSideRows) seen |= 1u << (2 * cam + s);
-  const double tolerance = kSideTolerancePx / rig.intrinsics().f_px;
-  // All the side lines, else each three of four: a line may be a lid's corner or a
-  // neighbour's edge, and the silhouette test tells.
-  const unsigned trials[] = {seen, seen & ~1u, seen & ~2u, seen & ~4u, seen & ~8u};
-  for (const unsigned use : trials) {
-    if (use != seen && std::popcount(seen) < 4) break;
-    const auto cylinder = tangent_cylinder(views, use);
-    if (!cylinder) continue;
-    const auto [c, r] = *cylinder;
-    std::array<ColumnView, 2> used = views;
-    for (std::size_t cam = 0; cam < 2; ++cam)
-      for (std::size_t s = 0; s < 2; ++s)
-        if (!(use >> (2 * cam + s) & 1u)) used[cam].sides[s].rows = 0;
-    if (!silhouette_agrees(used[0], c, r, tolerance) ||
-        !silhouette_agrees(used[1], c, r, tolerance))
-      continue;
-    const auto ends = column_ends(views, c, r);
-    if (!ends) continue;
-    if (take(
-            ObstacleShape::column(Vec3(c.x(), c.y(), ends->second), r, ends->first - ends->second)))
-      return;
-  }
+  const std::array<ColumnView, 2> views = {column_view(rig, eta, a), column_view(rig, eta, b)};
+  if (side_line_fits(
+          rig, views, false, [](unsigned) { return true; }, take))
+    return;
   // One side in both pictures: the rims fix the radius.
   thread_local std::vector<RimRay> rims;
   rims.clear();
@@ -864,12 +910,15 @@ class BestExplanation {
     const Vec4 at_origin = Vec4::Zero();
     const double o = std::min(silhouette_overlap(rig_, at_origin, s, first_),
                               silhouette_overlap(rig_, at_origin, s, second_));
-    if (o > overlap_) {
+    last_best_ = o > overlap_;
+    if (last_best_) {
       best_ = s;
       overlap_ = o;
     }
     return done();
   }
+  /// Whether the last shape offered became the best.
+  bool last_best() const noexcept { return last_best_; }
   bool done() const noexcept { return overlap_ >= enough_; }
   const std::optional<ObstacleShape>& best() const noexcept { return best_; }
 
@@ -879,6 +928,7 @@ class BestExplanation {
   double enough_;
   std::optional<ObstacleShape> best_;
   double overlap_ = -1.0;
+  bool last_best_ = false;
 };
 
 /// One picture's blobs of a group of matches merged into the first member's: its label takes
@@ -939,6 +989,76 @@ void offer_group_fits(const vision::StereoRig& rig, const PairMeasurement& h,
   }
 }
 
+/// Offers each horizontal match still without a fit that explains it well (`own`, one per
+/// match) the columns tangent to its side lines and those of a vertical match's blobs
+/// together, at least one line from each pair, and records them per vertical match in
+/// `for_vertical` (ours). C and D stand midway between A and B, so in the top view their side
+/// lines are the wall seen from a third place along the baseline: where A and B leave the
+/// column one line short (a near column that each picture's border cuts on a different
+/// side), C or D supplies it. A vertical match of another obstacle gives lines no column is
+/// tangent to, and the silhouette test refuses them.
+void offer_joint_fits(const vision::StereoRig& rig, const PairMeasurement& h,
+                      const PairMeasurement& v, std::vector<BestExplanation>& own,
+                      std::vector<std::vector<ObstacleShape>>& for_vertical) {
+  for_vertical.assign(v.matches.size(), {});
+  if (v.matches.empty()) return;
+  const Vec4 at_origin = Vec4::Zero();
+  const auto view = [&](const PairMeasurement& pm, bool first, int index, vision::Camera cam) {
+    const auto i = static_cast<std::size_t>(index);
+    return column_view(rig, at_origin,
+                       BlobView{first ? pm.first_blobs : pm.second_blobs,
+                                first ? pm.first[i] : pm.second[i], index, cam});
+  };
+  std::vector<std::optional<std::array<ColumnView, 2>>> vertical_views(v.matches.size());
+  const auto vertical_view = [&](std::size_t j) -> const std::array<ColumnView, 2>& {
+    if (!vertical_views[j])
+      vertical_views[j] = {view(v, true, v.matches[j].first, vision::Camera::c),
+                           view(v, false, v.matches[j].second, vision::Camera::d)};
+    return *vertical_views[j];
+  };
+  // C stands midway between A and B and the cameras are level, so a point's column in C is
+  // the mean of its columns in A and B: C's blob of the same obstacle overlaps the columns
+  // from A's blob to B's (within the silhouette test's tolerance).
+  const auto may_show_same = [&](const MatchedObstacle& hm, const MatchedObstacle& vm) {
+    const Detection &a = h.first[static_cast<std::size_t>(hm.first)],
+                    &b = h.second[static_cast<std::size_t>(hm.second)],
+                    &c = v.first[static_cast<std::size_t>(vm.first)];
+    return c.right.x() + kSideTolerancePx >= std::min(a.left.x(), b.left.x()) &&
+           c.left.x() - kSideTolerancePx <= std::max(a.right.x(), b.right.x());
+  };
+  for (std::size_t i = 0; i < h.matches.size(); ++i) {
+    if (own[i].done()) continue;
+    // Lines of one side only, even from three places, fix the radius only through their
+    // second differences in bearing, a fraction of a pixel at the baseline's scale: taken
+    // only where the match has no fit of its own (the rims of each_column_fit do better).
+    const bool one_side = !own[i].best().has_value();
+    const auto from_both_pairs = [one_side](unsigned use) {
+      constexpr unsigned kLeft = 0x55u, kRight = 0xAAu, kAB = 0x0Fu, kCD = 0xF0u;
+      return (use & kAB) && (use & kCD) && (one_side || ((use & kLeft) && (use & kRight)));
+    };
+    const MatchedObstacle& m = h.matches[i];
+    std::array<ColumnView, 4> views = {view(h, true, m.first, vision::Camera::a),
+                                       view(h, false, m.second, vision::Camera::b)};
+    for (std::size_t j = 0; j < v.matches.size() && !own[i].done(); ++j) {
+      if (!may_show_same(m, v.matches[j])) continue;
+      views[2] = vertical_view(j)[0];
+      views[3] = vertical_view(j)[1];
+      // Two lines may be wrong (the corners where a lid's rim runs into the border in A and
+      // in B), and with four pictures enough are left. The first set whose column agrees
+      // with all four silhouettes is the pair's: scoring every such set's explanation cost a
+      // sixth of the perception step and read no better (docs/perception/README.md).
+      side_line_fits(rig, views, true, from_both_pairs, [&](const ObstacleShape& s) {
+        own[i].offer(s);
+        // A column is fitted to four blobs and must explain both pairs: the vertical match
+        // scores only C and D, and a column that A and B show it wrong can explain those two
+        // well (a small column just ahead of the rig, fitted to a cut blob's sides).
+        if (own[i].last_best()) for_vertical[j].push_back(s);
+        return true;
+      });
+    }
+  }
+}
+
 /// Whether both blobs lie within the shape's silhouette (shows_within).
 bool shows_both(const vision::StereoRig& rig, const ObstacleShape& shape, const BlobView& first,
                 const BlobView& second) {
@@ -974,12 +1094,15 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
       each_column_fit(rig, at_origin, a, b, p, [&](const ObstacleShape& s) { return e.offer(s); });
   }
   offer_group_fits(rig, horizontal, p, own);
+  std::vector<std::vector<ObstacleShape>> joint;
+  offer_joint_fits(rig, horizontal, vertical, own, joint);
   for (std::size_t i = 0; i < own.size(); ++i)
     if (own[i].best())
       take_shape(rig, vision::StereoPair::horizontal, *own[i].best(), ws, horizontal.matches[i]);
-  // C and D stand at one horizontal position, so their sides fix no column: a vertical match
-  // takes its own sphere or a horizontal match's column.
-  for (MatchedObstacle& m : vertical.matches) {
+  // C and D stand at one horizontal position, so their sides alone fix no column: a vertical
+  // match takes its own sphere, a horizontal match's column, or one fitted to both pairs.
+  for (std::size_t j = 0; j < vertical.matches.size(); ++j) {
+    MatchedObstacle& m = vertical.matches[j];
     const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
     BestExplanation e(rig, c, d, p.min_overlap);
     if (const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, c, d, p))
@@ -988,6 +1111,8 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
       if (!e.done() && h.shape && h.shape->kind == ShapeKind::column &&
           shows_both(rig, *h.shape, c, d))
         e.offer(*h.shape);
+    for (const ObstacleShape& s : joint[j])
+      if (!e.done()) e.offer(s);
     if (e.best()) take_shape(rig, vision::StereoPair::vertical, *e.best(), ws, m);
   }
 }

@@ -211,6 +211,46 @@ TEST(ShapeFitTest, FittedShapesGiveTheGeometricParallaxOfBothPairs) {
   EXPECT_TRUE(within_visible_distance(m.rig, h, ParallaxModel::shapes));
 }
 
+// A near column as wide as the pictures' view: A (port) shows only its port side and B only
+// its starboard side, the other cut by the border. The horizontal pair's own lines are those
+// two and the corners where the lid's rim runs into each border, and the column they fix is
+// 1 m too wide; no fit of its own explains its blobs. C and D, midway between A and B, show
+// both sides, and the column tangent to the lines of both pairs (the wall seen from three
+// places along the baseline, the rim corners left out) is the true one: axis within 3 cm,
+// radius within 2 cm, eq. (17) of both pairs within 0.1 degrees.
+TEST(ShapeFitTest, AColumnThatNeitherPairFixesAloneIsFittedToBoth) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(4.04, 0.0, -4.0), 2.0, 2.5);
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.matches.size(), 1u);
+  ASSERT_EQ(m.v.matches.size(), 1u);
+  const auto [a, b] = pair_views(m.h, m.h.matches[0], vision::StereoPair::horizontal);
+  const double right_border = m.rig.intrinsics().width - 1.0;
+  ASSERT_GT(a.detection.right.x(), right_border);  // A: starboard side cut
+  ASSERT_LT(b.detection.left.x(), 1.0);            // B: port side cut
+  const std::optional<ObstacleShape> alone = fit_column(m.rig, eta, a, b);
+  ASSERT_TRUE(alone.has_value());
+  EXPECT_GT(alone->radius, truth.radius + 0.5);
+  EXPECT_LT(std::min(silhouette_overlap(m.rig, eta, *alone, a),
+                     silhouette_overlap(m.rig, eta, *alone, b)),
+            ShapeFitParams{}.min_overlap);
+
+  fit_shapes(m.rig, m.h, m.v);
+  vision::ParallaxWorkspace ws;
+  vision::ObstacleParallax geometric;
+  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
+  ASSERT_GT(geometric.theta_h, 0.0);
+  ASSERT_GT(geometric.theta_v, 0.0);
+  for (const MatchedObstacle* match : {&m.h.matches[0], &m.v.matches[0]}) {
+    ASSERT_TRUE(match->shape.has_value());
+    EXPECT_EQ(match->shape->kind, ShapeKind::column);
+    EXPECT_LT((match->shape->center.head<2>() - truth.center.head<2>()).norm(), 0.03);
+    EXPECT_NEAR(match->shape->radius, truth.radius, 0.02);
+  }
+  EXPECT_NEAR(m.h.matches[0].theta_shape * kDegrees, geometric.theta_h * kDegrees, 0.1);
+  EXPECT_NEAR(m.v.matches[0].theta_shape * kDegrees, geometric.theta_v * kDegrees, 0.1);
+}
+
 // A vertical match takes the horizontal pair's column only where the match's blobs lie within
 // its silhouette across and share a row with it: the column's own blobs do; not its mirror
 // image across the heading, a copy behind the cameras, one a third as wide, or one standing
