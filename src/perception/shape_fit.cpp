@@ -705,9 +705,8 @@ void each_column_fit(const vision::StereoRig& rig, const Vec4& eta, const BlobVi
   require_view(rig, a);
   require_view(rig, b);
   const std::array<ColumnView, 2> views = {column_view(rig, eta, a), column_view(rig, eta, b)};
-  if (side_line_fits(
-          rig, views, false, [](unsigned) { return true; }, take))
-    return;
+  const auto every_set = [](unsigned) { return true; };
+  if (side_line_fits(rig, views, false, every_set, take)) return;
   // One side in both pictures: the rims fix the radius.
   thread_local std::vector<RimRay> rims;
   rims.clear();
@@ -906,11 +905,12 @@ class BestExplanation {
                   double enough)
       : rig_(rig), first_(first), second_(second), enough_(enough) {}
 
-  bool offer(const ObstacleShape& s) {
+  /// With `floor`, a shape that explains either blob under it is not a candidate.
+  bool offer(const ObstacleShape& s, double floor = 0.0) {
     const Vec4 at_origin = Vec4::Zero();
     const double o = std::min(silhouette_overlap(rig_, at_origin, s, first_),
                               silhouette_overlap(rig_, at_origin, s, second_));
-    last_best_ = o > overlap_;
+    last_best_ = o >= floor && o > overlap_;
     if (last_best_) {
       best_ = s;
       overlap_ = o;
@@ -991,12 +991,12 @@ void offer_group_fits(const vision::StereoRig& rig, const PairMeasurement& h,
 
 /// Offers each horizontal match still without a fit that explains it well (`own`, one per
 /// match) the columns tangent to its side lines and those of a vertical match's blobs
-/// together, at least one line from each pair, and records them per vertical match in
-/// `for_vertical` (ours). C and D stand midway between A and B, so in the top view their side
-/// lines are the wall seen from a third place along the baseline: where A and B leave the
-/// column one line short (a near column that each picture's border cuts on a different
-/// side), C or D supplies it. A vertical match of another obstacle gives lines no column is
-/// tangent to, and the silhouette test refuses them.
+/// together, at least one line from each pair, and records per vertical match in
+/// `for_vertical` those the horizontal match takes as its best so far (ours). C and D stand midway
+/// between A and B, so in the top view their side lines are the wall seen from a third place along
+/// the baseline: where A and B leave the column one line short (a near column that each picture's
+/// border cuts on a different side), C or D supplies it. A vertical match of another obstacle gives
+/// lines no column is tangent to, and the silhouette test refuses them.
 void offer_joint_fits(const vision::StereoRig& rig, const PairMeasurement& h,
                       const PairMeasurement& v, std::vector<BestExplanation>& own,
                       std::vector<std::vector<ObstacleShape>>& for_vertical) {
@@ -1059,6 +1059,13 @@ void offer_joint_fits(const vision::StereoRig& rig, const PairMeasurement& h,
   }
 }
 
+// How well a horizontal match's column must explain both of a vertical match's blobs to be its
+// candidate although they do not lie within its silhouette (shows_within: within 3 px across,
+// sharing a row down), as where the vertical pair's blobs were cut apart otherwise than the
+// horizontal pair's. Over 5000 paper poses, 0.5 changed more samples but read some 20-35 deg
+// off, and 0.95 few (docs/perception/README.md).
+constexpr double kOtherColumnOverlap = 0.8;
+
 /// Whether both blobs lie within the shape's silhouette (shows_within).
 bool shows_both(const vision::StereoRig& rig, const ObstacleShape& shape, const BlobView& first,
                 const BlobView& second) {
@@ -1100,7 +1107,8 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
     if (own[i].best())
       take_shape(rig, vision::StereoPair::horizontal, *own[i].best(), ws, horizontal.matches[i]);
   // C and D stand at one horizontal position, so their sides alone fix no column: a vertical
-  // match takes its own sphere, a horizontal match's column, or one fitted to both pairs.
+  // match takes its own sphere, a horizontal match's column (one whose silhouette holds its
+  // blobs, or that explains them well), or one fitted to both pairs.
   for (std::size_t j = 0; j < vertical.matches.size(); ++j) {
     MatchedObstacle& m = vertical.matches[j];
     const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
@@ -1113,6 +1121,10 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
         e.offer(*h.shape);
     for (const ObstacleShape& s : joint[j])
       if (!e.done()) e.offer(s);
+    for (const MatchedObstacle& h : horizontal.matches)
+      if (!e.done() && h.shape && h.shape->kind == ShapeKind::column &&
+          !shows_both(rig, *h.shape, c, d))
+        e.offer(*h.shape, kOtherColumnOverlap);
     if (e.best()) take_shape(rig, vision::StereoPair::vertical, *e.best(), ws, m);
   }
 }

@@ -51,12 +51,18 @@ std::pair<BlobView, BlobView> pair_views(const PairMeasurement& pm, const Matche
                    h ? vision::Camera::b : vision::Camera::d}};
 }
 
-/// Eq. (17) of the horizontal pair over `shape`'s surface grid, deg.
-double theta_h_deg(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape) {
+/// Eq. (17) of both pairs over `shape`'s surface grid, as the geometric cameras take it.
+vision::ObstacleParallax geometric_parallax(const vision::StereoRig& rig, const Vec4& eta,
+                                            const ObstacleShape& shape) {
   vision::ParallaxWorkspace ws;
   vision::ObstacleParallax out;
   vision::compute_parallax(rig, eta, world::surface_points(shape, {}), ws, out);
-  return out.theta_h * kDegrees;
+  return out;
+}
+
+/// Eq. (17) of the horizontal pair over `shape`'s surface grid, deg.
+double theta_h_deg(const vision::StereoRig& rig, const Vec4& eta, const ObstacleShape& shape) {
+  return geometric_parallax(rig, eta, shape).theta_h * kDegrees;
 }
 
 // A sphere off the heading, the vehicle yawed: both pairs' outlines give its centre within
@@ -190,9 +196,7 @@ TEST(ShapeFitTest, FittedShapesGiveTheGeometricParallaxOfBothPairs) {
   ASSERT_EQ(m.h.matches.size(), 1u);
   ASSERT_EQ(m.v.matches.size(), 1u);
   fit_shapes(m.rig, m.h, m.v);
-  vision::ParallaxWorkspace ws;
-  vision::ObstacleParallax geometric;
-  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
+  const vision::ObstacleParallax geometric = geometric_parallax(m.rig, eta, truth);
   ASSERT_GT(geometric.theta_h, 0.0);
   ASSERT_GT(geometric.theta_v, 0.0);
   const MatchedObstacle& h = m.h.matches[0];
@@ -236,9 +240,7 @@ TEST(ShapeFitTest, AColumnThatNeitherPairFixesAloneIsFittedToBoth) {
             ShapeFitParams{}.min_overlap);
 
   fit_shapes(m.rig, m.h, m.v);
-  vision::ParallaxWorkspace ws;
-  vision::ObstacleParallax geometric;
-  vision::compute_parallax(m.rig, eta, world::surface_points(truth, {}), ws, geometric);
+  const vision::ObstacleParallax geometric = geometric_parallax(m.rig, eta, truth);
   ASSERT_GT(geometric.theta_h, 0.0);
   ASSERT_GT(geometric.theta_v, 0.0);
   for (const MatchedObstacle* match : {&m.h.matches[0], &m.v.matches[0]}) {
@@ -431,6 +433,43 @@ TEST(ShapeFitTest, AColumnsLidAndWallTogetherFixTheColumnNeitherFixesAlone) {
     EXPECT_LT(m.theta_windowed * kDegrees, geometric.theta_h * kDegrees - 0.5);
   }
   EXPECT_EQ(parts, 2);
+}
+
+// Pose 649 of perception-accuracy's paper scenario (seed 1): the horizontal pair fits column
+// C2 (eq. (17) within 0.05 degrees), but the vertical pair's blobs of it do not lie within
+// that column's silhouette (D's is cut by the top border where A's and B's are not). The
+// column explains both at least kOtherColumnOverlap (0.8), so the vertical match takes it
+// and reads theta_V within 0.05 degrees, where the points model reads it 3.6 degrees low.
+TEST(ShapeFitTest, AVerticalMatchTakesAColumnThatExplainsItsBlobsOutsideItsSilhouette) {
+  const PaperPose at(649);
+  const vision::StereoRig& rig = at.renderer.rig();
+  const auto views = render_rig(at.renderer, at.file.scenario, at.eta, at.seed);
+  PairMeasurement h = measure_pair(rig, vision::StereoPair::horizontal, views[0].image,
+                                   views[1].image, {}, {}, true);
+  PairMeasurement v =
+      measure_pair(rig, vision::StereoPair::vertical, views[2].image, views[3].image, {}, {}, true);
+  fit_shapes(rig, h, v);
+  constexpr int kColumn = 3;  // C2, after S1, S2 and C1
+  const vision::ObstacleParallax geometric = geometric_parallax(
+      rig, at.eta, at.file.scenario.obstacles[static_cast<std::size_t>(kColumn)].shape);
+  const std::vector<int> source =
+      blob_sources(views[2].labels, v.first_blobs, static_cast<int>(v.first.size()));
+  int parts = 0;
+  for (const MatchedObstacle& m : v.matches) {
+    if (source[static_cast<std::size_t>(m.first)] != kColumn) continue;
+    ++parts;
+    ASSERT_TRUE(m.shape.has_value());
+    EXPECT_EQ(m.shape->kind, ShapeKind::column);
+    const auto [c, d] = pair_views(v, m, vision::StereoPair::vertical);
+    EXPECT_FALSE(shows_within(rig, Vec4::Zero(), *m.shape, c) &&
+                 shows_within(rig, Vec4::Zero(), *m.shape, d));
+    EXPECT_GE(std::min(silhouette_overlap(rig, Vec4::Zero(), *m.shape, c),
+                       silhouette_overlap(rig, Vec4::Zero(), *m.shape, d)),
+              0.8);
+    EXPECT_NEAR(m.theta_shape * kDegrees, geometric.theta_v * kDegrees, 0.05);
+    EXPECT_LT(m.theta_windowed * kDegrees, geometric.theta_v * kDegrees - 3.0);
+  }
+  EXPECT_EQ(parts, 1);
 }
 
 TEST(ShapeFitTest, BadParametersAndMissingBlobsAreErrors) {

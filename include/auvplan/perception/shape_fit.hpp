@@ -38,7 +38,8 @@ struct ShapeFitParams {
   int min_edges = 12;
   /// A fit that explains both of a match's blobs at least this well (silhouette_overlap, the
   /// smaller of the two) is taken at once; else fit_shapes takes the candidate that explains
-  /// them best. 0: the first fit, as fit_column orders them. [0, 1]
+  /// them best. 0: the first fit, as fit_column orders them (a match with none still gets
+  /// the columns fitted to both pairs). [0, 1]
   double min_overlap = 0.95;
 };
 
@@ -95,14 +96,17 @@ double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const O
 /// keep_blobs; either may be empty). Each horizontal match's candidates are the sphere fitted
 /// to its blobs in A and B, the columns in fit_column's order, then, when the matcher takes it
 /// and others for one obstacle (same_obstacle_as: a column's lid and wall), the columns
-/// fitted to the group's blobs merged; each vertical match's the
-/// sphere fitted in C and D, then the horizontal matches' columns within whose silhouette
-/// both its blobs lie (shows_within). A match takes the first candidate that explains both of
-/// its blobs at least p.min_overlap (silhouette_overlap), else the one that explains them
-/// best: the first fit that passes its own tests can be a wrong one (a lid's corner taken
-/// for a side, a neighbour's edge), and the pictures tell. Sets MatchedObstacle::shape, theta_shape
-/// and nearest_shape_rig (pose 0). Throws ConfigError when a measurement with matches holds no blob
-/// images of the rig's picture size, or for invalid `p`.
+/// fitted to the group's blobs merged, then the columns tangent to its side lines and a
+/// vertical match's together (C and D stand midway between A and B: the wall seen from a
+/// third place); each vertical match's the sphere fitted in C and D, the horizontal matches'
+/// columns within whose silhouette both its blobs lie (shows_within), then the columns fitted
+/// to its lines and a horizontal match's that the horizontal match took. Each later kind is
+/// offered only while nothing explains the match well. A match takes the first candidate that
+/// explains both of its blobs at least p.min_overlap (silhouette_overlap), else the one that
+/// explains them best: the first fit that passes its own tests can be a wrong one (a lid's corner
+/// taken for a side, a neighbour's edge), and the pictures tell. Sets MatchedObstacle::shape,
+/// theta_shape and nearest_shape_rig (pose 0). Throws ConfigError when a measurement with matches
+/// holds no blob images of the rig's picture size, or for invalid `p`.
 void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
                 PairMeasurement& vertical, const ShapeFitParams& p = {});
 
