@@ -99,9 +99,10 @@ double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const O
 /// fitted to the group's blobs merged, then the columns tangent to its side lines and a
 /// vertical match's together (C and D stand midway between A and B: the wall seen from a
 /// third place); each vertical match's the sphere fitted in C and D, the horizontal matches'
-/// columns within whose silhouette both its blobs lie (shows_within), then the columns fitted
-/// to its lines and a horizontal match's that the horizontal match took. Each later kind is
-/// offered only while nothing explains the match well. A match takes the first candidate that
+/// columns within whose silhouette both its blobs lie (shows_within), the columns fitted to its
+/// lines and a horizontal match's that the horizontal match took, then the other horizontal
+/// columns, each only if it explains both blobs at least 0.8. Each later kind is offered only
+/// while nothing explains the match well. A match takes the first candidate that
 /// explains both of its blobs at least p.min_overlap (silhouette_overlap), else the one that
 /// explains them best: the first fit that passes its own tests can be a wrong one (a lid's corner
 /// taken for a side, a neighbour's edge), and the pictures tell. Sets MatchedObstacle::shape,
