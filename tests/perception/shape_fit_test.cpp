@@ -217,9 +217,9 @@ TEST(ShapeFitTest, FittedShapesGiveTheGeometricParallaxOfBothPairs) {
 
 // A near column as wide as the pictures' view: A (port) shows only its port side and B only
 // its starboard side, the other cut by the border. The horizontal pair's own lines are those
-// two and the corners where the lid's rim runs into each border, and the column they fix is
-// 1 m too wide; no fit of its own explains its blobs. C and D, midway between A and B, show
-// both sides, and the column tangent to the lines of both pairs (the wall seen from three
+// two and the corners where the lid's rim runs into each border, and the column they fix has
+// a radius 1 m too large; no fit of its own explains its blobs. C and D, midway between A and B,
+// show both sides, and the column tangent to the lines of both pairs (the wall seen from three
 // places along the baseline, the rim corners left out) is the true one: axis within 3 cm,
 // radius within 2 cm, eq. (17) of both pairs within 0.1 degrees.
 TEST(ShapeFitTest, AColumnThatNeitherPairFixesAloneIsFittedToBoth) {
@@ -452,6 +452,13 @@ TEST(ShapeFitTest, AVerticalMatchTakesAColumnThatExplainsItsBlobsOutsideItsSilho
   constexpr int kColumn = 3;  // C2, after S1, S2 and C1
   const vision::ObstacleParallax geometric = geometric_parallax(
       rig, at.eta, at.file.scenario.obstacles[static_cast<std::size_t>(kColumn)].shape);
+  const std::vector<int> in_a =
+      blob_sources(views[0].labels, h.first_blobs, static_cast<int>(h.first.size()));
+  const auto fitted = std::find_if(h.matches.begin(), h.matches.end(), [&](const auto& m) {
+    return in_a[static_cast<std::size_t>(m.first)] == kColumn && m.shape.has_value();
+  });
+  ASSERT_NE(fitted, h.matches.end());
+  EXPECT_NEAR(fitted->theta_shape * kDegrees, geometric.theta_h * kDegrees, 0.05);
   const std::vector<int> source =
       blob_sources(views[2].labels, v.first_blobs, static_cast<int>(v.first.size()));
   int parts = 0;
@@ -460,6 +467,7 @@ TEST(ShapeFitTest, AVerticalMatchTakesAColumnThatExplainsItsBlobsOutsideItsSilho
     ++parts;
     ASSERT_TRUE(m.shape.has_value());
     EXPECT_EQ(m.shape->kind, ShapeKind::column);
+    EXPECT_EQ(m.shape->center, fitted->shape->center);  // the horizontal pair's own column
     const auto [c, d] = pair_views(v, m, vision::StereoPair::vertical);
     EXPECT_FALSE(shows_within(rig, Vec4::Zero(), *m.shape, c) &&
                  shows_within(rig, Vec4::Zero(), *m.shape, d));
