@@ -1115,16 +1115,18 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
     BestExplanation e(rig, c, d, p.min_overlap);
     if (const std::optional<ObstacleShape> sphere = fit_sphere(rig, at_origin, c, d, p))
       e.offer(*sphere);
-    for (const MatchedObstacle& h : horizontal.matches)
-      if (!e.done() && h.shape && h.shape->kind == ShapeKind::column &&
-          shows_both(rig, *h.shape, c, d))
+    std::vector<const ObstacleShape*> outside;  // the columns whose silhouette fails the blobs
+    for (const MatchedObstacle& h : horizontal.matches) {
+      if (e.done() || !h.shape || h.shape->kind != ShapeKind::column) continue;
+      if (shows_both(rig, *h.shape, c, d))
         e.offer(*h.shape);
+      else
+        outside.push_back(&*h.shape);
+    }
     for (const ObstacleShape& s : joint[j])
       if (!e.done()) e.offer(s);
-    for (const MatchedObstacle& h : horizontal.matches)
-      if (!e.done() && h.shape && h.shape->kind == ShapeKind::column &&
-          !shows_both(rig, *h.shape, c, d))
-        e.offer(*h.shape, kOtherColumnOverlap);
+    for (const ObstacleShape* s : outside)
+      if (!e.done()) e.offer(*s, kOtherColumnOverlap);
     if (e.best()) take_shape(rig, vision::StereoPair::vertical, *e.best(), ws, m);
   }
 }
