@@ -1171,6 +1171,24 @@ double ends_apart(vision::StereoPair pair, const Detection& a, const Detection& 
   return std::min(std::abs(a.left.x() - b.left.x()), std::abs(a.right.x() - b.right.x()));
 }
 
+/// Where both blobs reach the same one of the borders across the pair's baseline (the top or
+/// the bottom for the horizontal pair, left or right for the vertical) and neither reaches the
+/// other: how far apart their other ends lie, px; nullopt otherwise.
+std::optional<double> free_ends_apart(vision::StereoPair pair, const Detection& a,
+                                      const Detection& b, const vision::CameraIntrinsics& k) {
+  const bool h = pair == vision::StereoPair::horizontal;
+  const auto low_end = [h](const Detection& d) { return h ? d.top.y() : d.left.x(); };
+  const auto high_end = [h](const Detection& d) { return h ? d.bottom.y() : d.right.x(); };
+  const double size = h ? k.height : k.width;
+  const auto at_low = [&](const Detection& d) { return low_end(d) < kBorder; };
+  const auto at_high = [&](const Detection& d) { return high_end(d) > size - kBorder; };
+  if (at_high(a) && at_high(b) && !at_low(a) && !at_low(b))
+    return std::abs(low_end(a) - low_end(b));
+  if (at_low(a) && at_low(b) && !at_high(a) && !at_high(b))
+    return std::abs(high_end(a) - high_end(b));
+  return std::nullopt;
+}
+
 /// Which of a blob's centre, left, right, top and bottom points are the obstacle's own, for a
 /// pair whose baseline is `pair`'s. An extreme on the picture's border is where the picture
 /// ends. An extreme across the baseline (top and bottom for the horizontal pair) is the mean
@@ -1466,8 +1484,14 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
       // cut by the side border), or the ends (an obstacle that widens beyond the top border of
       // C and D), may then disagree; either agreeing suffices, the centres without the slack.
       const bool cut = cut_along(pair, a, rig.intrinsics()) || cut_along(pair, b, rig.intrinsics());
+      // Where both reach the same border across the baseline, each picture shows another part
+      // of the obstacle above it (a near column's foot from two places), and the centres can
+      // lie rows apart while the free ends agree: 15 of 486 obstacles unmatched in A/B over
+      // 10000 paper poses were matched so, none wrongly (docs/perception/README.md).
+      const std::optional<double> free_ends = free_ends_apart(pair, a, b, rig.intrinsics());
       const bool agree = cut ? off <= p.epipolar_tolerance_px || ends_agree
-                             : off <= p.epipolar_tolerance_px + slack && ends_agree;
+                             : (off <= p.epipolar_tolerance_px + slack && ends_agree) ||
+                                   (free_ends && *free_ends <= p.epipolar_tolerance_px);
       if (p.rectified && !agree) continue;
       // Rows first; colour (grey levels) breaks ties between blobs on one row.
       const double colour = (a.mean_rgb - b.mean_rgb).norm();

@@ -886,7 +886,7 @@ void take_shape(const vision::StereoRig& rig, vision::StereoPair pair, const Obs
 }
 
 void require_blobs(const vision::StereoRig& rig, const PairMeasurement& m, const char* pair) {
-  if (m.matches.empty()) return;
+  if (m.first.empty() && m.second.empty()) return;
   const vision::CameraIntrinsics& k = rig.intrinsics();
   for (const LabelImage* l : {&m.first_blobs, &m.second_blobs})
     if (l->width != k.width || l->height != k.height || !l->well_formed())
@@ -1066,6 +1066,53 @@ void offer_joint_fits(const vision::StereoRig& rig, const PairMeasurement& h,
 // off, and 0.95 few (docs/perception/README.md).
 constexpr double kOtherColumnOverlap = 0.8;
 
+/// Whether a match of the pair takes detection `index` of A (`first`), else of B.
+bool matched(const PairMeasurement& h, bool first, int index) {
+  return std::any_of(h.matches.begin(), h.matches.end(), [&](const MatchedObstacle& m) {
+    return (first ? m.first : m.second) == index;
+  });
+}
+
+// How well a column fitted to a vertical match and a blob of A or B that no horizontal match
+// takes must explain that blob. Such a blob is in no match that says it is the same obstacle,
+// and at 0.8 (kOtherColumnOverlap) a few such fits over 5000 paper poses were tiny columns
+// just ahead of the rig, read 14-46 deg off (docs/perception/README.md, session 29).
+constexpr double kLoneOverlap = 0.95;
+
+/// Offers a vertical match (`e`, its blobs `c` and `d`) the columns tangent to the side lines
+/// of its blobs and of one blob of A or of B that no horizontal match takes (ours). C and D
+/// stand at one place and A and B each half the baseline from it, so with A's (or B's) lines
+/// the wall is seen from two places. A near column that only one of A and B shows, or whose
+/// blobs in A and B the matcher did not pair, leaves the vertical pair, which fixes no column
+/// alone, nothing else. Lines of both sides, at least one from each place; the column must
+/// agree with all three silhouettes, explain the lone blob at least kLoneOverlap and C and D
+/// at least kOtherColumnOverlap.
+void offer_lone_view_fits(const vision::StereoRig& rig, const PairMeasurement& h, const BlobView& c,
+                          const BlobView& d, BestExplanation& e) {
+  const Vec4 at_origin = Vec4::Zero();
+  const auto from_both_places = [](unsigned use) {
+    constexpr unsigned kLeft = 0x15u, kRight = 0x2Au, kLone = 0x03u, kCD = 0x3Cu;
+    return (use & kLone) && (use & kCD) && (use & kLeft) && (use & kRight);
+  };
+  std::array<ColumnView, 3> views = {ColumnView{}, column_view(rig, at_origin, c),
+                                     column_view(rig, at_origin, d)};
+  for (const bool first : {true, false}) {
+    const std::vector<Detection>& detections = first ? h.first : h.second;
+    for (std::size_t i = 0; i < detections.size() && !e.done(); ++i) {
+      const int index = static_cast<int>(i);
+      if (matched(h, first, index)) continue;
+      const BlobView lone{first ? h.first_blobs : h.second_blobs, detections[i], index,
+                          first ? vision::Camera::a : vision::Camera::b};
+      views[0] = column_view(rig, at_origin, lone);
+      side_line_fits(rig, views, true, from_both_places, [&](const ObstacleShape& s) {
+        if (silhouette_overlap(rig, at_origin, s, lone) >= kLoneOverlap)
+          e.offer(s, kOtherColumnOverlap);
+        return true;
+      });
+    }
+  }
+}
+
 /// Whether both blobs lie within the shape's silhouette (shows_within).
 bool shows_both(const vision::StereoRig& rig, const ObstacleShape& shape, const BlobView& first,
                 const BlobView& second) {
@@ -1127,6 +1174,7 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
       if (!e.done()) e.offer(s);
     for (const ObstacleShape* s : outside)
       if (!e.done()) e.offer(*s, kOtherColumnOverlap);
+    if (!e.done()) offer_lone_view_fits(rig, horizontal, c, d, e);
     if (e.best()) take_shape(rig, vision::StereoPair::vertical, *e.best(), ws, m);
   }
 }

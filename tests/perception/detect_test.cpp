@@ -581,6 +581,51 @@ TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
   EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c}, {sliver}).empty());
 }
 
+// A near column's foot runs below the bottom border of A and B (blobs of the paper scenario's
+// accuracy pose 417, seed 1): each picture shows another part of it above the border, and the
+// centroids are 9.3 rows apart, beyond the tolerance, while the tops agree to the row. They
+// pair; so does the same at the top border, and the vertical pair's blobs cut by a side
+// border. Tops 6 rows apart do not, nor do blobs of which only one reaches the border.
+TEST(DetectTest, BlobsCutByTheSameBorderAcrossTheBaselinePairByTheirFreeEnds) {
+  const vision::StereoRig rig;
+  const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
+    Detection d;
+    d.centre = centre;
+    d.left = Vec2(left, centre.y()), d.right = Vec2(right, centre.y());
+    d.top = Vec2(centre.x(), top), d.bottom = Vec2(centre.x(), bottom);
+    d.area_px = 25000;
+    return d;
+  };
+  const Detection a = blob(272.5, 443.5, 238.5, 479.5, {370.2, 320.0});
+  const Detection b = blob(246.5, 416.5, 238.5, 479.5, {345.4, 329.3});
+  EXPECT_EQ(match_pair(rig, StereoPair::horizontal, {a}, {b}).size(), 1u);
+  const auto flipped = [](Detection d) {  // the same blob mirrored top to bottom
+    const double height = 480.0;
+    d.centre.y() = height - d.centre.y();
+    const double top = height - d.bottom.y(), bottom = height - d.top.y();
+    d.top.y() = top, d.bottom.y() = bottom;
+    return d;
+  };
+  EXPECT_EQ(match_pair(rig, StereoPair::horizontal, {flipped(a)}, {flipped(b)}).size(), 1u);
+  // Rows for columns, moved 160 px right: C and D cut by the right border.
+  const auto transposed = [](const Detection& d) {
+    constexpr double kShift = 160.0;
+    Detection t = d;
+    t.centre = Vec2(d.centre.y() + kShift, d.centre.x());
+    t.left = Vec2(d.top.y() + kShift, d.centre.x()),
+    t.right = Vec2(d.bottom.y() + kShift, d.centre.x());
+    t.top = Vec2(t.centre.x(), d.left.x()), t.bottom = Vec2(t.centre.x(), d.right.x());
+    return t;
+  };
+  EXPECT_EQ(match_pair(rig, StereoPair::vertical, {transposed(a)}, {transposed(b)}).size(), 1u);
+  Detection lower = b;
+  lower.top.y() += 6.0;
+  EXPECT_TRUE(match_pair(rig, StereoPair::horizontal, {a}, {lower}).empty());
+  Detection clear = b;
+  clear.bottom.y() = 470.5;
+  EXPECT_TRUE(match_pair(rig, StereoPair::horizontal, {a}, {clear}).empty());
+}
+
 // A column 0.4 m in radius whose top is 1 m below the rig, 2.8 m ahead: each pair's pictures
 // show its lit lid and its shaded wall as two blobs (the depth-edge cut takes their colour step
 // for a depth edge), each matched. They are one obstacle, counted once in (18). The bottom

@@ -253,6 +253,36 @@ TEST(ShapeFitTest, AColumnThatNeitherPairFixesAloneIsFittedToBoth) {
   EXPECT_NEAR(m.v.matches[0].theta_shape * kDegrees, geometric.theta_v * kDegrees, 0.1);
 }
 
+// C and D stand at one place, so their side lines alone fix no column; where no horizontal
+// match measures a column (the matcher left its blobs in A and B unpaired), the lines of its
+// lone blob in A, half the baseline away, with C's and D's do: axis within 3 cm, radius
+// within 2 cm, eq. (17) of the vertical pair within 0.1 degrees. Without A's and B's blobs
+// the vertical match has no shape.
+TEST(ShapeFitTest, AVerticalMatchIsFittedWithALoneBlobOfTheHorizontalPair) {
+  const ObstacleShape truth = ObstacleShape::column(Vec3(2.0, 0.0, -4.0), 0.3, 2.5);
+  const Vec4 eta(0.0, 0.0, -2.0, 0.0);
+  Measured m = measure(open_water({truth}), eta);
+  ASSERT_EQ(m.h.first.size(), 1u);
+  ASSERT_EQ(m.v.matches.size(), 1u);
+  m.h.matches.clear();
+  PairMeasurement blind = m.h;
+  fit_shapes(m.rig, m.h, m.v);
+  const MatchedObstacle& v = m.v.matches[0];
+  ASSERT_TRUE(v.shape.has_value());
+  EXPECT_EQ(v.shape->kind, ShapeKind::column);
+  EXPECT_LT((v.shape->center.head<2>() - truth.center.head<2>()).norm(), 0.03);
+  EXPECT_NEAR(v.shape->radius, truth.radius, 0.02);
+  const vision::ObstacleParallax geometric = geometric_parallax(m.rig, eta, truth);
+  ASSERT_GT(geometric.theta_v, 0.0);
+  EXPECT_NEAR(v.theta_shape * kDegrees, geometric.theta_v * kDegrees, 0.1);
+
+  blind.first.clear();
+  blind.second.clear();
+  m.v.matches[0].shape.reset();
+  fit_shapes(m.rig, blind, m.v);
+  EXPECT_FALSE(m.v.matches[0].shape.has_value());
+}
+
 // A vertical match takes the horizontal pair's column only where the match's blobs lie within
 // its silhouette across and share a row with it: the column's own blobs do; not its mirror
 // image across the heading, a copy behind the cameras, one a third as wide, or one standing

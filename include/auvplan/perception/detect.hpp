@@ -162,8 +162,11 @@ bool within_visible_distance(const vision::StereoRig& rig, const MatchedObstacle
 /// candidate must have a positive disparity; rectified pairs must also agree across it: the
 /// centres within the tolerance and the blobs' size difference, and one pair of ends within
 /// the tolerance; where a border along the baseline cuts either blob, so that each picture
-/// shows a part the other does not, either the centres within the tolerance or the ends. Each
-/// detection matches at most once, nearest first (rows, colour).
+/// shows a part the other does not, either the centres within the tolerance or the ends; where
+/// both blobs reach the same border across it (the bottom of A and B: a near column's foot)
+/// and not the other, their free ends within the tolerance also suffice, since the two pictures
+/// show different parts of the obstacle above that border and its centres can lie rows apart.
+/// Each detection matches at most once, nearest first (rows, colour).
 std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::StereoPair pair,
                                         const std::vector<Detection>& first,
                                         const std::vector<Detection>& second,

@@ -101,13 +101,15 @@ double silhouette_overlap(const vision::StereoRig& rig, const Vec4& eta, const O
 /// third place); each vertical match's the sphere fitted in C and D, the horizontal matches'
 /// columns within whose silhouette both its blobs lie (shows_within), the columns fitted to its
 /// lines and a horizontal match's that the horizontal match took, then the other horizontal
-/// columns, each only if it explains both blobs at least 0.8. Each later kind is offered only
-/// while nothing explains the match well. A match takes the first candidate that
-/// explains both of its blobs at least p.min_overlap (silhouette_overlap), else the one that
+/// columns, each only if it explains both blobs at least 0.8, then the columns fitted to its
+/// lines and those of a blob in A or B that no horizontal match takes (the wall from two
+/// places), each only if it explains that blob at least 0.95 and C and D at least 0.8. Each later
+/// kind is offered only while nothing explains the match well. A match takes the first candidate
+/// that explains both of its blobs at least p.min_overlap (silhouette_overlap), else the one that
 /// explains them best: the first fit that passes its own tests can be a wrong one (a lid's corner
 /// taken for a side, a neighbour's edge), and the pictures tell. Sets MatchedObstacle::shape,
-/// theta_shape and nearest_shape_rig (pose 0). Throws ConfigError when a measurement with matches
-/// holds no blob images of the rig's picture size, or for invalid `p`.
+/// theta_shape and nearest_shape_rig (pose 0). Throws ConfigError when a measurement with
+/// detections holds no blob images of the rig's picture size, or for invalid `p`.
 void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
                 PairMeasurement& vertical, const ShapeFitParams& p = {});
 
