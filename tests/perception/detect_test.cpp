@@ -230,6 +230,16 @@ Image painted_water(Paint paint) {
   return img;
 }
 
+// A hand-made detection: its box's extremes, each on its centre's row or column.
+Detection blob_at(double left, double right, double top, double bottom, Vec2 centre, int area) {
+  Detection d;
+  d.centre = centre;
+  d.left = Vec2(left, centre.y()), d.right = Vec2(right, centre.y());
+  d.top = Vec2(centre.x(), top), d.bottom = Vec2(centre.x(), bottom);
+  d.area_px = area;
+  return d;
+}
+
 // A near obstacle covering 70% of every row it is on (x in [40, 488), y in [150, 330)): a
 // row's median is then the obstacle's colour, but the background tracked down the picture
 // stays the water's, so the obstacle is found with its true extent.
@@ -559,12 +569,7 @@ TEST(DetectTest, ABlobCutByTheBorderIsMeasuredOnTheExtremesThatAreTheObstacles) 
 TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
   const vision::StereoRig rig;
   const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
-    Detection d;
-    d.centre = centre;
-    d.left = Vec2(left, centre.y()), d.right = Vec2(right, centre.y());
-    d.top = Vec2(centre.x(), top), d.bottom = Vec2(centre.x(), bottom);
-    d.area_px = 20000;
-    return d;
+    return blob_at(left, right, top, bottom, centre, 20000);
   };
   const Detection a = blob(0.5, 342.5, 0.5, 462.5, {167.2, 223.4});
   const Detection b = blob(0.5, 266.5, 0.5, 458.5, {127.6, 216.8});
@@ -589,12 +594,7 @@ TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
 TEST(DetectTest, BlobsCutByTheSameBorderAcrossTheBaselinePairByTheirFreeEnds) {
   const vision::StereoRig rig;
   const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
-    Detection d;
-    d.centre = centre;
-    d.left = Vec2(left, centre.y()), d.right = Vec2(right, centre.y());
-    d.top = Vec2(centre.x(), top), d.bottom = Vec2(centre.x(), bottom);
-    d.area_px = 25000;
-    return d;
+    return blob_at(left, right, top, bottom, centre, 25000);
   };
   const Detection a = blob(272.5, 443.5, 238.5, 479.5, {370.2, 320.0});
   const Detection b = blob(246.5, 416.5, 238.5, 479.5, {345.4, 329.3});
