@@ -1486,8 +1486,9 @@ std::vector<MatchedObstacle> match_pair(const vision::StereoRig& rig, vision::St
       const bool cut = cut_along(pair, a, rig.intrinsics()) || cut_along(pair, b, rig.intrinsics());
       // Where both reach the same border across the baseline, each picture shows another part
       // of the obstacle above it (a near column's foot from two places), and the centres can
-      // lie rows apart while the free ends agree: 15 of 486 obstacles unmatched in A/B over
-      // 10000 paper poses were matched so, none wrongly (docs/perception/README.md).
+      // lie rows apart while the free ends agree: over 10000 paper poses 15 of 486 obstacles
+      // no A/B match measured were matched so, with no more mismatched pairs (50 generated
+      // scenes, seeds 1-3: 3 more, as many, 1 fewer; docs/perception/README.md).
       const std::optional<double> free_ends = free_ends_apart(pair, a, b, rig.intrinsics());
       const bool agree = cut ? off <= p.epipolar_tolerance_px || ends_agree
                              : (off <= p.epipolar_tolerance_px + slack && ends_agree) ||
