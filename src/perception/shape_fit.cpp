@@ -1079,16 +1079,38 @@ bool matched(const PairMeasurement& h, bool first, int index) {
 // just ahead of the rig, read 14-46 deg off (docs/perception/README.md, session 29).
 constexpr double kLoneOverlap = 0.95;
 
+/// A blob of A or B that no horizontal match takes, and what it shows of a column.
+struct LoneBlob {
+  BlobView blob;
+  ColumnView view;
+};
+
+/// The horizontal pair's lone blobs, A's first.
+std::vector<LoneBlob> lone_blobs(const vision::StereoRig& rig, const PairMeasurement& h) {
+  std::vector<LoneBlob> lone;
+  for (const bool first : {true, false}) {
+    const std::vector<Detection>& detections = first ? h.first : h.second;
+    for (std::size_t i = 0; i < detections.size(); ++i) {
+      const int index = static_cast<int>(i);
+      if (matched(h, first, index)) continue;
+      const BlobView blob{first ? h.first_blobs : h.second_blobs, detections[i], index,
+                          first ? vision::Camera::a : vision::Camera::b};
+      lone.push_back({blob, column_view(rig, Vec4::Zero(), blob)});
+    }
+  }
+  return lone;
+}
+
 /// Offers a vertical match (`e`, its blobs `c` and `d`) the columns tangent to the side lines
-/// of its blobs and of one blob of A or of B that no horizontal match takes (ours). C and D
-/// stand at one place and A and B each half the baseline from it, so with A's (or B's) lines
-/// the wall is seen from two places. A near column that only one of A and B shows, or whose
-/// blobs in A and B the matcher did not pair, leaves the vertical pair, which fixes no column
-/// alone, nothing else. Lines of both sides, at least one from each place; the column must
-/// agree with all three silhouettes, explain the lone blob at least kLoneOverlap and C and D
-/// at least kOtherColumnOverlap.
-void offer_lone_view_fits(const vision::StereoRig& rig, const PairMeasurement& h, const BlobView& c,
-                          const BlobView& d, BestExplanation& e) {
+/// of its blobs and of one `lone` blob of A or of B (ours). C and D stand at one place and A
+/// and B each half the baseline from it, so with A's (or B's) lines the wall is seen from two
+/// places. A near column that only one of A and B shows, or whose blobs in A and B the matcher
+/// did not pair, leaves the vertical pair, which fixes no column alone, nothing else. Lines of
+/// both sides, at least one from each place; the column must agree with all three
+/// silhouettes, explain the lone blob at least kLoneOverlap and C and D at least
+/// kOtherColumnOverlap.
+void offer_lone_view_fits(const vision::StereoRig& rig, const std::vector<LoneBlob>& lone,
+                          const BlobView& c, const BlobView& d, BestExplanation& e) {
   const Vec4 at_origin = Vec4::Zero();
   const auto from_both_places = [](unsigned use) {
     constexpr unsigned kLeft = 0x15u, kRight = 0x2Au, kLone = 0x03u, kCD = 0x3Cu;
@@ -1096,20 +1118,13 @@ void offer_lone_view_fits(const vision::StereoRig& rig, const PairMeasurement& h
   };
   std::array<ColumnView, 3> views = {ColumnView{}, column_view(rig, at_origin, c),
                                      column_view(rig, at_origin, d)};
-  for (const bool first : {true, false}) {
-    const std::vector<Detection>& detections = first ? h.first : h.second;
-    for (std::size_t i = 0; i < detections.size() && !e.done(); ++i) {
-      const int index = static_cast<int>(i);
-      if (matched(h, first, index)) continue;
-      const BlobView lone{first ? h.first_blobs : h.second_blobs, detections[i], index,
-                          first ? vision::Camera::a : vision::Camera::b};
-      views[0] = column_view(rig, at_origin, lone);
-      side_line_fits(rig, views, true, from_both_places, [&](const ObstacleShape& s) {
-        if (silhouette_overlap(rig, at_origin, s, lone) >= kLoneOverlap)
-          e.offer(s, kOtherColumnOverlap);
-        return true;
-      });
-    }
+  for (std::size_t i = 0; i < lone.size() && !e.done(); ++i) {
+    views[0] = lone[i].view;
+    side_line_fits(rig, views, true, from_both_places, [&](const ObstacleShape& s) {
+      if (silhouette_overlap(rig, at_origin, s, lone[i].blob) >= kLoneOverlap)
+        e.offer(s, kOtherColumnOverlap);
+      return true;
+    });
   }
 }
 
@@ -1156,6 +1171,7 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
   // C and D stand at one horizontal position, so their sides alone fix no column: a vertical
   // match takes its own sphere, a horizontal match's column (one whose silhouette holds its
   // blobs, or that explains them well), or one fitted to both pairs.
+  std::optional<std::vector<LoneBlob>> lone;
   for (std::size_t j = 0; j < vertical.matches.size(); ++j) {
     MatchedObstacle& m = vertical.matches[j];
     const auto [c, d] = views(vertical, m, vision::Camera::c, vision::Camera::d);
@@ -1174,7 +1190,10 @@ void fit_shapes(const vision::StereoRig& rig, PairMeasurement& horizontal,
       if (!e.done()) e.offer(s);
     for (const ObstacleShape* s : outside)
       if (!e.done()) e.offer(*s, kOtherColumnOverlap);
-    if (!e.done()) offer_lone_view_fits(rig, horizontal, c, d, e);
+    if (!e.done()) {
+      if (!lone) lone = lone_blobs(rig, horizontal);  // once, and only where a match needs them
+      offer_lone_view_fits(rig, *lone, c, d, e);
+    }
     if (e.best()) take_shape(rig, vision::StereoPair::vertical, *e.best(), ws, m);
   }
 }

@@ -231,7 +231,8 @@ Image painted_water(Paint paint) {
 }
 
 // A hand-made detection: its box's extremes, each on its centre's row or column.
-Detection blob_at(double left, double right, double top, double bottom, Vec2 centre, int area) {
+Detection box_blob(double left, double right, double top, double bottom, Vec2 centre,
+                   int area = 20000) {
   Detection d;
   d.centre = centre;
   d.left = Vec2(left, centre.y()), d.right = Vec2(right, centre.y());
@@ -568,21 +569,18 @@ TEST(DetectTest, ABlobCutByTheBorderIsMeasuredOnTheExtremesThatAreTheObstacles) 
 // pairs; without the cut both tests must hold, and the second pair's ends do not agree.
 TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
   const vision::StereoRig rig;
-  const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
-    return blob_at(left, right, top, bottom, centre, 20000);
-  };
-  const Detection a = blob(0.5, 342.5, 0.5, 462.5, {167.2, 223.4});
-  const Detection b = blob(0.5, 266.5, 0.5, 458.5, {127.6, 216.8});
+  const Detection a = box_blob(0.5, 342.5, 0.5, 462.5, {167.2, 223.4});
+  const Detection b = box_blob(0.5, 266.5, 0.5, 458.5, {127.6, 216.8});
   EXPECT_EQ(match_pair(rig, StereoPair::horizontal, {a}, {b}).size(), 1u);
-  const Detection c = blob(131.5, 581.5, 0.5, 114.5, {354.4, 46.5});
-  const Detection d = blob(176.5, 530.5, 0.5, 72.5, {352.1, 29.3});
+  const Detection c = box_blob(131.5, 581.5, 0.5, 114.5, {354.4, 46.5});
+  const Detection d = box_blob(176.5, 530.5, 0.5, 72.5, {352.1, 29.3});
   EXPECT_EQ(match_pair(rig, StereoPair::vertical, {c}, {d}).size(), 1u);
   // The same blobs clear of the border along the baseline.
   Detection c_whole = c, d_whole = d;
   c_whole.top.y() = d_whole.top.y() = 10.5;
   EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c_whole}, {d_whole}).empty());
   // Cut, a sliver whose centre is 5.5 px off and whose ends disagree still does not pair.
-  const Detection sliver = blob(300.5, 420.5, 0.5, 60.5, {359.9, 25.0});
+  const Detection sliver = box_blob(300.5, 420.5, 0.5, 60.5, {359.9, 25.0});
   EXPECT_TRUE(match_pair(rig, StereoPair::vertical, {c}, {sliver}).empty());
 }
 
@@ -593,11 +591,8 @@ TEST(DetectTest, ABorderAlongTheBaselineLetsTheCentresOrTheEndsDisagree) {
 // border. Tops 6 rows apart do not, nor do blobs of which only one reaches the border.
 TEST(DetectTest, BlobsCutByTheSameBorderAcrossTheBaselinePairByTheirFreeEnds) {
   const vision::StereoRig rig;
-  const auto blob = [](double left, double right, double top, double bottom, Vec2 centre) {
-    return blob_at(left, right, top, bottom, centre, 25000);
-  };
-  const Detection a = blob(272.5, 443.5, 238.5, 479.5, {370.2, 320.0});
-  const Detection b = blob(246.5, 416.5, 238.5, 479.5, {345.4, 329.3});
+  const Detection a = box_blob(272.5, 443.5, 238.5, 479.5, {370.2, 320.0}, 25000);
+  const Detection b = box_blob(246.5, 416.5, 238.5, 479.5, {345.4, 329.3}, 25000);
   EXPECT_EQ(match_pair(rig, StereoPair::horizontal, {a}, {b}).size(), 1u);
   const auto flipped = [](Detection d) {  // the same blob mirrored top to bottom
     const double height = 480.0;
