@@ -83,6 +83,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(src/thrusters/thruster_allocator.cpp src/thrusters/thruster_layout.cpp
     PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
 endif()
+# The renderer's ray casts take a square root per pixel in loops that must vectorise; with errno
+# set on a negative argument (never read here; the argument is clamped at 0 anyway) GCC and
+# Clang keep a scalar call per pixel. IEEE sqrt is correctly rounded either way.
+set_source_files_properties(src/perception/render.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 
 # ---- CLI, tests, benchmarks ------------------------------------------------
 # The CLI needs every module up to `experiment` (its last command).

@@ -1,6 +1,7 @@
 #include "auvplan/perception/render.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -52,16 +53,12 @@ struct RowRays {
   }
 };
 
-/// v[k] = sqrt(max(v[k], 0)) in place, in Eigen's vector sqrt: a loop calling std::sqrt
-/// does not vectorise, since std::sqrt may set errno.
-void clamped_sqrt(float* v, int n) {
-  Eigen::Map<Eigen::ArrayXf> a(v, n);
-  a = a.max(0.0f).sqrt();
-}
+/// sqrt(max(v, 0)). This file is built with -fno-math-errno (CMakeLists.txt): std::sqrt may
+/// otherwise set errno, and a loop calling it does not vectorise.
+inline float clamped_sqrt(float v) { return std::sqrt(std::max(v, 0.0f)); }
 
 /// The nearest hit (s > 0) of each ray of a row with a sphere, s[k] (kNoHit for none), and
-/// nz[k] the outward normal's z there. Two branch-free passes round the square root, so
-/// that the compiler vectorises them; the second recomputes the ray (cheaper than storing it).
+/// nz[k] the outward normal's z there, in one branch-free pass that the compiler vectorises.
 void cast_sphere(const ObstacleShape& sh, const RowRays r, float* __restrict s,
                  float* __restrict nz) {
   const Vec3 oc = r.origin - sh.center;
@@ -69,22 +66,11 @@ void cast_sphere(const ObstacleShape& sh, const RowRays r, float* __restrict s,
               cz = static_cast<float>(oc.z());
   const float c = static_cast<float>(oc.squaredNorm() - sh.radius * sh.radius);
   const float inv_r = static_cast<float>(1.0 / sh.radius);
-  const auto quadratic = [&](int k, float& a, float& b, float& dz) {
-    float dx, dy;
+  for (int k = 0; k < r.n; ++k) {
+    float dx, dy, dz;
     r.direction(k, dx, dy, dz);
-    a = dx * dx + dy * dy + dz * dz;
-    b = cx * dx + cy * dy + cz * dz;
-  };
-  for (int k = 0; k < r.n; ++k) {
-    float a, b, dz;
-    quadratic(k, a, b, dz);
-    s[k] = b * b - a * c;
-  }
-  clamped_sqrt(s, r.n);
-  for (int k = 0; k < r.n; ++k) {
-    float a, b, dz;
-    quadratic(k, a, b, dz);
-    const float disc = b * b - a * c, root = s[k], inv_a = 1.0f / a;
+    const float a = dx * dx + dy * dy + dz * dz, b = cx * dx + cy * dy + cz * dz;
+    const float disc = b * b - a * c, root = clamped_sqrt(disc), inv_a = 1.0f / a;
     const float near = (-b - root) * inv_a, far = (-b + root) * inv_a;
     const float hit = near > 0.0f ? near : far;  // the camera inside sees the inner wall
     s[k] = disc >= 0.0f && hit > 0.0f ? hit : kNoHit;
@@ -106,14 +92,7 @@ void cast_column(const ObstacleShape& sh, const RowRays r, float* __restrict s,
     float dx, dy, dz;
     r.direction(k, dx, dy, dz);
     const float a = dx * dx + dy * dy, b = cx * dx + cy * dy;
-    s[k] = b * b - a * c;
-  }
-  clamped_sqrt(s, r.n);
-  for (int k = 0; k < r.n; ++k) {
-    float dx, dy, dz;
-    r.direction(k, dx, dy, dz);
-    const float a = dx * dx + dy * dy, b = cx * dx + cy * dy;
-    const float disc = b * b - a * c, root = s[k], inv_a = 1.0f / a;
+    const float disc = b * b - a * c, root = clamped_sqrt(disc), inv_a = 1.0f / a;
     const float near = (-b - root) * inv_a, far = (-b + root) * inv_a;
     const float z_near = near * dz, z_far = far * dz;
     // & rather than &&: no short circuit, so no branch in the loop.
@@ -149,25 +128,64 @@ void axis_bounds(double offset, double z, double radius, double& lo, double& hi)
   hi = a + b >= kQuarter ? kUnbounded : std::tan(a + b);
 }
 
-/// A column's bounds from the eight corners of its bounding box when all are in front of the
-/// camera (the box's picture lies within their projections' hull): much tighter than its
-/// bounding sphere's, whose radius a tall column makes large.
-bool column_box_bounds(const ObstacleShape& sh, const vision::CameraPose& pose, ScreenBounds& b) {
-  constexpr double kMinDepth = 1e-3;  // m
+/// Where no ray of the picture goes: its rays' x/z and y/z lie in [x0, x1] x [y0, y1].
+struct ViewExtent {
+  double x0, x1, y0, y1;
+};
+
+// The plane in front of the camera at which a box is cut before its corners are projected, m.
+// What lies nearer than it is in view only within the view's pyramid from the camera to that
+// plane, a region under 2 cm across for any lens the rig takes.
+constexpr double kNearCut = 0.01;
+
+/// The bounds of a world axis-aligned box [lo, hi] (the obstacle's bounding box): the
+/// projections of its part at least kNearCut in front of the camera, whose corners are the
+/// box's corners there and the points where its edges cross that plane; the central projection
+/// maps a convex body in front of the camera into the hull of its corners' projections. The
+/// rest of the box is in view only where it meets the pyramid of the view nearer than the cut,
+/// which lies within kNearCut * |(x, y, 1)| of the camera: a box that close takes `all`, one
+/// wholly nearer than the cut and not that close `none`. Before, an obstacle whose box reached
+/// behind the camera took its bounding sphere's bounds, and a camera within reach of it `all`:
+/// over 300 random poses of the paper scenario every picture cast about one obstacle over all
+/// its pixels.
+ScreenBounds box_bounds(const Vec3& lo, const Vec3& hi, const vision::CameraPose& pose,
+                        const ViewExtent& view) {
+  ScreenBounds b;
+  const Mat3 to_world = pose.rotation.transpose();
+  const Vec3 camera = -to_world * pose.translation;
+  const double widest = std::max(std::abs(view.x0), std::abs(view.x1));
+  const double tallest = std::max(std::abs(view.y0), std::abs(view.y1));
+  const double near_reach = kNearCut * std::sqrt(1.0 + widest * widest + tallest * tallest);
+  if ((camera.cwiseMax(lo).cwiseMin(hi) - camera).norm() <= near_reach) {
+    b.all = true;
+    return b;
+  }
+  std::array<Vec3, 8> corner;
+  for (int k = 0; k < 8; ++k)
+    corner[static_cast<std::size_t>(k)] =
+        pose.rotation *
+            Vec3((k & 1) ? hi.x() : lo.x(), (k & 2) ? hi.y() : lo.y(), (k & 4) ? hi.z() : lo.z()) +
+        pose.translation;
   b.x0 = b.y0 = kUnbounded;
   b.x1 = b.y1 = -kUnbounded;
-  for (int corner = 0; corner < 8; ++corner) {
-    const Vec3 p(sh.center.x() + ((corner & 1) ? sh.radius : -sh.radius),
-                 sh.center.y() + ((corner & 2) ? sh.radius : -sh.radius),
-                 sh.center.z() + ((corner & 4) ? sh.height : 0.0));
-    const Vec3 c = pose.rotation * p + pose.translation;
-    if (c.z() < kMinDepth) return false;
+  const auto take = [&](const Vec3& c) {
     b.x0 = std::min(b.x0, c.x() / c.z());
     b.x1 = std::max(b.x1, c.x() / c.z());
     b.y0 = std::min(b.y0, c.y() / c.z());
     b.y1 = std::max(b.y1, c.y() / c.z());
+  };
+  for (std::size_t k = 0; k < 8; ++k) {
+    const Vec3& c = corner[k];
+    if (c.z() >= kNearCut) take(c);
+    for (const std::size_t bit : {1, 2, 4}) {  // the edges from c to corners with the bit set
+      if (k & bit) continue;
+      const Vec3& d = corner[k | bit];
+      if ((c.z() < kNearCut) != (d.z() < kNearCut))
+        take(c + (kNearCut - c.z()) / (d.z() - c.z()) * (d - c));
+    }
   }
-  return true;
+  b.none = b.x0 > b.x1;  // no part of the box as far as the cut
+  return b;
 }
 
 /// A row's casts against one obstacle into the picture: a pixel takes the hit where it is
@@ -198,23 +216,29 @@ void merge_nearer(const FloatBounds bounds, const RowRays r, std::uint16_t id,
   }
 }
 
-ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& pose) {
-  const bool sphere = sh.kind == ShapeKind::sphere;
-  if (ScreenBounds box; !sphere && column_box_bounds(sh, pose, box)) return box;
-  const Vec3 centre = sphere ? sh.center : sh.center + Vec3(0.0, 0.0, 0.5 * sh.height);
-  const double radius = sphere ? sh.radius : std::hypot(sh.radius, 0.5 * sh.height);
-  const Vec3 c = pose.rotation * centre + pose.translation;
-  ScreenBounds b;
-  if (c.z() < -radius) {
-    b.none = true;
-  } else if (c.z() <= radius || std::hypot(c.x(), c.z()) <= radius ||
-             std::hypot(c.y(), c.z()) <= radius) {
-    b.all = true;
-  } else {
-    axis_bounds(c.x(), c.z(), radius, b.x0, b.x1);
-    axis_bounds(c.y(), c.z(), radius, b.y0, b.y1);
+/// A sphere wholly in front of the camera takes the exact bounds of its projection; any other
+/// obstacle its bounding box's (box_bounds).
+ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& pose,
+                           const ViewExtent& view) {
+  if (sh.kind == ShapeKind::sphere) {
+    const Vec3 c = pose.rotation * sh.center + pose.translation;
+    const double radius = sh.radius;
+    if (c.z() < -radius) {
+      ScreenBounds b;
+      b.none = true;
+      return b;
+    }
+    if (c.z() > radius && std::hypot(c.x(), c.z()) > radius && std::hypot(c.y(), c.z()) > radius) {
+      ScreenBounds b;
+      axis_bounds(c.x(), c.z(), radius, b.x0, b.x1);
+      axis_bounds(c.y(), c.z(), radius, b.y0, b.y1);
+      return b;
+    }
+    const Vec3 reach = Vec3::Constant(radius);
+    return box_bounds(sh.center - reach, sh.center + reach, pose, view);
   }
-  return b;
+  return box_bounds(sh.center - Vec3(sh.radius, sh.radius, 0.0),
+                    sh.center + Vec3(sh.radius, sh.radius, sh.height), pose, view);
 }
 
 }  // namespace
@@ -272,6 +296,11 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
       }
       ray_norm_(i) = std::sqrt(ray_x_(i) * ray_x_(i) + ray_y_(i) * ray_y_(i) + 1.0f);
     }
+  view_x_ = view_y_ = empty;
+  for (const auto& [lo, hi] : row_y_)
+    view_y_ = {std::min(view_y_.first, lo), std::max(view_y_.second, hi)};
+  for (const auto& [left, right] : col_x_)
+    view_x_ = {std::min(view_x_.first, left), std::max(view_x_.second, right)};
 }
 
 namespace {
@@ -311,8 +340,9 @@ void Renderer::cast_obstacles(const world::ScenarioParams& scene, const vision::
                               const Mat3& to_world, const Vec3& origin, Scratch& sc,
                               LabelImage& labels) const {
   sc.bounds.clear();
+  const ViewExtent view{view_x_.first, view_x_.second, view_y_.first, view_y_.second};
   for (const world::Obstacle& o : scene.obstacles)
-    sc.bounds.push_back(screen_bounds(o.shape, pose));
+    sc.bounds.push_back(screen_bounds(o.shape, pose, view));
   // Every pixel starts with no hit, so a cast's nearer hits merge in one branch-free pass.
   sc.depth.assign(static_cast<std::size_t>(ray_x_.size()), kNoHit);
   sc.normal_z.assign(sc.depth.size(), 0.0f);

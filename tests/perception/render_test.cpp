@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "perception/scenes.hpp"
@@ -124,6 +125,120 @@ TEST(RendererTest, NearerObstacleHidesTheFartherOne) {
                  clear_water());
   EXPECT_EQ(view.labels.at(320, 240), 2);
   EXPECT_GT(silhouette(view.labels, 1).area, 0);  // the far one still shows around the near one
+}
+
+// The nearest obstacle along one ray o + s d (s > 0) in double precision, written apart from
+// the renderer's float casts: 0 for none.
+std::uint16_t nearest_obstacle(const world::ScenarioParams& scene, const Vec3& o, const Vec3& d) {
+  double best = std::numeric_limits<double>::infinity();
+  std::uint16_t id = 0;
+  const auto take = [&](double s, std::size_t j) {
+    if (s > 0.0 && s < best) best = s, id = static_cast<std::uint16_t>(j + 1);
+  };
+  for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
+    const ObstacleShape& sh = scene.obstacles[j].shape;
+    const bool sphere = sh.kind == ShapeKind::sphere;
+    Vec3 oc = o - sh.center, dd = d;
+    if (!sphere) oc.z() = dd.z() = 0.0;  // the wall: a circle in the horizontal plane
+    const double a = dd.squaredNorm(), b = oc.dot(dd), c = oc.squaredNorm() - sh.radius * sh.radius;
+    if (const double disc = b * b - a * c; a > 0.0 && disc >= 0.0)
+      for (const double s : {(-b - std::sqrt(disc)) / a, (-b + std::sqrt(disc)) / a}) {
+        const double z = o.z() + s * d.z();
+        if (sphere || (z >= sh.center.z() && z <= sh.center.z() + sh.height)) take(s, j);
+      }
+    if (!sphere && d.z() != 0.0) {  // the top disc
+      const double s = (sh.center.z() + sh.height - o.z()) / d.z();
+      if ((o + s * d - sh.center).head<2>().norm() <= sh.radius) take(s, j);
+    }
+  }
+  return id;
+}
+
+// Pixels whose label differs from the exact cast's, and those of them that no 4-neighbour
+// tells apart from the exact cast's own label (not on a silhouette's edge).
+std::pair<int, int> label_differences(const LabelImage& got, const LabelImage& exact) {
+  int differ = 0, off_edge = 0;
+  for (int v = 0; v < exact.height; ++v)
+    for (int u = 0; u < exact.width; ++u) {
+      if (got.at(u, v) == exact.at(u, v)) continue;
+      ++differ;
+      bool edge = false;
+      for (const auto& [du, dv] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+        const int nu = u + du, nv = v + dv;
+        edge |= nu >= 0 && nu < exact.width && nv >= 0 && nv < exact.height &&
+                exact.at(nu, nv) != exact.at(u, v);
+      }
+      off_edge += !edge;
+    }
+  return {differ, off_edge};
+}
+
+// Obstacles close round the camera, many reaching behind its plane (a random column and
+// sphere within 1.2 m of it, 300 placements, through a pinhole and a barrel lens): the
+// renderer casts each obstacle only within bounds from the part of its bounding box in front
+// of the camera, so every pixel must still show what a ray cast over the whole picture shows.
+// Float and double may part only on a silhouette's edge.
+TEST(RendererTest, ObstaclesCloseRoundTheCameraShowWhereAWholePictureCastDoes) {
+  Rng rng(5);
+  long differ = 0, straddling = 0, shown = 0, pictures = 0;
+  for (const double k1 : {0.0, -0.2}) {
+    vision::StereoRigParams p;
+    p.intrinsics.width = 160;
+    p.intrinsics.height = 120;
+    p.intrinsics.f_px = 126.25;
+    p.intrinsics.cx = 80.0;
+    p.intrinsics.cy = 60.0;
+    p.intrinsics.k1 = k1;
+    const vision::StereoRig rig(p);
+    const Renderer renderer(rig, clear_water());
+    const vision::CameraPose pose = rig.camera_pose(kPose, Camera::a);
+    const Mat3 to_world = pose.rotation.transpose();
+    const Vec3 cam = camera_world(rig, kPose, Camera::a);
+    const auto check = [&](const world::ScenarioParams& scene, const std::string& what) {
+      RenderedView view;
+      Rng noise(1);
+      renderer.render(scene, kPose, Camera::a, noise, view);
+      LabelImage exact = view.labels;
+      const vision::CameraIntrinsics& k = rig.intrinsics();
+      long seen = 0;
+      for (int v = 0; v < k.height; ++v)
+        for (int u = 0; u < k.width; ++u) {
+          const Vec2 xn = vision::pixel_to_normalized(k, Vec2(u + 0.5, v + 0.5));
+          const bool folded = xn.squaredNorm() > rig.monotone_radius_sq();
+          const std::uint16_t id =
+              folded ? 0 : nearest_obstacle(scene, cam, to_world * Vec3(xn.x(), xn.y(), 1.0));
+          exact.ids[static_cast<std::size_t>(v * k.width + u)] = id;
+          seen += id != 0;
+        }
+      const auto [d, off_edge] = label_differences(view.labels, exact);
+      EXPECT_EQ(off_edge, 0) << "k1 " << k1 << ", " << what << ": " << d << " differ";
+      differ += d;
+      shown += seen;
+      ++pictures;
+      return seen;
+    };
+    for (int trial = 0; trial < 150; ++trial) {
+      const auto near_cam = [&] {
+        return Vec3(cam + Vec3(rng.uniform(-1.2, 1.2), rng.uniform(-1.2, 1.2), 0.0));
+      };
+      const Vec3 base = near_cam(), centre = near_cam() + Vec3(0, 0, rng.uniform(-1.0, 1.0));
+      const double rc = rng.uniform(0.05, 0.8), rs = rng.uniform(0.05, 0.8),
+                   height = rng.uniform(0.5, 3.8);
+      if ((cam - base).head<2>().norm() <= rc || (cam - centre).norm() <= rs) continue;
+      straddling += std::abs((pose.rotation * centre + pose.translation).z()) < rs;
+      check(open_water({ObstacleShape::column(Vec3(base.x(), base.y(), -4.0), rc, height),
+                        ObstacleShape::sphere(centre, rs)}),
+            "trial " + std::to_string(trial));
+    }
+    // A bead 9 mm across beside the lens, across the camera's plane and nearer than any cut
+    // a few mm out could keep: it fills a side of the picture.
+    const long bead = check(
+        open_water({ObstacleShape::sphere(cam + Vec3(0.001, -0.005, 0), 0.0045)}), "the bead");
+    EXPECT_GT(bead, 19200 / 5) << "k1 " << k1;
+  }
+  EXPECT_GT(straddling, 40);                // spheres across the camera's plane
+  EXPECT_GT(shown, pictures * 19200 / 10);  // and the obstacles fill much of the pictures
+  EXPECT_LT(differ, shown / 10000);
 }
 
 TEST(RendererTest, ClearWaterShowsEachAlbedoExactly) {

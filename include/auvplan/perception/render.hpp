@@ -51,10 +51,12 @@ struct RenderedView {
 /// Renders the rig's cameras. Builds each pixel's undistorted ray once (the four cameras share
 /// their intrinsics); render() then allocates nothing when `out` already has the image size and
 /// its thread has rendered a scene with as many obstacles. Each obstacle is ray-cast only on the
-/// rows and pixels inside the exact per-axis bounds of its bounding sphere's (or a column's
-/// bounding box's) projection; then one pass shades every pixel, obstacle, floor or surface,
-/// by one formula. All in float: relative to each obstacle's centre it keeps micrometres, and
-/// float doubles the lanes of the vector units.
+/// rows and pixels inside the bounds of its projection: a sphere wholly in front of the camera
+/// takes the exact per-axis bounds of its own, anything else those of the part of its bounding
+/// box in front of the camera (cut 1 cm out; what is nearer is in view only within 2 cm of the
+/// camera, where the whole picture is cast); then one pass shades every pixel, obstacle, floor or
+/// surface, by one formula. All in float: relative to each obstacle's centre it keeps micrometres,
+/// and float doubles the lanes of the vector units.
 ///
 /// Sensor noise: a picture's noise is a run of standard normal deviates (in steps of 1/4096,
 /// clipped at 8 sigma) from a table of 2^22 drawn once from a fixed seed, starting at an
@@ -112,6 +114,9 @@ class Renderer {
   // Per row, the range of the rays' y: rows outside an obstacle's bounds are skipped whole;
   // per column the range of their x, which bounds the pixels of a row worth a ray cast.
   std::vector<std::pair<double, double>> row_y_, col_x_;
+  // The range of every ray's x and of its y: how far off the axis the view reaches, which
+  // bounds the part of it near the camera that an obstacle's bounds must allow for.
+  std::pair<double, double> view_x_, view_y_;
 };
 
 /// The four cameras' pictures at pose eta, in the order A, B, C, D, their noise drawn from one
