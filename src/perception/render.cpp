@@ -326,13 +326,16 @@ const std::vector<std::int16_t>& noise_table() {
 
 /// Per-thread scratch of one picture: the nearest obstacle hit of every pixel (`depth` along
 /// the ray (x, y, 1), kNoHit where none, and the normal's z there), one row's casts against
-/// one obstacle, and per pixel what the shading needs.
+/// one obstacle, per row the columns cast (`cast_span`, first and last; empty where none),
+/// and per pixel what the shading needs.
 struct Renderer::Scratch {
   std::vector<float> depth, normal_z, row_s, row_nz;
   std::vector<ScreenBounds> bounds;
-  // path: metres of water from what the pixel shows to the camera; sunk: the same plus the
-  // metres the light came down to it from the surface; albedo: what it reflects per channel.
-  Eigen::ArrayXf path, sunk, albedo[3], radiance[3];
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> cast_span;
+  // path: metres of water from what the pixel shows to the camera; extra: the metres the
+  // light came down to an obstacle from the surface (0 elsewhere); seen: 255 times what the
+  // pixel shows, then what reaches the camera.
+  Eigen::ArrayXf path, extra, seen[3];
   std::vector<float> interleaved;
 };
 
@@ -349,6 +352,7 @@ void Renderer::cast_obstacles(const world::ScenarioParams& scene, const vision::
   const int width = rig_.intrinsics().width;
   sc.row_s.resize(static_cast<std::size_t>(width));
   sc.row_nz.resize(static_cast<std::size_t>(width));
+  sc.cast_span.assign(row_y_.size(), {width, -1});
   for (std::size_t j = 0; j < scene.obstacles.size(); ++j) {
     const ScreenBounds& bounds = sc.bounds[j];
     if (bounds.none) continue;
@@ -367,6 +371,9 @@ void Renderer::cast_obstacles(const world::ScenarioParams& scene, const vision::
     for (std::size_t v = 0; v < row_y_.size() && u0 <= u1; ++v) {
       if (!bounds.all && (row_y_[v].second < bounds.y0 || row_y_[v].first > bounds.y1)) continue;
       const Eigen::Index first = static_cast<Eigen::Index>(v) * width + u0;
+      auto& [span_first, span_last] = sc.cast_span[v];
+      span_first = std::min(span_first, u0);
+      span_last = std::max(span_last, u1);
       const RowRays rays{cast_x_.data() + first, cast_y_.data() + first,
                          static_cast<int>(u1 - u0 + 1), to_world, origin};
       if (sh.kind == ShapeKind::sphere)
@@ -386,29 +393,35 @@ struct ShadeConstants {
   float rz0, rz1, rz2;  // the last row of the camera-to-world rotation: a ray's world z
   float below, above;   // the floor's and the surface's z, from the camera
   float ambient;
-  float obstacle[3], floor[3], surface[3];  // albedo (R, G, B); the surface's radiance
+  // 255 times: the obstacles' albedo (R, G, B); the floor's lit through the water above it,
+  // albedo e^(-c depth); the surface's radiance.
+  float obstacle[3], floor[3], surface[3];
 };
 
 /// Per pixel, branch-free (a free function with restrict pointers, so that it vectorises): the
 /// ray's world z, the distance along it to the floor or the surface (the larger of the two
 /// quotients, since the floor is below and the surface above; kFar for a horizontal ray), and
 /// which of them or an obstacle is nearest. The length of the ray (x, y, 1) is the same in the
-/// world, a rotation of it; `sunk` adds the metres the light came down from the surface.
-void shade_geometry(Eigen::Index n, const ShadeConstants k, const float* __restrict xs,
-                    const float* __restrict ys, const float* __restrict norm,
-                    const float* __restrict depth, const float* __restrict nz,
-                    std::uint16_t* __restrict ids, float* __restrict path, float* __restrict sunk,
-                    float* __restrict al0, float* __restrict al1, float* __restrict al2) {
+/// world, a rotation of it. The floor's and the surface's light came down through the same
+/// water wherever they are seen, so only an obstacle's `extra` varies. Not inlined: inlined,
+/// GCC 12 lost the pointers' restrict and would not vectorise for the alias checks it needed.
+[[gnu::noinline]] void shade_geometry(Eigen::Index n, const ShadeConstants k,
+                                      const float* __restrict xs, const float* __restrict ys,
+                                      const float* __restrict norm, const float* __restrict depth,
+                                      const float* __restrict nz, std::uint16_t* __restrict ids,
+                                      float* __restrict path, float* __restrict extra,
+                                      float* __restrict al0, float* __restrict al1,
+                                      float* __restrict al2) {
   constexpr float kFar = 1e6f;  // m
   const float direct = 1.0f - k.ambient;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const float dz = k.rz0 * xs[i] + k.rz1 * ys[i] + k.rz2;
-    const float plane = std::min(std::max(k.below / dz, k.above / dz), kFar);
+    const float dz = k.rz0 * xs[i] + k.rz1 * ys[i] + k.rz2, per_dz = 1.0f / dz;
+    const float plane = std::min(std::max(k.below * per_dz, k.above * per_dz), kFar);
     const bool hit = depth[i] <= plane;  // an obstacle nearer than the floor or the surface
     const float s = hit ? depth[i] : plane;
     ids[i] = hit ? ids[i] : std::uint16_t{0};
     path[i] = s * norm[i];
-    sunk[i] = path[i] + std::max(0.0f, k.above - s * dz);
+    extra[i] = hit ? std::max(0.0f, k.above - s * dz) : 0.0f;
     const float lit = k.ambient + direct * std::max(0.0f, nz[i]);
     const bool floor = dz < 0.0f;
     al0[i] = hit ? k.obstacle[0] * lit : floor ? k.floor[0] : k.surface[0];
@@ -424,8 +437,8 @@ void Renderer::shade(const world::ScenarioParams& scene, const Mat3& to_world, c
   const WaterParams& w = water_;
   const Eigen::Index n = ray_x_.size();
   sc.path.resize(n);
-  sc.sunk.resize(n);
-  for (Eigen::ArrayXf& a : sc.albedo) a.resize(n);
+  sc.extra.resize(n);
+  for (Eigen::ArrayXf& a : sc.seen) a.resize(n);
   ShadeConstants k{};
   k.rz0 = static_cast<float>(to_world(2, 0));
   k.rz1 = static_cast<float>(to_world(2, 1));
@@ -433,30 +446,42 @@ void Renderer::shade(const world::ScenarioParams& scene, const Mat3& to_world, c
   k.below = static_cast<float>(scene.floor_z - origin.z());
   k.above = static_cast<float>(scene.surface_z - origin.z());
   k.ambient = static_cast<float>(w.ambient);
+  const double depth = scene.surface_z - scene.floor_z;
   for (int ch = 0; ch < 3; ++ch) {
-    k.obstacle[ch] = static_cast<float>(w.obstacle_albedo(ch));
-    k.floor[ch] = static_cast<float>(w.floor_albedo(ch));
-    k.surface[ch] = static_cast<float>(w.surface_radiance(ch));
+    k.obstacle[ch] = static_cast<float>(255.0 * w.obstacle_albedo(ch));
+    k.floor[ch] =
+        static_cast<float>(255.0 * w.floor_albedo(ch) * std::exp(-w.attenuation(ch) * depth));
+    k.surface[ch] = static_cast<float>(255.0 * w.surface_radiance(ch));
   }
   shade_geometry(n, k, ray_x_.data(), ray_y_.data(), ray_norm_.data(), sc.depth.data(),
-                 sc.normal_z.data(), labels.ids.data(), sc.path.data(), sc.sunk.data(),
-                 sc.albedo[0].data(), sc.albedo[1].data(), sc.albedo[2].data());
-  // albedo e^(-c sunk) + backscatter (1 - e^(-c path)): what the pixel shows, lit through the
-  // water above it and seen through the water between, over the veiling light.
+                 sc.normal_z.data(), labels.ids.data(), sc.path.data(), sc.extra.data(),
+                 sc.seen[0].data(), sc.seen[1].data(), sc.seen[2].data());
+  // albedo e^(-c (extra + path)) + backscatter (1 - e^(-c path)): what the pixel shows, lit
+  // through the water above it and seen through the water between, over the veiling light.
+  // An obstacle's e^(-c extra) is taken only on the columns cast: elsewhere extra is 0.
+  const int width = rig_.intrinsics().width;
   for (int ch = 0; ch < 3; ++ch) {
     const float c = static_cast<float>(w.attenuation(ch));
-    const float back = static_cast<float>(w.backscatter(ch));
-    sc.radiance[ch] = sc.albedo[ch] * (-c * sc.sunk).exp() + back * (1.0f - (-c * sc.path).exp());
-    for (const Eigen::Index i : folded_) sc.radiance[ch](i) = back;
+    const float back = static_cast<float>(255.0 * w.backscatter(ch));
+    Eigen::ArrayXf& seen = sc.seen[ch];
+    for (std::size_t v = 0; v < sc.cast_span.size(); ++v) {
+      const auto [first, last] = sc.cast_span[v];
+      if (first > last) continue;
+      const Eigen::Index at = static_cast<Eigen::Index>(v) * width + first,
+                         count = last - first + 1;
+      seen.segment(at, count) *= (-c * sc.extra.segment(at, count)).exp();
+    }
+    seen = back + (-c * sc.path).exp() * (seen - back);
+    for (const Eigen::Index i : folded_) seen(i) = back;
   }
 }
 
 void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
   const std::size_t n = static_cast<std::size_t>(ray_x_.size()), samples = 3 * n;
   sc.interleaved.resize(samples);
-  for (std::size_t i = 0; i < n; ++i)  // radiance is R, G, B; the image B, G, R
+  for (std::size_t i = 0; i < n; ++i)  // seen is R, G, B; the image B, G, R
     for (std::size_t c = 0; c < 3; ++c)
-      sc.interleaved[3 * i + c] = 255.0f * sc.radiance[2 - c](static_cast<Eigen::Index>(i));
+      sc.interleaved[3 * i + c] = sc.seen[2 - c](static_cast<Eigen::Index>(i));
   std::uint8_t* px = image.bgr.data();
   // max(0, NaN) is 0: no NaN reaches the cast.
   const auto to_byte = [](float v) {
