@@ -336,7 +336,6 @@ struct Renderer::Scratch {
   // light came down to an obstacle from the surface (0 elsewhere); seen: 255 times what the
   // pixel shows, then what reaches the camera.
   Eigen::ArrayXf path, extra, seen[3];
-  std::vector<float> interleaved;
 };
 
 void Renderer::cast_obstacles(const world::ScenarioParams& scene, const vision::CameraPose& pose,
@@ -476,37 +475,54 @@ void Renderer::shade(const world::ScenarioParams& scene, const Mat3& to_world, c
   }
 }
 
-void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
-  const std::size_t n = static_cast<std::size_t>(ray_x_.size()), samples = 3 * n;
-  sc.interleaved.resize(samples);
-  for (std::size_t i = 0; i < n; ++i)  // seen is R, G, B; the image B, G, R
-    for (std::size_t c = 0; c < 3; ++c)
-      sc.interleaved[3 * i + c] = sc.seen[2 - c](static_cast<Eigen::Index>(i));
-  std::uint8_t* px = image.bgr.data();
-  // max(0, NaN) is 0: no NaN reaches the cast.
+namespace {
+
+/// Pixels [from, to) into bytes B, G, R from `seen` (R, G, B), with `noise`[3 j + c] times
+/// `scale` added to channel c of the run's pixel j (none without Noisy). max(0, NaN) is 0: no
+/// NaN reaches the cast. Restrict: a byte pointer may alias anything, and the compiler would
+/// not vectorise.
+template <bool Noisy>
+void write_run(std::size_t from, std::size_t to, const float* __restrict r,
+               const float* __restrict g, const float* __restrict b,
+               const std::int16_t* __restrict noise, float scale, std::uint8_t* __restrict out) {
   const auto to_byte = [](float v) {
     return static_cast<std::uint8_t>(std::min(255.0f, std::max(0.0f, v)) + 0.5f);
   };
+  const auto at = [&](std::size_t k) { return Noisy ? scale * noise[k] : 0.0f; };
+  for (std::size_t i = from, k = 0; i < to; ++i, k += 3) {
+    out[3 * i] = to_byte(b[i] + at(k));
+    out[3 * i + 1] = to_byte(g[i] + at(k + 1));
+    out[3 * i + 2] = to_byte(r[i] + at(k + 2));
+  }
+}
+
+}  // namespace
+
+void Renderer::write_pixels(Rng& rng, Scratch& sc, Image& image) const {
+  const std::size_t n = static_cast<std::size_t>(ray_x_.size());
+  const float *r = sc.seen[0].data(), *g = sc.seen[1].data(), *b = sc.seen[2].data();
+  std::uint8_t* px = image.bgr.data();
   if (water_.noise_sigma <= 0.0) {
-    for (std::size_t k = 0; k < samples; ++k) px[k] = to_byte(sc.interleaved[k]);
+    write_run<false>(0, n, r, g, b, nullptr, 0.0f, px);
     return;
   }
   const std::vector<std::int16_t>& table = noise_table();
   const float scale = static_cast<float>(water_.noise_sigma) / kNoiseUnit;
-  const std::size_t offset = noise_offset(rng);
-  // In runs that wrap round the table, so each loop reads it contiguously (and vectorises).
-  // Restrict: a byte pointer may alias anything, and the compiler would not vectorise.
-  const auto add = [&](std::size_t from, std::size_t to, std::size_t at) {
-    std::uint8_t* __restrict out = px + from;
-    const float* __restrict radiance = sc.interleaved.data() + from;
-    const std::int16_t* __restrict noise = table.data() + at;
-    for (std::size_t k = 0; k < to - from; ++k) out[k] = to_byte(radiance[k] + scale * noise[k]);
-  };
-  std::size_t done = 0;
-  for (std::size_t at = offset; done < samples; at = 0) {
-    const std::size_t run = std::min(samples - done, kNoiseTable - at);
-    add(done, done + run, at);
-    done += run;
+  // The picture's samples take the table's from its offset on, wrapping round its end: in runs
+  // of whole pixels that read it contiguously (and vectorise), the one pixel across the wrap
+  // from a copy of its three.
+  std::size_t at = noise_offset(rng), done = 0;
+  while (done < n) {
+    const std::size_t whole = std::min(n - done, (kNoiseTable - at) / 3);
+    write_run<true>(done, done + whole, r, g, b, table.data() + at, scale, px);
+    done += whole;
+    at += 3 * whole;
+    if (done == n) break;
+    std::array<std::int16_t, 3> across{};
+    for (std::size_t c = 0; c < 3; ++c) across[c] = table[(at + c) % kNoiseTable];
+    write_run<true>(done, done + 1, r, g, b, across.data(), scale, px);
+    done += 1;
+    at = (at + 3) % kNoiseTable;
   }
 }
 
