@@ -128,14 +128,16 @@ void axis_bounds(double offset, double z, double radius, double& lo, double& hi)
   hi = a + b >= kQuarter ? kUnbounded : std::tan(a + b);
 }
 
-/// Where no ray of the picture goes: its rays' x/z and y/z lie in [x0, x1] x [y0, y1].
+/// How far the picture's rays reach off the axis: every ray's x/z and y/z lie in
+/// [x0, x1] x [y0, y1].
 struct ViewExtent {
   double x0, x1, y0, y1;
 };
 
 // The plane in front of the camera at which a box is cut before its corners are projected, m.
 // What lies nearer than it is in view only within the view's pyramid from the camera to that
-// plane, a region under 2 cm across for any lens the rig takes.
+// plane, which reaches kNearCut |(x, y, 1)| from the camera at most: 1.3 cm for the default
+// rig's 640 x 480 at f = 505 px.
 constexpr double kNearCut = 0.01;
 
 /// The bounds of a world axis-aligned box [lo, hi] (the obstacle's bounding box): the
@@ -488,11 +490,11 @@ void write_run(std::size_t from, std::size_t to, const float* __restrict r,
   const auto to_byte = [](float v) {
     return static_cast<std::uint8_t>(std::min(255.0f, std::max(0.0f, v)) + 0.5f);
   };
-  const auto at = [&](std::size_t k) { return Noisy ? scale * noise[k] : 0.0f; };
+  const auto noise_at = [&](std::size_t k) { return Noisy ? scale * noise[k] : 0.0f; };
   for (std::size_t i = from, k = 0; i < to; ++i, k += 3) {
-    out[3 * i] = to_byte(b[i] + at(k));
-    out[3 * i + 1] = to_byte(g[i] + at(k + 1));
-    out[3 * i + 2] = to_byte(r[i] + at(k + 2));
+    out[3 * i] = to_byte(b[i] + noise_at(k));
+    out[3 * i + 1] = to_byte(g[i] + noise_at(k + 1));
+    out[3 * i + 2] = to_byte(r[i] + noise_at(k + 2));
   }
 }
 

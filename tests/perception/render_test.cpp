@@ -174,7 +174,8 @@ std::pair<int, int> label_differences(const LabelImage& got, const LabelImage& e
 }
 
 // Obstacles close round the camera, many reaching behind its plane (a random column and
-// sphere within 1.2 m of it, 300 placements, through a pinhole and a barrel lens): the
+// sphere within 1.2 m of it, 300 placements less those with the camera inside one, through a
+// pinhole and a barrel lens): the
 // renderer casts each obstacle only within bounds from the part of its bounding box in front
 // of the camera, so every pixel must still show what a ray cast over the whole picture shows.
 // Float and double may part only on a silhouette's edge.

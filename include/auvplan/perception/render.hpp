@@ -53,10 +53,10 @@ struct RenderedView {
 /// its thread has rendered a scene with as many obstacles. Each obstacle is ray-cast only on the
 /// rows and pixels inside the bounds of its projection: a sphere wholly in front of the camera
 /// takes the exact per-axis bounds of its own, anything else those of the part of its bounding
-/// box in front of the camera (cut 1 cm out; what is nearer is in view only within 2 cm of the
-/// camera, where the whole picture is cast); then one pass shades every pixel, obstacle, floor or
-/// surface, by one formula. All in float: relative to each obstacle's centre it keeps micrometres,
-/// and float doubles the lanes of the vector units.
+/// box in front of the camera (cut 1 cm out; what is nearer is in view only within 1.3 cm of
+/// the default rig's camera, and a box that close is cast over the whole picture); then one pass
+/// shades every pixel, obstacle, floor or surface, by one formula. All in float: relative to each
+/// obstacle's centre it keeps micrometres, and float doubles the lanes of the vector units.
 ///
 /// Sensor noise: a picture's noise is a run of standard normal deviates (in steps of 1/4096,
 /// clipped at 8 sigma) from a table of 2^22 drawn once from a fixed seed, starting at an
