@@ -128,12 +128,6 @@ void axis_bounds(double offset, double z, double radius, double& lo, double& hi)
   hi = a + b >= kQuarter ? kUnbounded : std::tan(a + b);
 }
 
-/// How far the picture's rays reach off the axis: every ray's x/z and y/z lie in
-/// [x0, x1] x [y0, y1].
-struct ViewExtent {
-  double x0, x1, y0, y1;
-};
-
 // The plane in front of the camera at which a box is cut before its corners are projected, m.
 // What lies nearer than it is in view only within the view's pyramid from the camera to that
 // plane, which reaches kNearCut |(x, y, 1)| from the camera at most: 1.3 cm for the default
@@ -145,19 +139,15 @@ constexpr double kNearCut = 0.01;
 /// box's corners there and the points where its edges cross that plane; the central projection
 /// maps a convex body in front of the camera into the hull of its corners' projections. The
 /// rest of the box is in view only where it meets the pyramid of the view nearer than the cut,
-/// which lies within kNearCut * |(x, y, 1)| of the camera: a box that close takes `all`, one
+/// which lies within `near_reach` of the camera (Renderer::near_reach_): a box that close
+/// takes `all`, one
 /// wholly nearer than the cut and not that close `none`. Before, an obstacle whose box reached
 /// behind the camera took its bounding sphere's bounds, and a camera within reach of it `all`:
 /// over 300 random poses of the paper scenario every picture cast about one obstacle over all
 /// its pixels.
 ScreenBounds box_bounds(const Vec3& lo, const Vec3& hi, const vision::CameraPose& pose,
-                        const ViewExtent& view) {
+                        const Vec3& camera, double near_reach) {
   ScreenBounds b;
-  const Mat3 to_world = pose.rotation.transpose();
-  const Vec3 camera = -to_world * pose.translation;
-  const double widest = std::max(std::abs(view.x0), std::abs(view.x1));
-  const double tallest = std::max(std::abs(view.y0), std::abs(view.y1));
-  const double near_reach = kNearCut * std::sqrt(1.0 + widest * widest + tallest * tallest);
   if ((camera.cwiseMax(lo).cwiseMin(hi) - camera).norm() <= near_reach) {
     b.all = true;
     return b;
@@ -221,7 +211,7 @@ void merge_nearer(const FloatBounds bounds, const RowRays r, std::uint16_t id,
 /// A sphere wholly in front of the camera takes the exact bounds of its projection; any other
 /// obstacle its bounding box's (box_bounds).
 ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& pose,
-                           const ViewExtent& view) {
+                           const Vec3& camera, double near_reach) {
   if (sh.kind == ShapeKind::sphere) {
     const Vec3 c = pose.rotation * sh.center + pose.translation;
     const double radius = sh.radius;
@@ -237,10 +227,10 @@ ScreenBounds screen_bounds(const ObstacleShape& sh, const vision::CameraPose& po
       return b;
     }
     const Vec3 reach = Vec3::Constant(radius);
-    return box_bounds(sh.center - reach, sh.center + reach, pose, view);
+    return box_bounds(sh.center - reach, sh.center + reach, pose, camera, near_reach);
   }
   return box_bounds(sh.center - Vec3(sh.radius, sh.radius, 0.0),
-                    sh.center + Vec3(sh.radius, sh.radius, sh.height), pose, view);
+                    sh.center + Vec3(sh.radius, sh.radius, sh.height), pose, camera, near_reach);
 }
 
 }  // namespace
@@ -298,11 +288,15 @@ Renderer::Renderer(const vision::StereoRig& rig, const WaterParams& water)
       }
       ray_norm_(i) = std::sqrt(ray_x_(i) * ray_x_(i) + ray_y_(i) * ray_y_(i) + 1.0f);
     }
-  view_x_ = view_y_ = empty;
-  for (const auto& [lo, hi] : row_y_)
-    view_y_ = {std::min(view_y_.first, lo), std::max(view_y_.second, hi)};
-  for (const auto& [left, right] : col_x_)
-    view_x_ = {std::min(view_x_.first, left), std::max(view_x_.second, right)};
+  // A row or column whose every pixel folds has the empty range (inf, -inf); when all do,
+  // the reach is infinite and every obstacle cast over the whole picture.
+  const auto farthest = [](const std::vector<std::pair<double, double>>& ranges) {
+    double lo = kUnbounded, hi = -kUnbounded;
+    for (const auto& [first, last] : ranges) lo = std::min(lo, first), hi = std::max(hi, last);
+    return std::max(std::abs(lo), std::abs(hi));
+  };
+  const double widest = farthest(col_x_), tallest = farthest(row_y_);
+  near_reach_ = kNearCut * std::sqrt(1.0 + widest * widest + tallest * tallest);
 }
 
 namespace {
@@ -344,9 +338,8 @@ void Renderer::cast_obstacles(const world::ScenarioParams& scene, const vision::
                               const Mat3& to_world, const Vec3& origin, Scratch& sc,
                               LabelImage& labels) const {
   sc.bounds.clear();
-  const ViewExtent view{view_x_.first, view_x_.second, view_y_.first, view_y_.second};
   for (const world::Obstacle& o : scene.obstacles)
-    sc.bounds.push_back(screen_bounds(o.shape, pose, view));
+    sc.bounds.push_back(screen_bounds(o.shape, pose, origin, near_reach_));
   // Every pixel starts with no hit, so a cast's nearer hits merge in one branch-free pass.
   sc.depth.assign(static_cast<std::size_t>(ray_x_.size()), kNoHit);
   sc.normal_z.assign(sc.depth.size(), 0.0f);

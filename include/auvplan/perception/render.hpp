@@ -114,9 +114,10 @@ class Renderer {
   // Per row, the range of the rays' y: rows outside an obstacle's bounds are skipped whole;
   // per column the range of their x, which bounds the pixels of a row worth a ray cast.
   std::vector<std::pair<double, double>> row_y_, col_x_;
-  // The range of every ray's x and of its y: how far off the axis the view reaches, which
-  // bounds the part of it near the camera that an obstacle's bounds must allow for.
-  std::pair<double, double> view_x_, view_y_;
+  // m: how far from the camera the part of the view nearer than the renderer's near cut
+  // reaches (the cut times |(x, y, 1)| at the widest x and tallest y of the rays), within which
+  // an obstacle's box is cast over the whole picture.
+  double near_reach_ = 0.0;
 };
 
 /// The four cameras' pictures at pose eta, in the order A, B, C, D, their noise drawn from one
